@@ -1,0 +1,54 @@
+// Strict YAML loading for configuration structs: every error names the file, the line,
+// the key and the value. Unknown keys are errors.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
+
+namespace qs::config {
+
+// A configuration mistake; what() is a one-line message fit for the user.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Loads a YAML file; throws ConfigError with the file and line on a syntax error or an
+// unreadable file.
+YAML::Node load_file(const std::string& path);
+
+// Reads keys of one YAML map, remembering the file for messages.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string file, std::string path = "");
+  // Throws ConfigError if the map holds a key not in `known`.
+  void allow_only(std::initializer_list<const char*> known) const;
+  bool has(const std::string& key) const;
+
+  double number(const std::string& key, double fallback) const;
+  double number(const std::string& key) const;  // required
+  // number in [lo, hi]
+  double number_in(const std::string& key, double fallback, double lo, double hi) const;
+  int integer_in(const std::string& key, int fallback, int lo, int hi) const;
+  bool boolean(const std::string& key, bool fallback) const;
+  std::string text(const std::string& key, const std::string& fallback) const;
+  std::string text(const std::string& key) const;  // required
+  MapReader map(const std::string& key) const;     // required nested map
+  YAML::Node node(const std::string& key) const;   // raw node (may be undefined)
+
+  // A one-line message "file:line: key 'path.key' ... : what".
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  const std::string& file() const { return file_; }
+  std::string key_path(const std::string& key) const;
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace qs::config

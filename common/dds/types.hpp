@@ -1,0 +1,55 @@
+// The project's topic types and names, registered with the DDS layer.
+//
+// Topic names and the partition scheme (SPEC section 4):
+//   robot/<team>/<number>  a robot's camera frames, body sensors, joint commands,
+//                          vision reports and status
+//   game                   game state and referee events (everyone reads)
+//   truth                  ground truth (only the monitor reads)
+#pragma once
+
+#include <string>
+
+#include "commands.h"
+#include "common.h"
+#include "common/dds/dds.hpp"
+#include "game.h"
+#include "perception.h"
+#include "sensors.h"
+
+#define QS_DDS_TYPE(T)                                                        \
+  template <>                                                                 \
+  struct qs::dds::TypeTraits<T> {                                             \
+    static const dds_topic_descriptor_t* descriptor() { return &T##_desc; }   \
+  };
+
+QS_DDS_TYPE(qs_msg_CameraFrame)
+QS_DDS_TYPE(qs_msg_BodySensors)
+QS_DDS_TYPE(qs_msg_JointCommand)
+QS_DDS_TYPE(qs_msg_VisionReport)
+QS_DDS_TYPE(qs_msg_RobotStatus)
+QS_DDS_TYPE(qs_msg_GameState)
+QS_DDS_TYPE(qs_msg_RefereeEvent)
+QS_DDS_TYPE(qs_msg_GroundTruth)
+
+namespace qs::topics {
+inline constexpr const char* kCameraFrame = "qs_camera_frame";
+inline constexpr const char* kBodySensors = "qs_body_sensors";
+inline constexpr const char* kJointCommand = "qs_joint_command";
+inline constexpr const char* kVisionReport = "qs_vision_report";
+inline constexpr const char* kRobotStatus = "qs_robot_status";
+inline constexpr const char* kGameState = "qs_game_state";
+inline constexpr const char* kRefereeEvent = "qs_referee_event";
+inline constexpr const char* kGroundTruth = "qs_ground_truth";
+
+inline constexpr const char* kGamePartition = "game";
+inline constexpr const char* kTruthPartition = "truth";
+}  // namespace qs::topics
+
+// Points a bounded sequence at caller-owned memory (no copy; not released by DDS).
+template <class Seq, class E>
+void qs_borrow(Seq& seq, E* data, uint32_t n) {
+  seq._buffer = data;
+  seq._length = n;
+  seq._maximum = n;
+  seq._release = false;
+}
