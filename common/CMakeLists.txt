@@ -14,3 +14,7 @@ qs_add_test(common_test
 
 add_library(qs_testing STATIC testing/test_domain.cpp)
 target_link_libraries(qs_testing PUBLIC qs_common)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/CMakeLists.txt)
+  add_subdirectory(model)
+endif()
