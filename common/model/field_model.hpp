@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ namespace qs::model {
 struct Rgb {
   double r = 0, g = 0, b = 0;  // 0..255, linear reflectance x 255
 };
+
+// The named colours of the world and their default values (see FieldModel::colour).
+std::map<std::string, Rgb> default_colours();
 
 struct Beacon {
   int id = 1;                  // 1..6, unique
@@ -67,11 +71,15 @@ struct FieldModel {
   std::array<Goal, 2> goals;   // [0] yellow at -length/2, [1] blue at +length/2
   Lighting lighting;
   Ball ball;
+  std::map<std::string, Rgb> colours = default_colours();  // by name, see colour()
   std::string file;            // where it was loaded from
 
   // Named colours of the world: carpet, wall, pink, yellow, blue, green, orange, red,
-  // dark-blue (team uniforms).
+  // dark-blue (team uniforms). Throws std::invalid_argument for another name.
   Rgb colour(const std::string& name) const;
+  // Total height of a beacon (base plus both bands), m.
+  double beacon_top() const { return beacon_base_height + 2 * beacon_band_height; }
+  // Throws config::ConfigError naming the file, the field and the value when inconsistent.
   void validate(const std::string& file) const;
 };
 

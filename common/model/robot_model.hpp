@@ -10,9 +10,17 @@
 // With all angles zero the thigh and the shin point straight down.
 // Chain: hip -> R_pitch(q0) -> R_roll(q1) -> thigh (length thigh) -> knee R_pitch(q2)
 //        -> shin (length shin, to the paw sphere's centre).
+// The pitch axes are the trunk's y axis (the knee's turns with the thigh), the roll axis
+// is the trunk's x axis turned by q0. The trunk frame is the geometric centre of the
+// trunk box, not the centre of mass (the head moves that forward).
+// Head: the frame sits at neck_position; pan turns it about the trunk's z axis (positive
+// to the left), then tilt about the panned y axis (positive raises the camera). With pan
+// and tilt zero the head frame is parallel to the trunk frame; the camera looks along the
+// head frame's +x from camera_offset.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
 
@@ -76,7 +84,19 @@ struct RobotModel {
   Eigen::Vector3d hip(int leg) const;
   // Paw centre of `leg` in the trunk frame for joint angles q (rad).
   Eigen::Vector3d paw_position(int leg, const Eigen::Vector3d& q) const;
+  // Knee (thigh end) of `leg` in the trunk frame for joint angles q (rad).
+  Eigen::Vector3d knee_position(int leg, const Eigen::Vector3d& q) const;
+  // Pose of the head frame / the camera in the trunk frame for pan and tilt (rad).
+  // The camera frame looks along +x with y to the left of the image and z up.
+  Eigen::Isometry3d head_in_trunk(double pan, double tilt) const;
+  Eigen::Isometry3d camera_in_trunk(double pan, double tilt) const;
+  // Centre of the head box in the head frame: its front face holds the camera.
+  Eigen::Vector3d head_box_centre() const;
+  // Sum of the trunk, head and leg masses, kg.
   double total_mass() const;
+  // Height of the trunk frame above flat ground in the stand pose, m (lowest paw
+  // sphere touching the ground).
+  double stand_height() const;
   // Throws config::ConfigError naming the field and value when inconsistent.
   void validate(const std::string& file) const;
 };

@@ -1,0 +1,136 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+
+#include "common/config/yaml_config.hpp"
+#include "common/model/field_model.hpp"
+
+using qs::config::ConfigError;
+using qs::model::FieldModel;
+using qs::model::Lighting;
+
+namespace {
+
+std::string source_dir() {
+  const char* s = std::getenv("QS_SOURCE_DIR");
+  return s ? s : ".";
+}
+
+std::string write_tmp(const std::string& name, const std::string& text) {
+  const std::string path = "/tmp/qs_field_model_test_" + std::to_string(getpid()) + "_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(FieldModel, DefaultFileMatchesTheCodeDefaults) {
+  const std::string path = source_dir() + "/deploy/fields/default.yaml";
+  const FieldModel f = qs::model::load_field_model(path);
+  const FieldModel d = qs::model::default_field_model();
+  EXPECT_EQ(f.file, path);
+  EXPECT_DOUBLE_EQ(f.length, 2.8);
+  EXPECT_DOUBLE_EQ(f.width, 1.8);
+  EXPECT_DOUBLE_EQ(f.goal_width, d.goal_width);
+  EXPECT_DOUBLE_EQ(f.ball.radius, 0.04);
+  EXPECT_EQ(f.lighting.kind, Lighting::kOverhead);
+  EXPECT_EQ(f.lighting.lights.size(), 1u);
+  EXPECT_EQ(f.goals[0].colour, "yellow");
+  EXPECT_DOUBLE_EQ(f.goals[0].x, -1.4);
+  EXPECT_EQ(f.goals[1].colour, "blue");
+  EXPECT_DOUBLE_EQ(f.goals[1].x, 1.4);
+  for (size_t i = 0; i < f.beacons.size(); ++i) {
+    EXPECT_EQ(f.beacons[i].id, d.beacons[i].id);
+    EXPECT_EQ(f.beacons[i].name, d.beacons[i].name);
+    EXPECT_EQ(f.beacons[i].top, d.beacons[i].top);
+    EXPECT_TRUE(f.beacons[i].position.isApprox(d.beacons[i].position, 1e-9)) << i;
+  }
+  for (const auto& [name, rgb] : d.colours) {
+    EXPECT_DOUBLE_EQ(f.colour(name).g, rgb.g) << name;
+  }
+  d.validate("defaults");
+}
+
+TEST(FieldModel, SixUniqueBeaconsAtTheEdge) {
+  const FieldModel f = qs::model::default_field_model();
+  std::set<std::string> pairs;
+  int corners = 0, halfway = 0;
+  for (const auto& b : f.beacons) {
+    EXPECT_TRUE((b.top == "pink") != (b.bottom == "pink")) << b.name;
+    pairs.insert(b.top + b.bottom);
+    EXPECT_GT(std::abs(b.position.y()), f.width / 2);
+    if (std::abs(b.position.x()) > f.length / 2) ++corners;
+    if (b.position.x() == 0) ++halfway;
+  }
+  EXPECT_EQ(pairs.size(), 6u);
+  EXPECT_EQ(corners, 4);
+  EXPECT_EQ(halfway, 2);
+}
+
+TEST(FieldModel, SpotlightsFileHasFourObliqueLights) {
+  const FieldModel f = qs::model::load_field_model(source_dir() + "/deploy/fields/spotlights.yaml");
+  EXPECT_EQ(f.lighting.kind, Lighting::kSpotlights);
+  ASSERT_EQ(f.lighting.lights.size(), 4u);
+  for (const auto& l : f.lighting.lights) {
+    // oblique: horizontally further from the centre than the light is high above the walls
+    EXPECT_GT(l.position.head<2>().norm(), l.position.z());
+  }
+  EXPECT_GT(f.lighting.specular, 0.5);
+}
+
+TEST(FieldModel, UnknownColourThrows) {
+  const FieldModel f = qs::model::default_field_model();
+  EXPECT_THROW(f.colour("purple"), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(f.colour("orange").r, 250);
+}
+
+TEST(FieldModel, BadValueNamesFileLineKeyAndValue) {
+  const auto path = write_tmp("bad.yaml", "ball:\n  radius: 0.04\n  restitution: 1.5\n");
+  const auto msg = error_of([&] { qs::model::load_field_model(path); });
+  EXPECT_EQ(msg, path + ":3: key 'ball.restitution' = '1.5': must lie in [0, 1]");
+}
+
+TEST(FieldModel, UnknownKeysAreRejected) {
+  auto path = write_tmp("unknown.yaml", "carpet:\n  length: 2.8\n  colour: green\n");
+  auto msg = error_of([&] { qs::model::load_field_model(path); });
+  EXPECT_NE(msg.find(path + ":3: unknown key 'carpet.colour'"), std::string::npos) << msg;
+  path = write_tmp("unknown_light.yaml", "lighting:\n  kind: overhead\n  lights:\n    - {position: [0, 0, 2], power: 3}\n");
+  msg = error_of([&] { qs::model::load_field_model(path); });
+  EXPECT_NE(msg.find(path + ":4: unknown key 'lighting.lights[0].power'"), std::string::npos) << msg;
+}
+
+TEST(FieldModel, InconsistentValuesAreNamed) {
+  auto path = write_tmp("kind.yaml", "lighting:\n  kind: candles\n");
+  auto msg = error_of([&] { qs::model::load_field_model(path); });
+  EXPECT_EQ(msg, path + ":2: key 'lighting.kind' = 'candles': must be 'overhead' or 'spotlights'");
+  path = write_tmp("goal.yaml", "goals:\n  width: 1.9\n");
+  msg = error_of([&] { qs::model::load_field_model(path); });
+  EXPECT_EQ(msg, path + ": goals.width = 1.9: must be narrower than carpet.width");
+  path = write_tmp("beacons.yaml",
+                   "beacons:\n  list:\n"
+                   "    - {id: 1, x: -1.47, y: 0.97, top: pink, bottom: yellow}\n"
+                   "    - {id: 2, x: -1.47, y: -0.97, top: pink, bottom: yellow}\n"
+                   "    - {id: 3, x: 0, y: 0.97, top: pink, bottom: green}\n"
+                   "    - {id: 4, x: 0, y: -0.97, top: green, bottom: pink}\n"
+                   "    - {id: 5, x: 1.47, y: 0.97, top: pink, bottom: blue}\n"
+                   "    - {id: 6, x: 1.47, y: -0.97, top: blue, bottom: pink}\n");
+  msg = error_of([&] { qs::model::load_field_model(path); });
+  EXPECT_NE(msg.find("beacons.list[1]"), std::string::npos) << msg;
+  path = write_tmp("overhead.yaml",
+                   "lighting:\n  kind: overhead\n  lights:\n    - {position: [0, 0, 2]}\n    - {position: [1, 0, 2]}\n");
+  msg = error_of([&] { qs::model::load_field_model(path); });
+  EXPECT_NE(msg.find("kind 'overhead' takes exactly one light"), std::string::npos) << msg;
+}
