@@ -2,7 +2,9 @@
 # sim/ or services/.
 add_library(qs_common STATIC
   dds/dds.cpp
+  dds/discovery.cpp
   config/yaml_config.cpp
+  config/match_config.cpp
   util/robot_id.cpp)
 target_include_directories(qs_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(qs_common PUBLIC qs_idl CycloneDDS::ddsc yaml-cpp Threads::Threads)

@@ -1,0 +1,39 @@
+# The default match: 3 v 3, red (learning rules) against blue (fixed four-point model),
+# lockstep (reproducible, as fast as the machine allows). Times are simulated seconds.
+name: default
+duration: 120          # s, whole match (two halves of 60 s)
+halves: 2
+seed: 1
+mode: lockstep         # lockstep | realtime
+domain: 7              # DDS domain id (0..230); give concurrent matches different ids
+log: logs/default.db   # SQLite recording by the monitor; "" for none
+field: deploy/fields/default.yaml
+robot_model: deploy/robots/quadruped.yaml
+teams:
+  red:
+    numbers: [1, 2, 3]
+    program: learning
+    rules: deploy/rules/red.yaml
+  blue:
+    numbers: [1, 2, 3]
+    program: fixed
+timing:
+  tick: 0.01           # s, control period: sensors out, joint commands in
+  physics_step: 0.002  # s
+  tick_deadline: 0.5   # s wall, how long a lockstep tick waits for a robot's command
+  join_timeout: 60     # s wall, how long the start waits for every robot
+camera:
+  rate: 15             # frames/s per robot
+  width: 176           # px
+  height: 144          # px
+referee:
+  ball_stuck_s: 15     # s untouched before the ball is dropped at the centre
+  fallen_reset_s: 0    # s lying before the referee puts a robot back; 0 = never
+  lost_after_s: 2      # s wall without commands before a robot is reported lost
+monitor:
+  camera_every: 15     # record every 15th camera frame per robot (1 per second)
+learning:
+  C: 120               # weight added to the selected rule on a ball touch
+  B: 3000              # weight added on a goal
+  epsilon: 0.003       # decay per 200 ms cycle of rules that did not fire
+  weights_dir: logs/weights

@@ -1,0 +1,9 @@
+# The robot process: DDS edge (robot_node), onboard program, main.
+add_library(qs_robot_app STATIC robot_node.cpp onboard_program.cpp)
+target_link_libraries(qs_robot_app PUBLIC qs_common qs_model)
+target_compile_options(qs_robot_app PRIVATE ${QS_WARNINGS})
+
+add_executable(quadsoccer-robot main.cpp)
+target_link_libraries(quadsoccer-robot PRIVATE qs_robot_app CLI11::CLI11)
+target_compile_options(quadsoccer-robot PRIVATE ${QS_WARNINGS})
+set_target_properties(quadsoccer-robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,159 @@
+#include "services/robot/app/robot_node.hpp"
+
+#include <cstring>
+
+#include "common/dds/discovery.hpp"
+#include "common/util/clock.hpp"
+
+namespace qs::robot {
+
+using namespace std::chrono_literals;
+
+namespace {
+enum Tag : intptr_t { kShutdown = 0, kSensors = 1, kCamera = 2 };
+}
+
+RobotNode::RobotNode(const dds::DomainConfig& domain, RobotKey key)
+    : key_(key),
+      participant_(domain, key.partition()),
+      game_topic_(participant_, topics::kGameState),
+      event_topic_(participant_, topics::kRefereeEvent),
+      sensors_topic_(participant_, topics::kBodySensors),
+      camera_topic_(participant_, topics::kCameraFrame),
+      command_topic_(participant_, topics::kJointCommand),
+      vision_topic_(participant_, topics::kVisionReport),
+      status_topic_(participant_, topics::kRobotStatus),
+      game_sub_(participant_, {topics::kGamePartition}),
+      own_sub_(participant_, {key.partition()}),
+      own_pub_(participant_, {key.partition()}),
+      game_reader_(game_sub_, game_topic_, dds::Qos::state(1)),
+      event_reader_(game_sub_, event_topic_, dds::Qos::events(64)),
+      shutdown_guard_(participant_),
+      waitset_(participant_) {
+  dds::Shutdown::watch(shutdown_guard_);
+  waitset_.attach(shutdown_guard_, kShutdown);
+  // status is state: a monitor joining late sees every robot's latest
+  status_writer_ = std::make_unique<dds::Writer<qs_msg_RobotStatus>>(own_pub_, status_topic_, dds::Qos::state(1));
+  vision_writer_ = std::make_unique<dds::Writer<qs_msg_VisionReport>>(own_pub_, vision_topic_,
+                                                                     dds::Qos::sensor_stream(4, true));
+}
+
+RobotNode::~RobotNode() { dds::Shutdown::unwatch(shutdown_guard_); }
+
+std::optional<qs_msg_GameState> RobotNode::wait_for_game() {
+  dds::ReadCondition ready(game_reader_.handle());
+  dds::WaitSet ws(participant_);
+  ws.attach(shutdown_guard_, kShutdown);
+  ws.attach(ready, 1);
+  for (;;) {
+    bool got = false;
+    game_reader_.take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) {
+      game_ = g;
+      got = true;
+    });
+    if (got) return game_;
+    if (dds::Shutdown::requested()) return std::nullopt;
+    ws.wait(1s);
+  }
+}
+
+void RobotNode::open_streams(bool lockstep) {
+  sensors_reader_ = std::make_unique<dds::Reader<qs_msg_BodySensors>>(
+      own_sub_, sensors_topic_, dds::Qos::sensor_stream(lockstep ? 64 : 1, lockstep));
+  camera_reader_ = std::make_unique<dds::Reader<qs_msg_CameraFrame>>(
+      own_sub_, camera_topic_, dds::Qos::sensor_stream(2, lockstep));
+  command_writer_ = std::make_unique<dds::Writer<qs_msg_JointCommand>>(own_pub_, command_topic_,
+                                                                       dds::Qos::command(16));
+  sensors_ready_ = std::make_unique<dds::ReadCondition>(sensors_reader_->handle());
+  camera_ready_ = std::make_unique<dds::ReadCondition>(camera_reader_->handle());
+  waitset_.attach(*sensors_ready_, kSensors);
+  waitset_.attach(*camera_ready_, kCamera);
+}
+
+bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    sensors_reader_->take_each([&](const qs_msg_BodySensors& s, const dds_sample_info_t&) {
+      if (RobotKey::from_msg(s.robot) != key_) {
+        ++foreign_samples_;  // never expected: partitions keep other robots' data away
+        return;
+      }
+      pending_sensors_.push_back(s);
+    });
+    if (!pending_sensors_.empty()) {
+      out = pending_sensors_.front();
+      pending_sensors_.erase(pending_sensors_.begin());
+      ++sensor_samples_;
+      return true;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (dds::Shutdown::requested() || now >= deadline) return false;
+    waitset_.wait(deadline - now);
+  }
+}
+
+void RobotNode::drain_frames() {
+  camera_reader_->take_each([&](const qs_msg_CameraFrame& f, const dds_sample_info_t&) {
+    if (RobotKey::from_msg(f.robot) != key_) {
+      ++foreign_samples_;
+      return;
+    }
+    if (f.frame < latest_frame_.frame) return;
+    latest_frame_.frame = f.frame;
+    latest_frame_.tick = f.tick;
+    latest_frame_.capture_ns = f.capture_ns;
+    latest_frame_.received_wall_ns = wall_ns();
+    latest_frame_.layout = f.layout;
+    latest_frame_.width = f.width;
+    latest_frame_.height = f.height;
+    latest_frame_.data.assign(f.data._buffer, f.data._buffer + f.data._length);
+    frame_fresh_ = true;
+  });
+}
+
+bool RobotNode::wait_frame(uint32_t number, CameraImage& out, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    drain_frames();
+    if (latest_frame_.frame >= number && frame_fresh_) {
+      out = latest_frame_;
+      frame_fresh_ = false;
+      return true;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (dds::Shutdown::requested() || now >= deadline) return false;
+    waitset_.wait(std::min<std::chrono::nanoseconds>(deadline - now, 5ms));
+  }
+}
+
+bool RobotNode::take_latest_frame(CameraImage& out) {
+  drain_frames();
+  if (!frame_fresh_) return false;
+  out = latest_frame_;
+  frame_fresh_ = false;
+  return true;
+}
+
+void RobotNode::send(const qs_msg_JointCommand& c) const { command_writer_->write(c); }
+void RobotNode::send(const qs_msg_VisionReport& v) const { vision_writer_->write(v); }
+void RobotNode::send(const qs_msg_RobotStatus& s) const { status_writer_->write(s); }
+
+void RobotNode::poll_game(const std::function<void(const qs_msg_RefereeEvent&)>& on_event) {
+  game_reader_.take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) { game_ = g; });
+  event_reader_.take_each([&](const qs_msg_RefereeEvent& e, const dds_sample_info_t&) { on_event(e); });
+}
+
+std::vector<std::string> RobotNode::matched_writer_participants() const {
+  dds::Discovery d(participant_);
+  std::vector<std::string> out;
+  auto add = [&](const dds::Entity& r) {
+    for (auto& n : d.matched_writer_participants(r)) out.push_back(n);
+  };
+  add(game_reader_);
+  add(event_reader_);
+  if (sensors_reader_) add(*sensors_reader_);
+  if (camera_reader_) add(*camera_reader_);
+  return out;
+}
+
+}  // namespace qs::robot

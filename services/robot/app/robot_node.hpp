@@ -1,0 +1,97 @@
+// A robot process's DDS edge. The onboard modules never see DDS; this adapter turns
+// samples into plain structs and back.
+//
+// Joins only partition robot/<team>/<n> (its own data) and "game" (read-only).
+// Reads:  qs_game_state, qs_referee_event (game); qs_body_sensors, qs_camera_frame (own).
+// Writes: qs_joint_command, qs_vision_report, qs_robot_status (own).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "common/dds/types.hpp"
+#include "common/util/robot_id.hpp"
+
+namespace qs::robot {
+
+// One camera image as received.
+struct CameraImage {
+  uint32_t frame = 0;
+  uint32_t tick = 0;
+  uint64_t capture_ns = 0;          // simulated capture time
+  uint64_t received_wall_ns = 0;    // CLOCK_REALTIME when taken from DDS
+  qs_msg_PixelLayout layout = qs_msg_PIXEL_YUYV;
+  int width = 0, height = 0;        // px
+  std::vector<uint8_t> data;
+};
+
+class RobotNode {
+ public:
+  RobotNode(const dds::DomainConfig& domain, RobotKey key);
+  ~RobotNode();
+  const RobotKey& key() const { return key_; }
+
+  // Waits for the simulator's game state (it says lockstep or real time); nullopt on shutdown.
+  std::optional<qs_msg_GameState> wait_for_game();
+  // Creates the sensor and command endpoints with the QoS the clock mode needs.
+  void open_streams(bool lockstep);
+
+  // Waits for the next body-sensor sample (oldest first); false on timeout or shutdown.
+  bool next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds timeout);
+  // Waits until camera frame `number` (or a later one) arrived; false on timeout/shutdown.
+  bool wait_frame(uint32_t number, CameraImage& out, std::chrono::nanoseconds timeout);
+  // The newest frame if one arrived since the last call.
+  bool take_latest_frame(CameraImage& out);
+
+  void send(const qs_msg_JointCommand& c) const;
+  void send(const qs_msg_VisionReport& v) const;
+  void send(const qs_msg_RobotStatus& s) const;
+
+  // Latest game state seen (updated by poll_game).
+  const qs_msg_GameState& game() const { return game_; }
+  // Takes pending game states and referee events; calls on_event for each event.
+  void poll_game(const std::function<void(const qs_msg_RefereeEvent&)>& on_event);
+
+  // Participant names of every writer the robot's readers are matched with.
+  std::vector<std::string> matched_writer_participants() const;
+  uint64_t sensor_samples() const { return sensor_samples_; }
+  uint64_t foreign_samples() const { return foreign_samples_; }
+
+ private:
+  void drain_frames();
+  RobotKey key_;
+  dds::Participant participant_;
+  dds::Topic<qs_msg_GameState> game_topic_;
+  dds::Topic<qs_msg_RefereeEvent> event_topic_;
+  dds::Topic<qs_msg_BodySensors> sensors_topic_;
+  dds::Topic<qs_msg_CameraFrame> camera_topic_;
+  dds::Topic<qs_msg_JointCommand> command_topic_;
+  dds::Topic<qs_msg_VisionReport> vision_topic_;
+  dds::Topic<qs_msg_RobotStatus> status_topic_;
+  dds::Subscriber game_sub_;
+  dds::Subscriber own_sub_;
+  dds::Publisher own_pub_;
+  dds::Reader<qs_msg_GameState> game_reader_;
+  dds::Reader<qs_msg_RefereeEvent> event_reader_;
+  std::unique_ptr<dds::Reader<qs_msg_BodySensors>> sensors_reader_;
+  std::unique_ptr<dds::Reader<qs_msg_CameraFrame>> camera_reader_;
+  std::unique_ptr<dds::Writer<qs_msg_JointCommand>> command_writer_;
+  std::unique_ptr<dds::Writer<qs_msg_VisionReport>> vision_writer_;
+  std::unique_ptr<dds::Writer<qs_msg_RobotStatus>> status_writer_;
+  std::unique_ptr<dds::ReadCondition> sensors_ready_;
+  std::unique_ptr<dds::ReadCondition> camera_ready_;
+  dds::GuardCondition shutdown_guard_;
+  dds::WaitSet waitset_;
+  qs_msg_GameState game_{};
+  std::vector<qs_msg_BodySensors> pending_sensors_;
+  CameraImage latest_frame_;
+  bool frame_fresh_ = false;
+  uint64_t sensor_samples_ = 0;
+  uint64_t foreign_samples_ = 0;
+};
+
+}  // namespace qs::robot

@@ -1,0 +1,52 @@
+// Validates joint commands from the network before they reach the physics.
+//
+// Reads: a qs_msg_JointCommand sample as received in a robot's partition.
+// Writes: accepted servo targets (clamped to the joint limits) or a rejection reason.
+// Never lets a non-finite value through; every rejection and clamp is counted.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "commands.h"
+#include "common/model/robot_model.hpp"
+#include "common/util/robot_id.hpp"
+
+namespace qs::sim {
+
+struct ServoTargets {
+  std::array<float, model::kLegJoints> leg{};  // rad
+  float head_pan = 0;                          // rad
+  float head_tilt = 0;                         // rad
+};
+
+struct CommandCounters {
+  uint64_t accepted = 0;
+  uint64_t clamped = 0;        // accepted with at least one target clamped to its limit
+  uint64_t non_finite = 0;     // rejected: NaN or infinity
+  uint64_t stale = 0;          // rejected: tick older than the latest accepted
+  uint64_t wrong_robot = 0;    // rejected: robot id is not the partition's robot
+};
+
+enum class Verdict { kAccepted, kClamped, kNonFinite, kStale, kWrongRobot };
+const char* verdict_name(Verdict v);
+
+class CommandValidator {
+ public:
+  CommandValidator(const model::RobotModel& model, RobotKey owner);
+  // Checks `cmd`; on acceptance writes `out` and remembers the tick.
+  Verdict check(const qs_msg_JointCommand& cmd, ServoTargets& out);
+  const CommandCounters& counters() const { return counters_; }
+  // A tick number newer than every accepted one is required from now on (a restarted
+  // robot process begins again from the simulator's current tick).
+  void reset_tick(uint32_t tick) { last_tick_ = tick == 0 ? -1 : static_cast<int64_t>(tick) - 1; }
+
+ private:
+  model::RobotModel model_;
+  RobotKey owner_;
+  int64_t last_tick_ = -1;
+  CommandCounters counters_;
+};
+
+}  // namespace qs::sim

@@ -1,0 +1,85 @@
+// The simulator's DDS edge: turns the world's outputs into samples and robots' commands
+// into validated servo targets. No physics or referee logic here.
+//
+// Writes, per robot partition robot/<team>/<n>: qs_camera_frame, qs_body_sensors
+//   (sensor stream; reliable in lockstep so no tick is lost).
+// Writes to "game": qs_game_state (state, transient local), qs_referee_event (events).
+// Writes to "truth": qs_ground_truth (only the monitor joins it).
+// Reads, per robot partition: qs_joint_command (command), validated by CommandValidator.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/dds/types.hpp"
+#include "common/model/robot_model.hpp"
+#include "sim/bridge/command_validator.hpp"
+
+namespace qs::sim {
+
+class SimBridge {
+ public:
+  SimBridge(const dds::DomainConfig& domain, const model::RobotModel& model,
+            const std::vector<RobotKey>& robots, bool lockstep);
+  ~SimBridge();
+
+  size_t robot_count() const { return robots_.size(); }
+  const RobotKey& robot(size_t i) const;
+
+  void publish_sensors(size_t i, const qs_msg_BodySensors& s) const;
+  void publish_frame(size_t i, const qs_msg_CameraFrame& f) const;
+  void publish_game_state(const qs_msg_GameState& g) const;
+  void publish_event(const qs_msg_RefereeEvent& e) const;
+  void publish_truth(const qs_msg_GroundTruth& t) const;
+
+  // Takes every command that arrived; the valid ones update the robot's targets.
+  // Returns how many were rejected (each also reported through take_rejections).
+  size_t poll_commands();
+  // Lockstep: waits until every robot i with need[i] has answered `tick` (or a later
+  // tick) or the wall deadline passes. Returns which robots answered.
+  std::vector<bool> wait_commands(uint32_t tick, const std::vector<bool>& need,
+                                  std::chrono::steady_clock::time_point deadline);
+
+  // The last accepted targets of robot i (stand targets until a command arrives).
+  const ServoTargets& targets(size_t i) const;
+  // Tick of the last accepted command of robot i, -1 if none yet.
+  int64_t last_command_tick(size_t i) const;
+  // Wall time of the last accepted command of robot i.
+  std::chrono::steady_clock::time_point last_command_time(size_t i) const;
+  const CommandCounters& command_counters(size_t i) const;
+  // A restarted robot must count ticks from `tick` on.
+  void reset_command_tick(size_t i, uint32_t tick);
+  // (robot index, verdict) of every rejected or clamped command since the last call.
+  std::vector<std::pair<size_t, Verdict>> take_rejections();
+
+  // Discovery: robot i's command writer and sensor reader are matched.
+  bool robot_connected(size_t i) const;
+  size_t truth_readers() const { return truth_writer_->matched_readers(); }
+  // Sleeps until the shutdown guard fires or `d` passes; true if shutdown was requested.
+  bool sleep_or_shutdown(std::chrono::nanoseconds d) const;
+
+ private:
+  struct RobotLink;
+  dds::Participant participant_;
+  dds::Topic<qs_msg_CameraFrame> camera_topic_;
+  dds::Topic<qs_msg_BodySensors> sensors_topic_;
+  dds::Topic<qs_msg_JointCommand> command_topic_;
+  dds::Topic<qs_msg_GameState> game_topic_;
+  dds::Topic<qs_msg_RefereeEvent> event_topic_;
+  dds::Topic<qs_msg_GroundTruth> truth_topic_;
+  dds::Publisher game_pub_;
+  dds::Publisher truth_pub_;
+  std::unique_ptr<dds::Writer<qs_msg_GameState>> game_writer_;
+  std::unique_ptr<dds::Writer<qs_msg_RefereeEvent>> event_writer_;
+  std::unique_ptr<dds::Writer<qs_msg_GroundTruth>> truth_writer_;
+  std::vector<std::unique_ptr<RobotLink>> robots_;
+  dds::GuardCondition shutdown_guard_;
+  dds::WaitSet waitset_;
+  dds::WaitSet sleep_waitset_;  // only the shutdown guard
+  std::vector<std::pair<size_t, Verdict>> rejections_;
+};
+
+}  // namespace qs::sim

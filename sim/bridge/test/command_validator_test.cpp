@@ -1,0 +1,79 @@
+#include "sim/bridge/command_validator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace qs;
+using namespace qs::sim;
+
+namespace {
+const RobotKey kRed2{qs_msg_TEAM_RED, 2};
+
+qs_msg_JointCommand stand_command(uint32_t tick) {
+  qs_msg_JointCommand c;
+  std::memset(&c, 0, sizeof c);
+  c.robot = kRed2.to_msg();
+  c.tick = tick;
+  return c;
+}
+}  // namespace
+
+TEST(CommandValidator, AcceptsWithinLimits) {
+  model::RobotModel m;
+  CommandValidator v(m, kRed2);
+  ServoTargets t;
+  auto c = stand_command(1);
+  c.leg_target[4] = 0.3f;
+  EXPECT_EQ(v.check(c, t), Verdict::kAccepted);
+  EXPECT_FLOAT_EQ(t.leg[4], 0.3f);
+  EXPECT_EQ(v.counters().accepted, 1u);
+}
+
+TEST(CommandValidator, RejectsNonFiniteAndKeepsPreviousTargets) {
+  model::RobotModel m;
+  CommandValidator v(m, kRed2);
+  ServoTargets t;
+  auto c = stand_command(1);
+  c.leg_target[0] = 0.5f;
+  ASSERT_EQ(v.check(c, t), Verdict::kAccepted);
+  auto bad = stand_command(2);
+  bad.leg_target[7] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(v.check(bad, t), Verdict::kNonFinite);
+  bad = stand_command(3);
+  bad.head_tilt = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(v.check(bad, t), Verdict::kNonFinite);
+  EXPECT_FLOAT_EQ(t.leg[0], 0.5f);
+  EXPECT_TRUE(std::isfinite(t.leg[7]));
+  EXPECT_EQ(v.counters().non_finite, 2u);
+}
+
+TEST(CommandValidator, ClampsBeyondLimits) {
+  model::RobotModel m;
+  CommandValidator v(m, kRed2);
+  ServoTargets t;
+  auto c = stand_command(1);
+  c.leg_target[2] = 100.f;   // knee
+  c.head_pan = -100.f;
+  EXPECT_EQ(v.check(c, t), Verdict::kClamped);
+  EXPECT_FLOAT_EQ(t.leg[2], static_cast<float>(m.leg_limits[2].upper));
+  EXPECT_FLOAT_EQ(t.head_pan, static_cast<float>(m.head_pan.lower));
+  EXPECT_EQ(v.counters().clamped, 1u);
+}
+
+TEST(CommandValidator, RejectsPastTicksAndForeignRobots) {
+  model::RobotModel m;
+  CommandValidator v(m, kRed2);
+  ServoTargets t;
+  ASSERT_EQ(v.check(stand_command(10), t), Verdict::kAccepted);
+  EXPECT_EQ(v.check(stand_command(10), t), Verdict::kStale);
+  EXPECT_EQ(v.check(stand_command(9), t), Verdict::kStale);
+  auto foreign = stand_command(11);
+  foreign.robot = RobotKey{qs_msg_TEAM_BLUE, 2}.to_msg();
+  EXPECT_EQ(v.check(foreign, t), Verdict::kWrongRobot);
+  EXPECT_EQ(v.check(stand_command(11), t), Verdict::kAccepted);
+  EXPECT_EQ(v.counters().stale, 2u);
+  EXPECT_EQ(v.counters().wrong_robot, 1u);
+}
