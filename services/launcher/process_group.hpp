@@ -1,0 +1,50 @@
+// Child processes of the launcher: started with their output piped back, prefixed and
+// forwarded line by line; stopped in order; never left behind (each child gets SIGTERM
+// when the launcher dies, through PR_SET_PDEATHSIG).
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <string>
+#include <deque>
+#include <vector>
+
+namespace qs::launcher {
+
+struct Child {
+  std::string name;               // "sim", "red/2", "monitor"
+  std::vector<std::string> argv;
+  pid_t pid = -1;
+  int out_fd = -1;                // stdout and stderr, merged
+  std::string partial;            // an unfinished output line
+  bool running = false;
+  bool stop_requested = false;    // we asked it to stop: SIGTERM is then not a failure
+  int status = 0;                 // waitpid status once exited
+  bool failed() const;
+  std::string describe_exit() const;
+};
+
+class ProcessGroup {
+ public:
+  ~ProcessGroup();
+  // Starts a child; throws std::runtime_error if fork/exec set-up fails.
+  Child& start(const std::string& name, const std::vector<std::string>& argv);
+  // Forwards output and reaps children for up to `wait`; returns the children that
+  // exited during the call.
+  std::vector<Child*> pump(std::chrono::milliseconds wait);
+  // SIGTERM to one child, SIGKILL after `grace` if it is still running.
+  void stop(Child& c, std::chrono::milliseconds grace);
+  void stop_all(std::chrono::milliseconds grace);
+  std::deque<Child>& children() { return children_; }
+  // Where forwarded lines go; a progress line is erased first and redrawn by the caller.
+  void set_progress_line(const std::string& line);
+
+ private:
+  void forward(Child& c, bool flush_all);
+  void emit(const std::string& text);
+  std::deque<Child> children_;  // stable addresses
+  std::string progress_;
+};
+
+}  // namespace qs::launcher
