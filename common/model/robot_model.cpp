@@ -76,14 +76,26 @@ Eigen::Vector3d RobotModel::hip(int leg) const {
   return {is_front(leg) ? hip_x : -hip_x, is_left(leg) ? hip_y : -hip_y, hip_z};
 }
 
+Eigen::Isometry3d RobotModel::thigh_in_trunk(int leg, const Eigen::Vector3d& q) const {
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+  x.translation() = hip(leg);
+  x.linear() = pitch(q[0]) * roll(leg, q[1]);
+  return x;
+}
+
+Eigen::Isometry3d RobotModel::shin_in_trunk(int leg, const Eigen::Vector3d& q) const {
+  Eigen::Isometry3d x = thigh_in_trunk(leg, q);
+  x.translate(Eigen::Vector3d(0, 0, -thigh_length));
+  x.rotate(pitch(q[2]));
+  return x;
+}
+
 Eigen::Vector3d RobotModel::paw_position(int leg, const Eigen::Vector3d& q) const {
-  const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d in_thigh = thigh_length * down + pitch(q[2]) * (shin_length * down);
-  return hip(leg) + pitch(q[0]) * roll(leg, q[1]) * in_thigh;
+  return shin_in_trunk(leg, q) * Eigen::Vector3d(0, 0, -shin_length);
 }
 
 Eigen::Vector3d RobotModel::knee_position(int leg, const Eigen::Vector3d& q) const {
-  return hip(leg) + pitch(q[0]) * roll(leg, q[1]) * Eigen::Vector3d(0, 0, -thigh_length);
+  return thigh_in_trunk(leg, q) * Eigen::Vector3d(0, 0, -thigh_length);
 }
 
 Eigen::Isometry3d RobotModel::head_in_trunk(double pan, double tilt) const {

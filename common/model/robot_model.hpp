@@ -86,6 +86,11 @@ struct RobotModel {
   Eigen::Vector3d paw_position(int leg, const Eigen::Vector3d& q) const;
   // Knee (thigh end) of `leg` in the trunk frame for joint angles q (rad).
   Eigen::Vector3d knee_position(int leg, const Eigen::Vector3d& q) const;
+  // Link frames in the trunk frame: the thigh frame has its origin at the hip, the shin
+  // frame at the knee; each link lies along its frame's -z axis, the knee axis is the
+  // thigh frame's y axis. All zero angles: both frames parallel to the trunk frame.
+  Eigen::Isometry3d thigh_in_trunk(int leg, const Eigen::Vector3d& q) const;
+  Eigen::Isometry3d shin_in_trunk(int leg, const Eigen::Vector3d& q) const;
   // Pose of the head frame / the camera in the trunk frame for pan and tilt (rad).
   // The camera frame looks along +x with y to the left of the image and z up.
   Eigen::Isometry3d head_in_trunk(double pan, double tilt) const;
