@@ -3,6 +3,7 @@
 add_library(qs_common STATIC
   dds/dds.cpp
   dds/discovery.cpp
+  dds/raw.cpp
   config/yaml_config.cpp
   config/match_config.cpp
   util/robot_id.cpp)
@@ -20,3 +21,5 @@ target_link_libraries(qs_testing PUBLIC qs_common)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/CMakeLists.txt)
   add_subdirectory(model)
 endif()
+
+qs_add_test(raw_test SOURCES test/raw_test.cpp LIBS qs_common qs_testing)
