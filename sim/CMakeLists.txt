@@ -1,7 +1,8 @@
 # sim/: the referee-simulator. world (scenario state), physics (ODE, behind an interface),
 # referee (game-state machine and rules), render (cameras), bridge (DDS adapter), app.
 foreach(d physics referee render bridge app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+  # QS_SKIP_DIRS: folders left out of a developer's build while they are in progress
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt AND NOT d IN_LIST QS_SKIP_DIRS)
     add_subdirectory(${d})
   endif()
 endforeach()

@@ -1,0 +1,63 @@
+// quadsoccer-sim: the referee-simulator process.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "common/config/match_config.hpp"
+#include "sim/app/simulation.hpp"
+
+using namespace qs;
+
+namespace {
+
+int do_main(int argc, char** argv) {
+  CLI::App app{"quadsoccer referee-simulator: ODE world, referee, clock; one process"};
+  std::string match_file = "deploy/matches/default.yaml";
+  sim::SimulationOptions opt;
+  std::optional<double> duration;
+  std::optional<uint64_t> seed;
+  std::optional<std::string> mode;
+  std::optional<int> red, blue;
+  bool no_wait = false;
+  app.add_option("--match", match_file, "match description (deploy/matches/NAME.yaml)");
+  app.add_option("--domain", opt.domain.domain_id, "DDS domain id (0..230)");
+  app.add_option("--dds-config", opt.domain.config_file, "Cyclone XML for multi-host use (default: loopback only)");
+  app.add_option("--duration", duration, "match length, simulated s");
+  app.add_option("--seed", seed, "random seed");
+  app.add_option("--mode", mode, "lockstep or realtime");
+  app.add_option("--red", red, "number of red robots")->check(CLI::Range(0, kMaxRobotNumber));
+  app.add_option("--blue", blue, "number of blue robots")->check(CLI::Range(0, kMaxRobotNumber));
+  app.add_flag("--wait-monitor", opt.wait_monitor, "start only when a monitor reads ground truth");
+  app.add_flag("--no-wait-monitor", no_wait, "start without waiting for a monitor (default)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    opt.match = config::load_match_config(match_file);
+    if (duration) opt.match.duration = *duration;
+    if (seed) opt.match.seed = *seed;
+    if (mode) opt.match.mode = config::parse_clock_mode(*mode);
+    if (red) opt.match.red.numbers = config::numbers_1_to(*red);
+    if (blue) opt.match.blue.numbers = config::numbers_1_to(*blue);
+    if (!app.get_option("--domain")->count()) opt.domain.domain_id = opt.match.domain;
+    opt.match.validate();
+    opt.domain.validate();
+  } catch (const std::exception& e) {
+    std::cerr << "quadsoccer-sim: " << e.what() << "\n";
+    return 2;
+  }
+  if (no_wait) opt.wait_monitor = false;
+  sim::Simulation simulation(opt);
+  simulation.run();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  dds::Shutdown::install();
+  try {
+    return do_main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "quadsoccer-sim: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,434 @@
+#include "sim/app/simulation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
+#include "common/model/field_model.hpp"
+#include "common/model/robot_model.hpp"
+#include "common/util/clock.hpp"
+#include "sim/app/placeholder_camera.hpp"
+#include "sim/bridge/sim_bridge.hpp"
+#include "sim/physics/physics_world.hpp"
+#include "sim/referee/referee.hpp"
+
+namespace qs::sim {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+qs_msg_Vector3 v3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+qs_msg_Quaternion q4(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+double yaw_of(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+uint64_t mix(uint64_t h, uint64_t v) {
+  for (int i = 0; i < 8; ++i) {
+    h ^= (v >> (8 * i)) & 0xff;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+struct Simulation::Impl {
+  explicit Impl(const SimulationOptions& o)
+      : opt(o),
+        field(model::load_field_model(o.match.field)),
+        robot_model(model::load_robot_model(o.match.robot_model)),
+        keys(o.match.robots()),
+        physics(field, robot_model, physics_options(o.match)),
+        referee(referee_config(o.match), field),
+        bridge(o.domain, robot_model, keys, o.match.mode == config::ClockMode::kLockstep),
+        schedule(o.match.camera_rate, o.match.tick),
+        steps_per_tick(static_cast<int>(std::lround(o.match.tick / o.match.physics_step))) {
+    // robots start at the centre line until the referee's kick-off formation places them
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const double side = keys[i].team == qs_msg_TEAM_RED ? -1.0 : 1.0;
+      physics.add_robot(keys[i], {side * 0.3 * (1 + static_cast<double>(i / 2)), 0.3 * (i % 3) - 0.3,
+                                  side > 0 ? M_PI : 0.0});
+      cameras.emplace_back(field, o.match.camera_width, o.match.camera_height, o.match.seed * 1000 + i);
+      frame_numbers.push_back(0);
+      missed.push_back(0);
+      lost.push_back(false);
+    }
+  }
+
+  static physics::PhysicsOptions physics_options(const config::MatchConfig& m) {
+    physics::PhysicsOptions p;
+    p.step = m.physics_step;
+    return p;
+  }
+
+  static referee::RefereeConfig referee_config(const config::MatchConfig& m) {
+    referee::RefereeConfig r;
+    r.duration = m.duration;
+    r.halves = m.halves;
+    r.halftime_s = 2.0;
+    r.ball_stuck_s = m.ball_stuck_s;
+    r.fallen_reset_s = m.fallen_reset_s;
+    r.lost_after_s = m.lost_after_s;
+    r.validate();
+    return r;
+  }
+
+  bool lockstep() const { return opt.match.mode == config::ClockMode::kLockstep; }
+
+  // Waits for every robot (and the monitor if asked) to be discovered, publishing the
+  // INITIAL game state so robots learn the clock mode.
+  void wait_for_participants() {
+    const auto deadline = Clock::now() + seconds(opt.match.join_timeout);
+    auto last_report = Clock::now();
+    for (;;) {
+      publish_game_state(qs_msg_PHASE_INITIAL);
+      size_t connected = 0;
+      for (size_t i = 0; i < keys.size(); ++i) connected += bridge.robot_connected(i);
+      const bool monitor_ok = !opt.wait_monitor || bridge.truth_readers() > 0;
+      if (connected == keys.size() && monitor_ok) break;
+      if (Clock::now() > deadline) {
+        std::cout << "sim: join timeout: " << connected << " of " << keys.size() << " robots connected"
+                  << (monitor_ok ? "" : ", no monitor") << "; starting anyway" << std::endl;
+        break;
+      }
+      if (Clock::now() - last_report > 5s) {
+        std::cout << "sim: waiting for robots: " << connected << " of " << keys.size() << " connected"
+                  << (monitor_ok ? "" : ", waiting for the monitor") << std::endl;
+        last_report = Clock::now();
+      }
+      if (bridge.sleep_or_shutdown(50ms)) return;
+    }
+    // let the robots' readers settle before tick 0 is published
+    bridge.sleep_or_shutdown(200ms);
+    start_wall = Clock::now();
+    for (size_t i = 0; i < keys.size(); ++i) bridge.reset_command_tick(i, 0);
+    referee.request_start();
+  }
+
+  void publish_sensors(uint32_t k) {
+    const bool frame_due = schedule.due(k);
+    const uint64_t sim_ns = static_cast<uint64_t>(std::llround(k * opt.match.tick * 1e9));
+    for (size_t i = 0; i < keys.size(); ++i) {
+      if (lost[i]) continue;
+      const int r = static_cast<int>(i);
+      qs_msg_BodySensors s;
+      std::memset(&s, 0, sizeof s);
+      s.robot = keys[i].to_msg();
+      s.tick = k;
+      s.sim_ns = sim_ns;
+      const physics::RobotSensorData d = physics.robot_sensors(r);
+      for (int j = 0; j < model::kLegJoints; ++j) {
+        s.joint_angle[j] = static_cast<float>(d.joint_angle[j]);
+        s.joint_velocity[j] = static_cast<float>(d.joint_velocity[j]);
+      }
+      s.head_pan = static_cast<float>(d.head_pan);
+      s.head_tilt = static_cast<float>(d.head_tilt);
+      for (int a = 0; a < 3; ++a) s.accelerometer[a] = static_cast<float>(d.accelerometer[a]);
+      for (int l = 0; l < model::kLegs; ++l) s.paw_contact[l] = d.paw_contact[l];
+      s.ball_touch = referee.take_ball_touch(keys[i]);
+      if (frame_due) {
+        qs_msg_CameraFrame f;
+        std::memset(&f, 0, sizeof f);
+        f.robot = s.robot;
+        f.frame = ++frame_numbers[i];
+        f.tick = k;
+        f.capture_ns = sim_ns;
+        f.layout = qs_msg_PIXEL_YUYV;
+        f.width = static_cast<uint16_t>(opt.match.camera_width);
+        f.height = static_cast<uint16_t>(opt.match.camera_height);
+        cameras[i].capture(pixels);
+        qs_borrow(f.data, pixels.data(), static_cast<uint32_t>(pixels.size()));
+        f.wall_ns = wall_ns();
+        bridge.publish_frame(i, f);
+        s.camera_frame = f.frame;
+      }
+      s.wall_ns = wall_ns();
+      bridge.publish_sensors(i, s);
+    }
+  }
+
+  void collect_commands(uint32_t k) {
+    if (lockstep()) {
+      std::vector<bool> need(keys.size());
+      for (size_t i = 0; i < keys.size(); ++i) need[i] = !lost[i];
+      const auto answered =
+          bridge.wait_commands(k, need, Clock::now() + seconds(opt.match.tick_deadline));
+      for (size_t i = 0; i < keys.size(); ++i)
+        if (need[i] && !answered[i]) ++missed[i];
+    } else {
+      bridge.poll_commands();
+    }
+    for (const auto& [i, verdict] : bridge.take_rejections()) {
+      ++rejections;
+      if (rejections <= 20 || rejections % 1000 == 0)
+        pending_events.push_back({qs_msg_EVENT_COMMAND_REJECTED, keys[i],
+                                  std::string("command ") + verdict_name(verdict)});
+    }
+  }
+
+  referee::WorldSnapshot snapshot(uint32_t k) {
+    referee::WorldSnapshot w;
+    w.tick = k;
+    w.time = (k + 1) * opt.match.tick;
+    const physics::BallState b = physics.ball_state();
+    w.ball_position = b.position;
+    w.ball_velocity = b.velocity;
+    std::vector<bool> touched(keys.size(), false);
+    for (int r : touches_this_tick) touched[static_cast<size_t>(r)] = true;
+    const auto now = Clock::now();
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const physics::TrunkState t = physics.trunk_state(static_cast<int>(i));
+      referee::RobotSnapshot r;
+      r.robot = keys[i];
+      r.trunk_position = t.X_FieldTrunk.position;
+      r.yaw = yaw_of(t.X_FieldTrunk.orientation);
+      r.fallen = physics.is_fallen(static_cast<int>(i));
+      r.touched_ball = touched[i];
+      const auto last = bridge.last_command_time(i);
+      r.command_age_s = bridge.last_command_tick(i) < 0 ? std::chrono::duration<double>(now - start_wall).count()
+                                                         : std::chrono::duration<double>(now - last).count();
+      w.robots.push_back(r);
+    }
+    return w;
+  }
+
+  void apply(const referee::RefereeActions& a) {
+    if (a.ball) physics.set_ball(a.ball->position, Eigen::Vector3d::Zero());
+    for (const auto& [key, pose] : a.robot_placements) {
+      const int r = physics.find_robot(key);
+      if (r >= 0) physics.reset_robot(r, {pose.x, pose.y, pose.theta});
+    }
+    for (const auto& key : a.make_limp) {
+      const int r = physics.find_robot(key);
+      if (r < 0) continue;
+      physics.set_limp(r, true);
+      lost[static_cast<size_t>(r)] = true;
+    }
+    for (const auto& key : a.revive) {
+      const int r = physics.find_robot(key);
+      if (r < 0) continue;
+      physics.set_limp(r, false);
+      lost[static_cast<size_t>(r)] = false;
+    }
+    for (const auto& e : a.events) {
+      qs_msg_RefereeEvent m;
+      std::memset(&m, 0, sizeof m);
+      m.seq = ++event_seq;
+      m.kind = e.kind;
+      m.tick = e.tick;
+      m.match_time = e.match_time;
+      m.team = e.team;
+      m.has_robot = e.robot.has_value();
+      if (e.robot) m.robot = e.robot->to_msg();
+      std::strncpy(m.detail, e.detail.c_str(), sizeof m.detail - 1);
+      bridge.publish_event(m);
+      if (e.kind != qs_msg_EVENT_BALL_TOUCHED)
+        std::cout << "sim: t " << e.time << " s: " << event_name(e.kind) << " " << (e.robot ? e.robot->name() : "")
+                  << " " << e.detail << std::endl;
+    }
+  }
+
+  void publish_pending_events(uint32_t k) {
+    for (const auto& p : pending_events) {
+      qs_msg_RefereeEvent m;
+      std::memset(&m, 0, sizeof m);
+      m.seq = ++event_seq;
+      m.kind = p.kind;
+      m.tick = k;
+      m.match_time = referee.state().match_time;
+      m.team = p.robot.team;
+      m.has_robot = true;
+      m.robot = p.robot.to_msg();
+      std::strncpy(m.detail, p.detail.c_str(), sizeof m.detail - 1);
+      bridge.publish_event(m);
+    }
+    pending_events.clear();
+  }
+
+  static const char* event_name(qs_msg_RefereeEventKind k) {
+    static const char* names[] = {"goal",   "ball touched", "robot fallen", "robot reset",  "robot lost", "robot joined",
+                                  "ball reset", "kick-off", "half-time", "match end", "command rejected"};
+    return k <= qs_msg_EVENT_COMMAND_REJECTED ? names[k] : "?";
+  }
+
+  uint64_t world_hash() const {
+    uint64_t h = physics.state_hash();
+    h = mix(h, static_cast<uint64_t>(referee.state().score_red));
+    h = mix(h, static_cast<uint64_t>(referee.state().score_blue));
+    return h;
+  }
+
+  void publish_game_state(qs_msg_GamePhase phase) {
+    const referee::RefereeState& r = referee.state();
+    qs_msg_GameState g;
+    std::memset(&g, 0, sizeof g);
+    g.phase = phase;
+    g.clock = lockstep() ? qs_msg_CLOCK_LOCKSTEP : qs_msg_CLOCK_REALTIME;
+    g.tick = tick;
+    g.match_time = r.match_time;
+    g.duration = opt.match.duration;
+    g.half = static_cast<uint8_t>(r.half);
+    g.score_red = static_cast<uint16_t>(r.score_red);
+    g.score_blue = static_cast<uint16_t>(r.score_blue);
+    g.kickoff = r.kickoff;
+    size_t alive = 0;
+    for (bool l : lost) alive += !l;
+    g.robots_alive = static_cast<uint16_t>(alive);
+    g.robots_total = static_cast<uint16_t>(keys.size());
+    g.real_time_factor = rtf;
+    g.world_hash = world_hash();
+    g.seed = opt.match.seed;
+    bridge.publish_game_state(g);
+  }
+
+  void publish_truth(uint32_t k) {
+    qs_msg_GroundTruth t;
+    std::memset(&t, 0, sizeof t);
+    t.tick = k;
+    t.match_time = referee.state().match_time;
+    const physics::BallState b = physics.ball_state();
+    t.ball.position = v3(b.position);
+    t.ball.orientation = {1, 0, 0, 0};
+    t.ball.linear_velocity = v3(b.velocity);
+    t.ball.angular_velocity = v3(b.angular_velocity);
+    truth_robots.resize(keys.size());
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const physics::TrunkState s = physics.trunk_state(static_cast<int>(i));
+      qs_msg_RobotTruth& r = truth_robots[i];
+      r.robot = keys[i].to_msg();
+      r.trunk.position = v3(s.X_FieldTrunk.position);
+      r.trunk.orientation = q4(s.X_FieldTrunk.orientation);
+      r.trunk.linear_velocity = v3(s.velocity);
+      r.trunk.angular_velocity = v3(s.angular_velocity);
+      r.fallen = physics.is_fallen(static_cast<int>(i));
+      r.lost = lost[i];
+    }
+    qs_borrow(t.robots, truth_robots.data(), static_cast<uint32_t>(truth_robots.size()));
+    bridge.publish_truth(t);
+  }
+
+  SimulationSummary run() {
+    SimulationSummary sum;
+    std::cout << "sim: " << keys.size() << " robots, " << config::clock_mode_name(opt.match.mode) << ", tick "
+              << opt.match.tick * 1000 << " ms (" << steps_per_tick << " physics steps), camera "
+              << opt.match.camera_rate << " frames/s, seed " << opt.match.seed << std::endl;
+    wait_for_participants();
+    const auto t0 = Clock::now();
+    auto rtf_mark = t0;
+    uint32_t rtf_tick = 0;
+    while (!dds::Shutdown::requested()) {
+      const uint32_t k = tick;
+      publish_sensors(k);
+      collect_commands(k);
+      for (size_t i = 0; i < keys.size(); ++i) {
+        const ServoTargets& t = bridge.targets(i);
+        if (!lost[i]) physics.set_joint_targets(static_cast<int>(i), t.leg.data(), t.head_pan, t.head_tilt);
+      }
+      touches_this_tick.clear();
+      for (int s = 0; s < steps_per_tick; ++s) {
+        physics.step();
+        for (int r : physics.ball_touches())
+          if (std::find(touches_this_tick.begin(), touches_this_tick.end(), r) == touches_this_tick.end())
+            touches_this_tick.push_back(r);
+      }
+      const referee::RefereeActions actions = referee.step(snapshot(k));
+      apply(actions);
+      publish_pending_events(k);
+      ++tick;
+      const bool finished = referee.state().phase == qs_msg_PHASE_FINISHED;
+      publish_game_state(referee.state().phase);
+      publish_truth(k);
+      if (finished) break;
+      // real time: keep pace with the wall clock
+      const auto now = Clock::now();
+      if (now - rtf_mark >= 1s) {
+        rtf = (tick - rtf_tick) * opt.match.tick / std::chrono::duration<double>(now - rtf_mark).count();
+        rtf_mark = now;
+        rtf_tick = tick;
+      }
+      if (!lockstep()) {
+        const auto due = t0 + seconds(tick * opt.match.tick);
+        if (due > now && bridge.sleep_or_shutdown(due - now)) break;
+      }
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    sum.ticks = tick;
+    sum.simulated_s = tick * opt.match.tick;
+    sum.wall_s = wall;
+    sum.final_hash = world_hash();
+    sum.score_red = referee.state().score_red;
+    sum.score_blue = referee.state().score_blue;
+    rtf = wall > 0 ? sum.simulated_s / wall : 0;
+    // the last state is published for a while so every robot and the monitor see the end
+    for (int i = 0; i < 5; ++i) {
+      publish_game_state(qs_msg_PHASE_FINISHED);
+      if (bridge.sleep_or_shutdown(100ms)) break;
+    }
+    report(sum);
+    return sum;
+  }
+
+  void report(const SimulationSummary& s) {
+    const physics::PhysicsTiming& t = physics.timing();
+    std::printf("sim: finished: %llu ticks, %.1f s simulated in %.1f s wall (%.2fx real time)\n",
+                static_cast<unsigned long long>(s.ticks), s.simulated_s, s.wall_s, s.simulated_s / std::max(s.wall_s, 1e-9));
+    std::printf("sim: score red %d : %d blue\n", s.score_red, s.score_blue);
+    std::printf("sim: physics per step: collision %.1f us, solver %.1f us, other %.1f us\n",
+                t.collision_ns / 1e3 / std::max<uint64_t>(t.steps, 1), t.solver_ns / 1e3 / std::max<uint64_t>(t.steps, 1),
+                t.other_ns / 1e3 / std::max<uint64_t>(t.steps, 1));
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const CommandCounters& c = bridge.command_counters(i);
+      std::printf("sim: %s: missed ticks %llu, commands accepted %llu, clamped %llu, rejected %llu%s\n",
+                  keys[i].name().c_str(), static_cast<unsigned long long>(missed[i]),
+                  static_cast<unsigned long long>(c.accepted), static_cast<unsigned long long>(c.clamped),
+                  static_cast<unsigned long long>(c.non_finite + c.stale + c.wrong_robot), lost[i] ? ", lost" : "");
+    }
+    std::printf("sim: final world hash 0x%016llx\n", static_cast<unsigned long long>(s.final_hash));
+    std::fflush(stdout);
+  }
+
+  struct PendingEvent {
+    qs_msg_RefereeEventKind kind;
+    RobotKey robot;
+    std::string detail;
+  };
+
+  SimulationOptions opt;
+  model::FieldModel field;
+  model::RobotModel robot_model;
+  std::vector<RobotKey> keys;
+  physics::PhysicsWorld physics;
+  referee::Referee referee;
+  SimBridge bridge;
+  CameraSchedule schedule;
+  int steps_per_tick;
+  std::vector<PlaceholderCamera> cameras;
+  std::vector<uint32_t> frame_numbers;
+  std::vector<uint64_t> missed;
+  std::vector<bool> lost;
+  std::vector<int> touches_this_tick;
+  std::vector<uint8_t> pixels;
+  std::vector<qs_msg_RobotTruth> truth_robots;
+  std::vector<PendingEvent> pending_events;
+  uint64_t rejections = 0;
+  uint64_t event_seq = 0;
+  uint32_t tick = 0;
+  double rtf = 0;
+  Clock::time_point start_wall = Clock::now();
+};
+
+Simulation::Simulation(const SimulationOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Simulation::~Simulation() = default;
+SimulationSummary Simulation::run() { return impl_->run(); }
+
+}  // namespace qs::sim
