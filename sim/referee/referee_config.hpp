@@ -1,0 +1,35 @@
+// The referee's parameters (deploy/rules/*.yaml): match length, pauses and rule thresholds.
+// All times are simulated seconds. A threshold of 0 switches its rule off where noted.
+#pragma once
+
+#include <string>
+
+#include "common.h"
+#include "common/config/yaml_config.hpp"
+
+namespace qs::referee {
+
+struct RefereeConfig {
+  double duration = 1200.0;         // s, whole match of playing time (all halves together)
+  int halves = 2;                   // 1..9; each lasts duration / halves
+  double halftime_s = 10.0;         // s, pause between two halves
+  double kickoff_pause_s = 2.0;     // s, robots stand in formation before play starts
+  double goal_reset_pause_s = 3.0;  // s, after a goal, before the kick-off reset
+  double ball_stuck_s = 15.0;       // s, untouched ball is dropped at the centre; 0 = off
+  double fallen_reset_s = 0.0;      // s, fallen robot put back standing; 0 = off
+  double lost_after_s = 2.0;        // s, without a valid joint command a robot is lost
+  double touch_debounce_s = 0.2;    // s, without contact before a robot's touch counts anew
+  qs_msg_Team first_kickoff = qs_msg_TEAM_RED;  // kicks off the first half
+
+  // Throws std::invalid_argument naming the field, its value and the broken constraint,
+  // e.g. "RefereeConfig.halves = 0: must lie in [1, 9]".
+  void validate() const;
+};
+
+// Reads the keys duration, halves, halftime_s, kickoff_pause_s, goal_reset_pause_s,
+// ball_stuck_s, fallen_reset_s, lost_after_s, touch_debounce_s, first_kickoff (red|blue)
+// of one YAML map; missing keys keep their defaults. Throws config::ConfigError naming
+// the file, line, key and value for an unknown key or a value out of range.
+RefereeConfig load_referee_config(const config::MapReader& map);
+
+}  // namespace qs::referee

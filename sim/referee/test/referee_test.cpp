@@ -1,0 +1,413 @@
+#include "sim/referee/referee.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/model/field_model.hpp"
+
+namespace qs::referee {
+namespace {
+
+constexpr double kDt = 0.01;  // s, 100 Hz ticks
+
+RefereeConfig short_match() {
+  RefereeConfig c;
+  c.duration = 20.0;
+  c.halves = 2;
+  c.halftime_s = 2.0;
+  c.kickoff_pause_s = 1.0;
+  c.goal_reset_pause_s = 1.0;
+  c.ball_stuck_s = 5.0;
+  return c;
+}
+
+// A 3 v 3 match driven tick by tick; the referee's placements are applied to the world
+// the way the bridge would.
+struct Match {
+  explicit Match(const RefereeConfig& config) : referee(config, model::default_field_model()) {
+    for (const qs_msg_Team team : {qs_msg_TEAM_RED, qs_msg_TEAM_BLUE})
+      for (int n = 1; n <= 3; ++n) {
+        RobotSnapshot r;
+        r.robot = {team, n};
+        r.trunk_position = {team == qs_msg_TEAM_RED ? -0.8 : 0.8, 0.4 * (n - 2), 0.08};
+        world.robots.push_back(r);
+      }
+    world.ball_position = {0.3, 0.2, 0.04};
+  }
+
+  RobotSnapshot& robot(qs_msg_Team team, int n) {
+    return *std::find_if(world.robots.begin(), world.robots.end(),
+                         [&](const RobotSnapshot& r) { return r.robot == RobotKey{team, n}; });
+  }
+
+  // one tick at time tick * kDt; touches and command ages as set, then cleared/aged
+  const RefereeActions& step() {
+    world.time = kDt * world.tick;
+    last = referee.step(world);
+    events.insert(events.end(), last.events.begin(), last.events.end());
+    if (last.ball) world.ball_position = last.ball->position;
+    for (const auto& [key, pose] : last.robot_placements) {
+      RobotSnapshot& r = robot(key.team, key.number);
+      r.trunk_position = {pose.x, pose.y, 0.08};
+      r.yaw = pose.theta;
+      r.fallen = false;
+    }
+    for (auto& r : world.robots) r.touched_ball = false;
+    ++world.tick;
+    return last;
+  }
+
+  void step_until(qs_msg_GamePhase phase, int max_ticks = 100000) {
+    for (int i = 0; i < max_ticks && referee.state().phase != phase; ++i) step();
+    ASSERT_EQ(referee.state().phase, phase);
+  }
+
+  std::vector<RefereeEvent> of_kind(qs_msg_RefereeEventKind kind) const {
+    std::vector<RefereeEvent> out;
+    for (const auto& e : events)
+      if (e.kind == kind) out.push_back(e);
+    return out;
+  }
+
+  // events other than per-robot chatter (touches, joins)
+  std::vector<qs_msg_RefereeEventKind> game_events() const {
+    std::vector<qs_msg_RefereeEventKind> out;
+    for (const auto& e : events)
+      if (e.kind != qs_msg_EVENT_BALL_TOUCHED && e.kind != qs_msg_EVENT_ROBOT_JOINED)
+        out.push_back(e.kind);
+    return out;
+  }
+
+  Referee referee;
+  WorldSnapshot world;
+  RefereeActions last;
+  std::vector<RefereeEvent> events;
+};
+
+TEST(Referee, StateMachineRunsAWholeMatch) {
+  Match m(short_match());
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_INITIAL);
+
+  // tick 0: every robot is live, so the first kick-off: red, formation, ball at the centre
+  m.step();
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_KICKOFF);
+  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_JOINED).size(), 6u);
+  ASSERT_EQ(m.of_kind(qs_msg_EVENT_KICKOFF).size(), 1u);
+  EXPECT_EQ(m.of_kind(qs_msg_EVENT_KICKOFF)[0].team, qs_msg_TEAM_RED);
+  EXPECT_EQ(m.last.robot_placements.size(), 6u);
+  ASSERT_TRUE(m.last.ball);
+  EXPECT_EQ(m.last.ball->position, Eigen::Vector3d(0, 0, 0.04));
+  EXPECT_EQ(m.referee.state().kickoff, qs_msg_TEAM_RED);
+
+  // play starts after the kick-off pause, the clock with it
+  m.step_until(qs_msg_PHASE_PLAYING);
+  EXPECT_NEAR(m.world.time, 1.0, 1e-9);
+  EXPECT_EQ(m.referee.state().match_time, 0.0);
+
+  // red/2 shoots into the blue goal
+  for (int i = 0; i < 100; ++i) m.step();
+  m.robot(qs_msg_TEAM_RED, 2).touched_ball = true;
+  m.step();
+  m.world.ball_position = {1.5, 0.0, 0.04};
+  m.step();
+  ASSERT_EQ(m.of_kind(qs_msg_EVENT_GOAL).size(), 1u);
+  const RefereeEvent goal = m.of_kind(qs_msg_EVENT_GOAL)[0];
+  EXPECT_EQ(goal.team, qs_msg_TEAM_RED);
+  EXPECT_EQ(goal.robot, (RobotKey{qs_msg_TEAM_RED, 2}));
+  EXPECT_NEAR(goal.match_time, 1.02, 1e-9);  // 102 ticks of play
+  EXPECT_EQ(m.referee.state().score_red, 1);
+  EXPECT_EQ(m.referee.state().kickoff, qs_msg_TEAM_BLUE);
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_PLAYING);  // the goal pause
+
+  // after the pause, blue (conceding) kicks off
+  m.step_until(qs_msg_PHASE_KICKOFF);
+  EXPECT_NEAR(m.events.back().time - goal.time, 1.0, 1e-9);
+  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_KICKOFF);
+  EXPECT_EQ(m.events.back().team, qs_msg_TEAM_BLUE);
+  EXPECT_EQ(m.last.robot_placements.size(), 6u);
+
+  // the first half ends at 10 s of playing time
+  m.step_until(qs_msg_PHASE_HALFTIME);
+  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_HALFTIME);
+  EXPECT_DOUBLE_EQ(m.referee.state().match_time, 10.0);
+  EXPECT_EQ(m.referee.state().half, 1);
+  EXPECT_EQ(m.referee.state().kickoff, qs_msg_TEAM_BLUE);  // halves alternate
+  const double halftime_at = m.events.back().time;
+
+  // half-time lasts 2 s; the second half: blue kicks off
+  m.step_until(qs_msg_PHASE_KICKOFF);
+  EXPECT_NEAR(m.events.back().time - halftime_at, 2.0, 1e-9);
+  EXPECT_EQ(m.events.back().team, qs_msg_TEAM_BLUE);
+  EXPECT_EQ(m.referee.state().half, 2);
+  EXPECT_DOUBLE_EQ(m.referee.state().match_time, 10.0);
+
+  // the match ends at 20 s of playing time (the ball, untouched for 5 s then 10 s, is
+  // dropped once: not again at the final whistle)
+  m.step_until(qs_msg_PHASE_FINISHED);
+  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_MATCH_END);
+  EXPECT_EQ(m.events.back().team, qs_msg_TEAM_RED);
+  EXPECT_NE(m.events.back().detail.find("red 1 - 0 blue"), std::string::npos);
+  EXPECT_DOUBLE_EQ(m.referee.state().match_time, 20.0);
+
+  // nothing more happens
+  m.world.ball_position = {-1.5, 0.0, 0.04};
+  EXPECT_TRUE(m.step().empty());
+
+  const std::vector<qs_msg_RefereeEventKind> expected = {
+      qs_msg_EVENT_KICKOFF, qs_msg_EVENT_GOAL,    qs_msg_EVENT_KICKOFF,  // first half
+      qs_msg_EVENT_BALL_RESET,                                           // 5 s untouched
+      qs_msg_EVENT_HALFTIME, qs_msg_EVENT_KICKOFF,                       // second half
+      qs_msg_EVENT_BALL_RESET, qs_msg_EVENT_MATCH_END};
+  EXPECT_EQ(m.game_events(), expected);
+  // events numbered from 1 without gaps
+  for (std::size_t i = 0; i < m.events.size(); ++i) EXPECT_EQ(m.events[i].seq, i + 1);
+}
+
+TEST(Referee, GoalCountedOnceWhileTheBallSitsInTheGoal) {
+  Match m(short_match());
+  m.step_until(qs_msg_PHASE_PLAYING);
+  m.world.ball_position = {-1.5, 0.1, 0.04};  // yellow goal: blue scores
+  for (int i = 0; i < 100; ++i) m.step();     // the goal and the whole pause after it
+  EXPECT_EQ(m.of_kind(qs_msg_EVENT_GOAL).size(), 1u);
+  EXPECT_EQ(m.referee.state().score_blue, 1);
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_PLAYING);
+  m.step();  // the reset puts the ball back at the centre
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_KICKOFF);
+  EXPECT_EQ(m.world.ball_position, Eigen::Vector3d(0, 0, 0.04));
+  EXPECT_EQ(m.events.back().team, qs_msg_TEAM_RED);
+  // re-armed: the next crossing counts
+  m.step_until(qs_msg_PHASE_PLAYING);
+  m.world.ball_position = {-1.5, 0.1, 0.04};
+  m.step();
+  EXPECT_EQ(m.of_kind(qs_msg_EVENT_GOAL).size(), 2u);
+  EXPECT_EQ(m.referee.state().score_blue, 2);
+}
+
+TEST(Referee, OwnGoalNamesTheRobotInTheDetail) {
+  Match m(short_match());
+  m.step_until(qs_msg_PHASE_PLAYING);
+  m.robot(qs_msg_TEAM_RED, 3).touched_ball = true;
+  m.step();
+  m.world.ball_position = {-1.5, 0.0, 0.04};
+  m.step();
+  const auto goals = m.of_kind(qs_msg_EVENT_GOAL);
+  ASSERT_EQ(goals.size(), 1u);
+  EXPECT_EQ(goals[0].team, qs_msg_TEAM_BLUE);
+  EXPECT_EQ(goals[0].robot, (RobotKey{qs_msg_TEAM_RED, 3}));
+  EXPECT_NE(goals[0].detail.find("own goal by red/3"), std::string::npos) << goals[0].detail;
+  EXPECT_EQ(m.referee.state().score_blue, 1);
+}
+
+TEST(Referee, GoalWithNoToucherSinceTheKickoffNamesNoRobot) {
+  Match m(short_match());
+  m.robot(qs_msg_TEAM_BLUE, 1).touched_ball = true;  // before the kick-off reset
+  m.step_until(qs_msg_PHASE_PLAYING);
+  m.world.ball_position = {1.5, 0.0, 0.04};
+  m.step();
+  const auto goals = m.of_kind(qs_msg_EVENT_GOAL);
+  ASSERT_EQ(goals.size(), 1u);
+  EXPECT_EQ(goals[0].robot, std::nullopt);
+}
+
+TEST(Referee, GoalOnTheLastTickOfAHalfCounts) {
+  RefereeConfig c = short_match();
+  c.ball_stuck_s = 0;
+  Match m(c);
+  m.step_until(qs_msg_PHASE_PLAYING);
+  // the half's playing time ends 10 s after play started
+  const double end = m.world.time + 10.0;
+  while (m.world.tick * kDt < end - 1e-9) m.step();
+  m.world.ball_position = {1.5, 0.0, 0.04};
+  m.step();
+  EXPECT_EQ(m.referee.state().score_red, 1);
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_HALFTIME);
+  const auto kinds = m.game_events();
+  EXPECT_EQ(kinds[kinds.size() - 2], qs_msg_EVENT_GOAL);
+  EXPECT_EQ(kinds.back(), qs_msg_EVENT_HALFTIME);
+}
+
+TEST(Referee, StuckBallDroppedAtTheCentreAfterExactlyTheConfiguredTime) {
+  Match m(short_match());
+  m.step_until(qs_msg_PHASE_PLAYING);
+  const double play_from = m.world.time;
+  m.world.ball_position = {0.9, -0.7, 0.04};
+  // touched 2 s into play, then left alone
+  for (int i = 0; i < 200; ++i) m.step();
+  m.robot(qs_msg_TEAM_BLUE, 2).touched_ball = true;
+  m.step();
+  const double touched_at = play_from + 2.01;
+  while (m.of_kind(qs_msg_EVENT_BALL_RESET).empty()) m.step();
+  const RefereeEvent reset = m.of_kind(qs_msg_EVENT_BALL_RESET)[0];
+  EXPECT_NEAR(reset.time - touched_at, 5.0, 1e-9);
+  EXPECT_EQ(reset.team, qs_msg_TEAM_BLUE);
+  ASSERT_TRUE(m.last.ball);
+  EXPECT_EQ(m.last.ball->position, Eigen::Vector3d(0, 0, 0.04));
+}
+
+TEST(Referee, StuckBallAvoidsARobotOnTheCentreSpot) {
+  Match m(short_match());
+  m.step_until(qs_msg_PHASE_PLAYING);
+  m.robot(qs_msg_TEAM_RED, 2).trunk_position = {0.0, 0.0, 0.08};
+  while (m.of_kind(qs_msg_EVENT_BALL_RESET).empty()) m.step();
+  ASSERT_TRUE(m.last.ball);
+  EXPECT_GE(m.last.ball->position.head<2>().norm(), 0.15 - 1e-9);
+  EXPECT_LT(m.last.ball->position.head<2>().norm(), 0.3);
+}
+
+TEST(Referee, FallenRobotResetIsOffByDefault) {
+  Match m(short_match());
+  m.step_until(qs_msg_PHASE_PLAYING);
+  m.robot(qs_msg_TEAM_RED, 1).fallen = true;
+  for (int i = 0; i < 300; ++i) {
+    m.step();
+    ASSERT_EQ(m.last.robot_placements.count({qs_msg_TEAM_RED, 1}), 0u);
+  }
+  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_FALLEN).size(), 1u);
+  EXPECT_TRUE(m.of_kind(qs_msg_EVENT_ROBOT_RESET).empty());
+}
+
+TEST(Referee, FallenRobotPutBackStandingWhereItLiesWhenConfigured) {
+  RefereeConfig c = short_match();
+  c.fallen_reset_s = 2.0;
+  Match m(c);
+  m.step_until(qs_msg_PHASE_PLAYING);
+  RobotSnapshot& r = m.robot(qs_msg_TEAM_BLUE, 3);
+  r.trunk_position = {0.5, 0.3, 0.03};
+  r.yaw = 1.0;
+  r.fallen = true;
+  const double fell_at = m.world.tick * kDt;
+  while (m.of_kind(qs_msg_EVENT_ROBOT_RESET).empty()) m.step();
+  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_FALLEN).size(), 1u);
+  const RefereeEvent reset = m.of_kind(qs_msg_EVENT_ROBOT_RESET)[0];
+  EXPECT_NEAR(reset.time - fell_at, 2.0, 1e-9);
+  EXPECT_EQ(reset.robot, (RobotKey{qs_msg_TEAM_BLUE, 3}));
+  const RobotPose pose = m.last.robot_placements.at({qs_msg_TEAM_BLUE, 3});
+  EXPECT_DOUBLE_EQ(pose.x, 0.5);
+  EXPECT_DOUBLE_EQ(pose.y, 0.3);
+  EXPECT_DOUBLE_EQ(pose.theta, 1.0);
+}
+
+TEST(Referee, LostRobotGoesLimpTheMatchGoesOnAndItRejoins) {
+  Match m(short_match());
+  m.step_until(qs_msg_PHASE_PLAYING);
+  RobotSnapshot& r = m.robot(qs_msg_TEAM_RED, 2);
+  // its process stops: command age grows
+  bool limp = false;
+  for (int i = 0; i <= 200 && !limp; ++i) {
+    r.command_age_s = kDt * i;
+    m.step();
+    limp = std::count(m.last.make_limp.begin(), m.last.make_limp.end(), r.robot) > 0;
+  }
+  EXPECT_TRUE(limp);
+  EXPECT_NEAR(r.command_age_s, 2.0, 1e-9);
+  ASSERT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_LOST).size(), 1u);
+  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_LOST)[0].robot, r.robot);
+  EXPECT_EQ(m.referee.state().robots_alive, 5);
+  EXPECT_EQ(m.referee.state().robots_total, 6);
+  // its limp body falls: no fall event for a lost robot
+  r.fallen = true;
+  for (int i = 0; i < 100; ++i) {
+    r.command_age_s += kDt;
+    m.step();
+  }
+  EXPECT_TRUE(m.of_kind(qs_msg_EVENT_ROBOT_FALLEN).empty());
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_PLAYING);
+  // restarted, it commands again
+  r.command_age_s = 0.0;
+  m.step();
+  EXPECT_EQ(m.last.revive, std::vector{r.robot});
+  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_ROBOT_FALLEN);  // still lying: now noticed
+  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_JOINED).back().robot, r.robot);
+  EXPECT_EQ(m.referee.state().robots_alive, 6);
+}
+
+TEST(Referee, InitialWaitsForEveryRobotOrAStartRequest) {
+  Match m(short_match());
+  m.robot(qs_msg_TEAM_BLUE, 3).command_age_s = 5.0;  // never started
+  for (int i = 0; i < 50; ++i) m.step();
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_INITIAL);
+  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_LOST).size(), 1u);
+  m.referee.request_start();
+  m.step();
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_KICKOFF);
+  // the silent robot is placed in formation all the same
+  EXPECT_EQ(m.last.robot_placements.size(), 6u);
+
+  Match late(short_match());
+  late.robot(qs_msg_TEAM_RED, 1).command_age_s = 5.0;
+  late.step();
+  EXPECT_EQ(late.referee.state().phase, qs_msg_PHASE_INITIAL);
+  late.robot(qs_msg_TEAM_RED, 1).command_age_s = 0.0;  // it joins
+  late.step();
+  EXPECT_EQ(late.referee.state().phase, qs_msg_PHASE_KICKOFF);
+}
+
+TEST(Referee, TouchEventsAndSensorFlag) {
+  Match m(short_match());
+  m.step_until(qs_msg_PHASE_PLAYING);
+  const RobotKey red1{qs_msg_TEAM_RED, 1};
+  const RobotKey blue1{qs_msg_TEAM_BLUE, 1};
+  // both touch in one tick: the nearer one is the last toucher
+  m.robot(qs_msg_TEAM_RED, 1).trunk_position = {0.1, 0.0, 0.08};
+  m.robot(qs_msg_TEAM_BLUE, 1).trunk_position = {0.3, 0.0, 0.08};
+  m.world.ball_position = {0.0, 0.0, 0.04};
+  for (int i = 0; i < 10; ++i) {
+    m.robot(qs_msg_TEAM_RED, 1).touched_ball = true;
+    m.robot(qs_msg_TEAM_BLUE, 1).touched_ball = true;
+    m.step();
+  }
+  const auto touches = m.of_kind(qs_msg_EVENT_BALL_TOUCHED);
+  ASSERT_EQ(touches.size(), 2u);
+  EXPECT_EQ(touches[0].robot, red1);
+  EXPECT_EQ(touches[1].robot, blue1);
+  EXPECT_EQ(m.referee.last_toucher(), red1);
+  EXPECT_TRUE(m.referee.take_ball_touch(red1));
+  EXPECT_FALSE(m.referee.take_ball_touch(red1));
+  EXPECT_TRUE(m.referee.take_ball_touch(blue1));
+}
+
+TEST(Referee, NonFiniteBallIsResetNotACrash) {
+  Match m(short_match());
+  m.step_until(qs_msg_PHASE_PLAYING);
+  m.world.ball_position.x() = std::numeric_limits<double>::quiet_NaN();
+  m.step();
+  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_BALL_RESET);
+  ASSERT_TRUE(m.last.ball);
+  EXPECT_TRUE(m.world.ball_position.allFinite());
+  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_PLAYING);
+}
+
+TEST(Referee, SameSnapshotsGiveTheSameActions) {
+  auto run = [] {
+    Match m(short_match());
+    for (int i = 0; i < 3000; ++i) {
+      // a scripted ball that wanders into both goals
+      const double t = m.world.tick * kDt;
+      m.world.ball_position = {1.6 * std::sin(0.3 * t), 0.1 * std::cos(t), 0.04};
+      m.robot(qs_msg_TEAM_RED, 1 + i % 3).touched_ball = i % 11 == 0;
+      m.step();
+    }
+    return m.events;
+  };
+  const auto a = run();
+  const auto b = run();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_GT(a.size(), 10u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].kind, b[i].kind);
+    EXPECT_EQ(a[i].tick, b[i].tick);
+    EXPECT_EQ(a[i].detail, b[i].detail);
+  }
+}
+
+TEST(Referee, RejectsAnInvalidConfig) {
+  RefereeConfig c;
+  c.duration = -1;
+  EXPECT_THROW(Referee(c, model::default_field_model()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace qs::referee
