@@ -3,7 +3,10 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cstdarg>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -56,9 +59,24 @@ Tag decode(dGeomID g) {
 constexpr unsigned long kCategoryStatic = 1;
 constexpr unsigned long kCategoryMoving = 2;
 
+// ODE's non-fatal messages (e.g. "LCP internal error" on a degenerate contact set) are
+// counted, and only the first one is printed
+std::atomic<std::uint64_t> g_ode_messages{0};
+
+void count_ode_message(int num, const char* msg, va_list ap) {
+  if (g_ode_messages.fetch_add(1) == 0) {
+    std::fprintf(stderr, "ODE message %d (further ones are only counted): ", num);
+    std::vfprintf(stderr, msg, ap);
+    std::fprintf(stderr, "\n");
+  }
+}
+
 void init_ode() {
   static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
+  std::call_once(once, [] {
+    dInitODE2(0);
+    dSetMessageHandler(&count_ode_message);
+  });
   thread_local bool thread_ready = false;
   if (!thread_ready) {
     dAllocateODEDataForThread(dAllocateMaskAll);
@@ -620,9 +638,11 @@ struct PhysicsWorld::Impl {
     dSpaceCollide(space, this, &near_callback);
     const auto t2 = Clock::now();
     ball_forces();
+    const std::uint64_t messages = g_ode_messages.load();
     const auto t3 = Clock::now();
     dWorldStep(world, opt.step);
     const auto t4 = Clock::now();
+    anomalies.solver_messages += g_ode_messages.load() - messages;
     ++steps;
     // sensors and the non-finite guard
     touches.clear();

@@ -121,6 +121,7 @@ struct Anomalies {
   std::uint64_t nonfinite_inputs = 0;   // ball, pose or impulse arguments ignored
   std::uint64_t robot_resets = 0;       // robots reset because a body became non-finite
   std::uint64_t ball_resets = 0;        // ball reset to the centre spot for the same reason
+  std::uint64_t solver_messages = 0;    // ODE warnings during the step (e.g. LCP internal error)
 };
 
 class PhysicsWorld {
