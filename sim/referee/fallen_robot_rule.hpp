@@ -28,8 +28,8 @@ struct FallenRobotReset {
 };
 
 struct FallenUpdate {
-  std::vector<RobotKey> fell;             // falls starting now
-  std::vector<FallenRobotReset> reset;    // to be put back standing now
+  std::vector<RobotKey> fell;           // falls starting now
+  std::vector<FallenRobotReset> reset;  // to be put back standing now
 };
 
 class FallenRobotRule {

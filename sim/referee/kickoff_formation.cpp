@@ -23,7 +23,8 @@ struct Spot {
 KickoffFormation::KickoffFormation(double length, double width, FormationParams params)
     : length_(length), width_(width), params_(params) {
   if (!(length > 0 && width > 0 && params.grid_step > 0 && params.min_spacing > 0))
-    throw std::invalid_argument("KickoffFormation: field size, grid_step and min_spacing must be > 0");
+    throw std::invalid_argument(
+        "KickoffFormation: field size, grid_step and min_spacing must be > 0");
 }
 
 KickoffFormation::KickoffFormation(const model::FieldModel& field, FormationParams params)
@@ -46,8 +47,8 @@ std::vector<RobotPose> KickoffFormation::team_poses(qs_msg_Team team, int count,
   const Eigen::Vector2d forward(-forward_distance, 0.0);
   auto too_small = [&](const std::string& what) {
     std::ostringstream m;
-    m << "KickoffFormation: a " << length_ << " m x " << width_ << " m field cannot hold "
-      << count << " robots per team " << f.min_spacing << " m apart (" << what << ")";
+    m << "KickoffFormation: a " << length_ << " m x " << width_ << " m field cannot hold " << count
+      << " robots per team " << f.min_spacing << " m apart (" << what << ")";
     return std::invalid_argument(m.str());
   };
   if (max_y < 0 || forward.x() < min_x + f.min_spacing || forward.x() > max_x)

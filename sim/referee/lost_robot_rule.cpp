@@ -1,6 +1,5 @@
 #include "sim/referee/lost_robot_rule.hpp"
 
-
 #include "common/util/check.hpp"
 #include "sim/referee/time_limit.hpp"
 

@@ -34,9 +34,9 @@ class MatchClock {
 
   int half() const { return half_; }  // 1..halves
   int halves() const { return halves_; }
-  double duration() const { return duration_; }  // s
+  double duration() const { return duration_; }               // s
   double half_length() const { return duration_ / halves_; }  // s
-  double half_end() const { return half_ * half_length(); }    // s of match time
+  double half_end() const { return half_ * half_length(); }   // s of match time
 
  private:
   double unclamped(double time) const;

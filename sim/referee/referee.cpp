@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -22,6 +23,14 @@ __attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
   std::vsnprintf(buf, sizeof buf, fmt, args);
   va_end(args);
   return buf;
+}
+
+// every robot of the snapshot at most once
+bool unique_robots(const WorldSnapshot& world) {
+  std::vector<RobotKey> keys;
+  for (const auto& r : world.robots) keys.push_back(r.robot);
+  std::sort(keys.begin(), keys.end());
+  return std::adjacent_find(keys.begin(), keys.end()) == keys.end();
 }
 
 const RefereeConfig& validated(const RefereeConfig& config) {
@@ -51,6 +60,7 @@ Referee::Referee(const RefereeConfig& config, const model::FieldModel& field,
 
 RefereeActions Referee::step(const WorldSnapshot& world) {
   QS_CHECK(!last_time_ || world.time >= *last_time_);
+  QS_CHECK(unique_robots(world));
   last_time_ = world.time;
   tick_ = world.tick;
   time_ = world.time;
@@ -79,26 +89,29 @@ void Referee::apply_robot_rules(const WorldSnapshot& world, RefereeActions& out)
   const LostUpdate lost = lost_.update(commands);
   for (const auto& key : lost.lost) {
     emit(out, qs_msg_EVENT_ROBOT_LOST, key.team, key,
-         format("%s: no valid command for %.2f s; limp", key.name().c_str(),
-                config_.lost_after_s));
+         format("%s: no valid command for %.2f s; limp", key.name().c_str(), config_.lost_after_s));
     out.make_limp.push_back(key);
     fallen_.forget(key);
   }
   for (const auto& key : lost.joined) {
-    emit(out, qs_msg_EVENT_ROBOT_JOINED, key.team, key, format("%s sends commands", key.name().c_str()));
+    emit(out, qs_msg_EVENT_ROBOT_JOINED, key.team, key,
+         format("%s sends commands", key.name().c_str()));
     out.revive.push_back(key);
   }
 
   // touches: nearest to the ball first, so the nearest becomes the last toucher
   std::vector<std::pair<double, RobotKey>> touching;
-  for (const auto& r : world.robots)
-    if (r.touched_ball)
-      touching.push_back({(r.trunk_position - world.ball_position).head<2>().norm(), r.robot});
+  for (const auto& r : world.robots) {
+    if (!r.touched_ball) continue;
+    const double d = (r.trunk_position - world.ball_position).head<2>().norm();
+    touching.push_back({std::isfinite(d) ? d : std::numeric_limits<double>::infinity(), r.robot});
+  }
   std::sort(touching.begin(), touching.end());
   std::vector<RobotKey> touchers;
   for (const auto& [distance, key] : touching) touchers.push_back(key);
   for (const auto& key : touch_.update(world.time, touchers))
-    emit(out, qs_msg_EVENT_BALL_TOUCHED, key.team, key, format("%s touched the ball", key.name().c_str()));
+    emit(out, qs_msg_EVENT_BALL_TOUCHED, key.team, key,
+         format("%s touched the ball", key.name().c_str()));
   if (!touchers.empty()) stuck_.touched(world.time);
 
   // falls of robots in play, and resets where they lie
@@ -141,9 +154,10 @@ void Referee::step_phase(const WorldSnapshot& world, RefereeActions& out) {
   const double time = world.time;
   switch (phase_) {
     case qs_msg_PHASE_INITIAL: {
-      const bool all_live = !world.robots.empty() &&
-                            std::none_of(world.robots.begin(), world.robots.end(),
-                                         [&](const RobotSnapshot& r) { return lost_.is_lost(r.robot); });
+      const bool all_live =
+          !world.robots.empty() &&
+          std::none_of(world.robots.begin(), world.robots.end(),
+                       [&](const RobotSnapshot& r) { return lost_.is_lost(r.robot); });
       if (start_requested_ || all_live)
         enter_kickoff(world, kickoff_of_half(1), format("half 1 of %d", clock_.halves()), out);
       break;
@@ -195,7 +209,7 @@ void Referee::on_goal(qs_msg_Team scorer, RefereeActions& out) {
   goal_time_ = time_;
   kickoff_team_ = other_team(scorer);
   const auto last = touch_.last_toucher();
-  const std::string by = !last                   ? ""
+  const std::string by = !last                  ? ""
                          : last->team != scorer ? "; own goal by " + last->name()
                                                 : "; by " + last->name();
   emit(out, qs_msg_EVENT_GOAL, scorer, last,

@@ -35,7 +35,8 @@
 // Placements made later in a tick replace earlier ones for the same robot.
 //
 // @throws std::invalid_argument from step() if the field cannot hold a team's kick-off
-// formation (KickoffFormation). A snapshot whose time goes backwards aborts (QS_CHECK).
+// formation (KickoffFormation). A snapshot whose time goes backwards or that lists a robot
+// twice aborts (QS_CHECK).
 #pragma once
 
 #include <optional>
@@ -58,16 +59,16 @@ namespace qs::referee {
 // seed are the bridge's).
 struct RefereeState {
   qs_msg_GamePhase phase = qs_msg_PHASE_INITIAL;
-  uint32_t tick = 0;           // of the last step
-  double match_time = 0.0;     // s, playing time (MatchClock)
-  double duration = 0.0;       // s, whole match
-  int half = 1;                // 1..halves
+  uint32_t tick = 0;        // of the last step
+  double match_time = 0.0;  // s, playing time (MatchClock)
+  double duration = 0.0;    // s, whole match
+  int half = 1;             // 1..halves
   int score_red = 0;
   int score_blue = 0;
   // kicking off now (KICKOFF), next (INITIAL, HALFTIME, after a goal), else the last
   qs_msg_Team kickoff = qs_msg_TEAM_RED;
-  int robots_alive = 0;        // observed and sending commands
-  int robots_total = 0;        // observed
+  int robots_alive = 0;  // observed and sending commands
+  int robots_total = 0;  // observed
 };
 
 class Referee {
@@ -115,16 +116,16 @@ class Referee {
   MatchClock clock_;
 
   qs_msg_GamePhase phase_ = qs_msg_PHASE_INITIAL;
-  double phase_since_ = 0.0;                 // s, simulated time the phase began
-  std::optional<double> goal_time_;          // s, a goal awaits its kick-off reset
+  double phase_since_ = 0.0;         // s, simulated time the phase began
+  std::optional<double> goal_time_;  // s, a goal awaits its kick-off reset
   qs_msg_Team kickoff_team_;
   int score_red_ = 0;
   int score_blue_ = 0;
   bool start_requested_ = false;
   uint64_t seq_ = 0;
-  std::optional<double> last_time_;          // s, of the previous step
-  uint32_t tick_ = 0;                        // of the step running
-  double time_ = 0.0;                        // s, of the step running
+  std::optional<double> last_time_;  // s, of the previous step
+  uint32_t tick_ = 0;                // of the step running
+  double time_ = 0.0;                // s, of the step running
   RefereeState state_;
 };
 

@@ -19,14 +19,14 @@ namespace qs::referee {
 //   next half; MATCH_END: the winner (red on a draw, detail says "draw");
 //   BALL_RESET: the last toucher's team (red if nobody touched); robot events: the robot's.
 struct RefereeEvent {
-  uint64_t seq = 0;              // 1, 2, ... over the match
+  uint64_t seq = 0;  // 1, 2, ... over the match
   qs_msg_RefereeEventKind kind = qs_msg_EVENT_KICKOFF;
   uint32_t tick = 0;
-  double time = 0.0;             // s, simulated since start (WorldSnapshot::time)
-  double match_time = 0.0;       // s, playing time (GameState.match_time)
+  double time = 0.0;        // s, simulated since start (WorldSnapshot::time)
+  double match_time = 0.0;  // s, playing time (GameState.match_time)
   qs_msg_Team team = qs_msg_TEAM_RED;
-  std::optional<RobotKey> robot; // GOAL: the last toucher if known; robot events: the robot
-  std::string detail;            // at most kMaxEventDetail characters, for people
+  std::optional<RobotKey> robot;  // GOAL: the last toucher if known; robot events: the robot
+  std::string detail;             // at most kMaxEventDetail characters, for people
 };
 
 constexpr std::size_t kMaxEventDetail = 128;  // string<128> in game.idl
@@ -45,11 +45,11 @@ struct BallPlacement {
 };
 
 struct RefereeActions {
-  std::vector<RefereeEvent> events;              // in the order they happened
-  std::optional<BallPlacement> ball;             // move the ball before the next step
+  std::vector<RefereeEvent> events;                // in the order they happened
+  std::optional<BallPlacement> ball;               // move the ball before the next step
   std::map<RobotKey, RobotPose> robot_placements;  // move these robots, standing
-  std::vector<RobotKey> make_limp;               // lost: servos off until revived
-  std::vector<RobotKey> revive;                  // joined (again): servos on
+  std::vector<RobotKey> make_limp;                 // lost: servos off until revived
+  std::vector<RobotKey> revive;                    // joined (again): servos on
 
   bool empty() const {
     return events.empty() && !ball && robot_placements.empty() && make_limp.empty() &&

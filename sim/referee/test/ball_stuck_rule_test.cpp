@@ -45,8 +45,8 @@ TEST(FreeBallSpot, NearestFreeSpotWhenTheCentreIsTaken) {
   EXPECT_NEAR(spot.norm(), 0.15, 1e-9);
   EXPECT_NEAR(spot.x(), 0.15, 1e-9);
   // robots around the centre push it further; the spot is clear of all of them
-  const std::vector<Eigen::Vector2d> robots = {{0.0, 0.0}, {0.2, 0.0}, {0.0, 0.2}, {-0.2, 0.0},
-                                               {0.0, -0.2}};
+  const std::vector<Eigen::Vector2d> robots = {
+      {0.0, 0.0}, {0.2, 0.0}, {0.0, 0.2}, {-0.2, 0.0}, {0.0, -0.2}};
   const auto far = free_ball_spot(robots, 0.15, 2.8, 1.8, 0.15);
   for (const auto& r : robots) EXPECT_GE((far - r).norm(), 0.15 - 1e-9);
   EXPECT_LT(far.norm(), 0.5);

@@ -14,9 +14,8 @@ TEST(BallTouchRule, OneEventPerTouchEpisode) {
   int events = 0;
   for (int i = 100; i <= 150; ++i) {
     const bool contact = i % 7 != 0 && (i < 120 || i > 135);  // longest gap 1.19 -> 1.36 s
-    events += static_cast<int>(rule.update(0.01 * i, contact ? std::vector{kRed2}
-                                                             : std::vector<RobotKey>{})
-                                   .size());
+    events += static_cast<int>(
+        rule.update(0.01 * i, contact ? std::vector{kRed2} : std::vector<RobotKey>{}).size());
   }
   EXPECT_EQ(events, 1);
 }
@@ -24,8 +23,8 @@ TEST(BallTouchRule, OneEventPerTouchEpisode) {
 TEST(BallTouchRule, NewEpisodeAfterDebounceWithoutContact) {
   BallTouchRule rule(0.2);
   EXPECT_EQ(rule.update(1.00, {kRed2}), std::vector{kRed2});
-  EXPECT_TRUE(rule.update(1.19, {kRed2}).empty());  // 0.19 s since the last contact
-  EXPECT_TRUE(rule.update(1.38, {kRed2}).empty());  // 0.19 s again: the episode goes on
+  EXPECT_TRUE(rule.update(1.19, {kRed2}).empty());            // 0.19 s since the last contact
+  EXPECT_TRUE(rule.update(1.38, {kRed2}).empty());            // 0.19 s again: the episode goes on
   EXPECT_EQ(rule.update(1.58, {kRed2}), std::vector{kRed2});  // exactly 0.2 s: a new one
 }
 

@@ -125,9 +125,9 @@ TEST(KickoffFormation, BlueIsRedTurnedHalfATurn) {
   for (std::size_t i = 0; i < red.size(); ++i) {
     EXPECT_DOUBLE_EQ(blue[i].x, -red[i].x);
     EXPECT_DOUBLE_EQ(blue[i].y, -red[i].y);
-    EXPECT_NEAR(std::remainder(blue[i].theta - red[i].theta - std::numbers::pi,
-                               2 * std::numbers::pi),
-                0.0, 1e-12);
+    EXPECT_NEAR(
+        std::remainder(blue[i].theta - red[i].theta - std::numbers::pi, 2 * std::numbers::pi), 0.0,
+        1e-12);
   }
 }
 

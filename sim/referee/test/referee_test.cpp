@@ -39,8 +39,9 @@ struct Match {
   }
 
   RobotSnapshot& robot(qs_msg_Team team, int n) {
-    return *std::find_if(world.robots.begin(), world.robots.end(),
-                         [&](const RobotSnapshot& r) { return r.robot == RobotKey{team, n}; });
+    return *std::find_if(world.robots.begin(), world.robots.end(), [&](const RobotSnapshot& r) {
+      return r.robot == RobotKey{team, n};
+    });
   }
 
   // one tick at time tick * kDt; touches and command ages as set, then cleared/aged
@@ -157,9 +158,9 @@ TEST(Referee, StateMachineRunsAWholeMatch) {
   EXPECT_TRUE(m.step().empty());
 
   const std::vector<qs_msg_RefereeEventKind> expected = {
-      qs_msg_EVENT_KICKOFF, qs_msg_EVENT_GOAL,    qs_msg_EVENT_KICKOFF,  // first half
-      qs_msg_EVENT_BALL_RESET,                                           // 5 s untouched
-      qs_msg_EVENT_HALFTIME, qs_msg_EVENT_KICKOFF,                       // second half
+      qs_msg_EVENT_KICKOFF,    qs_msg_EVENT_GOAL,     qs_msg_EVENT_KICKOFF,  // first half
+      qs_msg_EVENT_BALL_RESET,                                               // 5 s untouched
+      qs_msg_EVENT_HALFTIME,   qs_msg_EVENT_KICKOFF,                         // second half
       qs_msg_EVENT_BALL_RESET, qs_msg_EVENT_MATCH_END};
   EXPECT_EQ(m.game_events(), expected);
   // events numbered from 1 without gaps
@@ -401,6 +402,18 @@ TEST(Referee, SameSnapshotsGiveTheSameActions) {
     EXPECT_EQ(a[i].tick, b[i].tick);
     EXPECT_EQ(a[i].detail, b[i].detail);
   }
+}
+
+TEST(RefereeDeathTest, BrokenSnapshotInvariantsAbort) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  Match backwards(short_match());
+  backwards.world.tick = 10;
+  backwards.step();
+  backwards.world.tick = 5;
+  EXPECT_DEATH(backwards.step(), "invariant failed");
+  Match twice(short_match());
+  twice.world.robots.push_back(twice.world.robots.front());
+  EXPECT_DEATH(twice.step(), "invariant failed: unique_robots");
 }
 
 TEST(Referee, RejectsAnInvalidConfig) {
