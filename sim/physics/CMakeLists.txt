@@ -9,5 +9,5 @@ qs_add_test(physics_determinism_test SOURCES test/determinism_test.cpp LIBS qs_p
 
 # a program that prints figures, not a test
 add_executable(physics_bench bench/physics_bench.cpp)
-target_link_libraries(physics_bench PRIVATE qs_physics)
+target_link_libraries(physics_bench PRIVATE qs_physics CLI11::CLI11)
 target_compile_options(physics_bench PRIVATE ${QS_WARNINGS})

@@ -455,6 +455,7 @@ struct PhysicsWorld::Impl {
     r.pan_rate = r.tilt_rate = 0;
     r.pending_impulse.setZero();
     r.paw_contact = {};
+    r.limp = false;
     set_enabled(i, true);
     update_head_geom(r);
     const Eigen::Vector3d fwd = X_FT.linear().col(0);

@@ -168,11 +168,12 @@ class PhysicsWorld {
   void set_ball(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity);
   void set_ball(const BallState& state);
 
-  // Puts the robot back standing in its stand pose at `pose`, at rest, enabled, servos on
+  // Puts the robot back standing in its stand pose at `pose`, at rest, enabled, not limp,
   // with the stand pose as target.
   void reset_robot(int robot, const Pose2D& pose);
   // Puts the robot's trunk at X_FieldTrunk with leg joint angles q (rad, clamped to the
-  // limits) and head angles, at rest; targets become q. For tests and stand-up scenarios.
+  // limits) and head angles, at rest, enabled, not limp; targets become q. For tests and
+  // stand-up scenarios.
   void place_robot(int robot, const Pose3& X_FieldTrunk, const std::array<double, kLegJoints>& q,
                    double head_pan = 0, double head_tilt = 0);
   // Limp: the motors exert no torque (the joint limits still hold).

@@ -192,8 +192,8 @@ TEST(PhysicsRobot, LimpRobotCollapsesAndRecoversOnReset) {
   EXPECT_TRUE(w.is_limp(r));
   run(w, 1.5);
   EXPECT_LT(w.trunk_state(r).X_FieldTrunk.position.z(), 0.06);
-  w.set_limp(r, false);
   w.reset_robot(r, {0.3, 0.3, 0});
+  EXPECT_FALSE(w.is_limp(r));
   run(w, 1.0);
   EXPECT_NEAR(w.trunk_state(r).X_FieldTrunk.position.z(), w.robot_model().stand_height(), 0.005);
   EXPECT_FALSE(w.is_fallen(r));
