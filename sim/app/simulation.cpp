@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <random>
 
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
@@ -206,7 +207,10 @@ struct Simulation::Impl {
     if (a.ball) physics.set_ball(a.ball->position, Eigen::Vector3d::Zero());
     for (const auto& [key, pose] : a.robot_placements) {
       const int r = physics.find_robot(key);
-      if (r >= 0) physics.reset_robot(r, {pose.x, pose.y, pose.theta});
+      // robots are never put down exactly: a seeded placement error of a few mm and degrees
+      std::uniform_real_distribution<double> dxy(-0.005, 0.005), dth(-0.02, 0.02);
+      const double ex = dxy(placement_rng), ey = dxy(placement_rng), et = dth(placement_rng);
+      if (r >= 0) physics.reset_robot(r, {pose.x + ex, pose.y + ey, pose.theta + et});
     }
     for (const auto& key : a.make_limp) {
       const int r = physics.find_robot(key);
@@ -421,6 +425,7 @@ struct Simulation::Impl {
   std::vector<qs_msg_RobotTruth> truth_robots;
   std::vector<PendingEvent> pending_events;
   uint64_t rejections = 0;
+  std::mt19937_64 placement_rng{opt.match.seed};
   uint64_t event_seq = 0;
   uint32_t tick = 0;
   double rtf = 0;

@@ -32,6 +32,7 @@ int do_main(int argc, char** argv) {
   try {
     key = make_robot_key(team, number);
     if (!match_file.empty()) match = config::load_match_config(match_file);
+    if (!match_file.empty() && !app.get_option("--domain")->count()) domain.domain_id = match.domain;
     domain.validate();
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer-robot: " << e.what() << "\n";

@@ -1,0 +1,78 @@
+// Bad input gets one clear line naming what is wrong and a non-zero exit before anything
+// starts.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "tests/integration/harness.hpp"
+
+using namespace qs::itest;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::vector<std::string>& argv) {
+  ChildProcess p("bad", argv);
+  const int code = p.wait(20s);
+  return {code, p.output()};
+}
+
+void expect_one_line_error(const Result& r, const std::string& needle) {
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.code, -1) << "crashed or hung";
+  EXPECT_NE(r.output.find(needle), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = "/tmp/qs-bad-" + std::to_string(getpid()) + "-" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST(BadInput, UnknownTeam) {
+  expect_one_line_error(run({bin("quadsoccer-robot"), "--team", "green", "--number", "1"}), "unknown team 'green'");
+}
+
+TEST(BadInput, RobotNumberOutOfRange) {
+  expect_one_line_error(run({bin("quadsoccer-robot"), "--team", "red", "--number", "12"}),
+                        "robot number 12 is out of range");
+}
+
+TEST(BadInput, DuplicateRobotInMatchFile) {
+  const auto f = write("dup.yaml", "teams:\n  red:\n    numbers: [1, 2, 1]\n");
+  expect_one_line_error(run({bin("quadsoccer-launch"), "--config", f}), "duplicate robot number 1");
+}
+
+TEST(BadInput, MalformedYamlNamesFileAndLine) {
+  const auto f = write("broken.yaml", "name: x\nteams: [1, 2\nseed: 3\n");
+  expect_one_line_error(run({bin("quadsoccer-launch"), "--config", f}), f + ":");
+  expect_one_line_error(run({bin("quadsoccer-sim"), "--match", f}), "malformed YAML");
+}
+
+TEST(BadInput, UnknownKeyInMatchFile) {
+  const auto f = write("unknown.yaml", "name: x\ndurration: 5\n");
+  expect_one_line_error(run({bin("quadsoccer-launch"), "--config", f}), "unknown key 'durration'");
+}
+
+TEST(BadInput, UnreadableMatchFile) {
+  expect_one_line_error(run({bin("quadsoccer-launch"), "--config", "/nonexistent/m.yaml"}),
+                        "/nonexistent/m.yaml: cannot be read");
+}
+
+TEST(BadInput, LogPathThatCannotBeWritten) {
+  expect_one_line_error(run({bin("quadsoccer-launch"), "--log", "/proc/quadsoccer/m.db"}), "cannot be written");
+}
+
+TEST(BadInput, DomainOutOfRange) {
+  expect_one_line_error(run({bin("quadsoccer-launch"), "--domain", "500"}), "domain id 500 is out of range");
+  expect_one_line_error(run({bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--domain", "500"}),
+                        "domain id 500 is out of range");
+}

@@ -1,0 +1,44 @@
+// Multi-process test support: child processes with their output in a file, killed (by
+// PID) when the test ends however it ends; a match file per test on its own DDS domain.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace qs::itest {
+
+class ChildProcess {
+ public:
+  ChildProcess(const std::string& name, const std::vector<std::string>& argv);
+  ~ChildProcess();  // SIGTERM, then SIGKILL after 3 s
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+  // Waits for exit up to `timeout`; returns the exit code, or -1 on timeout / signal.
+  int wait(std::chrono::milliseconds timeout);
+  void kill_hard();  // SIGKILL, as a crash would
+  bool running();
+  std::string output() const;  // everything written so far
+  pid_t pid() const { return pid_; }
+
+ private:
+  std::string name_;
+  std::string log_;
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+  int status_ = 0;
+};
+
+std::string bin(const std::string& tool);  // path of a built executable
+std::string source_path(const std::string& rel);
+// Writes a match file for `red` v `blue` robots of `duration` s, lockstep, returns its path.
+std::string write_match(const std::string& name, int red, int blue, double duration, uint64_t seed,
+                        const std::string& extra = "");
+// Polls `cond` every 50 ms until true or timeout.
+bool eventually(const std::function<bool()>& cond, std::chrono::milliseconds timeout);
+
+}  // namespace qs::itest
