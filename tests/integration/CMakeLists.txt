@@ -7,3 +7,7 @@ qs_add_test(match_test SOURCES match_test.cpp LIBS qs_itest TIMEOUT 240 LABELS i
 add_dependencies(match_test quadsoccer-sim quadsoccer-robot)
 qs_add_test(bad_input_test SOURCES bad_input_test.cpp LIBS qs_itest TIMEOUT 120 LABELS integration)
 add_dependencies(bad_input_test quadsoccer-sim quadsoccer-robot quadsoccer-launch)
+if(TARGET quadsoccer-monitor)
+  qs_add_test(isolation_test SOURCES isolation_test.cpp LIBS qs_itest SQLite::SQLite3 TIMEOUT 180 LABELS integration)
+  add_dependencies(isolation_test quadsoccer-sim quadsoccer-robot quadsoccer-monitor)
+endif()

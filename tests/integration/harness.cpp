@@ -61,6 +61,11 @@ void ChildProcess::kill_hard() {
   if (running()) kill(pid_, SIGKILL);
 }
 
+int ChildProcess::terminate(std::chrono::milliseconds timeout) {
+  if (running()) kill(pid_, SIGTERM);
+  return wait(timeout);
+}
+
 std::string ChildProcess::output() const {
   std::ifstream in(log_);
   std::stringstream s;

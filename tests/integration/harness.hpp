@@ -21,6 +21,8 @@ class ChildProcess {
   // Waits for exit up to `timeout`; returns the exit code, or -1 on timeout / signal.
   int wait(std::chrono::milliseconds timeout);
   void kill_hard();  // SIGKILL, as a crash would
+  // SIGTERM and wait (as Ctrl-C would); returns the exit code or -1.
+  int terminate(std::chrono::milliseconds timeout);
   bool running();
   std::string output() const;  // everything written so far
   pid_t pid() const { return pid_; }
