@@ -71,9 +71,14 @@ RawReader::RawReader(const Subscriber& subscriber, const Entity& topic, const Qo
                      WriterDirectory& directory)
     : Entity(check(dds_create_reader(subscriber.handle(), topic.handle(), qos.get(), nullptr),
                    "dds_create_reader")),
-      directory_(&directory) {
-  check(dds_set_status_mask(handle(), DDS_DATA_AVAILABLE_STATUS | DDS_SUBSCRIPTION_MATCHED_STATUS),
-        "dds_set_status_mask");
+      directory_(&directory),
+      data_(handle()) {
+  check(dds_set_status_mask(handle(), DDS_SUBSCRIPTION_MATCHED_STATUS), "dds_set_status_mask");
+}
+
+void RawReader::attach(WaitSet& waitset, intptr_t tag) const {
+  waitset.attach(*this, tag);
+  waitset.attach(data_, tag);
 }
 
 size_t RawReader::take(const std::function<void(RawSample&&)>& fn, uint32_t max) {

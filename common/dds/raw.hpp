@@ -10,8 +10,7 @@
 // them again before sending, so bytes that are not a valid sample of the topic's type
 // are refused with an Error (nothing is sent, nothing crashes).
 //
-// Threads: a RawReader and the WriterDirectory it uses may be used from one thread at a
-// time; RawWriter::write may be called from any thread.
+// Threads: a RawReader may be used from one thread at a time; RawWriter::write may be called from any thread.
 #pragma once
 
 #include <cstdint>
@@ -81,15 +80,17 @@ struct RawSample {
   const WriterInfo* writer = nullptr;     // never null; owned by the WriterDirectory
 };
 
-// A reader of any topic that hands out samples as bytes. It is its own waitset condition:
-// attach it to a WaitSet and it fires on new data and on newly matched writers.
+// A reader of any topic that hands out samples as bytes.
 class RawReader : public Entity {
  public:
   RawReader(const Subscriber& subscriber, const Entity& topic, const Qos& qos,
             WriterDirectory& directory);
+  // Makes `waitset` fire with `tag` while samples wait and when a writer matches (so that
+  // a take notes it before it can leave).
+  void attach(WaitSet& waitset, intptr_t tag) const;
   // Takes up to `max` samples, calling fn for each one carrying data (dispose and
   // unregister notifications are skipped). Returns the number passed to fn.
-  size_t take(const std::function<void(RawSample&&)>& fn, uint32_t max = 256);
+  size_t take(const std::function<void(RawSample&&)>& fn, uint32_t max = UINT32_MAX);
   size_t matched_writers() const;
   bool wait_for_writers(size_t n, std::chrono::milliseconds timeout) const {
     return wait_until([this] { return matched_writers(); }, n, timeout);
@@ -97,6 +98,7 @@ class RawReader : public Entity {
 
  private:
   WriterDirectory* directory_;
+  ReadCondition data_;
   uint32_t noted_matches_ = 0;  // total matches when the directory last noted them
 };
 

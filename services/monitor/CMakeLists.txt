@@ -1,0 +1,23 @@
+# services/monitor: the recorder (quadsoccer-monitor) and replay (quadsoccer-replay).
+add_library(qs_monitor STATIC
+  recorded_topics.cpp
+  sqlite.cpp
+  log_format.cpp
+  log_writer.cpp
+  log_reader.cpp
+  recorder.cpp
+  replayer.cpp)
+target_link_libraries(qs_monitor PUBLIC qs_common SQLite::SQLite3)
+target_compile_options(qs_monitor PRIVATE ${QS_WARNINGS})
+
+add_executable(quadsoccer-monitor monitor_main.cpp)
+target_link_libraries(quadsoccer-monitor PRIVATE qs_monitor CLI11::CLI11 yaml-cpp)
+target_compile_definitions(quadsoccer-monitor PRIVATE QS_VERSION="${PROJECT_VERSION}")
+target_compile_options(quadsoccer-monitor PRIVATE ${QS_WARNINGS})
+
+add_executable(quadsoccer-replay replay_main.cpp)
+target_link_libraries(quadsoccer-replay PRIVATE qs_monitor CLI11::CLI11)
+target_compile_options(quadsoccer-replay PRIVATE ${QS_WARNINGS})
+
+set_target_properties(quadsoccer-monitor quadsoccer-replay PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,127 @@
+#include "services/monitor/recorder.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "services/monitor/log_format.hpp"
+
+namespace qs::monitor {
+
+struct Recorder::TopicReader {
+  TopicReader(const Recorder& r, const RecordedTopic& t, dds::WriterDirectory& directory)
+      : topic(&t),
+        raw_topic(r.participant_, t.name, t.descriptor),
+        reader(r.subscriber_, raw_topic, recording_qos(t), directory),
+        is_camera(std::strcmp(t.name, topics::kCameraFrame) == 0) {}
+  const RecordedTopic* topic;
+  dds::RawTopic raw_topic;
+  dds::RawReader reader;
+  bool is_camera;
+  TopicStats stats;
+};
+
+namespace {
+constexpr intptr_t kShutdownTag = -1;
+
+std::string join(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : ",") + p;
+  return out;
+}
+}  // namespace
+
+Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
+    : options_(options),
+      log_(log),
+      participant_(options.domain, options.participant_name),
+      directory_(participant_),
+      subscriber_(participant_, {"*"}),
+      shutdown_(participant_),
+      waitset_(participant_),
+      camera_(options.camera_every) {
+  for (const auto& t : recorded_topics()) {
+    readers_.push_back(std::make_unique<TopicReader>(*this, t, directory_));
+    readers_.back()->reader.attach(waitset_, static_cast<intptr_t>(readers_.size() - 1));
+  }
+  waitset_.attach(shutdown_, kShutdownTag);
+  dds::Shutdown::watch(shutdown_);
+  if (options.seed_from_game_state) {
+    seed_topic_ = std::make_unique<dds::Topic<qs_msg_GameState>>(participant_, topics::kGameState);
+    seed_reader_ = std::make_unique<dds::Reader<qs_msg_GameState>>(subscriber_, *seed_topic_,
+                                                                   dds::Qos::state(1));
+  }
+}
+
+Recorder::~Recorder() { dds::Shutdown::unwatch(shutdown_); }
+
+bool Recorder::run_until(std::chrono::steady_clock::time_point deadline) {
+  for (;;) {
+    if (dds::Shutdown::requested()) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return false;
+    // wake at least once a second for the seed reader, which has no condition
+    const auto wait = std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::seconds(1));
+    for (intptr_t tag : waitset_.wait(wait)) {
+      if (tag == kShutdownTag) return true;
+      take(*readers_[static_cast<size_t>(tag)]);
+    }
+    if (seed_reader_) poll_seed();
+  }
+}
+
+void Recorder::drain() {
+  for (auto& t : readers_) take(*t);
+}
+
+void Recorder::take(TopicReader& t) {
+  t.reader.take([&](dds::RawSample&& s) {
+    ++t.stats.received;
+    std::shared_ptr<const Stream> stream = stream_for(t, s);
+    if (t.is_camera && !camera_.keep(stream->id)) {
+      ++t.stats.skipped;
+      return;
+    }
+    log_.push(Record{std::move(stream), s.source_time, s.reception_time, std::move(s.cdr)});
+  });
+}
+
+std::shared_ptr<const Stream> Recorder::stream_for(const TopicReader& t, const dds::RawSample& s) {
+  auto& by_writer = by_writer_[{&t, s.publication}];
+  if (by_writer) return by_writer;
+  const std::string partition = join(s.writer->partitions);
+  auto& by_name = by_name_[{t.topic->name, partition, s.writer->participant}];
+  if (!by_name) {
+    auto stream = std::make_shared<Stream>();
+    stream->id = next_stream_id_++;
+    stream->topic = t.topic->name;
+    stream->type_name = t.raw_topic.type_name();
+    stream->partition = partition;
+    stream->writer = s.writer->participant;
+    RobotKey robot;
+    if (parse_robot_partition(partition, robot)) stream->robot = robot;
+    by_name = std::move(stream);
+  }
+  by_writer = by_name;
+  return by_writer;
+}
+
+void Recorder::poll_seed() {
+  bool found = false;
+  seed_reader_->take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) {
+    if (found) return;
+    log_.set_match(log_format::kKeySeed, std::to_string(g.seed));
+    found = true;
+  });
+  if (found) {
+    seed_reader_.reset();
+    seed_topic_.reset();
+  }
+}
+
+std::vector<std::pair<std::string, Recorder::TopicStats>> Recorder::stats() const {
+  std::vector<std::pair<std::string, TopicStats>> out;
+  for (const auto& t : readers_) out.emplace_back(t->topic->name, t->stats);
+  return out;
+}
+
+}  // namespace qs::monitor

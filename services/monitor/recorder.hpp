@@ -1,0 +1,90 @@
+// The recording's DDS side: a participant named "monitor" with a subscriber on every
+// partition ("*") and a raw reader on every topic of recorded_topics.hpp.
+//
+// Reads: every sample of every topic in the domain, with its writer's partition and
+// participant name (common/dds/raw.hpp). Writes: one Record per kept sample into the
+// LogWriter, which never blocks; camera frames are decimated to every Nth frame per
+// stream (one stream per robot: its partition). When asked, the seed of the first
+// game state goes into the match table.
+// Threads: one; the caller's. Shutdown (dds::Shutdown) wakes run_until.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <vector>
+
+#include "common/dds/raw.hpp"
+#include "common/dds/types.hpp"
+#include "services/monitor/log_writer.hpp"
+#include "services/monitor/recorded_topics.hpp"
+
+namespace qs::monitor {
+
+// Keeps the first of every `every` samples of each stream.
+class Decimator {
+ public:
+  explicit Decimator(int every) : every_(every < 1 ? 1 : static_cast<uint64_t>(every)) {}
+  bool keep(int64_t stream) { return seen_[stream]++ % every_ == 0; }
+
+ private:
+  uint64_t every_;
+  std::unordered_map<int64_t, uint64_t> seen_;
+};
+
+struct RecorderOptions {
+  dds::DomainConfig domain;
+  int camera_every = 15;          // record every Nth camera frame per robot; 1 = all
+  bool seed_from_game_state = false;  // put the first game state's seed into the match table
+  std::string participant_name = "monitor";
+};
+
+class Recorder {
+ public:
+  struct TopicStats {
+    uint64_t received = 0;  // samples taken from DDS
+    uint64_t skipped = 0;   // left out by the camera decimation
+  };
+
+  // Creates every reader; throws dds::Error. `log` must outlive the recorder.
+  Recorder(const RecorderOptions& options, LogWriter& log);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  // Records until `deadline` or a shutdown request; true if shutdown was requested.
+  bool run_until(std::chrono::steady_clock::time_point deadline);
+  // Takes whatever the readers hold now (at the end, so nothing that arrived is lost).
+  void drain();
+  // Per topic name, in recorded_topics() order.
+  std::vector<std::pair<std::string, TopicStats>> stats() const;
+  const dds::Participant& participant() const { return participant_; }
+
+ private:
+  struct TopicReader;
+  void take(TopicReader& t);
+  std::shared_ptr<const Stream> stream_for(const TopicReader& t, const dds::RawSample& s);
+  void poll_seed();
+
+  RecorderOptions options_;
+  LogWriter& log_;
+  dds::Participant participant_;
+  dds::WriterDirectory directory_;
+  dds::Subscriber subscriber_;
+  std::vector<std::unique_ptr<TopicReader>> readers_;
+  dds::GuardCondition shutdown_;
+  dds::WaitSet waitset_;
+  Decimator camera_;
+  int64_t next_stream_id_ = 1;
+  std::map<std::pair<const TopicReader*, dds_instance_handle_t>, std::shared_ptr<const Stream>> by_writer_;
+  std::map<std::tuple<std::string, std::string, std::string>, std::shared_ptr<const Stream>> by_name_;
+  // the seed's source, dropped once read
+  std::unique_ptr<dds::Topic<qs_msg_GameState>> seed_topic_;
+  std::unique_ptr<dds::Reader<qs_msg_GameState>> seed_reader_;
+};
+
+}  // namespace qs::monitor

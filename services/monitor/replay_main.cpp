@@ -1,0 +1,133 @@
+// quadsoccer-replay: republishes a recording, or summarises it (--info).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+
+#include "services/monitor/log_format.hpp"
+#include "services/monitor/log_reader.hpp"
+#include "services/monitor/replayer.hpp"
+
+using namespace qs;
+using namespace qs::monitor;
+
+namespace {
+
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", s);
+  return buf;
+}
+
+std::string value_or(const std::map<std::string, std::string>& m, const char* key, const char* fallback) {
+  const auto it = m.find(key);
+  return it == m.end() || it->second.empty() ? fallback : it->second;
+}
+
+void print_info(const LogReader& log, std::ostream& out) {
+  const auto match = log.match();
+  const auto parts = log.summary();
+  uint64_t samples = 0, bytes = 0;
+  int64_t t0 = INT64_MAX, t1 = INT64_MIN;
+  for (const auto& p : parts) {
+    samples += p.samples;
+    bytes += p.bytes;
+    t0 = std::min(t0, p.first_ns);
+    t1 = std::max(t1, p.last_ns);
+  }
+  const std::string config = value_or(match, log_format::kKeyConfig, "");
+  const size_t config_lines = config.empty() ? 0 : static_cast<size_t>(std::count(config.begin(), config.end(), '\n')) + 1;
+  out << "recording " << log.path() << "\n"
+      << "  schema " << value_or(match, log_format::kKeySchemaVersion, "?") << ", quadsoccer "
+      << value_or(match, log_format::kKeyVersion, "?") << ", domain "
+      << value_or(match, log_format::kKeyDomain, "?") << ", seed "
+      << value_or(match, log_format::kKeySeed, "unknown") << ", camera frames 1 in "
+      << value_or(match, log_format::kKeyCameraEvery, "?") << "\n"
+      << "  started " << value_or(match, log_format::kKeyStartTime, "?") << ", ended "
+      << value_or(match, log_format::kKeyEndTime, "unknown (monitor did not stop cleanly)") << "\n"
+      << "  config: " << (config.empty() ? std::string("none") : std::to_string(config_lines) + " lines")
+      << ", idl: " << value_or(match, log_format::kKeyIdl, "").size() << " bytes\n";
+  if (parts.empty()) {
+    out << "  no samples\n";
+    return;
+  }
+  char total[160];
+  std::snprintf(total, sizeof total, "  %llu samples, %.1f MB of CDR, source times %s .. +%.3f s\n",
+                static_cast<unsigned long long>(samples), static_cast<double>(bytes) / 1e6,
+                log_format::iso_time(t0).c_str(), static_cast<double>(t1 - t0) / 1e9);
+  out << total << "\n";
+  out << std::left << std::setw(18) << "topic" << std::setw(14) << "partition" << std::setw(14) << "writers"
+      << std::right << std::setw(9) << "samples" << std::setw(12) << "first (s)" << std::setw(12)
+      << "last (s)" << std::setw(12) << "span (s)" << "\n";
+  for (const auto& p : parts) {
+    out << std::left << std::setw(18) << p.topic << std::setw(14) << (p.partition.empty() ? "\"\"" : p.partition)
+        << std::setw(14) << p.writers << std::right << std::setw(9) << p.samples << std::setw(12)
+        << seconds(static_cast<double>(p.first_ns - t0) / 1e9) << std::setw(12)
+        << seconds(static_cast<double>(p.last_ns - t0) / 1e9) << std::setw(12)
+        << seconds(static_cast<double>(p.last_ns - p.first_ns) / 1e9) << "\n";
+  }
+  out << "(first/last: source timestamps in seconds after the earliest one)\n";
+}
+
+int do_main(int argc, char** argv) {
+  CLI::App app{"quadsoccer replay: republishes a recording with its partitions and timing, or summarises it"};
+  std::string file;
+  bool info = false;
+  ReplayOptions options;
+  double wait_timeout = 10;
+  app.add_option("file", file, "recording (SQLite) written by quadsoccer-monitor")->required();
+  app.add_flag("--info", info, "print what the recording holds and exit");
+  app.add_option("--rate", options.rate, "speed factor (0 = as fast as possible)")->check(CLI::NonNegativeNumber);
+  app.add_option("--domain", options.domain.domain_id, "DDS domain id (0..230)");
+  app.add_option("--dds-config", options.domain.config_file, "Cyclone XML for multi-host use (default: loopback only)");
+  app.add_option("--wait-readers", options.wait_readers,
+                 "readers every writer must have matched before the start (0 = do not wait)");
+  app.add_option("--wait-timeout", wait_timeout, "seconds to wait for those readers")->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+  options.wait_timeout = std::chrono::milliseconds(static_cast<int64_t>(wait_timeout * 1000));
+
+  try {
+    const LogReader log(file);
+    if (info) {
+      print_info(log, std::cout);
+      return 0;
+    }
+    options.domain.validate();
+    Replayer replayer(log, options);
+    for (const auto& t : replayer.unknown_topics())
+      std::cerr << "quadsoccer-replay: skipping topic '" << t << "' (unknown to this build)\n";
+    std::cout << "replay: " << file << " on domain " << options.domain.domain_id << ", "
+              << replayer.writer_count() << " writers, rate "
+              << (options.rate > 0 ? std::to_string(options.rate) : std::string("max")) << std::endl;
+    replayer.wait_for_readers();
+    const ReplayStats s = replayer.run(std::cerr);
+    std::cout << "replay: published " << s.published << " samples in " << seconds(s.seconds) << " s";
+    if (s.refused) std::cout << ", refused " << s.refused << " corrupt";
+    if (s.skipped) std::cout << ", skipped " << s.skipped << " of unknown topics";
+    if (s.interrupted) std::cout << " (interrupted)";
+    std::cout << std::endl;
+    return 0;
+  } catch (const LogError& e) {
+    std::cerr << "quadsoccer-replay: " << e.what() << "\n";
+    return 2;
+  } catch (const ReplayError& e) {
+    std::cerr << "quadsoccer-replay: " << e.what() << "\n";
+    return 1;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "quadsoccer-replay: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  dds::Shutdown::install();
+  try {
+    return do_main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "quadsoccer-replay: " << e.what() << "\n";
+    return 1;
+  }
+}
