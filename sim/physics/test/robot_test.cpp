@@ -276,5 +276,71 @@ TEST(PhysicsRobot, CameraPoseFollowsTrunkPanAndTilt) {
   EXPECT_LT((links.head.isometry() * m.camera_offset - w.camera_pose(r).position).norm(), 1e-9);
 }
 
+// Numerical inverse kinematics against the model's forward kinematics (Gauss-Newton).
+Eigen::Vector3d solve_leg(const model::RobotModel& m, int leg, const Eigen::Vector3d& paw, Eigen::Vector3d q) {
+  for (int it = 0; it < 20; ++it) {
+    const Eigen::Vector3d f = m.paw_position(leg, q) - paw;
+    if (f.norm() < 1e-8) break;
+    Eigen::Matrix3d J;
+    for (int j = 0; j < 3; ++j) {
+      Eigen::Vector3d dq = q;
+      dq[j] += 1e-6;
+      J.col(j) = (m.paw_position(leg, dq) - m.paw_position(leg, q)) / 1e-6;
+    }
+    q -= J.colPivHouseholderQr().solve(f);
+  }
+  return q;
+}
+
+// The physics must let the paper's gait walk: an open-loop crawl (duty factor 3/4, T = 1 s,
+// legs lifting in the order 1, 0, 2, 3, 5 cm stride, 1.5 cm sway toward the stance legs)
+// gives a body speed of (1 - beta) / beta * swing speed, about 7 cm/s (SPEC 2.4).
+TEST(PhysicsRobot, OpenLoopCrawlWalksForward) {
+  PhysicsWorld w(test_field(), test_robot());
+  const model::RobotModel& m = w.robot_model();
+  const int r = w.add_robot(red(1), {-0.8, 0, 0});
+  const Eigen::Vector3d stand(m.stand_pose[0], m.stand_pose[1], m.stand_pose[2]);
+  std::array<Eigen::Vector3d, kLegs> nominal, q;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    nominal[leg] = m.paw_position(leg, stand) + Eigen::Vector3d(0.012, 0, 0);  // under G
+    q[leg] = stand;
+  }
+  const double T = 1.0, beta = 0.75, stride = 0.05, sway = 0.015, lift = 0.02;
+  const double lift_off[kLegs] = {0.25, 0.0, 0.5, 0.75};  // fraction of T, per leg
+  const double duration = 12.0;
+  double x_at_2s = 0, max_tilt = 0;
+  for (int i = 0; i < static_cast<int>(duration / 0.002); ++i) {
+    const double t = i * 0.002;
+    const double ramp = std::min(1.0, t / 2.0);
+    std::array<double, kLegJoints> targets{};
+    for (int leg = 0; leg < kLegs; ++leg) {
+      const double phase = std::fmod(t / T - lift_off[leg] + 10.0, 1.0);
+      Eigen::Vector3d p = nominal[leg];
+      const double s = stride * ramp;
+      if (phase < 1 - beta) {  // swing
+        const double u = phase / (1 - beta);
+        p.x() += -s / 2 + s * (0.5 - 0.5 * std::cos(M_PI * u));
+        p.z() += lift * ramp * std::sin(M_PI * u);
+      } else {  // support
+        p.x() += s / 2 - s * (phase - (1 - beta)) / beta;
+      }
+      p.y() += sway * ramp * std::sin(2 * M_PI * t / T);
+      q[leg] = solve_leg(m, leg, p, q[leg]);
+      for (int j = 0; j < 3; ++j) targets[3 * leg + j] = q[leg][j];
+    }
+    w.set_joint_targets(r, targets, 0, 0);
+    w.step();
+    ASSERT_FALSE(w.is_fallen(r)) << "at " << t << " s";
+    if (i == 1000) x_at_2s = w.trunk_state(r).X_FieldTrunk.position.x();
+    max_tilt = std::max(max_tilt, tilt(w.trunk_state(r)));
+  }
+  const TrunkState end = w.trunk_state(r);
+  const double speed = (end.X_FieldTrunk.position.x() - x_at_2s) / (duration - 2.0);
+  EXPECT_GT(speed, 0.055);
+  EXPECT_LT(speed, 0.085);
+  EXPECT_LT(std::abs(end.X_FieldTrunk.position.y()), 0.15);
+  EXPECT_LT(max_tilt, 0.3);
+}
+
 }  // namespace
 }  // namespace qs::physics
