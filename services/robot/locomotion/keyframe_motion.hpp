@@ -1,0 +1,104 @@
+// Scripted whole-leg motions as keyframe sequences in joint space: the kick and the
+// stand-up from lying on a side.
+//
+// Reads: the joint targets at the start (start()), dt per tick.
+// Provides: joint targets (rad, index 3 * leg + joint) moving from frame to frame with a
+// smoothstep profile (zero joint speed at every keyframe; peak speed 1.5 x the mean).
+//
+// The stand-up (to be validated in ODE, so every angle and time is a parameter): the legs
+// on the ground side lie in the ground plane and their pitch joints sweep them along it.
+//  1 lift:    the ground-side legs roll inward, off the ground; the upper legs spread.
+//  2 sweep:   ground-side front leg forward and up past the head, hind leg backward and up,
+//             knees folded on, so both paws end beyond the top face of the trunk.
+//  3 push:    the ground-side legs roll outward, pressing those paws into the ground: the
+//             reaction lifts the trunk's top side and rolls the body over the edge at its
+//             ground-side hips onto its belly; the upper legs stand ready to catch it.
+//  4 hold:    the roll completes.
+//  5 recover: the ground-side legs swing back down under the body.
+//  6 settle:  all legs into the stand pose.
+// Lying on the right is the mirror image (leg roles swapped; the joint convention makes the
+// angles identical).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "services/robot/locomotion/gait_pattern.hpp"
+#include "services/robot/locomotion/leg_kinematics.hpp"
+
+namespace qs::locomotion {
+
+struct Keyframe {
+  std::string name;
+  double duration = 0.0;  // s, time to reach this frame from the previous one
+  LegJoints q{};          // rad
+};
+
+class KeyframeMotion {
+ public:
+  KeyframeMotion() = default;
+  KeyframeMotion(std::string name, std::vector<Keyframe> frames);
+
+  void start(const LegJoints& from);
+  const LegJoints& step(double dt);  // the targets after dt more seconds
+  bool done() const { return elapsed_ >= duration_; }
+  double elapsed() const { return elapsed_; }
+  double duration() const { return duration_; }
+  const std::string& name() const { return name_; }
+  const std::vector<Keyframe>& frames() const { return frames_; }
+  // Targets t seconds after start (start() sets the frame before the first).
+  LegJoints at(double t) const;
+  // Largest joint speed of the profile, rad/s.
+  double peak_speed() const;
+
+ private:
+  std::string name_;
+  std::vector<Keyframe> frames_;
+  LegJoints from_{};
+  LegJoints now_{};
+  double elapsed_ = 0.0;
+  double duration_ = 0.0;
+};
+
+struct StandUpParameters {
+  double lift_elevator = -0.35;  // rad, ground-side legs rolled inward (off the ground)
+  double upper_elevator = 0.3;   // rad, upper legs spread during the sweep
+  double sweep_rotator = 2.0;    // rad, ground-side front leg +, hind leg - (toward the top face)
+  double sweep_knee = 1.0;       // rad, ground-side knees folded on: front +, hind -
+  double push_elevator = 1.3;    // rad, ground-side legs rolled outward into the ground
+  double lift_time = 0.3;        // s
+  double sweep_time = 0.8;       // s
+  double push_time = 0.7;        // s
+  double hold_time = 0.4;        // s
+  double recover_time = 0.8;     // s
+  double settle_time = 0.5;      // s
+  void validate(const model::RobotModel& model) const;
+};
+
+// The stand-up for a robot lying on `side` (kLeft or kRight), ending in `stand`.
+KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand, const StandUpParameters& params);
+
+struct KickParameters {
+  double shift_fraction = 0.7;  // body moved this fraction from G toward the support centroid
+  double lift = 0.035;          // m, kicking paw raised above the ground
+  double draw_back = 0.02;      // m, paw drawn back before the strike
+  double reach = 0.06;          // m, paw ahead of its stand foothold at the strike
+  double strike_height = 0.02;  // m, paw height at the strike (about the ball's centre)
+  double shift_time = 0.4;      // s
+  double lift_time = 0.25;      // s
+  double strike_time = 0.32;    // s
+  double retract_time = 0.3;    // s
+  double lower_time = 0.2;      // s
+  double unshift_time = 0.4;    // s
+  void validate() const;
+};
+
+// A kick with front leg `leg` (0 FL or 3 FR) from the stand footholds of `geometry`;
+// the body first shifts over the other three paws. Unreachable paw targets are clamped.
+KeyframeMotion make_kick(const LegKinematics& kinematics, const GaitGeometry& geometry, int leg,
+                         const KickParameters& params);
+
+// A plain move to `target` in `duration` seconds (e.g. back to the stand).
+KeyframeMotion make_move(const std::string& name, const LegJoints& target, double duration);
+
+}  // namespace qs::locomotion

@@ -1,0 +1,184 @@
+#include "services/robot/locomotion/locomotion.hpp"
+
+#include <cmath>
+
+namespace qs::locomotion {
+namespace {
+
+const LocomotionParameters& checked(const LocomotionParameters& p, const model::RobotModel& m) {
+  p.validate(m);
+  return p;
+}
+
+}  // namespace
+
+void LocomotionParameters::validate(const model::RobotModel& model) const {
+  gait.validate();
+  head.validate();
+  fall.validate();
+  kick.validate();
+  stand_up.validate(model);
+}
+
+Locomotion::Locomotion(const model::RobotModel& model, const LocomotionParameters& params)
+    : params_(checked(params, model)), kinematics_(model),
+      geometry_(make_gait_geometry(kinematics_, params.gait)),
+      gait_(geometry_, params.gait), head_(model, params.head), fall_(params.fall) {
+  for (int leg = 0; leg < model::kLegs; ++leg) {
+    const Eigen::Vector2d& n = geometry_.neutral[leg];
+    const LegSolution s = kinematics_.solve(leg, {n.x(), n.y(), geometry_.ground_z});
+    for (int j = 0; j < model::kJointsPerLeg; ++j) stand_[3 * leg + j] = s.q[j];
+  }
+  command_.legs = stand_;
+}
+
+GaitSpec Locomotion::gait_spec(const MotionRequest& r) const {
+  using M = MotionRequest::Motion;
+  switch (r.motion) {
+    case M::kStand:
+    case M::kKick: return {};
+    case M::kWalk:
+      return {r.speed < 0.0 ? GaitKind::kBackward : GaitKind::kForward, std::abs(r.speed), 0.0, 0.0};
+    case M::kTurnLeft: return {GaitKind::kTurnLeft, std::abs(r.speed), r.turn_radius, 0.0};
+    case M::kTurnRight: return {GaitKind::kTurnRight, std::abs(r.speed), r.turn_radius, 0.0};
+    case M::kRotateCcw: return {GaitKind::kRotateCcw, 0.0, 0.0, std::abs(r.rotation_rate)};
+    case M::kRotateCw: return {GaitKind::kRotateCw, 0.0, 0.0, std::abs(r.rotation_rate)};
+  }
+  return {};
+}
+
+void Locomotion::set_request(const MotionRequest& request) {
+  if (request.motion == MotionRequest::Motion::kKick && request_.motion != request.motion)
+    kick_wanted_ = true;
+  if (request.motion != MotionRequest::Motion::kKick) kick_wanted_ = false;
+  request_ = request;
+}
+
+void Locomotion::legs_from_gait() {
+  for (int leg = 0; leg < model::kLegs; ++leg) {
+    const LegSolution s = kinematics_.solve(leg, gait_.paws()[leg]);
+    if (!s.reachable) ++unreachable_;
+    for (int j = 0; j < model::kJointsPerLeg; ++j) command_.legs[3 * leg + j] = s.q[j];
+  }
+}
+
+void Locomotion::enter_fallen() {
+  if (!recovering_) ++falls_;
+  recovering_ = true;
+  activity_ = Activity::kFallen;
+  fallen_time_ = 0.0;
+  odometry_ = odometry_ * gait_.take_odometry();
+  gait_.reset_to_stand();
+}
+
+const JointCommand& Locomotion::tick(double dt, const std::optional<Eigen::Vector3d>& accelerometer) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    ++rejected_;
+    return command_;
+  }
+  if (accelerometer && !fall_.update(*accelerometer, dt)) ++rejected_;
+  if (!fall_.fallen()) recovering_ = false;
+  // a fall pre-empts the gait and the kick; a failed stand-up is tried again
+  const bool down = params_.fall_recovery && fall_.fallen() &&
+                    fall_.tilt() > params_.fall.upright_tilt;
+  if (down && (activity_ == Activity::kGait || activity_ == Activity::kKick)) enter_fallen();
+
+  switch (activity_) {
+    case Activity::kGait:
+      gait_.request(gait_spec(request_));
+      if (kick_wanted_ && gait_.pattern().kind() == GaitKind::kStand && !gait_.pending()) {
+        const int leg = request_.kick_leg == MotionRequest::KickLeg::kFrontLeft ? model::kFrontLeft
+                                                                               : model::kFrontRight;
+        motion_ = make_kick(kinematics_, geometry_, leg, params_.kick);
+        motion_.start(command_.legs);
+        command_.legs = motion_.step(dt);
+        activity_ = Activity::kKick;
+        kick_wanted_ = false;
+        break;
+      }
+      gait_.step(dt);
+      legs_from_gait();
+      break;
+    case Activity::kKick:
+      command_.legs = motion_.step(dt);
+      if (motion_.done()) {
+        ++kicks_;
+        activity_ = Activity::kGait;
+      }
+      break;
+    case Activity::kFallen: {
+      fallen_time_ += dt;
+      if (!fall_.fallen()) {
+        // upright again without help: back to the stand
+        motion_ = make_move("recover", stand_, params_.recover_time);
+        motion_.start(command_.legs);
+        activity_ = Activity::kStandUp;
+      } else if (fallen_time_ >= params_.fall_settle_time &&
+                 (fall_.side() == FallSide::kLeft || fall_.side() == FallSide::kRight)) {
+        motion_ = make_stand_up(fall_.side(), stand_, params_.stand_up);
+        motion_.start(command_.legs);
+        ++stand_up_attempts_;
+        activity_ = Activity::kStandUp;
+      }
+      break;
+    }
+    case Activity::kStandUp:
+      command_.legs = motion_.step(dt);
+      if (motion_.done()) {
+        gait_.reset_to_stand();
+        activity_ = Activity::kGait;
+      }
+      break;
+  }
+
+  // the head follows the request while walking or kicking, and is held straight otherwise
+  const bool looking = activity_ == Activity::kGait || activity_ == Activity::kKick;
+  head_.step(dt, looking ? request_.head_pan : 0.0, looking ? request_.head_tilt : 0.0);
+  command_.head_pan = head_.pan();
+  command_.head_tilt = head_.tilt();
+  return command_;
+}
+
+MotionInfo Locomotion::info() const {
+  MotionInfo m;
+  const GaitPattern& p = gait_.pattern();
+  m.activity = activity_;
+  m.gait = p.kind();
+  m.phase = gait_.phase();
+  m.cycle_period = p.period();
+  m.speed = p.twist().v;
+  m.yaw_rate = p.twist().omega;
+  m.turn_radius = p.kind() == GaitKind::kTurnLeft    ? p.spec().turn_radius
+                  : p.kind() == GaitKind::kTurnRight ? -p.spec().turn_radius
+                                                     : 0.0;
+  m.sway_amplitude = std::abs(gait_.sway_amplitude());
+  m.transition_pending = gait_.pending();
+  m.pending_gait = gait_.requested().kind;
+  m.pending_wait = gait_.pending_wait();
+  m.last_switch_delay = gait_.last_switch_delay();
+  m.last_transition_delay = gait_.last_transition_delay();
+  m.transitions = gait_.transitions();
+  // odometry: what was banked at falls plus what the generator holds (read without taking)
+  const Eigen::Isometry2d d = odometry_ * gait_.odometry();
+  m.odometry_dx = d.translation().x();
+  m.odometry_dy = d.translation().y();
+  m.odometry_dtheta = std::atan2(d.linear()(1, 0), d.linear()(0, 0));
+  m.head_pan = command_.head_pan;
+  m.head_tilt = command_.head_tilt;
+  m.fallen_side = fall_.side();
+  m.falls = falls_;
+  m.stand_up_attempts = stand_up_attempts_;
+  m.kicks = kicks_;
+  m.unreachable_targets = unreachable_;
+  m.rejected_inputs = rejected_;
+  return m;
+}
+
+MotionInfo Locomotion::take_motion_info() {
+  const MotionInfo m = info();
+  gait_.take_odometry();
+  odometry_.setIdentity();
+  return m;
+}
+
+}  // namespace qs::locomotion
