@@ -5,6 +5,7 @@ add_library(qs_locomotion STATIC
   gait_parameters.cpp
   leg_kinematics.cpp
   gait_pattern.cpp
+  gait_limits.cpp
   gait_generator.cpp
   stability.cpp
   head_control.cpp

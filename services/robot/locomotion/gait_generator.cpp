@@ -28,8 +28,10 @@ GaitSpec still(const GaitSpec& s) { return {s.kind, 0.0, s.turn_radius, 0.0}; }
 
 }  // namespace
 
-GaitGenerator::GaitGenerator(const GaitGeometry& geometry, const GaitParameters& params)
-    : geometry_(geometry), params_(params), current_(geometry, params, GaitSpec{}) {
+GaitGenerator::GaitGenerator(const GaitGeometry& geometry, const GaitParameters& params,
+                             const LegKinematics* kinematics)
+    : geometry_(geometry), params_(params), kinematics_(kinematics),
+      current_(geometry, params, GaitSpec{}) {
   params_.validate();
   reset_to_stand();
 }
@@ -37,6 +39,7 @@ GaitGenerator::GaitGenerator(const GaitGeometry& geometry, const GaitParameters&
 void GaitGenerator::reset_to_stand() {
   current_ = GaitPattern(geometry_, params_, GaitSpec{});
   desired_ = GaitSpec{};
+  last_raw_ = GaitSpec{};
   phase_ = 0.0;
   sway_amplitude_ = 0.0;
   for (int leg = 0; leg < model::kLegs; ++leg)
@@ -46,10 +49,12 @@ void GaitGenerator::reset_to_stand() {
 }
 
 GaitSpec GaitGenerator::normalise(const GaitSpec& spec) const {
-  return normalise_spec(spec, geometry_, params_);
+  return normalise_spec(spec, geometry_, params_, kinematics_);
 }
 
 void GaitGenerator::request(const GaitSpec& spec) {
+  if (spec == last_raw_) return;
+  last_raw_ = spec;
   const GaitSpec s = normalise(spec);
   if (s == desired_) return;
   desired_ = s;

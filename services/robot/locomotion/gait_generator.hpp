@@ -27,6 +27,7 @@
 #include <array>
 #include <vector>
 
+#include "services/robot/locomotion/gait_limits.hpp"
 #include "services/robot/locomotion/gait_pattern.hpp"
 
 namespace qs::locomotion {
@@ -40,7 +41,9 @@ struct GaitSwitch {
 
 class GaitGenerator {
  public:
-  GaitGenerator(const GaitGeometry& geometry, const GaitParameters& params);
+  // With kinematics, requests are also slowed to the joints' speed limits.
+  GaitGenerator(const GaitGeometry& geometry, const GaitParameters& params,
+                const LegKinematics* kinematics = nullptr);
 
   // Queues the gait, made feasible by normalise_spec(); it starts at once from the stand,
   // otherwise at the next allowed instant.
@@ -51,7 +54,7 @@ class GaitGenerator {
   // scripted motion that ended in the stand).
   void reset_to_stand();
 
-  // The request as request() would queue it.
+  // The request as request() would queue it (normalise_spec).
   GaitSpec normalise(const GaitSpec& spec) const;
 
   const std::array<Eigen::Vector3d, model::kLegs>& paws() const { return paws_; }
@@ -95,6 +98,8 @@ class GaitGenerator {
 
   GaitGeometry geometry_;
   GaitParameters params_;
+  const LegKinematics* kinematics_;
+  GaitSpec last_raw_;  // the last request as asked (normalising is not free)
   GaitPattern current_;
   GaitSpec desired_;
   double phase_ = 0.0;

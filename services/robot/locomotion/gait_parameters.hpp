@@ -18,7 +18,7 @@ struct GaitParameters {
   double stride = 0.05;        // m, default stance stroke (paw travel along the trunk during
                                //    support); body speed v = stride / (beta T)
   double max_stride = 0.09;    // m, longest stroke (12 cm/s at T = 1 s)
-  double lift_height = 0.02;   // m, swing apex above the ground
+  double lift_height = 0.015;  // m, swing apex above the ground
   // sway: a0 is tuned for straight walking at `stride` and T = sway_full_period; other
   // gaits and speeds follow the paper's relation
   // ((a omega)^2 + v^2) / ((a0 omega0)^2 + v0^2) = tan^2 rho / tan^2 rho0
@@ -29,6 +29,8 @@ struct GaitParameters {
   bool sway = true;                // false: the plain crawl (for comparisons)
   double min_turn_radius = 0.15;   // m, turning radius floor (about the body length)
   double max_rotation_rate = 0.8;  // rad/s, rotation in place
+  double joint_speed_fraction = 1.0;  // requests are slowed until no joint of the steady cycle
+                                      // needs more than this fraction of its max_speed
   double gravity = 9.81;           // m/s^2
 
   // Body speed for a stance stroke and the reverse, m/s.

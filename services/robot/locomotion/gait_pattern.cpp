@@ -40,7 +40,7 @@ std::array<int, model::kLegs> phase_order(GaitKind kind) {
 
 }  // namespace
 
-double swing_horizontal(double s) { return s - std::sin(kTwoPi * s) / kTwoPi; }
+double swing_horizontal(double s) { return s * s * (3.0 - 2.0 * s); }
 double swing_height(double s) { return 0.5 * (1.0 - std::cos(kTwoPi * s)); }
 
 double sway_amplitude_formula(double period, double gravity, double d0, double tan_rho,
@@ -61,39 +61,6 @@ double sway_period_factor(double period, double full_period, double com_height, 
   if (period >= full_period) return 1.0;
   if (period <= cutoff || full_period <= cutoff) return 0.0;
   return (period - cutoff) / (full_period - cutoff);
-}
-
-double max_turn_speed(const GaitGeometry& geometry, const GaitParameters& params, double radius) {
-  const Eigen::Vector2d centre = geometry.com + Eigen::Vector2d(0.0, radius);
-  double outer = 0.0;
-  for (const Eigen::Vector2d& n : geometry.neutral) outer = std::max(outer, (n - centre).norm());
-  return params.max_speed() * radius / outer;
-}
-
-GaitSpec normalise_spec(const GaitSpec& spec, const GaitGeometry& geometry,
-                        const GaitParameters& params) {
-  const auto finite_or = [](double v, double fallback) { return std::isfinite(v) ? v : fallback; };
-  GaitSpec s;
-  s.kind = spec.kind;
-  switch (spec.kind) {
-    case GaitKind::kForward:
-    case GaitKind::kBackward:
-      s.speed = std::clamp(finite_or(spec.speed, 0.0), 0.0, params.max_speed());
-      break;
-    case GaitKind::kTurnLeft:
-    case GaitKind::kTurnRight:
-      s.turn_radius = std::max(finite_or(spec.turn_radius, 1e9), params.min_turn_radius);
-      s.speed = std::clamp(finite_or(spec.speed, 0.0), 0.0,
-                           std::min(params.max_speed(), max_turn_speed(geometry, params, s.turn_radius)));
-      break;
-    case GaitKind::kRotateCcw:
-    case GaitKind::kRotateCw:
-      s.rotation_rate = std::clamp(finite_or(spec.rotation_rate, 0.0), 0.0, params.max_rotation_rate);
-      break;
-    case GaitKind::kStand:
-      break;
-  }
-  return s;
 }
 
 GaitGeometry make_gait_geometry(const LegKinematics& kinematics, const GaitParameters& params) {

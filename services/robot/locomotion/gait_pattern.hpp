@@ -56,18 +56,8 @@ struct Twist {
   double omega = 0.0;  // rad/s, positive counter-clockwise
 };
 
-// Fastest G may go (m/s) on a turn of `radius` (m) with no stance arc longer than
-// max_stride: the outermost stand foothold's arc sets it.
-double max_turn_speed(const GaitGeometry& geometry, const GaitParameters& params, double radius);
-
-// The request made feasible: speed clamped to [0, max] (for turns also to
-// max_turn_speed), radius to at least min_turn_radius, rate to [0, max_rotation_rate];
-// fields the gait does not use are zero. NaN fields count as zero (radius: straight).
-GaitSpec normalise_spec(const GaitSpec& spec, const GaitGeometry& geometry,
-                        const GaitParameters& params);
-
-// Swing profile in the swing's progress s in [0, 1]: horizontal fraction (cycloid, zero
-// velocity at both ends) and height fraction (raised cosine).
+// Swing profile in the swing's progress s in [0, 1]: horizontal fraction (smoothstep: zero
+// velocity at both ends, peak 1.5 x the mean) and height fraction (raised cosine).
 double swing_horizontal(double s);
 double swing_height(double s);
 

@@ -23,7 +23,7 @@ void LocomotionParameters::validate(const model::RobotModel& model) const {
 Locomotion::Locomotion(const model::RobotModel& model, const LocomotionParameters& params)
     : params_(checked(params, model)), kinematics_(model),
       geometry_(make_gait_geometry(kinematics_, params.gait)),
-      gait_(geometry_, params.gait), head_(model, params.head), fall_(params.fall) {
+      gait_(geometry_, params.gait, &kinematics_), head_(model, params.head), fall_(params.fall) {
   for (int leg = 0; leg < model::kLegs; ++leg) {
     const Eigen::Vector2d& n = geometry_.neutral[leg];
     const LegSolution s = kinematics_.solve(leg, {n.x(), n.y(), geometry_.ground_z});

@@ -55,6 +55,8 @@ struct JointCommand {
 class Locomotion {
  public:
   explicit Locomotion(const model::RobotModel& model, const LocomotionParameters& params = {});
+  Locomotion(const Locomotion&) = delete;  // the generator points at our kinematics
+  Locomotion& operator=(const Locomotion&) = delete;
 
   void set_request(const MotionRequest& request);
   // One servo period of dt seconds.

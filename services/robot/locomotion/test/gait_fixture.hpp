@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "services/robot/locomotion/gait_generator.hpp"
+#include "services/robot/locomotion/gait_limits.hpp"
 #include "services/robot/locomotion/gait_pattern.hpp"
 #include "services/robot/locomotion/leg_kinematics.hpp"
 
@@ -25,8 +26,10 @@ struct NamedGait {
   GaitSpec spec;
 };
 
-// Every gait at its default and extreme settings (made feasible as the generator would).
-inline std::vector<NamedGait> all_gaits(const GaitParameters& p, const GaitGeometry& geo) {
+// Every gait at its default and extreme settings, made feasible as the generator of
+// Locomotion (with kinematics) makes them.
+inline std::vector<NamedGait> all_gaits(const GaitParameters& p, const GaitGeometry& geo,
+                                        const LegKinematics& kin) {
   const double v = p.default_speed(), vmax = p.max_speed(), r = p.min_turn_radius;
   std::vector<NamedGait> gaits = {
       {"forward", {GaitKind::kForward, v, 0, 0}},
@@ -45,7 +48,7 @@ inline std::vector<NamedGait> all_gaits(const GaitParameters& p, const GaitGeome
       {"rotate-cw", {GaitKind::kRotateCw, 0, 0, 0.5}},
       {"rotate-cw-max", {GaitKind::kRotateCw, 0, 0, p.max_rotation_rate}},
   };
-  for (NamedGait& g : gaits) g.spec = normalise_spec(g.spec, geo, p);
+  for (NamedGait& g : gaits) g.spec = normalise_spec(g.spec, geo, p, &kin);
   return gaits;
 }
 

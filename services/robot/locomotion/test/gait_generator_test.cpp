@@ -122,7 +122,7 @@ TEST(GaitGenerator, RotationReversesAtOnceAndSmoothly) {
 
 TEST(GaitGenerator, StopsOntoTheStandFootholds) {
   const GaitWorld w;
-  for (const auto& gait : testing::all_gaits(w.params, w.geo)) {
+  for (const auto& gait : testing::all_gaits(w.params, w.geo, w.kin)) {
     GaitGenerator g(w.geo, w.params);
     g.request(gait.spec);
     testing::run(g, 2.3, kDt, [] {});
@@ -165,6 +165,21 @@ TEST(GaitGenerator, RequestsAreClamped) {
   EXPECT_LT(g.requested().speed, w.params.max_speed());
   g.request({GaitKind::kRotateCw, 0, 0, 9.0});
   EXPECT_DOUBLE_EQ(g.requested().rotation_rate, w.params.max_rotation_rate);
+}
+
+TEST(GaitGenerator, RequestsAreSlowedToTheJointSpeedLimits) {
+  const GaitWorld w;
+  for (const auto& gait : testing::all_gaits(w.params, w.geo, w.kin))
+    EXPECT_LE(peak_joint_speed_ratio(w.pattern(gait.spec), w.kin), w.params.joint_speed_fraction)
+        << gait.name;
+  GaitGenerator g(w.geo, w.params, &w.kin);
+  g.request({GaitKind::kForward, w.params.max_speed(), 0, 0});
+  const double fastest = g.requested().speed;
+  EXPECT_LT(fastest, w.params.max_speed());
+  EXPECT_GT(fastest, 0.07);  // at least the paper's 7 cm/s
+  // the default speed is within the limits and kept as asked
+  g.request({GaitKind::kForward, w.params.default_speed(), 0, 0});
+  EXPECT_DOUBLE_EQ(g.requested().speed, w.params.default_speed());
 }
 
 TEST(GaitGenerator, OdometryIntegratesTheNominalMotion) {

@@ -69,7 +69,7 @@ TEST(GaitPattern, RotationPhaseOrderPropagatesAroundTheBody) {
 
 TEST(GaitPattern, ExactlyThreePawsDownAtEveryInstant) {
   const GaitWorld w;
-  for (const auto& gait : testing::all_gaits(w.params, w.geo)) {
+  for (const auto& gait : testing::all_gaits(w.params, w.geo, w.kin)) {
     GaitGenerator g(w.geo, w.params);
     g.request(gait.spec);
     int ticks = 0;
@@ -85,7 +85,7 @@ TEST(GaitPattern, ExactlyThreePawsDownAtEveryInstant) {
 
 TEST(GaitPattern, EveryFootTargetIsReachable) {
   const GaitWorld w;
-  for (const auto& gait : testing::all_gaits(w.params, w.geo)) {
+  for (const auto& gait : testing::all_gaits(w.params, w.geo, w.kin)) {
     const GaitPattern p = w.pattern(gait.spec);
     for (int i = 0; i < 400; ++i) {
       for (int leg = 0; leg < 4; ++leg) {
@@ -100,7 +100,7 @@ TEST(GaitPattern, EveryFootTargetIsReachable) {
 
 TEST(GaitPattern, GeneratorSettlesOnTheSteadyCycle) {
   const GaitWorld w;
-  for (const auto& gait : testing::all_gaits(w.params, w.geo)) {
+  for (const auto& gait : testing::all_gaits(w.params, w.geo, w.kin)) {
     GaitGenerator g(w.geo, w.params);
     g.request(gait.spec);
     const GaitPattern p = w.pattern(g.requested());
@@ -133,7 +133,7 @@ TEST(GaitPattern, SwayAmplitudeIsTheTunedOneAndScalesWithTanRho) {
   EXPECT_NEAR(std::abs(fwd.sway_amplitude()), w.params.sway_amplitude, 1e-12);
   const double omega = 2 * M_PI / w.params.cycle_period;
   const double a0 = fwd.sway_amplitude();
-  for (const auto& gait : testing::all_gaits(w.params, w.geo)) {
+  for (const auto& gait : testing::all_gaits(w.params, w.geo, w.kin)) {
     const GaitPattern p = w.pattern(gait.spec);
     if (p.tan_rho() == 0.0 || std::abs(p.sway_amplitude()) >= w.params.sway_max) continue;
     const double a = p.sway_amplitude(), v = p.twist().v;
@@ -147,7 +147,7 @@ TEST(GaitPattern, SwayAmplitudeIsTheTunedOneAndScalesWithTanRho) {
 
 TEST(GaitPattern, SwayMovesTowardThePawsThatStayDown) {
   const GaitWorld w;
-  for (const auto& gait : testing::all_gaits(w.params, w.geo)) {
+  for (const auto& gait : testing::all_gaits(w.params, w.geo, w.kin)) {
     const GaitPattern p = w.pattern(gait.spec);
     if (p.sway_amplitude() == 0.0) continue;
     for (int k = 0; k < 4; ++k) {
@@ -168,7 +168,7 @@ TEST(GaitPattern, SwayMovesTowardThePawsThatStayDown) {
 TEST(GaitPattern, ClassOneInstantsPutGOnTheDiagonalAndSwayWidensTheOthers) {
   const GaitWorld w;
   for (const char* name : {"forward", "backward", "in-place"}) {
-    for (const auto& gait : testing::all_gaits(w.params, w.geo)) {
+    for (const auto& gait : testing::all_gaits(w.params, w.geo, w.kin)) {
       if (gait.name != name) continue;
       const StabilityProfile s = analyse_stability(w.pattern(gait.spec), w.kin, 200);
       for (int k : {0, 2}) {

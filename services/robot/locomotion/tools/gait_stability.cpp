@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "services/robot/locomotion/gait_limits.hpp"
 #include "services/robot/locomotion/gait_pattern.hpp"
 #include "services/robot/locomotion/stability.hpp"
 
@@ -24,23 +25,25 @@ struct Row {
   std::string name;
   GaitPattern pattern;
   StabilityProfile profile;
+  double joint_speed = 0.0;  // peak over the cycle, fraction of the servo limit
 };
 
 void print_table(const std::vector<Row>& rows, const GaitParameters& params) {
   const double omega = 2.0 * M_PI / params.cycle_period;
   std::printf(
       "| gait | v cm/s | yaw rad/s | a mm | a*omega mm/s | tan rho | margin mm at 0 / T/4 / T/2 / 3T/4, "
-      "sway | same, no sway | min mm sway / no sway |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+      "sway | same, no sway | min mm sway / no sway | peak joint speed / limit |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
     const auto& p = r.profile;
     const double a = std::abs(r.pattern.sway_amplitude());
-    std::printf("| %s | %.1f | %.2f | %.1f | %.0f | %.2f | %.1f / %.1f / %.1f / %.1f | %.1f / %.1f / %.1f / %.1f | %.1f / %.1f |\n",
+    std::printf("| %s | %.1f | %.2f | %.1f | %.0f | %.2f | %.1f / %.1f / %.1f / %.1f | %.1f / %.1f / %.1f / %.1f | %.1f / %.1f | %.2f |\n",
                 r.name.c_str(), 100 * r.pattern.twist().v, r.pattern.twist().omega, 1e3 * a,
                 1e3 * a * omega, r.pattern.tan_rho(), 1e3 * p.at_quarter[0], 1e3 * p.at_quarter[1],
                 1e3 * p.at_quarter[2], 1e3 * p.at_quarter[3], 1e3 * p.at_quarter_no_sway[0],
                 1e3 * p.at_quarter_no_sway[1], 1e3 * p.at_quarter_no_sway[2],
-                1e3 * p.at_quarter_no_sway[3], 1e3 * p.min_margin, 1e3 * p.min_margin_no_sway);
+                1e3 * p.at_quarter_no_sway[3], 1e3 * p.min_margin, 1e3 * p.min_margin_no_sway,
+                r.joint_speed);
   }
 }
 
@@ -131,8 +134,9 @@ int do_main(int argc, char** argv) {
   std::vector<Row> rows;
   double worst_ik = 0.0;
   for (const Named& g : gaits) {
-    const GaitPattern p(geo, params, normalise_spec(g.spec, geo, params));
-    rows.push_back({g.name, p, analyse_stability(p, kin, 400)});
+    // as Locomotion would run it: within reach, stroke and joint-speed limits
+    const GaitPattern p(geo, params, normalise_spec(g.spec, geo, params, &kin));
+    rows.push_back({g.name, p, analyse_stability(p, kin, 400), peak_joint_speed_ratio(p, kin)});
     worst_ik = std::max(worst_ik, rows.back().profile.unreachable_error);
   }
 
