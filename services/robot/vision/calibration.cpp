@@ -1,0 +1,226 @@
+#include "services/robot/vision/calibration.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/config/yaml_config.hpp"
+
+namespace qs::vision {
+
+using config::ConfigError;
+using config::MapReader;
+
+double DistanceTable::distance(double feature) const {
+  const size_t n = points.size();
+  if (n < 2 || !(feature > 0)) return -1.0;
+  // the segment holding the feature, or the end segment beyond either end
+  size_t i = 1;
+  while (i + 1 < n && points[i].feature < feature) ++i;
+  const Point& a = points[i - 1];
+  const Point& b = points[i];
+  const double t = std::log(feature / a.feature) / std::log(b.feature / a.feature);
+  return a.distance * std::exp(t * std::log(b.distance / a.distance));
+}
+
+ColourTemplates VisionCalibration::templates() const {
+  ColourTemplates t;
+  for (size_t i = 0; i < t.size(); ++i) t[i] = colours[i].box;
+  return t;
+}
+
+bool VisionCalibration::same_as(const VisionCalibration& o) const {
+  return name == o.name && reference_width_px == o.reference_width_px && colours == o.colours &&
+         beacon == o.beacon && too_close_area_px == o.too_close_area_px && ball_area == o.ball_area &&
+         beacon_area == o.beacon_area && goal_height == o.goal_height;
+}
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+[[noreturn]] void invalid(const std::string& file, const std::string& key, const std::string& value,
+                          const std::string& what) {
+  throw ConfigError((file.empty() ? std::string("calibration") : file) + ": " + key + " = " + value + ": " + what);
+}
+
+// A table's shape: at least two points, features and distances positive, features
+// increasing and distances decreasing. Empty string if fine, else what is wrong with point i.
+std::string table_problem(const DistanceTable& t, size_t* at) {
+  if (t.points.size() < 2) {
+    *at = 0;
+    return "needs at least two [feature, metres] points";
+  }
+  for (size_t i = 0; i < t.points.size(); ++i) {
+    *at = i;
+    const auto& p = t.points[i];
+    if (!(p.feature > 0) || !(p.distance > 0)) return "feature and distance must be positive";
+    if (i > 0 && !(p.feature > t.points[i - 1].feature)) return "features must strictly increase";
+    if (i > 0 && !(p.distance < t.points[i - 1].distance)) return "distances must strictly decrease";
+  }
+  return "";
+}
+
+[[noreturn]] void fail_at(const std::string& file, const YAML::Node& n, const std::string& key,
+                          const std::string& what) {
+  std::ostringstream m;
+  m << file << ":" << n.Mark().line + 1 << ": key '" << key << "'";
+  if (n.IsScalar()) m << " = '" << n.Scalar() << "'";
+  m << ": " << what;
+  throw ConfigError(m.str());
+}
+
+ChannelRange read_range(const MapReader& r, const std::string& key) {
+  const YAML::Node n = r.node(key);
+  if (!n.IsDefined()) r.fail(key, "is required");
+  const std::string shape = "must be [min, max] with 0 <= min <= max <= 255";
+  if (!n.IsSequence() || n.size() != 2) r.fail(key, shape);
+  int v[2];
+  for (size_t i = 0; i < 2; ++i) {
+    try {
+      v[i] = n[i].as<int>();
+    } catch (const YAML::Exception&) {
+      fail_at(r.file(), n[i], r.key_path(key), shape);
+    }
+    if (v[i] < 0 || v[i] > 255) fail_at(r.file(), n[i], r.key_path(key), shape);
+  }
+  if (v[0] > v[1]) fail_at(r.file(), n, r.key_path(key), shape + " (min " + std::to_string(v[0]) + " > max " + std::to_string(v[1]) + ")");
+  return {v[0], v[1]};
+}
+
+DistanceTable read_table(const MapReader& r, const std::string& key) {
+  const YAML::Node n = r.node(key);
+  if (!n.IsDefined()) r.fail(key, "is required");
+  if (!n.IsSequence()) r.fail(key, "must be a list of [feature, metres] pairs");
+  DistanceTable t;
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string at = r.key_path(key) + "[" + std::to_string(i) + "]";
+    const YAML::Node p = n[i];
+    if (!p.IsSequence() || p.size() != 2) fail_at(r.file(), p, at, "must be a [feature, metres] pair");
+    try {
+      t.points.push_back({p[0].as<double>(), p[1].as<double>()});
+    } catch (const YAML::Exception&) {
+      fail_at(r.file(), p, at, "must be a pair of numbers");
+    }
+  }
+  size_t bad = 0;
+  const std::string problem = table_problem(t, &bad);
+  if (!problem.empty()) {
+    if (t.points.size() < 2) r.fail(key, problem);
+    fail_at(r.file(), n[bad], r.key_path(key) + "[" + std::to_string(bad) + "]", problem);
+  }
+  return t;
+}
+
+DistanceTable table(std::initializer_list<DistanceTable::Point> p) { return DistanceTable{std::vector(p)}; }
+
+}  // namespace
+
+VisionCalibration default_calibration() {
+  VisionCalibration c;
+  c.name = "overhead-default";
+  auto set = [&](Colour k, ChannelRange y, ChannelRange u, ChannelRange v, int min_area, int gap) {
+    c.colours[static_cast<size_t>(colour_index(k))] = ColourCalibration{{y, u, v}, min_area, gap};
+  };
+  set(Colour::kOrange, {55, 210}, {40, 97}, {165, 235}, 9, 3);
+  set(Colour::kPink, {55, 200}, {127, 145}, {150, 215}, 12, 3);
+  set(Colour::kYellow, {75, 230}, {35, 97}, {132, 163}, 12, 3);
+  set(Colour::kBlue, {40, 125}, {148, 200}, {60, 108}, 12, 3);
+  set(Colour::kGreen, {40, 130}, {114, 127}, {45, 100}, 12, 3);
+  set(Colour::kDarkBlue, {5, 40}, {136, 180}, {110, 130}, 12, 6);
+  set(Colour::kRed, {25, 100}, {99, 124}, {165, 255}, 12, 6);
+  set(Colour::kWhite, {100, 255}, {120, 136}, {120, 136}, 40, 6);
+  c.too_close_area_px = 3000;
+  // pinhole figures for 176 px at 52 deg (f = 180.4 px): ball radius 0.04 m, beacon
+  // 0.1 m x 0.2 m of bands, goal walls 0.12 m high
+  c.ball_area = table({{18, 3.0}, {41, 2.0}, {73, 1.5}, {164, 1.0}, {291, 0.75}, {654, 0.5}, {1818, 0.3},
+                       {4090, 0.2}, {7272, 0.15}});
+  c.beacon_area = table({{41, 4.0}, {72, 3.0}, {163, 2.0}, {289, 1.5}, {651, 1.0}, {1157, 0.75}, {2604, 0.5},
+                         {7234, 0.3}});
+  c.goal_height = table({{7, 3.0}, {11, 2.0}, {14, 1.5}, {22, 1.0}, {29, 0.75}, {43, 0.5}, {72, 0.3}});
+  return c;
+}
+
+void VisionCalibration::validate() const {
+  if (reference_width_px < 1 || reference_width_px > kMaxImageSide)
+    invalid(file, "reference_width_px", std::to_string(reference_width_px), "must lie in [1, 4096]");
+  for (int i = 0; i < kColours; ++i) {
+    const ColourCalibration& k = colours[static_cast<size_t>(i)];
+    const std::string at = std::string("templates.") + colour_name(static_cast<Colour>(i));
+    const ChannelRange* r[3] = {&k.box.y, &k.box.u, &k.box.v};
+    const char* ch[3] = {"y", "u", "v"};
+    for (int c = 0; c < 3; ++c) {
+      if (r[c]->min < 0 || r[c]->max > 255 || r[c]->min > r[c]->max)
+        invalid(file, at + "." + ch[c], "[" + std::to_string(r[c]->min) + ", " + std::to_string(r[c]->max) + "]",
+                "must be [min, max] with 0 <= min <= max <= 255");
+    }
+    if (k.min_area_px < 0) invalid(file, at + ".min_area_px", std::to_string(k.min_area_px), "must be >= 0");
+    if (k.merge_gap_px < 0 || k.merge_gap_px > 1000)
+      invalid(file, at + ".merge_gap_px", std::to_string(k.merge_gap_px), "must lie in [0, 1000]");
+  }
+  if (beacon.max_gap_px < 0 || beacon.max_gap_px > 1000)
+    invalid(file, "beacon.max_gap_px", std::to_string(beacon.max_gap_px), "must lie in [0, 1000]");
+  if (!(beacon.min_overlap >= 0 && beacon.min_overlap <= 1))
+    invalid(file, "beacon.min_overlap", num(beacon.min_overlap), "must lie in [0, 1]");
+  if (!(beacon.max_area_ratio >= 1))
+    invalid(file, "beacon.max_area_ratio", num(beacon.max_area_ratio), "must be >= 1");
+  if (too_close_area_px < 1) invalid(file, "too_close_area_px", std::to_string(too_close_area_px), "must be >= 1");
+  const std::pair<const char*, const DistanceTable*> tables[] = {
+      {"distance.ball_area", &ball_area}, {"distance.beacon_area", &beacon_area}, {"distance.goal_height", &goal_height}};
+  for (const auto& [key, t] : tables) {
+    size_t bad = 0;
+    const std::string problem = table_problem(*t, &bad);
+    if (!problem.empty()) {
+      const std::string value = t->points.empty() ? "[]"
+                                                  : "[" + num(t->points[bad].feature) + ", " +
+                                                        num(t->points[bad].distance) + "]";
+      invalid(file, std::string(key) + "[" + std::to_string(bad) + "]", value, problem);
+    }
+  }
+}
+
+VisionCalibration load_calibration(const std::string& path) {
+  const MapReader top(config::load_file(path), path);
+  top.allow_only({"name", "reference_width_px", "min_area_px", "merge_gap_px", "too_close_area_px", "templates",
+                  "beacon", "distance"});
+  VisionCalibration c;
+  c.file = path;
+  c.name = top.text("name", c.name);
+  c.reference_width_px = top.integer_in("reference_width_px", c.reference_width_px, 1, kMaxImageSide);
+  const int min_area = top.integer_in("min_area_px", 12, 0, 1 << 24);
+  const int merge_gap = top.integer_in("merge_gap_px", 3, 0, 1000);
+  c.too_close_area_px = top.integer_in("too_close_area_px", c.too_close_area_px, 1, 1 << 24);
+
+  // every template is required
+  const MapReader templates = top.map("templates");
+  templates.allow_only({"orange", "pink", "yellow", "blue", "green", "dark-blue", "red", "white"});
+  for (Colour k : kAllColours) {
+    const MapReader t = templates.map(colour_name(k));
+    t.allow_only({"y", "u", "v", "min_area_px", "merge_gap_px"});
+    ColourCalibration& cc = c.colours[static_cast<size_t>(colour_index(k))];
+    cc.box = {read_range(t, "y"), read_range(t, "u"), read_range(t, "v")};
+    cc.min_area_px = t.integer_in("min_area_px", min_area, 0, 1 << 24);
+    cc.merge_gap_px = t.integer_in("merge_gap_px", merge_gap, 0, 1000);
+  }
+
+  if (top.has("beacon")) {
+    const MapReader b = top.map("beacon");
+    b.allow_only({"max_gap_px", "min_overlap", "max_area_ratio"});
+    c.beacon.max_gap_px = b.integer_in("max_gap_px", c.beacon.max_gap_px, 0, 1000);
+    c.beacon.min_overlap = b.number_in("min_overlap", c.beacon.min_overlap, 0.0, 1.0);
+    c.beacon.max_area_ratio = b.number_in("max_area_ratio", c.beacon.max_area_ratio, 1.0, 1e9);
+  }
+
+  const MapReader d = top.map("distance");
+  d.allow_only({"ball_area", "beacon_area", "goal_height"});
+  c.ball_area = read_table(d, "ball_area");
+  c.beacon_area = read_table(d, "beacon_area");
+  c.goal_height = read_table(d, "goal_height");
+  c.validate();
+  return c;
+}
+
+}  // namespace qs::vision

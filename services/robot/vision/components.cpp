@@ -1,0 +1,178 @@
+#include "services/robot/vision/components.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <utility>
+
+#include "common/util/check.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace qs::vision {
+
+void BitPlanes::ensure(int width, int height) {
+  const int words = (width + 63) / 64;
+  if (width == width_ && height == height_ && !bits_.empty()) return;
+  width_ = width;
+  height_ = height;
+  words_ = words;
+  bits_.assign(static_cast<size_t>(kColours) * static_cast<size_t>(height) * static_cast<size_t>(words), 0);
+}
+
+void BitPlanes::clear() { std::fill(bits_.begin(), bits_.end(), 0); }
+
+void to_bit_planes(const ClassImage& classes, BitPlanes& out) {
+  const int w = classes.width();
+  const int h = classes.height();
+  out.ensure(w, h);
+  const int words = out.words_per_row();
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* p = classes.row(y);
+    for (int wi = 0; wi < words; ++wi) {
+      const int x0 = wi * 64;
+      const int n = std::min(64, w - x0);  // pixels in this word
+      uint64_t acc[kColours] = {};
+#if defined(__SSE2__)
+      // bit 7 of each byte is what movemask collects; doubling the bytes brings the next
+      // lower bit up (16 pixels per step; a read may pass the row end, those bits are masked)
+      for (int c = 0; c < n; c += 16) {
+        __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + x0 + c));
+        for (int b = kColours - 1; b >= 0; --b) {
+          acc[b] |= static_cast<uint64_t>(static_cast<uint16_t>(_mm_movemask_epi8(v))) << c;
+          v = _mm_add_epi8(v, v);
+        }
+      }
+#else
+      for (int c = 0; c < n; ++c) {
+        const unsigned byte = p[x0 + c];
+        for (int b = 0; b < kColours; ++b) acc[b] |= static_cast<uint64_t>((byte >> b) & 1u) << c;
+      }
+#endif
+      const uint64_t mask = n == 64 ? ~uint64_t{0} : (uint64_t{1} << n) - 1;
+      for (int b = 0; b < kColours; ++b) out.row(b, y)[wi] = acc[b] & mask;
+    }
+  }
+}
+
+void ComponentLabeller::reserve(int width, int height) {
+  if (width <= width_ && height <= height_ && !parent_.empty()) return;
+  width_ = std::max(width, width_);
+  height_ = std::max(height, height_);
+  const size_t runs_per_row = static_cast<size_t>(width_ + 1) / 2;  // alternating pixels
+  for (auto& r : runs_) r.resize(runs_per_row + 1);
+  parent_.resize(runs_per_row * static_cast<size_t>(height_));
+  sums_.resize(parent_.size());
+}
+
+int ComponentLabeller::extract_runs(const uint64_t* words, int n_words, Run* runs) const {
+  // a run starts at a set bit whose left neighbour is clear and ends at a set bit whose right
+  // neighbour is clear; starts and ends come out in order, so the k-th of each pair up
+  int n_starts = 0;
+  int n_ends = 0;
+  uint64_t carry = 0;  // the last bit of the previous word
+  for (int i = 0; i < n_words; ++i) {
+    const uint64_t w = words[i];
+    if (w == 0) {
+      carry = 0;
+      continue;
+    }
+    const uint64_t next = i + 1 < n_words ? (words[i + 1] & 1u) : 0;
+    uint64_t starts = w & ~((w << 1) | carry);
+    uint64_t ends = w & ~((w >> 1) | (next << 63));
+    carry = w >> 63;
+    const int base = i * 64;
+    for (; starts; starts &= starts - 1) runs[n_starts++].start = static_cast<uint16_t>(base + std::countr_zero(starts));
+    for (; ends; ends &= ends - 1) runs[n_ends++].end = static_cast<uint16_t>(base + std::countr_zero(ends));
+  }
+  return n_starts;
+}
+
+uint32_t ComponentLabeller::find(uint32_t l) {
+  while (parent_[l] != l) {
+    parent_[l] = parent_[parent_[l]];  // path halving
+    l = parent_[l];
+  }
+  return l;
+}
+
+uint32_t ComponentLabeller::label(const BitPlanes& planes, int plane, uint32_t min_area,
+                                  std::vector<Component>& out) {
+  QS_CHECK(plane >= 0 && plane < kColours);
+  constexpr uint32_t kNone = ~uint32_t{0};
+  reserve(planes.width(), planes.height());
+  Run* prev = runs_[0].data();
+  Run* cur = runs_[1].data();
+  int n_prev = 0;
+  uint32_t n_labels = 0;
+  for (int y = 0; y < planes.height(); ++y) {
+    const int n_cur = extract_runs(planes.row(plane, y), planes.words_per_row(), cur);
+    int j = 0;  // first run above that may touch the current run
+    for (int i = 0; i < n_cur; ++i) {
+      Run& r = cur[i];
+      const int s = r.start;
+      const int e = r.end;
+      while (j < n_prev && prev[j].end + 1 < s) ++j;
+      // join every run above that touches [s - 1, e + 1]; the oldest label is the root
+      uint32_t root = kNone;
+      for (int k = j; k < n_prev && prev[k].start <= e + 1; ++k) {
+        uint32_t q = find(prev[k].label);
+        if (root == kNone) {
+          root = q;
+        } else if (q != root) {
+          if (q < root) std::swap(q, root);
+          parent_[q] = root;
+          Sums& a = sums_[root];
+          const Sums& b = sums_[q];
+          a.sx += b.sx;
+          a.sy += b.sy;
+          a.area += b.area;
+          a.x0 = std::min(a.x0, b.x0);
+          a.y0 = std::min(a.y0, b.y0);
+          a.x1 = std::max(a.x1, b.x1);
+          a.y1 = std::max(a.y1, b.y1);
+        }
+      }
+      // add the run; (s + e) * len is even, so the x sum stays exact in integers
+      const auto len = static_cast<uint32_t>(e - s + 1);
+      const uint64_t sx = static_cast<uint64_t>(s + e) * len / 2;
+      const uint64_t sy = static_cast<uint64_t>(y) * len;
+      if (root == kNone) {
+        root = n_labels++;
+        parent_[root] = root;
+        sums_[root] = Sums{sx, sy, len, static_cast<uint16_t>(s), static_cast<uint16_t>(y), static_cast<uint16_t>(e),
+                           static_cast<uint16_t>(y)};
+      } else {
+        Sums& a = sums_[root];
+        a.sx += sx;
+        a.sy += sy;
+        a.area += len;
+        a.x0 = std::min(a.x0, static_cast<uint16_t>(s));
+        a.x1 = std::max(a.x1, static_cast<uint16_t>(e));
+        a.y1 = static_cast<uint16_t>(y);
+      }
+      r.label = root;
+    }
+    std::swap(prev, cur);
+    n_prev = n_cur;
+  }
+  // the roots, oldest first, are the components in raster order of their first pixel
+  uint32_t found = 0;
+  for (uint32_t l = 0; l < n_labels; ++l) {
+    if (parent_[l] != l) continue;
+    ++found;
+    const Sums& a = sums_[l];
+    if (a.area < min_area) continue;
+    Component c;
+    c.colour = static_cast<Colour>(plane);
+    c.area = a.area;
+    c.cx = static_cast<double>(a.sx) / a.area;
+    c.cy = static_cast<double>(a.sy) / a.area;
+    c.bbox = {a.x0, a.y0, a.x1, a.y1};
+    out.push_back(c);
+  }
+  return found;
+}
+
+}  // namespace qs::vision

@@ -1,0 +1,240 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/model/field_model.hpp"
+#include "services/robot/vision/identification.hpp"
+#include "services/robot/vision/vision_msg.hpp"
+
+namespace qs::vision {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr int kW = 176;
+constexpr int kH = 144;
+
+ImageObject object(Colour c, uint32_t area, BoundingBox b) {
+  ImageObject o;
+  o.colour = c;
+  o.area = area;
+  o.bbox = b;
+  o.cx = 0.5 * (b.x0 + b.x1);
+  o.cy = 0.5 * (b.y0 + b.y1);
+  o.parts = 1;
+  return o;
+}
+
+// Runs identify() on objects given per colour.
+struct Scene {
+  std::array<std::vector<ImageObject>, kColours> by_colour;
+  void add(const ImageObject& o) { by_colour[static_cast<size_t>(colour_index(o.colour))].push_back(o); }
+  std::vector<ObjectPercept> identify(const CameraGeometry& camera = {}) const {
+    ObjectsByColour spans;
+    for (size_t i = 0; i < kColours; ++i) spans[i] = by_colour[i];
+    std::vector<ObjectPercept> out;
+    vision::identify(spans, kW, kH, default_calibration(), default_beacon_table(), camera, out);
+    return out;
+  }
+};
+
+TEST(VisionSpotting, AnObjectAtTheImageEdgeHasHalfTheFieldOfView) {
+  const Pinhole p = Pinhole::of(kW, kH, 52 * kDeg);
+  EXPECT_NEAR(p.azimuth(-0.5), 26 * kDeg, 1e-12);       // the left edge of pixel 0
+  EXPECT_NEAR(p.azimuth(kW - 0.5), -26 * kDeg, 1e-12);  // the right edge of the last pixel
+  EXPECT_NEAR(p.azimuth(0.5 * (kW - 1)), 0.0, 1e-12);
+  EXPECT_NEAR(p.f, 88 / std::tan(26 * kDeg), 1e-9);
+  // elevation: same focal length, positive up
+  EXPECT_NEAR(p.elevation(-0.5), std::atan(72 / p.f), 1e-12);
+  EXPECT_NEAR(p.elevation(0.5 * (kH - 1)), 0.0, 1e-12);
+
+  // through identify(): an orange object centred on the left edge
+  Scene s;
+  ImageObject ball = object(Colour::kOrange, 50, {0, 60, 4, 70});
+  ball.cx = -0.5;
+  s.add(ball);
+  const auto out = s.identify();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].label, ObjectLabel::kBall);
+  EXPECT_NEAR(out[0].azimuth, 26 * kDeg, 1e-6);
+}
+
+TEST(VisionSpotting, GroundDistanceFromCameraHeightAndTilt) {
+  const Pinhole p = Pinhole::of(kW, kH, 52 * kDeg);
+  // level camera 0.17 m up: a ray 0.17 / 1.0 below the axis meets the carpet 1 m away
+  EXPECT_NEAR(p.ground_distance(p.cx, p.cy + p.f * 0.17, 0.17, 0.0), 1.0, 1e-9);
+  // looking down at the point 0.5 m ahead along the axis
+  EXPECT_NEAR(p.ground_distance(p.cx, p.cy, 0.17, -std::atan(0.17 / 0.5)), 0.5, 1e-9);
+  // off axis: the ground point 1 m ahead and 0.3 m to the left, level camera
+  const double x = p.cx - p.f * 0.3;
+  EXPECT_NEAR(p.ground_distance(x, p.cy + p.f * 0.17, 0.17, 0.0), std::hypot(1.0, 0.3), 1e-9);
+  // at or above the horizon: no intersection
+  EXPECT_LT(p.ground_distance(p.cx, p.cy, 0.17, 0.0), 0.0);
+  EXPECT_LT(p.ground_distance(p.cx, 0, 0.17, 0.0), 0.0);
+}
+
+TEST(VisionSpotting, DistanceTablesInterpolateInLogSpace) {
+  DistanceTable t{{{100, 2.0}, {400, 1.0}, {1600, 0.5}}};
+  EXPECT_NEAR(t.distance(100), 2.0, 1e-12);
+  EXPECT_NEAR(t.distance(400), 1.0, 1e-12);
+  EXPECT_NEAR(t.distance(200), std::sqrt(2.0), 1e-12);  // area ~ 1 / d^2 holds between points
+  EXPECT_NEAR(t.distance(6400), 0.25, 1e-12);           // the end segment extended
+  EXPECT_NEAR(t.distance(25), 4.0, 1e-12);
+  EXPECT_LT(t.distance(0), 0.0);
+  EXPECT_LT(DistanceTable{}.distance(10), 0.0);
+}
+
+TEST(VisionIdentification, BallIsTheLargestOrangeObject) {
+  Scene s;
+  s.add(object(Colour::kOrange, 654, {80, 80, 108, 108}));
+  s.add(object(Colour::kOrange, 20, {10, 10, 14, 14}));
+  const auto out = s.identify();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].area, 654u);
+  EXPECT_NEAR(out[0].distance, 0.5, 1e-6);  // a table point of the default calibration
+}
+
+struct PairCase {
+  Colour top, bottom;
+  int id;
+  const char* name;
+};
+
+class VisionBeaconPairs : public ::testing::TestWithParam<PairCase> {};
+
+TEST_P(VisionBeaconPairs, ThePairOrderAndColourGiveTheIdentity) {
+  const PairCase c = GetParam();
+  Scene s;
+  s.add(object(c.top, 300, {40, 10, 59, 24}));
+  s.add(object(c.bottom, 300, {41, 26, 60, 40}));  // one empty row between the bands
+  const auto out = s.identify();
+  ASSERT_EQ(out.size(), 1u) << "the band must not also be reported as a goal";
+  EXPECT_EQ(out[0].label, ObjectLabel::kBeacon);
+  EXPECT_EQ(out[0].beacon_id, c.id);
+  EXPECT_EQ(percept_name(out[0], default_beacon_table()), std::string("beacon-") + c.name);
+  EXPECT_EQ(out[0].area, 600u);
+  EXPECT_EQ(out[0].bbox, (BoundingBox{40, 10, 60, 40}));
+  EXPECT_NEAR(out[0].distance, default_calibration().beacon_area.distance(600), 1e-6);
+  EXPECT_EQ(out[0].colours, colour_bit(c.top) | colour_bit(c.bottom));
+}
+
+INSTANTIATE_TEST_SUITE_P(VisionAllSix, VisionBeaconPairs,
+                         ::testing::Values(PairCase{Colour::kPink, Colour::kYellow, 1, "pink-yellow"},
+                                           PairCase{Colour::kYellow, Colour::kPink, 2, "yellow-pink"},
+                                           PairCase{Colour::kPink, Colour::kGreen, 3, "pink-green"},
+                                           PairCase{Colour::kGreen, Colour::kPink, 4, "green-pink"},
+                                           PairCase{Colour::kPink, Colour::kBlue, 5, "pink-blue"},
+                                           PairCase{Colour::kBlue, Colour::kPink, 6, "blue-pink"}),
+                         [](const ::testing::TestParamInfo<PairCase>& info) {
+                           std::string n = info.param.name;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(VisionIdentification, TheFieldFileNamesTheBeacons) {
+  const BeaconTable t = beacon_table_from(model::default_field_model());
+  const BeaconTable d = default_beacon_table();
+  ASSERT_EQ(t.size(), d.size());
+  for (size_t i = 0; i < t.size(); ++i) {
+    EXPECT_EQ(t[i].id, d[i].id);
+    EXPECT_EQ(t[i].name, d[i].name);
+    EXPECT_EQ(t[i].top, d[i].top);
+    EXPECT_EQ(t[i].bottom, d[i].bottom);
+  }
+}
+
+TEST(VisionIdentification, AGoalIsAYellowObjectThatIsNoBeaconBand) {
+  Scene s;
+  s.add(object(Colour::kPink, 200, {10, 5, 24, 18}));
+  s.add(object(Colour::kYellow, 1500, {90, 40, 150, 64}));  // the goal, larger than the band
+  s.add(object(Colour::kYellow, 210, {10, 20, 24, 33}));    // the beacon's band
+  std::sort(s.by_colour[colour_index(Colour::kYellow)].begin(), s.by_colour[colour_index(Colour::kYellow)].end(),
+            [](const ImageObject& a, const ImageObject& b) { return a.area > b.area; });
+  const auto out = s.identify();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].label, ObjectLabel::kBeacon);
+  EXPECT_EQ(out[0].beacon_id, 1);
+  EXPECT_EQ(out[1].label, ObjectLabel::kGoalYellow);
+  EXPECT_EQ(out[1].area, 1500u);
+  EXPECT_NEAR(out[1].distance, default_calibration().goal_height.distance(25), 1e-6);
+}
+
+TEST(VisionIdentification, PairsThatAreNotStackedAreNoBeacon) {
+  const CameraGeometry camera;
+  {  // side by side
+    Scene s;
+    s.add(object(Colour::kPink, 200, {10, 10, 24, 24}));
+    s.add(object(Colour::kBlue, 200, {30, 10, 44, 24}));
+    const auto out = s.identify(camera);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].label, ObjectLabel::kGoalBlue);
+  }
+  {  // too far apart vertically
+    Scene s;
+    s.add(object(Colour::kPink, 200, {10, 10, 24, 24}));
+    s.add(object(Colour::kBlue, 200, {10, 35, 24, 49}));
+    EXPECT_EQ(s.identify(camera)[0].label, ObjectLabel::kGoalBlue);
+  }
+  {  // areas too different
+    Scene s;
+    s.add(object(Colour::kPink, 100, {10, 10, 24, 16}));
+    s.add(object(Colour::kBlue, 1000, {10, 17, 24, 70}));
+    EXPECT_EQ(s.identify(camera)[0].label, ObjectLabel::kGoalBlue);
+  }
+}
+
+TEST(VisionIdentification, PlayersRaiseTheAlertWhenLarge) {
+  Scene s;
+  s.add(object(Colour::kRed, 3500, {0, 60, 80, 110}));
+  s.add(object(Colour::kRed, 200, {100, 60, 110, 80}));
+  s.add(object(Colour::kDarkBlue, 150, {120, 60, 130, 75}));
+  const auto out = s.identify();
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].label, ObjectLabel::kPlayerRed);
+  EXPECT_TRUE(out[0].too_close);
+  EXPECT_LT(out[0].distance, 0.0f);
+  EXPECT_EQ(out[1].label, ObjectLabel::kPlayerRed);
+  EXPECT_FALSE(out[1].too_close);
+  EXPECT_EQ(out[2].label, ObjectLabel::kPlayerBlue);
+  EXPECT_EQ(percept_name(out[2], {}), "player-blue");
+}
+
+TEST(VisionIdentification, TheFieldEdgeDistanceComesFromTheLowestWhiteRow) {
+  const Pinhole p = Pinhole::of(kW, kH, 52 * kDeg);
+  // the wall's foot 1 m ahead: row y1 + 0.5 = cy + f * h / 1 m
+  const double y_foot = p.cy + p.f * 0.17;
+  const int y1 = static_cast<int>(std::lround(y_foot - 0.5));
+  Scene s;
+  ImageObject wall = object(Colour::kWhite, 2000, {0, y1 - 15, 175, y1});
+  wall.cx = p.cx;
+  s.add(wall);
+  const auto out = s.identify();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].label, ObjectLabel::kEdge);
+  EXPECT_NEAR(out[0].distance, p.ground_distance(p.cx, y1 + 0.5, 0.17, 0.0), 1e-5);
+  EXPECT_NEAR(out[0].distance, 1.0, 0.02);
+}
+
+TEST(VisionIdentification, OutputOrderAndTheIdlConversion) {
+  Scene s;
+  s.add(object(Colour::kWhite, 2000, {0, 40, 175, 55}));
+  s.add(object(Colour::kRed, 300, {100, 60, 120, 80}));
+  s.add(object(Colour::kOrange, 300, {60, 90, 80, 110}));
+  const auto out = s.identify();
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].label, ObjectLabel::kBall);
+  EXPECT_EQ(out[1].label, ObjectLabel::kPlayerRed);
+  EXPECT_EQ(out[2].label, ObjectLabel::kEdge);
+  const qs_msg_VisionObject m = to_msg(out[0]);
+  EXPECT_EQ(m.label, qs_msg_OBJ_BALL);
+  EXPECT_EQ(m.area, 300u);
+  EXPECT_EQ(m.bbox.x0, 60);
+  EXPECT_EQ(m.bbox.y1, 110);
+  EXPECT_FLOAT_EQ(m.azimuth, out[0].azimuth);
+  EXPECT_FLOAT_EQ(m.distance, out[0].distance);
+  EXPECT_FALSE(m.too_close);
+}
+
+}  // namespace
+}  // namespace qs::vision

@@ -1,0 +1,213 @@
+// quadsoccer-vision: runs the onboard vision on one image and prints the identified objects
+// as JSON (a list of {label, azimuth_deg, elevation_deg, distance_m, area_px, bbox, ...}).
+//
+//   quadsoccer-vision IMAGE [--calibration FILE] [--field FILE] [--overlay OUT.png]
+//                     [--width W --height H] [--fov-deg D] [--camera-height M] [--tilt-deg D]
+//
+// IMAGE is a picture OpenCV can read (PNG, ...; converted BGR -> YUV) or, if it ends in
+// .yuv, raw packed YUYV of --width x --height (176 x 144 by default). Bad input prints one
+// line on stderr and exits non-zero.
+#include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "common/config/yaml_config.hpp"
+#include "common/model/field_model.hpp"
+#include "services/robot/vision/cv_image.hpp"
+#include "services/robot/vision/pipeline.hpp"
+
+namespace {
+
+using namespace qs::vision;
+
+struct Options {
+  std::string image;
+  std::string calibration;
+  std::string field;
+  std::string overlay;
+  int width = 176;
+  int height = 144;
+  int overlay_scale = 4;
+  double fov_deg = 52.0;
+  double camera_height = 0.17;
+  double tilt_deg = 0.0;
+};
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+std::string number(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+void print_json(const VisionPercept& percept, const BeaconTable& beacons) {
+  std::string out = "[";
+  for (size_t i = 0; i < percept.objects.size(); ++i) {
+    const ObjectPercept& p = percept.objects[i];
+    out += i ? ",\n " : "\n ";
+    out += "{\"label\": " + json_string(percept_name(p, beacons));
+    if (p.label == ObjectLabel::kBeacon) out += ", \"beacon_id\": " + std::to_string(p.beacon_id);
+    out += ", \"azimuth_deg\": " + number(deg(p.azimuth), 2);
+    out += ", \"elevation_deg\": " + number(deg(p.elevation), 2);
+    out += ", \"distance_m\": " + (p.distance >= 0 ? number(p.distance, 3) : std::string("null"));
+    out += ", \"area_px\": " + std::to_string(p.area);
+    out += ", \"bbox\": [" + std::to_string(p.bbox.x0) + ", " + std::to_string(p.bbox.y0) + ", " +
+           std::to_string(p.bbox.x1) + ", " + std::to_string(p.bbox.y1) + "]";
+    if (p.label == ObjectLabel::kPlayerRed || p.label == ObjectLabel::kPlayerBlue)
+      out += std::string(", \"too_close\": ") + (p.too_close ? "true" : "false");
+    out += "}";
+  }
+  out += percept.objects.empty() ? "]\n" : "\n]\n";
+  std::fputs(out.c_str(), stdout);
+}
+
+// The camera image as BGR (for the overlay) plus the bytes the pipeline reads.
+struct Loaded {
+  cv::Mat bgr;
+  cv::Mat yuv444;
+  std::vector<uint8_t> yuyv;
+  ImageView view;
+};
+
+Loaded load_image(const Options& o) {
+  Loaded l;
+  if (ends_with(o.image, ".yuv")) {
+    std::ifstream in(o.image, std::ios::binary);
+    if (!in) throw InputError(o.image + ": cannot be read");
+    l.yuyv.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    const size_t expected = static_cast<size_t>(o.width) * static_cast<size_t>(o.height) * 2;
+    if (o.width <= 0 || o.height <= 0 || o.width % 2 != 0)
+      throw InputError(o.image + ": --width must be even and positive, --height positive");
+    if (l.yuyv.size() != expected)
+      throw InputError(o.image + ": " + std::to_string(l.yuyv.size()) + " bytes, but a " + std::to_string(o.width) +
+                       "x" + std::to_string(o.height) + " YUYV image has " + std::to_string(expected));
+    l.view = view_yuyv(l.yuyv, o.width, o.height);
+    l.bgr = yuyv_to_bgr(l.yuyv.data(), o.width, o.height);
+  } else {
+    std::ifstream probe(o.image);
+    if (!probe) throw InputError(o.image + ": cannot be read");
+    l.bgr = cv::imread(o.image, cv::IMREAD_COLOR);
+    if (l.bgr.empty()) throw InputError(o.image + ": not an image OpenCV can decode");
+    l.yuv444 = bgr_to_yuv444(l.bgr);
+    l.view = view_yuv444(l.yuv444);
+  }
+  if (const char* problem = image_problem(l.view)) throw InputError(o.image + ": " + problem);
+  return l;
+}
+
+void write_overlay(const Options& o, const Loaded& l, const VisionPipeline& pipeline) {
+  // the image with the opened segmentation blended in, scaled up, boxes and labels on top
+  const cv::Mat seg = class_image_to_bgr(pipeline.opened());
+  cv::Mat mask;
+  cv::Mat gray = class_image_to_mat(pipeline.opened());
+  cv::compare(gray, 0, mask, cv::CMP_GT);
+  cv::Mat blend = l.bgr.clone();
+  cv::Mat mixed;
+  cv::addWeighted(l.bgr, 0.35, seg, 0.65, 0, mixed);
+  mixed.copyTo(blend, mask);
+  const int k = std::max(1, o.overlay_scale);
+  cv::Mat big;
+  cv::resize(blend, big, cv::Size(), k, k, cv::INTER_NEAREST);
+  for (const ObjectPercept& p : pipeline.percept().objects) {
+    const cv::Vec3b c = display_bgr(static_cast<Colour>(__builtin_ctz(p.colours ? p.colours : 1)));
+    const cv::Scalar colour(c[0], c[1], c[2]);
+    const cv::Rect r(p.bbox.x0 * k, p.bbox.y0 * k, p.bbox.width() * k, p.bbox.height() * k);
+    cv::rectangle(big, r, cv::Scalar(0, 0, 0), 3);
+    cv::rectangle(big, r, colour, 1);
+    cv::drawMarker(big, cv::Point(static_cast<int>((p.cx + 0.5) * k), static_cast<int>((p.cy + 0.5) * k)), colour,
+                   cv::MARKER_CROSS, 2 * k, 1);
+    std::string text = percept_name(p, pipeline.beacons());
+    if (p.distance >= 0) text += " " + number(p.distance, 2) + "m";
+    const cv::Point at(r.x, std::max(12, r.y - 4));
+    cv::putText(big, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+    cv::putText(big, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, colour, 1, cv::LINE_AA);
+  }
+  bool ok = false;
+  try {
+    ok = cv::imwrite(o.overlay, big);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw InputError(o.overlay + ": cannot write the overlay (use a .png name in a writable folder)");
+}
+
+int run(const Options& o) {
+  const VisionCalibration calibration = o.calibration.empty() ? default_calibration() : load_calibration(o.calibration);
+  const BeaconTable beacons =
+      o.field.empty() ? default_beacon_table() : beacon_table_from(qs::model::load_field_model(o.field));
+  const Loaded l = load_image(o);
+  VisionPipeline pipeline(calibration, beacons);
+  CameraGeometry camera;
+  camera.horizontal_fov = o.fov_deg * std::numbers::pi / 180.0;
+  camera.height = o.camera_height;
+  camera.tilt = o.tilt_deg * std::numbers::pi / 180.0;
+  const VisionPercept& percept = pipeline.process(l.view, camera);
+  if (percept.error) throw InputError(o.image + ": " + percept.error);
+  print_json(percept, pipeline.beacons());
+  if (!o.overlay.empty()) write_overlay(o, l, pipeline);
+  return 0;
+}
+
+int do_main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"quadsoccer-vision: the onboard vision (SPEC 2.1-2.3) on one image; prints JSON"};
+  app.add_option("image", o.image, "PNG (or any image OpenCV reads) or raw YUYV .yuv")->required();
+  app.add_option("--calibration", o.calibration, "vision calibration YAML (default: the built-in draft)");
+  app.add_option("--field", o.field, "field YAML for the beacon list (default: deploy/fields/default.yaml's)");
+  app.add_option("--overlay", o.overlay, "write the segmentation with boxes and labels to this PNG");
+  app.add_option("--overlay-scale", o.overlay_scale, "overlay magnification")->check(CLI::Range(1, 16));
+  app.add_option("--width", o.width, "raw .yuv width, px (even)");
+  app.add_option("--height", o.height, "raw .yuv height, px");
+  app.add_option("--fov-deg", o.fov_deg, "horizontal field of view, degrees")->check(CLI::Range(1.0, 179.0));
+  app.add_option("--camera-height", o.camera_height, "camera height above the carpet, m")->check(CLI::Range(0.0, 10.0));
+  app.add_option("--tilt-deg", o.tilt_deg, "camera tilt above the horizontal, degrees")->check(CLI::Range(-89.0, 89.0));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "quadsoccer-vision: error: %s\n", e.what());
+    return 2;
+  }
+  try {
+    return run(o);
+  } catch (const qs::config::ConfigError& e) {
+    std::fprintf(stderr, "quadsoccer-vision: error: %s\n", e.what());
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "quadsoccer-vision: error: %s\n", e.what());
+  } catch (const cv::Exception& e) {
+    std::fprintf(stderr, "quadsoccer-vision: error: OpenCV: %s\n", e.err.c_str());
+  }
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return do_main(argc, argv); }
