@@ -21,3 +21,5 @@ target_compile_options(quadsoccer-replay PRIVATE ${QS_WARNINGS})
 
 set_target_properties(quadsoccer-monitor quadsoccer-replay PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+qs_add_test(monitor_log_test SOURCES test/log_writer_test.cpp LIBS qs_monitor qs_testing)
