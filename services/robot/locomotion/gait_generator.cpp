@@ -8,7 +8,7 @@
 namespace qs::locomotion {
 namespace {
 
-constexpr unsigned kClass1 = 0b0101;   // quarters 0 and 2
+constexpr unsigned kClass1 = 0b0101;  // quarters 0 and 2
 constexpr unsigned kQuarter1 = 0b0010;
 constexpr unsigned kQuarter3 = 0b1000;
 constexpr unsigned kQuarters13 = 0b1010;
@@ -30,7 +30,9 @@ GaitSpec still(const GaitSpec& s) { return {s.kind, 0.0, s.turn_radius, 0.0}; }
 
 GaitGenerator::GaitGenerator(const GaitGeometry& geometry, const GaitParameters& params,
                              const LegKinematics* kinematics)
-    : geometry_(geometry), params_(params), kinematics_(kinematics),
+    : geometry_(geometry),
+      params_(params),
+      kinematics_(kinematics),
       current_(geometry, params, GaitSpec{}) {
   params_.validate();
   reset_to_stand();
@@ -112,10 +114,10 @@ void GaitGenerator::step(double dt) {
 
 void GaitGenerator::advance(double dt, double phase_end) {
   const int quarter = std::min(3, static_cast<int>(std::floor(4.0 * phase_)));
-  for (LegState& l : legs_) {
+  for (int leg = 0; leg < model::kLegs; ++leg) {
+    LegState& l = legs_[leg];
     if (l.swing) {
       // the paw flies toward the current touchdown foothold
-      const int leg = static_cast<int>(&l - legs_.data());
       const double s = std::clamp(4.0 * phase_end - quarter, 0.0, 1.0);
       const double h0 = swing_horizontal(l.from_progress);
       const double f = 1.0 - h0 < 1e-9 ? 1.0 : (swing_horizontal(s) - h0) / (1.0 - h0);
@@ -168,8 +170,9 @@ GaitGenerator::Route GaitGenerator::route(const GaitSpec& cur, const GaitSpec& w
   }
   if (straight(c)) {
     if (straight(w)) return {want, kClass1};
-    if (turn(w)) return c == GaitKind::kForward ? Route{want, turn_quarter(w)}
-                                                : Route{forward_at_want, kClass1};
+    if (turn(w))
+      return c == GaitKind::kForward ? Route{want, turn_quarter(w)}
+                                     : Route{forward_at_want, kClass1};
     return {want, kQuarters13};  // rotation
   }
   if (turn(c)) {
@@ -221,7 +224,9 @@ void GaitGenerator::begin_swings(int quarter) {
   l.from_progress = 0.0;
 }
 
-double GaitGenerator::sway_offset() const { return sway_amplitude_ * std::sin(2.0 * M_PI * phase_); }
+double GaitGenerator::sway_offset() const {
+  return sway_amplitude_ * std::sin(2.0 * M_PI * phase_);
+}
 
 void GaitGenerator::update_paws() {
   const double sway = sway_offset();

@@ -69,8 +69,8 @@ class GaitGenerator {
   double last_transition_delay() const { return last_transition_delay_; }
   int transitions() const { return transitions_; }
   const std::vector<GaitSwitch>& switches() const { return switches_; }  // the latest 64
-  double sway_amplitude() const { return sway_amplitude_; }  // m, signed, in effect now
-  double sway_offset() const;                                // m, body's lateral offset now
+  double sway_amplitude() const { return sway_amplitude_; }              // m, signed, in effect now
+  double sway_offset() const;  // m, body's lateral offset now
   // Nominal motion of the trunk frame since the last take, in the frame at that take.
   const Eigen::Isometry2d& odometry() const { return odometry_; }
   Eigen::Isometry2d take_odometry();

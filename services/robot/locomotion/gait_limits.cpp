@@ -20,7 +20,8 @@ double peak_joint_speed_ratio(const GaitPattern& pattern, const LegKinematics& k
   for (int leg = 0; leg < model::kLegs; ++leg) {
     Eigen::Vector3d prev = kinematics.solve(leg, pattern.paw(leg, 0.0)).q;
     for (int i = 1; i <= samples; ++i) {
-      const Eigen::Vector3d q = kinematics.solve(leg, pattern.paw(leg, static_cast<double>(i) / samples)).q;
+      const Eigen::Vector3d q =
+          kinematics.solve(leg, pattern.paw(leg, static_cast<double>(i) / samples)).q;
       for (int j = 0; j < model::kJointsPerLeg; ++j)
         peak = std::max(peak, std::abs(q[j] - prev[j]) / dt / limits[j].max_speed);
       prev = q;
@@ -42,12 +43,14 @@ GaitSpec normalise_spec(const GaitSpec& spec, const GaitGeometry& geometry,
     case GaitKind::kTurnLeft:
     case GaitKind::kTurnRight:
       s.turn_radius = std::max(finite_or(spec.turn_radius, 1e9), params.min_turn_radius);
-      s.speed = std::clamp(finite_or(spec.speed, 0.0), 0.0,
-                           std::min(params.max_speed(), max_turn_speed(geometry, params, s.turn_radius)));
+      s.speed =
+          std::clamp(finite_or(spec.speed, 0.0), 0.0,
+                     std::min(params.max_speed(), max_turn_speed(geometry, params, s.turn_radius)));
       break;
     case GaitKind::kRotateCcw:
     case GaitKind::kRotateCw:
-      s.rotation_rate = std::clamp(finite_or(spec.rotation_rate, 0.0), 0.0, params.max_rotation_rate);
+      s.rotation_rate =
+          std::clamp(finite_or(spec.rotation_rate, 0.0), 0.0, params.max_rotation_rate);
       break;
     case GaitKind::kStand:
       break;

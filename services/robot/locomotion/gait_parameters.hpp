@@ -22,16 +22,16 @@ struct GaitParameters {
   // sway: a0 is tuned for straight walking at `stride` and T = sway_full_period; other
   // gaits and speeds follow the paper's relation
   // ((a omega)^2 + v^2) / ((a0 omega0)^2 + v0^2) = tan^2 rho / tan^2 rho0
-  double sway_amplitude = 0.015;   // m, a0
-  double sway_max = 0.025;         // m, upper clamp of any gait's amplitude
-  double sway_full_period = 1.0;   // s, cycles at least this long get the full sway; shorter
-                                   //    ones are scaled linearly to zero at 2 pi sqrt(h / g)
-  bool sway = true;                // false: the plain crawl (for comparisons)
-  double min_turn_radius = 0.15;   // m, turning radius floor (about the body length)
-  double max_rotation_rate = 0.8;  // rad/s, rotation in place
+  double sway_amplitude = 0.015;      // m, a0
+  double sway_max = 0.025;            // m, upper clamp of any gait's amplitude
+  double sway_full_period = 1.0;      // s, cycles at least this long get the full sway; shorter
+                                      //    ones are scaled linearly to zero at 2 pi sqrt(h / g)
+  bool sway = true;                   // false: the plain crawl (for comparisons)
+  double min_turn_radius = 0.15;      // m, turning radius floor (about the body length)
+  double max_rotation_rate = 0.8;     // rad/s, rotation in place
   double joint_speed_fraction = 1.0;  // requests are slowed until no joint of the steady cycle
                                       // needs more than this fraction of its max_speed
-  double gravity = 9.81;           // m/s^2
+  double gravity = 9.81;              // m/s^2
 
   // Body speed for a stance stroke and the reverse, m/s.
   double speed_for_stride(double s) const { return s / (kDutyFactor * cycle_period); }
@@ -44,8 +44,8 @@ struct GaitParameters {
 
 // Head pan/tilt control: P control toward the target with a rate limit.
 struct HeadParameters {
-  double gain = 12.0;      // 1/s, pan/tilt rate per rad of error
-  double max_rate = 3.0;   // rad/s
+  double gain = 12.0;     // 1/s, pan/tilt rate per rad of error
+  double max_rate = 3.0;  // rad/s
   void validate() const;
 };
 

@@ -15,7 +15,9 @@ double wrap01(double phase) {
   return p >= 1.0 ? 0.0 : p;
 }
 
-int quarter_of(double phase) { return std::min(3, static_cast<int>(std::floor(4.0 * wrap01(phase)))); }
+int quarter_of(double phase) {
+  return std::min(3, static_cast<int>(std::floor(4.0 * wrap01(phase))));
+}
 
 bool diagonal(int a, int b) { return a != b && (a + b) % 2 == 0; }
 
@@ -75,7 +77,8 @@ GaitGeometry make_gait_geometry(const LegKinematics& kinematics, const GaitParam
       const Eigen::Vector3d hip = m.hip(leg);
       const double side = model::is_left(leg) ? 1.0 : -1.0;
       g.neutral[leg] = {hip.x() + com.x() + params.foot_shift, hip.y() + side * params.foot_spread};
-      const LegSolution s = kinematics.solve(leg, {g.neutral[leg].x(), g.neutral[leg].y(), g.ground_z});
+      const LegSolution s =
+          kinematics.solve(leg, {g.neutral[leg].x(), g.neutral[leg].y(), g.ground_z});
       for (int j = 0; j < model::kJointsPerLeg; ++j) q[3 * leg + j] = s.q[j];
     }
     com = kinematics.centre_of_mass(q);
@@ -87,12 +90,19 @@ GaitGeometry make_gait_geometry(const LegKinematics& kinematics, const GaitParam
 
 GaitPattern::GaitPattern(const GaitGeometry& geometry, const GaitParameters& params,
                          const GaitSpec& spec)
-    : geometry_(geometry), spec_(spec), period_(params.cycle_period),
-      lift_height_(params.lift_height), lift_quarter_(phase_order(spec.kind)) {
+    : geometry_(geometry),
+      spec_(spec),
+      period_(params.cycle_period),
+      lift_height_(params.lift_height),
+      lift_quarter_(phase_order(spec.kind)) {
   QS_CHECK(spec.speed >= 0.0 && spec.rotation_rate >= 0.0);
   switch (spec.kind) {
-    case GaitKind::kForward: twist_ = {spec.speed, 0.0}; break;
-    case GaitKind::kBackward: twist_ = {-spec.speed, 0.0}; break;
+    case GaitKind::kForward:
+      twist_ = {spec.speed, 0.0};
+      break;
+    case GaitKind::kBackward:
+      twist_ = {-spec.speed, 0.0};
+      break;
     case GaitKind::kTurnLeft:
       QS_CHECK(spec.turn_radius > 0.0);
       twist_ = {spec.speed, spec.speed / spec.turn_radius};
@@ -101,9 +111,14 @@ GaitPattern::GaitPattern(const GaitGeometry& geometry, const GaitParameters& par
       QS_CHECK(spec.turn_radius > 0.0);
       twist_ = {spec.speed, -spec.speed / spec.turn_radius};
       break;
-    case GaitKind::kRotateCcw: twist_ = {0.0, spec.rotation_rate}; break;
-    case GaitKind::kRotateCw: twist_ = {0.0, -spec.rotation_rate}; break;
-    case GaitKind::kStand: break;
+    case GaitKind::kRotateCcw:
+      twist_ = {0.0, spec.rotation_rate};
+      break;
+    case GaitKind::kRotateCw:
+      twist_ = {0.0, -spec.rotation_rate};
+      break;
+    case GaitKind::kStand:
+      break;
   }
   centre_ = geometry_.com;
   if (twist_.omega != 0.0) centre_.y() += twist_.v / twist_.omega;
@@ -127,8 +142,10 @@ GaitPattern::GaitPattern(const GaitGeometry& geometry, const GaitParameters& par
     a = std::clamp(a, 0.0, params.sway_max);
     // G moves toward the side whose legs stay down in the first half cycle
     const int first = swing_leg(0), second = swing_leg(1);
-    if (model::is_left(first) && model::is_left(second)) sway_amplitude_ = -a;
-    else if (!model::is_left(first) && !model::is_left(second)) sway_amplitude_ = a;
+    if (model::is_left(first) && model::is_left(second))
+      sway_amplitude_ = -a;
+    else if (!model::is_left(first) && !model::is_left(second))
+      sway_amplitude_ = a;
   }
 }
 

@@ -20,7 +20,8 @@ void HeadControl::step(double dt, double target_pan, double target_tilt) {
   if (!(dt > 0.0) || !std::isfinite(target_pan) || !std::isfinite(target_tilt)) return;
   const auto follow = [&](double now, double target, const model::JointLimits& lim) {
     target = std::clamp(target, lim.lower, lim.upper);
-    const double rate = std::clamp(params_.gain * (target - now), -params_.max_rate, params_.max_rate);
+    const double rate =
+        std::clamp(params_.gain * (target - now), -params_.max_rate, params_.max_rate);
     const double next = now + rate * dt;
     // no overshoot when dt is long compared with 1 / gain
     return (target - now) * (target - next) < 0.0 ? target : next;

@@ -100,7 +100,8 @@ KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand, const StandU
   const int upper_hind = left ? model::kHindRight : model::kHindLeft;
   const auto stand_of = [&](int leg, int j) { return stand[3 * leg + j]; };
   const auto upper = [&](LegJoints& q, double roll) {
-    for (int leg : {upper_front, upper_hind}) set_leg(q, leg, stand_of(leg, 0), roll, stand_of(leg, 2));
+    for (int leg : {upper_front, upper_hind})
+      set_leg(q, leg, stand_of(leg, 0), roll, stand_of(leg, 2));
   };
 
   std::vector<Keyframe> f;
@@ -121,8 +122,10 @@ KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand, const StandU
   f.push_back({"push", p.push_time, q});
   f.push_back({"hold", p.hold_time, q});
   // 5 the ground-side legs swing back down under the body
-  set_leg(q, ground_front, stand_of(ground_front, 0), 0.5 * p.push_elevator, stand_of(ground_front, 2));
-  set_leg(q, ground_hind, stand_of(ground_hind, 0), 0.5 * p.push_elevator, stand_of(ground_hind, 2));
+  set_leg(q, ground_front, stand_of(ground_front, 0), 0.5 * p.push_elevator,
+          stand_of(ground_front, 2));
+  set_leg(q, ground_hind, stand_of(ground_hind, 0), 0.5 * p.push_elevator,
+          stand_of(ground_hind, 2));
   f.push_back({"recover", p.recover_time, q});
   f.push_back({"settle", p.settle_time, stand});
   return KeyframeMotion(left ? "stand-up-left" : "stand-up-right", std::move(f));
@@ -165,11 +168,13 @@ KeyframeMotion make_kick(const LegKinematics& kin, const GaitGeometry& g, int le
   std::vector<Keyframe> f;
   f.push_back({"shift", p.shift_time, pose(shift, {home.x(), home.y(), z0})});
   f.push_back({"lift", p.lift_time, pose(shift, {home.x() - p.draw_back, home.y(), z0 + p.lift})});
-  f.push_back({"strike", p.strike_time, pose(shift, {home.x() + p.reach, home.y(), z0 + p.strike_height})});
+  f.push_back(
+      {"strike", p.strike_time, pose(shift, {home.x() + p.reach, home.y(), z0 + p.strike_height})});
   f.push_back({"retract", p.retract_time, pose(shift, {home.x(), home.y(), z0 + p.lift})});
   f.push_back({"lower", p.lower_time, pose(shift, {home.x(), home.y(), z0})});
   const Eigen::Vector2d none = Eigen::Vector2d::Zero();
-  f.push_back({"unshift", p.unshift_time, pose(none, {g.neutral[leg].x(), g.neutral[leg].y(), z0})});
+  f.push_back(
+      {"unshift", p.unshift_time, pose(none, {g.neutral[leg].x(), g.neutral[leg].y(), z0})});
   return KeyframeMotion(leg == model::kFrontLeft ? "kick-left" : "kick-right", std::move(f));
 }
 

@@ -76,7 +76,8 @@ struct StandUpParameters {
 };
 
 // The stand-up for a robot lying on `side` (kLeft or kRight), ending in `stand`.
-KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand, const StandUpParameters& params);
+KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand,
+                             const StandUpParameters& params);
 
 struct KickParameters {
   double shift_fraction = 0.7;  // body moved this fraction from G toward the support centroid

@@ -45,7 +45,8 @@ LegSolution LegKinematics::solve(int leg, const Eigen::Vector3d& paw) const {
 Eigen::Vector3d LegKinematics::centre_of_mass(const LegJoints& q, double head_pan,
                                               double head_tilt) const {
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // kg m; the trunk sits at the origin
-  moment += model_.head_mass * (model_.head_in_trunk(head_pan, head_tilt) * model_.head_box_centre());
+  moment +=
+      model_.head_mass * (model_.head_in_trunk(head_pan, head_tilt) * model_.head_box_centre());
   for (int leg = 0; leg < model::kLegs; ++leg) {
     const Eigen::Vector3d ql(q[3 * leg], q[3 * leg + 1], q[3 * leg + 2]);
     const Eigen::Vector3d hip = model_.hip(leg);

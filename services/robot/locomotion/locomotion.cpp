@@ -21,9 +21,12 @@ void LocomotionParameters::validate(const model::RobotModel& model) const {
 }
 
 Locomotion::Locomotion(const model::RobotModel& model, const LocomotionParameters& params)
-    : params_(checked(params, model)), kinematics_(model),
+    : params_(checked(params, model)),
+      kinematics_(model),
       geometry_(make_gait_geometry(kinematics_, params.gait)),
-      gait_(geometry_, params.gait, &kinematics_), head_(model, params.head), fall_(params.fall) {
+      gait_(geometry_, params.gait, &kinematics_),
+      head_(model, params.head),
+      fall_(params.fall) {
   for (int leg = 0; leg < model::kLegs; ++leg) {
     const Eigen::Vector2d& n = geometry_.neutral[leg];
     const LegSolution s = kinematics_.solve(leg, {n.x(), n.y(), geometry_.ground_z});
@@ -36,13 +39,19 @@ GaitSpec Locomotion::gait_spec(const MotionRequest& r) const {
   using M = MotionRequest::Motion;
   switch (r.motion) {
     case M::kStand:
-    case M::kKick: return {};
+    case M::kKick:
+      return {};
     case M::kWalk:
-      return {r.speed < 0.0 ? GaitKind::kBackward : GaitKind::kForward, std::abs(r.speed), 0.0, 0.0};
-    case M::kTurnLeft: return {GaitKind::kTurnLeft, std::abs(r.speed), r.turn_radius, 0.0};
-    case M::kTurnRight: return {GaitKind::kTurnRight, std::abs(r.speed), r.turn_radius, 0.0};
-    case M::kRotateCcw: return {GaitKind::kRotateCcw, 0.0, 0.0, std::abs(r.rotation_rate)};
-    case M::kRotateCw: return {GaitKind::kRotateCw, 0.0, 0.0, std::abs(r.rotation_rate)};
+      return {r.speed < 0.0 ? GaitKind::kBackward : GaitKind::kForward, std::abs(r.speed), 0.0,
+              0.0};
+    case M::kTurnLeft:
+      return {GaitKind::kTurnLeft, std::abs(r.speed), r.turn_radius, 0.0};
+    case M::kTurnRight:
+      return {GaitKind::kTurnRight, std::abs(r.speed), r.turn_radius, 0.0};
+    case M::kRotateCcw:
+      return {GaitKind::kRotateCcw, 0.0, 0.0, std::abs(r.rotation_rate)};
+    case M::kRotateCw:
+      return {GaitKind::kRotateCw, 0.0, 0.0, std::abs(r.rotation_rate)};
   }
   return {};
 }
@@ -71,7 +80,8 @@ void Locomotion::enter_fallen() {
   gait_.reset_to_stand();
 }
 
-const JointCommand& Locomotion::tick(double dt, const std::optional<Eigen::Vector3d>& accelerometer) {
+const JointCommand& Locomotion::tick(double dt,
+                                     const std::optional<Eigen::Vector3d>& accelerometer) {
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     ++rejected_;
     return command_;
@@ -79,16 +89,17 @@ const JointCommand& Locomotion::tick(double dt, const std::optional<Eigen::Vecto
   if (accelerometer && !fall_.update(*accelerometer, dt)) ++rejected_;
   if (!fall_.fallen()) recovering_ = false;
   // a fall pre-empts the gait and the kick; a failed stand-up is tried again
-  const bool down = params_.fall_recovery && fall_.fallen() &&
-                    fall_.tilt() > params_.fall.upright_tilt;
+  const bool down =
+      params_.fall_recovery && fall_.fallen() && fall_.tilt() > params_.fall.upright_tilt;
   if (down && (activity_ == Activity::kGait || activity_ == Activity::kKick)) enter_fallen();
 
   switch (activity_) {
     case Activity::kGait:
       gait_.request(gait_spec(request_));
       if (kick_wanted_ && gait_.pattern().kind() == GaitKind::kStand && !gait_.pending()) {
-        const int leg = request_.kick_leg == MotionRequest::KickLeg::kFrontLeft ? model::kFrontLeft
-                                                                               : model::kFrontRight;
+        const int leg = request_.kick_leg == MotionRequest::KickLeg::kFrontLeft
+                            ? model::kFrontLeft
+                            : model::kFrontRight;
         motion_ = make_kick(kinematics_, geometry_, leg, params_.kick);
         motion_.start(command_.legs);
         command_.legs = motion_.step(dt);

@@ -39,9 +39,9 @@ struct LocomotionParameters {
   FallDetectorParameters fall;
   KickParameters kick;
   StandUpParameters stand_up;
-  bool fall_recovery = true;     // false: never leave the gait on a fall (tests, odometry mode)
-  double fall_settle_time = 0.5; // s, legs hold after a fall before the stand-up
-  double recover_time = 0.6;     // s, move back to the stand if the robot is upright again
+  bool fall_recovery = true;      // false: never leave the gait on a fall (tests, odometry mode)
+  double fall_settle_time = 0.5;  // s, legs hold after a fall before the stand-up
+  double recover_time = 0.6;      // s, move back to the stand if the robot is upright again
   void validate(const model::RobotModel& model) const;
 };
 

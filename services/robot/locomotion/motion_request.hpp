@@ -12,13 +12,13 @@ namespace qs::locomotion {
 
 // The gaits of SPEC 2.4 and the stand.
 enum class GaitKind {
-  kStand,       // all four paws on the ground at the stand footholds
-  kForward,     // crawl, straight ahead
-  kBackward,    // crawl, straight back (the forward gait run backwards in time)
-  kTurnLeft,    // crawl on a circle whose centre lies on the left of the transverse axis
-  kTurnRight,   // ... on the right
-  kRotateCcw,   // rotation in place about G, counter-clockwise (to the left)
-  kRotateCw,    // rotation in place about G, clockwise
+  kStand,      // all four paws on the ground at the stand footholds
+  kForward,    // crawl, straight ahead
+  kBackward,   // crawl, straight back (the forward gait run backwards in time)
+  kTurnLeft,   // crawl on a circle whose centre lies on the left of the transverse axis
+  kTurnRight,  // ... on the right
+  kRotateCcw,  // rotation in place about G, counter-clockwise (to the left)
+  kRotateCw,   // rotation in place about G, clockwise
 };
 const char* to_string(GaitKind kind);
 
@@ -38,13 +38,13 @@ const char* to_string(FallSide side);
 
 struct MotionRequest {
   enum class Motion {
-    kStand,       // stop (at the next class-1 instant) and stand
-    kWalk,        // straight: speed > 0 forward, < 0 backward, 0 steps in place
-    kTurnLeft,    // forward on a circle of turn_radius with its centre on the left
-    kTurnRight,   // ... centre on the right
-    kRotateCcw,   // rotate in place to the left at rotation_rate
-    kRotateCw,    // rotate in place to the right at rotation_rate
-    kKick,        // stop, then kick once with kick_leg (again only after another request)
+    kStand,      // stop (at the next class-1 instant) and stand
+    kWalk,       // straight: speed > 0 forward, < 0 backward, 0 steps in place
+    kTurnLeft,   // forward on a circle of turn_radius with its centre on the left
+    kTurnRight,  // ... centre on the right
+    kRotateCcw,  // rotate in place to the left at rotation_rate
+    kRotateCw,   // rotate in place to the right at rotation_rate
+    kKick,       // stop, then kick once with kick_leg (again only after another request)
   };
   enum class KickLeg { kFrontLeft, kFrontRight };
 
@@ -72,9 +72,9 @@ struct MotionInfo {
   bool transition_pending = false;
   GaitKind pending_gait = GaitKind::kStand;  // what the request will lead to
   double pending_wait = 0.0;                 // s, how long the pending request has waited
-  double last_switch_delay = 0.0;      // s, request to the first gait switch, last transition
-  double last_transition_delay = 0.0;  // s, request to reaching the requested gait
-  int transitions = 0;                 // gait switches so far
+  double last_switch_delay = 0.0;            // s, request to the first gait switch, last transition
+  double last_transition_delay = 0.0;        // s, request to reaching the requested gait
+  int transitions = 0;                       // gait switches so far
   // odometry: nominal body motion since the last take_motion_info(), in the body frame
   // at that last read
   double odometry_dx = 0.0;      // m
@@ -87,7 +87,7 @@ struct MotionInfo {
   FallSide fallen_side = FallSide::kNone;  // kNone while upright
   int falls = 0;                           // falls detected so far
   int stand_up_attempts = 0;
-  int kicks = 0;                           // kicks completed
+  int kicks = 0;  // kicks completed
   // anomalies, counted and survived
   int unreachable_targets = 0;  // paw targets outside reach or joint limits (clamped)
   int rejected_inputs = 0;      // NaN or non-positive dt / NaN accelerometer samples

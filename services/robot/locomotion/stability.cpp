@@ -9,7 +9,9 @@
 namespace qs::locomotion {
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 // Convex hull, counter-clockwise (monotone chain).
 std::vector<Eigen::Vector2d> hull(std::vector<Eigen::Vector2d> p) {
@@ -30,7 +32,8 @@ std::vector<Eigen::Vector2d> hull(std::vector<Eigen::Vector2d> p) {
   return h;
 }
 
-double segment_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
+double segment_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                        const Eigen::Vector2d& p) {
   const Eigen::Vector2d ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
   return (a + t * ab - p).norm();
@@ -97,8 +100,8 @@ StabilityProfile analyse_stability(const GaitPattern& pattern, const LegKinemati
     p.min_margin = std::min(p.min_margin, p.samples.back().margin);
     p.min_margin_no_sway = std::min(p.min_margin_no_sway, p.samples.back().margin_no_sway);
     for (int leg = 0; leg < model::kLegs; ++leg)
-      p.unreachable_error = std::max(
-          p.unreachable_error, kinematics.solve(leg, pattern.paw(leg, phase)).error);
+      p.unreachable_error =
+          std::max(p.unreachable_error, kinematics.solve(leg, pattern.paw(leg, phase)).error);
   }
   for (int k = 0; k < 4; ++k) {
     const StabilitySample s = stability_at(pattern, kinematics, 0.25 * k);

@@ -21,8 +21,8 @@ double support_margin(const std::vector<Eigen::Vector2d>& support, const Eigen::
 
 struct StabilitySample {
   double phase = 0.0;
-  double margin = 0.0;           // m, with the gait's sway
-  double margin_no_sway = 0.0;   // m, same footholds, body not swaying
+  double margin = 0.0;                            // m, with the gait's sway
+  double margin_no_sway = 0.0;                    // m, same footholds, body not swaying
   Eigen::Vector2d com = Eigen::Vector2d::Zero();  // m, G with sway, relative to the unswayed trunk
   int paws_down = 0;
 };

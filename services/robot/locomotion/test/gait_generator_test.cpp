@@ -48,7 +48,10 @@ TEST(GaitGenerator, TransitionWaitsForTheNextSharedFootholdInstant) {
   const Case cases[] = {
       {"forward->turn-right", fwd, {GaitKind::kTurnRight, v, 0.3, 0}, {0.25}},
       {"turn-right->forward", {GaitKind::kTurnRight, v, 0.3, 0}, fwd, {0.25}},
-      {"turn-right->turn-right", {GaitKind::kTurnRight, v, 0.3, 0}, {GaitKind::kTurnRight, v, 0.6, 0}, {0.25}},
+      {"turn-right->turn-right",
+       {GaitKind::kTurnRight, v, 0.3, 0},
+       {GaitKind::kTurnRight, v, 0.6, 0},
+       {0.25}},
       {"forward->turn-left", fwd, {GaitKind::kTurnLeft, v, 0.2, 0}, {0.75}},
       {"turn-left->forward", {GaitKind::kTurnLeft, v, 0.2, 0}, fwd, {0.75}},
       {"forward->backward", fwd, {GaitKind::kBackward, v, 0, 0}, {0.0, 0.5}},
@@ -56,8 +59,14 @@ TEST(GaitGenerator, TransitionWaitsForTheNextSharedFootholdInstant) {
       {"forward->faster", fwd, {GaitKind::kForward, 1.5 * v, 0, 0}, {0.0, 0.5}},
       {"forward->rotate", fwd, {GaitKind::kRotateCcw, 0, 0, 0.5}, {0.25, 0.75}},
       {"rotate->forward", {GaitKind::kRotateCw, 0, 0, 0.5}, fwd, {0.25, 0.75}},
-      {"rotate->turn-left", {GaitKind::kRotateCcw, 0, 0, 0.5}, {GaitKind::kTurnLeft, v, 0.3, 0}, {0.75}},
-      {"turn-right->rotate", {GaitKind::kTurnRight, v, 0.3, 0}, {GaitKind::kRotateCw, 0, 0, 0.4}, {0.25}},
+      {"rotate->turn-left",
+       {GaitKind::kRotateCcw, 0, 0, 0.5},
+       {GaitKind::kTurnLeft, v, 0.3, 0},
+       {0.75}},
+      {"turn-right->rotate",
+       {GaitKind::kTurnRight, v, 0.3, 0},
+       {GaitKind::kRotateCw, 0, 0, 0.4},
+       {0.25}},
   };
   for (const Case& c : cases) {
     for (double request_phase : {0.03, 0.2, 0.37, 0.5, 0.61, 0.88}) {
@@ -116,7 +125,8 @@ TEST(GaitGenerator, RotationReversesAtOnceAndSmoothly) {
     EXPECT_LT(run_tracking_jumps(g, 2.0), 0.01);
     // after a cycle the clockwise steady state
     const GaitPattern p(w.geo, w.params, g.requested());
-    for (int leg = 0; leg < 4; ++leg) EXPECT_LT((g.paws()[leg] - p.paw(leg, g.phase())).norm(), 1e-9);
+    for (int leg = 0; leg < 4; ++leg)
+      EXPECT_LT((g.paws()[leg] - p.paw(leg, g.phase())).norm(), 1e-9);
   }
 }
 

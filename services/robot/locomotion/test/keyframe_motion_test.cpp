@@ -14,7 +14,9 @@ struct World {
   Locomotion loco{model};
 };
 
-Eigen::Vector3d leg_q(const LegJoints& q, int leg) { return {q[3 * leg], q[3 * leg + 1], q[3 * leg + 2]}; }
+Eigen::Vector3d leg_q(const LegJoints& q, int leg) {
+  return {q[3 * leg], q[3 * leg + 1], q[3 * leg + 2]};
+}
 
 TEST(StandUp, StaysInsideTheJointRangesAndSpeeds) {
   const World w;
@@ -45,9 +47,9 @@ TEST(StandUp, SweepsTheGroundSidePawsBeyondTheTopFaceAndPushes) {
       ADD_FAILURE() << name;
       return LegJoints{};
     };
-    const std::array<int, 2> ground = side == FallSide::kLeft
-                                          ? std::array<int, 2>{model::kFrontLeft, model::kHindLeft}
-                                          : std::array<int, 2>{model::kHindRight, model::kFrontRight};
+    const std::array<int, 2> ground =
+        side == FallSide::kLeft ? std::array<int, 2>{model::kFrontLeft, model::kHindLeft}
+                                : std::array<int, 2>{model::kHindRight, model::kFrontRight};
     const double outward = side == FallSide::kLeft ? 1.0 : -1.0;  // trunk y toward the ground
     for (int leg : ground) {
       const Eigen::Vector3d swept = w.model.paw_position(leg, leg_q(frame("sweep"), leg));
@@ -67,7 +69,8 @@ TEST(StandUp, RightIsTheMirrorOfLeft) {
   const World w;
   const auto l = make_stand_up(FallSide::kLeft, w.loco.stand_joints(), StandUpParameters{});
   const auto r = make_stand_up(FallSide::kRight, w.loco.stand_joints(), StandUpParameters{});
-  const int mirror[4] = {model::kFrontRight, model::kHindRight, model::kHindLeft, model::kFrontLeft};
+  const int mirror[4] = {model::kFrontRight, model::kHindRight, model::kHindLeft,
+                         model::kFrontLeft};
   for (size_t f = 0; f < l.frames().size(); ++f)
     for (int leg = 0; leg < 4; ++leg)
       EXPECT_LT((leg_q(l.frames()[f].q, leg) - leg_q(r.frames()[f].q, mirror[leg])).norm(), 1e-12);

@@ -31,19 +31,21 @@ struct Row {
 void print_table(const std::vector<Row>& rows, const GaitParameters& params) {
   const double omega = 2.0 * M_PI / params.cycle_period;
   std::printf(
-      "| gait | v cm/s | yaw rad/s | a mm | a*omega mm/s | tan rho | margin mm at 0 / T/4 / T/2 / 3T/4, "
+      "| gait | v cm/s | yaw rad/s | a mm | a*omega mm/s | tan rho | margin mm at 0 / T/4 / T/2 / "
+      "3T/4, "
       "sway | same, no sway | min mm sway / no sway | peak joint speed / limit |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
     const auto& p = r.profile;
     const double a = std::abs(r.pattern.sway_amplitude());
-    std::printf("| %s | %.1f | %.2f | %.1f | %.0f | %.2f | %.1f / %.1f / %.1f / %.1f | %.1f / %.1f / %.1f / %.1f | %.1f / %.1f | %.2f |\n",
-                r.name.c_str(), 100 * r.pattern.twist().v, r.pattern.twist().omega, 1e3 * a,
-                1e3 * a * omega, r.pattern.tan_rho(), 1e3 * p.at_quarter[0], 1e3 * p.at_quarter[1],
-                1e3 * p.at_quarter[2], 1e3 * p.at_quarter[3], 1e3 * p.at_quarter_no_sway[0],
-                1e3 * p.at_quarter_no_sway[1], 1e3 * p.at_quarter_no_sway[2],
-                1e3 * p.at_quarter_no_sway[3], 1e3 * p.min_margin, 1e3 * p.min_margin_no_sway,
-                r.joint_speed);
+    std::printf(
+        "| %s | %.1f | %.2f | %.1f | %.0f | %.2f | %.1f / %.1f / %.1f / %.1f | %.1f / %.1f / %.1f "
+        "/ %.1f | %.1f / %.1f | %.2f |\n",
+        r.name.c_str(), 100 * r.pattern.twist().v, r.pattern.twist().omega, 1e3 * a,
+        1e3 * a * omega, r.pattern.tan_rho(), 1e3 * p.at_quarter[0], 1e3 * p.at_quarter[1],
+        1e3 * p.at_quarter[2], 1e3 * p.at_quarter[3], 1e3 * p.at_quarter_no_sway[0],
+        1e3 * p.at_quarter_no_sway[1], 1e3 * p.at_quarter_no_sway[2], 1e3 * p.at_quarter_no_sway[3],
+        1e3 * p.min_margin, 1e3 * p.min_margin_no_sway, r.joint_speed);
   }
 }
 
@@ -61,12 +63,16 @@ void draw(const std::vector<Row>& rows, const std::string& path) {
   hi = std::ceil(hi * 1e3 / 5.0) * 5.0;
   const cv::Scalar ink(40, 40, 40), grid(225, 225, 225), sway(200, 90, 20), plain(60, 60, 220);
   const auto font = cv::FONT_HERSHEY_SIMPLEX;
-  cv::putText(img, "static stability margin (mm) vs phase: blue = with sway, red dashed = without sway",
+  cv::putText(img,
+              "static stability margin (mm) vs phase: blue = with sway, red dashed = without sway",
               {12, grid_rows * panel_h + 26}, font, 0.5, ink, 1, cv::LINE_AA);
   for (size_t i = 0; i < rows.size(); ++i) {
     const int ox = static_cast<int>(i % cols) * panel_w, oy = static_cast<int>(i / cols) * panel_h;
-    const int x0 = ox + margin_l, x1 = ox + panel_w - 14, y0 = oy + margin_t, y1 = oy + panel_h - margin_b;
-    const auto X = [&](double phase) { return static_cast<int>(std::lround(x0 + phase * (x1 - x0))); };
+    const int x0 = ox + margin_l, x1 = ox + panel_w - 14, y0 = oy + margin_t,
+              y1 = oy + panel_h - margin_b;
+    const auto X = [&](double phase) {
+      return static_cast<int>(std::lround(x0 + phase * (x1 - x0)));
+    };
     const auto Y = [&](double mm) {
       return static_cast<int>(std::lround(y1 - (mm - lo) / (hi - lo) * (y1 - y0)));
     };
@@ -96,7 +102,8 @@ void draw(const std::vector<Row>& rows, const std::string& path) {
       if ((j / 4) % 2 == 0)  // dashes of four samples
         cv::line(img, {X(p0), Y(1e3 * s[j].margin_no_sway)}, {X(p1), Y(1e3 * s[n].margin_no_sway)},
                  plain, 2, cv::LINE_AA);
-      cv::line(img, {X(p0), Y(1e3 * s[j].margin)}, {X(p1), Y(1e3 * s[n].margin)}, sway, 2, cv::LINE_AA);
+      cv::line(img, {X(p0), Y(1e3 * s[j].margin)}, {X(p1), Y(1e3 * s[n].margin)}, sway, 2,
+               cv::LINE_AA);
     }
   }
   if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
@@ -109,7 +116,8 @@ int do_main(int argc, char** argv) {
   app.add_option("--out", out, "PNG to write");
   CLI11_PARSE(app, argc, argv);
 
-  const model::RobotModel model = robot.empty() ? model::RobotModel{} : model::load_robot_model(robot);
+  const model::RobotModel model =
+      robot.empty() ? model::RobotModel{} : model::load_robot_model(robot);
   const GaitParameters params;
   params.validate();
   const LegKinematics kin(model);
@@ -143,19 +151,22 @@ int do_main(int argc, char** argv) {
   const GaitPattern& fwd = rows.front().pattern;
   const double d0 = sway_deviation_for(params.sway_amplitude, params.cycle_period, params.gravity,
                                        fwd.tan_rho(), geo.com_height, v);
-  std::printf("cycle T %.2f s, duty factor %.2f, stride %.1f cm (v %.1f cm/s), max stride %.1f cm"
-              " (v %.1f cm/s), lift %.1f cm\n",
-              params.cycle_period, kDutyFactor, 100 * params.stride, 100 * v,
-              100 * params.max_stride, 100 * params.max_speed(), 100 * params.lift_height);
-  std::printf("body height %.1f cm; G at x %+.1f mm, height h %.1f mm; stand footholds x %+.1f / %+.1f mm,"
-              " |y| %.1f mm\n",
-              100 * params.body_height, 1e3 * geo.com.x(), 1e3 * geo.com_height,
-              1e3 * geo.neutral[model::kFrontLeft].x(), 1e3 * geo.neutral[model::kHindLeft].x(),
-              1e3 * geo.neutral[model::kFrontLeft].y());
-  std::printf("sway: a0 %.1f mm tuned at tan rho0 %.3f (rho0 %.1f deg) -> d0 %.1f mm; "
-              "period cut-off 2 pi sqrt(h/g) = %.2f s\n",
-              1e3 * params.sway_amplitude, fwd.tan_rho(), std::atan(fwd.tan_rho()) * 180 / M_PI,
-              1e3 * d0, 2 * M_PI * std::sqrt(geo.com_height / params.gravity));
+  std::printf(
+      "cycle T %.2f s, duty factor %.2f, stride %.1f cm (v %.1f cm/s), max stride %.1f cm"
+      " (v %.1f cm/s), lift %.1f cm\n",
+      params.cycle_period, kDutyFactor, 100 * params.stride, 100 * v, 100 * params.max_stride,
+      100 * params.max_speed(), 100 * params.lift_height);
+  std::printf(
+      "body height %.1f cm; G at x %+.1f mm, height h %.1f mm; stand footholds x %+.1f / %+.1f mm,"
+      " |y| %.1f mm\n",
+      100 * params.body_height, 1e3 * geo.com.x(), 1e3 * geo.com_height,
+      1e3 * geo.neutral[model::kFrontLeft].x(), 1e3 * geo.neutral[model::kHindLeft].x(),
+      1e3 * geo.neutral[model::kFrontLeft].y());
+  std::printf(
+      "sway: a0 %.1f mm tuned at tan rho0 %.3f (rho0 %.1f deg) -> d0 %.1f mm; "
+      "period cut-off 2 pi sqrt(h/g) = %.2f s\n",
+      1e3 * params.sway_amplitude, fwd.tan_rho(), std::atan(fwd.tan_rho()) * 180 / M_PI, 1e3 * d0,
+      2 * M_PI * std::sqrt(geo.com_height / params.gravity));
   std::printf("worst IK residual over all cycles: %.2g m\n\n", worst_ik);
   print_table(rows, params);
   draw(rows, out);
