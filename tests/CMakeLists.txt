@@ -7,3 +7,7 @@ set_target_properties(dds_latency_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PR
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
 endif()
+
+if(TARGET qs_locomotion AND TARGET qs_physics)
+  add_subdirectory(gait)
+endif()
