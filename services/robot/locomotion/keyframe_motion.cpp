@@ -131,6 +131,12 @@ KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand, const StandU
   return KeyframeMotion(left ? "stand-up-left" : "stand-up-right", std::move(f));
 }
 
+KeyframeMotion make_roll_over(const LegJoints& stand, const StandUpParameters& p) {
+  std::vector<Keyframe> f = make_stand_up(FallSide::kLeft, stand, p).frames();
+  f.resize(4);  // lift, sweep, push, hold
+  return KeyframeMotion("roll-over", std::move(f));
+}
+
 void KickParameters::validate() const {
   const char* o = "KickParameters";
   require(shift_fraction >= 0.0 && shift_fraction <= 1.0, o, "shift_fraction", shift_fraction,

@@ -18,6 +18,9 @@
 //  6 settle:  all legs into the stand pose.
 // Lying on the right is the mirror image (leg roles swapped; the joint convention makes the
 // angles identical).
+// Lying on the back, frames 1-4 with the left legs lever the left side up (their paws,
+// swept past the trunk's ends, now press on the ground beside the top face), and the body
+// rolls onto its right side, from where the right-side stand-up follows.
 #pragma once
 
 #include <string>
@@ -78,6 +81,10 @@ struct StandUpParameters {
 // The stand-up for a robot lying on `side` (kLeft or kRight), ending in `stand`.
 KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand,
                              const StandUpParameters& params);
+
+// From lying on the back onto the right side: the left-side stand-up's lift, sweep, push and
+// hold. It ends lying on the side, legs swept, not in the stand.
+KeyframeMotion make_roll_over(const LegJoints& stand, const StandUpParameters& params);
 
 struct KickParameters {
   double shift_fraction = 0.7;  // body moved this fraction from G toward the support centroid

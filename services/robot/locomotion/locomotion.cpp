@@ -101,6 +101,7 @@ const JointCommand& Locomotion::tick(double dt,
                             ? model::kFrontLeft
                             : model::kFrontRight;
         motion_ = make_kick(kinematics_, geometry_, leg, params_.kick);
+        script_ = Script::kKick;
         motion_.start(command_.legs);
         command_.legs = motion_.step(dt);
         activity_ = Activity::kKick;
@@ -119,23 +120,35 @@ const JointCommand& Locomotion::tick(double dt,
       break;
     case Activity::kFallen: {
       fallen_time_ += dt;
+      const FallSide side = fall_.side();
       if (!fall_.fallen()) {
         // upright again without help: back to the stand
         motion_ = make_move("recover", stand_, params_.recover_time);
-        motion_.start(command_.legs);
-        activity_ = Activity::kStandUp;
-      } else if (fallen_time_ >= params_.fall_settle_time &&
-                 (fall_.side() == FallSide::kLeft || fall_.side() == FallSide::kRight)) {
-        motion_ = make_stand_up(fall_.side(), stand_, params_.stand_up);
-        motion_.start(command_.legs);
+        script_ = Script::kRecover;
+      } else if (fallen_time_ < params_.fall_settle_time) {
+        break;
+      } else if (side == FallSide::kLeft || side == FallSide::kRight) {
+        motion_ = make_stand_up(side, stand_, params_.stand_up);
+        script_ = Script::kStandUp;
         ++stand_up_attempts_;
-        activity_ = Activity::kStandUp;
+      } else if (side == FallSide::kUpsideDown) {
+        motion_ = make_roll_over(stand_, params_.stand_up);
+        script_ = Script::kRollOver;
+        ++stand_up_attempts_;
+      } else {
+        break;  // on the front or rear: no procedure
       }
+      motion_.start(command_.legs);
+      activity_ = Activity::kStandUp;
       break;
     }
     case Activity::kStandUp:
       command_.legs = motion_.step(dt);
-      if (motion_.done()) {
+      if (motion_.done() && script_ == Script::kRollOver) {
+        // now on a side: settle, then the stand-up for that side
+        activity_ = Activity::kFallen;
+        fallen_time_ = 0.0;
+      } else if (motion_.done()) {
         gait_.reset_to_stand();
         activity_ = Activity::kGait;
       }

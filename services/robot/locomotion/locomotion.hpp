@@ -12,11 +12,12 @@
 // Parameters: LocomotionParameters below.
 //
 // Supervision: on a detected fall the gait is dropped, the legs hold for fall_settle_time,
-// then the stand-up for the side the robot lies on plays (lying on the front, rear or back
-// has no procedure: the robot stays down and reports it); afterwards the robot stands and
-// follows the request again. A kick request stops the gait and kicks once from the stand.
-// Anomalies (non-positive or NaN dt, NaN accelerometer, unreachable paw targets) are
-// counted in MotionInfo and survived.
+// then the stand-up for the side the robot lies on plays; lying on its back it first rolls
+// onto its right side (make_roll_over) and tries again from there. Lying on the front or
+// rear has no procedure: the robot stays down and reports it. After a stand-up the robot
+// stands and follows the request again; if it is still down, it tries again. A kick request stops
+// the gait and kicks once from the stand. Anomalies (non-positive or NaN dt, NaN accelerometer,
+// unreachable paw targets) are counted in MotionInfo and survived.
 #pragma once
 
 #include <Eigen/Core>
@@ -89,7 +90,9 @@ class Locomotion {
   MotionRequest request_;
   bool kick_wanted_ = false;
   Activity activity_ = Activity::kGait;
-  KeyframeMotion motion_;  // kick, stand-up or a move back to the stand
+  enum class Script { kKick, kStandUp, kRollOver, kRecover };
+  KeyframeMotion motion_;  // the scripted motion playing
+  Script script_ = Script::kKick;
   double fallen_time_ = 0.0;
   bool recovering_ = false;  // between a detected fall and the detector's all-clear
   Eigen::Isometry2d odometry_ = Eigen::Isometry2d::Identity();

@@ -76,6 +76,17 @@ TEST(StandUp, RightIsTheMirrorOfLeft) {
       EXPECT_LT((leg_q(l.frames()[f].q, leg) - leg_q(r.frames()[f].q, mirror[leg])).norm(), 1e-12);
 }
 
+TEST(StandUp, RollOverIsTheLeftSideLeverWithoutTheRecovery) {
+  const World w;
+  const KeyframeMotion roll = make_roll_over(w.loco.stand_joints(), StandUpParameters{});
+  const KeyframeMotion left =
+      make_stand_up(FallSide::kLeft, w.loco.stand_joints(), StandUpParameters{});
+  ASSERT_EQ(roll.frames().size(), 4u);
+  for (size_t f = 0; f < roll.frames().size(); ++f)
+    EXPECT_EQ(roll.frames()[f].q, left.frames()[f].q);
+  EXPECT_EQ(roll.frames().back().name, "hold");
+}
+
 TEST(StandUp, ParametersAreChecked) {
   const model::RobotModel m;
   StandUpParameters p;

@@ -106,6 +106,23 @@ TEST(Locomotion, StandsUpAfterFallingOnItsSide) {
   EXPECT_EQ(info.gait, GaitKind::kForward);
 }
 
+TEST(Locomotion, RollsOffItsBackOntoASideFirst) {
+  const model::RobotModel m;
+  Locomotion l(m);
+  const Eigen::Vector3d on_back(0, 0, -9.81), on_right(0, 9.81, 0);
+  run(l, 1.5, on_back);
+  EXPECT_EQ(l.info().fallen_side, FallSide::kUpsideDown);
+  EXPECT_EQ(l.info().activity, Activity::kStandUp);
+  EXPECT_EQ(l.info().stand_up_attempts, 1);
+  // the roll-over ends lying on the right side: the right-side stand-up follows
+  run(l, 2.5, on_right);
+  EXPECT_EQ(l.info().fallen_side, FallSide::kRight);
+  run(l, 1.5, on_right);
+  EXPECT_EQ(l.info().activity, Activity::kStandUp);
+  EXPECT_EQ(l.info().stand_up_attempts, 2);
+  EXPECT_EQ(l.info().falls, 1);
+}
+
 TEST(Locomotion, HeadFollowsTheTargetAtTheRateLimit) {
   const model::RobotModel m;
   Locomotion l(m);
