@@ -2,6 +2,7 @@
 # its benchmark and its tests. No DDS here; vision_msg.hpp converts to the IDL types.
 add_library(qs_vision STATIC
   image.cpp
+  simd.cpp
   classify.cpp
   morphology.cpp
   components.cpp

@@ -10,7 +10,7 @@ namespace qs::vision {
 namespace {
 constexpr std::array<const char*, kColours> kNames = {"orange", "pink",      "yellow", "blue",
                                                       "green",  "dark-blue", "red",    "white"};
-constexpr size_t kReadSlack = 32;  // bytes after the last row, for 16-byte reads near the end
+constexpr size_t kReadSlack = 32;  // bytes after the last row, for 32-byte reads near the end
 }  // namespace
 
 const char* colour_name(Colour c) { return kNames[static_cast<size_t>(c)]; }

@@ -58,7 +58,7 @@ const char* image_problem(const ImageView& image);
 // One byte per pixel, one bit per colour template, surrounded by a one-pixel border whose
 // bytes hold a fixed value so 3x3 neighbourhood stages need no edge cases. The border is set
 // when the image is sized and never written by the stages (they write rows 0..height-1,
-// columns 0..width-1 only). Rows are padded so a 16-byte read starting at any column
+// columns 0..width-1 only). Rows are padded so a 32-byte read starting at any column
 // 0 <= x < width stays inside the allocation.
 class ClassImage {
  public:

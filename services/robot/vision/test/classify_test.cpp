@@ -6,6 +6,7 @@
 #include "services/robot/vision/classify.hpp"
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/morphology.hpp"
+#include "services/robot/vision/simd.hpp"
 
 namespace qs::vision {
 namespace {
@@ -95,6 +96,54 @@ TEST(VisionClassify, YuyvOfUniformChromaEqualsYuv444) {
   classify(view_yuyv(yuyv, 30, 20), table, b);
   for (int y = 0; y < 20; ++y)
     for (int x = 0; x < 30; ++x) ASSERT_EQ(a.at(x, y), b.at(x, y));
+}
+
+ColourTemplates random_templates(std::mt19937& rng) {
+  ColourTemplates t;
+  for (auto& k : t) {
+    auto range = [&] {
+      const int a = static_cast<int>(rng() % 256), b = static_cast<int>(rng() % 256);
+      return rng() % 8 == 0 ? ChannelRange{b, a} : ChannelRange{std::min(a, b), std::max(a, b)};  // some empty
+    };
+    k = {range(), range(), range()};
+  }
+  return t;
+}
+
+TEST(VisionClassify, NibbleTablesEqualTheByteTables) {
+  std::mt19937 rng(3);
+  for (int rep = 0; rep < 50; ++rep) {
+    ColourTemplates t = random_templates(rng);
+    t[0].y = {0, 255};  // the ends of the range too
+    t[1].u = {0, 0};
+    t[2].v = {255, 255};
+    t[3].y = {16, 31};
+    const ColourTable table = make_colour_table(t);
+    for (int x = 0; x < 256; ++x) {
+      const auto i = static_cast<size_t>(x);
+      ASSERT_EQ(table.ny.mask(x), table.y[i]) << x;
+      ASSERT_EQ(table.nu.mask(x), table.u[i]) << x;
+      ASSERT_EQ(table.nv.mask(x), table.v[i]) << x;
+    }
+  }
+}
+
+TEST(VisionClassify, Avx2PathEqualsScalarPath) {
+  if (!avx2_enabled()) GTEST_SKIP() << "no AVX2 on this CPU";
+  std::mt19937 rng(9);
+  for (int width : {2, 30, 32, 34, 64, 94, 176, 350}) {
+    const ColourTable table = make_colour_table(random_templates(rng));
+    std::vector<uint8_t> yuyv(static_cast<size_t>(width) * 2 * 7);
+    for (auto& b : yuyv) b = static_cast<uint8_t>(rng());
+    ClassImage a(width, 7, kErodeBorder), b(width, 7, kErodeBorder);
+    classify(view_yuyv(yuyv, width, 7), table, a);
+    set_avx2_enabled(false);
+    classify(view_yuyv(yuyv, width, 7), table, b);
+    set_avx2_enabled(true);
+    for (int y = 0; y < 7; ++y)
+      for (int x = 0; x < width; ++x) ASSERT_EQ(a.at(x, y), b.at(x, y)) << "width " << width << " at " << x << "," << y;
+    EXPECT_EQ(a.at(width, 3), kErodeBorder) << "the border stays";
+  }
 }
 
 TEST(VisionClassify, MalformedImagesAreNamed) {

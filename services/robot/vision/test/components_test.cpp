@@ -7,6 +7,7 @@
 
 #include "services/robot/vision/components.hpp"
 #include "services/robot/vision/cv_image.hpp"
+#include "services/robot/vision/simd.hpp"
 #include "services/robot/vision/test/test_util.hpp"
 
 namespace qs::vision {
@@ -101,12 +102,18 @@ TEST(VisionComponents, AreaFilterKeepsTheCountFound) {
 }
 
 TEST(VisionComponents, BitPlanesHoldEveryPlane) {
-  ClassImage img(70, 2, 0);
+  ClassImage img(70, 2, 0xFF);  // a set border must not leak into the padding bits
   img.set(0, 0, 0x81);
   img.set(69, 1, 0x10);
   img.set(64, 0, 0xFF);
-  BitPlanes p;
+  BitPlanes p, q;
   to_bit_planes(img, p);
+  const bool had_avx2 = set_avx2_enabled(false);
+  to_bit_planes(img, q);
+  set_avx2_enabled(had_avx2);
+  for (int b = 0; b < kColours; ++b)
+    for (int y = 0; y < 2; ++y)
+      for (int w = 0; w < 2; ++w) EXPECT_EQ(p.row(b, y)[w], q.row(b, y)[w]) << "AVX2 and SSE2 paths agree";
   EXPECT_EQ(p.words_per_row(), 2);
   for (int b = 0; b < kColours; ++b) {
     EXPECT_EQ(p.get(b, 0, 0), b == 0 || b == 7);

@@ -5,6 +5,7 @@
 
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/morphology.hpp"
+#include "services/robot/vision/simd.hpp"
 #include "services/robot/vision/test/test_util.hpp"
 
 namespace qs::vision {
@@ -96,7 +97,10 @@ TEST(VisionOpening, MatchesOpenCvOnEveryPlaneOfRandomImages) {
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
   std::mt19937 rng(11);
   const cv::Size sizes[] = {{176, 144}, {1, 1}, {2, 7}, {33, 1}, {64, 65}, {17, 3}};
+  const bool had_avx2 = avx2_enabled();
+  for (bool avx2 : {false, true})
   for (const cv::Size size : sizes) {
+    set_avx2_enabled(avx2);
     for (double density : {0.3, 0.6, 0.85, 0.95}) {
       // each bit set with probability `density`, independently per plane
       ClassImage in(size.width, size.height, kErodeBorder);
@@ -117,10 +121,11 @@ TEST(VisionOpening, MatchesOpenCvOnEveryPlaneOfRandomImages) {
         for (int y = 0; y < size.height; ++y)
           for (int x = 0; x < size.width; ++x)
             ASSERT_EQ((out.at(x, y) >> b) & 1, opened.at<uint8_t>(y, x) ? 1 : 0)
-                << size << " density " << density << " plane " << b << " at " << x << "," << y;
+                << size << " density " << density << " plane " << b << " at " << x << "," << y << " avx2 " << avx2;
       }
     }
   }
+  set_avx2_enabled(had_avx2);
 }
 
 }  // namespace

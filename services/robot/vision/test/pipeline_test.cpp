@@ -5,6 +5,7 @@
 
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/pipeline.hpp"
+#include "services/robot/vision/simd.hpp"
 #include "services/robot/vision/tools/synthetic_scene.hpp"
 
 namespace qs::vision {
@@ -121,6 +122,27 @@ TEST(VisionPipelineRun, ClassesFromOutsideGiveTheSameResult) {
     EXPECT_EQ(pa.objects[i].bbox, pb.objects[i].bbox);
   }
   EXPECT_EQ(pa.components, pb.components);
+}
+
+TEST(VisionPipelineRun, Avx2AndPortablePathsGiveTheSameResult) {
+  VisionPipeline fast, portable;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    const SceneSpec s = example_scene(seed);
+    const auto yuyv = yuv444_to_yuyv(bgr_to_yuv444(render_scene_bgr(s)));
+    const VisionPercept a = fast.process(view_yuyv(yuyv, s.width, s.height), s.camera);
+    const bool had_avx2 = set_avx2_enabled(false);
+    const VisionPercept& b = portable.process(view_yuyv(yuyv, s.width, s.height), s.camera);
+    set_avx2_enabled(had_avx2);
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) ASSERT_EQ(fast.opened().at(x, y), portable.opened().at(x, y));
+    ASSERT_EQ(a.objects.size(), b.objects.size());
+    for (size_t i = 0; i < a.objects.size(); ++i) {
+      EXPECT_EQ(a.objects[i].label, b.objects[i].label);
+      EXPECT_EQ(a.objects[i].area, b.objects[i].area);
+      EXPECT_EQ(a.objects[i].bbox, b.objects[i].bbox);
+      EXPECT_EQ(a.objects[i].azimuth, b.objects[i].azimuth);
+    }
+  }
 }
 
 TEST(VisionPipelineRun, MalformedImagesAreRefusedNotFatal) {

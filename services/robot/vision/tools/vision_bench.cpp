@@ -17,6 +17,7 @@
 
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/pipeline.hpp"
+#include "services/robot/vision/simd.hpp"
 #include "services/robot/vision/tools/synthetic_scene.hpp"
 
 namespace {
@@ -120,6 +121,11 @@ int do_main(int argc, char** argv) {
   const Stat full_444 = time_it(nf, iterations, [&](size_t i) {
     sink = sink + pipeline.process(view_yuv444(frames[i].yuv444), camera).objects.size();
   });
+  const bool avx2 = set_avx2_enabled(false);
+  const Stat full_portable = time_it(nf, iterations, [&](size_t i) {
+    sink = sink + pipeline.process(view_yuyv(frames[i].yuyv, width, height), camera).objects.size();
+  });
+  set_avx2_enabled(avx2);
 
   // stage by stage, with the library's stage API
   const ColourTable table = make_colour_table(cal.templates());
@@ -183,15 +189,17 @@ int do_main(int argc, char** argv) {
   }
 
   std::printf("frames: %zu synthetic %dx%d (carpet, wall band, ball, beacon, goal, player, noise sigma 2), "
-              "%.1f objects and %.1f components per frame; %d timed runs per row; one thread\n\n",
-              nf, width, height, objects / static_cast<double>(nf), components / static_cast<double>(nf), iterations);
+              "%.1f objects and %.1f components per frame; %d timed runs per row; one thread; AVX2 paths %s\n\n",
+              nf, width, height, objects / static_cast<double>(nf), components / static_cast<double>(nf), iterations,
+              avx2 ? "on" : "off (CPU lacks AVX2)");
   std::printf("| what | median us | p90 us | vs our pipeline |\n|---|---:|---:|---:|\n");
   auto row = [&](const char* what, const Stat& s) {
     std::printf("| %s | %.2f | %.2f | %.2fx |\n", what, s.median_us, s.p90_us, s.median_us / full_yuyv.median_us);
   };
   row("ours: whole pipeline, YUYV in (classify .. spotting)", full_yuyv);
-  row("ours: whole pipeline, YUV444 in", full_444);
-  row("ours: classify (YUYV, LUT)", t_classify);
+  row("ours: whole pipeline, YUV444 in (scalar classification)", full_444);
+  row("ours: whole pipeline, YUYV in, AVX2 off (SSE2 only)", full_portable);
+  row(avx2 ? "ours: classify (YUYV, AVX2 nibble tables)" : "ours: classify (YUYV, LUT)", t_classify);
   row("ours: + 3x3 opening, 8 planes at once", t_open);
   row("ours: + bit planes", t_planes);
   row("ours: + run-based CCL, filter, merge (no identification)", t_label);
