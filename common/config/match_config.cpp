@@ -94,7 +94,7 @@ MatchConfig load_match_config(const std::string& path) {
   const YAML::Node root = load_file(path);
   MapReader m(root, path);
   m.allow_only({"name", "duration", "halves", "seed", "mode", "domain", "log", "field", "robot_model",
-                "teams", "timing", "camera", "referee", "monitor", "learning"});
+                "calibration", "teams", "timing", "camera", "referee", "monitor", "learning"});
   MatchConfig c;
   c.file = path;
   c.name = m.text("name", c.name);
@@ -108,6 +108,7 @@ MatchConfig load_match_config(const std::string& path) {
   c.log = m.text("log", c.log);
   c.field = m.text("field", c.field);
   c.robot_model = m.text("robot_model", c.robot_model);
+  c.calibration = m.text("calibration", c.calibration);
   if (m.has("teams")) {
     MapReader teams = m.map("teams");
     teams.allow_only({"red", "blue"});

@@ -36,6 +36,7 @@ struct MatchConfig {
   std::string log;                  // recording path; "" = no monitor
   std::string field = "deploy/fields/default.yaml";
   std::string robot_model = "deploy/robots/quadruped.yaml";
+  std::string calibration;          // vision calibration for the field and lighting; "" = built in
   TeamConfig red;
   TeamConfig blue;
   // simulator timing

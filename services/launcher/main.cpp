@@ -46,6 +46,7 @@ std::string write_effective_match(const config::MatchConfig& m, const std::strin
   out << YAML::Key << "log" << YAML::Value << m.log;
   out << YAML::Key << "field" << YAML::Value << m.field;
   out << YAML::Key << "robot_model" << YAML::Value << m.robot_model;
+  out << YAML::Key << "calibration" << YAML::Value << m.calibration;
   out << YAML::Key << "teams" << YAML::Value << YAML::BeginMap;
   for (const auto* t : {&m.red, &m.blue}) {
     out << YAML::Key << (t == &m.red ? "red" : "blue") << YAML::Value << YAML::BeginMap;

@@ -1,7 +1,12 @@
 // quadsoccer-robot: one robot's onboard program as its own process.
 #include <CLI/CLI.hpp>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cstring>
+#include <thread>
 #include <iostream>
 
 #include "common/config/match_config.hpp"
@@ -48,26 +53,36 @@ int do_main(int argc, char** argv) {
   node.open_streams(lockstep);
   std::cout << key.partition() << ": joined (" << (lockstep ? "lockstep" : "real time") << ")" << std::endl;
 
+  std::atomic<bool> finished{false};
+  uint64_t missing_frames = 0;
+  // real time: the vision thread, at a lower priority than locomotion (SPEC 2: it is more
+  // important to put down a leg than to watch the scene); it pushes its results
+  std::thread vision_thread;
+  if (!lockstep) {
+    vision_thread = std::thread([&] {
+      setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+      robot::CameraImage image;
+      while (!finished && !dds::Shutdown::requested())
+        if (node.wait_new_frame(image, 200ms)) node.send(program.see(image));
+    });
+  }
   qs_msg_BodySensors sensors;
   robot::CameraImage frame;
-  uint64_t missing_frames = 0;
   while (!dds::Shutdown::requested()) {
     node.poll_game([&](const qs_msg_RefereeEvent& e) { program.on_event(e); });
     if (node.game().phase == qs_msg_PHASE_FINISHED) break;
     if (!node.next_sensors(sensors, 500ms)) continue;
-    const robot::CameraImage* image = nullptr;
     if (lockstep && sensors.camera_frame != 0) {
-      // the frame of this tick belongs to this tick: wait for it so the match is reproducible
-      if (node.wait_frame(sensors.camera_frame, frame, 2s)) image = &frame;
+      // lockstep: the frame of this tick is seen before this tick's command, always
+      if (node.wait_frame(sensors.camera_frame, frame, 2s)) node.send(program.see(frame));
       else ++missing_frames;
-    } else if (!lockstep && node.take_latest_frame(frame)) {
-      image = &frame;
     }
-    const auto out = program.step(sensors, image, node.game());
+    const auto out = program.act(sensors, node.game());
     node.send(out.command);
-    if (out.vision) node.send(*out.vision);
     if (out.status) node.send(*out.status);
   }
+  finished = true;
+  if (vision_thread.joinable()) vision_thread.join();
 
   // audit for the isolation tests: who this robot's readers were matched with
   std::string peers;
@@ -75,7 +90,7 @@ int do_main(int argc, char** argv) {
   std::cout << key.partition() << ": sensor samples " << node.sensor_samples() << ", foreign samples "
             << node.foreign_samples() << ", missing frames " << missing_frames
             << ", matched writers [" << peers << "]" << std::endl;
-  program.finish();
+  std::cout << key.partition() << ": " << program.summary() << std::endl;
   return 0;
 }
 

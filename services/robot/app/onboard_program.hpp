@@ -1,42 +1,91 @@
-// The onboard program of one robot, independent of how it is scheduled: step() runs the
-// modules for one tick in a fixed order (lockstep); the real-time scheduler calls the same
-// modules from its threads.
+// The onboard program of one robot, independent of how it is scheduled (SPEC 2):
+//   see()  the vision module: one camera image -> identified and spotted objects and the
+//          vision report; runs on the vision thread in real time (lower priority);
+//   act()  locomotion and supervision: one servo period; takes the newest percept that
+//          vision pushed (it never waits for vision), runs the monitoring (fall detection
+//          pre-empts the gait and plays the stand-up), the behaviour every 200 ms of
+//          sensor time, and the gait; returns the joint command and, every 200 ms, the status.
+// In lockstep the robot calls see() then act() in that fixed order within the tick, so a
+// match is reproducible; in real time they run on their own threads (robot_scheduler).
 //
-// Reads: the robot's body sensors, its camera image when one arrived, the game state.
-// Writes: the joint command for this tick, a vision report per image, a status every
-//         200 ms of simulated time.
-// Current modules: stand controller (holds the model's stand pose). Vision, locomotion
-// and strategy plug in here.
+// Reads: body sensors, camera images, game state and referee events of this robot only.
+// Writes: JointCommand every tick, a VisionReport per image, a RobotStatus every 200 ms.
 #pragma once
 
+#include <atomic>
+#include <memory>
+#include <mutex>
 #include <optional>
 
 #include "common/config/match_config.hpp"
 #include "common/dds/types.hpp"
+#include "common/model/field_model.hpp"
+#include "common/model/robot_model.hpp"
+#include "services/robot/app/ball_chaser.hpp"
 #include "services/robot/app/robot_node.hpp"
+#include "services/robot/locomotion/locomotion.hpp"
+#include "services/robot/vision/pipeline.hpp"
 
 namespace qs::robot {
 
 struct TickOutput {
   qs_msg_JointCommand command;
-  std::optional<qs_msg_VisionReport> vision;
   std::optional<qs_msg_RobotStatus> status;
+};
+
+// What the vision module hands to locomotion: the percepts of one frame.
+struct FrameResult {
+  uint32_t frame = 0;
+  uint64_t capture_ns = 0;
+  double head_pan = 0;   // rad, at capture
+  std::vector<vision::ObjectPercept> objects;
 };
 
 class OnboardProgram {
  public:
   OnboardProgram(RobotKey key, const config::MatchConfig& match);
-  TickOutput step(const qs_msg_BodySensors& sensors, const CameraImage* image, const qs_msg_GameState& game);
+
+  // Vision module: processes one image; returns the report to publish. Thread: vision.
+  qs_msg_VisionReport see(const CameraImage& image);
+  // The report's objects stay valid until the next see().
+  // Locomotion, supervision and behaviour for one tick. Thread: locomotion.
+  TickOutput act(const qs_msg_BodySensors& sensors, const qs_msg_GameState& game);
   void on_event(const qs_msg_RefereeEvent& e);
-  // End of match: persist what must survive (learned weights).
-  void finish();
+  // End of match: a summary line for people and the logs.
+  std::string summary() const;
+
+  double tick_period() const { return tick_; }
 
  private:
+  void push(FrameResult r);
+  std::optional<FrameResult> take_pushed();
+
   RobotKey key_;
   config::MatchConfig match_;
+  model::RobotModel model_;
+  model::FieldModel field_;
+  double tick_;
+  // vision (vision thread)
+  vision::VisionPipeline vision_;
+  std::vector<qs_msg_VisionObject> report_objects_;
+  std::atomic<double> head_pan_{0.0}, head_tilt_{0.0};  // rad, latest measured, for the camera geometry
+  // the mailbox vision pushes into
+  std::mutex mailbox_mutex_;
+  std::optional<FrameResult> mailbox_;
+  // locomotion thread
+  locomotion::Locomotion locomotion_;
+  BallChaser behaviour_;
+  std::optional<FrameResult> latest_;
+  uint32_t last_decision_tick_ = 0;
+  bool decided_once_ = false;
+  double ball_seen_at_ = -1e9;  // s, sensor time of the last ball sighting
   uint32_t last_status_tick_ = 0;
+  bool status_once_ = false;
   uint32_t touches_ = 0;
   uint64_t locomotion_max_us_ = 0;
+  std::atomic<uint32_t> vision_us_{0};
+  uint32_t strategy_us_ = 0;
+  uint64_t ticks_ = 0;
 };
 
 }  // namespace qs::robot

@@ -29,9 +29,11 @@ RobotNode::RobotNode(const dds::DomainConfig& domain, RobotKey key)
       game_reader_(game_sub_, game_topic_, dds::Qos::state(1)),
       event_reader_(game_sub_, event_topic_, dds::Qos::events(64)),
       shutdown_guard_(participant_),
-      waitset_(participant_) {
+      waitset_(participant_),
+      camera_waitset_(participant_) {
   dds::Shutdown::watch(shutdown_guard_);
   waitset_.attach(shutdown_guard_, kShutdown);
+  camera_waitset_.attach(shutdown_guard_, kShutdown);
   // status is state: a monitor joining late sees every robot's latest
   status_writer_ = std::make_unique<dds::Writer<qs_msg_RobotStatus>>(own_pub_, status_topic_, dds::Qos::state(1));
   vision_writer_ = std::make_unique<dds::Writer<qs_msg_VisionReport>>(own_pub_, vision_topic_,
@@ -67,7 +69,9 @@ void RobotNode::open_streams(bool lockstep) {
   sensors_ready_ = std::make_unique<dds::ReadCondition>(sensors_reader_->handle());
   camera_ready_ = std::make_unique<dds::ReadCondition>(camera_reader_->handle());
   waitset_.attach(*sensors_ready_, kSensors);
-  waitset_.attach(*camera_ready_, kCamera);
+  // in lockstep one thread waits for both; in real time the vision thread waits for frames
+  if (lockstep) waitset_.attach(*camera_ready_, kCamera);
+  else camera_waitset_.attach(*camera_ready_, kCamera);
 }
 
 bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds timeout) {
@@ -126,12 +130,19 @@ bool RobotNode::wait_frame(uint32_t number, CameraImage& out, std::chrono::nanos
   }
 }
 
-bool RobotNode::take_latest_frame(CameraImage& out) {
-  drain_frames();
-  if (!frame_fresh_) return false;
-  out = latest_frame_;
-  frame_fresh_ = false;
-  return true;
+bool RobotNode::wait_new_frame(CameraImage& out, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    drain_frames();
+    if (frame_fresh_) {
+      out = latest_frame_;
+      frame_fresh_ = false;
+      return true;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (dds::Shutdown::requested() || now >= deadline) return false;
+    camera_waitset_.wait(deadline - now);
+  }
 }
 
 void RobotNode::send(const qs_msg_JointCommand& c) const { command_writer_->write(c); }

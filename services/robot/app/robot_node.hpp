@@ -44,8 +44,9 @@ class RobotNode {
   bool next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds timeout);
   // Waits until camera frame `number` (or a later one) arrived; false on timeout/shutdown.
   bool wait_frame(uint32_t number, CameraImage& out, std::chrono::nanoseconds timeout);
-  // The newest frame if one arrived since the last call.
-  bool take_latest_frame(CameraImage& out);
+  // Real time, vision thread: waits for a frame newer than the last one taken; false on
+  // timeout or shutdown. Uses its own waitset, so it may run beside next_sensors().
+  bool wait_new_frame(CameraImage& out, std::chrono::nanoseconds timeout);
 
   void send(const qs_msg_JointCommand& c) const;
   void send(const qs_msg_VisionReport& v) const;
@@ -85,7 +86,8 @@ class RobotNode {
   std::unique_ptr<dds::ReadCondition> sensors_ready_;
   std::unique_ptr<dds::ReadCondition> camera_ready_;
   dds::GuardCondition shutdown_guard_;
-  dds::WaitSet waitset_;
+  dds::WaitSet waitset_;         // sensors (and frames in lockstep), shutdown
+  dds::WaitSet camera_waitset_;  // frames in real time, shutdown
   qs_msg_GameState game_{};
   std::vector<qs_msg_BodySensors> pending_sensors_;
   CameraImage latest_frame_;
