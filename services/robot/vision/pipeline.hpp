@@ -11,8 +11,9 @@
 // Stages: classify (classify.hpp) -> 3x3 opening (morphology.hpp) -> bit planes and
 //         run-based connected components per colour with the area filter (components.hpp)
 //         -> merging into image objects (objects.hpp) -> identification and spotting.
-// Cost:   about 10 us for a 176 x 144 frame on one core (docs/vision.md); allocates only
-//         when the image size changes or a frame holds more components than any before.
+// Cost:   about 13 us for a 176 x 144 YUYV frame on one core with AVX2, 20 us without
+//         (docs/vision.md); allocates only when the image size changes or a frame holds
+//         more components than any before.
 // Errors: a malformed image yields an empty percept with `error` set (counted by the caller,
 //         never a crash); a bad calibration throws config::ConfigError at construction.
 #pragma once

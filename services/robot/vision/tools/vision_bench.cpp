@@ -1,8 +1,10 @@
 // vision_bench: time per frame of the onboard vision (classification to spotting) on
 // synthetic 176 x 144 frames, next to OpenCV's straightforward chain (cv::inRange per
 // template, cv::morphologyEx MORPH_OPEN per plane, cv::connectedComponentsWithStats per
-// plane) and one cv::LUT pass over the YUYV frame (the memory-bound floor). Prints medians
-// and ratios as a Markdown table. Run pinned to one core: taskset -c 1 vision_bench.
+// plane), one cv::LUT pass over the YUYV frame (the brief's floor) and a memcpy of it (the
+// memory floor). Prints medians and ratios as a Markdown table and checks that the chain
+// and ours find the same number of components (exit 1 if not). Run pinned to one core:
+// taskset -c 1 vision_bench.
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
@@ -11,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <vector>
@@ -178,6 +181,12 @@ int do_main(int argc, char** argv) {
     cv::LUT(src, lut, lut_out);
   });
 
+  std::vector<uint8_t> copy(frames[0].yuyv.size());
+  const Stat t_memcpy = time_it(nf, iterations, [&](size_t i) {
+    std::memcpy(copy.data(), frames[i].yuyv.data(), copy.size());
+    sink = sink + copy[i];
+  });
+
   // agreement on component counts (our area filter off) with OpenCV's chain on YUV444
   VisionCalibration no_filter = cal;
   for (auto& c : no_filter.colours) c.min_area_px = 0;
@@ -207,6 +216,7 @@ int do_main(int argc, char** argv) {
   row("OpenCV: inRange x 8", cv_inrange);
   row("OpenCV: inRange + MORPH_OPEN x 8", cv_open);
   row("OpenCV: one cv::LUT pass over the YUYV frame (floor)", cv_lut);
+  row("memcpy of the YUYV frame (memory floor)", t_memcpy);
   std::printf("\nOpenCV chain / ours: %.1fx; ours / LUT floor: %.1fx\n", cv_full.median_us / full_yuyv.median_us,
               full_yuyv.median_us / cv_lut.median_us);
   std::printf("component counts equal to OpenCV's chain (area filter off): %d of %zu frames\n", agree, nf);
