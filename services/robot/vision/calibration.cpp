@@ -30,8 +30,8 @@ ColourTemplates VisionCalibration::templates() const {
 
 bool VisionCalibration::same_as(const VisionCalibration& o) const {
   return name == o.name && reference_width_px == o.reference_width_px && colours == o.colours &&
-         beacon == o.beacon && too_close_area_px == o.too_close_area_px && ball_area == o.ball_area &&
-         beacon_area == o.beacon_area && goal_height == o.goal_height;
+         beacon == o.beacon && too_close_area_px == o.too_close_area_px &&
+         ball_area == o.ball_area && beacon_area == o.beacon_area && goal_height == o.goal_height;
 }
 
 namespace {
@@ -44,7 +44,8 @@ std::string num(double v) {
 
 [[noreturn]] void invalid(const std::string& file, const std::string& key, const std::string& value,
                           const std::string& what) {
-  throw ConfigError((file.empty() ? std::string("calibration") : file) + ": " + key + " = " + value + ": " + what);
+  throw ConfigError((file.empty() ? std::string("calibration") : file) + ": " + key + " = " +
+                    value + ": " + what);
 }
 
 // A table's shape: at least two points, features and distances positive, features
@@ -59,7 +60,8 @@ std::string table_problem(const DistanceTable& t, size_t* at) {
     const auto& p = t.points[i];
     if (!(p.feature > 0) || !(p.distance > 0)) return "feature and distance must be positive";
     if (i > 0 && !(p.feature > t.points[i - 1].feature)) return "features must strictly increase";
-    if (i > 0 && !(p.distance < t.points[i - 1].distance)) return "distances must strictly decrease";
+    if (i > 0 && !(p.distance < t.points[i - 1].distance))
+      return "distances must strictly decrease";
   }
   return "";
 }
@@ -87,7 +89,9 @@ ChannelRange read_range(const MapReader& r, const std::string& key) {
     }
     if (v[i] < 0 || v[i] > 255) fail_at(r.file(), n[i], r.key_path(key), shape);
   }
-  if (v[0] > v[1]) fail_at(r.file(), n, r.key_path(key), shape + " (min " + std::to_string(v[0]) + " > max " + std::to_string(v[1]) + ")");
+  if (v[0] > v[1])
+    fail_at(r.file(), n, r.key_path(key),
+            shape + " (min " + std::to_string(v[0]) + " > max " + std::to_string(v[1]) + ")");
   return {v[0], v[1]};
 }
 
@@ -99,7 +103,8 @@ DistanceTable read_table(const MapReader& r, const std::string& key) {
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string at = r.key_path(key) + "[" + std::to_string(i) + "]";
     const YAML::Node p = n[i];
-    if (!p.IsSequence() || p.size() != 2) fail_at(r.file(), p, at, "must be a [feature, metres] pair");
+    if (!p.IsSequence() || p.size() != 2)
+      fail_at(r.file(), p, at, "must be a [feature, metres] pair");
     try {
       t.points.push_back({p[0].as<double>(), p[1].as<double>()});
     } catch (const YAML::Exception&) {
@@ -115,7 +120,9 @@ DistanceTable read_table(const MapReader& r, const std::string& key) {
   return t;
 }
 
-DistanceTable table(std::initializer_list<DistanceTable::Point> p) { return DistanceTable{std::vector(p)}; }
+DistanceTable table(std::initializer_list<DistanceTable::Point> p) {
+  return DistanceTable{std::vector(p)};
+}
 
 }  // namespace
 
@@ -136,17 +143,32 @@ VisionCalibration default_calibration() {
   c.too_close_area_px = 3000;
   // pinhole figures for 176 px at 52 deg (f = 180.4 px): ball radius 0.04 m, beacon
   // 0.1 m x 0.2 m of bands, goal walls 0.12 m high
-  c.ball_area = table({{18, 3.0}, {41, 2.0}, {73, 1.5}, {164, 1.0}, {291, 0.75}, {654, 0.5}, {1818, 0.3},
-                       {4090, 0.2}, {7272, 0.15}});
-  c.beacon_area = table({{41, 4.0}, {72, 3.0}, {163, 2.0}, {289, 1.5}, {651, 1.0}, {1157, 0.75}, {2604, 0.5},
+  c.ball_area = table({{18, 3.0},
+                       {41, 2.0},
+                       {73, 1.5},
+                       {164, 1.0},
+                       {291, 0.75},
+                       {654, 0.5},
+                       {1818, 0.3},
+                       {4090, 0.2},
+                       {7272, 0.15}});
+  c.beacon_area = table({{41, 4.0},
+                         {72, 3.0},
+                         {163, 2.0},
+                         {289, 1.5},
+                         {651, 1.0},
+                         {1157, 0.75},
+                         {2604, 0.5},
                          {7234, 0.3}});
-  c.goal_height = table({{7, 3.0}, {11, 2.0}, {14, 1.5}, {22, 1.0}, {29, 0.75}, {43, 0.5}, {72, 0.3}});
+  c.goal_height =
+      table({{7, 3.0}, {11, 2.0}, {14, 1.5}, {22, 1.0}, {29, 0.75}, {43, 0.5}, {72, 0.3}});
   return c;
 }
 
 void VisionCalibration::validate() const {
   if (reference_width_px < 1 || reference_width_px > kMaxImageSide)
-    invalid(file, "reference_width_px", std::to_string(reference_width_px), "must lie in [1, 4096]");
+    invalid(file, "reference_width_px", std::to_string(reference_width_px),
+            "must lie in [1, 4096]");
   for (int i = 0; i < kColours; ++i) {
     const ColourCalibration& k = colours[static_cast<size_t>(i)];
     const std::string at = std::string("templates.") + colour_name(static_cast<Colour>(i));
@@ -154,10 +176,12 @@ void VisionCalibration::validate() const {
     const char* ch[3] = {"y", "u", "v"};
     for (int c = 0; c < 3; ++c) {
       if (r[c]->min < 0 || r[c]->max > 255 || r[c]->min > r[c]->max)
-        invalid(file, at + "." + ch[c], "[" + std::to_string(r[c]->min) + ", " + std::to_string(r[c]->max) + "]",
+        invalid(file, at + "." + ch[c],
+                "[" + std::to_string(r[c]->min) + ", " + std::to_string(r[c]->max) + "]",
                 "must be [min, max] with 0 <= min <= max <= 255");
     }
-    if (k.min_area_px < 0) invalid(file, at + ".min_area_px", std::to_string(k.min_area_px), "must be >= 0");
+    if (k.min_area_px < 0)
+      invalid(file, at + ".min_area_px", std::to_string(k.min_area_px), "must be >= 0");
     if (k.merge_gap_px < 0 || k.merge_gap_px > 1000)
       invalid(file, at + ".merge_gap_px", std::to_string(k.merge_gap_px), "must lie in [0, 1000]");
   }
@@ -167,9 +191,12 @@ void VisionCalibration::validate() const {
     invalid(file, "beacon.min_overlap", num(beacon.min_overlap), "must lie in [0, 1]");
   if (!(beacon.max_area_ratio >= 1))
     invalid(file, "beacon.max_area_ratio", num(beacon.max_area_ratio), "must be >= 1");
-  if (too_close_area_px < 1) invalid(file, "too_close_area_px", std::to_string(too_close_area_px), "must be >= 1");
+  if (too_close_area_px < 1)
+    invalid(file, "too_close_area_px", std::to_string(too_close_area_px), "must be >= 1");
   const std::pair<const char*, const DistanceTable*> tables[] = {
-      {"distance.ball_area", &ball_area}, {"distance.beacon_area", &beacon_area}, {"distance.goal_height", &goal_height}};
+      {"distance.ball_area", &ball_area},
+      {"distance.beacon_area", &beacon_area},
+      {"distance.goal_height", &goal_height}};
   for (const auto& [key, t] : tables) {
     size_t bad = 0;
     const std::string problem = table_problem(*t, &bad);
@@ -184,12 +211,13 @@ void VisionCalibration::validate() const {
 
 VisionCalibration load_calibration(const std::string& path) {
   const MapReader top(config::load_file(path), path);
-  top.allow_only({"name", "reference_width_px", "min_area_px", "merge_gap_px", "too_close_area_px", "templates",
-                  "beacon", "distance"});
+  top.allow_only({"name", "reference_width_px", "min_area_px", "merge_gap_px", "too_close_area_px",
+                  "templates", "beacon", "distance"});
   VisionCalibration c;
   c.file = path;
   c.name = top.text("name", c.name);
-  c.reference_width_px = top.integer_in("reference_width_px", c.reference_width_px, 1, kMaxImageSide);
+  c.reference_width_px =
+      top.integer_in("reference_width_px", c.reference_width_px, 1, kMaxImageSide);
   const int min_area = top.integer_in("min_area_px", 12, 0, 1 << 24);
   const int merge_gap = top.integer_in("merge_gap_px", 3, 0, 1000);
   c.too_close_area_px = top.integer_in("too_close_area_px", c.too_close_area_px, 1, 1 << 24);

@@ -56,22 +56,22 @@ struct BeaconPairing {
 };
 
 struct ColourCalibration {
-  ColourTemplate box;     // YUV levels
-  int min_area_px = 12;   // px, components below are dropped (step 4)
-  int merge_gap_px = 3;   // px, parts with box_gap <= this are merged (step 5)
+  ColourTemplate box;    // YUV levels
+  int min_area_px = 12;  // px, components below are dropped (step 4)
+  int merge_gap_px = 3;  // px, parts with box_gap <= this are merged (step 5)
   bool operator==(const ColourCalibration&) const = default;
 };
 
 struct VisionCalibration {
   std::string name = "default";
-  int reference_width_px = 176;             // px, image width the pixel figures refer to
+  int reference_width_px = 176;                     // px, image width the pixel figures refer to
   std::array<ColourCalibration, kColours> colours;  // indexed by colour_index()
   BeaconPairing beacon;
-  int too_close_area_px = 3000;             // px, a player object this large raises the alert
-  DistanceTable ball_area;                  // px -> m
-  DistanceTable beacon_area;                // px -> m
-  DistanceTable goal_height;                // px -> m
-  std::string file;                         // where it was loaded from, "" if built in
+  int too_close_area_px = 3000;  // px, a player object this large raises the alert
+  DistanceTable ball_area;       // px -> m
+  DistanceTable beacon_area;     // px -> m
+  DistanceTable goal_height;     // px -> m
+  std::string file;              // where it was loaded from, "" if built in
 
   ColourTemplates templates() const;
   // Throws config::ConfigError naming the file, the key, the value and the broken rule.

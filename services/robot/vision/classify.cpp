@@ -57,7 +57,8 @@ namespace {
 #define QS_NO_VECTORIZE
 #endif
 
-QS_NO_VECTORIZE void classify_yuyv_row(const uint8_t* __restrict in, int width, const ColourTable& t, uint8_t* __restrict out) {
+QS_NO_VECTORIZE void classify_yuyv_row(const uint8_t* __restrict in, int width,
+                                       const ColourTable& t, uint8_t* __restrict out) {
   const uint8_t* ty = t.y.data();
   const uint8_t* tu = t.u.data();
   const uint8_t* tv = t.v.data();
@@ -68,7 +69,8 @@ QS_NO_VECTORIZE void classify_yuyv_row(const uint8_t* __restrict in, int width, 
   }
 }
 
-QS_NO_VECTORIZE void classify_yuv444_row(const uint8_t* __restrict in, int width, const ColourTable& t, uint8_t* __restrict out) {
+QS_NO_VECTORIZE void classify_yuv444_row(const uint8_t* __restrict in, int width,
+                                         const ColourTable& t, uint8_t* __restrict out) {
   const uint8_t* ty = t.y.data();
   const uint8_t* tu = t.u.data();
   const uint8_t* tv = t.v.data();
@@ -86,20 +88,23 @@ QS_TARGET_AVX2 inline __m256i both_lanes(const std::array<uint8_t, 16>& a) {
 }
 
 QS_TARGET_AVX2 inline Nibbles256 load_nibbles(const NibbleTables& n) {
-  return {both_lanes(n.above_min_hi), both_lanes(n.at_min_hi),   both_lanes(n.min_lo),
+  return {both_lanes(n.above_min_hi), both_lanes(n.at_min_hi), both_lanes(n.min_lo),
           both_lanes(n.below_max_hi), both_lanes(n.at_max_hi), both_lanes(n.max_lo)};
 }
 
 QS_TARGET_AVX2 inline __m256i nibble_mask(const Nibbles256& t, __m256i hi, __m256i lo) {
-  const __m256i ge = _mm256_or_si256(_mm256_shuffle_epi8(t.g, hi),
-                                     _mm256_and_si256(_mm256_shuffle_epi8(t.e, hi), _mm256_shuffle_epi8(t.lge, lo)));
-  const __m256i le = _mm256_or_si256(_mm256_shuffle_epi8(t.s, hi),
-                                     _mm256_and_si256(_mm256_shuffle_epi8(t.f, hi), _mm256_shuffle_epi8(t.lle, lo)));
+  const __m256i ge = _mm256_or_si256(
+      _mm256_shuffle_epi8(t.g, hi),
+      _mm256_and_si256(_mm256_shuffle_epi8(t.e, hi), _mm256_shuffle_epi8(t.lge, lo)));
+  const __m256i le = _mm256_or_si256(
+      _mm256_shuffle_epi8(t.s, hi),
+      _mm256_and_si256(_mm256_shuffle_epi8(t.f, hi), _mm256_shuffle_epi8(t.lle, lo)));
   return _mm256_and_si256(ge, le);
 }
 
 // 32 pixels (64 bytes) per step; the rest of the row goes the scalar way.
-QS_TARGET_AVX2 void classify_yuyv_row_avx2(const uint8_t* in, int width, const ColourTable& t, uint8_t* out) {
+QS_TARGET_AVX2 void classify_yuyv_row_avx2(const uint8_t* in, int width, const ColourTable& t,
+                                           uint8_t* out) {
   const Nibbles256 ny = load_nibbles(t.ny), nu = load_nibbles(t.nu), nv = load_nibbles(t.nv);
   const __m256i low4 = _mm256_set1_epi8(0x0F);
   // per 16-byte lane (8 pixels): Y0..Y7 to bytes 0-7, the 4 U to 8-11, the 4 V to 12-15
@@ -110,12 +115,15 @@ QS_TARGET_AVX2 void classify_yuyv_row_avx2(const uint8_t* in, int width, const C
                                          0, 0, 1, 1, 2, 2, 3, 3, 8, 8, 9, 9, 10, 10, 11, 11);
   int x = 0;
   for (; x + 32 <= width; x += 32) {
-    const __m256i a = _mm256_shuffle_epi8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(in + 2 * x)), split);
-    const __m256i b = _mm256_shuffle_epi8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(in + 2 * x + 32)), split);
+    const __m256i a = _mm256_shuffle_epi8(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in + 2 * x)), split);
+    const __m256i b = _mm256_shuffle_epi8(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in + 2 * x + 32)), split);
     // lanes: y = [px 0-7, 16-23 | 8-15, 24-31]; uv = [U V of pairs 0-3, U V 8-11 | 4-7, 12-15]
     const __m256i y = _mm256_unpacklo_epi64(a, b);
     const __m256i uv = _mm256_unpackhi_epi64(a, b);
-    const __m256i my = nibble_mask(ny, _mm256_and_si256(_mm256_srli_epi16(y, 4), low4), _mm256_and_si256(y, low4));
+    const __m256i my =
+        nibble_mask(ny, _mm256_and_si256(_mm256_srli_epi16(y, 4), low4), _mm256_and_si256(y, low4));
     const __m256i uv_hi = _mm256_and_si256(_mm256_srli_epi16(uv, 4), low4);
     const __m256i uv_lo = _mm256_and_si256(uv, low4);
     const __m256i mu = nibble_mask(nu, uv_hi, uv_lo);

@@ -36,7 +36,9 @@ struct ChannelRange {
 struct ColourTemplate {
   ChannelRange y, u, v;
   bool operator==(const ColourTemplate&) const = default;
-  bool contains(int Y, int U, int V) const { return y.contains(Y) && u.contains(U) && v.contains(V); }
+  bool contains(int Y, int U, int V) const {
+    return y.contains(Y) && u.contains(U) && v.contains(V);
+  }
 };
 
 using ColourTemplates = std::array<ColourTemplate, kColours>;  // indexed by colour_index()

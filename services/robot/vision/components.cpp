@@ -5,7 +5,6 @@
 #include <utility>
 
 #include "common/util/check.hpp"
-
 #include "services/robot/vision/simd.hpp"
 
 #if QS_VISION_X86
@@ -22,7 +21,8 @@ void BitPlanes::ensure(int width, int height) {
   width_ = width;
   height_ = height;
   words_ = words;
-  bits_.assign(static_cast<size_t>(kColours) * static_cast<size_t>(height) * static_cast<size_t>(words), 0);
+  bits_.assign(
+      static_cast<size_t>(kColours) * static_cast<size_t>(height) * static_cast<size_t>(words), 0);
   occupied_.assign(static_cast<size_t>(kColours) * occupied_words(), 0);
 }
 
@@ -34,8 +34,8 @@ void BitPlanes::clear() {
 namespace {
 
 // Stores one 64-pixel word of every plane and notes which planes the row touches.
-[[gnu::always_inline]] inline void store_word(const uint64_t (&acc)[kColours], int n, uint64_t* dst, size_t plane_stride,
-                                              uint64_t (&any)[kColours]) {
+[[gnu::always_inline]] inline void store_word(const uint64_t (&acc)[kColours], int n, uint64_t* dst,
+                                              size_t plane_stride, uint64_t (&any)[kColours]) {
   const uint64_t mask = n == 64 ? ~uint64_t{0} : (uint64_t{1} << n) - 1;
   for (int b = 0; b < kColours; ++b) {
     const uint64_t v = acc[b] & mask;
@@ -44,11 +44,13 @@ namespace {
   }
 }
 
-[[gnu::always_inline]] inline void note_row(const uint64_t (&any)[kColours], int y, BitPlanes& out) {
+[[gnu::always_inline]] inline void note_row(const uint64_t (&any)[kColours], int y,
+                                            BitPlanes& out) {
   uint64_t* occ = out.occupied(0);
   const size_t n = out.occupied_words();
   for (int b = 0; b < kColours; ++b)
-    occ[static_cast<size_t>(b) * n + static_cast<size_t>(y >> 6)] |= static_cast<uint64_t>(any[b] != 0) << (y & 63);
+    occ[static_cast<size_t>(b) * n + static_cast<size_t>(y >> 6)] |=
+        static_cast<uint64_t>(any[b] != 0) << (y & 63);
 }
 
 // Plane bits of one row: bit 7 of each byte is what movemask collects, and doubling the
@@ -65,7 +67,8 @@ void planes_row(const uint8_t* p, int w, int y, BitPlanes& out) {
 #if defined(__SSE2__)
     for (int c = 0; c < n; c += 16) {
       __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + x0 + c));
-      if (_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) == 0xFFFF) continue;  // no colour (carpet, room)
+      if (_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) == 0xFFFF)
+        continue;  // no colour (carpet, room)
       for (int b = kColours - 1; b >= 0; --b) {
         acc[b] |= static_cast<uint64_t>(static_cast<uint16_t>(_mm_movemask_epi8(v))) << c;
         v = _mm_add_epi8(v, v);
@@ -93,16 +96,19 @@ QS_TARGET_AVX2 void planes_row_avx2(const uint8_t* p, int w, int y, BitPlanes& o
     const uint64_t mask = n == 64 ? ~uint64_t{0} : (uint64_t{1} << n) - 1;
     // the second half may lie past the row's end: read it only if some pixel is there
     __m256i v0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + x0));
-    __m256i v1 = n > 32 ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + x0 + 32)) : _mm256_setzero_si256();
+    __m256i v1 = n > 32 ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + x0 + 32))
+                        : _mm256_setzero_si256();
     const __m256i v01 = _mm256_or_si256(v0, v1);
     if (_mm256_testz_si256(v01, v01)) {  // no colour (carpet, room)
-      for (int b = 0; b < kColours; ++b) dst[static_cast<size_t>(b) * ps + static_cast<size_t>(wi)] = 0;
+      for (int b = 0; b < kColours; ++b)
+        dst[static_cast<size_t>(b) * ps + static_cast<size_t>(wi)] = 0;
       continue;
     }
     for (int b = kColours - 1; b >= 0; --b) {
-      const uint64_t m = (static_cast<uint64_t>(static_cast<uint32_t>(_mm256_movemask_epi8(v0))) |
-                          static_cast<uint64_t>(static_cast<uint32_t>(_mm256_movemask_epi8(v1))) << 32) &
-                         mask;
+      const uint64_t m =
+          (static_cast<uint64_t>(static_cast<uint32_t>(_mm256_movemask_epi8(v0))) |
+           static_cast<uint64_t>(static_cast<uint32_t>(_mm256_movemask_epi8(v1))) << 32) &
+          mask;
       dst[static_cast<size_t>(b) * ps + static_cast<size_t>(wi)] = m;
       any[b] |= m;
       v0 = _mm256_add_epi8(v0, v0);
@@ -155,8 +161,10 @@ int ComponentLabeller::extract_runs(const uint64_t* words, int n_words, Run* run
     uint64_t ends = w & ~((w >> 1) | (next << 63));
     carry = w >> 63;
     const int base = i * 64;
-    for (; starts; starts &= starts - 1) runs[n_starts++].start = static_cast<uint16_t>(base + std::countr_zero(starts));
-    for (; ends; ends &= ends - 1) runs[n_ends++].end = static_cast<uint16_t>(base + std::countr_zero(ends));
+    for (; starts; starts &= starts - 1)
+      runs[n_starts++].start = static_cast<uint16_t>(base + std::countr_zero(starts));
+    for (; ends; ends &= ends - 1)
+      runs[n_ends++].end = static_cast<uint16_t>(base + std::countr_zero(ends));
   }
   return n_starts;
 }
@@ -220,7 +228,12 @@ uint32_t ComponentLabeller::label(const BitPlanes& planes, int plane, uint32_t m
         if (root == kNone) {
           root = n_labels++;
           parent_[root] = root;
-          sums_[root] = Sums{sx, sy, len, static_cast<uint16_t>(s), static_cast<uint16_t>(y), static_cast<uint16_t>(e),
+          sums_[root] = Sums{sx,
+                             sy,
+                             len,
+                             static_cast<uint16_t>(s),
+                             static_cast<uint16_t>(y),
+                             static_cast<uint16_t>(e),
                              static_cast<uint16_t>(y)};
         } else {
           Sums& a = sums_[root];

@@ -37,8 +37,12 @@ class BitPlanes {
   bool get(int plane, int x, int y) const { return (row(plane, y)[x >> 6] >> (x & 63)) & 1u; }
   // Row occupancy of a plane: bit y % 64 of word y / 64 is set iff row y has a set bit
   // (kept by to_bit_planes, so the labeller can skip empty rows).
-  const uint64_t* occupied(int plane) const { return occupied_.data() + static_cast<size_t>(plane) * occupied_words(); }
-  uint64_t* occupied(int plane) { return occupied_.data() + static_cast<size_t>(plane) * occupied_words(); }
+  const uint64_t* occupied(int plane) const {
+    return occupied_.data() + static_cast<size_t>(plane) * occupied_words();
+  }
+  uint64_t* occupied(int plane) {
+    return occupied_.data() + static_cast<size_t>(plane) * occupied_words();
+  }
   size_t occupied_words() const { return static_cast<size_t>(height_ + 63) / 64; }
   // Words from a row of one plane to the same row of the next plane.
   size_t plane_stride() const { return static_cast<size_t>(height_) * static_cast<size_t>(words_); }
@@ -73,9 +77,10 @@ struct Component {
 class ComponentLabeller {
  public:
   // Appends to `out` the components of `plane` with at least `min_area` pixels, in raster
-  // order of their first pixel; reads the rows marked in planes.occupied(plane). min_area 0 or 1 keeps all. Returns the number of components
-  // found before that filter.
-  uint32_t label(const BitPlanes& planes, int plane, uint32_t min_area, std::vector<Component>& out);
+  // order of their first pixel; reads the rows marked in planes.occupied(plane). min_area 0 or 1
+  // keeps all. Returns the number of components found before that filter.
+  uint32_t label(const BitPlanes& planes, int plane, uint32_t min_area,
+                 std::vector<Component>& out);
 
  private:
   struct Run {

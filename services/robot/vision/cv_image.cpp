@@ -1,7 +1,7 @@
 #include "services/robot/vision/cv_image.hpp"
 
-#include <opencv2/imgproc.hpp>
 #include <cstring>
+#include <opencv2/imgproc.hpp>
 
 #include "common/util/check.hpp"
 
@@ -73,14 +73,22 @@ ImageView view_yuyv(const std::vector<uint8_t>& yuyv, int width, int height) {
 
 cv::Vec3b display_bgr(Colour c) {
   switch (c) {
-    case Colour::kOrange: return {0, 128, 255};
-    case Colour::kPink: return {180, 105, 255};
-    case Colour::kYellow: return {0, 230, 255};
-    case Colour::kBlue: return {230, 140, 30};
-    case Colour::kGreen: return {60, 200, 0};
-    case Colour::kDarkBlue: return {120, 20, 20};
-    case Colour::kRed: return {30, 30, 220};
-    case Colour::kWhite: return {255, 255, 255};
+    case Colour::kOrange:
+      return {0, 128, 255};
+    case Colour::kPink:
+      return {180, 105, 255};
+    case Colour::kYellow:
+      return {0, 230, 255};
+    case Colour::kBlue:
+      return {230, 140, 30};
+    case Colour::kGreen:
+      return {60, 200, 0};
+    case Colour::kDarkBlue:
+      return {120, 20, 20};
+    case Colour::kRed:
+      return {30, 30, 220};
+    case Colour::kWhite:
+      return {255, 255, 255};
   }
   return {0, 0, 0};
 }

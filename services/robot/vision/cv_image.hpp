@@ -3,8 +3,8 @@
 // images for overlays.
 #pragma once
 
-#include <opencv2/core.hpp>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "services/robot/vision/image.hpp"

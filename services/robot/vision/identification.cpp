@@ -34,9 +34,12 @@ double Pinhole::ground_distance(double x, double y, double height, double tilt) 
 }
 
 BeaconTable default_beacon_table() {
-  return {{1, "pink-yellow", Colour::kPink, Colour::kYellow}, {2, "yellow-pink", Colour::kYellow, Colour::kPink},
-          {3, "pink-green", Colour::kPink, Colour::kGreen},   {4, "green-pink", Colour::kGreen, Colour::kPink},
-          {5, "pink-blue", Colour::kPink, Colour::kBlue},     {6, "blue-pink", Colour::kBlue, Colour::kPink}};
+  return {{1, "pink-yellow", Colour::kPink, Colour::kYellow},
+          {2, "yellow-pink", Colour::kYellow, Colour::kPink},
+          {3, "pink-green", Colour::kPink, Colour::kGreen},
+          {4, "green-pink", Colour::kGreen, Colour::kPink},
+          {5, "pink-blue", Colour::kPink, Colour::kBlue},
+          {6, "blue-pink", Colour::kBlue, Colour::kPink}};
 }
 
 BeaconTable beacon_table_from(const model::FieldModel& field) {
@@ -46,11 +49,11 @@ BeaconTable beacon_table_from(const model::FieldModel& field) {
     s.id = b.id;
     s.name = b.name;
     if (!parse_colour(b.top, &s.top))
-      throw config::ConfigError(field.file + ": beacon " + std::to_string(b.id) + " top = " + b.top +
-                                ": the vision has no template of that colour");
+      throw config::ConfigError(field.file + ": beacon " + std::to_string(b.id) +
+                                " top = " + b.top + ": the vision has no template of that colour");
     if (!parse_colour(b.bottom, &s.bottom))
-      throw config::ConfigError(field.file + ": beacon " + std::to_string(b.id) + " bottom = " + b.bottom +
-                                ": the vision has no template of that colour");
+      throw config::ConfigError(field.file + ": beacon " + std::to_string(b.id) + " bottom = " +
+                                b.bottom + ": the vision has no template of that colour");
     t.push_back(s);
   }
   return t;
@@ -58,13 +61,20 @@ BeaconTable beacon_table_from(const model::FieldModel& field) {
 
 const char* label_name(ObjectLabel l) {
   switch (l) {
-    case ObjectLabel::kBall: return "ball";
-    case ObjectLabel::kBeacon: return "beacon";
-    case ObjectLabel::kGoalYellow: return "goal-yellow";
-    case ObjectLabel::kGoalBlue: return "goal-blue";
-    case ObjectLabel::kPlayerRed: return "player-red";
-    case ObjectLabel::kPlayerBlue: return "player-blue";
-    case ObjectLabel::kEdge: return "edge";
+    case ObjectLabel::kBall:
+      return "ball";
+    case ObjectLabel::kBeacon:
+      return "beacon";
+    case ObjectLabel::kGoalYellow:
+      return "goal-yellow";
+    case ObjectLabel::kGoalBlue:
+      return "goal-blue";
+    case ObjectLabel::kPlayerRed:
+      return "player-red";
+    case ObjectLabel::kPlayerBlue:
+      return "player-blue";
+    case ObjectLabel::kEdge:
+      return "edge";
   }
   return "unknown";
 }
@@ -83,8 +93,8 @@ struct Spotter {
   double area_scale;    // reference px^2 per px^2 of this image
   double length_scale;  // reference px per px
 
-  ObjectPercept percept(ObjectLabel label, uint32_t area, double cx, double cy, const BoundingBox& bbox,
-                        uint8_t colours) const {
+  ObjectPercept percept(ObjectLabel label, uint32_t area, double cx, double cy,
+                        const BoundingBox& bbox, uint8_t colours) const {
     ObjectPercept p;
     p.label = label;
     p.area = area;
@@ -106,7 +116,7 @@ struct BeaconPair {
   uint8_t colour;  // colour_index of the other band
   uint8_t other;   // index among that colour's objects
   int id;
-  int gap;         // empty rows between the bands (negative: overlap)
+  int gap;  // empty rows between the bands (negative: overlap)
   uint32_t area;
 };
 
@@ -119,7 +129,8 @@ const BeaconSignature* find_beacon(const BeaconTable& beacons, Colour top, Colou
 }  // namespace
 
 void identify(const ObjectsByColour& objects, int width, int height, const VisionCalibration& cal,
-              const BeaconTable& beacons, const CameraGeometry& camera, std::vector<ObjectPercept>& out) {
+              const BeaconTable& beacons, const CameraGeometry& camera,
+              std::vector<ObjectPercept>& out) {
   const double s = static_cast<double>(cal.reference_width_px) / width;
   const Spotter spot{Pinhole::of(width, height, camera.horizontal_fov), s * s, s};
   auto of = [&](Colour c) { return objects[static_cast<size_t>(colour_index(c))]; };
@@ -148,27 +159,37 @@ void identify(const ObjectsByColour& objects, int width, int height, const Visio
       for (size_t j = 0; j < std::min(others.size(), kBeaconCandidates); ++j) {
         const ImageObject& o = others[j];
         const int overlap = std::min(p.bbox.x1, o.bbox.x1) - std::max(p.bbox.x0, o.bbox.x0) + 1;
-        if (overlap <= 0 || overlap < cal.beacon.min_overlap * std::min(p.bbox.width(), o.bbox.width())) continue;
+        if (overlap <= 0 ||
+            overlap < cal.beacon.min_overlap * std::min(p.bbox.width(), o.bbox.width()))
+          continue;
         const bool pink_on_top = p.cy < o.cy;
         const ImageObject& upper = pink_on_top ? p : o;
         const ImageObject& lower = pink_on_top ? o : p;
         const int gap = lower.bbox.y0 - upper.bbox.y1 - 1;
-        if (gap > cal.beacon.max_gap_px || 2 * -gap > std::min(upper.bbox.height(), lower.bbox.height())) continue;
-        const double ratio = static_cast<double>(std::max(p.area, o.area)) / std::min(p.area, o.area);
+        if (gap > cal.beacon.max_gap_px ||
+            2 * -gap > std::min(upper.bbox.height(), lower.bbox.height()))
+          continue;
+        const double ratio =
+            static_cast<double>(std::max(p.area, o.area)) / std::min(p.area, o.area);
         if (ratio > cal.beacon.max_area_ratio) continue;
         const BeaconSignature* b = find_beacon(beacons, upper.colour, lower.colour);
         if (b == nullptr) continue;
-        pairs[n_pairs++] = BeaconPair{static_cast<uint8_t>(i), static_cast<uint8_t>(colour_index(band)),
-                                      static_cast<uint8_t>(j), b->id, gap, p.area + o.area};
+        pairs[n_pairs++] = BeaconPair{static_cast<uint8_t>(i),
+                                      static_cast<uint8_t>(colour_index(band)),
+                                      static_cast<uint8_t>(j),
+                                      b->id,
+                                      gap,
+                                      p.area + o.area};
       }
     }
   }
   // best pairs first: fewest rows apart, then the largest
-  std::sort(pairs.begin(), pairs.begin() + static_cast<ptrdiff_t>(n_pairs), [](const BeaconPair& a, const BeaconPair& b) {
-    const int ga = std::abs(a.gap);
-    const int gb = std::abs(b.gap);
-    return ga != gb ? ga < gb : a.area > b.area;
-  });
+  std::sort(pairs.begin(), pairs.begin() + static_cast<ptrdiff_t>(n_pairs),
+            [](const BeaconPair& a, const BeaconPair& b) {
+              const int ga = std::abs(a.gap);
+              const int gb = std::abs(b.gap);
+              return ga != gb ? ga < gb : a.area > b.area;
+            });
   bool pink_used[kBeaconCandidates] = {};
   bool band_used[kColours][kBeaconCandidates] = {};
   int ids_used[8] = {};
@@ -200,7 +221,8 @@ void identify(const ObjectsByColour& objects, int width, int height, const Visio
     for (size_t j = 0; j < list.size(); ++j) {
       if (j < kBeaconCandidates && band_used[colour_index(colour)][j]) continue;
       ObjectPercept p = spot.percept(label, list[j]);
-      p.distance = static_cast<float>(cal.goal_height.distance(p.bbox.height() * spot.length_scale));
+      p.distance =
+          static_cast<float>(cal.goal_height.distance(p.bbox.height() * spot.length_scale));
       push(p);
       break;
     }
@@ -222,8 +244,8 @@ void identify(const ObjectsByColour& objects, int width, int height, const Visio
   const auto whites = of(Colour::kWhite);
   for (size_t j = 0; j < std::min(whites.size(), kMaxEdgeObjects); ++j) {
     ObjectPercept p = spot.percept(ObjectLabel::kEdge, whites[j]);
-    p.distance = static_cast<float>(
-        spot.pinhole.ground_distance(whites[j].cx, whites[j].bbox.y1 + 0.5, camera.height, camera.tilt));
+    p.distance = static_cast<float>(spot.pinhole.ground_distance(
+        whites[j].cx, whites[j].bbox.y1 + 0.5, camera.height, camera.tilt));
     push(p);
   }
 }

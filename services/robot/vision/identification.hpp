@@ -48,8 +48,8 @@ namespace qs::vision {
 // Where the camera is for this frame.
 struct CameraGeometry {
   double horizontal_fov = 52.0 * std::numbers::pi / 180.0;  // rad
-  double height = 0.17;  // m, optical centre above the carpet
-  double tilt = 0.0;     // rad, optical axis above the horizontal (negative looks down)
+  double height = 0.17;                                     // m, optical centre above the carpet
+  double tilt = 0.0;  // rad, optical axis above the horizontal (negative looks down)
 };
 
 // The pinhole model of an image of width x height px.
@@ -68,8 +68,8 @@ struct Pinhole {
 
 // A beacon as the vision sees it: which band is on top.
 struct BeaconSignature {
-  int id = 0;         // 1..6 as in the field file
-  std::string name;   // e.g. "pink-yellow"
+  int id = 0;        // 1..6 as in the field file
+  std::string name;  // e.g. "pink-yellow"
   Colour top = Colour::kPink;
   Colour bottom = Colour::kYellow;
 };
@@ -82,7 +82,15 @@ BeaconTable default_beacon_table();
 BeaconTable beacon_table_from(const model::FieldModel& field);
 
 // Mirrors qs_msg_ObjectLabel (idl/perception.idl), same order.
-enum class ObjectLabel : uint8_t { kBall, kBeacon, kGoalYellow, kGoalBlue, kPlayerRed, kPlayerBlue, kEdge };
+enum class ObjectLabel : uint8_t {
+  kBall,
+  kBeacon,
+  kGoalYellow,
+  kGoalBlue,
+  kPlayerRed,
+  kPlayerBlue,
+  kEdge
+};
 // "ball", "beacon", "goal-yellow", "goal-blue", "player-red", "player-blue", "edge".
 const char* label_name(ObjectLabel l);
 
@@ -90,25 +98,25 @@ const char* label_name(ObjectLabel l);
 // and the colour bits (so a renderer's ground truth can be matched against it).
 struct ObjectPercept {
   ObjectLabel label = ObjectLabel::kBall;
-  int beacon_id = 0;      // 1..6 if a beacon, else 0
-  float azimuth = 0;      // rad, centre of gravity relative to the camera axis, positive left
-  float elevation = 0;    // rad, positive up
-  float distance = -1;    // m, rough; negative if not estimated
-  uint32_t area = 0;      // px
-  BoundingBox bbox;       // px, inclusive
-  bool too_close = false; // players only: the collision alert
-  float cx = 0;           // px, centre of gravity
-  float cy = 0;           // px
-  uint8_t colours = 0;    // class bits of the parts (two for a beacon)
+  int beacon_id = 0;       // 1..6 if a beacon, else 0
+  float azimuth = 0;       // rad, centre of gravity relative to the camera axis, positive left
+  float elevation = 0;     // rad, positive up
+  float distance = -1;     // m, rough; negative if not estimated
+  uint32_t area = 0;       // px
+  BoundingBox bbox;        // px, inclusive
+  bool too_close = false;  // players only: the collision alert
+  float cx = 0;            // px, centre of gravity
+  float cy = 0;            // px
+  uint8_t colours = 0;     // class bits of the parts (two for a beacon)
 };
 
 // "ball", "beacon-<name>" (or "beacon-<id>" if the id is not in `beacons`), "goal-yellow",
 // "goal-blue", "player-red", "player-blue", "edge".
 std::string percept_name(const ObjectPercept& p, const BeaconTable& beacons);
 
-constexpr size_t kMaxPercepts = 64;        // as VisionReport.objects
-constexpr size_t kBeaconCandidates = 8;    // per colour
-constexpr size_t kMaxPlayerObjects = 8;    // per team
+constexpr size_t kMaxPercepts = 64;      // as VisionReport.objects
+constexpr size_t kBeaconCandidates = 8;  // per colour
+constexpr size_t kMaxPlayerObjects = 8;  // per team
 constexpr size_t kMaxEdgeObjects = 4;
 
 // Objects of each colour, indexed by colour_index(), each largest first.
@@ -116,7 +124,8 @@ using ObjectsByColour = std::array<std::span<const ImageObject>, kColours>;
 
 // Appends the percepts of one frame (width x height px) to `out`; allocates nothing if
 // `out` has room for kMaxPercepts more.
-void identify(const ObjectsByColour& objects, int width, int height, const VisionCalibration& calibration,
-              const BeaconTable& beacons, const CameraGeometry& camera, std::vector<ObjectPercept>& out);
+void identify(const ObjectsByColour& objects, int width, int height,
+              const VisionCalibration& calibration, const BeaconTable& beacons,
+              const CameraGeometry& camera, std::vector<ObjectPercept>& out);
 
 }  // namespace qs::vision

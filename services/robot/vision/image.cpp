@@ -27,9 +27,12 @@ bool parse_colour(std::string_view name, Colour* out) {
 
 const char* image_problem(const ImageView& image) {
   if (image.width <= 0 || image.height <= 0) return "image width and height must be positive";
-  if (image.width > kMaxImageSide || image.height > kMaxImageSide) return "image is larger than 4096 px on a side";
-  if (image.layout != PixelLayout::kYuyv && image.layout != PixelLayout::kYuv444) return "unknown pixel layout";
-  if (image.layout == PixelLayout::kYuyv && image.width % 2 != 0) return "YUYV image width must be even";
+  if (image.width > kMaxImageSide || image.height > kMaxImageSide)
+    return "image is larger than 4096 px on a side";
+  if (image.layout != PixelLayout::kYuyv && image.layout != PixelLayout::kYuv444)
+    return "unknown pixel layout";
+  if (image.layout == PixelLayout::kYuyv && image.width % 2 != 0)
+    return "YUYV image width must be even";
   if (image.data == nullptr) return "image has no data";
   const size_t row = static_cast<size_t>(image.width) * bytes_per_pixel(image.layout);
   if (image.stride != 0 && image.stride < row) return "image stride is shorter than a row";
@@ -44,7 +47,8 @@ void ClassImage::reset(int width, int height, uint8_t border) {
   height_ = height;
   border_ = border;
   stride_ = (width + 2 + 15) / 16 * 16;
-  storage_.assign(static_cast<size_t>(stride_) * static_cast<size_t>(height + 2) + kReadSlack, border);
+  storage_.assign(static_cast<size_t>(stride_) * static_cast<size_t>(height + 2) + kReadSlack,
+                  border);
   fill(0);
 }
 

@@ -18,11 +18,13 @@ namespace qs::vision {
 // byte: pixel p belongs to template c iff (class[p] >> c) & 1.
 enum class Colour : uint8_t { kOrange, kPink, kYellow, kBlue, kGreen, kDarkBlue, kRed, kWhite };
 constexpr int kColours = 8;
-constexpr std::array<Colour, kColours> kAllColours = {Colour::kOrange, Colour::kPink,     Colour::kYellow,
-                                                      Colour::kBlue,   Colour::kGreen,    Colour::kDarkBlue,
-                                                      Colour::kRed,    Colour::kWhite};
+constexpr std::array<Colour, kColours> kAllColours = {
+    Colour::kOrange, Colour::kPink,     Colour::kYellow, Colour::kBlue,
+    Colour::kGreen,  Colour::kDarkBlue, Colour::kRed,    Colour::kWhite};
 
-constexpr uint8_t colour_bit(Colour c) { return static_cast<uint8_t>(1u << static_cast<unsigned>(c)); }
+constexpr uint8_t colour_bit(Colour c) {
+  return static_cast<uint8_t>(1u << static_cast<unsigned>(c));
+}
 constexpr int colour_index(Colour c) { return static_cast<int>(c); }
 // "orange", "pink", "yellow", "blue", "green", "dark-blue", "red", "white".
 const char* colour_name(Colour c);
@@ -40,14 +42,16 @@ constexpr int bytes_per_pixel(PixelLayout l) { return l == PixelLayout::kYuyv ? 
 // COLOR_BGR2YUV: Y = 0.299 R + 0.587 G + 0.114 B, U = 128 + 0.492 (B - Y), V = 128 + 0.877 (R - Y),
 // each rounded and saturated to 0..255.
 struct ImageView {
-  int width = 0;                         // px
-  int height = 0;                        // px
+  int width = 0;   // px
+  int height = 0;  // px
   PixelLayout layout = PixelLayout::kYuyv;
   const uint8_t* data = nullptr;
-  size_t size = 0;                       // bytes available at data
-  size_t stride = 0;                     // bytes from one row to the next; 0 = tightly packed
+  size_t size = 0;    // bytes available at data
+  size_t stride = 0;  // bytes from one row to the next; 0 = tightly packed
 
-  size_t row_stride() const { return stride ? stride : static_cast<size_t>(width) * bytes_per_pixel(layout); }
+  size_t row_stride() const {
+    return stride ? stride : static_cast<size_t>(width) * bytes_per_pixel(layout);
+  }
 };
 
 constexpr int kMaxImageSide = 4096;  // px, larger frames are refused
@@ -69,7 +73,8 @@ class ClassImage {
   void reset(int width, int height, uint8_t border);
   // Sizes the image only if its size or border differ (no allocation otherwise).
   void ensure(int width, int height, uint8_t border) {
-    if (width != width_ || height != height_ || border != border_ || storage_.empty()) reset(width, height, border);
+    if (width != width_ || height != height_ || border != border_ || storage_.empty())
+      reset(width, height, border);
   }
 
   int width() const { return width_; }
@@ -96,10 +101,10 @@ class ClassImage {
 
 // A box of pixels, bounds inclusive (as qs_msg_BoundingBox).
 struct BoundingBox {
-  int x0 = 0;  // px
-  int y0 = 0;  // px
-  int x1 = -1; // px
-  int y1 = -1; // px
+  int x0 = 0;   // px
+  int y0 = 0;   // px
+  int x1 = -1;  // px
+  int y1 = -1;  // px
 
   int width() const { return x1 - x0 + 1; }
   int height() const { return y1 - y0 + 1; }

@@ -16,7 +16,8 @@ struct Or {
 
 // The body, inlined into a default and an AVX2 instance so each is vectorised for its ISA.
 template <class Op>
-[[gnu::always_inline]] inline void filter_rows(const ClassImage& in, ClassImage& out, uint8_t* __restrict col, Op op) {
+[[gnu::always_inline]] inline void filter_rows(const ClassImage& in, ClassImage& out,
+                                               uint8_t* __restrict col, Op op) {
   const int w = in.width();
   const int n = w + 2;  // columns -1..w
   for (int y = 0; y < in.height(); ++y) {

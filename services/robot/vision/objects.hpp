@@ -43,7 +43,8 @@ class ObjectMerger {
   // dropped, the others merged when box_gap <= merge_gap. Objects are appended largest
   // first (ties: the object whose first part comes first). Returns the number of parts
   // dropped because of kMaxParts.
-  uint32_t merge(std::span<const Component> parts, uint32_t min_area, int merge_gap, std::vector<ImageObject>& out);
+  uint32_t merge(std::span<const Component> parts, uint32_t min_area, int merge_gap,
+                 std::vector<ImageObject>& out);
 
  private:
   std::vector<uint32_t> kept_;

@@ -32,7 +32,8 @@ std::span<const ImageObject> VisionPipeline::objects(Colour c) const {
 
 const VisionPercept& VisionPipeline::process(const ImageView& image, const CameraGeometry& camera) {
   percept_.objects.clear();
-  percept_.components = percept_.kept_components = percept_.image_objects = percept_.dropped_parts = 0;
+  percept_.components = percept_.kept_components = percept_.image_objects = percept_.dropped_parts =
+      0;
   percept_.error = image_problem(image);
   if (percept_.error != nullptr) {
     components_.clear();
@@ -47,16 +48,19 @@ const VisionPercept& VisionPipeline::process(const ImageView& image, const Camer
   return percept_;
 }
 
-const VisionPercept& VisionPipeline::process_classes(const uint8_t* classes, int width, int height, size_t stride,
-                                                     const CameraGeometry& camera) {
-  QS_CHECK(classes != nullptr && width > 0 && height > 0 && width <= kMaxImageSide && height <= kMaxImageSide);
+const VisionPercept& VisionPipeline::process_classes(const uint8_t* classes, int width, int height,
+                                                     size_t stride, const CameraGeometry& camera) {
+  QS_CHECK(classes != nullptr && width > 0 && height > 0 && width <= kMaxImageSide &&
+           height <= kMaxImageSide);
   QS_CHECK(stride >= static_cast<size_t>(width));
   percept_.objects.clear();
-  percept_.components = percept_.kept_components = percept_.image_objects = percept_.dropped_parts = 0;
+  percept_.components = percept_.kept_components = percept_.image_objects = percept_.dropped_parts =
+      0;
   percept_.error = nullptr;
   classes_.ensure(width, height, kErodeBorder);
   for (int y = 0; y < height; ++y)
-    std::memcpy(classes_.row(y), classes + stride * static_cast<size_t>(y), static_cast<size_t>(width));
+    std::memcpy(classes_.row(y), classes + stride * static_cast<size_t>(y),
+                static_cast<size_t>(width));
   detect_and_identify(camera);
   return percept_;
 }
@@ -68,7 +72,8 @@ void VisionPipeline::detect_and_identify(const CameraGeometry& camera) {
   components_.clear();
   for (int c = 0; c < kColours; ++c) {
     component_begin_[static_cast<size_t>(c)] = components_.size();
-    const auto min_area = static_cast<uint32_t>(calibration_.colours[static_cast<size_t>(c)].min_area_px);
+    const auto min_area =
+        static_cast<uint32_t>(calibration_.colours[static_cast<size_t>(c)].min_area_px);
     percept_.components += labeller_.label(planes_, c, min_area, components_);
   }
   component_begin_[kColours] = components_.size();
@@ -80,7 +85,8 @@ void VisionPipeline::detect_and_identify(const CameraGeometry& camera) {
     const auto c = static_cast<size_t>(colour_index(k));
     object_begin_[c] = objects_.size();
     const ColourCalibration& cc = calibration_.colours[c];
-    percept_.dropped_parts += merger_.merge(components(k), static_cast<uint32_t>(cc.min_area_px), cc.merge_gap_px, objects_);
+    percept_.dropped_parts += merger_.merge(components(k), static_cast<uint32_t>(cc.min_area_px),
+                                            cc.merge_gap_px, objects_);
   }
   object_begin_[kColours] = objects_.size();
   percept_.image_objects = static_cast<uint32_t>(objects_.size());
@@ -88,7 +94,8 @@ void VisionPipeline::detect_and_identify(const CameraGeometry& camera) {
   // SPEC 2.2 and 2.3
   ObjectsByColour by_colour;
   for (Colour k : kAllColours) by_colour[static_cast<size_t>(colour_index(k))] = objects(k);
-  identify(by_colour, classes_.width(), classes_.height(), calibration_, beacons_, camera, percept_.objects);
+  identify(by_colour, classes_.width(), classes_.height(), calibration_, beacons_, camera,
+           percept_.objects);
 }
 
 }  // namespace qs::vision

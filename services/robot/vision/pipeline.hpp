@@ -34,11 +34,11 @@ namespace qs::vision {
 
 struct VisionPercept {
   std::vector<ObjectPercept> objects;  // at most kMaxPercepts, in identification order
-  uint32_t components = 0;       // connected components in all planes, before the area filter
-  uint32_t kept_components = 0;  // after the area filter
-  uint32_t image_objects = 0;    // after merging
-  uint32_t dropped_parts = 0;    // components left out of merging (ObjectMerger::kMaxParts)
-  const char* error = nullptr;   // why the image was refused, or nullptr
+  uint32_t components = 0;             // connected components in all planes, before the area filter
+  uint32_t kept_components = 0;        // after the area filter
+  uint32_t image_objects = 0;          // after merging
+  uint32_t dropped_parts = 0;          // components left out of merging (ObjectMerger::kMaxParts)
+  const char* error = nullptr;         // why the image was refused, or nullptr
 };
 
 class VisionPipeline {

@@ -26,14 +26,17 @@ namespace {
 
 TEST(VisionPipelineRun, NoAllocationsPerFrame) {
   std::vector<std::vector<uint8_t>> frames;
-  for (uint64_t seed = 1; seed <= 16; ++seed) frames.push_back(yuv444_to_yuyv(bgr_to_yuv444(render_scene_bgr(example_scene(seed)))));
+  for (uint64_t seed = 1; seed <= 16; ++seed)
+    frames.push_back(yuv444_to_yuyv(bgr_to_yuv444(render_scene_bgr(example_scene(seed)))));
   VisionPipeline pipeline;
   const CameraGeometry camera;
-  for (const auto& f : frames) pipeline.process(view_yuyv(f, 176, 144), camera);  // first sight of the size
+  for (const auto& f : frames)
+    pipeline.process(view_yuyv(f, 176, 144), camera);  // first sight of the size
   const long before = g_allocations.load();
   size_t objects = 0;
   for (int round = 0; round < 10; ++round)
-    for (const auto& f : frames) objects += pipeline.process(view_yuyv(f, 176, 144), camera).objects.size();
+    for (const auto& f : frames)
+      objects += pipeline.process(view_yuyv(f, 176, 144), camera).objects.size();
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(objects, 0u);
 }

@@ -1,14 +1,15 @@
+#include "services/robot/vision/calibration.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <opencv2/imgproc.hpp>
 #include <fstream>
 #include <functional>
+#include <opencv2/imgproc.hpp>
 #include <regex>
 
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
-#include "services/robot/vision/calibration.hpp"
 
 namespace qs::vision {
 namespace {
@@ -24,7 +25,8 @@ std::string read(const std::string& path) {
 }
 
 std::string write_tmp(const std::string& name, const std::string& text) {
-  const std::string path = "/tmp/qs_vision_calibration_test_" + std::to_string(getpid()) + "_" + name;
+  const std::string path =
+      "/tmp/qs_vision_calibration_test_" + std::to_string(getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
@@ -50,7 +52,8 @@ std::string variant(const std::string& from, const std::string& to) {
 TEST(VisionCalibrationFile, TheFilesEqualTheBuiltInDefault) {
   const VisionCalibration d = default_calibration();
   EXPECT_NO_THROW(d.validate());
-  for (const char* f : {"/services/robot/vision/default_calibration.yaml", "/deploy/calibration/overhead.yaml"}) {
+  for (const char* f :
+       {"/services/robot/vision/default_calibration.yaml", "/deploy/calibration/overhead.yaml"}) {
     const VisionCalibration c = load_calibration(source_dir() + f);
     EXPECT_TRUE(c.same_as(d)) << f;
     EXPECT_EQ(c.file, source_dir() + f);
@@ -58,15 +61,20 @@ TEST(VisionCalibrationFile, TheFilesEqualTheBuiltInDefault) {
 }
 
 TEST(VisionCalibrationFile, ErrorsNameFileLineKeyAndValue) {
-  const std::string unknown = write_tmp("unknown.yaml", variant("too_close_area_px:", "too_close_px:"));
+  const std::string unknown =
+      write_tmp("unknown.yaml", variant("too_close_area_px:", "too_close_px:"));
   EXPECT_TRUE(std::regex_search(error_of([&] { load_calibration(unknown); }),
                                 std::regex(unknown + ":[0-9]+: unknown key 'too_close_px'")));
 
-  const std::string reversed = write_tmp("reversed.yaml", variant("orange:    {y: [55, 210]", "orange:    {y: [210, 55]"));
+  const std::string reversed =
+      write_tmp("reversed.yaml", variant("orange:    {y: [55, 210]", "orange:    {y: [210, 55]"));
   const std::string e1 = error_of([&] { load_calibration(reversed); });
-  EXPECT_TRUE(std::regex_search(e1, std::regex(reversed + ":[0-9]+: key 'templates.orange.y'.*min 210 > max 55"))) << e1;
+  EXPECT_TRUE(std::regex_search(
+      e1, std::regex(reversed + ":[0-9]+: key 'templates.orange.y'.*min 210 > max 55")))
+      << e1;
 
-  const std::string range = write_tmp("range.yaml", variant("v: [120, 136], min_area_px: 40", "v: [120, 300], min_area_px: 40"));
+  const std::string range = write_tmp(
+      "range.yaml", variant("v: [120, 136], min_area_px: 40", "v: [120, 300], min_area_px: 40"));
   const std::string e2 = error_of([&] { load_calibration(range); });
   EXPECT_TRUE(std::regex_search(e2, std::regex("key 'templates.white.v' = '300'"))) << e2;
 
@@ -80,17 +88,23 @@ TEST(VisionCalibrationFile, ErrorsNameFileLineKeyAndValue) {
   EXPECT_NE(e4.find("key 'distance.ball_area[2]'"), std::string::npos) << e4;
   EXPECT_NE(e4.find("features must strictly increase"), std::string::npos) << e4;
 
-  const std::string nested = write_tmp("nested.yaml", variant("min_overlap: 0.5", "min_overlap: 1.5"));
-  EXPECT_NE(error_of([&] { load_calibration(nested); }).find("key 'beacon.min_overlap' = '1.5': must lie in [0, 1]"),
+  const std::string nested =
+      write_tmp("nested.yaml", variant("min_overlap: 0.5", "min_overlap: 1.5"));
+  EXPECT_NE(error_of([&] {
+              load_calibration(nested);
+            }).find("key 'beacon.min_overlap' = '1.5': must lie in [0, 1]"),
             std::string::npos);
 
-  EXPECT_NE(error_of([] { load_calibration("/nonexistent/calibration.yaml"); }).find("cannot be read"), std::string::npos);
+  EXPECT_NE(
+      error_of([] { load_calibration("/nonexistent/calibration.yaml"); }).find("cannot be read"),
+      std::string::npos);
 }
 
 TEST(VisionCalibrationFile, ValidateNamesTheField) {
   VisionCalibration c = default_calibration();
   c.colours[colour_index(Colour::kPink)].box.u = {140, 130};
-  EXPECT_NE(error_of([&] { c.validate(); }).find("templates.pink.u = [140, 130]"), std::string::npos);
+  EXPECT_NE(error_of([&] { c.validate(); }).find("templates.pink.u = [140, 130]"),
+            std::string::npos);
   c = default_calibration();
   c.goal_height.points.resize(1);
   EXPECT_NE(error_of([&] { c.validate(); }).find("distance.goal_height[0]"), std::string::npos);
@@ -111,14 +125,16 @@ TEST(VisionCalibrationFile, DefaultTemplatesSeparateTheFieldColours) {
     const char* field;
     Colour colour;
     double k_min, k_max;
-  } cases[] = {{"orange", Colour::kOrange, 0.55, 1.0}, {"pink", Colour::kPink, 0.45, 0.95},
+  } cases[] = {{"orange", Colour::kOrange, 0.55, 1.0},  {"pink", Colour::kPink, 0.45, 0.95},
                {"yellow", Colour::kYellow, 0.45, 0.95}, {"blue", Colour::kBlue, 0.45, 0.95},
-               {"green", Colour::kGreen, 0.45, 0.9},   {"dark-blue", Colour::kDarkBlue, 0.45, 1.0},
+               {"green", Colour::kGreen, 0.45, 0.9},    {"dark-blue", Colour::kDarkBlue, 0.45, 1.0},
                {"red", Colour::kRed, 0.45, 1.0},        {"wall", Colour::kWhite, 0.45, 1.0}};
   for (const auto& c : cases)
     for (double k = c.k_min; k <= c.k_max + 1e-9; k += 0.05)
-      EXPECT_EQ(classify_rgb(colours.at(c.field), k), colour_bit(c.colour)) << c.field << " at brightness " << k;
-  for (double k = 0.8; k <= 1.0 + 1e-9; k += 0.05) EXPECT_EQ(classify_rgb(colours.at("carpet"), k), 0) << k;
+      EXPECT_EQ(classify_rgb(colours.at(c.field), k), colour_bit(c.colour))
+          << c.field << " at brightness " << k;
+  for (double k = 0.8; k <= 1.0 + 1e-9; k += 0.05)
+    EXPECT_EQ(classify_rgb(colours.at("carpet"), k), 0) << k;
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
+#include "services/robot/vision/classify.hpp"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
 #include <random>
 
-#include "services/robot/vision/classify.hpp"
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/morphology.hpp"
 #include "services/robot/vision/simd.hpp"
@@ -73,7 +74,8 @@ TEST(VisionClassify, MatchesBruteForceOnRandomYuv444WithStride) {
       const cv::Vec3b p = yuv.at<cv::Vec3b>(y, x);
       uint8_t expect = 0;
       for (int c = 0; c < kColours; ++c)
-        if (t[static_cast<size_t>(c)].contains(p[0], p[1], p[2])) expect |= static_cast<uint8_t>(1u << c);
+        if (t[static_cast<size_t>(c)].contains(p[0], p[1], p[2]))
+          expect |= static_cast<uint8_t>(1u << c);
       ASSERT_EQ(out.at(x, y), expect) << "at " << x << "," << y;
     }
   // the border is untouched
@@ -103,7 +105,8 @@ ColourTemplates random_templates(std::mt19937& rng) {
   for (auto& k : t) {
     auto range = [&] {
       const int a = static_cast<int>(rng() % 256), b = static_cast<int>(rng() % 256);
-      return rng() % 8 == 0 ? ChannelRange{b, a} : ChannelRange{std::min(a, b), std::max(a, b)};  // some empty
+      return rng() % 8 == 0 ? ChannelRange{b, a}
+                            : ChannelRange{std::min(a, b), std::max(a, b)};  // some empty
     };
     k = {range(), range(), range()};
   }
@@ -141,7 +144,8 @@ TEST(VisionClassify, Avx2PathEqualsScalarPath) {
     classify(view_yuyv(yuyv, width, 7), table, b);
     set_avx2_enabled(true);
     for (int y = 0; y < 7; ++y)
-      for (int x = 0; x < width; ++x) ASSERT_EQ(a.at(x, y), b.at(x, y)) << "width " << width << " at " << x << "," << y;
+      for (int x = 0; x < width; ++x)
+        ASSERT_EQ(a.at(x, y), b.at(x, y)) << "width " << width << " at " << x << "," << y;
     EXPECT_EQ(a.at(width, 3), kErodeBorder) << "the border stays";
   }
 }

@@ -1,11 +1,12 @@
+#include "services/robot/vision/components.hpp"
+
 #include <gtest/gtest.h>
 
-#include <opencv2/imgproc.hpp>
 #include <algorithm>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <tuple>
 
-#include "services/robot/vision/components.hpp"
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/simd.hpp"
 #include "services/robot/vision/test/test_util.hpp"
@@ -15,7 +16,8 @@ namespace {
 
 using testing::from_art;
 
-std::vector<Component> label_art(const std::vector<std::string>& art, uint32_t min_area = 0, uint32_t* found = nullptr) {
+std::vector<Component> label_art(const std::vector<std::string>& art, uint32_t min_area = 0,
+                                 uint32_t* found = nullptr) {
   const ClassImage img = from_art(art, 1, 0);
   BitPlanes planes;
   to_bit_planes(img, planes);
@@ -26,6 +28,8 @@ std::vector<Component> label_art(const std::vector<std::string>& art, uint32_t m
   return out;
 }
 
+// the pictures stay one row per line
+// clang-format off
 TEST(VisionComponents, AreasCentroidsAndBoxesOfHandMadeShapes) {
   const auto c = label_art({"...........",
                             ".###....#..",
@@ -77,14 +81,16 @@ TEST(VisionComponents, ASpiralNeedsManyEquivalences) {
   EXPECT_EQ(c[0].bbox, (BoundingBox{0, 0, 8, 3}));
 }
 
+// clang-format on
+
 TEST(VisionComponents, RunsCrossingWordBoundaries) {
   std::string row(130, '.');
   for (int x = 60; x <= 70; ++x) row[static_cast<size_t>(x)] = '#';
   for (int x = 127; x <= 129; ++x) row[static_cast<size_t>(x)] = '#';
   row[63] = '#';
   std::string below(130, '.');
-  below[64] = '#';  // under the run, in the next word
-  below[126] = '#'; // diagonal to 127
+  below[64] = '#';   // under the run, in the next word
+  below[126] = '#';  // diagonal to 127
   const auto c = label_art({row, below});
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0].area, 12u);
@@ -113,7 +119,8 @@ TEST(VisionComponents, BitPlanesHoldEveryPlane) {
   set_avx2_enabled(had_avx2);
   for (int b = 0; b < kColours; ++b)
     for (int y = 0; y < 2; ++y)
-      for (int w = 0; w < 2; ++w) EXPECT_EQ(p.row(b, y)[w], q.row(b, y)[w]) << "AVX2 and SSE2 paths agree";
+      for (int w = 0; w < 2; ++w)
+        EXPECT_EQ(p.row(b, y)[w], q.row(b, y)[w]) << "AVX2 and SSE2 paths agree";
   EXPECT_EQ(p.words_per_row(), 2);
   for (int b = 0; b < kColours; ++b) {
     EXPECT_EQ(p.get(b, 0, 0), b == 0 || b == 7);
@@ -138,7 +145,8 @@ Summary ours(const cv::Mat& binary) {
   std::vector<Component> out;
   labeller.label(planes, 5, 0, out);
   Summary s;
-  for (const Component& c : out) s.items.emplace_back(c.bbox.y0, c.bbox.x0, c.bbox.x1, c.bbox.y1, c.area, c.cx, c.cy);
+  for (const Component& c : out)
+    s.items.emplace_back(c.bbox.y0, c.bbox.x0, c.bbox.x1, c.bbox.y1, c.area, c.cx, c.cy);
   std::sort(s.items.begin(), s.items.end());
   return s;
 }
@@ -149,9 +157,10 @@ Summary opencv(const cv::Mat& binary) {
   Summary s;
   for (int i = 1; i < n; ++i) {
     const int x0 = stats.at<int>(i, cv::CC_STAT_LEFT), y0 = stats.at<int>(i, cv::CC_STAT_TOP);
-    s.items.emplace_back(y0, x0, x0 + stats.at<int>(i, cv::CC_STAT_WIDTH) - 1, y0 + stats.at<int>(i, cv::CC_STAT_HEIGHT) - 1,
-                         static_cast<uint32_t>(stats.at<int>(i, cv::CC_STAT_AREA)), centroids.at<double>(i, 0),
-                         centroids.at<double>(i, 1));
+    s.items.emplace_back(y0, x0, x0 + stats.at<int>(i, cv::CC_STAT_WIDTH) - 1,
+                         y0 + stats.at<int>(i, cv::CC_STAT_HEIGHT) - 1,
+                         static_cast<uint32_t>(stats.at<int>(i, cv::CC_STAT_AREA)),
+                         centroids.at<double>(i, 0), centroids.at<double>(i, 1));
   }
   std::sort(s.items.begin(), s.items.end());
   return s;
@@ -159,7 +168,8 @@ Summary opencv(const cv::Mat& binary) {
 
 TEST(VisionComponents, AgreeWithOpenCvOnRandomBinaryImages) {
   std::mt19937 rng(2024);
-  const cv::Size sizes[] = {{176, 144}, {64, 64}, {65, 3}, {1, 50}, {50, 1}, {200, 37}, {130, 70}, {1, 1}};
+  const cv::Size sizes[] = {{176, 144}, {64, 64},  {65, 3},   {1, 50},
+                            {50, 1},    {200, 37}, {130, 70}, {1, 1}};
   int images = 0;
   for (const cv::Size size : sizes) {
     for (double density : {0.05, 0.3, 0.5, 0.62, 0.8, 0.97}) {
@@ -174,7 +184,8 @@ TEST(VisionComponents, AgreeWithOpenCvOnRandomBinaryImages) {
         for (size_t i = 0; i < a.items.size(); ++i) {
           const auto& [ay0, ax0, ax1, ay1, aarea, acx, acy] = a.items[i];
           const auto& [by0, bx0, bx1, by1, barea, bcx, bcy] = b.items[i];
-          ASSERT_EQ(std::tie(ay0, ax0, ax1, ay1, aarea), std::tie(by0, bx0, bx1, by1, barea)) << size << " #" << i;
+          ASSERT_EQ(std::tie(ay0, ax0, ax1, ay1, aarea), std::tie(by0, bx0, bx1, by1, barea))
+              << size << " #" << i;
           ASSERT_NEAR(acx, bcx, 1e-9);
           ASSERT_NEAR(acy, bcy, 1e-9);
         }

@@ -1,3 +1,5 @@
+#include "services/robot/vision/identification.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -5,7 +7,6 @@
 #include <numbers>
 
 #include "common/model/field_model.hpp"
-#include "services/robot/vision/identification.hpp"
 #include "services/robot/vision/vision_msg.hpp"
 
 namespace qs::vision {
@@ -29,7 +30,9 @@ ImageObject object(Colour c, uint32_t area, BoundingBox b) {
 // Runs identify() on objects given per colour.
 struct Scene {
   std::array<std::vector<ImageObject>, kColours> by_colour;
-  void add(const ImageObject& o) { by_colour[static_cast<size_t>(colour_index(o.colour))].push_back(o); }
+  void add(const ImageObject& o) {
+    by_colour[static_cast<size_t>(colour_index(o.colour))].push_back(o);
+  }
   std::vector<ObjectPercept> identify(const CameraGeometry& camera = {}) const {
     ObjectsByColour spans;
     for (size_t i = 0; i < kColours; ++i) spans[i] = by_colour[i];
@@ -119,18 +122,19 @@ TEST_P(VisionBeaconPairs, ThePairOrderAndColourGiveTheIdentity) {
   EXPECT_EQ(out[0].colours, colour_bit(c.top) | colour_bit(c.bottom));
 }
 
-INSTANTIATE_TEST_SUITE_P(VisionAllSix, VisionBeaconPairs,
-                         ::testing::Values(PairCase{Colour::kPink, Colour::kYellow, 1, "pink-yellow"},
-                                           PairCase{Colour::kYellow, Colour::kPink, 2, "yellow-pink"},
-                                           PairCase{Colour::kPink, Colour::kGreen, 3, "pink-green"},
-                                           PairCase{Colour::kGreen, Colour::kPink, 4, "green-pink"},
-                                           PairCase{Colour::kPink, Colour::kBlue, 5, "pink-blue"},
-                                           PairCase{Colour::kBlue, Colour::kPink, 6, "blue-pink"}),
-                         [](const ::testing::TestParamInfo<PairCase>& info) {
-                           std::string n = info.param.name;
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    VisionAllSix, VisionBeaconPairs,
+    ::testing::Values(PairCase{Colour::kPink, Colour::kYellow, 1, "pink-yellow"},
+                      PairCase{Colour::kYellow, Colour::kPink, 2, "yellow-pink"},
+                      PairCase{Colour::kPink, Colour::kGreen, 3, "pink-green"},
+                      PairCase{Colour::kGreen, Colour::kPink, 4, "green-pink"},
+                      PairCase{Colour::kPink, Colour::kBlue, 5, "pink-blue"},
+                      PairCase{Colour::kBlue, Colour::kPink, 6, "blue-pink"}),
+    [](const ::testing::TestParamInfo<PairCase>& info) {
+      std::string n = info.param.name;
+      std::replace(n.begin(), n.end(), '-', '_');
+      return n;
+    });
 
 TEST(VisionIdentification, TheFieldFileNamesTheBeacons) {
   const BeaconTable t = beacon_table_from(model::default_field_model());
@@ -149,7 +153,8 @@ TEST(VisionIdentification, AGoalIsAYellowObjectThatIsNoBeaconBand) {
   s.add(object(Colour::kPink, 200, {10, 5, 24, 18}));
   s.add(object(Colour::kYellow, 1500, {90, 40, 150, 64}));  // the goal, larger than the band
   s.add(object(Colour::kYellow, 210, {10, 20, 24, 33}));    // the beacon's band
-  std::sort(s.by_colour[colour_index(Colour::kYellow)].begin(), s.by_colour[colour_index(Colour::kYellow)].end(),
+  std::sort(s.by_colour[colour_index(Colour::kYellow)].begin(),
+            s.by_colour[colour_index(Colour::kYellow)].end(),
             [](const ImageObject& a, const ImageObject& b) { return a.area > b.area; });
   const auto out = s.identify();
   ASSERT_EQ(out.size(), 2u);

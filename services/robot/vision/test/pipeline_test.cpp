@@ -1,10 +1,11 @@
+#include "services/robot/vision/pipeline.hpp"
+
 #include <gtest/gtest.h>
 
-#include <opencv2/imgproc.hpp>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "services/robot/vision/cv_image.hpp"
-#include "services/robot/vision/pipeline.hpp"
 #include "services/robot/vision/simd.hpp"
 #include "services/robot/vision/tools/synthetic_scene.hpp"
 
@@ -48,8 +49,8 @@ TEST(VisionPipelineRun, FindsEveryObjectOfSyntheticScenes) {
     EXPECT_NEAR(beacon->bbox.x0, s.beacon.x0, 1);
     EXPECT_NEAR(beacon->bbox.x1, s.beacon.x1, 1);
 
-    const ObjectPercept* goal =
-        find(p, s.goal.colour == Colour::kYellow ? ObjectLabel::kGoalYellow : ObjectLabel::kGoalBlue);
+    const ObjectPercept* goal = find(
+        p, s.goal.colour == Colour::kYellow ? ObjectLabel::kGoalYellow : ObjectLabel::kGoalBlue);
     ASSERT_NE(goal, nullptr);
     // 4:2:2 chroma is shared by pixel pairs, so a vertical edge may move by a pixel
     EXPECT_NEAR(goal->bbox.x0, s.goal.x0, 1);
@@ -67,7 +68,8 @@ TEST(VisionPipelineRun, FindsEveryObjectOfSyntheticScenes) {
     EXPECT_GT(edge->distance, 0.0f);
     // nothing else: one ball, one beacon, one goal, one player, edges
     for (const ObjectPercept& o : p.objects)
-      EXPECT_TRUE(o.label == ObjectLabel::kEdge || &o == ball || &o == beacon || &o == goal || &o == player)
+      EXPECT_TRUE(o.label == ObjectLabel::kEdge || &o == ball || &o == beacon || &o == goal ||
+                  &o == player)
           << label_name(o.label);
   }
 }
@@ -114,7 +116,8 @@ TEST(VisionPipelineRun, ClassesFromOutsideGiveTheSameResult) {
   VisionPipeline a, b;
   const VisionPercept pa = a.process(view_yuv444(yuv), {});
   const cv::Mat classes = class_image_to_mat(a.classes());
-  const VisionPercept& pb = b.process_classes(classes.data, classes.cols, classes.rows, classes.step[0], {});
+  const VisionPercept& pb =
+      b.process_classes(classes.data, classes.cols, classes.rows, classes.step[0], {});
   ASSERT_EQ(pa.objects.size(), pb.objects.size());
   for (size_t i = 0; i < pa.objects.size(); ++i) {
     EXPECT_EQ(pa.objects[i].label, pb.objects[i].label);
@@ -134,7 +137,8 @@ TEST(VisionPipelineRun, Avx2AndPortablePathsGiveTheSameResult) {
     const VisionPercept& b = portable.process(view_yuyv(yuyv, s.width, s.height), s.camera);
     set_avx2_enabled(had_avx2);
     for (int y = 0; y < s.height; ++y)
-      for (int x = 0; x < s.width; ++x) ASSERT_EQ(fast.opened().at(x, y), portable.opened().at(x, y));
+      for (int x = 0; x < s.width; ++x)
+        ASSERT_EQ(fast.opened().at(x, y), portable.opened().at(x, y));
     ASSERT_EQ(a.objects.size(), b.objects.size());
     for (size_t i = 0; i < a.objects.size(); ++i) {
       EXPECT_EQ(a.objects[i].label, b.objects[i].label);

@@ -10,9 +10,10 @@
 
 namespace qs::vision::testing {
 
-// A class image from rows of text: '.' is 0, any other character c sets bit `bit` if it
-// equals `on`, and '#' always sets it. All rows must have the same length.
-inline ClassImage from_art(const std::vector<std::string>& rows, uint8_t bit = 1, uint8_t border = kErodeBorder) {
+// A class image from rows of text: '.' is 0, any other character sets bit `bit`. All rows
+// must have the same length.
+inline ClassImage from_art(const std::vector<std::string>& rows, uint8_t bit = 1,
+                           uint8_t border = kErodeBorder) {
   ClassImage img(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), border);
   for (int y = 0; y < img.height(); ++y)
     for (int x = 0; x < img.width(); ++x)

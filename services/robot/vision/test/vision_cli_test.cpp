@@ -3,10 +3,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/tools/synthetic_scene.hpp"
@@ -20,7 +20,9 @@ struct Result {
   std::string err;
 };
 
-std::string tmp(const std::string& name) { return "/tmp/qs_vision_cli_test_" + std::to_string(getpid()) + "_" + name; }
+std::string tmp(const std::string& name) {
+  return "/tmp/qs_vision_cli_test_" + std::to_string(getpid()) + "_" + name;
+}
 
 Result run(const std::string& args) {
   const std::string err_file = tmp("stderr.txt");
@@ -65,14 +67,16 @@ TEST(VisionCli, PngInJsonOutWithOverlay) {
 TEST(VisionCli, RawYuyvIn) {
   const auto yuyv = yuv444_to_yuyv(bgr_to_yuv444(render_scene_bgr(example_scene(5))));
   const std::string raw = tmp("frame.yuv");
-  std::ofstream(raw, std::ios::binary).write(reinterpret_cast<const char*>(yuyv.data()), static_cast<std::streamsize>(yuyv.size()));
+  std::ofstream(raw, std::ios::binary)
+      .write(reinterpret_cast<const char*>(yuyv.data()), static_cast<std::streamsize>(yuyv.size()));
   const Result ok = run(raw + " --width 176 --height 144");
   EXPECT_EQ(ok.status, 0) << ok.err;
   EXPECT_NE(ok.out.find("\"label\": \"ball\""), std::string::npos);
   const Result bad = run(raw + " --width 170 --height 144");
   EXPECT_NE(bad.status, 0);
   EXPECT_EQ(lines(bad.err), 1) << bad.err;
-  EXPECT_NE(bad.err.find("50688 bytes, but a 170x144 YUYV image has 48960"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("50688 bytes, but a 170x144 YUYV image has 48960"), std::string::npos)
+      << bad.err;
   std::remove(raw.c_str());
 }
 

@@ -1,8 +1,8 @@
 #include "services/robot/vision/tools/synthetic_scene.hpp"
 
-#include <opencv2/imgproc.hpp>
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "common/model/field_model.hpp"
@@ -15,14 +15,18 @@ namespace {
 cv::Vec3f lit(const std::string& name, double k) {
   static const auto colours = model::default_colours();
   const model::Rgb c = colours.at(name);
-  return cv::Vec3f(static_cast<float>(c.b * k), static_cast<float>(c.g * k), static_cast<float>(c.r * k));
+  return cv::Vec3f(static_cast<float>(c.b * k), static_cast<float>(c.g * k),
+                   static_cast<float>(c.r * k));
 }
 
 const char* field_name(Colour c) {
   switch (c) {
-    case Colour::kDarkBlue: return "dark-blue";
-    case Colour::kWhite: return "wall";
-    default: return colour_name(c);
+    case Colour::kDarkBlue:
+      return "dark-blue";
+    case Colour::kWhite:
+      return "wall";
+    default:
+      return colour_name(c);
   }
 }
 
@@ -30,7 +34,8 @@ const char* field_name(Colour c) {
 
 cv::Mat render_scene_bgr(const SceneSpec& s) {
   cv::Mat img(s.height, s.width, CV_32FC3);
-  const double slope = s.width > 1 ? double(s.wall_top_right - s.wall_top_left) / (s.width - 1) : 0.0;
+  const double slope =
+      s.width > 1 ? double(s.wall_top_right - s.wall_top_left) / (s.width - 1) : 0.0;
   // room, wall band, carpet; the carpet brightens toward the camera, the wall is a vertical
   // surface under an overhead light and so darker
   for (int y = 0; y < s.height; ++y) {
@@ -50,7 +55,8 @@ cv::Mat render_scene_bgr(const SceneSpec& s) {
     for (int y = std::max(0, s.goal.y0); y <= std::min(s.height - 1, s.goal.y1); ++y)
       for (int x = std::max(0, s.goal.x0); x <= std::min(s.width - 1, s.goal.x1); ++x)
         img.at<cv::Vec3f>(y, x) =
-            lit(field_name(s.goal.colour), 0.75 - 0.1 * (y - s.goal.y0) / std::max(1, s.goal.y1 - s.goal.y0));
+            lit(field_name(s.goal.colour),
+                0.75 - 0.1 * (y - s.goal.y0) / std::max(1, s.goal.y1 - s.goal.y0));
   }
   // beacon: two bands of a cylinder, darker toward its sides
   if (s.beacon.on) {
@@ -62,7 +68,8 @@ cv::Mat render_scene_bgr(const SceneSpec& s) {
       for (int y = std::max(0, y0); y <= std::min(s.height - 1, y0 + s.beacon.band_height - 1); ++y)
         for (int x = std::max(0, s.beacon.x0); x <= std::min(s.width - 1, s.beacon.x1); ++x) {
           const double u = (x - mid) / half;
-          img.at<cv::Vec3f>(y, x) = lit(field_name(c), 0.55 + 0.3 * std::sqrt(std::max(0.0, 1.0 - u * u)));
+          img.at<cv::Vec3f>(y, x) =
+              lit(field_name(c), 0.55 + 0.3 * std::sqrt(std::max(0.0, 1.0 - u * u)));
         }
     }
   }
@@ -70,23 +77,27 @@ cv::Mat render_scene_bgr(const SceneSpec& s) {
   if (s.player.on) {
     for (int y = std::max(0, s.player.y0); y <= std::min(s.height - 1, s.player.y1); ++y)
       for (int x = std::max(0, s.player.x0); x <= std::min(s.width - 1, s.player.x1); ++x)
-        img.at<cv::Vec3f>(y, x) = lit(field_name(s.player.colour), y < (s.player.y0 + s.player.y1) / 2 ? 0.9 : 0.6);
+        img.at<cv::Vec3f>(y, x) =
+            lit(field_name(s.player.colour), y < (s.player.y0 + s.player.y1) / 2 ? 0.9 : 0.6);
   }
   // ball: its shadow on the carpet, then a sphere lit from above
   if (s.ball.on) {
-    const cv::Point c(static_cast<int>(std::lround(s.ball.x)), static_cast<int>(std::lround(s.ball.y + 0.8 * s.ball.radius)));
-    const cv::Size axes(static_cast<int>(s.ball.radius), static_cast<int>(0.35 * s.ball.radius) + 1);
+    const cv::Point c(static_cast<int>(std::lround(s.ball.x)),
+                      static_cast<int>(std::lround(s.ball.y + 0.8 * s.ball.radius)));
+    const cv::Size axes(static_cast<int>(s.ball.radius),
+                        static_cast<int>(0.35 * s.ball.radius) + 1);
     cv::ellipse(img, c, axes, 0, 0, 360, cv::Scalar(lit("carpet", 0.55)), cv::FILLED);
     const double r = s.ball.radius;
     for (int y = static_cast<int>(s.ball.y - r) - 1; y <= static_cast<int>(s.ball.y + r) + 1; ++y)
-      for (int x = static_cast<int>(s.ball.x - r) - 1; x <= static_cast<int>(s.ball.x + r) + 1; ++x) {
+      for (int x = static_cast<int>(s.ball.x - r) - 1; x <= static_cast<int>(s.ball.x + r) + 1;
+           ++x) {
         if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
         const double dx = (x - s.ball.x) / r;
         const double dy = (y - s.ball.y) / r;
         const double d2 = dx * dx + dy * dy;
         if (d2 > 1.0) continue;
-        const double nz = std::sqrt(1.0 - d2);     // toward the camera
-        const double up = -dy;                     // the light is above
+        const double nz = std::sqrt(1.0 - d2);  // toward the camera
+        const double up = -dy;                  // the light is above
         const double k = std::clamp(0.35 + 0.65 * std::max(0.0, 0.7 * up + 0.5 * nz), 0.35, 1.0);
         img.at<cv::Vec3f>(y, x) = lit("orange", std::max(k, 0.6));
       }
@@ -103,7 +114,9 @@ cv::Mat render_scene_bgr(const SceneSpec& s) {
 
 SceneSpec example_scene(uint64_t seed, int width, int height) {
   std::mt19937_64 rng(seed);
-  auto uni = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto uni = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
   const double sx = width / 176.0;
   const double sy = height / 144.0;
   SceneSpec s;

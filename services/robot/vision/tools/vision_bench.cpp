@@ -6,15 +6,14 @@
 // and ours find the same number of components (exit 1 if not). Run pinned to one core:
 // taskset -c 1 vision_bench.
 #include <CLI/CLI.hpp>
-#include <opencv2/core.hpp>
-#include <opencv2/core/utility.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
@@ -41,7 +40,8 @@ struct Stat {
 
 // Runs f(frame index) `iterations` times over the frames, returns median and 90th percentile.
 Stat time_it(size_t n_frames, int iterations, const std::function<void(size_t)>& f) {
-  for (int i = 0; i < 200; ++i) f(static_cast<size_t>(i) % n_frames);  // warm caches and branch predictors
+  for (int i = 0; i < 200; ++i)
+    f(static_cast<size_t>(i) % n_frames);  // warm caches and branch predictors
   std::vector<double> us;
   us.reserve(static_cast<size_t>(iterations));
   for (int i = 0; i < iterations; ++i) {
@@ -88,7 +88,8 @@ int do_main(int argc, char** argv) {
   int height = 144;
   CLI::App app{"vision_bench: per-frame time of the vision pipeline against OpenCV"};
   app.add_option("--frames", n_frames, "distinct synthetic frames")->check(CLI::Range(1, 1000));
-  app.add_option("--iterations", iterations, "timed runs per method")->check(CLI::Range(10, 10000000));
+  app.add_option("--iterations", iterations, "timed runs per method")
+      ->check(CLI::Range(10, 10000000));
   app.add_option("--width", width, "px (even)")->check(CLI::Range(16, 4096));
   app.add_option("--height", height, "px")->check(CLI::Range(16, 4096));
   CLI11_PARSE(app, argc, argv);
@@ -171,9 +172,13 @@ int do_main(int argc, char** argv) {
 
   // OpenCV
   OpenCvChain cv_chain(cal);
-  const Stat cv_full = time_it(nf, iterations, [&](size_t i) { sink = sink + static_cast<size_t>(cv_chain.run(frames[i].yuv444)); });
-  const Stat cv_inrange = time_it(nf, iterations, [&](size_t i) { cv_chain.run(frames[i].yuv444, 1); });
-  const Stat cv_open = time_it(nf, iterations, [&](size_t i) { cv_chain.run(frames[i].yuv444, 2); });
+  const Stat cv_full = time_it(nf, iterations, [&](size_t i) {
+    sink = sink + static_cast<size_t>(cv_chain.run(frames[i].yuv444));
+  });
+  const Stat cv_inrange =
+      time_it(nf, iterations, [&](size_t i) { cv_chain.run(frames[i].yuv444, 1); });
+  const Stat cv_open =
+      time_it(nf, iterations, [&](size_t i) { cv_chain.run(frames[i].yuv444, 2); });
   cv::Mat lut(1, 256, CV_8U), lut_out;
   for (int i = 0; i < 256; ++i) lut.at<uint8_t>(i) = static_cast<uint8_t>(255 - i);
   const Stat cv_lut = time_it(nf, iterations, [&](size_t i) {
@@ -197,18 +202,22 @@ int do_main(int argc, char** argv) {
     agree += static_cast<int>(ours) == cv_chain.run(frames[i].yuv444) ? 1 : 0;
   }
 
-  std::printf("frames: %zu synthetic %dx%d (carpet, wall band, ball, beacon, goal, player, noise sigma 2), "
-              "%.1f objects and %.1f components per frame; %d timed runs per row; one thread; AVX2 paths %s\n\n",
-              nf, width, height, objects / static_cast<double>(nf), components / static_cast<double>(nf), iterations,
-              avx2 ? "on" : "off (CPU lacks AVX2)");
+  std::printf(
+      "frames: %zu synthetic %dx%d (carpet, wall band, ball, beacon, goal, player, noise sigma 2), "
+      "%.1f objects and %.1f components per frame; %d timed runs per row; one thread; AVX2 paths "
+      "%s\n\n",
+      nf, width, height, objects / static_cast<double>(nf), components / static_cast<double>(nf),
+      iterations, avx2 ? "on" : "off (CPU lacks AVX2)");
   std::printf("| what | median us | p90 us | vs our pipeline |\n|---|---:|---:|---:|\n");
   auto row = [&](const char* what, const Stat& s) {
-    std::printf("| %s | %.2f | %.2f | %.2fx |\n", what, s.median_us, s.p90_us, s.median_us / full_yuyv.median_us);
+    std::printf("| %s | %.2f | %.2f | %.2fx |\n", what, s.median_us, s.p90_us,
+                s.median_us / full_yuyv.median_us);
   };
   row("ours: whole pipeline, YUYV in (classify .. spotting)", full_yuyv);
   row("ours: whole pipeline, YUV444 in (scalar classification)", full_444);
   row("ours: whole pipeline, YUYV in, AVX2 off (SSE2 only)", full_portable);
-  row(avx2 ? "ours: classify (YUYV, AVX2 nibble tables)" : "ours: classify (YUYV, LUT)", t_classify);
+  row(avx2 ? "ours: classify (YUYV, AVX2 nibble tables)" : "ours: classify (YUYV, LUT)",
+      t_classify);
   row("ours: + 3x3 opening, 8 planes at once", t_open);
   row("ours: + bit planes", t_planes);
   row("ours: + run-based CCL, filter, merge (no identification)", t_label);
@@ -217,9 +226,10 @@ int do_main(int argc, char** argv) {
   row("OpenCV: inRange + MORPH_OPEN x 8", cv_open);
   row("OpenCV: one cv::LUT pass over the YUYV frame (floor)", cv_lut);
   row("memcpy of the YUYV frame (memory floor)", t_memcpy);
-  std::printf("\nOpenCV chain / ours: %.1fx; ours / LUT floor: %.1fx\n", cv_full.median_us / full_yuyv.median_us,
-              full_yuyv.median_us / cv_lut.median_us);
-  std::printf("component counts equal to OpenCV's chain (area filter off): %d of %zu frames\n", agree, nf);
+  std::printf("\nOpenCV chain / ours: %.1fx; ours / LUT floor: %.1fx\n",
+              cv_full.median_us / full_yuyv.median_us, full_yuyv.median_us / cv_lut.median_us);
+  std::printf("component counts equal to OpenCV's chain (area filter off): %d of %zu frames\n",
+              agree, nf);
   return agree == static_cast<int>(nf) ? 0 : 1;
 }
 

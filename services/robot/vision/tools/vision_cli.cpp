@@ -8,14 +8,13 @@
 // .yuv, raw packed YUYV of --width x --height (176 x 144 by default). Bad input prints one
 // line on stderr and exits non-zero.
 #include <CLI/CLI.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -106,8 +105,9 @@ Loaded load_image(const Options& o) {
     if (o.width <= 0 || o.height <= 0 || o.width % 2 != 0)
       throw InputError(o.image + ": --width must be even and positive, --height positive");
     if (l.yuyv.size() != expected)
-      throw InputError(o.image + ": " + std::to_string(l.yuyv.size()) + " bytes, but a " + std::to_string(o.width) +
-                       "x" + std::to_string(o.height) + " YUYV image has " + std::to_string(expected));
+      throw InputError(o.image + ": " + std::to_string(l.yuyv.size()) + " bytes, but a " +
+                       std::to_string(o.width) + "x" + std::to_string(o.height) +
+                       " YUYV image has " + std::to_string(expected));
     l.view = view_yuyv(l.yuyv, o.width, o.height);
     l.bgr = yuyv_to_bgr(l.yuyv.data(), o.width, o.height);
   } else {
@@ -141,8 +141,9 @@ void write_overlay(const Options& o, const Loaded& l, const VisionPipeline& pipe
     const cv::Rect r(p.bbox.x0 * k, p.bbox.y0 * k, p.bbox.width() * k, p.bbox.height() * k);
     cv::rectangle(big, r, cv::Scalar(0, 0, 0), 3);
     cv::rectangle(big, r, colour, 1);
-    cv::drawMarker(big, cv::Point(static_cast<int>((p.cx + 0.5) * k), static_cast<int>((p.cy + 0.5) * k)), colour,
-                   cv::MARKER_CROSS, 2 * k, 1);
+    cv::drawMarker(
+        big, cv::Point(static_cast<int>((p.cx + 0.5) * k), static_cast<int>((p.cy + 0.5) * k)),
+        colour, cv::MARKER_CROSS, 2 * k, 1);
     std::string text = percept_name(p, pipeline.beacons());
     if (p.distance >= 0) text += " " + number(p.distance, 2) + "m";
     const cv::Point at(r.x, std::max(12, r.y - 4));
@@ -155,13 +156,17 @@ void write_overlay(const Options& o, const Loaded& l, const VisionPipeline& pipe
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok) throw InputError(o.overlay + ": cannot write the overlay (use a .png name in a writable folder)");
+  if (!ok)
+    throw InputError(o.overlay +
+                     ": cannot write the overlay (use a .png name in a writable folder)");
 }
 
 int run(const Options& o) {
-  const VisionCalibration calibration = o.calibration.empty() ? default_calibration() : load_calibration(o.calibration);
-  const BeaconTable beacons =
-      o.field.empty() ? default_beacon_table() : beacon_table_from(qs::model::load_field_model(o.field));
+  const VisionCalibration calibration =
+      o.calibration.empty() ? default_calibration() : load_calibration(o.calibration);
+  const BeaconTable beacons = o.field.empty()
+                                  ? default_beacon_table()
+                                  : beacon_table_from(qs::model::load_field_model(o.field));
   const Loaded l = load_image(o);
   VisionPipeline pipeline(calibration, beacons);
   CameraGeometry camera;
@@ -179,15 +184,22 @@ int do_main(int argc, char** argv) {
   Options o;
   CLI::App app{"quadsoccer-vision: the onboard vision (SPEC 2.1-2.3) on one image; prints JSON"};
   app.add_option("image", o.image, "PNG (or any image OpenCV reads) or raw YUYV .yuv")->required();
-  app.add_option("--calibration", o.calibration, "vision calibration YAML (default: the built-in draft)");
-  app.add_option("--field", o.field, "field YAML for the beacon list (default: deploy/fields/default.yaml's)");
-  app.add_option("--overlay", o.overlay, "write the segmentation with boxes and labels to this PNG");
-  app.add_option("--overlay-scale", o.overlay_scale, "overlay magnification")->check(CLI::Range(1, 16));
+  app.add_option("--calibration", o.calibration,
+                 "vision calibration YAML (default: the built-in draft)");
+  app.add_option("--field", o.field,
+                 "field YAML for the beacon list (default: deploy/fields/default.yaml's)");
+  app.add_option("--overlay", o.overlay,
+                 "write the segmentation with boxes and labels to this PNG");
+  app.add_option("--overlay-scale", o.overlay_scale, "overlay magnification")
+      ->check(CLI::Range(1, 16));
   app.add_option("--width", o.width, "raw .yuv width, px (even)");
   app.add_option("--height", o.height, "raw .yuv height, px");
-  app.add_option("--fov-deg", o.fov_deg, "horizontal field of view, degrees")->check(CLI::Range(1.0, 179.0));
-  app.add_option("--camera-height", o.camera_height, "camera height above the carpet, m")->check(CLI::Range(0.0, 10.0));
-  app.add_option("--tilt-deg", o.tilt_deg, "camera tilt above the horizontal, degrees")->check(CLI::Range(-89.0, 89.0));
+  app.add_option("--fov-deg", o.fov_deg, "horizontal field of view, degrees")
+      ->check(CLI::Range(1.0, 179.0));
+  app.add_option("--camera-height", o.camera_height, "camera height above the carpet, m")
+      ->check(CLI::Range(0.0, 10.0));
+  app.add_option("--tilt-deg", o.tilt_deg, "camera tilt above the horizontal, degrees")
+      ->check(CLI::Range(-89.0, 89.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
