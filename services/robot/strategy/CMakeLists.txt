@@ -1,0 +1,34 @@
+# qs_strategy: world model, self-localisation, predicates, weighted rules and their
+# learning, the fixed four-point model, role behaviours (docs/strategy.md). Plain C++: no
+# DDS; the robot program adapts its inputs and outputs.
+add_library(qs_strategy STATIC
+  geometry.cpp
+  roles.cpp
+  self_localiser.cpp
+  world_model.cpp
+  predicates.cpp
+  rule_set.cpp
+  rule_learning.cpp
+  behaviours.cpp
+  fixed_model.cpp
+  strategy.cpp)
+target_link_libraries(qs_strategy PUBLIC qs_common qs_model Eigen3::Eigen yaml-cpp)
+target_compile_options(qs_strategy PRIVATE ${QS_WARNINGS})
+
+qs_add_test(strategy_test
+  SOURCES
+    test/synthetic_camera.cpp
+    test/rule_learning_test.cpp
+    test/rule_set_test.cpp
+    test/predicates_test.cpp
+    test/world_model_test.cpp
+    test/self_localiser_test.cpp
+    test/fixed_model_test.cpp
+    test/behaviours_test.cpp
+    test/strategy_test.cpp
+  LIBS qs_strategy)
+
+add_executable(localisation_bench tools/localisation_bench.cpp test/synthetic_camera.cpp)
+target_include_directories(localisation_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(localisation_bench PRIVATE qs_strategy)
+target_compile_options(localisation_bench PRIVATE ${QS_WARNINGS})

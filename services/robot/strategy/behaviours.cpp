@@ -1,0 +1,371 @@
+#include "services/robot/strategy/behaviours.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace qs::strategy {
+
+namespace {
+
+void require(bool ok, const char* field, double value, const char* constraint) {
+  if (ok) return;
+  std::ostringstream m;
+  m << "BehaviourParams." << field << " = " << value << ": " << constraint;
+  throw std::invalid_argument(m.str());
+}
+
+Eigen::Vector2d unit_or(const Eigen::Vector2d& v, const Eigen::Vector2d& fallback) {
+  const double n = v.norm();
+  return n > 1e-9 ? Eigen::Vector2d(v / n) : fallback;
+}
+
+double bearing_of(const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()); }
+
+MotionIntent stop() { return MotionIntent{}; }
+
+}  // namespace
+
+void BehaviourParams::validate() const {
+  require(walk_speed > 0, "walk_speed", walk_speed, "must be > 0");
+  require(approach_speed > 0 && approach_speed <= walk_speed, "approach_speed", approach_speed,
+          "must lie in (0, walk_speed]");
+  require(rotation_rate > 0, "rotation_rate", rotation_rate, "must be > 0");
+  require(min_turn_radius > 0, "min_turn_radius", min_turn_radius, "must be > 0");
+  require(straight_below > 0 && straight_below < rotate_above, "straight_below", straight_below,
+          "must lie in (0, rotate_above)");
+  require(rotate_above < std::numbers::pi / 2, "rotate_above", rotate_above, "must be < pi/2");
+  require(arrive_distance > 0, "arrive_distance", arrive_distance, "must be > 0");
+  require(face_tolerance > 0 && face_tolerance < aim_tolerance, "face_tolerance", face_tolerance,
+          "must lie in (0, aim_tolerance)");
+  require(kick_min_x < kick_max_x, "kick_min_x", kick_min_x, "must be < kick_max_x");
+  require(kick_max_y > 0, "kick_max_y", kick_max_y, "must be > 0");
+  require(behind_ball > 0, "behind_ball", behind_ball, "must be > 0");
+  require(sweep_period > 0, "sweep_period", sweep_period, "must be > 0");
+  require(search_rotate_time > 0, "search_rotate_time", search_rotate_time, "must be > 0");
+  require(search_walk_time >= 0, "search_walk_time", search_walk_time, "must be >= 0");
+  require(tilt_min < tilt_max, "tilt_min", tilt_min, "must be < tilt_max");
+  require(pan_limit > 0, "pan_limit", pan_limit, "must be > 0");
+}
+
+Behaviours::Behaviours(qs_msg_Team team, const model::FieldModel& field, const Pose2& home_field,
+                       const BehaviourParams& params)
+    : team_(team),
+      half_length_(0.5 * field.length),
+      half_width_(0.5 * field.width),
+      goal_width_(field.goal_width),
+      ball_radius_(field.ball.radius),
+      home_field_(home_field),
+      params_(params) {
+  params_.validate();
+}
+
+void Behaviours::start(Role, double time) { role_start_ = time; }
+
+StrategyOutput Behaviours::run(Role role, const WorldModel& world) {
+  switch (role) {
+    case Role::kGoToBall:
+      return go_to_ball(world);
+    case Role::kKicker:
+      return kicker(world);
+    case Role::kDefender:
+      return defender(world);
+    case Role::kIntercept:
+      return intercept(world);
+    case Role::kSearch:
+      return search(world);
+    case Role::kWithdraw:
+      return withdraw(world);
+    case Role::kInterceptor:
+      return interceptor(world);
+    case Role::kGoalie:
+      return goalie(world);
+    case Role::kNone:
+      break;
+  }
+  StrategyOutput out;
+  out.head = default_head(world);
+  return out;
+}
+
+MotionIntent Behaviours::walk_to(const Eigen::Vector2d& target_body) const {
+  const double d = target_body.norm();
+  if (d < params_.arrive_distance) return stop();
+  const double b = bearing_of(target_body);
+  MotionIntent m;
+  if (std::abs(b) > params_.rotate_above) {
+    m.kind = MotionIntent::Kind::kRotate;
+    m.rotation = b > 0 ? MotionIntent::Rotation::kCcw : MotionIntent::Rotation::kCw;
+    m.rotation_rate = params_.rotation_rate;
+    return m;
+  }
+  m.speed = d < params_.slow_within ? params_.approach_speed : params_.walk_speed;
+  if (std::abs(b) < params_.straight_below) {
+    m.kind = MotionIntent::Kind::kWalk;
+    return m;
+  }
+  // the circle tangent to the body axis through the target: r = d / (2 sin b)
+  const double r = std::max(d / (2 * std::sin(std::abs(b))), params_.min_turn_radius);
+  m.kind = MotionIntent::Kind::kTurn;
+  m.turn_radius = b > 0 ? r : -r;
+  return m;
+}
+
+MotionIntent Behaviours::face(double bearing) const {
+  bearing = wrap_angle(bearing);
+  if (std::abs(bearing) <= params_.face_tolerance) return stop();
+  MotionIntent m;
+  m.kind = MotionIntent::Kind::kRotate;
+  m.rotation = bearing > 0 ? MotionIntent::Rotation::kCcw : MotionIntent::Rotation::kCw;
+  m.rotation_rate = params_.rotation_rate;
+  return m;
+}
+
+bool Behaviours::kickable(const Eigen::Vector2d& ball_body) const {
+  return ball_body.x() >= params_.kick_min_x && ball_body.x() <= params_.kick_max_x &&
+         std::abs(ball_body.y()) <= params_.kick_max_y;
+}
+
+HeadRequest Behaviours::look_at(const Eigen::Vector2d& p_body) const {
+  const Eigen::Vector2d from_neck = p_body - Eigen::Vector2d(params_.neck_x, 0);
+  const double horizontal = std::max(from_neck.norm(), 0.05);
+  HeadRequest h;
+  h.pan = std::clamp(bearing_of(from_neck), -params_.pan_limit, params_.pan_limit);
+  h.tilt = std::clamp(-std::atan2(params_.camera_height - ball_radius_, horizontal),
+                      params_.tilt_min, params_.tilt_max);
+  return h;
+}
+
+HeadRequest Behaviours::sweep(double phase) const {
+  return HeadRequest{params_.pan_limit * std::sin(2 * std::numbers::pi * phase), params_.scan_tilt};
+}
+
+bool Behaviours::ball_usable(const WorldModel& world) const {
+  return world.ball.known && world.ball.certainty >= params_.ball_min_certainty;
+}
+
+HeadRequest Behaviours::default_head(const WorldModel& world) const {
+  if (ball_usable(world)) return look_at(world.ball.position_body);
+  return sweep((world.time - role_start_) / params_.sweep_period);
+}
+
+Eigen::Vector2d Behaviours::on_field(const WorldModel& world, const Eigen::Vector2d& p_body) const {
+  const Eigen::Vector2d p = world.to_field(p_body);
+  const double xm = half_length_ - params_.wall_clearance,
+               ym = half_width_ - params_.wall_clearance;
+  return world.to_body({std::clamp(p.x(), -xm, xm), std::clamp(p.y(), -ym, ym)});
+}
+
+Eigen::Vector2d Behaviours::field_point_body(const WorldModel& world, double x_team,
+                                             double y_team) const {
+  return world.to_body(team_.to_field(Eigen::Vector2d(x_team, y_team)));
+}
+
+Eigen::Vector2d Behaviours::goal_body(const WorldModel& world, bool own) const {
+  // a goal seen lately beats the pose estimate
+  const ObjectModel& g = own ? world.own_goal : world.opponent_goal;
+  if (g.known && g.certainty >= 0.5) return g.position_body;
+  return field_point_body(world, own ? -half_length_ : half_length_, 0);
+}
+
+const PlayerModel* Behaviours::carrier(const WorldModel& world) const {
+  const PlayerModel* best = nullptr;
+  double best_d = params_.carrier_distance;
+  for (const PlayerModel& p : world.opponents) {
+    if (p.certainty < params_.ball_min_certainty) continue;
+    const double d = (p.position_body - world.ball.position_body).norm();
+    if (d <= best_d) {
+      best = &p;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+StrategyOutput Behaviours::go_to(const WorldModel& world, const Eigen::Vector2d& target_body,
+                                 std::optional<double> facing_body) const {
+  StrategyOutput out;
+  out.head = default_head(world);
+  const Eigen::Vector2d t = on_field(world, target_body);
+  if (t.norm() >= params_.arrive_distance)
+    out.motion = walk_to(t);
+  else if (facing_body)
+    out.motion = face(*facing_body);
+  return out;
+}
+
+StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
+                                             const Eigen::Vector2d& aim_body) const {
+  const Eigen::Vector2d ball = world.ball.position_body;
+  StrategyOutput out;
+  out.head = look_at(ball);
+  // u: from the ball toward the aim; n: its left normal; the robot (origin) relative to the ball
+  const Eigen::Vector2d u = unit_or(aim_body - ball, unit_or(ball, {1, 0}));
+  const Eigen::Vector2d n{-u.y(), u.x()};
+  const double along = (-ball).dot(u);
+  const double lateral = (-ball).dot(n);
+  const double misaim = bearing_of(u);  // the aim direction against the body axis
+  const bool aligned = std::abs(misaim) <= params_.aim_tolerance;
+  if (kickable(ball) && aligned) {
+    out.kick = true;
+    out.kick_left = ball.y() > 0;
+    return out;
+  }
+  const Eigen::Vector2d behind = on_field(world, ball - params_.behind_ball * u);
+  if (along < 0 && std::abs(lateral) < params_.on_line && aligned) {
+    // behind the ball on the aim line, facing along it: walk through the ball along the line
+    out.motion = walk_to(ball + 0.05 * u);
+  } else if (behind.norm() < 2 * params_.arrive_distance) {
+    // at the approach point: turn in place to face along the aim line (face_tolerance is
+    // tighter than aim_tolerance), then go
+    out.motion = aligned ? walk_to(ball + 0.05 * u) : face(misaim);
+  } else if (along < 0) {
+    out.motion = walk_to(behind);
+  } else {  // on the wrong side: round the ball on the robot's side
+    const double side = lateral >= 0 ? 1.0 : -1.0;
+    out.motion =
+        walk_to(on_field(world, ball - 0.5 * params_.behind_ball * u + side * params_.detour * n));
+  }
+  return out;
+}
+
+StrategyOutput Behaviours::go_to_ball(const WorldModel& world) {
+  if (!ball_usable(world)) return search(world);
+  const Eigen::Vector2d ball = world.ball.position_body;
+  StrategyOutput out;
+  out.head = look_at(ball);
+  if (kickable(ball)) {
+    out.kick = true;
+    out.kick_left = ball.y() > 0;
+  } else {
+    out.motion = walk_to(ball);
+  }
+  return out;
+}
+
+StrategyOutput Behaviours::kicker(const WorldModel& world) {
+  if (!ball_usable(world)) return search(world);
+  return approach_and_kick(world, goal_body(world, false));
+}
+
+StrategyOutput Behaviours::defender(const WorldModel& world) {
+  const Eigen::Vector2d opponent_goal = goal_body(world, false);
+  if (!ball_usable(world))
+    return go_to(world, field_point_body(world, params_.defender_x, 0), bearing_of(opponent_goal));
+  const Eigen::Vector2d ball = world.ball.position_body;
+  const Eigen::Vector2d ball_team = team_.to_team(world.to_field(ball));
+  if (ball_team.x() < 0) {  // in our half: clear it, away from our goal
+    const Eigen::Vector2d own_goal = goal_body(world, true);
+    return approach_and_kick(world, ball + (ball - own_goal));
+  }
+  return go_to(world, field_point_body(world, params_.defender_x, 0.5 * ball_team.y()),
+               bearing_of(ball));
+}
+
+StrategyOutput Behaviours::intercept(const WorldModel& world) {
+  if (!ball_usable(world)) return search(world);
+  const PlayerModel* c = carrier(world);
+  if (!c) return go_to_ball(world);
+  const Eigen::Vector2d ball = world.ball.position_body;
+  StrategyOutput out;
+  out.head = look_at(ball);
+  if (kickable(ball)) {
+    out.kick = true;
+    out.kick_left = ball.y() > 0;
+    return out;
+  }
+  // between the ball and its carrier
+  out.motion = walk_to(ball + params_.block_offset * unit_or(c->position_body - ball, {1, 0}));
+  return out;
+}
+
+StrategyOutput Behaviours::search(const WorldModel& world) {
+  const double elapsed = std::max(0.0, world.time - role_start_);
+  StrategyOutput out;
+  out.head = sweep(elapsed / params_.sweep_period);
+  if (ball_usable(world)) {  // found: face it
+    out.head = look_at(world.ball.position_body);
+    out.motion = face(world.ball.bearing());
+    return out;
+  }
+  if (world.ball.known) {  // stale: go where it was, the head sweeping
+    out.motion = walk_to(world.ball.position_body);
+    return out;
+  }
+  // lost: turn about once, then walk toward the centre spot, and again
+  const double t = std::fmod(elapsed, params_.search_rotate_time + params_.search_walk_time);
+  const Eigen::Vector2d centre = world.to_body({0, 0});
+  if (t < params_.search_rotate_time || centre.norm() < 0.3) {
+    out.motion.kind = MotionIntent::Kind::kRotate;
+    out.motion.rotation = MotionIntent::Rotation::kCcw;
+    out.motion.rotation_rate = params_.rotation_rate;
+  } else {
+    out.motion = walk_to(centre);
+  }
+  return out;
+}
+
+StrategyOutput Behaviours::withdraw(const WorldModel& world) {
+  const double facing =
+      ball_usable(world) ? world.ball.bearing() : bearing_of(goal_body(world, false));
+  return go_to(world, world.to_body(home_field_.position()), facing);
+}
+
+StrategyOutput Behaviours::interceptor(const WorldModel& world) {
+  if (!ball_usable(world)) return search(world);
+  const Eigen::Vector2d ball = world.ball.position_body;
+  const Eigen::Vector2d own_goal = goal_body(world, true);
+  // a likely receiver: another opponent, the one nearest our goal
+  const PlayerModel* c = carrier(world);
+  const PlayerModel* receiver = nullptr;
+  for (const PlayerModel& p : world.opponents) {
+    if (&p == c || p.certainty < params_.ball_min_certainty) continue;
+    if (!receiver ||
+        (p.position_body - own_goal).norm() < (receiver->position_body - own_goal).norm())
+      receiver = &p;
+  }
+  const Eigen::Vector2d target =
+      receiver ? Eigen::Vector2d(0.5 * (ball + receiver->position_body))
+               : Eigen::Vector2d(ball +
+                                 params_.interceptor_distance * unit_or(own_goal - ball, {-1, 0}));
+  StrategyOutput out = go_to(world, target, bearing_of(ball));
+  out.head = look_at(ball);
+  return out;
+}
+
+StrategyOutput Behaviours::goalie(const WorldModel& world) {
+  const double line_x = -half_length_ + params_.goalie_margin;
+  const double y_max = 0.5 * goal_width_ - 0.05;
+  if (!ball_usable(world))
+    return go_to(world, field_point_body(world, line_x, 0), bearing_of(goal_body(world, false)));
+  const Eigen::Vector2d ball = world.ball.position_body;
+  const Eigen::Vector2d ball_team = team_.to_team(world.to_field(ball));
+  if (ball_team.x() < 0 && ball.norm() < params_.goalie_clear)
+    return approach_and_kick(world, ball + (ball - goal_body(world, true)));
+  StrategyOutput out =
+      go_to(world, field_point_body(world, line_x, std::clamp(ball_team.y(), -y_max, y_max)),
+            bearing_of(ball));
+  out.head = look_at(ball);
+  return out;
+}
+
+StrategyOutput Behaviours::guard(const WorldModel& world) {
+  if (!ball_usable(world)) return search(world);
+  const Eigen::Vector2d ball = world.ball.position_body;
+  const Eigen::Vector2d own_goal = goal_body(world, true);
+  StrategyOutput out = go_to(
+      world, ball + params_.guard_distance * unit_or(own_goal - ball, {-1, 0}), bearing_of(ball));
+  out.head = look_at(ball);
+  return out;
+}
+
+StrategyOutput Behaviours::wait(const WorldModel& world) {
+  StrategyOutput out;
+  out.head = default_head(world);
+  if (ball_usable(world)) out.motion = face(world.ball.bearing());
+  return out;
+}
+
+}  // namespace qs::strategy

@@ -1,0 +1,116 @@
+// The role behaviours of SPEC 2.5 (and the fixed model's "guard" and "wait"): each turns
+// the world model into a StrategyOutput, a motion intent plus a head target, on every call.
+//
+// Reads:    WorldModel (body-frame positions; the pose estimate for field targets).
+// Provides: StrategyOutput.
+// Frames: targets are computed in the body frame; field targets (home, goalie line, guard
+// spots) go through the pose estimate, goals seen recently are used directly.
+// Parameters: BehaviourParams (speeds of the crawl of SPEC 2.4: 7 cm/s at most).
+// State: the search's phase clock, restarted by start().
+#pragma once
+
+#include <optional>
+
+#include "common/model/field_model.hpp"
+#include "services/robot/strategy/geometry.hpp"
+#include "services/robot/strategy/roles.hpp"
+#include "services/robot/strategy/strategy_io.hpp"
+#include "services/robot/strategy/world_model.hpp"
+
+namespace qs::strategy {
+
+struct BehaviourParams {
+  // walking
+  double walk_speed = 0.07;       // m/s, the crawl's top speed
+  double approach_speed = 0.04;   // m/s, within slow_within of the target
+  double slow_within = 0.25;      // m
+  double rotation_rate = 0.6;     // rad/s, rotation in place
+  double min_turn_radius = 0.15;  // m, the turning gait's smallest radius (SPEC 2.4)
+  double rotate_above = 0.6;      // rad: a target further off the body axis is faced by rotating
+  double straight_below = 0.12;   // rad: a target nearer the axis is walked to straight
+  double arrive_distance = 0.06;  // m, a target this close is reached
+  double face_tolerance = 0.3;    // rad, a heading this close is faced
+  // the ball
+  double ball_min_certainty = 0.2;  // a remembered ball is used while at least this certain
+  double kick_min_x = 0.08;     // m, kick when the ball lies this far ahead of the body centre ...
+  double kick_max_x = 0.24;     // m, ... and not further ...
+  double kick_max_y = 0.07;     // m, ... and this close to the body axis
+  double aim_tolerance = 0.35;  // rad, ball-to-target direction vs body axis for a kick
+  double behind_ball = 0.2;     // m, approach point behind the ball on the aim line
+  double on_line = 0.08;        // m, lateral tolerance for the final approach
+  double detour = 0.25;         // m, sideways offset of the way round the ball
+  // places
+  double wall_clearance = 0.08;       // m, targets stay this far inside the carpet
+  double goalie_margin = 0.15;        // m, goalie in front of its goal line
+  double goalie_clear = 0.35;         // m, the goalie goes for a ball this close in our half
+  double defender_x = -0.7;           // m, team frame, the defender's spot when the ball is away
+  double guard_distance = 0.3;        // m, guard point from the ball toward the own goal
+  double interceptor_distance = 0.4;  // m, interceptor from the ball toward the own goal
+  double carrier_distance = 0.35;     // m, an opponent this close to the ball carries it
+  double block_offset = 0.1;          // m, intercept aims this far from the ball toward the carrier
+  // head
+  double camera_height = 0.14;  // m, above the carpet while standing
+  double neck_x = 0.075;        // m, pan axis ahead of the trunk centre
+  double pan_limit = 1.5;       // rad
+  double tilt_min = -1.1;       // rad
+  double tilt_max = 0.3;        // rad
+  double scan_tilt = -0.3;      // rad, while sweeping
+  double sweep_period = 3.0;    // s, one left-right-left sweep of the head
+  // search
+  double search_rotate_time = 11;  // s, rotate in place (about one turn) ...
+  double search_walk_time = 5;     // s, ... then walk toward the centre, and again
+
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
+class Behaviours {
+ public:
+  Behaviours(qs_msg_Team team, const model::FieldModel& field, const Pose2& home_field,
+             const BehaviourParams& params);
+
+  // A new role begins (restarts the search's clock).
+  void start(Role role, double time);
+  // One of the eight roles; kNone stands still looking ahead.
+  StrategyOutput run(Role role, const WorldModel& world);
+
+  // the roles
+  StrategyOutput go_to_ball(const WorldModel& world);
+  StrategyOutput kicker(const WorldModel& world);
+  StrategyOutput defender(const WorldModel& world);
+  StrategyOutput intercept(const WorldModel& world);
+  StrategyOutput search(const WorldModel& world);
+  StrategyOutput withdraw(const WorldModel& world);
+  StrategyOutput interceptor(const WorldModel& world);
+  StrategyOutput goalie(const WorldModel& world);
+  // the fixed model's own: stand between the ball and the own goal; wait facing the ball
+  StrategyOutput guard(const WorldModel& world);
+  StrategyOutput wait(const WorldModel& world);
+
+  // primitives, public for tests and for the facade's head policy
+  MotionIntent walk_to(const Eigen::Vector2d& target_body) const;
+  MotionIntent face(double bearing) const;  // rotate toward a body-frame bearing, stop when faced
+  StrategyOutput approach_and_kick(const WorldModel& world, const Eigen::Vector2d& aim_body) const;
+  bool kickable(const Eigen::Vector2d& ball_body) const;
+  HeadRequest look_at(const Eigen::Vector2d& p_body) const;
+  HeadRequest sweep(double phase) const;  // phase in cycles: 0 ahead, 0.25 full left
+  bool ball_usable(const WorldModel& world) const;
+  const BehaviourParams& params() const { return params_; }
+
+ private:
+  // Walks to a body-frame target (kept on the field), then faces a bearing if one is given.
+  StrategyOutput go_to(const WorldModel& world, const Eigen::Vector2d& target_body,
+                       std::optional<double> facing_body) const;
+  Eigen::Vector2d on_field(const WorldModel& world, const Eigen::Vector2d& p_body) const;
+  Eigen::Vector2d field_point_body(const WorldModel& world, double x_team, double y_team) const;
+  Eigen::Vector2d goal_body(const WorldModel& world, bool own) const;
+  HeadRequest default_head(const WorldModel& world) const;
+  const PlayerModel* carrier(const WorldModel& world) const;
+
+  TeamFrame team_;
+  double half_length_, half_width_, goal_width_, ball_radius_;
+  Pose2 home_field_;
+  BehaviourParams params_;
+  double role_start_ = 0;
+};
+
+}  // namespace qs::strategy

@@ -1,0 +1,67 @@
+// Small planar geometry and a deterministic random source for the strategy library.
+//
+// Frames (all SI: m, rad):
+//   field frame  common/model/field_model.hpp: origin at the centre spot, x toward the blue
+//                goal, y to the left seen from the yellow goal;
+//   team frame   the field frame turned so that x points at the goal the team attacks: the
+//                same as the field frame for red, turned half a turn about the centre spot
+//                for blue. "My half" is x < 0, "left" is y > 0 in this frame;
+//   body frame   the robot's trunk: origin at its centre, x forward, y left.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "common.h"
+
+namespace qs::strategy {
+
+// The angle brought into (-pi, pi].
+double wrap_angle(double a);
+
+// The vector v turned counter-clockwise by angle a (rad).
+Eigen::Vector2d rotated(const Eigen::Vector2d& v, double a);
+
+// A planar pose of a child frame in a parent frame (X_ParentChild).
+struct Pose2 {
+  double x = 0;      // m
+  double y = 0;      // m
+  double theta = 0;  // rad, child x axis counter-clockwise from the parent x axis
+
+  Eigen::Vector2d position() const { return {x, y}; }
+  // A point given in the child frame, expressed in the parent frame.
+  Eigen::Vector2d to_parent(const Eigen::Vector2d& p_child) const;
+  // A point given in the parent frame, expressed in the child frame.
+  Eigen::Vector2d to_child(const Eigen::Vector2d& p_parent) const;
+};
+
+// The team frame of one team (see the top of this file).
+class TeamFrame {
+ public:
+  explicit TeamFrame(qs_msg_Team team) : sign_(team == qs_msg_TEAM_BLUE ? -1.0 : 1.0) {}
+  Eigen::Vector2d to_team(const Eigen::Vector2d& p_field) const { return sign_ * p_field; }
+  Eigen::Vector2d to_field(const Eigen::Vector2d& p_team) const { return sign_ * p_team; }
+  Pose2 to_team(const Pose2& pose_field) const;
+  Pose2 to_field(const Pose2& pose_team) const { return to_team(pose_team); }  // an involution
+
+ private:
+  double sign_;
+};
+
+// A seeded random source whose sequence depends on nothing but the seed (no
+// implementation-defined std distributions), so a run repeats bit for bit everywhere.
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : state_(seed) {}
+  uint64_t next();   // splitmix64
+  double uniform();  // [0, 1)
+  double uniform(double lo, double hi);
+  double normal();  // standard normal (Box-Muller)
+
+ private:
+  uint64_t state_;
+  bool has_spare_ = false;
+  double spare_ = 0;
+};
+
+}  // namespace qs::strategy

@@ -1,0 +1,123 @@
+#include "services/robot/strategy/rule_learning.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/config/yaml_config.hpp"
+#include "common/util/check.hpp"
+
+namespace qs::strategy {
+
+namespace {
+
+void require(bool ok, const char* field, double value, const char* constraint) {
+  if (ok) return;
+  std::ostringstream m;
+  m << "LearningParams." << field << " = " << value << ": " << constraint;
+  throw std::invalid_argument(m.str());
+}
+
+}  // namespace
+
+LearningParams LearningParams::from(const config::LearningConfig& match, const RuleSet& rules) {
+  LearningParams p;
+  p.C = match.C;
+  p.B = match.B;
+  p.epsilon = match.epsilon;
+  p.initial_weight = rules.initial_weight;
+  p.fire = rules.fire;
+  return p;
+}
+
+void LearningParams::validate() const {
+  require(std::isfinite(C) && C >= 0, "C", C, "must be a finite number >= 0");
+  require(std::isfinite(B) && B >= 0, "B", B, "must be a finite number >= 0");
+  require(epsilon >= 0 && epsilon < 1, "epsilon", epsilon, "must lie in [0, 1)");
+  require(std::isfinite(initial_weight) && initial_weight > 0, "initial_weight", initial_weight,
+          "must be > 0");
+}
+
+int select_rule(std::span<const double> weights, const std::vector<bool>& triggered) {
+  QS_CHECK(weights.size() == triggered.size());
+  int best = -1;
+  for (size_t i = 0; i < weights.size(); ++i)
+    if (triggered[i] && (best < 0 || weights[i] > weights[best])) best = static_cast<int>(i);
+  return best;
+}
+
+RuleLearner::RuleLearner(size_t rule_count, const LearningParams& params)
+    : params_(params), weights_(rule_count, params.initial_weight) {
+  params_.validate();
+}
+
+int RuleLearner::cycle(const std::vector<bool>& triggered) {
+  selected_ = select_rule(weights_, triggered);
+  const double keep = 1.0 - params_.epsilon;
+  for (size_t i = 0; i < weights_.size(); ++i) {
+    const bool fired =
+        params_.fire == FireReading::kSelected ? static_cast<int>(i) == selected_ : triggered[i];
+    if (!fired) weights_[i] *= keep;
+  }
+  return selected_;
+}
+
+void RuleLearner::on_touch() {
+  credited_ = selected_;
+  if (selected_ >= 0) weights_[selected_] += params_.C;
+}
+
+void RuleLearner::on_goal() {
+  const int rule = credited_ >= 0 ? credited_ : selected_;
+  if (rule >= 0) weights_[rule] += params_.B;
+}
+
+void RuleLearner::set_weights(std::vector<double> weights) {
+  QS_CHECK(weights.size() == weights_.size());
+  weights_ = std::move(weights);
+}
+
+void save_weights(const std::string& path, const RuleSet& rules, std::span<const double> weights,
+                  const std::string& robot, int matches) {
+  QS_CHECK(weights.size() == rules.rules.size());
+  const std::filesystem::path target(path);
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary);
+    if (!out) throw std::runtime_error(temporary + ": cannot be written");
+    out.precision(17);  // round trip: the text reads back to the same double
+    out << "# Learned rule weights (services/robot/strategy); read back at the next match.\n"
+        << "robot: " << robot << "\n"
+        << "rule_file: " << rules.file << "\n"
+        << "matches: " << matches << "\n"
+        << "weights:\n";
+    for (size_t i = 0; i < weights.size(); ++i)
+      out << "  " << rules.rules[i].name << ": " << weights[i] << "\n";
+    if (!out) throw std::runtime_error(temporary + ": cannot be written");
+  }
+  std::filesystem::rename(temporary, target);
+}
+
+LearnedWeights load_weights(const std::string& path, const RuleSet& rules) {
+  const config::MapReader top(config::load_file(path), path);
+  top.allow_only({"robot", "rule_file", "matches", "weights"});
+  LearnedWeights out;
+  out.matches = top.integer_in("matches", 0, 0, 1000000000);
+  out.weights.assign(rules.rules.size(), rules.initial_weight);
+  if (!top.has("weights")) return out;
+  const config::MapReader w = top.map("weights");
+  for (const auto& kv : top.node("weights")) {
+    const std::string name = kv.first.as<std::string>();
+    const int index = rules.find(name);
+    if (index < 0) w.fail(name, "is not a rule of " + rules.file);
+    const double v = w.number(name);
+    if (!(v > 0)) w.fail(name, "must be a weight > 0");
+    out.weights[index] = v;
+  }
+  return out;
+}
+
+}  // namespace qs::strategy

@@ -1,0 +1,319 @@
+#include "services/robot/strategy/self_localiser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/util/check.hpp"
+
+namespace qs::strategy {
+
+namespace {
+
+// the robot's centre stays this far inside the carpet edge
+constexpr double kWallClearance = 0.05;  // m
+
+void require(bool ok, const char* field, double value, const char* constraint) {
+  if (ok) return;
+  std::ostringstream m;
+  m << "LocalisationParams." << field << " = " << value << ": " << constraint;
+  throw std::invalid_argument(m.str());
+}
+
+}  // namespace
+
+void LocalisationParams::validate() const {
+  require(particles >= 10 && particles <= 100000, "particles", particles,
+          "must lie in [10, 100000]");
+  require(bearing_sigma > 0, "bearing_sigma", bearing_sigma, "must be > 0");
+  require(log_range_sigma > 0, "log_range_sigma", log_range_sigma, "must be > 0");
+  require(outlier_weight >= 0 && outlier_weight < 1, "outlier_weight", outlier_weight,
+          "must lie in [0, 1)");
+  require(xy_var_per_m >= 0, "xy_var_per_m", xy_var_per_m, "must be >= 0");
+  require(theta_var_per_rad >= 0, "theta_var_per_rad", theta_var_per_rad, "must be >= 0");
+  require(theta_var_per_m >= 0, "theta_var_per_m", theta_var_per_m, "must be >= 0");
+  require(frame_noise_xy >= 0, "frame_noise_xy", frame_noise_xy, "must be >= 0");
+  require(frame_noise_theta >= 0, "frame_noise_theta", frame_noise_theta, "must be >= 0");
+  require(jitter_xy >= 0, "jitter_xy", jitter_xy, "must be >= 0");
+  require(jitter_theta >= 0, "jitter_theta", jitter_theta, "must be >= 0");
+  require(reset_below > 0 && reset_below <= 1, "reset_below", reset_below, "must lie in (0, 1]");
+  require(drop_ratio > 0 && drop_ratio <= 1, "drop_ratio", drop_ratio, "must lie in (0, 1]");
+  require(cluster_radius > 0, "cluster_radius", cluster_radius, "must be > 0");
+  require(alpha_slow > 0 && alpha_slow < alpha_fast, "alpha_slow", alpha_slow,
+          "must lie in (0, alpha_fast)");
+  require(alpha_fast <= 1, "alpha_fast", alpha_fast, "must be <= 1");
+  require(max_reset_fraction >= 0 && max_reset_fraction <= 1, "max_reset_fraction",
+          max_reset_fraction, "must lie in [0, 1]");
+}
+
+SelfLocaliser::SelfLocaliser(const model::FieldModel& field, const LocalisationParams& params,
+                             uint64_t seed)
+    : params_(params),
+      half_length_(0.5 * field.length),
+      half_width_(0.5 * field.width),
+      rng_(seed) {
+  params_.validate();
+  reset_uniform(-half_length_, half_length_, -half_width_, half_width_);
+}
+
+void SelfLocaliser::reset_uniform(double x_min, double x_max, double y_min, double y_max,
+                                  double theta_centre, double theta_spread) {
+  particles_.assign(params_.particles, Particle{});
+  const double w = 1.0 / params_.particles;
+  for (Particle& p : particles_) {
+    p.x = rng_.uniform(x_min, x_max);
+    p.y = rng_.uniform(y_min, y_max);
+    p.theta = wrap_angle(theta_centre + rng_.uniform(-theta_spread, theta_spread));
+    p.weight = w;
+    keep_on_field(p);
+  }
+  w_slow_ = w_fast_ = 0;
+  pending_ = Pose2{};
+  pending_travelled_ = pending_turned_ = 0;
+  update_estimate();
+}
+
+void SelfLocaliser::reset_around(const Pose2& pose_field, double sigma_xy, double sigma_theta) {
+  particles_.assign(params_.particles, Particle{});
+  const double w = 1.0 / params_.particles;
+  for (Particle& p : particles_) {
+    p.x = pose_field.x + sigma_xy * rng_.normal();
+    p.y = pose_field.y + sigma_xy * rng_.normal();
+    p.theta = wrap_angle(pose_field.theta + sigma_theta * rng_.normal());
+    p.weight = w;
+    keep_on_field(p);
+  }
+  w_slow_ = w_fast_ = 0;
+  pending_ = Pose2{};
+  pending_travelled_ = pending_turned_ = 0;
+  update_estimate();
+}
+
+void SelfLocaliser::predict(const Odometry& odometry) {
+  const double travelled = std::hypot(odometry.dx, odometry.dy);
+  const double turned = std::abs(odometry.dtheta);
+  if (travelled == 0 && turned == 0) return;
+  // compose the motion onto what is pending and onto the estimate
+  const Eigen::Vector2d d{odometry.dx, odometry.dy};
+  const Eigen::Vector2d p = pending_.to_parent(d);
+  pending_ = Pose2{p.x(), p.y(), pending_.theta + odometry.dtheta};
+  pending_travelled_ += travelled;
+  pending_turned_ += turned;
+  const Eigen::Vector2d e = estimate_.to_parent(d);
+  estimate_ = Pose2{e.x(), e.y(), wrap_angle(estimate_.theta + odometry.dtheta)};
+  // the uncertainty the particles will have
+  sigma_ = std::sqrt(settled_sigma_ * settled_sigma_ + params_.xy_var_per_m * pending_travelled_);
+  heading_sigma_ = std::sqrt(settled_heading_sigma_ * settled_heading_sigma_ +
+                             params_.theta_var_per_rad * pending_turned_ +
+                             params_.theta_var_per_m * pending_travelled_);
+}
+
+void SelfLocaliser::apply_pending_motion() {
+  if (pending_travelled_ == 0 && pending_turned_ == 0) return;
+  const double s_xy = std::sqrt(params_.xy_var_per_m * pending_travelled_);
+  const double s_theta = std::sqrt(params_.theta_var_per_rad * pending_turned_ +
+                                   params_.theta_var_per_m * pending_travelled_);
+  for (Particle& p : particles_) {
+    // the motion happened in the particle's body frame: rotate it into the field frame
+    const Eigen::Vector2d d{pending_.x + s_xy * rng_.normal(), pending_.y + s_xy * rng_.normal()};
+    const Eigen::Vector2d d_field = rotated(d, p.theta);
+    p.x += d_field.x();
+    p.y += d_field.y();
+    p.theta = wrap_angle(p.theta + pending_.theta + s_theta * rng_.normal());
+    keep_on_field(p);
+  }
+  pending_ = Pose2{};
+  pending_travelled_ = pending_turned_ = 0;
+}
+
+double SelfLocaliser::likelihood(const Particle& p, const LandmarkSighting& s) const {
+  const Eigen::Vector2d camera_field = Eigen::Vector2d(p.x, p.y) + rotated(s.camera_body, p.theta);
+  const Eigen::Vector2d v = s.landmark_field - camera_field;
+  const double dist = std::max(v.norm(), 1e-3);
+  const double db = wrap_angle(s.bearing - (std::atan2(v.y(), v.x()) - p.theta));
+  // a wide landmark (a goal mouth) adds the spread of a point uniform across it
+  const double spread = s.half_width > 0 ? std::atan(s.half_width / dist) : 0.0;
+  const double var_b = params_.bearing_sigma * params_.bearing_sigma + spread * spread / 3.0;
+  double l = std::exp(-0.5 * db * db / var_b);
+  if (s.range > 0) {
+    const double dr = std::log(s.range / dist) / params_.log_range_sigma;
+    l *= std::exp(-0.5 * dr * dr);
+  }
+  return params_.outlier_weight + (1.0 - params_.outlier_weight) * l;
+}
+
+void SelfLocaliser::correct(std::span<const LandmarkSighting> sightings) {
+  if (sightings.empty()) return;
+  apply_pending_motion();
+  // weigh: prior weight times the product of the sightings' likelihoods, after the frame's noise
+  double total = 0;
+  for (Particle& p : particles_) {
+    p.x += params_.frame_noise_xy * rng_.normal();
+    p.y += params_.frame_noise_xy * rng_.normal();
+    p.theta = wrap_angle(p.theta + params_.frame_noise_theta * rng_.normal());
+    keep_on_field(p);
+    double l = 1;
+    for (const LandmarkSighting& s : sightings) l *= likelihood(p, s);
+    p.weight *= l;
+    total += p.weight;
+  }
+  QS_CHECK(std::isfinite(total));
+  if (total <= 0) {  // cannot happen with outlier_weight > 0; start again from the sightings
+    for (Particle& p : particles_) p.weight = 1;
+    total = static_cast<double>(particles_.size());
+  }
+  double sum_sq = 0;
+  for (Particle& p : particles_) {
+    p.weight /= total;
+    sum_sq += p.weight * p.weight;
+  }
+  // the frame's mean likelihood per sighting, tracked slowly and quickly
+  const double w_avg = std::pow(total, 1.0 / static_cast<double>(sightings.size()));
+  if (w_slow_ == 0) {
+    w_slow_ = w_fast_ = w_avg;
+  } else {
+    w_slow_ += params_.alpha_slow * (w_avg - w_slow_);
+    w_fast_ += params_.alpha_fast * (w_avg - w_fast_);
+  }
+  const double disagreement =
+      std::max(1.0 - w_avg / params_.reset_below, 1.0 - w_fast_ / (params_.drop_ratio * w_slow_));
+  const double reset_fraction = std::clamp(disagreement, 0.0, params_.max_reset_fraction);
+  const double n_eff = 1.0 / sum_sq;
+  if (n_eff < 0.5 * static_cast<double>(particles_.size()) || reset_fraction > 0)
+    resample(sightings, reset_fraction);
+  update_estimate();
+}
+
+bool SelfLocaliser::draw_from_sighting(const LandmarkSighting& s, Particle& out) {
+  // a camera position on the ring about the landmark at the (noisy) range, and the
+  // heading that puts the landmark at the seen bearing
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const double r = s.range * std::exp(params_.log_range_sigma * rng_.normal());
+    const double phi = rng_.uniform(-std::numbers::pi, std::numbers::pi);
+    const Eigen::Vector2d camera_field =
+        s.landmark_field + r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    const Eigen::Vector2d v = s.landmark_field - camera_field;
+    const double theta =
+        wrap_angle(std::atan2(v.y(), v.x()) - s.bearing + params_.bearing_sigma * rng_.normal());
+    const Eigen::Vector2d body = camera_field - rotated(s.camera_body, theta);
+    if (std::abs(body.x()) > half_length_ - kWallClearance ||
+        std::abs(body.y()) > half_width_ - kWallClearance)
+      continue;
+    out = Particle{body.x(), body.y(), theta, 1};
+    return true;
+  }
+  return false;
+}
+
+void SelfLocaliser::resample(std::span<const LandmarkSighting> sightings, double reset_fraction) {
+  const size_t n = particles_.size();
+  std::vector<Particle> next;
+  next.reserve(n);
+  // systematic resampling: one random offset, n evenly spaced pointers into the cumulative weights
+  const double step = 1.0 / static_cast<double>(n);
+  double pointer = rng_.uniform() * step;
+  double cumulative = particles_[0].weight;
+  size_t i = 0;
+  for (size_t k = 0; k < n; ++k) {
+    while (pointer > cumulative && i + 1 < n) cumulative += particles_[++i].weight;
+    Particle p = particles_[i];
+    p.x += params_.jitter_xy * rng_.normal();
+    p.y += params_.jitter_xy * rng_.normal();
+    p.theta = wrap_angle(p.theta + params_.jitter_theta * rng_.normal());
+    p.weight = step;
+    keep_on_field(p);
+    next.push_back(p);
+    pointer += step;
+  }
+  // sensor resetting: replace a share of the particles by poses drawn from a beacon sighting
+  std::vector<const LandmarkSighting*> beacons;
+  for (const LandmarkSighting& s : sightings)
+    if (s.range > 0 && s.half_width == 0) beacons.push_back(&s);
+  if (!beacons.empty() && reset_fraction > 0) {
+    const size_t count = static_cast<size_t>(reset_fraction * static_cast<double>(n));
+    for (size_t k = 0; k < count; ++k) {
+      const size_t victim = static_cast<size_t>(rng_.uniform() * static_cast<double>(n)) % n;
+      const LandmarkSighting& s = *beacons[rng_.next() % beacons.size()];
+      Particle p;
+      if (draw_from_sighting(s, p)) {
+        p.weight = step;
+        next[victim] = p;
+        ++resets_;
+      }
+    }
+  }
+  particles_ = std::move(next);
+}
+
+void SelfLocaliser::keep_on_field(Particle& p) const {
+  p.x = std::clamp(p.x, -half_length_ + kWallClearance, half_length_ - kWallClearance);
+  p.y = std::clamp(p.y, -half_width_ + kWallClearance, half_width_ - kWallClearance);
+}
+
+void SelfLocaliser::update_estimate() {
+  const double r2 = params_.cluster_radius * params_.cluster_radius;
+  const auto weight_near = [&](double cx, double cy) {
+    double w = 0;
+    for (const Particle& p : particles_)
+      if ((p.x - cx) * (p.x - cx) + (p.y - cy) * (p.y - cy) <= r2) w += p.weight;
+    return w;
+  };
+  // the main cluster: start at the densest of a few particles, then shift to the mean of
+  // the particles near the centre a few times
+  constexpr size_t kCandidates = 16;
+  const size_t stride = std::max<size_t>(1, particles_.size() / kCandidates);
+  double cx = particles_[0].x, cy = particles_[0].y, best = -1;
+  for (size_t i = 0; i < particles_.size(); i += stride) {
+    const double w = weight_near(particles_[i].x, particles_[i].y);
+    if (w > best) {
+      best = w;
+      cx = particles_[i].x;
+      cy = particles_[i].y;
+    }
+  }
+  double sc = 0, ss = 0, sw = 0;
+  for (int iteration = 0; iteration < 3; ++iteration) {
+    double sx = 0, sy = 0;
+    sc = ss = sw = 0;
+    for (const Particle& p : particles_) {
+      if ((p.x - cx) * (p.x - cx) + (p.y - cy) * (p.y - cy) > r2) continue;
+      sx += p.weight * p.x;
+      sy += p.weight * p.y;
+      sc += p.weight * std::cos(p.theta);
+      ss += p.weight * std::sin(p.theta);
+      sw += p.weight;
+    }
+    cx = sx / sw;
+    cy = sy / sw;
+  }
+  estimate_ = Pose2{cx, cy, std::atan2(ss, sc)};
+  const double resultant = std::clamp(std::hypot(sc, ss) / sw, 1e-12, 1.0);
+  heading_sigma_ = std::sqrt(-2.0 * std::log(resultant));
+
+  // position covariance about the estimate: the cluster's, or everyone's if it is a minority
+  double total = 0;
+  for (const Particle& p : particles_) total += p.weight;
+  const bool cluster_only = sw >= 0.8 * total;
+  double cxx = 0, cxy = 0, cyy = 0, cw = 0;
+  for (const Particle& p : particles_) {
+    const double dx = p.x - cx, dy = p.y - cy;
+    if (cluster_only && dx * dx + dy * dy > r2) continue;
+    cxx += p.weight * dx * dx;
+    cxy += p.weight * dx * dy;
+    cyy += p.weight * dy * dy;
+    cw += p.weight;
+  }
+  cxx /= cw;
+  cxy /= cw;
+  cyy /= cw;
+  // the larger eigenvalue
+  const double half_trace = 0.5 * (cxx + cyy);
+  const double half_diff = 0.5 * (cxx - cyy);
+  sigma_ = std::sqrt(half_trace + std::sqrt(half_diff * half_diff + cxy * cxy));
+  settled_sigma_ = sigma_;
+  settled_heading_sigma_ = heading_sigma_;
+}
+
+}  // namespace qs::strategy

@@ -1,0 +1,259 @@
+#include "services/robot/strategy/strategy.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <stdexcept>
+
+namespace qs::strategy {
+
+namespace {
+
+// the first call's time is a decision; a call up to this late still counts as on time
+constexpr double kTimeSlack = 1e-9;  // s
+
+const std::vector<double> kNoWeights;
+
+uint64_t mix_seed(uint64_t seed, const RobotKey& robot) {
+  Rng r(seed ^ (0x9e3779b97f4a7c15ULL * static_cast<uint64_t>(robot.team * 16 + robot.number + 1)));
+  return r.next();
+}
+
+}  // namespace
+
+ProgramKind parse_program_kind(const std::string& text, qs_msg_Team team) {
+  if (text == "learning") return ProgramKind::kLearning;
+  if (text == "fixed") return ProgramKind::kFixed;
+  if (text == "stand") return ProgramKind::kStand;
+  if (text == "default")
+    return team == qs_msg_TEAM_BLUE ? ProgramKind::kFixed : ProgramKind::kLearning;
+  throw std::invalid_argument("unknown program '" + text +
+                              "' (expected learning, fixed, stand or default)");
+}
+
+const char* program_kind_name(ProgramKind kind) {
+  switch (kind) {
+    case ProgramKind::kLearning:
+      return "learning";
+    case ProgramKind::kFixed:
+      return "fixed";
+    case ProgramKind::kStand:
+      return "stand";
+  }
+  return "?";
+}
+
+Pose2 default_home(const RobotKey& robot, const model::FieldModel& field) {
+  const double l = field.length, w = field.width;
+  Eigen::Vector2d team;
+  switch (robot.number) {
+    case 1:
+      team = {-0.5 * l + 0.15, 0};
+      break;
+    case 2:
+      team = {-0.5, 0};
+      break;
+    case 3:
+      team = {-0.25 * l, 0.25 * w};
+      break;
+    case 4:
+      team = {-0.25 * l, -0.25 * w};
+      break;
+    default:  // more robots: alternate sides near the own goal area
+      team = {-0.5 * l + 0.4, (robot.number % 2 == 0 ? -0.25 : 0.25) * w};
+      break;
+  }
+  return TeamFrame(robot.team).to_field(Pose2{team.x(), team.y(), 0});
+}
+
+Strategy::Strategy(const RobotKey& robot, const model::FieldModel& field, ProgramKind program,
+                   const std::string& rule_file, const config::LearningConfig& learning,
+                   const StrategyParams& params)
+    : robot_(robot),
+      program_(program),
+      learning_config_(learning),
+      params_(params),
+      field_length_(field.length),
+      field_width_(field.width),
+      home_field_(params.home_field ? *params.home_field : default_home(robot, field)),
+      modeller_(std::make_unique<WorldModeller>(robot.team, field, params.world,
+                                                params.localisation, mix_seed(params.seed, robot))),
+      behaviours_(robot.team, field, home_field_, params.behaviour),
+      wing_(wing_of(robot.number)) {
+  if (!(params_.decision_period > 0))
+    throw std::invalid_argument("StrategyParams.decision_period = " +
+                                std::to_string(params_.decision_period) + ": must be > 0");
+  if (program_ == ProgramKind::kLearning) {
+    rules_ = load_rule_set(rule_file);
+    learner_.emplace(rules_->rules.size(), LearningParams::from(learning, *rules_));
+    rule_selections_.assign(rules_->rules.size(), 0);
+  }
+  on_kickoff();
+}
+
+Strategy::~Strategy() = default;
+
+void Strategy::on_kickoff() {
+  // the formation puts every robot in its own half, facing the goal it attacks
+  const double x_own = robot_.team == qs_msg_TEAM_BLUE ? 0.5 * field_length_ : -0.5 * field_length_;
+  const double facing = robot_.team == qs_msg_TEAM_BLUE ? std::numbers::pi : 0.0;
+  modeller_->localiser().reset_uniform(std::min(x_own, 0.0), std::max(x_own, 0.0),
+                                       -0.5 * field_width_, 0.5 * field_width_, facing,
+                                       params_.kickoff_heading_spread);
+}
+
+const WorldModel& Strategy::world() const { return modeller_->model(); }
+Pose2 Strategy::pose_estimate() const { return modeller_->model().self.pose_field; }
+double Strategy::pose_sigma() const { return modeller_->model().self.sigma; }
+int Strategy::selected_rule() const { return learner_ ? learner_->selected() : -1; }
+const std::vector<double>& Strategy::rule_weights() const {
+  return learner_ ? learner_->weights() : kNoWeights;
+}
+
+double Strategy::played_time() const {
+  double t = 0;
+  for (double r : role_times_) t += r;
+  return t;
+}
+
+StrategyOutput Strategy::update(const StrategyInput& in) {
+  if (!started_) {
+    started_ = true;
+    last_time_ = next_decision_ = in.time;
+  }
+  // the time since the last call was played in the role chosen before it
+  const double dt = std::max(0.0, in.time - last_time_);
+  role_times_[static_cast<size_t>(role_)] += dt;
+  last_time_ = std::max(last_time_, in.time);
+
+  modeller_->update(in.time, in.frame, in.odometry, in.head_pan);
+  // events reward the rule that was selected while they happened
+  if (in.touched) {
+    ++touches_;
+    if (learner_) learner_->on_touch();
+  }
+  if (in.scored) {
+    ++goals_;
+    if (learner_) learner_->on_goal();
+  }
+  if (in.time + kTimeSlack >= next_decision_) {
+    uint64_t periods = 0;
+    while (in.time + kTimeSlack >= next_decision_) {
+      next_decision_ += params_.decision_period;
+      ++periods;
+    }
+    missed_decisions_ += periods - 1;
+    decide();
+  }
+
+  StrategyOutput out;
+  if (program_ == ProgramKind::kStand) return out;
+  const WorldModel& w = modeller_->model();
+  if (fixed_case_) {
+    switch (*fixed_case_) {
+      case FixedCase::kDefend:
+        out = behaviours_.guard(w);
+        break;
+      case FixedCase::kAttack:
+        out = behaviours_.kicker(w);
+        break;
+      case FixedCase::kSearch:
+        out = behaviours_.search(w);
+        break;
+      case FixedCase::kWait:
+        out = behaviours_.wait(w);
+        break;
+    }
+  } else {
+    out = behaviours_.run(role_, w);
+  }
+  avoid_collisions(out);
+  apply_head_policy(out);
+  return out;
+}
+
+void Strategy::decide() {
+  const WorldModel& w = modeller_->model();
+  situation_ = assess(w, params_.predicates);
+  ++decisions_;
+  Role next = Role::kNone;
+  bool restart = false;
+  switch (program_) {
+    case ProgramKind::kLearning: {
+      std::vector<bool> triggered(rules_->rules.size());
+      for (size_t i = 0; i < triggered.size(); ++i)
+        triggered[i] = rules_->rules[i].condition.holds(situation_);
+      const int selected = learner_->cycle(triggered);
+      if (selected >= 0) ++rule_selections_[selected];
+      next = selected >= 0 ? rules_->rules[selected].role : rules_->default_role;
+      break;
+    }
+    case ProgramKind::kFixed: {
+      const FixedCase c = choose_fixed_case(w, wing_, params_.fixed);
+      restart = !fixed_case_ || *fixed_case_ != c;
+      fixed_case_ = c;
+      next = role_of(c);
+      break;
+    }
+    case ProgramKind::kStand:
+      break;
+  }
+  if (restart || next != role_) behaviours_.start(next, w.time);
+  role_ = next;
+}
+
+void Strategy::avoid_collisions(StrategyOutput& out) {
+  const MotionIntent& m = out.motion;
+  const bool forward =
+      (m.kind == MotionIntent::Kind::kWalk && m.speed > 0) || m.kind == MotionIntent::Kind::kTurn;
+  if (out.kick || !forward) return;
+  const WorldModel& w = modeller_->model();
+  bool alert = false;
+  for (const auto* players : {&w.partners, &w.opponents})
+    for (const PlayerModel& p : *players) alert = alert || (p.seen && p.too_close);
+  if (!alert) return;
+  if (behaviours_.ball_usable(w) && w.ball.distance() < params_.collision_ball_distance) return;
+  out.motion = MotionIntent{};
+  ++collision_stops_;
+}
+
+void Strategy::apply_head_policy(StrategyOutput& out) {
+  if (role_ == Role::kSearch) return;  // the search sweeps anyway
+  const WorldModel& w = modeller_->model();
+  const double t = w.time;
+  if (t < glance_end_) {
+    out.head = behaviours_.sweep((t - glance_start_) / params_.glance_duration);
+    return;
+  }
+  const bool ball_close = w.ball.known && w.ball.distance() < params_.glance_ball_distance;
+  if (w.self.sigma > params_.glance_sigma && !ball_close &&
+      t - glance_end_ >= params_.glance_interval) {
+    glance_start_ = t;
+    glance_end_ = t + params_.glance_duration;
+    out.head = behaviours_.sweep(0);
+  }
+}
+
+std::string Strategy::weights_path() const {
+  if (learning_config_.weights_dir.empty()) return "";
+  return (std::filesystem::path(learning_config_.weights_dir) /
+          (std::string(team_name(robot_.team)) + "_" + std::to_string(robot_.number) + ".yaml"))
+      .string();
+}
+
+bool Strategy::load_weights() {
+  const std::string path = weights_path();
+  if (!learner_ || path.empty() || !std::filesystem::exists(path)) return false;
+  LearnedWeights loaded = strategy::load_weights(path, *rules_);
+  learner_->set_weights(std::move(loaded.weights));
+  matches_learned_ = loaded.matches;
+  return true;
+}
+
+void Strategy::save_weights() const {
+  const std::string path = weights_path();
+  if (!learner_ || path.empty()) return;
+  strategy::save_weights(path, *rules_, learner_->weights(), robot_.name(), matches_learned_ + 1);
+}
+
+}  // namespace qs::strategy

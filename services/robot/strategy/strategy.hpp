@@ -1,0 +1,156 @@
+// The strategy of one robot: world model, self-localisation, the predicates, the rules and
+// their learning (or the blue team's fixed model), the role behaviours. No DDS, no threads:
+// the robot program calls update() from its locomotion loop (SPEC 2: the strategy runs
+// from the locomotion thread's 200 ms timer) and maps the output to a MotionRequest.
+//
+// Reads:    StrategyInput per call (percepts of the newest frame, odometry, head pan,
+//           ball touch and goal events).
+// Provides: StrategyOutput per call; for RobotStatus: role(), selected_rule(),
+//           rule_weights(), pose_estimate(), pose_sigma(); for the match report: role
+//           times, rule selections, touches, goals.
+// Timing: a decision (predicates, rule selection, learning cycle) when the simulated time
+//           reaches the next multiple of decision_period after the first call; the chosen
+//           role's behaviour steers on every call in between.
+// Learning: weights start at the rule file's initial weight (500); load_weights() at the
+//           start of a match and save_weights() at its end carry them through a series
+//           (weights_dir/red_2.yaml for red robot 2).
+// Deterministic: the same inputs and seed give the same outputs.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/config/match_config.hpp"
+#include "common/model/field_model.hpp"
+#include "common/util/robot_id.hpp"
+#include "services/robot/strategy/behaviours.hpp"
+#include "services/robot/strategy/fixed_model.hpp"
+#include "services/robot/strategy/predicates.hpp"
+#include "services/robot/strategy/rule_learning.hpp"
+#include "services/robot/strategy/rule_set.hpp"
+#include "services/robot/strategy/world_model.hpp"
+
+namespace qs::strategy {
+
+enum class ProgramKind {
+  kLearning,  // the weighted rules of SPEC 2.5, learning during play
+  kFixed,     // the four-point model (fixed_model.hpp)
+  kStand,     // stands still, head ahead (for tests of other parts)
+};
+// TeamConfig.program: "learning", "fixed", "stand"; "default" is the paper's set-up:
+// learning for red, fixed for blue. Throws std::invalid_argument for another text.
+ProgramKind parse_program_kind(const std::string& text, qs_msg_Team team);
+const char* program_kind_name(ProgramKind kind);
+
+struct StrategyParams {
+  WorldModelParams world;
+  LocalisationParams localisation;
+  PredicateParams predicates;
+  BehaviourParams behaviour;
+  FixedModelParams fixed;
+  double decision_period = 0.2;     // s, simulated (SPEC 2.5: every 200 ms)
+  std::optional<Pose2> home_field;  // kick-off pose (withdraw goes there); default_home() if unset
+  uint64_t seed = 1;                // mixed with the robot's identity
+  // the head's glance for localisation: when the pose sigma exceeds glance_sigma and the
+  // ball is not close, the head sweeps for glance_duration every glance_interval
+  double glance_sigma = 0.2;          // m
+  double glance_interval = 4.0;       // s
+  double glance_duration = 1.5;       // s
+  double glance_ball_distance = 0.5;  // m, no glance while the ball is closer
+  // kick-off: the pose prior is the own half with headings this close to the attacked goal's
+  double kickoff_heading_spread = 0.8;  // rad
+  // collision avoidance (SPEC 2.3's alert): stop walking while a player is too close,
+  // unless the ball is closer than this
+  double collision_ball_distance = 0.3;  // m
+};
+
+// The kick-off pose this strategy assumes for a robot (field frame), after the referee's
+// formation (docs/referee.md): 1 goalie 0.15 m in front of its goal line, 2 forward at
+// 0.5 m from the centre spot, others spread over the own half; facing the attacked goal.
+Pose2 default_home(const RobotKey& robot, const model::FieldModel& field);
+
+class Strategy {
+ public:
+  // `rule_file` is read for kLearning (ignored otherwise); throws config::ConfigError for a
+  // bad rule file, std::invalid_argument for bad parameters.
+  Strategy(const RobotKey& robot, const model::FieldModel& field, ProgramKind program,
+           const std::string& rule_file, const config::LearningConfig& learning,
+           const StrategyParams& params = {});
+  ~Strategy();
+  Strategy(const Strategy&) = delete;
+  Strategy& operator=(const Strategy&) = delete;
+
+  StrategyOutput update(const StrategyInput& input);
+  // The robots were put in kick-off formation: the pose prior becomes the own half again,
+  // facing the attacked goal (also done at construction).
+  void on_kickoff();
+
+  // the decision
+  Role role() const { return role_; }
+  int selected_rule() const;                        // index into rule_weights(), -1 if none
+  const std::vector<double>& rule_weights() const;  // empty unless learning
+  const RuleSet* rules() const { return rules_ ? &*rules_ : nullptr; }
+  std::optional<FixedCase> fixed_case() const { return fixed_case_; }
+  const Situation& situation() const { return situation_; }
+  const WorldModel& world() const;
+  Pose2 pose_estimate() const;  // field frame
+  double pose_sigma() const;    // m
+  ProgramKind program() const { return program_; }
+  const RobotKey& robot() const { return robot_; }
+
+  // the report
+  double role_time(Role r) const { return role_times_[static_cast<size_t>(r)]; }  // s
+  const std::array<double, kRoleCount>& role_times() const { return role_times_; }
+  double played_time() const;  // s, the sum of the role times
+  const std::vector<uint64_t>& rule_selections() const {
+    return rule_selections_;
+  }  // cycles, by rule
+  uint64_t decisions() const { return decisions_; }
+  uint64_t missed_decisions() const { return missed_decisions_; }  // periods skipped by late calls
+  uint64_t touches() const { return touches_; }
+  uint64_t goals() const { return goals_; }
+  uint64_t collision_stops() const { return collision_stops_; }  // calls that stopped for the alert
+
+  // Learned weights: weights_dir/<team>_<number>.yaml, "" when weights_dir is empty.
+  std::string weights_path() const;
+  // Loads the weights if learning and the file exists; true if it did. Throws
+  // config::ConfigError for a bad file.
+  bool load_weights();
+  // Saves the weights if learning and weights_dir is set (matches learned + 1).
+  void save_weights() const;
+  int matches_learned() const { return matches_learned_; }
+
+ private:
+  void decide();
+  void apply_head_policy(StrategyOutput& out);
+  void avoid_collisions(StrategyOutput& out);
+
+  RobotKey robot_;
+  ProgramKind program_;
+  config::LearningConfig learning_config_;
+  StrategyParams params_;
+  double field_length_, field_width_;  // m
+  Pose2 home_field_;
+  std::unique_ptr<WorldModeller> modeller_;
+  std::optional<RuleSet> rules_;
+  std::optional<RuleLearner> learner_;
+  Behaviours behaviours_;
+  Wing wing_;
+
+  Role role_ = Role::kNone;
+  std::optional<FixedCase> fixed_case_;
+  Situation situation_;
+  bool started_ = false;
+  double last_time_ = 0;
+  double next_decision_ = 0;
+  uint64_t decisions_ = 0, missed_decisions_ = 0, touches_ = 0, goals_ = 0, collision_stops_ = 0;
+  std::array<double, kRoleCount> role_times_{};
+  std::vector<uint64_t> rule_selections_;
+  double glance_start_ = -1e9, glance_end_ = -1e9;
+  int matches_learned_ = 0;
+};
+
+}  // namespace qs::strategy

@@ -1,0 +1,188 @@
+#include "services/robot/strategy/behaviours.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace qs::strategy {
+namespace {
+
+using Kind = MotionIntent::Kind;
+
+WorldModel red_world(const Pose2& pose, std::optional<Eigen::Vector2d> ball_field) {
+  WorldModel w;
+  w.team = qs_msg_TEAM_RED;
+  w.self.pose_field = pose;
+  w.self.sigma = 0.03;
+  if (ball_field) {
+    w.ball.known = w.ball.seen = true;
+    w.ball.certainty = 1;
+    w.ball.position_body = w.to_body(*ball_field);
+  }
+  return w;
+}
+
+PlayerModel opponent_at(const WorldModel& w, const Eigen::Vector2d& field) {
+  PlayerModel p;
+  p.known = p.seen = true;
+  p.certainty = 1;
+  p.position_body = w.to_body(field);
+  return p;
+}
+
+class BehavioursTest : public ::testing::Test {
+ protected:
+  BehavioursTest()
+      : field_(model::default_field_model()),
+        home_{-0.5, 0, 0},
+        b_(qs_msg_TEAM_RED, field_, home_, {}) {}
+  model::FieldModel field_;
+  Pose2 home_;
+  Behaviours b_;
+};
+
+TEST_F(BehavioursTest, WalkToPicksStraightTurnOrRotation) {
+  MotionIntent m = b_.walk_to({1.0, 0.02});
+  EXPECT_EQ(m.kind, Kind::kWalk);
+  EXPECT_EQ(m.speed, 0.07);
+  m = b_.walk_to({0.1, 0.005});
+  EXPECT_EQ(m.speed, 0.04) << "slower near the target";
+  // 0.4 rad to the left at 1 m: the circle through the target tangent to the body axis
+  m = b_.walk_to({std::cos(0.4), std::sin(0.4)});
+  EXPECT_EQ(m.kind, Kind::kTurn);
+  EXPECT_NEAR(m.turn_radius, 1.0 / (2 * std::sin(0.4)), 1e-12);
+  m = b_.walk_to({std::cos(0.4), -std::sin(0.4)});
+  EXPECT_NEAR(m.turn_radius, -1.0 / (2 * std::sin(0.4)), 1e-12);
+  m = b_.walk_to({0.1 * std::cos(0.5), 0.1 * std::sin(0.5)});
+  EXPECT_EQ(m.turn_radius, 0.15) << "never below the gait's smallest radius";
+  m = b_.walk_to({-1.0, -0.1});
+  EXPECT_EQ(m.kind, Kind::kRotate);
+  EXPECT_EQ(m.rotation, MotionIntent::Rotation::kCw);
+  EXPECT_GT(m.rotation_rate, 0);
+  EXPECT_EQ(b_.walk_to({0.03, 0.0}).kind, Kind::kStop);
+}
+
+TEST_F(BehavioursTest, LookAtPansTowardTheTargetAndTiltsDown) {
+  const HeadRequest h = b_.look_at({0.075 + 0.5, 0.5});
+  EXPECT_NEAR(h.pan, std::numbers::pi / 4, 1e-12);
+  EXPECT_NEAR(h.tilt, -std::atan2(0.14 - 0.04, std::sqrt(0.5)), 1e-12);
+  EXPECT_EQ(b_.look_at({-1.0, 0.01}).pan, 1.5) << "clamped at the pan limit";
+}
+
+TEST_F(BehavioursTest, GoToBallKicksWithTheLegOnTheBallsSide) {
+  StrategyOutput out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.15, 0.03)));
+  EXPECT_TRUE(out.kick);
+  EXPECT_TRUE(out.kick_left);
+  EXPECT_EQ(out.motion.kind, Kind::kStop);
+  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.15, -0.03)));
+  EXPECT_TRUE(out.kick);
+  EXPECT_FALSE(out.kick_left);
+  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.6, 0.0)));
+  EXPECT_FALSE(out.kick);
+  EXPECT_EQ(out.motion.kind, Kind::kWalk);
+}
+
+TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
+  // ball at (0.5, 0.3); robot at (0, 0.3) facing +x: behind it, but not on the line to (1.4, 0)
+  const Eigen::Vector2d ball(0.5, 0.3);
+  const Eigen::Vector2d u = (Eigen::Vector2d(1.4, 0) - ball).normalized();
+  StrategyOutput out = b_.kicker(red_world({0, 0.3, 0}, ball));
+  EXPECT_FALSE(out.kick);
+  // it heads for the approach point 0.2 m behind the ball, up the slope of the line: to its left
+  EXPECT_EQ(out.motion.kind, Kind::kTurn);
+  EXPECT_GT(out.motion.turn_radius, 0);
+  // on the line, 0.15 m behind the ball and facing along it: kick
+  const Eigen::Vector2d at = ball - 0.15 * u;
+  out = b_.kicker(red_world({at.x(), at.y(), std::atan2(u.y(), u.x())}, ball));
+  EXPECT_TRUE(out.kick);
+  // the goal seen lately is used instead of the pose estimate
+  WorldModel w = red_world({at.x(), at.y(), std::atan2(u.y(), u.x())}, ball);
+  w.opponent_goal.known = true;
+  w.opponent_goal.certainty = 1;
+  w.opponent_goal.position_body = {0.0, 1.0};  // vision says: the goal is to my left
+  EXPECT_FALSE(b_.kicker(w).kick);
+}
+
+TEST_F(BehavioursTest, DefenderClearsInOurHalfAndHoldsItsSpotOtherwise) {
+  // ball at (-0.6, 0), robot between it and our goal, facing away from the goal: clear
+  StrategyOutput out = b_.defender(red_world({-0.75, 0, 0}, Eigen::Vector2d(-0.6, 0)));
+  EXPECT_TRUE(out.kick);
+  // ball in their half: stand at (-0.7, y_ball / 2) facing it
+  const Eigen::Vector2d ball(0.5, 0.4);
+  const Eigen::Vector2d spot(-0.7, 0.2);
+  out = b_.defender(
+      red_world({spot.x(), spot.y(), std::atan2(ball.y() - spot.y(), ball.x() - spot.x())}, ball));
+  EXPECT_EQ(out.motion.kind, Kind::kStop);
+  EXPECT_FALSE(out.kick);
+}
+
+TEST_F(BehavioursTest, GoalieKeepsItsLineAndClearsACloseBall) {
+  // ball far: on the goal line at the ball's y (clamped to the mouth), facing the ball
+  const Eigen::Vector2d ball(0.3, 0.8);
+  const Eigen::Vector2d spot(-1.25, 0.25);
+  StrategyOutput out = b_.goalie(
+      red_world({spot.x(), spot.y(), std::atan2(ball.y() - spot.y(), ball.x() - spot.x())}, ball));
+  EXPECT_EQ(out.motion.kind, Kind::kStop);
+  out = b_.goalie(red_world({-1.25, -0.25, 0}, ball));
+  EXPECT_NE(out.motion.kind, Kind::kStop);
+  // close ball in our half: clear it
+  out = b_.goalie(red_world({-1.25, 0, 0}, Eigen::Vector2d(-1.1, 0.0)));
+  EXPECT_TRUE(out.kick);
+}
+
+TEST_F(BehavioursTest, WithdrawReturnsHomeThenFacesTheOpponentGoal) {
+  StrategyOutput out = b_.withdraw(red_world({0.5, 0.5, std::numbers::pi}, std::nullopt));
+  EXPECT_NE(out.motion.kind, Kind::kStop);
+  out = b_.withdraw(red_world({home_.x, home_.y, std::numbers::pi}, std::nullopt));
+  EXPECT_EQ(out.motion.kind, Kind::kRotate);
+  out = b_.withdraw(red_world({home_.x, home_.y, 0.1}, std::nullopt));
+  EXPECT_EQ(out.motion.kind, Kind::kStop);
+}
+
+TEST_F(BehavioursTest, InterceptGetsBetweenBallAndCarrierInterceptorCutsThePass) {
+  WorldModel w = red_world({0, 0, 0}, Eigen::Vector2d(0.6, 0.0));
+  w.opponents.push_back(opponent_at(w, {0.8, 0.2}));
+  StrategyOutput out = b_.intercept(w);
+  EXPECT_EQ(out.motion.kind, Kind::kWalk)
+      << "the block point (0.67, 0.07) is almost straight ahead";
+  // interceptor with a second opponent: halfway between the ball and that receiver
+  w.opponents.push_back(opponent_at(w, {0.2, -0.6}));
+  const Eigen::Vector2d mid(0.4, -0.3);
+  WorldModel there = red_world({mid.x(), mid.y(), std::atan2(0.3, 0.2)}, Eigen::Vector2d(0.6, 0.0));
+  there.opponents = {opponent_at(there, {0.8, 0.2}), opponent_at(there, {0.2, -0.6})};
+  out = b_.interceptor(there);
+  EXPECT_EQ(out.motion.kind, Kind::kStop);
+  // nobody to pass to: on the line from the ball to our goal, 0.4 m from the ball
+  const Eigen::Vector2d ball(0.6, 0.0);
+  const Eigen::Vector2d cut = ball + 0.4 * (Eigen::Vector2d(-1.4, 0) - ball).normalized();
+  WorldModel alone = red_world({cut.x(), cut.y(), 0}, ball);
+  alone.opponents = {opponent_at(alone, {0.8, 0.2})};
+  EXPECT_EQ(b_.interceptor(alone).motion.kind, Kind::kStop);
+}
+
+TEST_F(BehavioursTest, SearchGoesToAStaleBallAndTurnsWhenItIsLost) {
+  WorldModel w = red_world({0.5, 0, 0}, Eigen::Vector2d(1.0, 0));
+  w.ball.seen = false;
+  w.ball.certainty = 0.1;  // stale
+  EXPECT_EQ(b_.search(w).motion.kind, Kind::kWalk);
+  w.ball = ObjectModel{};
+  b_.start(Role::kSearch, 0);
+  w.time = 1;
+  EXPECT_EQ(b_.search(w).motion.kind, Kind::kRotate);
+  w.time = b_.params().search_rotate_time + 1;  // then toward the centre spot, behind the robot
+  EXPECT_EQ(b_.search(w).motion.kind, Kind::kRotate);
+  w.self.pose_field = Pose2{1.0, 0, std::numbers::pi};
+  EXPECT_EQ(b_.search(w).motion.kind, Kind::kWalk);
+}
+
+TEST_F(BehavioursTest, UnusableBallMakesBallRolesSearch) {
+  WorldModel w = red_world({0, 0, 0}, std::nullopt);
+  b_.start(Role::kSearch, 0);
+  for (Role r : {Role::kGoToBall, Role::kKicker, Role::kIntercept, Role::kInterceptor}) {
+    EXPECT_EQ(b_.run(r, w).motion.kind, Kind::kRotate) << role_name(r);
+  }
+}
+
+}  // namespace
+}  // namespace qs::strategy

@@ -1,0 +1,272 @@
+#include "services/robot/strategy/strategy.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "common/config/yaml_config.hpp"
+#include "services/robot/strategy/test/synthetic_camera.hpp"
+
+namespace qs::strategy {
+namespace {
+
+std::string source_dir() {
+  const char* s = std::getenv("QS_SOURCE_DIR");
+  return s ? s : ".";
+}
+
+class StrategyTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("qs_strategy_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    learning_.C = 150;
+    learning_.weights_dir = (dir_ / "weights").string();
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string rules(const std::string& text) {
+    const std::string path = (dir_ / "rules.yaml").string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  // search unless the ball is seen
+  std::string two_rules() {
+    return rules(
+        "rules:\n"
+        "  - {name: chase, if: see_ball, then: go_to_ball}\n"
+        "  - {name: look, if: {not: see_ball}, then: search}\n");
+  }
+
+  std::filesystem::path dir_;
+  model::FieldModel field_ = model::default_field_model();
+  config::LearningConfig learning_;
+  RobotKey red2_{qs_msg_TEAM_RED, 2};
+};
+
+// A robot moved exactly as asked (the odometry body model), head turning at 3 rad/s.
+struct KinematicRobot {
+  Pose2 pose;
+  double pan = 0;
+  Odometry step(const StrategyOutput& out, double dt) {
+    pan += std::clamp(out.head.pan - pan, -3 * dt, 3 * dt);
+    double v = 0, w = 0;
+    switch (out.motion.kind) {
+      case MotionIntent::Kind::kStop:
+        break;
+      case MotionIntent::Kind::kWalk:
+        v = out.motion.speed;
+        break;
+      case MotionIntent::Kind::kTurn:
+        v = out.motion.speed;
+        w = out.motion.speed / out.motion.turn_radius;
+        break;
+      case MotionIntent::Kind::kRotate:
+        w = out.motion.rotation == MotionIntent::Rotation::kCcw ? out.motion.rotation_rate
+                                                                : -out.motion.rotation_rate;
+        break;
+    }
+    const Odometry o{v * dt, 0, w * dt};
+    pose = testing::moved(pose, o);
+    return o;
+  }
+};
+
+struct KickReport {
+  bool kicked = false;
+  double time = 0;
+  Pose2 pose;
+  Eigen::Vector2d ball_body{0, 0};
+};
+
+// Plays one robot against a still ball until it kicks (or time runs out), 100 ticks/s,
+// 14.3 frames/s.
+KickReport play_until_kick(Strategy& s, KinematicRobot& robot, const Eigen::Vector2d& ball,
+                           double seconds) {
+  testing::SyntheticCamera camera(model::default_field_model(), {}, 9);
+  testing::Scene scene;
+  scene.has_ball = true;
+  scene.ball_field = ball;
+  Odometry since_last;
+  for (int tick = 0; tick < seconds * 100; ++tick) {
+    const double t = tick * 0.01;
+    StrategyInput in;
+    in.time = t;
+    in.odometry = since_last;
+    in.head_pan = robot.pan;
+    PerceptFrame frame;
+    if (tick % 7 == 0) {
+      frame = camera.see(robot.pose, robot.pan, t, scene);
+      in.frame = &frame;
+    }
+    const StrategyOutput out = s.update(in);
+    if (out.kick) return KickReport{true, t, robot.pose, robot.pose.to_child(ball)};
+    since_last = robot.step(out, 0.01);
+  }
+  return KickReport{false, seconds, robot.pose, robot.pose.to_child(ball)};
+}
+
+TEST_F(StrategyTest, ProgramKinds) {
+  EXPECT_EQ(parse_program_kind("learning", qs_msg_TEAM_BLUE), ProgramKind::kLearning);
+  EXPECT_EQ(parse_program_kind("fixed", qs_msg_TEAM_RED), ProgramKind::kFixed);
+  EXPECT_EQ(parse_program_kind("stand", qs_msg_TEAM_RED), ProgramKind::kStand);
+  EXPECT_EQ(parse_program_kind("default", qs_msg_TEAM_RED), ProgramKind::kLearning);
+  EXPECT_EQ(parse_program_kind("default", qs_msg_TEAM_BLUE), ProgramKind::kFixed);
+  EXPECT_THROW(parse_program_kind("clever", qs_msg_TEAM_RED), std::invalid_argument);
+}
+
+TEST_F(StrategyTest, DecidesEvery200MillisecondsAndCountsRoleTime) {
+  Strategy s(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
+  for (int i = 0; i <= 200; ++i) s.update(StrategyInput{i * 0.01, nullptr, {}, 0, false, false});
+  EXPECT_EQ(s.decisions(), 11u);  // t = 0, 0.2, ..., 2.0
+  EXPECT_EQ(s.missed_decisions(), 0u);
+  EXPECT_EQ(s.role(), Role::kSearch);
+  EXPECT_EQ(s.selected_rule(), 1);
+  EXPECT_EQ(s.rule_selections()[1], 11u);
+  EXPECT_NEAR(s.role_time(Role::kSearch), 2.0, 1e-9);
+  EXPECT_NEAR(s.played_time(), 2.0, 1e-9);
+  // a late call: the skipped periods are counted, one decision is made
+  s.update(StrategyInput{3.05, nullptr, {}, 0, false, false});
+  EXPECT_EQ(s.decisions(), 12u);
+  EXPECT_EQ(s.missed_decisions(), 4u);  // 2.2, 2.4, 2.6, 2.8 skipped; 3.0 decided
+}
+
+TEST_F(StrategyTest, LearningArithmeticThroughTheFacade) {
+  Strategy s(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
+  for (int i = 0; i < 50; ++i) s.update(StrategyInput{i * 0.2, nullptr, {}, 0, false, false});
+  EXPECT_EQ(s.rule_weights()[1], 500.0);
+  EXPECT_NEAR(s.rule_weights()[0], 500.0 * std::pow(0.997, 50), 1e-9);
+  s.update(StrategyInput{10.05, nullptr, {}, 0, /*touched=*/true, false});  // between decisions
+  EXPECT_EQ(s.rule_weights()[1], 650.0);
+  EXPECT_EQ(s.touches(), 1u);
+  s.update(StrategyInput{10.1, nullptr, {}, 0, false, /*scored=*/true});
+  EXPECT_EQ(s.rule_weights()[1], 3650.0);
+  EXPECT_EQ(s.goals(), 1u);
+}
+
+TEST_F(StrategyTest, GivesUpItsPlanWithinOneDecisionWhenTheBallAppears) {
+  Strategy s(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
+  for (int i = 0; i < 30; ++i) s.update(StrategyInput{i * 0.01, nullptr, {}, 0, false, false});
+  ASSERT_EQ(s.role(), Role::kSearch);
+  PerceptFrame f{0.3, {Percept{PerceptLabel::kBall, 0, 0.1, 0, 0.8, 100}}};
+  double switched = -1;
+  for (int i = 30; i < 80 && switched < 0; ++i) {
+    s.update(StrategyInput{i * 0.01, i % 7 == 2 ? &f : nullptr, {}, 0, false, false});
+    f.capture_time = i * 0.01;
+    if (s.role() == Role::kGoToBall) switched = i * 0.01;
+  }
+  EXPECT_GE(switched, 0.3);
+  EXPECT_LE(switched, 0.5 + 1e-9);
+  EXPECT_TRUE(s.situation().holds(Predicate::kSeeBall));
+}
+
+TEST_F(StrategyTest, WeightsSavedAtTheEndAreLoadedByTheNextMatch) {
+  std::vector<double> learned;
+  {
+    Strategy s(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
+    EXPECT_FALSE(s.load_weights()) << "first match of the series: no file yet";
+    for (int i = 0; i < 20; ++i) s.update(StrategyInput{i * 0.2, nullptr, {}, 0, i == 7, false});
+    learned = s.rule_weights();
+    s.save_weights();
+    EXPECT_EQ(s.weights_path(), (dir_ / "weights" / "red_2.yaml").string());
+  }
+  Strategy next(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
+  EXPECT_TRUE(next.load_weights());
+  EXPECT_EQ(next.rule_weights(), learned);
+  EXPECT_EQ(next.matches_learned(), 1);
+  next.save_weights();
+  EXPECT_EQ(load_weights(next.weights_path(), *next.rules()).matches, 2);
+  // no weights_dir: nothing is read or written
+  config::LearningConfig none = learning_;
+  none.weights_dir = "";
+  Strategy alone(red2_, field_, ProgramKind::kLearning, two_rules(), none);
+  EXPECT_EQ(alone.weights_path(), "");
+  EXPECT_FALSE(alone.load_weights());
+}
+
+TEST_F(StrategyTest, SameInputsSameOutputs) {
+  const auto run = [&]() {
+    Strategy s(red2_, field_, ProgramKind::kLearning, source_dir() + "/deploy/rules/red.yaml",
+               learning_);
+    KinematicRobot robot{Pose2{-0.8, 0.3, 0.2}};
+    const KickReport k = play_until_kick(s, robot, {0.1, -0.2}, 20);
+    return std::tuple{k.kicked,        k.time, robot.pose.x, robot.pose.y, s.pose_estimate().x,
+                      s.rule_weights()};
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST_F(StrategyTest, GoToBallDrivesARobotToTheBallAndKicks) {
+  Strategy s(
+      red2_, field_, ProgramKind::kLearning,
+      rules("default_role: go_to_ball\nrules: [{name: chase, if: see_ball, then: go_to_ball}]\n"),
+      learning_);
+  KinematicRobot robot{Pose2{-0.8, 0.3, 0.0}};
+  const KickReport k = play_until_kick(s, robot, {0.2, -0.3}, 60);
+  ASSERT_TRUE(k.kicked) << "robot ended at (" << k.pose.x << ", " << k.pose.y << ")";
+  EXPECT_GT(k.ball_body.x(), 0.05);
+  EXPECT_LT(k.ball_body.x(), 0.3);
+  EXPECT_LT(std::abs(k.ball_body.y()), 0.1);
+}
+
+TEST_F(StrategyTest, KickerKicksTowardTheOpponentGoal) {
+  Strategy s(red2_, field_, ProgramKind::kLearning,
+             rules("default_role: kicker\nrules: [{name: shoot, if: see_ball, then: kicker}]\n"),
+             learning_);
+  KinematicRobot robot{Pose2{0.4, 0.3, std::numbers::pi}};  // on the goal side of the ball
+  const Eigen::Vector2d ball(0.0, -0.2);
+  const KickReport k = play_until_kick(s, robot, ball, 120);
+  ASSERT_TRUE(k.kicked) << "robot ended at (" << k.pose.x << ", " << k.pose.y << ", "
+                        << k.pose.theta << ")";
+  const double to_goal = std::atan2(0.0 - ball.y(), 1.4 - ball.x());
+  EXPECT_LT(std::abs(wrap_angle(k.pose.theta - to_goal)), 0.5) << "heading " << k.pose.theta;
+  EXPECT_LT(std::abs(k.ball_body.y()), 0.1);
+}
+
+TEST_F(StrategyTest, FixedProgramReportsItsCaseAndLearnsNothing) {
+  Strategy s(RobotKey{qs_msg_TEAM_BLUE, 2}, field_, ProgramKind::kFixed, "", learning_);
+  s.update(StrategyInput{0, nullptr, {}, 0, true, false});
+  EXPECT_EQ(s.fixed_case(), FixedCase::kSearch);
+  EXPECT_EQ(s.role(), Role::kSearch);
+  EXPECT_TRUE(s.rule_weights().empty());
+  EXPECT_EQ(s.selected_rule(), -1);
+  EXPECT_EQ(s.rules(), nullptr);
+  EXPECT_EQ(s.touches(), 1u);
+  EXPECT_EQ(s.weights_path(), (dir_ / "weights" / "blue_2.yaml").string());
+  s.save_weights();
+  EXPECT_FALSE(std::filesystem::exists(s.weights_path()));
+}
+
+TEST_F(StrategyTest, StandProgramStandsStill) {
+  Strategy s(red2_, field_, ProgramKind::kStand, "", learning_);
+  const StrategyOutput out = s.update(StrategyInput{0, nullptr, {}, 0, false, false});
+  EXPECT_EQ(out.motion.kind, MotionIntent::Kind::kStop);
+  EXPECT_FALSE(out.kick);
+  EXPECT_EQ(out.head.pan, 0);
+}
+
+TEST_F(StrategyTest, BadRuleFileIsAConfigError) {
+  EXPECT_THROW(Strategy(red2_, field_, ProgramKind::kLearning, rules("rules: 3\n"), learning_),
+               config::ConfigError);
+  EXPECT_THROW(
+      Strategy(red2_, field_, ProgramKind::kLearning, (dir_ / "missing.yaml").string(), learning_),
+      config::ConfigError);
+}
+
+TEST_F(StrategyTest, DefaultHomeFollowsTheFormation) {
+  const Pose2 red1 = default_home(RobotKey{qs_msg_TEAM_RED, 1}, field_);
+  EXPECT_NEAR(red1.x, -1.25, 1e-12);
+  EXPECT_NEAR(red1.theta, 0, 1e-12);
+  const Pose2 blue1 = default_home(RobotKey{qs_msg_TEAM_BLUE, 1}, field_);
+  EXPECT_NEAR(blue1.x, 1.25, 1e-12);
+  EXPECT_NEAR(std::abs(blue1.theta), std::numbers::pi, 1e-12);
+}
+
+}  // namespace
+}  // namespace qs::strategy

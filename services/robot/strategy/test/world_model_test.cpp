@@ -1,0 +1,155 @@
+#include "services/robot/strategy/world_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace qs::strategy {
+namespace {
+
+Percept ball_at(double azimuth, double distance, double area = 100) {
+  Percept p;
+  p.label = PerceptLabel::kBall;
+  p.azimuth = azimuth;
+  p.distance = distance;
+  p.area = area;
+  return p;
+}
+
+Percept player_at(PerceptLabel colour, double azimuth, double area, bool too_close = false) {
+  Percept p;
+  p.label = colour;
+  p.azimuth = azimuth;
+  p.distance = -1;
+  p.area = area;
+  p.too_close = too_close;
+  return p;
+}
+
+class WorldModelTest : public ::testing::Test {
+ protected:
+  WorldModelTest()
+      : field_(model::default_field_model()), modeller_(qs_msg_TEAM_RED, field_, {}, {}, 7) {}
+  const WorldModel& frame(double time, std::vector<Percept> objects, double pan = 0,
+                          Odometry odo = {}) {
+    PerceptFrame f{time, std::move(objects)};
+    return modeller_.update(time, &f, odo, pan);
+  }
+  model::FieldModel field_;
+  WorldModeller modeller_;
+  WorldModelParams params_;
+};
+
+TEST_F(WorldModelTest, BallPositionFromAzimuthHeadPanAndDistance) {
+  const WorldModel& w = frame(0, {ball_at(0.1, 0.5)}, 0.5);
+  ASSERT_TRUE(w.ball.seen);
+  const Eigen::Vector2d camera{0.075 + 0.035 * std::cos(0.5), 0.035 * std::sin(0.5)};
+  const Eigen::Vector2d expected = camera + 0.5 * Eigen::Vector2d(std::cos(0.6), std::sin(0.6));
+  EXPECT_NEAR((w.ball.position_body - expected).norm(), 0, 1e-12);
+  EXPECT_NEAR(w.ball.certainty, 1.0, 1e-12);
+  EXPECT_TRUE(w.ball.bearing() > 0) << "positive azimuth and pan are to the left";
+}
+
+TEST_F(WorldModelTest, LargestBallBlobWins) {
+  const WorldModel& w = frame(0, {ball_at(0.3, 1.0, 50), ball_at(-0.2, 0.4, 300)});
+  EXPECT_LT(w.ball.bearing(), 0);
+}
+
+TEST_F(WorldModelTest, DeadReckoningMovesRememberedObjectsOppositeToTheBody) {
+  frame(0, {ball_at(0.0, 0.9)});
+  const Eigen::Vector2d start = modeller_.model().ball.position_body;  // about (1, 0)
+  modeller_.update(0.1, nullptr, Odometry{0.3, 0, 0}, 0);
+  EXPECT_NEAR((modeller_.model().ball.position_body - (start - Eigen::Vector2d(0.3, 0))).norm(), 0,
+              1e-12);
+  // a quarter turn to the left puts the ball on the right
+  modeller_.update(0.2, nullptr, Odometry{0, 0, std::numbers::pi / 2}, 0);
+  const Eigen::Vector2d p = modeller_.model().ball.position_body;
+  EXPECT_NEAR(p.x(), 0, 1e-9);
+  EXPECT_NEAR(p.y(), -(start.x() - 0.3), 1e-9);
+}
+
+TEST_F(WorldModelTest, SeenLastsUntilTheNextFrameOrTheFrameTimeout) {
+  frame(0, {ball_at(0.0, 0.6)});
+  modeller_.update(0.3, nullptr, {}, 0);
+  EXPECT_TRUE(modeller_.model().ball.seen) << "the newest frame (0.3 s old) still shows the ball";
+  modeller_.update(0.3 + params_.frame_timeout, nullptr, {}, 0);
+  EXPECT_FALSE(modeller_.model().ball.seen);
+  EXPECT_TRUE(modeller_.model().ball.known);
+  frame(1.0, {});
+  EXPECT_FALSE(modeller_.model().ball.seen) << "a frame without the ball";
+}
+
+TEST_F(WorldModelTest, CertaintyDecaysExponentiallyThenTheObjectIsForgotten) {
+  frame(0, {ball_at(0.0, 0.6)});
+  for (double t : {1.0, 2.0, 5.0}) {
+    modeller_.update(t, nullptr, {}, 0);
+    EXPECT_NEAR(modeller_.model().ball.certainty, std::exp(-t / params_.ball_memory), 1e-12);
+  }
+  modeller_.update(-std::log(params_.forget_below) * params_.ball_memory + 0.01, nullptr, {}, 0);
+  EXPECT_FALSE(modeller_.model().ball.known);
+  EXPECT_EQ(modeller_.model().ball.certainty, 0);
+}
+
+TEST_F(WorldModelTest, PlayersByUniformColourWithRoughDistanceFromArea) {
+  // 0.006 m^2 of uniform at 1 m shows f^2 * 0.006 px
+  const double f = params_.focal_px();
+  const WorldModel& w = frame(0, {player_at(PerceptLabel::kPlayerRed, 0.0, f * f * 0.006),
+                                  player_at(PerceptLabel::kPlayerBlue, 0.2, f * f * 0.006 / 4)});
+  ASSERT_EQ(w.partners.size(), 1u);
+  ASSERT_EQ(w.opponents.size(), 1u);
+  EXPECT_NEAR(w.partners[0].position_body.x(), 0.11 + 1.0, 1e-9);
+  EXPECT_NEAR(w.opponents[0].distance(), 2.1, 0.02);
+
+  WorldModeller blue(qs_msg_TEAM_BLUE, field_, {}, {}, 7);
+  PerceptFrame f2{0, {player_at(PerceptLabel::kPlayerRed, 0.0, 1000)}};
+  blue.update(0, &f2, {}, 0);
+  EXPECT_EQ(blue.model().partners.size(), 0u);
+  EXPECT_EQ(blue.model().opponents.size(), 1u);
+}
+
+TEST_F(WorldModelTest, PlayerTracksMergeBlobsFollowSightingsAndExpire) {
+  const double area = 200;  // about 1 m away
+  // two blobs of one player (its head and trunk) give one track
+  frame(0, {player_at(PerceptLabel::kPlayerBlue, 0.0, area),
+            player_at(PerceptLabel::kPlayerBlue, 0.05, area)});
+  ASSERT_EQ(modeller_.model().opponents.size(), 1u);
+  // it moved a little: the same track
+  frame(0.1, {player_at(PerceptLabel::kPlayerBlue, 0.1, area, true)});
+  ASSERT_EQ(modeller_.model().opponents.size(), 1u);
+  EXPECT_TRUE(modeller_.model().opponents[0].too_close);
+  // a second one far to the side: a new track; the first is remembered, not seen
+  frame(0.2, {player_at(PerceptLabel::kPlayerBlue, -0.4, area)});
+  ASSERT_EQ(modeller_.model().opponents.size(), 2u);
+  EXPECT_FALSE(modeller_.model().opponents[0].seen);
+  EXPECT_FALSE(modeller_.model().opponents[0].too_close);
+  EXPECT_TRUE(modeller_.model().opponents[1].seen);
+  modeller_.update(10, nullptr, {}, 0);
+  EXPECT_TRUE(modeller_.model().opponents.empty());
+}
+
+TEST_F(WorldModelTest, UnknownBeaconIdsAreIgnoredAndBeaconsAreRemembered) {
+  Percept b;
+  b.label = PerceptLabel::kBeacon;
+  b.beacon_id = 9;
+  b.distance = 1.0;
+  frame(0, {b});
+  for (const ObjectModel& o : modeller_.model().beacons) EXPECT_FALSE(o.known);
+  b.beacon_id = 5;
+  frame(0.1, {b});
+  EXPECT_TRUE(modeller_.model().beacons[4].seen);
+}
+
+TEST(WorldModelParamsTest, ValidationNamesTheField) {
+  WorldModelParams p;
+  p.ball_memory = 0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "WorldModelParams.ball_memory = 0: must be > 0");
+  }
+}
+
+}  // namespace
+}  // namespace qs::strategy

@@ -1,0 +1,254 @@
+#include "services/robot/strategy/world_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace qs::strategy {
+
+namespace {
+
+void require(bool ok, const char* field, double value, const char* constraint) {
+  if (ok) return;
+  std::ostringstream m;
+  m << "WorldModelParams." << field << " = " << value << ": " << constraint;
+  throw std::invalid_argument(m.str());
+}
+
+void mark_seen(ObjectModel& o, const Eigen::Vector2d& position_body, double capture_time) {
+  o.known = true;
+  o.seen = true;
+  o.position_body = position_body;
+  o.last_seen = capture_time;
+}
+
+}  // namespace
+
+double ObjectModel::bearing() const { return std::atan2(position_body.y(), position_body.x()); }
+
+void WorldModelParams::validate() const {
+  require(ball_memory > 0, "ball_memory", ball_memory, "must be > 0");
+  require(player_memory > 0, "player_memory", player_memory, "must be > 0");
+  require(landmark_memory > 0, "landmark_memory", landmark_memory, "must be > 0");
+  require(forget_below > 0 && forget_below < 1, "forget_below", forget_below, "must lie in (0, 1)");
+  require(frame_timeout > 0, "frame_timeout", frame_timeout, "must be > 0");
+  require(image_width > 0, "image_width", image_width, "must be > 0");
+  require(horizontal_fov > 0 && horizontal_fov < std::numbers::pi, "horizontal_fov", horizontal_fov,
+          "must lie in (0, pi)");
+  require(player_area > 0, "player_area", player_area, "must be > 0");
+  require(ball_radius > 0, "ball_radius", ball_radius, "must be > 0");
+  require(player_merge >= 0, "player_merge", player_merge, "must be >= 0");
+  require(player_gate > 0, "player_gate", player_gate, "must be > 0");
+  require(max_players >= 1, "max_players", max_players, "must be >= 1");
+}
+
+double WorldModelParams::focal_px() const {
+  return 0.5 * image_width / std::tan(0.5 * horizontal_fov);
+}
+
+WorldModeller::WorldModeller(qs_msg_Team team, const model::FieldModel& field,
+                             const WorldModelParams& params, const LocalisationParams& localisation,
+                             uint64_t seed)
+    : params_(params), field_(field), localiser_(field, localisation, seed) {
+  params_.validate();
+  model_.team = team;
+}
+
+Eigen::Vector2d WorldModeller::camera_body(double head_pan) const {
+  return {params_.neck_x + params_.camera_forward * std::cos(head_pan),
+          params_.camera_forward * std::sin(head_pan)};
+}
+
+const WorldModel& WorldModeller::update(double time, const PerceptFrame* frame,
+                                        const Odometry& odometry, double head_pan) {
+  model_.time = time;
+  dead_reckon(odometry);
+  if (frame) apply_frame(*frame, head_pan);
+  age(time);
+  model_.self = SelfModel{localiser_.estimate(), localiser_.sigma(), localiser_.heading_sigma()};
+  return model_;
+}
+
+void WorldModeller::dead_reckon(const Odometry& odometry) {
+  if (odometry.dx == 0 && odometry.dy == 0 && odometry.dtheta == 0) return;
+  localiser_.predict(odometry);
+  // a point that stood still, seen from the moved body
+  const Eigen::Vector2d d{odometry.dx, odometry.dy};
+  const auto move = [&](ObjectModel& o) {
+    o.position_body = rotated(o.position_body - d, -odometry.dtheta);
+  };
+  move(model_.ball);
+  move(model_.own_goal);
+  move(model_.opponent_goal);
+  for (ObjectModel& b : model_.beacons) move(b);
+  for (PlayerModel& p : model_.partners) move(p);
+  for (PlayerModel& p : model_.opponents) move(p);
+}
+
+double WorldModeller::rough_distance(const Percept& p) const {
+  if (p.distance > 0) return p.distance;
+  if (p.area <= 0) return -1;
+  // a pinhole camera: apparent area = focal^2 * true area / distance^2
+  const double f = params_.focal_px();
+  switch (p.label) {
+    case PerceptLabel::kBall:
+      return f * params_.ball_radius * std::sqrt(std::numbers::pi / p.area);
+    case PerceptLabel::kPlayerRed:
+    case PerceptLabel::kPlayerBlue:
+      return f * std::sqrt(params_.player_area / p.area);
+    default:
+      return -1;
+  }
+}
+
+void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan) {
+  // a frame replaces what the previous one showed
+  model_.ball.seen = model_.own_goal.seen = model_.opponent_goal.seen = false;
+  for (ObjectModel& b : model_.beacons) b.seen = false;
+  newest_frame_time_ = frame.capture_time;
+
+  const Eigen::Vector2d camera = camera_body(head_pan);
+  const PerceptLabel own_colour =
+      model_.team == qs_msg_TEAM_BLUE ? PerceptLabel::kPlayerBlue : PerceptLabel::kPlayerRed;
+  const model::Goal& own_goal_model =
+      model_.team == qs_msg_TEAM_BLUE ? field_.goals[1] : field_.goals[0];
+  std::vector<LandmarkSighting> sightings;
+  std::vector<Eigen::Vector2d> partners, opponents;
+  std::vector<bool> partners_close, opponents_close;
+  const Percept* ball = nullptr;
+
+  for (const Percept& p : frame.objects) {
+    const double bearing = wrap_angle(p.azimuth + head_pan);
+    const double range = rough_distance(p);
+    const Eigen::Vector2d direction{std::cos(bearing), std::sin(bearing)};
+    const Eigen::Vector2d at = camera + std::max(range, 0.0) * direction;
+    switch (p.label) {
+      case PerceptLabel::kBall:
+        if (range > 0 && (!ball || p.area > ball->area)) ball = &p;
+        break;
+      case PerceptLabel::kBeacon: {
+        const auto it = std::find_if(field_.beacons.begin(), field_.beacons.end(),
+                                     [&](const model::Beacon& b) { return b.id == p.beacon_id; });
+        if (it == field_.beacons.end()) break;  // an id the field does not have: ignore
+        sightings.push_back(LandmarkSighting{it->position, camera, bearing, range, 0.0});
+        const Eigen::Vector2d pos = range > 0 ? at : model_.to_body(it->position);
+        mark_seen(model_.beacons[it - field_.beacons.begin()], pos, frame.capture_time);
+        break;
+      }
+      case PerceptLabel::kGoalYellow:
+      case PerceptLabel::kGoalBlue: {
+        const model::Goal& g =
+            p.label == PerceptLabel::kGoalYellow ? field_.goals[0] : field_.goals[1];
+        const Eigen::Vector2d centre{g.x, 0.0};
+        sightings.push_back(
+            LandmarkSighting{centre, camera, bearing, range, 0.5 * field_.goal_width});
+        const bool own = g.colour == own_goal_model.colour;
+        const Eigen::Vector2d pos = range > 0 ? at : model_.to_body(centre);
+        mark_seen(own ? model_.own_goal : model_.opponent_goal, pos, frame.capture_time);
+        break;
+      }
+      case PerceptLabel::kPlayerRed:
+      case PerceptLabel::kPlayerBlue: {
+        if (range <= 0) break;
+        const bool partner = p.label == own_colour;
+        (partner ? partners : opponents).push_back(at);
+        (partner ? partners_close : opponents_close).push_back(p.too_close);
+        break;
+      }
+      case PerceptLabel::kEdge:
+        break;
+    }
+  }
+  if (ball) {
+    const double bearing = wrap_angle(ball->azimuth + head_pan);
+    mark_seen(
+        model_.ball,
+        camera + rough_distance(*ball) * Eigen::Vector2d(std::cos(bearing), std::sin(bearing)),
+        frame.capture_time);
+  }
+  localiser_.correct(sightings);
+  track_players(own_colour, partners, partners_close, frame.capture_time);
+  track_players(
+      own_colour == PerceptLabel::kPlayerRed ? PerceptLabel::kPlayerBlue : PerceptLabel::kPlayerRed,
+      opponents, opponents_close, frame.capture_time);
+}
+
+void WorldModeller::track_players(PerceptLabel colour, const std::vector<Eigen::Vector2d>& seen,
+                                  const std::vector<bool>& too_close, double time) {
+  const PerceptLabel own_colour =
+      model_.team == qs_msg_TEAM_BLUE ? PerceptLabel::kPlayerBlue : PerceptLabel::kPlayerRed;
+  std::vector<PlayerModel>& tracks = colour == own_colour ? model_.partners : model_.opponents;
+  for (PlayerModel& t : tracks) {
+    t.seen = false;
+    t.too_close = false;
+  }
+  // one player may show as two blobs: merge close sightings of one colour
+  std::vector<Eigen::Vector2d> players;
+  std::vector<bool> close;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    bool merged = false;
+    for (size_t k = 0; k < players.size() && !merged; ++k) {
+      if ((players[k] - seen[i]).norm() <= params_.player_merge) {
+        players[k] = 0.5 * (players[k] + seen[i]);
+        close[k] = close[k] || too_close[i];
+        merged = true;
+      }
+    }
+    if (!merged) {
+      players.push_back(seen[i]);
+      close.push_back(too_close[i]);
+    }
+  }
+  // greedy nearest-track association within the gate; a new track otherwise
+  for (size_t i = 0; i < players.size(); ++i) {
+    PlayerModel* best = nullptr;
+    double best_d = params_.player_gate;
+    for (PlayerModel& t : tracks) {
+      const double d = (t.position_body - players[i]).norm();
+      if (!t.seen && d <= best_d) {
+        best = &t;
+        best_d = d;
+      }
+    }
+    if (!best) {
+      if (static_cast<int>(tracks.size()) < params_.max_players) {
+        best = &tracks.emplace_back();
+      } else {  // full: the least certain unseen track gives way
+        for (PlayerModel& t : tracks)
+          if (!t.seen && (!best || t.certainty < best->certainty)) best = &t;
+        if (!best) continue;
+      }
+    }
+    mark_seen(*best, players[i], time);
+    best->too_close = close[i];
+  }
+}
+
+void WorldModeller::age(double time) {
+  const bool frame_fresh = time - newest_frame_time_ <= params_.frame_timeout;
+  const auto decay = [&](ObjectModel& o, double memory) {
+    if (!o.known) return;
+    if (!frame_fresh) o.seen = false;
+    o.certainty = std::exp(-std::max(0.0, time - o.last_seen) / memory);
+    if (o.certainty < params_.forget_below) {
+      o.known = false;
+      o.seen = false;
+      o.certainty = 0;
+    }
+  };
+  decay(model_.ball, params_.ball_memory);
+  decay(model_.own_goal, params_.landmark_memory);
+  decay(model_.opponent_goal, params_.landmark_memory);
+  for (ObjectModel& b : model_.beacons) decay(b, params_.landmark_memory);
+  for (auto* tracks : {&model_.partners, &model_.opponents}) {
+    for (PlayerModel& p : *tracks) {
+      decay(p, params_.player_memory);
+      if (!p.seen) p.too_close = false;
+    }
+    std::erase_if(*tracks, [](const PlayerModel& p) { return !p.known; });
+  }
+}
+
+}  // namespace qs::strategy

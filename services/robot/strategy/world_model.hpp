@@ -1,0 +1,122 @@
+// The robot's picture of the game, built from its own camera and odometry only (robots
+// cannot talk): the ball, the two goals and the six beacons as last seen, the players it
+// has seen (partners by its own uniform colour, opponents by the other), and its own pose
+// from the self-localiser.
+//
+// Reads:    PerceptFrame (when one arrived), Odometry, head pan (StrategyInput).
+// Provides: WorldModel: per object a body-frame position, the time it was last seen, a
+//           certainty that decays with the time since, and whether the newest frame shows
+//           it; the pose estimate and its uncertainty.
+// Between sightings an object's body-frame position is dead-reckoned from the odometry
+// (the object is assumed to stand still); certainty = exp(-age / memory).
+// Parameters: WorldModelParams, LocalisationParams. Deterministic for a seed.
+#pragma once
+
+#include <array>
+#include <limits>
+#include <vector>
+
+#include "common/model/field_model.hpp"
+#include "services/robot/strategy/geometry.hpp"
+#include "services/robot/strategy/self_localiser.hpp"
+#include "services/robot/strategy/strategy_io.hpp"
+
+namespace qs::strategy {
+
+// One object of the world as this robot knows it.
+struct ObjectModel {
+  bool known = false;                   // seen at some time and not forgotten since
+  bool seen = false;                    // in the newest frame, and that frame is fresh
+  Eigen::Vector2d position_body{0, 0};  // m, body frame now (dead-reckoned since last_seen)
+  double last_seen = -std::numeric_limits<double>::infinity();  // s
+  double certainty = 0;  // 0..1: 1 when seen now, exp(-age / memory) after
+
+  double distance() const { return position_body.norm(); }  // m, from the body centre
+  double bearing() const;                                   // rad, body frame
+};
+
+struct PlayerModel : ObjectModel {
+  bool too_close = false;  // the collision alert was raised for it in the newest frame
+};
+
+struct SelfModel {
+  Pose2 pose_field;            // the body's pose estimate, field frame
+  double sigma = 1e9;          // m, 1-sigma position uncertainty
+  double heading_sigma = 1e9;  // rad
+};
+
+struct WorldModel {
+  double time = 0;  // s, of the last update
+  qs_msg_Team team = qs_msg_TEAM_RED;
+  SelfModel self;
+  ObjectModel ball;
+  ObjectModel own_goal;  // the goal this robot's team defends
+  ObjectModel opponent_goal;
+  std::array<ObjectModel, 6> beacons;  // by beacon id - 1
+  std::vector<PlayerModel> partners;   // own uniform colour
+  std::vector<PlayerModel> opponents;
+
+  // Between the body frame and the field frame through the pose estimate.
+  Eigen::Vector2d to_field(const Eigen::Vector2d& p_body) const {
+    return self.pose_field.to_parent(p_body);
+  }
+  Eigen::Vector2d to_body(const Eigen::Vector2d& p_field) const {
+    return self.pose_field.to_child(p_field);
+  }
+};
+
+struct WorldModelParams {
+  double ball_memory = 3.0;      // s, time constant of the ball's certainty
+  double player_memory = 1.5;    // s, players move: forgotten sooner
+  double landmark_memory = 5.0;  // s, goals and beacons
+  double forget_below = 0.05;    // an object whose certainty falls below this is forgotten
+  double frame_timeout = 0.5;    // s: an older newest frame shows nothing ("seen" is false)
+  // camera on the head (defaults: deploy/robots/quadruped.yaml)
+  double neck_x = 0.075;           // m, pan axis ahead of the trunk centre
+  double camera_forward = 0.035;   // m, camera ahead of the pan axis
+  double image_width = 176;        // px
+  double horizontal_fov = 0.9076;  // rad (52 degrees)
+  // rough distances where vision gives none
+  double player_area = 0.006;  // m^2, apparent area of a player's uniform
+  double ball_radius = 0.04;   // m
+  // players: one track per player seen, matched frame to frame by position
+  double player_merge = 0.15;  // m, two blobs of one colour this close are one player
+  double player_gate = 0.35;   // m, a sighting this close to a track updates it
+  int max_players = 5;         // tracks per colour
+
+  void validate() const;  // throws std::invalid_argument naming the field
+  // Focal length of the pinhole camera, px.
+  double focal_px() const;
+};
+
+class WorldModeller {
+ public:
+  WorldModeller(qs_msg_Team team, const model::FieldModel& field, const WorldModelParams& params,
+                const LocalisationParams& localisation, uint64_t seed);
+
+  // One call: dead reckoning by the odometry, then the frame's sightings if any.
+  const WorldModel& update(double time, const PerceptFrame* frame, const Odometry& odometry,
+                           double head_pan);
+
+  const WorldModel& model() const { return model_; }
+  SelfLocaliser& localiser() { return localiser_; }
+  const SelfLocaliser& localiser() const { return localiser_; }
+  // Where the camera is for a head pan, body frame.
+  Eigen::Vector2d camera_body(double head_pan) const;
+
+ private:
+  void dead_reckon(const Odometry& odometry);
+  void apply_frame(const PerceptFrame& frame, double head_pan);
+  void track_players(PerceptLabel colour, const std::vector<Eigen::Vector2d>& seen,
+                     const std::vector<bool>& too_close, double time);
+  void age(double time);
+  double rough_distance(const Percept& p) const;
+
+  WorldModelParams params_;
+  const model::FieldModel field_;
+  SelfLocaliser localiser_;
+  WorldModel model_;
+  double newest_frame_time_ = -std::numeric_limits<double>::infinity();
+};
+
+}  // namespace qs::strategy
