@@ -14,7 +14,8 @@ const std::vector<RecordedTopic>& recorded_topics() {
       {topics::kBodySensors, &qs_msg_BodySensors_desc, TopicKind::kStream, 512},
       {topics::kJointCommand, &qs_msg_JointCommand_desc, TopicKind::kStream, 512},
       {topics::kVisionReport, &qs_msg_VisionReport_desc, TopicKind::kStream, 128},
-      {topics::kRobotStatus, &qs_msg_RobotStatus_desc, TopicKind::kStream, 64},
+      // robot status is state (transient local): a late monitor gets every robot's latest
+      {topics::kRobotStatus, &qs_msg_RobotStatus_desc, TopicKind::kState, 64},
       {topics::kGameState, &qs_msg_GameState_desc, TopicKind::kState, 512},
       {topics::kRefereeEvent, &qs_msg_RefereeEvent_desc, TopicKind::kEvents, 512},
       {topics::kGroundTruth, &qs_msg_GroundTruth_desc, TopicKind::kStream, 512},

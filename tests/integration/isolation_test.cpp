@@ -142,7 +142,7 @@ TEST(Isolation, RobotsSeeOnlyTheirOwnPartitionAndTheMonitorRecordsAll) {
 }
 
 TEST(Isolation, LateMonitorReceivesTheCurrentGameState) {
-  const std::string match = write_match("late", 1, 0, 8, 1);
+  const std::string match = write_match("late", 1, 0, 60, 1);
   const std::string db = db_path("late");
   ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
   auto robots = start_robots(match, 1, 0);
@@ -152,12 +152,12 @@ TEST(Isolation, LateMonitorReceivesTheCurrentGameState) {
   ChildProcess monitor("monitor", {bin("quadsoccer-monitor"), "--log", db, "--domain",
                                    std::to_string(test_support::test_domain())});
   std::this_thread::sleep_for(1500ms);
+  ASSERT_TRUE(sim.running()) << "the match ended before the late monitor was stopped";
   ASSERT_EQ(monitor.terminate(20s), 0) << monitor.output();
   const auto states = query(db, "SELECT COUNT(*) FROM samples WHERE topic = 'qs_game_state' AND partition = 'game'");
   ASSERT_EQ(states.size(), 1u);
   EXPECT_GT(std::stoi(states[0]), 0);
   const auto status = query(db, "SELECT COUNT(*) FROM samples WHERE topic = 'qs_robot_status'");
   EXPECT_GT(std::stoi(status.at(0)), 0);
-  EXPECT_EQ(sim.wait(60s), 0) << sim.output();
   std::remove(db.c_str());
 }
