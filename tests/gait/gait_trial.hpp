@@ -1,0 +1,59 @@
+// One robot in the ODE world driven by the locomotion module: walking trials (speed,
+// radius, rotation, falls, fall-detector errors, transition delays) and stand-up trials.
+// The robot's program runs in-process in lockstep with the physics: the same modules and
+// world as a match, without DDS, on a 30 m x 30 m carpet so that walls never end a run.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/model/robot_model.hpp"
+#include "services/robot/locomotion/motion_request.hpp"
+
+namespace qs::gait_trial {
+
+struct Options {
+  std::string gait = "forward";  // forward|backward|turn-left|turn-right|rotate-cw|rotate-ccw
+  std::optional<double> speed, radius, rate;
+  double seconds = 60;
+  int runs = 1;
+  uint64_t seed = 1;
+  double push = 0;           // N s, sideways pushes on the trunk, about every 2.4 s
+  bool no_sway = false;
+  bool transitions = false;  // toggle between stand/forward and the gait at random instants
+  std::string standup;       // left | right
+  std::string robot_file = "deploy/robots/quadruped.yaml";
+};
+
+struct RunResult {
+  double speed = 0;           // m/s along the path (signed along the heading for straight gaits)
+  double distance = 0;        // m, along the initial heading after the warm-up (straight gaits)
+  double radius = 0;          // m, fitted circle (turns)
+  double rotation_rate = 0;   // rad/s, mean yaw rate (signed, ccw positive)
+  int falls = 0;              // the trunk tipped over (physics truth)
+  int false_detections = 0;   // the fall detector fired while the trunk was upright
+  int missed_detections = 0;  // physics falls the detector never reported
+  std::vector<double> switch_delays;  // s, request to gait switch
+  bool stood_up = false;
+  double stand_time = 0;      // s
+};
+
+constexpr double kTick = 0.01;   // s, control period as in a match
+constexpr double kWarmup = 3.0;  // s, excluded from the rate measurements (start from stand)
+
+// Throws std::invalid_argument for an unknown gait name.
+locomotion::MotionRequest request_for(const Options& o);
+RunResult run_walk(const Options& o, const model::RobotModel& robot, int run);
+RunResult run_standup(const Options& o, const model::RobotModel& robot, int run);
+// A robot walking forward is pushed over by a large sideways impulse: true if the fall
+// detector reported it (and when, in s after the push).
+struct PushOverResult {
+  bool physics_fell = false;
+  bool detected = false;
+  double detection_delay = 0;
+};
+PushOverResult run_push_over(const model::RobotModel& robot, double impulse);
+
+}  // namespace qs::gait_trial

@@ -1,0 +1,69 @@
+// The locomotion module on the articulated robot in ODE (SPEC 2.4, issue 5 item 6).
+#include <gtest/gtest.h>
+
+#include "common/model/robot_model.hpp"
+#include "common/testing/test_domain.hpp"
+#include "tests/gait/gait_trial.hpp"
+
+using namespace qs;
+using namespace qs::gait_trial;
+
+namespace {
+model::RobotModel robot() {
+  return model::load_robot_model(test_support::source_dir() + "/deploy/robots/quadruped.yaml");
+}
+}  // namespace
+
+// 20 s of the default crawl (6.7 cm/s commanded) covers at least 1.0 m in the 17 s after
+// the warm-up, without a fall or a false fall detection.
+TEST(WalkingInOde, WalksAtLeastOneMetreIn20SecondsWithoutFalling) {
+  Options o;
+  o.seconds = 20;
+  const RunResult r = run_walk(o, robot(), 0);
+  EXPECT_GE(r.distance, 1.0);
+  EXPECT_EQ(r.falls, 0);
+  EXPECT_EQ(r.false_detections, 0);
+}
+
+TEST(WalkingInOde, TurnsOnTheCommandedRadius) {
+  Options o;
+  o.gait = "turn-left";
+  o.radius = 0.3;
+  o.seconds = 20;
+  const RunResult r = run_walk(o, robot(), 0);
+  EXPECT_NEAR(r.radius, 0.3, 0.06);
+  EXPECT_GT(r.rotation_rate, 0.0);
+  EXPECT_EQ(r.falls, 0);
+}
+
+TEST(WalkingInOde, TransitionsNeverWaitMoreThanOneCycle) {
+  Options o;
+  o.gait = "turn-right";
+  o.radius = 0.5;
+  o.transitions = true;
+  o.seconds = 30;
+  const RunResult r = run_walk(o, robot(), 0);
+  ASSERT_GE(r.switch_delays.size(), 4u);
+  for (double d : r.switch_delays) EXPECT_LE(d, 1.0 + 1e-9);
+  EXPECT_EQ(r.falls, 0);
+}
+
+TEST(WalkingInOde, FallDetectionFiresWhenPushedOverAndNotWhileWalking) {
+  const PushOverResult pushed = run_push_over(robot(), 1.5);
+  ASSERT_TRUE(pushed.physics_fell);
+  EXPECT_TRUE(pushed.detected);
+  EXPECT_LT(pushed.detection_delay, 1.5);
+  const PushOverResult gentle = run_push_over(robot(), 0.0);
+  EXPECT_FALSE(gentle.physics_fell);
+  EXPECT_FALSE(gentle.detected);
+}
+
+TEST(WalkingInOde, StandsUpFromEitherSide) {
+  for (const char* side : {"left", "right"}) {
+    Options o;
+    o.standup = side;
+    const RunResult r = run_standup(o, robot(), 0);
+    EXPECT_TRUE(r.stood_up) << side;
+    EXPECT_LT(r.stand_time, 10.0) << side;
+  }
+}
