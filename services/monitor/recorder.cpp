@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <thread>
 
 #include "services/monitor/log_format.hpp"
 
@@ -22,6 +23,7 @@ struct Recorder::TopicReader {
 
 namespace {
 constexpr intptr_t kShutdownTag = -1;
+constexpr intptr_t kSeedTag = -2;
 
 std::string join(const std::vector<std::string>& parts) {
   std::string out;
@@ -49,6 +51,8 @@ Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
     seed_topic_ = std::make_unique<dds::Topic<qs_msg_GameState>>(participant_, topics::kGameState);
     seed_reader_ = std::make_unique<dds::Reader<qs_msg_GameState>>(subscriber_, *seed_topic_,
                                                                    dds::Qos::state(1));
+    seed_ready_ = std::make_unique<dds::ReadCondition>(seed_reader_->handle());
+    waitset_.attach(*seed_ready_, kSeedTag);
   }
 }
 
@@ -59,18 +63,30 @@ bool Recorder::run_until(std::chrono::steady_clock::time_point deadline) {
     if (dds::Shutdown::requested()) return true;
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) return false;
-    // wake at least once a second for the seed reader, which has no condition
+    // bounded wait: a far deadline would overflow the nanosecond count
     const auto wait = std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::seconds(1));
     for (intptr_t tag : waitset_.wait(wait)) {
       if (tag == kShutdownTag) return true;
+      if (tag == kSeedTag) {
+        poll_seed();
+        continue;
+      }
       take(*readers_[static_cast<size_t>(tag)]);
     }
-    if (seed_reader_) poll_seed();
   }
 }
 
 void Recorder::drain() {
   for (auto& t : readers_) take(*t);
+  // a game state was recorded: its seed is on the way to the seed reader too
+  bool have_state = false;
+  for (auto& t : readers_) have_state |= t->topic->kind == TopicKind::kState && t->stats.received > 0;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+  poll_seed();
+  while (seed_reader_ && have_state && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    poll_seed();
+  }
 }
 
 void Recorder::take(TopicReader& t) {
@@ -106,6 +122,7 @@ std::shared_ptr<const Stream> Recorder::stream_for(const TopicReader& t, const d
 }
 
 void Recorder::poll_seed() {
+  if (!seed_reader_) return;
   bool found = false;
   seed_reader_->take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) {
     if (found) return;
@@ -113,6 +130,8 @@ void Recorder::poll_seed() {
     found = true;
   });
   if (found) {
+    waitset_.detach(*seed_ready_);
+    seed_ready_.reset();
     seed_reader_.reset();
     seed_topic_.reset();
   }

@@ -85,6 +85,7 @@ class Recorder {
   // the seed's source, dropped once read
   std::unique_ptr<dds::Topic<qs_msg_GameState>> seed_topic_;
   std::unique_ptr<dds::Reader<qs_msg_GameState>> seed_reader_;
+  std::unique_ptr<dds::ReadCondition> seed_ready_;
 };
 
 }  // namespace qs::monitor

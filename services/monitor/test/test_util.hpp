@@ -50,8 +50,13 @@ inline std::string read_file(const std::string& path) {
   return buf.str();
 }
 
-// The path of one of the project's executables in the build tree.
-inline std::string tool(const std::string& name) { return test_support::binary_dir() + "/bin/" + name; }
+// The path of one of the project's executables in the build tree: under QS_BINARY_DIR
+// when CTest sets it, else found from this test binary (<build>/services/monitor/).
+inline std::string tool(const std::string& name) {
+  if (std::getenv("QS_BINARY_DIR")) return test_support::binary_dir() + "/bin/" + name;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe");
+  return (exe.parent_path().parent_path().parent_path() / "bin" / name).string();
+}
 
 struct ChildResult {
   int exit_code = -1;  // 128 + signal if killed
