@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "first seed");
   app.add_option("--push", o.push, "N s, sideways pushes about every 2.4 s (random sign)")->check(CLI::Range(0.0, 2.0));
   app.add_flag("--no-sway", o.no_sway, "the plain crawl, without the sideways sway");
+  app.add_option("--cycle", o.cycle, "s, gait cycle period T (default 1)")->check(CLI::Range(0.3, 3.0));
+  app.add_option("--joint-speed-fraction", o.joint_speed_fraction, "share of the servo speed limit a gait may use (default 1)")->check(CLI::Range(0.1, 2.0));
   app.add_flag("--transitions", o.transitions, "switch to and from the gait at random instants; report delays");
   app.add_option("--standup", o.standup, "left|right: stand-up trials from lying on that side");
   app.add_option("--robot", o.robot_file, "robot model file");

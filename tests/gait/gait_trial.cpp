@@ -77,6 +77,9 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
   world.set_ball(Eigen::Vector3d(12, 12, robot.paw_radius + 0.04), Eigen::Vector3d::Zero());
   locomotion::LocomotionParameters lp;
   lp.gait.sway = !o.no_sway;
+  if (o.cycle) lp.gait.cycle_period = *o.cycle;
+  if (o.joint_speed_fraction) lp.gait.joint_speed_fraction = *o.joint_speed_fraction;
+  lp.validate(robot);
   locomotion::Locomotion loco(robot, lp);
   const MotionRequest target = request_for(o);
   MotionRequest base;  // transitions alternate with the stand (forward for non-straight gaits)

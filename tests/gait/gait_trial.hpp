@@ -22,6 +22,8 @@ struct Options {
   uint64_t seed = 1;
   double push = 0;           // N s, sideways pushes on the trunk, about every 2.4 s
   bool no_sway = false;
+  std::optional<double> cycle;                 // s, gait cycle period T (default 1 s)
+  std::optional<double> joint_speed_fraction;  // of the servo speed limit a request may use
   bool transitions = false;  // toggle between stand/forward and the gait at random instants
   std::string standup;       // left | right
   std::string robot_file = "deploy/robots/quadruped.yaml";
