@@ -17,7 +17,7 @@ target_compile_options(qs_strategy PRIVATE ${QS_WARNINGS})
 
 qs_add_test(strategy_test
   SOURCES
-    test/synthetic_camera.cpp
+    test/synthetic_world.cpp
     test/rule_learning_test.cpp
     test/rule_set_test.cpp
     test/predicates_test.cpp
@@ -28,7 +28,6 @@ qs_add_test(strategy_test
     test/strategy_test.cpp
   LIBS qs_strategy)
 
-add_executable(localisation_bench tools/localisation_bench.cpp test/synthetic_camera.cpp)
-target_include_directories(localisation_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(localisation_bench PRIVATE qs_strategy)
-target_compile_options(localisation_bench PRIVATE ${QS_WARNINGS})
+add_executable(strategy_bench tools/strategy_bench.cpp test/synthetic_world.cpp)
+target_link_libraries(strategy_bench PRIVATE qs_strategy)
+target_compile_options(strategy_bench PRIVATE ${QS_WARNINGS})

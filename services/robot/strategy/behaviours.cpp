@@ -38,8 +38,9 @@ void BehaviourParams::validate() const {
           "must lie in (0, rotate_above)");
   require(rotate_above < std::numbers::pi / 2, "rotate_above", rotate_above, "must be < pi/2");
   require(arrive_distance > 0, "arrive_distance", arrive_distance, "must be > 0");
-  require(face_tolerance > 0 && face_tolerance < aim_tolerance, "face_tolerance", face_tolerance,
-          "must lie in (0, aim_tolerance)");
+  require(align_tolerance > 0 && align_tolerance < aim_tolerance, "align_tolerance",
+          align_tolerance, "must lie in (0, aim_tolerance)");
+  require(face_tolerance > 0, "face_tolerance", face_tolerance, "must be > 0");
   require(kick_min_x < kick_max_x, "kick_min_x", kick_min_x, "must be < kick_max_x");
   require(kick_max_y > 0, "kick_max_y", kick_max_y, "must be > 0");
   require(behind_ball > 0, "behind_ball", behind_ball, "must be > 0");
@@ -113,9 +114,9 @@ MotionIntent Behaviours::walk_to(const Eigen::Vector2d& target_body) const {
   return m;
 }
 
-MotionIntent Behaviours::face(double bearing) const {
+MotionIntent Behaviours::face(double bearing, double tolerance) const {
   bearing = wrap_angle(bearing);
-  if (std::abs(bearing) <= params_.face_tolerance) return stop();
+  if (std::abs(bearing) <= (tolerance < 0 ? params_.face_tolerance : tolerance)) return stop();
   MotionIntent m;
   m.kind = MotionIntent::Kind::kRotate;
   m.rotation = bearing > 0 ? MotionIntent::Rotation::kCcw : MotionIntent::Rotation::kCw;
@@ -216,11 +217,11 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
   const Eigen::Vector2d behind = on_field(world, ball - params_.behind_ball * u);
   if (along < 0 && std::abs(lateral) < params_.on_line && aligned) {
     // behind the ball on the aim line, facing along it: walk through the ball along the line
-    out.motion = walk_to(ball + 0.05 * u);
+    out.motion = walk_to(ball + 0.5 * u);
   } else if (behind.norm() < 2 * params_.arrive_distance) {
-    // at the approach point: turn in place to face along the aim line (face_tolerance is
-    // tighter than aim_tolerance), then go
-    out.motion = aligned ? walk_to(ball + 0.05 * u) : face(misaim);
+    // at the approach point: turn in place to face along the aim line, then go
+    const MotionIntent turn = face(misaim, params_.align_tolerance);
+    out.motion = turn.kind == MotionIntent::Kind::kStop ? walk_to(ball + 0.5 * u) : turn;
   } else if (along < 0) {
     out.motion = walk_to(behind);
   } else {  // on the wrong side: round the ball on the robot's side

@@ -29,16 +29,17 @@ struct BehaviourParams {
   double rotate_above = 0.6;      // rad: a target further off the body axis is faced by rotating
   double straight_below = 0.12;   // rad: a target nearer the axis is walked to straight
   double arrive_distance = 0.06;  // m, a target this close is reached
-  double face_tolerance = 0.3;    // rad, a heading this close is faced
+  double face_tolerance = 0.2;    // rad, a heading this close is faced
   // the ball
   double ball_min_certainty = 0.2;  // a remembered ball is used while at least this certain
   double kick_min_x = 0.08;     // m, kick when the ball lies this far ahead of the body centre ...
   double kick_max_x = 0.24;     // m, ... and not further ...
   double kick_max_y = 0.07;     // m, ... and this close to the body axis
-  double aim_tolerance = 0.35;  // rad, ball-to-target direction vs body axis for a kick
-  double behind_ball = 0.2;     // m, approach point behind the ball on the aim line
-  double on_line = 0.08;        // m, lateral tolerance for the final approach
-  double detour = 0.25;         // m, sideways offset of the way round the ball
+  double aim_tolerance = 0.15;  // rad, ball-to-target direction vs body axis for a kick
+  double align_tolerance = 0.07;  // rad, turning on the approach point stops this close
+  double behind_ball = 0.3;       // m, approach point behind the ball on the aim line
+  double on_line = 0.08;          // m, lateral tolerance for the final approach
+  double detour = 0.25;           // m, sideways offset of the way round the ball
   // places
   double wall_clearance = 0.08;       // m, targets stay this far inside the carpet
   double goalie_margin = 0.15;        // m, goalie in front of its goal line
@@ -88,7 +89,8 @@ class Behaviours {
 
   // primitives, public for tests and for the facade's head policy
   MotionIntent walk_to(const Eigen::Vector2d& target_body) const;
-  MotionIntent face(double bearing) const;  // rotate toward a body-frame bearing, stop when faced
+  // Rotates toward a body-frame bearing; stops within `tolerance` (rad, face_tolerance if < 0).
+  MotionIntent face(double bearing, double tolerance = -1) const;
   StrategyOutput approach_and_kick(const WorldModel& world, const Eigen::Vector2d& aim_body) const;
   bool kickable(const Eigen::Vector2d& ball_body) const;
   HeadRequest look_at(const Eigen::Vector2d& p_body) const;

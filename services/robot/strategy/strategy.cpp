@@ -1,5 +1,6 @@
 #include "services/robot/strategy/strategy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -116,15 +117,55 @@ double Strategy::played_time() const {
   return t;
 }
 
-StrategyOutput Strategy::update(const StrategyInput& in) {
-  if (!started_) {
+namespace {
+
+bool finite(const Percept& p) {
+  return std::isfinite(p.azimuth) && std::isfinite(p.elevation) && std::isfinite(p.distance) &&
+         std::isfinite(p.area);
+}
+
+}  // namespace
+
+StrategyOutput Strategy::update(const StrategyInput& raw) {
+  // anomalies are counted and survived: a non-finite value is dropped, a clock that runs
+  // backwards restarts the decision clock
+  StrategyInput in = raw;
+  if (!std::isfinite(in.time)) {
+    ++rejected_inputs_;
+    in.time = last_time_;
+  }
+  const Odometry& o = in.odometry;
+  if (!std::isfinite(o.dx) || !std::isfinite(o.dy) || !std::isfinite(o.dtheta)) {
+    ++rejected_inputs_;
+    in.odometry = Odometry{};
+  }
+  if (!std::isfinite(in.head_pan)) {
+    ++rejected_inputs_;
+    in.head_pan = 0;
+  }
+  if (in.frame && (!std::isfinite(in.frame->capture_time) ||
+                   !std::all_of(in.frame->objects.begin(), in.frame->objects.end(), finite))) {
+    clean_frame_.capture_time = in.frame->capture_time;
+    if (!std::isfinite(clean_frame_.capture_time)) {
+      ++rejected_inputs_;
+      clean_frame_.capture_time = in.time;
+    }
+    clean_frame_.objects.clear();
+    for (const Percept& p : in.frame->objects)
+      if (finite(p))
+        clean_frame_.objects.push_back(p);
+      else
+        ++rejected_inputs_;
+    in.frame = &clean_frame_;
+  }
+  if (!started_ || in.time < last_time_) {
+    if (started_) ++clock_restarts_;
     started_ = true;
     last_time_ = next_decision_ = in.time;
   }
   // the time since the last call was played in the role chosen before it
-  const double dt = std::max(0.0, in.time - last_time_);
-  role_times_[static_cast<size_t>(role_)] += dt;
-  last_time_ = std::max(last_time_, in.time);
+  role_times_[static_cast<size_t>(role_)] += in.time - last_time_;
+  last_time_ = in.time;
 
   modeller_->update(in.time, in.frame, in.odometry, in.head_pan);
   // events reward the rule that was selected while they happened

@@ -113,6 +113,10 @@ class Strategy {
   uint64_t touches() const { return touches_; }
   uint64_t goals() const { return goals_; }
   uint64_t collision_stops() const { return collision_stops_; }  // calls that stopped for the alert
+  // Anomalies survived: non-finite odometry, head pan or percept fields (dropped), and time
+  // running backwards (the decision clock restarts).
+  uint64_t rejected_inputs() const { return rejected_inputs_; }
+  uint64_t clock_restarts() const { return clock_restarts_; }
 
   // Learned weights: weights_dir/<team>_<number>.yaml, "" when weights_dir is empty.
   std::string weights_path() const;
@@ -147,6 +151,8 @@ class Strategy {
   double last_time_ = 0;
   double next_decision_ = 0;
   uint64_t decisions_ = 0, missed_decisions_ = 0, touches_ = 0, goals_ = 0, collision_stops_ = 0;
+  uint64_t rejected_inputs_ = 0, clock_restarts_ = 0;
+  PerceptFrame clean_frame_;  // the newest frame without its non-finite percepts
   std::array<double, kRoleCount> role_times_{};
   std::vector<uint64_t> rule_selections_;
   double glance_start_ = -1e9, glance_end_ = -1e9;

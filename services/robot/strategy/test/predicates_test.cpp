@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "services/robot/strategy/test/synthetic_camera.hpp"
+#include "services/robot/strategy/test/synthetic_world.hpp"
 
 namespace qs::strategy {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "services/robot/strategy/test/synthetic_camera.hpp"
+#include "services/robot/strategy/test/synthetic_world.hpp"
 #include "services/robot/strategy/world_model.hpp"
 
 namespace qs::strategy {

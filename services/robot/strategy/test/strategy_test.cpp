@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "common/config/yaml_config.hpp"
-#include "services/robot/strategy/test/synthetic_camera.hpp"
+#include "services/robot/strategy/test/synthetic_world.hpp"
 
 namespace qs::strategy {
 namespace {
@@ -50,67 +50,9 @@ class StrategyTest : public ::testing::Test {
   RobotKey red2_{qs_msg_TEAM_RED, 2};
 };
 
-// A robot moved exactly as asked (the odometry body model), head turning at 3 rad/s.
-struct KinematicRobot {
-  Pose2 pose;
-  double pan = 0;
-  Odometry step(const StrategyOutput& out, double dt) {
-    pan += std::clamp(out.head.pan - pan, -3 * dt, 3 * dt);
-    double v = 0, w = 0;
-    switch (out.motion.kind) {
-      case MotionIntent::Kind::kStop:
-        break;
-      case MotionIntent::Kind::kWalk:
-        v = out.motion.speed;
-        break;
-      case MotionIntent::Kind::kTurn:
-        v = out.motion.speed;
-        w = out.motion.speed / out.motion.turn_radius;
-        break;
-      case MotionIntent::Kind::kRotate:
-        w = out.motion.rotation == MotionIntent::Rotation::kCcw ? out.motion.rotation_rate
-                                                                : -out.motion.rotation_rate;
-        break;
-    }
-    const Odometry o{v * dt, 0, w * dt};
-    pose = testing::moved(pose, o);
-    return o;
-  }
-};
-
-struct KickReport {
-  bool kicked = false;
-  double time = 0;
-  Pose2 pose;
-  Eigen::Vector2d ball_body{0, 0};
-};
-
-// Plays one robot against a still ball until it kicks (or time runs out), 100 ticks/s,
-// 14.3 frames/s.
-KickReport play_until_kick(Strategy& s, KinematicRobot& robot, const Eigen::Vector2d& ball,
-                           double seconds) {
-  testing::SyntheticCamera camera(model::default_field_model(), {}, 9);
-  testing::Scene scene;
-  scene.has_ball = true;
-  scene.ball_field = ball;
-  Odometry since_last;
-  for (int tick = 0; tick < seconds * 100; ++tick) {
-    const double t = tick * 0.01;
-    StrategyInput in;
-    in.time = t;
-    in.odometry = since_last;
-    in.head_pan = robot.pan;
-    PerceptFrame frame;
-    if (tick % 7 == 0) {
-      frame = camera.see(robot.pose, robot.pan, t, scene);
-      in.frame = &frame;
-    }
-    const StrategyOutput out = s.update(in);
-    if (out.kick) return KickReport{true, t, robot.pose, robot.pose.to_child(ball)};
-    since_last = robot.step(out, 0.01);
-  }
-  return KickReport{false, seconds, robot.pose, robot.pose.to_child(ball)};
-}
+using testing::KickReport;
+using testing::KinematicRobot;
+using testing::play_until_kick;
 
 TEST_F(StrategyTest, ProgramKinds) {
   EXPECT_EQ(parse_program_kind("learning", qs_msg_TEAM_BLUE), ProgramKind::kLearning);
@@ -227,6 +169,24 @@ TEST_F(StrategyTest, KickerKicksTowardTheOpponentGoal) {
   const double to_goal = std::atan2(0.0 - ball.y(), 1.4 - ball.x());
   EXPECT_LT(std::abs(wrap_angle(k.pose.theta - to_goal)), 0.5) << "heading " << k.pose.theta;
   EXPECT_LT(std::abs(k.ball_body.y()), 0.1);
+}
+
+TEST_F(StrategyTest, NonFiniteInputsAndABackwardClockAreCountedAndSurvived) {
+  Strategy s(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
+  const double nan = std::nan("");
+  s.update(StrategyInput{0, nullptr, {}, 0, false, false});
+  PerceptFrame f{0.1,
+                 {Percept{PerceptLabel::kBall, 0, nan, 0, 0.8, 100},
+                  Percept{PerceptLabel::kBall, 0, 0.1, 0, 0.8, 100}}};
+  s.update(StrategyInput{0.1, &f, Odometry{nan, 0, 0}, nan, false, false});
+  EXPECT_EQ(s.rejected_inputs(), 3u);
+  EXPECT_TRUE(s.world().ball.seen) << "the finite percept is kept";
+  EXPECT_TRUE(std::isfinite(s.pose_estimate().x));
+  const uint64_t decisions = s.decisions();
+  s.update(StrategyInput{0.05, nullptr, {}, 0, false, false});  // a new clock
+  EXPECT_EQ(s.clock_restarts(), 1u);
+  EXPECT_EQ(s.decisions(), decisions + 1);
+  EXPECT_GE(s.played_time(), 0);
 }
 
 TEST_F(StrategyTest, FixedProgramReportsItsCaseAndLearnsNothing) {

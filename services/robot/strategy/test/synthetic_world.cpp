@@ -1,5 +1,6 @@
-#include "services/robot/strategy/test/synthetic_camera.hpp"
+#include "services/robot/strategy/test/synthetic_world.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace qs::strategy::testing {
@@ -55,6 +56,56 @@ PerceptFrame SyntheticCamera::see(const Pose2& body_field, double head_pan, doub
   for (const Eigen::Vector2d& b : scene.blue_players)
     add(frame.objects, PerceptLabel::kPlayerBlue, b, body_field, head_pan, false);
   return frame;
+}
+
+Odometry KinematicRobot::step(const StrategyOutput& out, double dt) {
+  pan += std::clamp(out.head.pan - pan, -head_rate * dt, head_rate * dt);
+  double v = 0, w = 0;
+  switch (out.motion.kind) {
+    case MotionIntent::Kind::kStop:
+      break;
+    case MotionIntent::Kind::kWalk:
+      v = out.motion.speed;
+      break;
+    case MotionIntent::Kind::kTurn:
+      v = out.motion.speed;
+      w = out.motion.speed / out.motion.turn_radius;
+      break;
+    case MotionIntent::Kind::kRotate:
+      w = out.motion.rotation == MotionIntent::Rotation::kCcw ? out.motion.rotation_rate
+                                                              : -out.motion.rotation_rate;
+      break;
+  }
+  const Odometry o{v * dt, 0, w * dt};
+  pose = moved(pose, o);
+  return o;
+}
+
+KickReport play_until_kick(Strategy& strategy, KinematicRobot& robot,
+                           const Eigen::Vector2d& ball_field, double seconds,
+                           uint64_t camera_seed) {
+  SyntheticCamera camera(model::default_field_model(), {}, camera_seed);
+  Scene scene;
+  scene.has_ball = true;
+  scene.ball_field = ball_field;
+  Odometry since_last;
+  const int ticks = static_cast<int>(seconds * 100);
+  for (int tick = 0; tick < ticks; ++tick) {
+    const double t = tick * 0.01;
+    StrategyInput in;
+    in.time = t;
+    in.odometry = since_last;
+    in.head_pan = robot.pan;
+    PerceptFrame frame;
+    if (tick % 7 == 0) {
+      frame = camera.see(robot.pose, robot.pan, t, scene);
+      in.frame = &frame;
+    }
+    const StrategyOutput out = strategy.update(in);
+    if (out.kick) return KickReport{true, t, robot.pose, robot.pose.to_child(ball_field)};
+    since_last = robot.step(out, 0.01);
+  }
+  return KickReport{false, seconds, robot.pose, robot.pose.to_child(ball_field)};
 }
 
 }  // namespace qs::strategy::testing

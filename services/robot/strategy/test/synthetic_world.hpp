@@ -1,13 +1,15 @@
-// A synthetic camera for tests and the localisation benchmark: the percepts a robot at a
-// known pose would get, with noise, from the field's beacons and goals, a ball and players.
-// Visibility: an object is seen when its bearing lies within the horizontal field of view
-// about the head direction and it is within max_range (no occlusion).
+// A synthetic world for tests and the strategy benchmark: a camera giving the percepts a
+// robot at a known pose would get, with noise, from the field's beacons and goals, a ball
+// and players (seen when within the horizontal field of view about the head direction and
+// within max_range; no occlusion); a robot moved exactly as its motion intent asks (the
+// paper's odometry body model); a loop playing one strategy against a still ball.
 #pragma once
 
 #include <vector>
 
 #include "common/model/field_model.hpp"
 #include "services/robot/strategy/geometry.hpp"
+#include "services/robot/strategy/strategy.hpp"
 #include "services/robot/strategy/strategy_io.hpp"
 #include "services/robot/strategy/world_model.hpp"
 
@@ -46,5 +48,27 @@ class SyntheticCamera {
   SyntheticCameraParams params_;
   Rng rng_;
 };
+
+// A robot moved exactly as asked; the head turns toward its target at head_rate.
+struct KinematicRobot {
+  Pose2 pose;              // field frame
+  double pan = 0;          // rad
+  double head_rate = 3.0;  // rad/s
+  // Moves by one step of dt (s); returns the step as odometry.
+  Odometry step(const StrategyOutput& out, double dt);
+};
+
+struct KickReport {
+  bool kicked = false;
+  double time = 0;                  // s, of the kick (or the end)
+  Pose2 pose;                       // true robot pose then
+  Eigen::Vector2d ball_body{0, 0};  // true ball position in the body frame then, m
+};
+
+// Runs the strategy on the robot (100 calls/s, a frame every 7th call: 14.3 frames/s)
+// with a still ball until the first kick or `seconds` of simulated time.
+KickReport play_until_kick(Strategy& strategy, KinematicRobot& robot,
+                           const Eigen::Vector2d& ball_field, double seconds,
+                           uint64_t camera_seed = 9);
 
 }  // namespace qs::strategy::testing

@@ -1,17 +1,25 @@
-// Measures the self-localiser on synthetic sightings: robots at random poses on the default
-// field pan their heads (1.4 rad amplitude, 3 s period) at 15 frames/s, starting from a
-// uniform prior over the whole field; then they walk a curve on noisy odometry. Prints the
-// position and heading errors at fixed times. A benchmark prints figures; it asserts nothing.
+// Figures of the strategy on synthetic data (test/synthetic_world.hpp). A benchmark prints
+// figures; it asserts nothing.
+//  1. self-localisation: robots at random poses on the default field pan their heads
+//     (1.4 rad amplitude, 3 s period) at 15 frames/s from a uniform prior over the whole
+//     field; then they walk a curve on odometry 10 % too long. Position and heading errors.
+//  2. closed loop: a robot at a random pose, a still ball at a random spot, the kinematic
+//     robot model; go_to_ball and kicker: how often and how fast they kick, how well the
+//     kicker aims at the goal; the cost of Strategy::update.
 //
-// Usage: localisation_bench [poses=200] [seed=1]
+// Usage: strategy_bench [poses=200] [seed=1]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <vector>
 
-#include "services/robot/strategy/test/synthetic_camera.hpp"
+#include "services/robot/strategy/strategy.hpp"
+#include "services/robot/strategy/test/synthetic_world.hpp"
 #include "services/robot/strategy/world_model.hpp"
 
 namespace qs::strategy {
@@ -39,6 +47,54 @@ void print(const char* what, const Errors& e) {
       "sigma m: mean %.3f\n",
       what, mean(e.position), percentile(e.position, 0.5), percentile(e.position, 0.95),
       percentile(e.position, 1.0), mean(e.heading), percentile(e.heading, 0.95), mean(e.sigma));
+}
+
+void closed_loop(const char* role, int trials, Rng& rng) {
+  const model::FieldModel field = model::default_field_model();
+  const std::string rules =
+      (std::filesystem::temp_directory_path() / (std::string("strategy_bench_") + role + ".yaml"))
+          .string();
+  std::ofstream(rules) << "default_role: " << role
+                       << "\nrules: [{name: r, if: see_ball, then: " << role << "}]\n";
+  config::LearningConfig learning;
+  learning.weights_dir = "";
+  std::vector<double> times, aim;
+  double seconds = 0, update_ns = 0;
+  uint64_t calls = 0;
+  int kicked = 0;
+  for (int k = 0; k < trials; ++k) {
+    StrategyParams params;
+    params.seed = rng.next();
+    Strategy s(RobotKey{qs_msg_TEAM_RED, 2}, field, ProgramKind::kLearning, rules, learning,
+               params);
+    testing::KinematicRobot robot{Pose2{rng.uniform(-1.2, 1.2), rng.uniform(-0.7, 0.7),
+                                        rng.uniform(-std::numbers::pi, std::numbers::pi)}};
+    Eigen::Vector2d ball;
+    do {
+      ball = {rng.uniform(-1.1, 1.1), rng.uniform(-0.6, 0.6)};
+    } while ((ball - robot.pose.position()).norm() < 0.4);
+    const std::clock_t start = std::clock();
+    const testing::KickReport r = testing::play_until_kick(s, robot, ball, 120, rng.next());
+    update_ns += 1e9 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    calls += static_cast<uint64_t>(r.time * 100) + 1;
+    seconds += r.time;
+    if (!r.kicked) continue;
+    ++kicked;
+    times.push_back(r.time);
+    const Eigen::Vector2d to_goal = Eigen::Vector2d(0.5 * field.length, 0) - ball;
+    aim.push_back(std::abs(wrap_angle(r.pose.theta - std::atan2(to_goal.y(), to_goal.x()))));
+  }
+  std::filesystem::remove(rules);
+  std::printf("%-11s kicked %d of %d within 120 s; time to kick s: p50 %.1f  p95 %.1f", role,
+              kicked, trials, times.empty() ? 0.0 : percentile(times, 0.5),
+              times.empty() ? 0.0 : percentile(times, 0.95));
+  if (std::string(role) == "kicker" && !aim.empty())
+    std::printf("; heading vs ball-to-goal at the kick rad: p50 %.2f  p95 %.2f",
+                percentile(aim, 0.5), percentile(aim, 0.95));
+  std::printf(
+      "\n%-11s Strategy::update %.1f us of CPU per call on average (100 calls/s, 14.3 frames/s, "
+      "%.0f s simulated, synthetic camera included)\n",
+      "", update_ns / 1000.0 / static_cast<double>(calls), seconds);
 }
 
 int do_main(int poses, uint64_t seed) {
@@ -91,7 +147,7 @@ int do_main(int poses, uint64_t seed) {
     record(walking);
   }
   std::printf(
-      "localisation_bench: %d poses, seed %llu, 15 frames/s, bearing noise 0.01 rad, range noise "
+      "strategy_bench: %d poses, seed %llu, 15 frames/s, bearing noise 0.01 rad, range noise "
       "15 %%\n",
       poses, static_cast<unsigned long long>(seed));
   for (size_t i = 0; i < checkpoints.size(); ++i) {
@@ -102,6 +158,10 @@ int do_main(int poses, uint64_t seed) {
   print("walking 10 s, odometry +10 %", walking);
   std::printf("worst standing pose after %.0f s: (%.2f, %.2f, %.2f), error %.3f m\n",
               checkpoints.back(), worst.x, worst.y, worst.theta, worst_error);
+  std::printf("\nclosed loop: kinematic robot, still ball, random starts at least 0.4 m apart\n");
+  const int trials = std::max(1, poses / 4);
+  closed_loop("go_to_ball", trials, rng);
+  closed_loop("kicker", trials, rng);
   return 0;
 }
 
@@ -112,7 +172,7 @@ int main(int argc, char** argv) {
   const int poses = argc > 1 ? std::atoi(argv[1]) : 200;
   const uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
   if (poses < 1) {
-    std::fprintf(stderr, "usage: localisation_bench [poses >= 1] [seed]\n");
+    std::fprintf(stderr, "usage: strategy_bench [poses >= 1] [seed]\n");
     return 2;
   }
   return qs::strategy::do_main(poses, seed);
