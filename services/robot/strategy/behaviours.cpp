@@ -3,19 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
-#include <stdexcept>
+
+#include "services/robot/strategy/param_check.hpp"
 
 namespace qs::strategy {
 
 namespace {
-
-void require(bool ok, const char* field, double value, const char* constraint) {
-  if (ok) return;
-  std::ostringstream m;
-  m << "BehaviourParams." << field << " = " << value << ": " << constraint;
-  throw std::invalid_argument(m.str());
-}
 
 Eigen::Vector2d unit_or(const Eigen::Vector2d& v, const Eigen::Vector2d& fallback) {
   const double n = v.norm();
@@ -26,9 +19,19 @@ double bearing_of(const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()); }
 
 MotionIntent stop() { return MotionIntent{}; }
 
+// rotation in place, to the left for a positive direction
+MotionIntent rotate(double direction, double rate) {
+  MotionIntent m;
+  m.kind = MotionIntent::Kind::kRotate;
+  m.rotation = direction > 0 ? MotionIntent::Rotation::kCcw : MotionIntent::Rotation::kCw;
+  m.rotation_rate = rate;
+  return m;
+}
+
 }  // namespace
 
 void BehaviourParams::validate() const {
+  const ParamCheck require("BehaviourParams");
   require(walk_speed > 0, "walk_speed", walk_speed, "must be > 0");
   require(approach_speed > 0 && approach_speed <= walk_speed, "approach_speed", approach_speed,
           "must lie in (0, walk_speed]");
@@ -95,13 +98,8 @@ MotionIntent Behaviours::walk_to(const Eigen::Vector2d& target_body) const {
   const double d = target_body.norm();
   if (d < params_.arrive_distance) return stop();
   const double b = bearing_of(target_body);
+  if (std::abs(b) > params_.rotate_above) return rotate(b, params_.rotation_rate);
   MotionIntent m;
-  if (std::abs(b) > params_.rotate_above) {
-    m.kind = MotionIntent::Kind::kRotate;
-    m.rotation = b > 0 ? MotionIntent::Rotation::kCcw : MotionIntent::Rotation::kCw;
-    m.rotation_rate = params_.rotation_rate;
-    return m;
-  }
   m.speed = d < params_.slow_within ? params_.approach_speed : params_.walk_speed;
   if (std::abs(b) < params_.straight_below) {
     m.kind = MotionIntent::Kind::kWalk;
@@ -117,11 +115,7 @@ MotionIntent Behaviours::walk_to(const Eigen::Vector2d& target_body) const {
 MotionIntent Behaviours::face(double bearing, double tolerance) const {
   bearing = wrap_angle(bearing);
   if (std::abs(bearing) <= (tolerance < 0 ? params_.face_tolerance : tolerance)) return stop();
-  MotionIntent m;
-  m.kind = MotionIntent::Kind::kRotate;
-  m.rotation = bearing > 0 ? MotionIntent::Rotation::kCcw : MotionIntent::Rotation::kCw;
-  m.rotation_rate = params_.rotation_rate;
-  return m;
+  return rotate(bearing, params_.rotation_rate);
 }
 
 bool Behaviours::kickable(const Eigen::Vector2d& ball_body) const {
@@ -299,9 +293,7 @@ StrategyOutput Behaviours::search(const WorldModel& world) {
   const double t = std::fmod(elapsed, params_.search_rotate_time + params_.search_walk_time);
   const Eigen::Vector2d centre = world.to_body({0, 0});
   if (t < params_.search_rotate_time || centre.norm() < 0.3) {
-    out.motion.kind = MotionIntent::Kind::kRotate;
-    out.motion.rotation = MotionIntent::Rotation::kCcw;
-    out.motion.rotation_rate = params_.rotation_rate;
+    out.motion = rotate(1, params_.rotation_rate);
   } else {
     out.motion = walk_to(centre);
   }

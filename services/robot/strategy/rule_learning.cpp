@@ -3,24 +3,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "common/config/yaml_config.hpp"
 #include "common/util/check.hpp"
+#include "services/robot/strategy/param_check.hpp"
 
 namespace qs::strategy {
-
-namespace {
-
-void require(bool ok, const char* field, double value, const char* constraint) {
-  if (ok) return;
-  std::ostringstream m;
-  m << "LearningParams." << field << " = " << value << ": " << constraint;
-  throw std::invalid_argument(m.str());
-}
-
-}  // namespace
 
 LearningParams LearningParams::from(const config::LearningConfig& match, const RuleSet& rules) {
   LearningParams p;
@@ -33,6 +22,7 @@ LearningParams LearningParams::from(const config::LearningConfig& match, const R
 }
 
 void LearningParams::validate() const {
+  const ParamCheck require("LearningParams");
   require(std::isfinite(C) && C >= 0, "C", C, "must be a finite number >= 0");
   require(std::isfinite(B) && B >= 0, "B", B, "must be a finite number >= 0");
   require(epsilon >= 0 && epsilon < 1, "epsilon", epsilon, "must lie in [0, 1)");

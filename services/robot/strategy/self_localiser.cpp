@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
-#include <sstream>
-#include <stdexcept>
 
 #include "common/util/check.hpp"
+#include "services/robot/strategy/param_check.hpp"
 
 namespace qs::strategy {
 
@@ -15,16 +15,10 @@ namespace {
 // the robot's centre stays this far inside the carpet edge
 constexpr double kWallClearance = 0.05;  // m
 
-void require(bool ok, const char* field, double value, const char* constraint) {
-  if (ok) return;
-  std::ostringstream m;
-  m << "LocalisationParams." << field << " = " << value << ": " << constraint;
-  throw std::invalid_argument(m.str());
-}
-
 }  // namespace
 
 void LocalisationParams::validate() const {
+  const ParamCheck require("LocalisationParams");
   require(particles >= 10 && particles <= 100000, "particles", particles,
           "must lie in [10, 100000]");
   require(bearing_sigma > 0, "bearing_sigma", bearing_sigma, "must be > 0");
@@ -60,29 +54,26 @@ SelfLocaliser::SelfLocaliser(const model::FieldModel& field, const LocalisationP
 
 void SelfLocaliser::reset_uniform(double x_min, double x_max, double y_min, double y_max,
                                   double theta_centre, double theta_spread) {
-  particles_.assign(params_.particles, Particle{});
-  const double w = 1.0 / params_.particles;
-  for (Particle& p : particles_) {
+  reset([&](Particle& p) {
     p.x = rng_.uniform(x_min, x_max);
     p.y = rng_.uniform(y_min, y_max);
     p.theta = wrap_angle(theta_centre + rng_.uniform(-theta_spread, theta_spread));
-    p.weight = w;
-    keep_on_field(p);
-  }
-  w_slow_ = w_fast_ = 0;
-  pending_ = Pose2{};
-  pending_travelled_ = pending_turned_ = 0;
-  update_estimate();
+  });
 }
 
 void SelfLocaliser::reset_around(const Pose2& pose_field, double sigma_xy, double sigma_theta) {
-  particles_.assign(params_.particles, Particle{});
-  const double w = 1.0 / params_.particles;
-  for (Particle& p : particles_) {
+  reset([&](Particle& p) {
     p.x = pose_field.x + sigma_xy * rng_.normal();
     p.y = pose_field.y + sigma_xy * rng_.normal();
     p.theta = wrap_angle(pose_field.theta + sigma_theta * rng_.normal());
-    p.weight = w;
+  });
+}
+
+void SelfLocaliser::reset(const std::function<void(Particle&)>& draw) {
+  particles_.assign(params_.particles, Particle{});
+  for (Particle& p : particles_) {
+    draw(p);
+    p.weight = 1.0 / params_.particles;
     keep_on_field(p);
   }
   w_slow_ = w_fast_ = 0;

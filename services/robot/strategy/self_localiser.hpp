@@ -10,6 +10,7 @@
 // Parameters: LocalisationParams. Deterministic for a seed.
 #pragma once
 
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -100,6 +101,8 @@ class SelfLocaliser {
   int resets() const { return resets_; }  // particles redrawn by sensor resetting
 
  private:
+  // Every particle drawn anew (weights equal), the pending motion and averages forgotten.
+  void reset(const std::function<void(Particle&)>& draw);
   double likelihood(const Particle& p, const LandmarkSighting& s) const;
   void resample(std::span<const LandmarkSighting> sightings, double reset_fraction);
   bool draw_from_sighting(const LandmarkSighting& s, Particle& out);

@@ -3,19 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
-#include <stdexcept>
+
+#include "services/robot/strategy/param_check.hpp"
 
 namespace qs::strategy {
 
 namespace {
-
-void require(bool ok, const char* field, double value, const char* constraint) {
-  if (ok) return;
-  std::ostringstream m;
-  m << "WorldModelParams." << field << " = " << value << ": " << constraint;
-  throw std::invalid_argument(m.str());
-}
 
 void mark_seen(ObjectModel& o, const Eigen::Vector2d& position_body, double capture_time) {
   o.known = true;
@@ -29,6 +22,7 @@ void mark_seen(ObjectModel& o, const Eigen::Vector2d& position_body, double capt
 double ObjectModel::bearing() const { return std::atan2(position_body.y(), position_body.x()); }
 
 void WorldModelParams::validate() const {
+  const ParamCheck require("WorldModelParams");
   require(ball_memory > 0, "ball_memory", ball_memory, "must be > 0");
   require(player_memory > 0, "player_memory", player_memory, "must be > 0");
   require(landmark_memory > 0, "landmark_memory", landmark_memory, "must be > 0");

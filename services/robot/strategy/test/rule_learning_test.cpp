@@ -4,9 +4,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "common/config/yaml_config.hpp"
+#include "services/robot/strategy/test/test_files.hpp"
 
 namespace qs::strategy {
 namespace {
@@ -140,22 +140,12 @@ TEST(RuleLearningTest, ParamsComeFromTheMatchAndTheRules) {
 class WeightsFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("qs_weights_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
     rules_.file = "deploy/rules/test.yaml";
     for (const char* n : {"alpha", "beta", "gamma"})
       rules_.rules.push_back(Rule{n, Condition{}, Role::kKicker, 0});
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& text) {
-    std::filesystem::create_directories(dir_);
-    const std::string path = (dir_ / "w.yaml").string();
-    std::ofstream(path) << text;
-    return path;
-  }
-  std::filesystem::path dir_;
+  std::string write(const std::string& text) { return dir_.write("w.yaml", text); }
+  testing::TempDir dir_;
   RuleSet rules_;
 };
 
@@ -163,7 +153,7 @@ TEST_F(WeightsFileTest, SaveLoadRoundTripIsExact) {
   RuleLearner learner(3, params());
   for (int i = 0; i < 77; ++i) learner.cycle({i % 3 == 0, true, false});
   learner.on_touch();
-  const std::string path = (dir_ / "nested" / "red_2.yaml").string();
+  const std::string path = (dir_.path() / "nested" / "red_2.yaml").string();
   save_weights(path, rules_, learner.weights(), "red/2", 4);
   const LearnedWeights back = load_weights(path, rules_);
   EXPECT_EQ(back.matches, 4);

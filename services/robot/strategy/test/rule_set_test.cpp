@@ -2,35 +2,17 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <set>
 
 #include "common/config/yaml_config.hpp"
+#include "services/robot/strategy/test/test_files.hpp"
 
 namespace qs::strategy {
 namespace {
 
-std::string source_dir() {
-  const char* s = std::getenv("QS_SOURCE_DIR");
-  return s ? s : ".";
-}
-
 class RuleFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("qs_rules_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& text) {
-    const std::string path = (dir_ / "rules.yaml").string();
-    std::ofstream(path) << text;
-    return path;
-  }
+  std::string write(const std::string& text) { return dir_.write("rules.yaml", text); }
   // The error message for a file, "" if it loads.
   std::string error(const std::string& text) {
     try {
@@ -40,7 +22,7 @@ class RuleFileTest : public ::testing::Test {
     }
     return "";
   }
-  std::filesystem::path dir_;
+  testing::TempDir dir_;
 };
 
 Situation situation(std::initializer_list<Predicate> flags,
@@ -55,7 +37,7 @@ Situation situation(std::initializer_list<Predicate> flags,
 }
 
 TEST(RuleSetTest, RedRuleFileLoadsWithAboutTwentyRulesCoveringEveryRole) {
-  const RuleSet set = load_rule_set(source_dir() + "/deploy/rules/red.yaml");
+  const RuleSet set = load_rule_set(testing::source_path("deploy/rules/red.yaml"));
   EXPECT_GE(set.rules.size(), 18u);
   EXPECT_LE(set.rules.size(), 24u);
   EXPECT_EQ(set.initial_weight, 500);
@@ -121,7 +103,7 @@ TEST_F(RuleFileTest, TopLevelSettings) {
 }
 
 TEST_F(RuleFileTest, ErrorsNameFileLineKeyAndValue) {
-  const std::string f = (dir_ / "rules.yaml").string();
+  const std::string f = (dir_.path() / "rules.yaml").string();
   const std::string head = "rules:\n  - name: a\n    if: ";
   const auto rule = [&](const std::string& cond, const std::string& role = "kicker") {
     return error(head + cond + "\n    then: " + role + "\n");

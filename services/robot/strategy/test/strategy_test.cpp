@@ -3,39 +3,23 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 
 #include "common/config/yaml_config.hpp"
 #include "services/robot/strategy/test/synthetic_world.hpp"
+#include "services/robot/strategy/test/test_files.hpp"
 
 namespace qs::strategy {
 namespace {
 
-std::string source_dir() {
-  const char* s = std::getenv("QS_SOURCE_DIR");
-  return s ? s : ".";
-}
-
 class StrategyTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("qs_strategy_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
     learning_.C = 150;
-    learning_.weights_dir = (dir_ / "weights").string();
+    learning_.weights_dir = (dir_.path() / "weights").string();
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string rules(const std::string& text) {
-    const std::string path = (dir_ / "rules.yaml").string();
-    std::ofstream(path) << text;
-    return path;
-  }
+  std::string rules(const std::string& text) { return dir_.write("rules.yaml", text); }
   // search unless the ball is seen
   std::string two_rules() {
     return rules(
@@ -44,7 +28,7 @@ class StrategyTest : public ::testing::Test {
         "  - {name: look, if: {not: see_ball}, then: search}\n");
   }
 
-  std::filesystem::path dir_;
+  testing::TempDir dir_;
   model::FieldModel field_ = model::default_field_model();
   config::LearningConfig learning_;
   RobotKey red2_{qs_msg_TEAM_RED, 2};
@@ -116,7 +100,7 @@ TEST_F(StrategyTest, WeightsSavedAtTheEndAreLoadedByTheNextMatch) {
     for (int i = 0; i < 20; ++i) s.update(StrategyInput{i * 0.2, nullptr, {}, 0, i == 7, false});
     learned = s.rule_weights();
     s.save_weights();
-    EXPECT_EQ(s.weights_path(), (dir_ / "weights" / "red_2.yaml").string());
+    EXPECT_EQ(s.weights_path(), (dir_.path() / "weights" / "red_2.yaml").string());
   }
   Strategy next(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
   EXPECT_TRUE(next.load_weights());
@@ -134,7 +118,7 @@ TEST_F(StrategyTest, WeightsSavedAtTheEndAreLoadedByTheNextMatch) {
 
 TEST_F(StrategyTest, SameInputsSameOutputs) {
   const auto run = [&]() {
-    Strategy s(red2_, field_, ProgramKind::kLearning, source_dir() + "/deploy/rules/red.yaml",
+    Strategy s(red2_, field_, ProgramKind::kLearning, testing::source_path("deploy/rules/red.yaml"),
                learning_);
     KinematicRobot robot{Pose2{-0.8, 0.3, 0.2}};
     const KickReport k = play_until_kick(s, robot, {0.1, -0.2}, 20);
@@ -198,7 +182,7 @@ TEST_F(StrategyTest, FixedProgramReportsItsCaseAndLearnsNothing) {
   EXPECT_EQ(s.selected_rule(), -1);
   EXPECT_EQ(s.rules(), nullptr);
   EXPECT_EQ(s.touches(), 1u);
-  EXPECT_EQ(s.weights_path(), (dir_ / "weights" / "blue_2.yaml").string());
+  EXPECT_EQ(s.weights_path(), (dir_.path() / "weights" / "blue_2.yaml").string());
   s.save_weights();
   EXPECT_FALSE(std::filesystem::exists(s.weights_path()));
 }
@@ -214,9 +198,9 @@ TEST_F(StrategyTest, StandProgramStandsStill) {
 TEST_F(StrategyTest, BadRuleFileIsAConfigError) {
   EXPECT_THROW(Strategy(red2_, field_, ProgramKind::kLearning, rules("rules: 3\n"), learning_),
                config::ConfigError);
-  EXPECT_THROW(
-      Strategy(red2_, field_, ProgramKind::kLearning, (dir_ / "missing.yaml").string(), learning_),
-      config::ConfigError);
+  EXPECT_THROW(Strategy(red2_, field_, ProgramKind::kLearning,
+                        (dir_.path() / "missing.yaml").string(), learning_),
+               config::ConfigError);
 }
 
 TEST_F(StrategyTest, DefaultHomeFollowsTheFormation) {
