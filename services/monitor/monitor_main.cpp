@@ -144,7 +144,7 @@ int do_main(int argc, char** argv) {
       std::cout << "  " << std::left << std::setw(18) << topic << std::right << std::setw(9)
                 << c.written;
       if (rs.skipped) std::cout << "  (" << rs.skipped << " frames skipped: 1 in " << camera_every << " kept)";
-      if (c.dropped) std::cout << "  (" << c.dropped << " dropped)";
+      if (c.dropped) std::cout << "  (" << c.dropped << " dropped: queue full)";
       std::cout << "\n";
     }
     std::cout << std::flush;

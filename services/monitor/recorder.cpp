@@ -80,7 +80,8 @@ void Recorder::drain() {
   for (auto& t : readers_) take(*t);
   // a game state was recorded: its seed is on the way to the seed reader too
   bool have_state = false;
-  for (auto& t : readers_) have_state |= t->topic->kind == TopicKind::kState && t->stats.received > 0;
+  for (auto& t : readers_)
+    have_state |= std::strcmp(t->topic->name, topics::kGameState) == 0 && t->stats.received > 0;
   const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
   poll_seed();
   while (seed_reader_ && have_state && std::chrono::steady_clock::now() < until) {
