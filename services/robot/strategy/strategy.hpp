@@ -58,7 +58,7 @@ struct StrategyParams {
   // ball is not close, the head sweeps for glance_duration every glance_interval
   double glance_sigma = 0.2;          // m
   double glance_interval = 4.0;       // s
-  double glance_duration = 1.5;       // s
+  double glance_duration = 3.0;       // s (one sweep: the pan moves at up to 3 rad/s)
   double glance_ball_distance = 0.5;  // m, no glance while the ball is closer
   // kick-off: the pose prior is the own half with headings this close to the attacked goal's
   double kickoff_heading_spread = 0.8;  // rad
