@@ -9,10 +9,11 @@
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
 #include "common/util/clock.hpp"
-#include "sim/app/placeholder_camera.hpp"
+#include "sim/app/camera_schedule.hpp"
 #include "sim/bridge/sim_bridge.hpp"
 #include "sim/physics/physics_world.hpp"
 #include "sim/referee/referee.hpp"
+#include "sim/render/camera_renderer.hpp"
 
 namespace qs::sim {
 
@@ -31,6 +32,28 @@ Clock::duration seconds(double s) {
 double yaw_of(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
+}
+
+// What the cameras see of robot i: its links from the physics, its team's uniform.
+render::SceneRobot scene_robot(const physics::RobotLinkPoses& p, const RobotKey& key) {
+  render::SceneRobot r;
+  r.team = key.team == qs_msg_TEAM_RED ? render::Team::kRed : render::Team::kBlue;
+  r.X_FieldTrunk = p.trunk.isometry();
+  r.X_FieldHead = p.head.isometry();
+  for (int leg = 0; leg < model::kLegs; ++leg) {
+    r.X_FieldThigh[leg] = p.thigh[leg].isometry();
+    r.X_FieldShin[leg] = p.shin[leg].isometry();
+    r.paw[leg] = p.paw[leg];
+  }
+  return r;
+}
+
+render::RenderOptions render_options(const config::MatchConfig& m) {
+  render::RenderOptions o;
+  o.width = m.camera_width;
+  o.height = m.camera_height;
+  o.layout = render::PixelLayout::kYuyv;
+  return o;
 }
 
 uint64_t mix(uint64_t h, uint64_t v) {
@@ -53,13 +76,14 @@ struct Simulation::Impl {
         referee(referee_config(o.match), field),
         bridge(o.domain, robot_model, keys, o.match.mode == config::ClockMode::kLockstep),
         schedule(o.match.camera_rate, o.match.tick),
-        steps_per_tick(static_cast<int>(std::lround(o.match.tick / o.match.physics_step))) {
+        steps_per_tick(static_cast<int>(std::lround(o.match.tick / o.match.physics_step))),
+        renderer(field, robot_model, render_options(o.match)) {
     // robots start at the centre line until the referee's kick-off formation places them
     for (size_t i = 0; i < keys.size(); ++i) {
       const double side = keys[i].team == qs_msg_TEAM_RED ? -1.0 : 1.0;
       physics.add_robot(keys[i], {side * 0.3 * (1 + static_cast<double>(i / 2)), 0.3 * (i % 3) - 0.3,
                                   side > 0 ? M_PI : 0.0});
-      cameras.emplace_back(field, o.match.camera_width, o.match.camera_height, o.match.seed * 1000 + i);
+      camera_noise.emplace_back(o.match.seed * 1000 + i);
       frame_numbers.push_back(0);
       missed.push_back(0);
       lost.push_back(false);
@@ -116,8 +140,19 @@ struct Simulation::Impl {
     referee.request_start();
   }
 
+  // The scene every camera of this tick sees: the ball and every robot on the field.
+  void build_scene() {
+    scene.has_ball = true;
+    scene.ball = physics.ball_state().position;
+    scene.robots.clear();
+    for (size_t i = 0; i < keys.size(); ++i)
+      if (physics.is_enabled(static_cast<int>(i)))
+        scene.robots.push_back(scene_robot(physics.link_poses(static_cast<int>(i)), keys[i]));
+  }
+
   void publish_sensors(uint32_t k) {
     const bool frame_due = schedule.due(k);
+    if (frame_due) build_scene();
     const uint64_t sim_ns = static_cast<uint64_t>(std::llround(k * opt.match.tick * 1e9));
     for (size_t i = 0; i < keys.size(); ++i) {
       if (lost[i]) continue;
@@ -147,7 +182,7 @@ struct Simulation::Impl {
         f.layout = qs_msg_PIXEL_YUYV;
         f.width = static_cast<uint16_t>(opt.match.camera_width);
         f.height = static_cast<uint16_t>(opt.match.camera_height);
-        cameras[i].capture(pixels);
+        renderer.render(scene, physics.camera_pose(r).isometry(), camera_noise[i], pixels);
         qs_borrow(f.data, pixels.data(), static_cast<uint32_t>(pixels.size()));
         f.wall_ns = wall_ns();
         bridge.publish_frame(i, f);
@@ -416,7 +451,9 @@ struct Simulation::Impl {
   SimBridge bridge;
   CameraSchedule schedule;
   int steps_per_tick;
-  std::vector<PlaceholderCamera> cameras;
+  render::CameraRenderer renderer;
+  std::vector<render::CameraNoise> camera_noise;  // per robot, seeded from the match seed
+  render::Scene scene;
   std::vector<uint32_t> frame_numbers;
   std::vector<uint64_t> missed;
   std::vector<bool> lost;
