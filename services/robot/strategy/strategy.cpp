@@ -15,6 +15,11 @@ constexpr double kTimeSlack = 1e-9;  // s
 
 const std::vector<double> kNoWeights;
 
+bool finite(const Percept& p) {
+  return std::isfinite(p.azimuth) && std::isfinite(p.elevation) && std::isfinite(p.distance) &&
+         std::isfinite(p.area);
+}
+
 uint64_t mix_seed(uint64_t seed, const RobotKey& robot) {
   Rng r(seed ^ (0x9e3779b97f4a7c15ULL * static_cast<uint64_t>(robot.team * 16 + robot.number + 1)));
   return r.next();
@@ -77,8 +82,7 @@ Strategy::Strategy(const RobotKey& robot, const model::FieldModel& field, Progra
       field_length_(field.length),
       field_width_(field.width),
       home_field_(params.home_field ? *params.home_field : default_home(robot, field)),
-      modeller_(std::make_unique<WorldModeller>(robot.team, field, params.world,
-                                                params.localisation, mix_seed(params.seed, robot))),
+      modeller_(robot.team, field, params.world, params.localisation, mix_seed(params.seed, robot)),
       behaviours_(robot.team, field, home_field_, params.behaviour),
       wing_(wing_of(robot.number)) {
   if (!(params_.decision_period > 0))
@@ -92,20 +96,20 @@ Strategy::Strategy(const RobotKey& robot, const model::FieldModel& field, Progra
   on_kickoff();
 }
 
-Strategy::~Strategy() = default;
-
 void Strategy::on_kickoff() {
-  // the formation puts every robot in its own half, facing the goal it attacks
+  // the formation puts every robot in its own half, facing the goal it attacks; what it
+  // remembered of the ball and the players no longer holds
   const double x_own = robot_.team == qs_msg_TEAM_BLUE ? 0.5 * field_length_ : -0.5 * field_length_;
   const double facing = robot_.team == qs_msg_TEAM_BLUE ? std::numbers::pi : 0.0;
-  modeller_->localiser().reset_uniform(std::min(x_own, 0.0), std::max(x_own, 0.0),
-                                       -0.5 * field_width_, 0.5 * field_width_, facing,
-                                       params_.kickoff_heading_spread);
+  modeller_.localiser().reset_uniform(std::min(x_own, 0.0), std::max(x_own, 0.0),
+                                      -0.5 * field_width_, 0.5 * field_width_, facing,
+                                      params_.kickoff_heading_spread);
+  modeller_.forget_objects();
 }
 
-const WorldModel& Strategy::world() const { return modeller_->model(); }
-Pose2 Strategy::pose_estimate() const { return modeller_->model().self.pose_field; }
-double Strategy::pose_sigma() const { return modeller_->model().self.sigma; }
+const WorldModel& Strategy::world() const { return modeller_.model(); }
+Pose2 Strategy::pose_estimate() const { return modeller_.model().self.pose_field; }
+double Strategy::pose_sigma() const { return modeller_.model().self.sigma; }
 int Strategy::selected_rule() const { return learner_ ? learner_->selected() : -1; }
 const std::vector<double>& Strategy::rule_weights() const {
   return learner_ ? learner_->weights() : kNoWeights;
@@ -116,15 +120,6 @@ double Strategy::played_time() const {
   for (double r : role_times_) t += r;
   return t;
 }
-
-namespace {
-
-bool finite(const Percept& p) {
-  return std::isfinite(p.azimuth) && std::isfinite(p.elevation) && std::isfinite(p.distance) &&
-         std::isfinite(p.area);
-}
-
-}  // namespace
 
 StrategyOutput Strategy::update(const StrategyInput& raw) {
   // anomalies are counted and survived: a non-finite value is dropped, a clock that runs
@@ -167,7 +162,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   role_times_[static_cast<size_t>(role_)] += in.time - last_time_;
   last_time_ = in.time;
 
-  modeller_->update(in.time, in.frame, in.odometry, in.head_pan);
+  modeller_.update(in.time, in.frame, in.odometry, in.head_pan);
   // events reward the rule that was selected while they happened
   if (in.touched) {
     ++touches_;
@@ -189,7 +184,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
 
   StrategyOutput out;
   if (program_ == ProgramKind::kStand) return out;
-  const WorldModel& w = modeller_->model();
+  const WorldModel& w = modeller_.model();
   if (fixed_case_) {
     switch (*fixed_case_) {
       case FixedCase::kDefend:
@@ -214,7 +209,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
 }
 
 void Strategy::decide() {
-  const WorldModel& w = modeller_->model();
+  const WorldModel& w = modeller_.model();
   situation_ = assess(w, params_.predicates);
   ++decisions_;
   Role next = Role::kNone;
@@ -248,7 +243,7 @@ void Strategy::avoid_collisions(StrategyOutput& out) {
   const bool forward =
       (m.kind == MotionIntent::Kind::kWalk && m.speed > 0) || m.kind == MotionIntent::Kind::kTurn;
   if (out.kick || !forward) return;
-  const WorldModel& w = modeller_->model();
+  const WorldModel& w = modeller_.model();
   bool alert = false;
   for (const auto* players : {&w.partners, &w.opponents})
     for (const PlayerModel& p : *players) alert = alert || (p.seen && p.too_close);
@@ -260,7 +255,7 @@ void Strategy::avoid_collisions(StrategyOutput& out) {
 
 void Strategy::apply_head_policy(StrategyOutput& out) {
   if (role_ == Role::kSearch) return;  // the search sweeps anyway
-  const WorldModel& w = modeller_->model();
+  const WorldModel& w = modeller_.model();
   const double t = w.time;
   if (t < glance_end_) {
     out.head = behaviours_.sweep((t - glance_start_) / params_.glance_duration);

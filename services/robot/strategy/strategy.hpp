@@ -18,7 +18,6 @@
 #pragma once
 
 #include <array>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,13 +78,11 @@ class Strategy {
   Strategy(const RobotKey& robot, const model::FieldModel& field, ProgramKind program,
            const std::string& rule_file, const config::LearningConfig& learning,
            const StrategyParams& params = {});
-  ~Strategy();
-  Strategy(const Strategy&) = delete;
-  Strategy& operator=(const Strategy&) = delete;
 
   StrategyOutput update(const StrategyInput& input);
   // The robots were put in kick-off formation: the pose prior becomes the own half again,
-  // facing the attacked goal (also done at construction).
+  // facing the attacked goal (also done at construction), and the remembered ball, goals,
+  // beacons and players are forgotten.
   void on_kickoff();
 
   // the decision
@@ -138,7 +135,7 @@ class Strategy {
   StrategyParams params_;
   double field_length_, field_width_;  // m
   Pose2 home_field_;
-  std::unique_ptr<WorldModeller> modeller_;
+  WorldModeller modeller_;
   std::optional<RuleSet> rules_;
   std::optional<RuleLearner> learner_;
   Behaviours behaviours_;

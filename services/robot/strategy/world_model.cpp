@@ -65,6 +65,14 @@ const WorldModel& WorldModeller::update(double time, const PerceptFrame* frame,
   return model_;
 }
 
+void WorldModeller::forget_objects() {
+  model_.ball = model_.own_goal = model_.opponent_goal = ObjectModel{};
+  model_.beacons.fill(ObjectModel{});
+  model_.partners.clear();
+  model_.opponents.clear();
+  model_.self = SelfModel{localiser_.estimate(), localiser_.sigma(), localiser_.heading_sigma()};
+}
+
 void WorldModeller::dead_reckon(const Odometry& odometry) {
   if (odometry.dx == 0 && odometry.dy == 0 && odometry.dtheta == 0) return;
   localiser_.predict(odometry);

@@ -98,6 +98,10 @@ class WorldModeller {
   const WorldModel& update(double time, const PerceptFrame* frame, const Odometry& odometry,
                            double head_pan);
 
+  // The robot was carried elsewhere: forgets every object and takes the self model from
+  // the localiser again (call it after resetting the localiser).
+  void forget_objects();
+
   const WorldModel& model() const { return model_; }
   SelfLocaliser& localiser() { return localiser_; }
   const SelfLocaliser& localiser() const { return localiser_; }

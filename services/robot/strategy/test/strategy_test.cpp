@@ -203,6 +203,17 @@ TEST_F(StrategyTest, BadRuleFileIsAConfigError) {
                config::ConfigError);
 }
 
+TEST_F(StrategyTest, KickOffForgetsTheBallAndPutsThePosePriorInTheOwnHalf) {
+  Strategy s(RobotKey{qs_msg_TEAM_BLUE, 3}, field_, ProgramKind::kFixed, "", learning_);
+  PerceptFrame f{0, {Percept{PerceptLabel::kBall, 0, 0.1, 0, 0.8, 100}}};
+  s.update(StrategyInput{0, &f, {}, 0, false, false});
+  ASSERT_TRUE(s.world().ball.known);
+  s.on_kickoff();
+  EXPECT_FALSE(s.world().ball.known);
+  EXPECT_GT(s.pose_estimate().x, 0) << "blue's half is x > 0";
+  EXPECT_GT(std::abs(s.pose_estimate().theta), 2.0) << "facing the yellow goal";
+}
+
 TEST_F(StrategyTest, DefaultHomeFollowsTheFormation) {
   const Pose2 red1 = default_home(RobotKey{qs_msg_TEAM_RED, 1}, field_);
   EXPECT_NEAR(red1.x, -1.25, 1e-12);
