@@ -102,9 +102,8 @@ class Strategy {
   double role_time(Role r) const { return role_times_[static_cast<size_t>(r)]; }  // s
   const std::array<double, kRoleCount>& role_times() const { return role_times_; }
   double played_time() const;  // s, the sum of the role times
-  const std::vector<uint64_t>& rule_selections() const {
-    return rule_selections_;
-  }  // cycles, by rule
+  // cycles each rule was selected, by rule index
+  const std::vector<uint64_t>& rule_selections() const { return rule_selections_; }
   uint64_t decisions() const { return decisions_; }
   uint64_t missed_decisions() const { return missed_decisions_; }  // periods skipped by late calls
   uint64_t touches() const { return touches_; }
