@@ -56,8 +56,9 @@ function(qs_add_test name)
     set(T_LABELS unit)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
-    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}"
-               ENVIRONMENT "QS_SOURCE_DIR=${PROJECT_SOURCE_DIR};QS_BINARY_DIR=${PROJECT_BINARY_DIR}")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}" ENVIRONMENT "QS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # one variable only: gtest_discover_tests splits a list. The build path reaches tests
+  # through qs_testing, where both paths are compiled in as fallbacks.
 endfunction()
 
 add_subdirectory(idl)

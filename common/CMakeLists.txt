@@ -17,6 +17,7 @@ qs_add_test(common_test
 
 add_library(qs_testing STATIC testing/test_domain.cpp)
 target_link_libraries(qs_testing PUBLIC qs_common)
+target_compile_definitions(qs_testing PRIVATE QS_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QS_DEFAULT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/CMakeLists.txt)
   add_subdirectory(model)

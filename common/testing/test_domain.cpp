@@ -33,7 +33,9 @@ static std::string env_or(const char* name, const char* fallback) {
   return v ? v : fallback;
 }
 
-std::string source_dir() { return env_or("QS_SOURCE_DIR", "."); }
-std::string binary_dir() { return env_or("QS_BINARY_DIR", "build"); }
+// CTest sets the environment; the configured paths are the fallback when a test binary
+// runs by hand.
+std::string source_dir() { return env_or("QS_SOURCE_DIR", QS_DEFAULT_SOURCE_DIR); }
+std::string binary_dir() { return env_or("QS_BINARY_DIR", QS_DEFAULT_BINARY_DIR); }
 
 }  // namespace qs::test_support

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "common/config/match_config.hpp"
@@ -91,6 +92,31 @@ void check_log_path(const std::string& log) {
   if (!existed) fs::remove(p, ec);
 }
 
+struct RobotSummary {
+  std::vector<float> role_seconds;  // s per role (qs_msg_Role order)
+  std::vector<float> weights;
+  uint32_t touches = 0, goals = 0, falls = 0;
+  float pose_sigma = -1;
+};
+
+void print_summaries(const std::map<RobotKey, RobotSummary>& all) {
+  static const char* roles[] = {"none", "go-to-ball", "kicker", "defender", "intercept", "search",
+                                "withdraw", "interceptor", "goalie"};
+  for (const auto& [key, r] : all) {
+    double total = 0;
+    for (float t : r.role_seconds) total += t;
+    std::cout << "  " << key.name() << ": touches " << r.touches << ", goals " << r.goals << ", falls " << r.falls
+              << "; roles";
+    for (size_t i = 1; i < r.role_seconds.size() && i < 9; ++i)
+      if (r.role_seconds[i] > 0) std::printf(" %s %.0f%%", roles[i], 100.0 * r.role_seconds[i] / std::max(total, 1e-9));
+    if (!r.weights.empty()) {
+      std::cout << "; weights";
+      for (float w : r.weights) std::printf(" %.0f", w);
+    }
+    std::cout << std::endl;
+  }
+}
+
 std::string progress_text(const qs_msg_GameState& g, size_t robots_running) {
   static const char* phases[] = {"initial", "kick-off", "playing", "half-time", "finished"};
   char buf[256];
@@ -151,6 +177,22 @@ int do_main(int argc, char** argv) {
   dds::Topic<qs_msg_GameState> game_topic(participant, topics::kGameState);
   dds::Subscriber game_sub(participant, {topics::kGamePartition});
   dds::Reader<qs_msg_GameState> game_reader(game_sub, game_topic, dds::Qos::state(1));
+  // the robots' status for the end-of-match table (the launcher is no robot: it may read them)
+  dds::Topic<qs_msg_RobotStatus> status_topic(participant, topics::kRobotStatus);
+  dds::Subscriber status_sub(participant, {"robot/*"});
+  dds::Reader<qs_msg_RobotStatus> status_reader(status_sub, status_topic, dds::Qos::state(1).history_depth(64));
+  std::map<RobotKey, RobotSummary> summaries;
+  auto take_status = [&] {
+    status_reader.take_each([&](const qs_msg_RobotStatus& st, const dds_sample_info_t&) {
+      RobotSummary& r = summaries[RobotKey::from_msg(st.robot)];
+      r.role_seconds.assign(st.role_seconds._buffer, st.role_seconds._buffer + st.role_seconds._length);
+      r.weights.assign(st.rule_weights._buffer, st.rule_weights._buffer + st.rule_weights._length);
+      r.touches = st.touches;
+      r.goals = st.goals;
+      r.falls = st.falls;
+      r.pose_sigma = st.pose_sigma;
+    });
+  };
 
   launcher::ProcessGroup group;
   std::cout << "quadsoccer match '" << m.name << "': " << m.red.numbers.size() << " red v " << m.blue.numbers.size()
@@ -177,6 +219,7 @@ int do_main(int argc, char** argv) {
       game = g;
       have_game = true;
     });
+    take_status();
     if (dds::Shutdown::requested()) {
       interrupted = true;
       break;
@@ -210,9 +253,11 @@ int do_main(int argc, char** argv) {
     std::cerr << "quadsoccer match: interrupted\n";
     return 130;
   }
+  take_status();
   if (have_game)
     std::cout << "final: red " << game.score_red << " : " << game.score_blue << " blue after " << game.match_time
-              << " s" << std::endl;
+              << " s of play" << std::endl;
+  print_summaries(summaries);
   return failures ? 1 : 0;
 }
 

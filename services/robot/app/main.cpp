@@ -90,7 +90,7 @@ int do_main(int argc, char** argv) {
   std::cout << key.partition() << ": sensor samples " << node.sensor_samples() << ", foreign samples "
             << node.foreign_samples() << ", missing frames " << missing_frames
             << ", matched writers [" << peers << "]" << std::endl;
-  std::cout << key.partition() << ": " << program.summary() << std::endl;
+  std::cout << key.partition() << ": " << program.finish() << std::endl;
   return 0;
 }
 

@@ -33,6 +33,73 @@ qs_msg_GaitMode gait_mode(const locomotion::MotionInfo& i) {
   }
   return qs_msg_GAIT_STAND;
 }
+const config::TeamConfig& team_of(const RobotKey& k, const config::MatchConfig& m) {
+  return k.team == qs_msg_TEAM_RED ? m.red : m.blue;
+}
+
+strategy::ProgramKind program_for(const RobotKey& k, const config::MatchConfig& m) {
+  return strategy::parse_program_kind(team_of(k, m).program, k.team);
+}
+
+strategy::StrategyParams strategy_params(const config::MatchConfig& m) {
+  strategy::StrategyParams p;
+  p.seed = m.seed;
+  return p;
+}
+
+strategy::Percept to_percept(const vision::ObjectPercept& o) {
+  strategy::Percept p;
+  p.label = static_cast<strategy::PerceptLabel>(static_cast<int>(o.label));
+  p.beacon_id = o.beacon_id;
+  p.azimuth = o.azimuth;
+  p.elevation = o.elevation;
+  p.distance = o.distance;
+  p.area = o.area;
+  p.bbox_x0 = o.bbox.x0;
+  p.bbox_y0 = o.bbox.y0;
+  p.bbox_x1 = o.bbox.x1;
+  p.bbox_y1 = o.bbox.y1;
+  p.too_close = o.too_close;
+  return p;
+}
+
+locomotion::MotionRequest to_request(const strategy::StrategyOutput& o) {
+  using M = locomotion::MotionRequest::Motion;
+  using K = strategy::MotionIntent::Kind;
+  locomotion::MotionRequest r;
+  r.head_pan = o.head.pan;
+  r.head_tilt = o.head.tilt;
+  if (o.kick) {
+    r.motion = M::kKick;
+    r.kick_leg = o.kick_left ? locomotion::MotionRequest::KickLeg::kFrontLeft
+                             : locomotion::MotionRequest::KickLeg::kFrontRight;
+    return r;
+  }
+  switch (o.motion.kind) {
+    case K::kStop: r.motion = M::kStand; break;
+    case K::kWalk: r.motion = M::kWalk; r.speed = o.motion.speed; break;
+    case K::kTurn:
+      r.motion = o.motion.turn_radius > 0 ? M::kTurnLeft : M::kTurnRight;
+      r.turn_radius = std::abs(o.motion.turn_radius);
+      r.speed = o.motion.speed;
+      break;
+    case K::kRotate:
+      r.motion = o.motion.rotation == strategy::MotionIntent::Rotation::kCcw ? M::kRotateCcw : M::kRotateCw;
+      r.rotation_rate = o.motion.rotation_rate;
+      break;
+  }
+  return r;
+}
+
+// A new request only when it differs enough to matter (each change may wait for a
+// shared-foothold instant).
+bool differs(const locomotion::MotionRequest& a, const locomotion::MotionRequest& b) {
+  auto rel = [](double x, double y) { return std::abs(x - y) > 0.1 * std::max(std::abs(x), std::abs(y)) + 1e-3; };
+  return a.motion != b.motion || a.kick_leg != b.kick_leg || rel(a.speed, b.speed) || rel(a.turn_radius, b.turn_radius) ||
+         rel(a.rotation_rate, b.rotation_rate) || std::abs(a.head_pan - b.head_pan) > 0.02 ||
+         std::abs(a.head_tilt - b.head_tilt) > 0.02;
+}
+
 }  // namespace
 
 OnboardProgram::OnboardProgram(RobotKey key, const config::MatchConfig& match)
@@ -42,7 +109,10 @@ OnboardProgram::OnboardProgram(RobotKey key, const config::MatchConfig& match)
       field_(model::load_field_model(match.field)),
       tick_(match.tick),
       vision_(calibration_for(match), vision::beacon_table_from(field_)),
-      locomotion_(model_) {}
+      locomotion_(model_),
+      strategy_(key, field_, program_for(key, match), team_of(key, match).rules, match.learning, strategy_params(match)) {
+  weights_loaded_ = strategy_.load_weights();
+}
 
 qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   const uint64_t t0 = steady_ns();
@@ -64,7 +134,8 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   r.frame = image.frame;
   r.capture_ns = image.capture_ns;
   r.head_pan = pan;
-  r.objects = p.objects;
+  r.percepts.capture_time = static_cast<double>(image.capture_ns) * 1e-9;
+  for (const auto& o : p.objects) r.percepts.objects.push_back(to_percept(o));
   report_objects_.clear();
   for (const auto& o : p.objects) report_objects_.push_back(vision::to_msg(o));
   push(std::move(r));
@@ -100,34 +171,30 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
   head_pan_ = sensors.head_pan;
   head_tilt_ = sensors.head_tilt;
   if (sensors.ball_touch) ++touches_;
-  if (auto r = take_pushed()) latest_ = std::move(*r);
+  const std::optional<FrameResult> pushed = take_pushed();
   const double now = sensors.tick * tick_;
 
-  // the behaviour decides every 200 ms of sensor time; only while the game is on
-  const bool playing = game.phase == qs_msg_PHASE_PLAYING;
-  if (!decided_once_ || (sensors.tick - last_decision_tick_) * tick_ >= kDecisionPeriod - 1e-9) {
-    const uint64_t s0 = steady_ns();
-    decided_once_ = true;
-    last_decision_tick_ = sensors.tick;
-    locomotion::MotionRequest req;
-    if (playing) {
-      bool seen = false;
-      double az = 0, pan = 0, age = 1e9;
-      if (latest_) {
-        for (const auto& o : latest_->objects)
-          if (o.label == vision::ObjectLabel::kBall) {
-            seen = true;
-            az = o.azimuth;
-            pan = latest_->head_pan;
-          }
-        age = now - static_cast<double>(latest_->capture_ns) * 1e-9;
-      }
-      if (seen) ball_seen_at_ = static_cast<double>(latest_->capture_ns) * 1e-9;
-      req = behaviour_.decide(seen && age < 0.5, az, pan, now - ball_seen_at_);
-    }
-    locomotion_.set_request(req);
-    strategy_us_ = static_cast<uint32_t>((steady_ns() - s0) / 1000);
+  // strategy: decides every 200 ms of sensor time (inside), steers every tick; only in play
+  const uint64_t s0 = steady_ns();
+  const locomotion::MotionInfo motion = locomotion_.take_motion_info();
+  locomotion::MotionRequest req;  // stand, head ahead, outside play
+  if (game.phase == qs_msg_PHASE_PLAYING) {
+    strategy::StrategyInput in;
+    in.time = now;
+    in.frame = pushed ? &pushed->percepts : nullptr;
+    in.odometry = {motion.odometry_dx, motion.odometry_dy, motion.odometry_dtheta};
+    in.head_pan = sensors.head_pan;
+    in.touched = sensors.ball_touch;
+    in.scored = scored_;
+    scored_ = false;
+    req = to_request(strategy_.update(in));
   }
+  if (!request_sent_ || differs(req, request_)) {
+    locomotion_.set_request(req);
+    request_ = req;
+    request_sent_ = true;
+  }
+  strategy_us_ = static_cast<uint32_t>((steady_ns() - s0) / 1000);
 
   // monitoring and recovery pre-empt the gait inside the locomotion tick
   const Eigen::Vector3d accel(sensors.accelerometer[0], sensors.accelerometer[1], sensors.accelerometer[2]);
@@ -150,14 +217,22 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     std::memset(&s, 0, sizeof s);
     s.robot = key_.to_msg();
     s.tick = sensors.tick;
-    s.role = qs_msg_ROLE_NONE;
-    s.selected_rule = -1;
+    s.role = static_cast<qs_msg_Role>(strategy_.role());
+    s.selected_rule = static_cast<int16_t>(strategy_.selected_rule());
+    weights_out_.assign(strategy_.rule_weights().begin(), strategy_.rule_weights().end());
+    if (weights_out_.size() > 64) weights_out_.resize(64);
+    qs_borrow(s.rule_weights, weights_out_.data(), static_cast<uint32_t>(weights_out_.size()));
+    roles_out_.assign(strategy_.role_times().begin(), strategy_.role_times().end());
+    qs_borrow(s.role_seconds, roles_out_.data(), static_cast<uint32_t>(roles_out_.size()));
+    s.goals = static_cast<uint32_t>(strategy_.goals());
+    const strategy::Pose2 pose = strategy_.pose_estimate();
+    s.pose_estimate = {pose.x, pose.y, pose.theta};
     s.gait = gait_mode(info);
     s.gait_phase = static_cast<float>(info.phase);
     s.fallen = info.fallen_side != locomotion::FallSide::kNone;
     s.falls = static_cast<uint32_t>(info.falls);
     s.touches = touches_;
-    s.pose_sigma = -1;  // no self-localisation yet
+    s.pose_sigma = static_cast<float>(strategy_.pose_sigma());
     s.timings.locomotion_us = static_cast<uint32_t>(loco_us);
     s.timings.locomotion_max_us = static_cast<uint32_t>(locomotion_max_us_);
     s.timings.vision_us = vision_us_;
@@ -167,13 +242,30 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
   return out;
 }
 
-void OnboardProgram::on_event(const qs_msg_RefereeEvent& /*e*/) {}
+void OnboardProgram::on_event(const qs_msg_RefereeEvent& e) {
+  if (e.kind == qs_msg_EVENT_KICKOFF) strategy_.on_kickoff();
+  if (e.kind == qs_msg_EVENT_GOAL && e.has_robot && RobotKey::from_msg(e.robot) == key_ && e.team == key_.team)
+    scored_ = true;
+}
 
-std::string OnboardProgram::summary() const {
+std::string OnboardProgram::finish() {
+  strategy_.save_weights();
   const locomotion::MotionInfo info = locomotion_.info();
   std::ostringstream s;
-  s << "touches " << touches_ << ", falls " << info.falls << ", stand-ups " << info.stand_up_attempts << ", kicks "
-    << info.kicks << ", locomotion max " << locomotion_max_us_ << " us";
+  s << strategy::program_kind_name(strategy_.program()) << ": touches " << touches_ << ", goals " << strategy_.goals()
+    << ", falls " << info.falls << ", stand-ups " << info.stand_up_attempts << ", kicks " << info.kicks;
+  const double played = std::max(strategy_.played_time(), 1e-9);
+  s << "; roles";
+  for (int r = 1; r < strategy::kRoleCount; ++r) {
+    const double t = strategy_.role_time(static_cast<strategy::Role>(r));
+    if (t > 0) s << " " << strategy::role_name(static_cast<strategy::Role>(r)) << " " << static_cast<int>(100 * t / played + 0.5) << "%";
+  }
+  if (!strategy_.rule_weights().empty()) {
+    s << "; weights";
+    for (double w : strategy_.rule_weights()) s << " " << static_cast<int>(w + 0.5);
+    s << (weights_loaded_ ? " (continued from " : " (new, saved to ") << strategy_.weights_path() << ")";
+  }
+  s << "; locomotion max " << locomotion_max_us_ << " us";
   return s.str();
 }
 

@@ -21,9 +21,9 @@
 #include "common/dds/types.hpp"
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
-#include "services/robot/app/ball_chaser.hpp"
 #include "services/robot/app/robot_node.hpp"
 #include "services/robot/locomotion/locomotion.hpp"
+#include "services/robot/strategy/strategy.hpp"
 #include "services/robot/vision/pipeline.hpp"
 
 namespace qs::robot {
@@ -38,7 +38,7 @@ struct FrameResult {
   uint32_t frame = 0;
   uint64_t capture_ns = 0;
   double head_pan = 0;   // rad, at capture
-  std::vector<vision::ObjectPercept> objects;
+  strategy::PerceptFrame percepts;
 };
 
 class OnboardProgram {
@@ -51,8 +51,8 @@ class OnboardProgram {
   // Locomotion, supervision and behaviour for one tick. Thread: locomotion.
   TickOutput act(const qs_msg_BodySensors& sensors, const qs_msg_GameState& game);
   void on_event(const qs_msg_RefereeEvent& e);
-  // End of match: a summary line for people and the logs.
-  std::string summary() const;
+  // End of match: saves the learned weights; returns a summary line for people and logs.
+  std::string finish();
 
   double tick_period() const { return tick_; }
 
@@ -74,11 +74,12 @@ class OnboardProgram {
   std::optional<FrameResult> mailbox_;
   // locomotion thread
   locomotion::Locomotion locomotion_;
-  BallChaser behaviour_;
-  std::optional<FrameResult> latest_;
-  uint32_t last_decision_tick_ = 0;
-  bool decided_once_ = false;
-  double ball_seen_at_ = -1e9;  // s, sensor time of the last ball sighting
+  strategy::Strategy strategy_;
+  locomotion::MotionRequest request_;
+  bool request_sent_ = false;
+  bool scored_ = false;  // this robot scored since the last strategy call
+  std::vector<float> weights_out_, roles_out_;
+  bool weights_loaded_ = false;
   uint32_t last_status_tick_ = 0;
   bool status_once_ = false;
   uint32_t touches_ = 0;
