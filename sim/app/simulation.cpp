@@ -356,6 +356,18 @@ struct Simulation::Impl {
     bridge.publish_truth(t);
   }
 
+  // Distance each trunk travelled on the carpet; referee placements are not walking.
+  void track_walked(bool after_placement = false) {
+    walked.resize(keys.size(), 0.0);
+    last_xy.resize(keys.size());
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const Eigen::Vector2d p = physics.trunk_state(static_cast<int>(i)).X_FieldTrunk.position.head<2>();
+      if (!after_placement && have_last_xy) walked[i] += (p - last_xy[i]).norm();
+      last_xy[i] = p;
+    }
+    have_last_xy = true;
+  }
+
   SimulationSummary run() {
     SimulationSummary sum;
     std::cout << "sim: " << keys.size() << " robots, " << config::clock_mode_name(opt.match.mode) << ", tick "
@@ -380,8 +392,10 @@ struct Simulation::Impl {
           if (std::find(touches_this_tick.begin(), touches_this_tick.end(), r) == touches_this_tick.end())
             touches_this_tick.push_back(r);
       }
+      track_walked();
       const referee::RefereeActions actions = referee.step(snapshot(k));
       apply(actions);
+      track_walked(/*after_placement=*/true);
       publish_pending_events(k);
       ++tick;
       const bool finished = referee.state().phase == qs_msg_PHASE_FINISHED;
@@ -427,10 +441,10 @@ struct Simulation::Impl {
                 t.other_ns / 1e3 / std::max<uint64_t>(t.steps, 1));
     for (size_t i = 0; i < keys.size(); ++i) {
       const CommandCounters& c = bridge.command_counters(i);
-      std::printf("sim: %s: missed ticks %llu, commands accepted %llu, clamped %llu, rejected %llu%s\n",
+      std::printf("sim: %s: missed ticks %llu, commands accepted %llu, clamped %llu, rejected %llu, walked %.2f m%s\n",
                   keys[i].name().c_str(), static_cast<unsigned long long>(missed[i]),
                   static_cast<unsigned long long>(c.accepted), static_cast<unsigned long long>(c.clamped),
-                  static_cast<unsigned long long>(c.non_finite + c.stale + c.wrong_robot), lost[i] ? ", lost" : "");
+                  static_cast<unsigned long long>(c.non_finite + c.stale + c.wrong_robot), walked[i], lost[i] ? ", lost" : "");
     }
     std::printf("sim: final world hash 0x%016llx\n", static_cast<unsigned long long>(s.final_hash));
     std::fflush(stdout);
@@ -457,6 +471,9 @@ struct Simulation::Impl {
   std::vector<uint32_t> frame_numbers;
   std::vector<uint64_t> missed;
   std::vector<bool> lost;
+  std::vector<double> walked;          // m, per robot
+  std::vector<Eigen::Vector2d> last_xy;
+  bool have_last_xy = false;
   std::vector<int> touches_this_tick;
   std::vector<uint8_t> pixels;
   std::vector<qs_msg_RobotTruth> truth_robots;

@@ -2,6 +2,10 @@
 // mid-match.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
 #include <memory>
 #include <regex>
 #include <thread>
@@ -63,4 +67,71 @@ TEST(LockstepMatch, KilledRobotIsReportedLostAndTheMatchFinishes) {
   EXPECT_NE(out.find("red/2: missed ticks"), std::string::npos);
   EXPECT_EQ(red1.wait(10s), 0);
   EXPECT_EQ(blue1.wait(10s), 0);
+}
+
+// SPEC 2 end to end: six robot processes that see (rendered cameras), walk and choose
+// roles by themselves for 60 s of play in lockstep; red's weights change as SPEC 2.5 says.
+TEST(LockstepMatch, SixAutonomousRobotsMoveTouchTheBallChangeRolesAndLearn) {
+  const std::string match = write_match("full", 3, 3, 60, 1,
+      "learning:\n  C: 120\n  weights_dir: \"\"\n");
+  // the robots play their real programs: red learning, blue the fixed model
+  std::string text;
+  {
+    std::ifstream in(match);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  for (std::string::size_type p; (p = text.find("program: stand")) != std::string::npos;)
+    text.replace(p, 14, "program: default");
+  const auto red_at = text.find("program: default");
+  text.insert(text.find('\n', red_at) + 1, "    rules: deploy/rules/red.yaml\n");
+  std::ofstream(match) << text << "calibration: deploy/calibration/overhead.yaml\n";
+
+  ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
+  std::vector<std::unique_ptr<ChildProcess>> robots;
+  for (const char* team : {"red", "blue"})
+    for (int i = 1; i <= 3; ++i)
+      robots.push_back(std::make_unique<ChildProcess>(std::string(team) + std::to_string(i),
+          std::vector<std::string>{bin("quadsoccer-robot"), "--team", team, "--number", std::to_string(i), "--match", match}));
+  ASSERT_EQ(sim.wait(200s), 0) << sim.output();
+  const std::string out = sim.output();
+  // every robot moved (on its own legs: referee placements are not counted)
+  static const std::regex walked_re("sim: (red|blue)/([0-9]): .*walked ([0-9.]+) m");
+  int moved = 0;
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), walked_re); it != std::sregex_iterator(); ++it) {
+    EXPECT_GT(std::stod((*it)[3]), 0.1) << (*it)[0];  // a blue wing may mostly wait (SPEC 2.5 case 4)
+    ++moved;
+  }
+  EXPECT_EQ(moved, 6) << out;
+  EXPECT_NE(out.find("missed ticks 0"), std::string::npos);
+  int touches = 0;
+  bool red_roles_changed = false, weights_changed = false;
+  static const std::regex touches_re("touches ([0-9]+)");
+  for (auto& r : robots) {
+    ASSERT_EQ(r->wait(20s), 0) << r->output();
+    const std::string ro = r->output();
+    std::smatch m;
+    if (std::regex_search(ro, m, touches_re)) touches += std::stoi(m[1]);
+    if (ro.find("learning:") != std::string::npos) {
+      // at least two roles were played
+      const auto roles_at = ro.find("; roles");
+      const auto roles_end = ro.find(';', roles_at + 1);
+      const std::string roles = ro.substr(roles_at, roles_end - roles_at);
+      red_roles_changed = red_roles_changed || std::count(roles.begin(), roles.end(), '%') >= 2;
+      // decayed weights all equal 500 (1 - 0.003)^n; a touched rule's gained C on top
+      const auto w_at = ro.find("; weights");
+      ASSERT_NE(w_at, std::string::npos) << ro;
+      std::istringstream ws(ro.substr(w_at + 9));
+      std::vector<int> w;
+      for (int v; ws >> v;) w.push_back(v);
+      ASSERT_GE(w.size(), 10u) << ro;
+      const int lowest = *std::min_element(w.begin(), w.end());
+      EXPECT_LT(lowest, 500) << "weights did not decay: " << ro;
+      weights_changed = weights_changed || *std::max_element(w.begin(), w.end()) > lowest + 100;
+    }
+  }
+  EXPECT_GT(touches, 0) << "nobody touched the ball";
+  EXPECT_TRUE(red_roles_changed);
+  EXPECT_TRUE(weights_changed) << "no rule gained C from a touch";
 }
