@@ -3,8 +3,8 @@
 #include <dds/ddsi/ddsi_serdata.h>
 #include <dds/ddsi/ddsi_sertype.h>
 
-#include <cstring>
 #include <algorithm>
+#include <cstring>
 #include <memory>
 
 namespace qs::dds {

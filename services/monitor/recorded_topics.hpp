@@ -1,9 +1,9 @@
 // The topics the monitor records and replay republishes: every topic of
 // common/dds/types.hpp, with the QoS intent its writers use.
 //
-// Reading: state topics (qs_game_state, qs_referee_event) are read transient local and
-// reliable, so a monitor started late still receives the latest game state and the recent
-// events. Every other topic is read best effort with a deep keep-last history: such a
+// Reading: state topics (qs_game_state, qs_robot_status, qs_referee_event) are read
+// transient local and reliable, so a monitor started late still receives the latest game
+// state, each robot's latest status and the recent events. Every other topic is read best effort with a deep keep-last history: such a
 // reader matches best-effort and reliable writers alike and never slows a writer down.
 //
 // Writing (replay): state topics as their writers do (dds::Qos::state / events); the
@@ -20,7 +20,7 @@ namespace qs::monitor {
 
 enum class TopicKind {
   kStream,  // volatile; sensors, commands, reports
-  kState,   // transient local, latest value (qs_game_state)
+  kState,   // transient local, latest value per instance (qs_game_state, qs_robot_status)
   kEvents,  // transient local, recent history (qs_referee_event)
 };
 

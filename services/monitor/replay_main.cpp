@@ -97,9 +97,10 @@ int do_main(int argc, char** argv) {
     Replayer replayer(log, options);
     for (const auto& t : replayer.unknown_topics())
       std::cerr << "quadsoccer-replay: skipping topic '" << t << "' (unknown to this build)\n";
+    char rate[32] = "max";
+    if (options.rate > 0) std::snprintf(rate, sizeof rate, "%gx", options.rate);
     std::cout << "replay: " << file << " on domain " << options.domain.domain_id << ", "
-              << replayer.writer_count() << " writers, rate "
-              << (options.rate > 0 ? std::to_string(options.rate) : std::string("max")) << std::endl;
+              << replayer.writer_count() << " writers, rate " << rate << std::endl;
     replayer.wait_for_readers();
     const ReplayStats s = replayer.run(std::cerr);
     std::cout << "replay: published " << s.published << " samples in " << seconds(s.seconds) << " s";

@@ -103,7 +103,8 @@ ReplayStats Replayer::run(std::ostream& warnings) {
   int64_t first_reception = -1;
   std::set<int64_t> warned;
   log_.for_each([&](const LoggedSample& s) {
-    dds::RawWriter* w = by_stream_.count(s.stream) ? by_stream_.at(s.stream) : nullptr;
+    const auto it = by_stream_.find(s.stream);
+    dds::RawWriter* w = it == by_stream_.end() ? nullptr : it->second;
     if (!w) {
       ++stats.skipped;
       return true;
