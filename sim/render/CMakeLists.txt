@@ -19,3 +19,8 @@ target_link_libraries(render_dump PRIVATE qs_render qs_opencv CLI11::CLI11)
 target_compile_options(render_dump PRIVATE ${QS_WARNINGS})
 target_compile_definitions(render_dump PRIVATE QS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(render_dump PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# the physics' link frames are the model's (what the simulator's conversion relies on)
+if(TARGET qs_physics)
+  qs_add_test(render_physics_test SOURCES test/physics_agreement_test.cpp LIBS qs_render qs_physics TIMEOUT 60)
+endif()

@@ -6,6 +6,7 @@
 //   render_dump --out docs/img [--scale 3]
 // writes render_overhead.png, render_spotlights.png, render_views.png, render_labels.png.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -93,28 +94,38 @@ render::Scene match_scene(const model::RobotModel& m) {
   return s;
 }
 
+// Robot i of s with its head turned toward `target` (m, field frame), and its camera.
+View view_from(const model::RobotModel& m, render::Scene s, size_t i, const Eigen::Vector3d& target) {
+  render::SceneRobot& r = s.robots[i];
+  const Eigen::Vector3d d = target - render::camera_pose(m, r.X_FieldTrunk, 0, 0).translation();
+  const Eigen::Vector3d fwd = r.X_FieldTrunk.linear().col(0);
+  const double pan = std::remainder(std::atan2(d.y(), d.x()) - std::atan2(fwd.y(), fwd.x()), 2 * M_PI);
+  const double tilt = std::atan2(d.z(), std::hypot(d.x(), d.y()));
+  std::array<double, render::kLegJoints> q{};
+  for (int j = 0; j < render::kLegJoints; ++j) q[j] = m.stand_pose[j % 3];
+  r = render::robot_in_pose(m, r.team, r.X_FieldTrunk, q, pan, tilt);
+  return {s, render::camera_pose(m, r.X_FieldTrunk, pan, tilt)};
+}
+
 std::vector<View> views(const model::RobotModel& m) {
-  std::vector<View> v;
   const render::Scene s = match_scene(m);
-  const auto camera_of = [&](const render::Scene& sc, size_t robot, double pan, double tilt) {
-    return render::camera_pose(m, sc.robots[robot].X_FieldTrunk, pan, tilt);
-  };
-  // red 1 looking at the ball and the blue goal
-  v.push_back({s, camera_of(s, 0, 0.2, -0.3)});
-  // red 2 looking across toward the pink-green beacon side
+  std::vector<View> v;
+  // red 1 looking at the ball, the blue goal behind it
+  v.push_back(view_from(m, s, 0, s.ball));
+  // red 2 on the right wing looking across at the pink-green beacon
   {
     render::Scene t = s;
-    t.robots[1] = render::standing_robot(m, render::Team::kRed, -0.6, -0.5, 1.2, 0.0, -0.1);
-    v.push_back({t, camera_of(t, 1, 0.0, -0.1)});
+    t.robots[1] = render::standing_robot(m, render::Team::kRed, -0.5, -0.55, 1.0);
+    v.push_back(view_from(m, t, 1, {0.0, 0.97, 0.2}));
   }
-  // red 3 (goalie) looking at its own yellow goal's corner beacons
+  // red 3 (goalie) looking back at its own yellow goal and a corner beacon
   {
     render::Scene t = s;
-    t.robots[2] = render::standing_robot(m, render::Team::kRed, -0.9, 0.1, 2.6, 0.0, -0.05);
-    v.push_back({t, camera_of(t, 2, 0.0, -0.05)});
+    t.robots[2] = render::standing_robot(m, render::Team::kRed, -0.8, -0.2, 2.6);
+    v.push_back(view_from(m, t, 2, {-1.45, 0.3, 0.08}));
   }
-  // blue 1 close to the ball
-  v.push_back({s, camera_of(s, 3, 0.3, -0.5)});
+  // blue 1 near the ball, red 1 behind it
+  v.push_back(view_from(m, s, 3, s.ball));
   return v;
 }
 
