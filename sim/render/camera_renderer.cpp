@@ -609,28 +609,40 @@ struct CameraRenderer::Impl {
       for (size_t g = static_groups; g < groups.size(); ++g) add_footprint(grid, li, g, &dirty);
   }
 
-  // Does group g block the segment p..p+d to light li? (qx, qy): the segment's footprint.
-  bool group_shadows(size_t g, V3 p, V3 d, uint32_t self, size_t li, float qx, float qy) {
+  // A shadow ray: from p (on a surface, offset along its normal) to light li at p + d;
+  // (qx, qy) is where the ray's line meets z = 0; self is the surface's primitive.
+  struct ShadowRay {
+    V3 p, d;
+    float inv_dd = 0;  // 1 / |d|^2
+    uint32_t self = 0;
+    size_t li = 0;
+    float qx = 0, qy = 0;
+  };
+
+  // Does the segment p..p+d meet the sphere (centre c, radius r)?
+  static bool near_sphere(const ShadowRay& r, V3 c, float radius) {
+    const V3 q = c - r.p;
+    const float s = std::clamp(dot(q, r.d) * r.inv_dd, 0.0f, 1.0f);
+    const V3 m = q - s * r.d;
+    return dot(m, m) <= radius * radius;
+  }
+
+  // Does group g block the ray?
+  bool group_shadows(size_t g, const ShadowRay& r) {
     const Group& gr = groups[g];
+    // a convex primitive does not shadow its own lit side
+    if (gr.first == r.self && gr.last == r.self + 1) return false;
     const size_t nl = lights.size();
-    if (!group_foot[g * nl + li].contains(qx, qy)) return false;
-    // the segment against the group's bounding sphere
-    const V3 q = gr.centre - p;
-    const float s = std::clamp(dot(q, d) / dot(d, d), 0.0f, 1.0f);
-    const V3 m = q - s * d;
-    if (dot(m, m) > gr.radius * gr.radius) return false;
-    const float inv_dd = 1.0f / dot(d, d);
+    // every light is above p, so the segment only rises: nothing wholly below p blocks it
+    if (gr.hi.z < r.p.z || !group_foot[g * nl + r.li].contains(r.qx, r.qy)) return false;
+    if (!near_sphere(r, gr.centre, gr.radius)) return false;
     for (uint32_t i = gr.first; i < gr.last; ++i) {
-      if (i == self) continue;  // a convex primitive does not shadow its own lit side
-      if (!prim_foot[i * nl + li].contains(qx, qy)) continue;
-      // the primitive's bounding sphere next
+      if (i == r.self) continue;
       const Sphere& b = spheres[i];
-      const V3 qb = b.centre - p;
-      const float sb = std::clamp(dot(qb, d) * inv_dd, 0.0f, 1.0f);
-      const V3 mb = qb - sb * d;
-      if (dot(mb, mb) > b.radius * b.radius) continue;
+      if (b.centre.z + b.radius < r.p.z || !prim_foot[i * nl + r.li].contains(r.qx, r.qy)) continue;
+      if (!near_sphere(r, b.centre, b.radius)) continue;
       ++stats.shadow_tests;
-      if (detail::segment_hits(prims[i], p, d)) return true;
+      if (detail::segment_hits(prims[i], r.p, r.d)) return true;
     }
     return false;
   }
@@ -644,19 +656,19 @@ struct CameraRenderer::Impl {
     const float qx = light.position.x + s * (p.x - light.position.x);
     const float qy = light.position.y + s * (p.y - light.position.y);
     const Mask mask = grid.everywhere[li] | grid.cells[cell(cell_x(qx), cell_y(qy)) + li];
-    return mask.any() && blocked(mask, p, to_light, self, li, qx, qy);
+    return mask.any() && blocked(mask, ShadowRay{p, to_light, 1.0f / dot(to_light, to_light), self, li, qx, qy});
   }
 
-  // Does one of the groups in `mask` block the segment p..p+d to light li?
-  bool blocked(const Mask& mask, V3 p, V3 d, uint32_t self, size_t li, float qx, float qy) {
+  // Does one of the groups in `mask` block the ray?
+  bool blocked(const Mask& mask, const ShadowRay& r) {
     for (int w = 0; w < kMaskWords; ++w)
       for (uint64_t bits = mask.w[w]; bits; bits &= bits - 1) {
         const size_t g = 64 * static_cast<size_t>(w) + static_cast<size_t>(std::countr_zero(bits));
         if (g < kMaskBits - 1) {
-          if (g < groups.size() && group_shadows(g, p, d, self, li, qx, qy)) return true;
+          if (g < groups.size() && group_shadows(g, r)) return true;
         } else {
           for (size_t k = g; k < groups.size(); ++k)
-            if (group_shadows(k, p, d, self, li, qx, qy)) return true;
+            if (group_shadows(k, r)) return true;
         }
       }
     return false;
@@ -960,7 +972,9 @@ struct CameraRenderer::Impl {
           if (shadow >> li & 1) dif[k] = 0;
         } else if (masks) {
           const Mask mask = masks[li] | grid.everywhere[li];
-          if (mask.any() && blocked(mask, xs, lights[li].position - xs, 0xffffffffu, li, x.x, x.y)) dif[k] = 0;
+          if (!mask.any()) continue;
+          const V3 d = lights[li].position - xs;
+          if (blocked(mask, ShadowRay{xs, d, 1.0f / dot(d, d), 0xffffffffu, li, x.x, x.y})) dif[k] = 0;
         }
       }
       diffuse += sum4(dif);

@@ -3,7 +3,7 @@
 // halfway line looking at the ball and the blue goal, and a sheet of several views with
 // their label images. Images are scaled up (nearest neighbour) for viewing.
 //
-//   render_dump --out docs/img [--scale 3]
+//   render_dump --out docs/img [--scale 3] [--sheet-scale 1]
 // writes render_overhead.png, render_spotlights.png, render_views.png, render_labels.png.
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -134,10 +134,11 @@ std::vector<View> views(const model::RobotModel& m) {
 int main(int argc, char** argv) {
   CLI::App app{"Writes example head-camera frames and label images as PNG"};
   std::string out = "docs/img", source = QS_SOURCE_DIR;
-  int scale = 3;
+  int scale = 3, sheet_scale = 1;
   app.add_option("--out", out, "output folder");
   app.add_option("--source", source, "project folder (deploy/ is read from there)");
-  app.add_option("--scale", scale, "integer magnification")->check(CLI::Range(1, 8));
+  app.add_option("--scale", scale, "integer magnification of the single frames")->check(CLI::Range(1, 8));
+  app.add_option("--sheet-scale", sheet_scale, "integer magnification of the sheets")->check(CLI::Range(1, 8));
   CLI11_PARSE(app, argc, argv);
   try {
     const model::RobotModel robot = model::load_robot_model(source + "/deploy/robots/quadruped.yaml");
@@ -155,12 +156,14 @@ int main(int argc, char** argv) {
         f.height = r.options().height;
         f.layout = r.options().layout;
         r.render(vs[i].scene, vs[i].X_FieldCamera, noise, f.pixels, &f.labels);
-        frames.push_back(scaled(to_bgr(f), scale));
-        labels.push_back(scaled(labels_bgr(f), scale));
+        if (i == 0) {
+          const std::string path = out + "/render_" + name + ".png";
+          if (!cv::imwrite(path, scaled(to_bgr(f), scale))) throw std::runtime_error("cannot write " + path);
+          std::printf("wrote %s\n", path.c_str());
+        }
+        frames.push_back(scaled(to_bgr(f), sheet_scale));
+        labels.push_back(scaled(labels_bgr(f), sheet_scale));
       }
-      const std::string path = out + "/render_" + name + ".png";
-      if (!cv::imwrite(path, frames[0])) throw std::runtime_error("cannot write " + path);
-      std::printf("wrote %s\n", path.c_str());
       cv::Mat row, lrow;
       cv::hconcat(frames, row);
       cv::hconcat(labels, lrow);
