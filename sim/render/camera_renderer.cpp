@@ -273,17 +273,17 @@ struct CameraRenderer::Impl {
 
   // the scene: static prims and groups first, then this frame's ball and robots
   std::vector<Prim> prims;
-  struct Sphere {
-    V3 centre;
-    float radius = 0;
+  struct Box {
+    V3 lo, hi;
   };
-  std::vector<Sphere> spheres;  // bounding sphere per prim
+  std::vector<Box> boxes;  // field-frame bounds per prim
   std::vector<Group> groups;
   size_t static_prims = 0, static_groups = 0;
   float beacon_base = 0, beacon_band = 0;
 
   // shadow grids, one per light
   double grid_x0 = 0, grid_y0 = 0;
+  float grid_x0f = 0, grid_y0f = 0, inv_cell = static_cast<float>(1 / kGridCell);
   int grid_nx = 0, grid_ny = 0;
   ShadowGrid static_grid, grid;  // the walls, goals and beacons; those plus this frame's
   std::vector<size_t> dirty;     // grid cells this frame's groups marked
@@ -399,21 +399,8 @@ struct CameraRenderer::Impl {
     g.centre = 0.5f * (g.lo + g.hi);
     const V3 e = g.hi - g.centre;
     g.radius = std::sqrt(dot(e, e));
-    spheres.resize(prims.size());
-    for (uint32_t i = g.first; i < g.last; ++i) spheres[i] = bounding_sphere(prims[i]);
-  }
-
-  static Sphere bounding_sphere(const Prim& p) {
-    switch (p.shape) {
-      case Shape::kSphere: return {p.c, p.h.x};
-      case Shape::kCapsule: return {p.c + (0.5f * p.h.z) * p.az, 0.5f * p.h.z + p.h.x};
-      case Shape::kBox: return {p.c, std::sqrt(dot(p.h, p.h))};
-      case Shape::kCylinder: {
-        const float hz = 0.5f * p.h.z;
-        return {p.c + V3{0, 0, hz}, std::sqrt(hz * hz + p.h.x * p.h.x)};
-      }
-    }
-    return {p.c, kMiss};
+    boxes.resize(prims.size());
+    for (uint32_t i = g.first; i < g.last; ++i) detail::bounds(prims[i], &boxes[i].lo, &boxes[i].hi);
   }
 
   static Prim box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, const Eigen::Vector3d& half, uint16_t mat) {
@@ -497,7 +484,7 @@ struct CameraRenderer::Impl {
 
   void add_dynamic(const Scene& scene) {
     prims.resize(static_prims);
-    spheres.resize(static_prims);
+    boxes.resize(static_prims);
     groups.resize(static_groups);
     if (scene.has_ball && scene.ball.allFinite()) {
       open_group();
@@ -534,6 +521,8 @@ struct CameraRenderer::Impl {
     const double yr = 0.5 * field.width + field.wall_thickness + 2 * field.beacon_radius + kGridMargin;
     grid_x0 = -xr;
     grid_y0 = -yr;
+    grid_x0f = static_cast<float>(grid_x0);
+    grid_y0f = static_cast<float>(grid_y0);
     grid_nx = static_cast<int>(std::ceil(2 * xr / kGridCell));
     grid_ny = static_cast<int>(std::ceil(2 * yr / kGridCell));
     static_grid.cells.assign(static_cast<size_t>(grid_nx) * grid_ny * lights.size(), Mask{});
@@ -546,13 +535,15 @@ struct CameraRenderer::Impl {
       for (size_t li = 0; li < lights.size(); ++li) ground_outline(prims[i], lights[li], &static_shadows[i * lights.size() + li]);
   }
 
+  // The cell column (row) of x (y), clamped to the grid. On [0, n - 1] truncation is the
+  // floor; a NaN lands in cell 0.
   int cell_x(float x) const {
-    const float c = static_cast<float>((x - grid_x0) / kGridCell);
-    return std::clamp(static_cast<int>(std::floor(std::clamp(c, -1.0f, grid_nx + 1.0f))), 0, grid_nx - 1);
+    const float c = (x - grid_x0f) * inv_cell;
+    return static_cast<int>(std::min(c > 0 ? c : 0.0f, static_cast<float>(grid_nx - 1)));
   }
   int cell_y(float y) const {
-    const float c = static_cast<float>((y - grid_y0) / kGridCell);
-    return std::clamp(static_cast<int>(std::floor(std::clamp(c, -1.0f, grid_ny + 1.0f))), 0, grid_ny - 1);
+    const float c = (y - grid_y0f) * inv_cell;
+    return static_cast<int>(std::min(c > 0 ? c : 0.0f, static_cast<float>(grid_ny - 1)));
   }
 
   // Marks the cells where group g's shadow from `light` may fall: the bounding box's
@@ -613,18 +604,26 @@ struct CameraRenderer::Impl {
   // (qx, qy) is where the ray's line meets z = 0; self is the surface's primitive.
   struct ShadowRay {
     V3 p, d;
-    float inv_dd = 0;  // 1 / |d|^2
+    V3 inv_d;  // 1 / d per component
     uint32_t self = 0;
     size_t li = 0;
     float qx = 0, qy = 0;
+    ShadowRay(V3 p_, V3 d_, uint32_t self_, size_t li_, float qx_, float qy_)
+        : p(p_), d(d_), inv_d{1.0f / d_.x, 1.0f / d_.y, 1.0f / d_.z}, self(self_), li(li_), qx(qx_), qy(qy_) {}
   };
 
-  // Does the segment p..p+d meet the sphere (centre c, radius r)?
-  static bool near_sphere(const ShadowRay& r, V3 c, float radius) {
-    const V3 q = c - r.p;
-    const float s = std::clamp(dot(q, r.d) * r.inv_dd, 0.0f, 1.0f);
-    const V3 m = q - s * r.d;
-    return dot(m, m) <= radius * radius;
+  // Does the segment p..p+d meet the box [lo, hi]? (slabs; a NaN from a zero component
+  // leaves the bounds as they were)
+  static bool meets_box(const ShadowRay& r, V3 lo, V3 hi) {
+    const float a[3] = {(lo.x - r.p.x) * r.inv_d.x, (lo.y - r.p.y) * r.inv_d.y, (lo.z - r.p.z) * r.inv_d.z};
+    const float b[3] = {(hi.x - r.p.x) * r.inv_d.x, (hi.y - r.p.y) * r.inv_d.y, (hi.z - r.p.z) * r.inv_d.z};
+    float enter = 0, leave = 1;
+    for (int i = 0; i < 3; ++i) {
+      const float t0 = a[i] < b[i] ? a[i] : b[i], t1 = a[i] < b[i] ? b[i] : a[i];
+      if (t0 > enter) enter = t0;
+      if (t1 < leave) leave = t1;
+    }
+    return enter <= leave;
   }
 
   // Does group g block the ray?
@@ -635,12 +634,12 @@ struct CameraRenderer::Impl {
     const size_t nl = lights.size();
     // every light is above p, so the segment only rises: nothing wholly below p blocks it
     if (gr.hi.z < r.p.z || !group_foot[g * nl + r.li].contains(r.qx, r.qy)) return false;
-    if (!near_sphere(r, gr.centre, gr.radius)) return false;
+    if (!meets_box(r, gr.lo, gr.hi)) return false;
     for (uint32_t i = gr.first; i < gr.last; ++i) {
       if (i == r.self) continue;
-      const Sphere& b = spheres[i];
-      if (b.centre.z + b.radius < r.p.z || !prim_foot[i * nl + r.li].contains(r.qx, r.qy)) continue;
-      if (!near_sphere(r, b.centre, b.radius)) continue;
+      const Box& b = boxes[i];
+      if (b.hi.z < r.p.z || !prim_foot[i * nl + r.li].contains(r.qx, r.qy)) continue;
+      if (!meets_box(r, b.lo, b.hi)) continue;
       ++stats.shadow_tests;
       if (detail::segment_hits(prims[i], r.p, r.d)) return true;
     }
@@ -656,7 +655,7 @@ struct CameraRenderer::Impl {
     const float qx = light.position.x + s * (p.x - light.position.x);
     const float qy = light.position.y + s * (p.y - light.position.y);
     const Mask mask = grid.everywhere[li] | grid.cells[cell(cell_x(qx), cell_y(qy)) + li];
-    return mask.any() && blocked(mask, ShadowRay{p, to_light, 1.0f / dot(to_light, to_light), self, li, qx, qy});
+    return mask.any() && blocked(mask, ShadowRay(p, to_light, self, li, qx, qy));
   }
 
   // Does one of the groups in `mask` block the ray?
@@ -753,20 +752,24 @@ struct CameraRenderer::Impl {
       for (size_t i = 0; i < static_prims && ok; ++i) ok = !static_shadows[i * nl + li].empty();
       if (ok) raster_lights |= static_cast<uint8_t>(1u << li);
     }
-    dynamic_shadows.resize((prims.size() - static_prims) * nl);
+    // a primitive reaching up to a light (footprint everywhere) leaves that light to the grid
     for (size_t i = static_prims; i < prims.size(); ++i)
       for (size_t li = 0; li < nl && li < 8; ++li)
-        if ((raster_lights >> li & 1) && !ground_outline(prims[i], lights[li], &dynamic_shadows[(i - static_prims) * nl + li]))
-          raster_lights &= static_cast<uint8_t>(~(1u << li));
+        if (prim_foot[i * nl + li].x0 == -kMiss) raster_lights &= static_cast<uint8_t>(~(1u << li));
     for (size_t li = 0; li < nl && li < 8; ++li) {
       if (!(raster_lights >> li & 1)) continue;
       const uint8_t bit = static_cast<uint8_t>(1u << li);
       for (size_t i = 0; i < static_prims; ++i) fill_ground_polygon(cam, static_shadows[i * nl + li], bit);
-      for (size_t i = static_prims; i < prims.size(); ++i)
-        fill_ground_polygon(cam, dynamic_shadows[(i - static_prims) * nl + li], bit);
+      for (size_t i = static_prims; i < prims.size(); ++i) {
+        // only shadows whose footprint is in view
+        const Footprint& f = prim_foot[i * nl + li];
+        int c0, c1, r0, r1;
+        if (!screen_rect(cam, {f.x0, f.y0, 0}, {f.x1, f.y1, 0}, &c0, &c1, &r0, &r1)) continue;
+        if (ground_outline(prims[i], lights[li], &scratch_poly)) fill_ground_polygon(cam, scratch_poly, bit);
+      }
     }
   }
-  std::vector<std::vector<P2>> dynamic_shadows;  // [(prim - static_prims) * lights + light]
+  std::vector<P2> scratch_poly;
 
   // camera pass ----------------------------------------------------------------------
 
@@ -974,7 +977,7 @@ struct CameraRenderer::Impl {
           const Mask mask = masks[li] | grid.everywhere[li];
           if (!mask.any()) continue;
           const V3 d = lights[li].position - xs;
-          if (blocked(mask, ShadowRay{xs, d, 1.0f / dot(d, d), 0xffffffffu, li, x.x, x.y})) dif[k] = 0;
+          if (blocked(mask, ShadowRay(xs, d, 0xffffffffu, li, x.x, x.y))) dif[k] = 0;
         }
       }
       diffuse += sum4(dif);
