@@ -28,15 +28,15 @@ using detail::v3;
 namespace {
 
 // colours the field file does not name (RGB 0..255, linear reflectance x 255)
-constexpr float kRoom[3] = {45, 45, 50};    // unlit: what lies beyond the floor
-constexpr float kFloor[3] = {70, 70, 70};   // the floor outside the walls
-constexpr float kLegColour[3] = {50, 50, 50};    // the robots' limbs and paws
-constexpr double kLineWidth = 0.025;        // m, field lines
-constexpr double kCentreCircle = 0.3;       // m, radius of the centre circle
-constexpr double kGridCell = 0.05;          // m, shadow-culling grid
-constexpr double kGridMargin = 0.6;         // m, the grid's reach beyond the goals and walls
-constexpr uint16_t kGround = 0xfffe;        // id of the carpet plane in the z-buffer
-constexpr uint16_t kSky = 0xffff;           // nothing hit
+constexpr float kRoom[3] = {45, 45, 50};       // unlit: what lies beyond the floor
+constexpr float kFloor[3] = {70, 70, 70};      // the floor outside the walls
+constexpr float kLegColour[3] = {50, 50, 50};  // the robots' limbs and paws
+constexpr double kLineWidth = 0.025;           // m, field lines
+constexpr double kCentreCircle = 0.3;          // m, radius of the centre circle
+constexpr double kGridCell = 0.05;             // m, shadow-culling grid
+constexpr double kGridMargin = 0.6;            // m, the grid's reach beyond the goals and walls
+constexpr uint16_t kGround = 0xfffe;           // id of the carpet plane in the z-buffer
+constexpr uint16_t kSky = 0xffff;              // nothing hit
 
 [[noreturn]] void invalid(const char* field, double value, const std::string& rule) {
   std::ostringstream m;
@@ -142,7 +142,9 @@ struct Camera {
 // returns its size. hull needs room for n + 1 points.
 int convex_hull(P2* pts, int n, P2* hull) {
   std::sort(pts, pts + n, [](P2 a, P2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  const auto cross = [](P2 o, P2 a, P2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  const auto cross = [](P2 o, P2 a, P2 b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
   int k = 0;
   for (int i = 0; i < n; ++i) {
     while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
@@ -189,7 +191,8 @@ struct ShadowGrid {
 void RenderOptions::validate() const {
   if (width < 2 || width > 4096) invalid("width", width, "must lie in [2, 4096]");
   if (height < 1 || height > 4096) invalid("height", height, "must lie in [1, 4096]");
-  if (layout == PixelLayout::kYuyv && width % 2 != 0) invalid("width", width, "must be even for YUYV");
+  if (layout == PixelLayout::kYuyv && width % 2 != 0)
+    invalid("width", width, "must be even for YUYV");
   if (!(horizontal_fov > 0 && horizontal_fov < std::numbers::pi))
     invalid("horizontal_fov", horizontal_fov, "must lie in (0, pi) rad");
   if (!(near > 0 && near < 1)) invalid("near", near, "must lie in (0, 1) m");
@@ -263,7 +266,17 @@ struct CameraRenderer::Impl {
   std::vector<float> col_a, row_b;  // ray direction = R0 + col_a[c] R1 + row_b[r] R2
 
   // materials: fixed indices, then two per beacon (top, bottom band)
-  enum : uint16_t { kWallMat, kGoalYellowMat, kGoalBlueMat, kBallMat, kRedMat, kBlueMat, kLegMat, kPoleMat, kBeaconMat };
+  enum : uint16_t {
+    kWallMat,
+    kGoalYellowMat,
+    kGoalBlueMat,
+    kBallMat,
+    kRedMat,
+    kBlueMat,
+    kLegMat,
+    kPoleMat,
+    kBeaconMat
+  };
   std::vector<Material> materials;
   Material carpet, line, floor_mat;
   float ambient = 0.35f, specular = 0;
@@ -307,8 +320,10 @@ struct CameraRenderer::Impl {
   Impl(const model::FieldModel& f, const model::RobotModel& r, const RenderOptions& o)
       : opt(o), field(f), robot(r), pinhole(Pinhole::of(o)) {
     opt.validate();
-    for (int c = 0; c < opt.width; ++c) col_a.push_back(static_cast<float>((pinhole.cx - c) / pinhole.f));
-    for (int row = 0; row < opt.height; ++row) row_b.push_back(static_cast<float>((pinhole.cy - row) / pinhole.f));
+    for (int c = 0; c < opt.width; ++c)
+      col_a.push_back(static_cast<float>((pinhole.cx - c) / pinhole.f));
+    for (int row = 0; row < opt.height; ++row)
+      row_b.push_back(static_cast<float>((pinhole.cy - row) / pinhole.f));
     build_materials();
     build_lights();
     build_static_scene();
@@ -347,8 +362,10 @@ struct CameraRenderer::Impl {
     materials[kPoleMat] = material(field.colour("wall"), Label::kBeaconPole);
     for (size_t b = 0; b < field.beacons.size(); ++b) {
       const model::Beacon& k = field.beacons[b];
-      materials[kBeaconMat + 2 * b] = material(field.colour(k.top), beacon_label(k.id, true), 0.1f, 4);
-      materials[kBeaconMat + 2 * b + 1] = material(field.colour(k.bottom), beacon_label(k.id, false), 0.1f, 4);
+      materials[kBeaconMat + 2 * b] =
+          material(field.colour(k.top), beacon_label(k.id, true), 0.1f, 4);
+      materials[kBeaconMat + 2 * b + 1] =
+          material(field.colour(k.bottom), beacon_label(k.id, false), 0.1f, 4);
     }
     carpet = material(field.colour("carpet"), Label::kCarpet);
     line = material(field.colour("wall"), Label::kLine);
@@ -400,10 +417,12 @@ struct CameraRenderer::Impl {
     const V3 e = g.hi - g.centre;
     g.radius = std::sqrt(dot(e, e));
     boxes.resize(prims.size());
-    for (uint32_t i = g.first; i < g.last; ++i) detail::bounds(prims[i], &boxes[i].lo, &boxes[i].hi);
+    for (uint32_t i = g.first; i < g.last; ++i)
+      detail::bounds(prims[i], &boxes[i].lo, &boxes[i].hi);
   }
 
-  static Prim box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, const Eigen::Vector3d& half, uint16_t mat) {
+  static Prim box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& R,
+                  const Eigen::Vector3d& half, uint16_t mat) {
     Prim p;
     p.shape = Shape::kBox;
     p.material = mat;
@@ -450,7 +469,8 @@ struct CameraRenderer::Impl {
       const double seg = 0.5 * (W - gw) - t;
       for (int side : {-1, 1}) {
         open_group();
-        add(aabox({s * (0.5 * L + 0.5 * t), side * (0.5 * gw + t + 0.5 * seg), 0.5 * h}, {t, seg, h}, kWallMat));
+        add(aabox({s * (0.5 * L + 0.5 * t), side * (0.5 * gw + t + 0.5 * seg), 0.5 * h},
+                  {t, seg, h}, kWallMat));
         close_group();
       }
     }
@@ -462,7 +482,8 @@ struct CameraRenderer::Impl {
       close_group();
       for (int side : {-1, 1}) {
         open_group();
-        add(aabox({s * (0.5 * L + 0.5 * gd), side * (0.5 * gw + 0.5 * t), 0.5 * gh}, {gd, t, gh}, mat));
+        add(aabox({s * (0.5 * L + 0.5 * gd), side * (0.5 * gw + 0.5 * t), 0.5 * gh}, {gd, t, gh},
+                  mat));
         close_group();
       }
     }
@@ -518,7 +539,8 @@ struct CameraRenderer::Impl {
 
   void build_static_grids() {
     const double xr = 0.5 * field.length + field.goal_depth + field.wall_thickness + kGridMargin;
-    const double yr = 0.5 * field.width + field.wall_thickness + 2 * field.beacon_radius + kGridMargin;
+    const double yr =
+        0.5 * field.width + field.wall_thickness + 2 * field.beacon_radius + kGridMargin;
     grid_x0 = -xr;
     grid_y0 = -yr;
     grid_x0f = static_cast<float>(grid_x0);
@@ -532,7 +554,8 @@ struct CameraRenderer::Impl {
     grid = static_grid;
     static_shadows.resize(static_prims * lights.size());
     for (size_t i = 0; i < static_prims; ++i)
-      for (size_t li = 0; li < lights.size(); ++li) ground_outline(prims[i], lights[li], &static_shadows[i * lights.size() + li]);
+      for (size_t li = 0; li < lights.size(); ++li)
+        ground_outline(prims[i], lights[li], &static_shadows[i * lights.size() + li]);
   }
 
   // The cell column (row) of x (y), clamped to the grid. On [0, n - 1] truncation is the
@@ -560,7 +583,8 @@ struct CameraRenderer::Impl {
       const float s = lz / (lz - c.z);
       const float qx = light.position.x + s * (c.x - light.position.x);
       const float qy = light.position.y + s * (c.y - light.position.y);
-      f.x0 = std::min(f.x0, qx), f.x1 = std::max(f.x1, qx), f.y0 = std::min(f.y0, qy), f.y1 = std::max(f.y1, qy);
+      f.x0 = std::min(f.x0, qx), f.x1 = std::max(f.x1, qx), f.y0 = std::min(f.y0, qy),
+      f.y1 = std::max(f.y1, qy);
     }
     return f;
   }
@@ -590,7 +614,9 @@ struct CameraRenderer::Impl {
       }
   }
 
-  size_t cell(int cx, int cy) const { return (static_cast<size_t>(cy) * grid_nx + cx) * lights.size(); }
+  size_t cell(int cx, int cy) const {
+    return (static_cast<size_t>(cy) * grid_nx + cx) * lights.size();
+  }
 
   void build_frame_grids() {
     for (size_t i : dirty) grid.cells[i] = static_grid.cells[i];
@@ -609,14 +635,22 @@ struct CameraRenderer::Impl {
     size_t li = 0;
     float qx = 0, qy = 0;
     ShadowRay(V3 p_, V3 d_, uint32_t self_, size_t li_, float qx_, float qy_)
-        : p(p_), d(d_), inv_d{1.0f / d_.x, 1.0f / d_.y, 1.0f / d_.z}, self(self_), li(li_), qx(qx_), qy(qy_) {}
+        : p(p_),
+          d(d_),
+          inv_d{1.0f / d_.x, 1.0f / d_.y, 1.0f / d_.z},
+          self(self_),
+          li(li_),
+          qx(qx_),
+          qy(qy_) {}
   };
 
   // Does the segment p..p+d meet the box [lo, hi]? (slabs; a NaN from a zero component
   // leaves the bounds as they were)
   static bool meets_box(const ShadowRay& r, V3 lo, V3 hi) {
-    const float a[3] = {(lo.x - r.p.x) * r.inv_d.x, (lo.y - r.p.y) * r.inv_d.y, (lo.z - r.p.z) * r.inv_d.z};
-    const float b[3] = {(hi.x - r.p.x) * r.inv_d.x, (hi.y - r.p.y) * r.inv_d.y, (hi.z - r.p.z) * r.inv_d.z};
+    const float a[3] = {(lo.x - r.p.x) * r.inv_d.x, (lo.y - r.p.y) * r.inv_d.y,
+                        (lo.z - r.p.z) * r.inv_d.z};
+    const float b[3] = {(hi.x - r.p.x) * r.inv_d.x, (hi.y - r.p.y) * r.inv_d.y,
+                        (hi.z - r.p.z) * r.inv_d.z};
     float enter = 0, leave = 1;
     for (int i = 0; i < 3; ++i) {
       const float t0 = a[i] < b[i] ? a[i] : b[i], t1 = a[i] < b[i] ? b[i] : a[i];
@@ -684,7 +718,8 @@ struct CameraRenderer::Impl {
     for (int i = 0; i < n; ++i) {
       if (pts[i].z >= lz - 1e-3f) return false;
       const float s = lz / (lz - pts[i].z);
-      q[i] = {light.position.x + s * (pts[i].x - light.position.x), light.position.y + s * (pts[i].y - light.position.y)};
+      q[i] = {light.position.x + s * (pts[i].x - light.position.x),
+              light.position.y + s * (pts[i].y - light.position.y)};
     }
     if (n == 0) return false;
     const int h = convex_hull(q, n, hull);
@@ -722,7 +757,8 @@ struct CameraRenderer::Impl {
       vmin = std::min(vmin, v[i]), vmax = std::max(vmax, v[i]);
     }
     const int r0 = std::max(0, static_cast<int>(std::ceil(std::max(vmin, -1.0f))));
-    const int r1 = std::min(opt.height - 1, static_cast<int>(std::floor(std::min(vmax, opt.height + 1.0f))));
+    const int r1 =
+        std::min(opt.height - 1, static_cast<int>(std::floor(std::min(vmax, opt.height + 1.0f))));
     for (int r = r0; r <= r1; ++r) {
       // the polygon's span on this row of pixel centres
       const float y = static_cast<float>(r);
@@ -736,7 +772,8 @@ struct CameraRenderer::Impl {
         }
       }
       const int c0 = std::max(0, static_cast<int>(std::ceil(std::max(ul, -1.0f))));
-      const int c1 = std::min(opt.width - 1, static_cast<int>(std::floor(std::min(ur, opt.width + 1.0f))));
+      const int c1 =
+          std::min(opt.width - 1, static_cast<int>(std::floor(std::min(ur, opt.width + 1.0f))));
       uint8_t* row = &ground_shadow[static_cast<size_t>(r) * opt.width];
       for (int c = c0; c <= c1; ++c) row[c] |= bit;
     }
@@ -759,13 +796,15 @@ struct CameraRenderer::Impl {
     for (size_t li = 0; li < nl && li < 8; ++li) {
       if (!(raster_lights >> li & 1)) continue;
       const uint8_t bit = static_cast<uint8_t>(1u << li);
-      for (size_t i = 0; i < static_prims; ++i) fill_ground_polygon(cam, static_shadows[i * nl + li], bit);
+      for (size_t i = 0; i < static_prims; ++i)
+        fill_ground_polygon(cam, static_shadows[i * nl + li], bit);
       for (size_t i = static_prims; i < prims.size(); ++i) {
         // only shadows whose footprint is in view
         const Footprint& f = prim_foot[i * nl + li];
         int c0, c1, r0, r1;
         if (!screen_rect(cam, {f.x0, f.y0, 0}, {f.x1, f.y1, 0}, &c0, &c1, &r0, &r1)) continue;
-        if (ground_outline(prims[i], lights[li], &scratch_poly)) fill_ground_polygon(cam, scratch_poly, bit);
+        if (ground_outline(prims[i], lights[li], &scratch_poly))
+          fill_ground_polygon(cam, scratch_poly, bit);
       }
     }
   }
@@ -786,7 +825,8 @@ struct CameraRenderer::Impl {
     int n = 0;
     const auto take = [&](V3 p) {
       const float u = cx - f * p.y / p.x, v = cy - f * p.z / p.x;
-      umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+      umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v),
+      vmax = std::max(vmax, v);
       ++n;
     };
     for (int k = 0; k < 8; ++k) {
@@ -802,7 +842,9 @@ struct CameraRenderer::Impl {
       }
     }
     if (n == 0) return false;
-    const auto clampi = [](float v, int hi_) { return static_cast<int>(std::clamp(v, -1.0f, hi_ + 1.0f)); };
+    const auto clampi = [](float v, int hi_) {
+      return static_cast<int>(std::clamp(v, -1.0f, hi_ + 1.0f));
+    };
     *c0 = std::max(0, clampi(std::floor(umin), opt.width));
     *c1 = std::min(opt.width - 1, clampi(std::ceil(umax), opt.width));
     *r0 = std::max(0, clampi(std::floor(vmin), opt.height));
@@ -847,7 +889,8 @@ struct CameraRenderer::Impl {
     return b;
   }
   // the slab test of detail::hit_box for the ray with direction row_d + a r1 (box frame)
-  static float hit_box_local(const BoxLocal& b, const float row_d[3], float a, float tmin, float tmax) {
+  static float hit_box_local(const BoxLocal& b, const float row_d[3], float a, float tmin,
+                             float tmax) {
     float enter = -kMiss, leave = kMiss;
     for (int i = 0; i < 3; ++i) {
       const float inv = 1.0f / (row_d[i] + a * b.r1[i]);
@@ -874,10 +917,14 @@ struct CameraRenderer::Impl {
       for (int c = c0; c <= c1; ++c) {
         const V3 d = base + col_a[c] * cam.r1;
         float t;
-        if constexpr (S == Shape::kBox) t = hit_box_local(bl, row_d, col_a[c], near, depth[row + c]);
-        if constexpr (S == Shape::kSphere) t = detail::hit_sphere(p.c, p.h.x, cam.o, d, near, depth[row + c]);
-        if constexpr (S == Shape::kCapsule) t = detail::hit_capsule(p, cam.o, d, near, depth[row + c]);
-        if constexpr (S == Shape::kCylinder) t = detail::hit_cylinder(p, cam.o, d, near, depth[row + c]);
+        if constexpr (S == Shape::kBox)
+          t = hit_box_local(bl, row_d, col_a[c], near, depth[row + c]);
+        if constexpr (S == Shape::kSphere)
+          t = detail::hit_sphere(p.c, p.h.x, cam.o, d, near, depth[row + c]);
+        if constexpr (S == Shape::kCapsule)
+          t = detail::hit_capsule(p, cam.o, d, near, depth[row + c]);
+        if constexpr (S == Shape::kCylinder)
+          t = detail::hit_cylinder(p, cam.o, d, near, depth[row + c]);
         if (t < kMiss) {
           depth[row + c] = t;
           ids[row + c] = static_cast<uint16_t>(k);
@@ -896,10 +943,18 @@ struct CameraRenderer::Impl {
       if (!screen_rect(cam, lo, hi, &c0, &c1, &r0, &r1)) continue;
       ++stats.drawn;
       switch (prims[k].shape) {
-        case Shape::kBox: raster<Shape::kBox>(cam, k, c0, c1, r0, r1); break;
-        case Shape::kSphere: raster<Shape::kSphere>(cam, k, c0, c1, r0, r1); break;
-        case Shape::kCapsule: raster<Shape::kCapsule>(cam, k, c0, c1, r0, r1); break;
-        case Shape::kCylinder: raster<Shape::kCylinder>(cam, k, c0, c1, r0, r1); break;
+        case Shape::kBox:
+          raster<Shape::kBox>(cam, k, c0, c1, r0, r1);
+          break;
+        case Shape::kSphere:
+          raster<Shape::kSphere>(cam, k, c0, c1, r0, r1);
+          break;
+        case Shape::kCapsule:
+          raster<Shape::kCapsule>(cam, k, c0, c1, r0, r1);
+          break;
+        case Shape::kCylinder:
+          raster<Shape::kCylinder>(cam, k, c0, c1, r0, r1);
+          break;
       }
     }
   }
@@ -908,7 +963,8 @@ struct CameraRenderer::Impl {
 
   const Material& ground_material(float x, float y) const {
     const float ax = std::abs(x), ay = std::abs(y);
-    const float hl = static_cast<float>(0.5 * field.length), hw = static_cast<float>(0.5 * field.width);
+    const float hl = static_cast<float>(0.5 * field.length),
+                hw = static_cast<float>(0.5 * field.width);
     if (ax <= hl && ay <= hw) {
       if (opt.field_lines) {
         const float lw = static_cast<float>(0.5 * kLineWidth);
@@ -917,7 +973,8 @@ struct CameraRenderer::Impl {
       }
       return carpet;
     }
-    if (ax <= hl + static_cast<float>(field.goal_depth) && ay <= static_cast<float>(0.5 * field.goal_width))
+    if (ax <= hl + static_cast<float>(field.goal_depth) &&
+        ay <= static_cast<float>(0.5 * field.goal_width))
       return carpet;
     return floor_mat;
   }
@@ -941,7 +998,8 @@ struct CameraRenderer::Impl {
       F4 lit = nl > zero ? b.intensity : zero;
       if (cast_shadows)
         for (int k = 0; k < b.count; ++k)
-          if (lit[k] > 0 && shadowed(xs, V3{b.x[k], b.y[k], b.z[k]} - xs, b.first + k, self)) lit[k] = 0;
+          if (lit[k] > 0 && shadowed(xs, V3{b.x[k], b.y[k], b.z[k]} - xs, b.first + k, self))
+            lit[k] = 0;
       diffuse += sum4(lit * nl);
       if (m.gloss > 0) {
         // half vector of the light and view directions
@@ -962,7 +1020,8 @@ struct CameraRenderer::Impl {
   void shade_ground(V3 x, size_t pixel, const Material& m, float out[3]) {
     float diffuse = 0;
     const uint8_t shadow = cast_shadows ? ground_shadow[pixel] : 0;
-    const bool all_raster = !cast_shadows || (lights.size() <= 8 && raster_lights == (1u << lights.size()) - 1);
+    const bool all_raster =
+        !cast_shadows || (lights.size() <= 8 && raster_lights == (1u << lights.size()) - 1);
     const Mask* masks = all_raster ? nullptr : &grid.cells[cell(cell_x(x.x), cell_y(x.y))];
     const V3 xs = x + V3{0, 0, 1e-4f};
     for (const LightBlock& b : light_blocks) {
@@ -1056,8 +1115,8 @@ struct CameraRenderer::Impl {
     }
   }
 
-  void render(const Scene& scene, const Eigen::Isometry3d& X, CameraNoise& noise, std::vector<uint8_t>& pixels,
-              std::vector<Label>* labels) {
+  void render(const Scene& scene, const Eigen::Isometry3d& X, CameraNoise& noise,
+              std::vector<uint8_t>& pixels, std::vector<Label>* labels) {
     stats = RenderStats{};
     add_dynamic(scene);
     stats.primitives = static_cast<int>(prims.size());
@@ -1089,16 +1148,18 @@ CameraRenderer::~CameraRenderer() = default;
 CameraRenderer::CameraRenderer(CameraRenderer&&) noexcept = default;
 CameraRenderer& CameraRenderer::operator=(CameraRenderer&&) noexcept = default;
 
-void CameraRenderer::render(const Scene& scene, const Eigen::Isometry3d& X_FieldCamera, CameraNoise& noise,
-                            std::vector<uint8_t>& pixels, std::vector<Label>* labels) {
+void CameraRenderer::render(const Scene& scene, const Eigen::Isometry3d& X_FieldCamera,
+                            CameraNoise& noise, std::vector<uint8_t>& pixels,
+                            std::vector<Label>* labels) {
   impl_->render(scene, X_FieldCamera, noise, pixels, labels);
 }
 
 const RenderOptions& CameraRenderer::options() const { return impl_->opt; }
 const RenderStats& CameraRenderer::stats() const { return impl_->stats; }
 
-RenderedFrame render_frame(const model::FieldModel& field, const model::RobotModel& robot, const Scene& scene,
-                           const Eigen::Isometry3d& X_FieldCamera, const RenderOptions& options, uint64_t noise_seed) {
+RenderedFrame render_frame(const model::FieldModel& field, const model::RobotModel& robot,
+                           const Scene& scene, const Eigen::Isometry3d& X_FieldCamera,
+                           const RenderOptions& options, uint64_t noise_seed) {
   CameraRenderer renderer(field, robot, options);
   CameraNoise noise(noise_seed);
   RenderedFrame f;

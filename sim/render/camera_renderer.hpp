@@ -31,9 +31,13 @@
 // Method:  per frame every primitive's bounding box is projected (clipped at the near plane)
 //          to a pixel rectangle; primitives outside the view are skipped; each pixel of a
 //          rectangle intersects the primitive analytically and keeps the nearest hit
-//          (z-buffer); then each pixel is shaded once. Shadow rays are culled through a grid
-//          per light of the occluders' footprints projected from the light onto the carpet.
-// Cost:    about 1 ms per 176 x 144 frame on one core (docs/render.md, render_bench).
+//          (z-buffer); then each pixel is shaded once. Carpet shadows are every primitive's
+//          outline projected from each light onto the carpet, drawn into the image as
+//          polygons; other surfaces cast shadow rays, culled through a grid per light of the
+//          occluders' footprints on the carpet.
+// Cost:    median 0.55 ms (overhead) and 0.9 ms (spotlights) per 176 x 144 frame on one
+//          core; views full of walls and robots up to about 2-3 ms under spotlights
+//          (docs/render.md, render_bench).
 // Errors:  invalid options throw std::invalid_argument naming the field at construction.
 //          Non-finite poses render as nothing hit (the room colour), never crash.
 // Threads: a renderer holds scratch buffers; one thread per renderer. Deterministic: the
@@ -85,7 +89,9 @@ struct Pinhole {
   // front of the camera (x <= 0).
   bool project(const Eigen::Vector3d& p_Camera, Eigen::Vector2d* pixel) const;
   // Direction (not normalised, x = 1) of the ray through pixel coordinates (col, row).
-  Eigen::Vector3d ray(double col, double row) const { return {1.0, (cx - col) / f, (cy - row) / f}; }
+  Eigen::Vector3d ray(double col, double row) const {
+    return {1.0, (cx - col) / f, (cy - row) / f};
+  }
 };
 
 // Seeded camera noise, one per robot camera so that lockstep matches are reproducible: the
@@ -107,16 +113,17 @@ class CameraNoise {
 
 // Counters of the last render() call, for the benchmark.
 struct RenderStats {
-  int primitives = 0;       // primitives in the scene
-  int drawn = 0;            // of them inside the view
-  int64_t hit_tests = 0;    // ray-primitive tests of the camera pass
-  int64_t shadow_tests = 0; // ray-primitive tests of shadow rays
+  int primitives = 0;        // primitives in the scene
+  int drawn = 0;             // of them inside the view
+  int64_t hit_tests = 0;     // ray-primitive tests of the camera pass
+  int64_t shadow_tests = 0;  // ray-primitive tests of shadow rays
 };
 
 class CameraRenderer {
  public:
   // Throws std::invalid_argument if the options are invalid.
-  CameraRenderer(const model::FieldModel& field, const model::RobotModel& robot, const RenderOptions& options = {});
+  CameraRenderer(const model::FieldModel& field, const model::RobotModel& robot,
+                 const RenderOptions& options = {});
   ~CameraRenderer();
   CameraRenderer(CameraRenderer&&) noexcept;
   CameraRenderer& operator=(CameraRenderer&&) noexcept;
@@ -146,9 +153,9 @@ struct RenderedFrame {
 
 // One frame of an arbitrary camera pose and scene, no physics needed (data sets, tools).
 // Builds a renderer per call: for many frames keep a CameraRenderer instead.
-RenderedFrame render_frame(const model::FieldModel& field, const model::RobotModel& robot, const Scene& scene,
-                           const Eigen::Isometry3d& X_FieldCamera, const RenderOptions& options = {},
-                           uint64_t noise_seed = 1);
+RenderedFrame render_frame(const model::FieldModel& field, const model::RobotModel& robot,
+                           const Scene& scene, const Eigen::Isometry3d& X_FieldCamera,
+                           const RenderOptions& options = {}, uint64_t noise_seed = 1);
 
 // YUV (OpenCV's COLOR_BGR2YUV convention above) of an RGB colour, unrounded.
 Eigen::Vector3d rgb_to_yuv(const Eigen::Vector3d& rgb);

@@ -6,11 +6,10 @@
 // seen from outside only).
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-
-#include <Eigen/Core>
 
 namespace qs::render::detail {
 
@@ -118,10 +117,14 @@ inline float hit_cylinder(const Prim& p, V3 o, V3 d, float tmin, float tmax) {
 
 inline float intersect(const Prim& p, V3 o, V3 d, float tmin, float tmax) {
   switch (p.shape) {
-    case Shape::kBox: return hit_box(p, o, d, tmin, tmax);
-    case Shape::kSphere: return hit_sphere(p.c, p.h.x, o, d, tmin, tmax);
-    case Shape::kCapsule: return hit_capsule(p, o, d, tmin, tmax);
-    case Shape::kCylinder: return hit_cylinder(p, o, d, tmin, tmax);
+    case Shape::kBox:
+      return hit_box(p, o, d, tmin, tmax);
+    case Shape::kSphere:
+      return hit_sphere(p.c, p.h.x, o, d, tmin, tmax);
+    case Shape::kCapsule:
+      return hit_capsule(p, o, d, tmin, tmax);
+    case Shape::kCylinder:
+      return hit_cylinder(p, o, d, tmin, tmax);
   }
   return kMiss;
 }
@@ -134,7 +137,8 @@ inline bool segment_hits_box(const Prim& p, V3 o, V3 d) {
   const float mx = dot(m, p.ax), my = dot(m, p.ay), mz = dot(m, p.az);
   const float ex = dot(e, p.ax), ey = dot(e, p.ay), ez = dot(e, p.az);
   const float ax = std::abs(ex), ay = std::abs(ey), az = std::abs(ez);
-  if (std::abs(mx) > p.h.x + ax || std::abs(my) > p.h.y + ay || std::abs(mz) > p.h.z + az) return false;
+  if (std::abs(mx) > p.h.x + ax || std::abs(my) > p.h.y + ay || std::abs(mz) > p.h.z + az)
+    return false;
   if (std::abs(my * ez - mz * ey) > p.h.y * az + p.h.z * ay) return false;
   if (std::abs(mz * ex - mx * ez) > p.h.x * az + p.h.z * ax) return false;
   if (std::abs(mx * ey - my * ex) > p.h.x * ay + p.h.y * ax) return false;
@@ -144,15 +148,18 @@ inline bool segment_hits_box(const Prim& p, V3 o, V3 d) {
 // Does the segment o..o+d (t in (0, 1]) meet p? For shadow rays.
 inline bool segment_hits(const Prim& p, V3 o, V3 d) {
   switch (p.shape) {
-    case Shape::kBox: return segment_hits_box(p, o, d);
+    case Shape::kBox:
+      return segment_hits_box(p, o, d);
     case Shape::kSphere: {
       const V3 q = p.c - o;
       const float s = std::fmin(std::fmax(dot(q, d) / dot(d, d), 0.0f), 1.0f);
       const V3 m = q - s * d;
       return dot(m, m) <= p.h.x * p.h.x;
     }
-    case Shape::kCapsule: return hit_capsule(p, o, d, 0.0f, 1.0f) < kMiss;
-    case Shape::kCylinder: return hit_cylinder(p, o, d, 0.0f, 1.0f) < kMiss;
+    case Shape::kCapsule:
+      return hit_capsule(p, o, d, 0.0f, 1.0f) < kMiss;
+    case Shape::kCylinder:
+      return hit_cylinder(p, o, d, 0.0f, 1.0f) < kMiss;
   }
   return false;
 }
@@ -196,7 +203,8 @@ inline int outline_points(const Prim& p, V3 light, V3* out) {
         out[k] = p.c + ((k & 1) ? p.h.x : -p.h.x) * p.ax + ((k & 2) ? p.h.y : -p.h.y) * p.ay +
                  ((k & 4) ? p.h.z : -p.h.z) * p.az;
       return 8;
-    case Shape::kSphere: return silhouette(p.c, p.h.x, out);
+    case Shape::kSphere:
+      return silhouette(p.c, p.h.x, out);
     case Shape::kCapsule: {
       const int a = silhouette(p.c, p.h.x, out);
       if (a == 0) return 0;
@@ -226,7 +234,8 @@ inline V3 normal_at(const Prim& p, V3 x) {
         if (std::abs(l[i]) > std::abs(l[k])) k = i;
       return l[k] < 0 ? -1.0f * axes[k] : axes[k];
     }
-    case Shape::kSphere: return normalized(q);
+    case Shape::kSphere:
+      return normalized(q);
     case Shape::kCapsule: {
       const float s = std::fmin(std::fmax(dot(q, p.az), 0.0f), p.h.z);
       return normalized(q - s * p.az);

@@ -27,19 +27,19 @@ enum class Team : uint8_t { kRed, kBlue };
 
 // One byte per pixel of the label image: the object the pixel's ray hits first.
 enum class Label : uint8_t {
-  kNone = 0,         // nothing modelled: the dim room beyond the field
-  kCarpet = 1,       // the green carpet, including the floor inside the goals
-  kLine = 2,         // white field lines (RenderOptions::field_lines)
-  kWall = 3,         // white walls, tops included
-  kFloor = 4,        // the floor outside the walls
-  kGoalYellow = 5,   // back and side walls of the yellow goal
+  kNone = 0,        // nothing modelled: the dim room beyond the field
+  kCarpet = 1,      // the green carpet, including the floor inside the goals
+  kLine = 2,        // white field lines (RenderOptions::field_lines)
+  kWall = 3,        // white walls, tops included
+  kFloor = 4,       // the floor outside the walls
+  kGoalYellow = 5,  // back and side walls of the yellow goal
   kGoalBlue = 6,
   kBall = 7,
-  kRobotRed = 8,     // trunk and head (the uniform) of a red robot
-  kRobotBlue = 9,    // trunk and head of a dark-blue robot
-  kRobotLeg = 10,    // thighs, shins and paws of any robot (dark grey, not in uniform colour)
-  kBeaconPole = 11,  // the white post under a beacon's bands
-  kBeaconFirst = 16, // beacon bands: beacon_label(id, top), 16..27
+  kRobotRed = 8,      // trunk and head (the uniform) of a red robot
+  kRobotBlue = 9,     // trunk and head of a dark-blue robot
+  kRobotLeg = 10,     // thighs, shins and paws of any robot (dark grey, not in uniform colour)
+  kBeaconPole = 11,   // the white post under a beacon's bands
+  kBeaconFirst = 16,  // beacon bands: beacon_label(id, top), 16..27
   kBeaconLast = 27,
 };
 
@@ -49,16 +49,21 @@ constexpr Label beacon_label(int id, bool top) {
 }
 constexpr bool is_beacon(Label l) { return l >= Label::kBeaconFirst && l <= Label::kBeaconLast; }
 // For a beacon label: its beacon id 1..6 and whether it is the top band.
-constexpr int beacon_id(Label l) { return (static_cast<int>(l) - static_cast<int>(Label::kBeaconFirst)) / 2 + 1; }
-constexpr bool is_top_band(Label l) { return (static_cast<int>(l) - static_cast<int>(Label::kBeaconFirst)) % 2 == 0; }
+constexpr int beacon_id(Label l) {
+  return (static_cast<int>(l) - static_cast<int>(Label::kBeaconFirst)) / 2 + 1;
+}
+constexpr bool is_top_band(Label l) {
+  return (static_cast<int>(l) - static_cast<int>(Label::kBeaconFirst)) % 2 == 0;
+}
 // "none", "carpet", ..., "beacon-3-top"; "?" for a value that is no label.
 const char* label_name(Label l);
 
 // A robot's links in the field frame, as PhysicsWorld::link_poses() gives them.
 struct SceneRobot {
   Team team = Team::kRed;
-  Eigen::Isometry3d X_FieldTrunk = Eigen::Isometry3d::Identity();  // centre of the trunk box
-  Eigen::Isometry3d X_FieldHead = Eigen::Isometry3d::Identity();   // head frame: neck, after pan and tilt
+  // centre of the trunk box; the head frame (at the neck, after pan and tilt)
+  Eigen::Isometry3d X_FieldTrunk = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_FieldHead = Eigen::Isometry3d::Identity();
   // capsule centres, the capsule's axis along the frame's z (hip-knee, knee-paw)
   std::array<Eigen::Isometry3d, kLegs> X_FieldThigh{};
   std::array<Eigen::Isometry3d, kLegs> X_FieldShin{};
@@ -73,17 +78,19 @@ struct Scene {
 
 // The links of a robot whose trunk is at X_FieldTrunk with leg angles q (rad, index
 // 3 * leg + joint) and head pan and tilt (rad), by the model's forward kinematics.
-SceneRobot robot_in_pose(const model::RobotModel& robot, Team team, const Eigen::Isometry3d& X_FieldTrunk,
+SceneRobot robot_in_pose(const model::RobotModel& robot, Team team,
+                         const Eigen::Isometry3d& X_FieldTrunk,
                          const std::array<double, kLegJoints>& q, double pan = 0, double tilt = 0);
 // The trunk pose of a robot standing level in its stand pose at (x, y) m with heading
 // theta (rad, counter-clockwise from field +x).
-Eigen::Isometry3d standing_trunk_pose(const model::RobotModel& robot, double x, double y, double theta);
+Eigen::Isometry3d standing_trunk_pose(const model::RobotModel& robot, double x, double y,
+                                      double theta);
 // A robot standing in its stand pose (robot_in_pose at standing_trunk_pose).
-SceneRobot standing_robot(const model::RobotModel& robot, Team team, double x, double y, double theta,
-                          double pan = 0, double tilt = 0);
+SceneRobot standing_robot(const model::RobotModel& robot, Team team, double x, double y,
+                          double theta, double pan = 0, double tilt = 0);
 // The head camera of a robot: X_FieldTrunk * camera_in_trunk(pan, tilt).
-Eigen::Isometry3d camera_pose(const model::RobotModel& robot, const Eigen::Isometry3d& X_FieldTrunk, double pan,
-                              double tilt);
+Eigen::Isometry3d camera_pose(const model::RobotModel& robot, const Eigen::Isometry3d& X_FieldTrunk,
+                              double pan, double tilt);
 // A camera at `eye` looking at `target` (m, field frame) with the image's up as close to
 // field +z as possible (x toward the target, y to the left). eye != target, and the view
 // must not be vertical.

@@ -36,16 +36,16 @@ struct Sample {
 
 Sample random_sample(const model::FieldModel& f, const model::RobotModel& m, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> ux(-0.5 * f.length + 0.1, 0.5 * f.length - 0.1),
-      uy(-0.5 * f.width + 0.1, 0.5 * f.width - 0.1), uth(-M_PI, M_PI), upan(-1.2, 1.2), utilt(-0.8, 0.2),
-      uq(-0.3, 0.3);
+      uy(-0.5 * f.width + 0.1, 0.5 * f.width - 0.1), uth(-M_PI, M_PI), upan(-1.2, 1.2),
+      utilt(-0.8, 0.2), uq(-0.3, 0.3);
   Sample s;
   s.scene.ball = {ux(rng), uy(rng), f.ball.radius};
   for (int i = 0; i < 6; ++i) {
     std::array<double, render::kLegJoints> q{};
     for (int j = 0; j < render::kLegJoints; ++j) q[j] = m.stand_pose[j % 3] + uq(rng);
     const Eigen::Isometry3d X = render::standing_trunk_pose(m, ux(rng), uy(rng), uth(rng));
-    s.scene.robots.push_back(
-        render::robot_in_pose(m, i < 3 ? render::Team::kRed : render::Team::kBlue, X, q, upan(rng), utilt(rng)));
+    s.scene.robots.push_back(render::robot_in_pose(
+        m, i < 3 ? render::Team::kRed : render::Team::kBlue, X, q, upan(rng), utilt(rng)));
   }
   const int who = static_cast<int>(rng() % 6);
   s.X_FieldCamera = render::camera_pose(m, s.scene.robots[who].X_FieldTrunk, upan(rng), utilt(rng));
@@ -73,11 +73,15 @@ int main(int argc, char** argv) {
   app.add_option("--source", source, "project folder (deploy/ is read from there)");
   CLI11_PARSE(app, argc, argv);
   try {
-    const model::RobotModel robot = model::load_robot_model(source + "/deploy/robots/quadruped.yaml");
-    std::printf("| lighting | frames | CPU median ms | CPU p10 ms | CPU p90 ms | CPU mean ms | wall median ms | hit tests/frame | shadow tests/frame | 6 cameras x 15/s, share of a core |\n");
+    const model::RobotModel robot =
+        model::load_robot_model(source + "/deploy/robots/quadruped.yaml");
+    std::printf(
+        "| lighting | frames | CPU median ms | CPU p10 ms | CPU p90 ms | CPU mean ms | wall median "
+        "ms | hit tests/frame | shadow tests/frame | 6 cameras x 15/s, share of a core |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const char* file : {"default", "spotlights"}) {
-      const model::FieldModel field = model::load_field_model(source + "/deploy/fields/" + file + ".yaml");
+      const model::FieldModel field =
+          model::load_field_model(source + "/deploy/fields/" + file + ".yaml");
       render::RenderOptions o;
       o.width = width;
       o.height = height;
@@ -91,23 +95,27 @@ int main(int argc, char** argv) {
       std::vector<double> ms, cpu;
       double hits = 0, shadows = 0;
       // a few frames to warm the caches
-      for (int i = 0; i < 20; ++i) r.render(samples[i % samples.size()].scene, samples[0].X_FieldCamera, noise, pixels);
+      for (int i = 0; i < 20; ++i)
+        r.render(samples[i % samples.size()].scene, samples[0].X_FieldCamera, noise, pixels);
       const double cpu0 = thread_cpu_s();
       for (const Sample& s : samples) {
         const auto t0 = std::chrono::steady_clock::now();
         const double c0 = thread_cpu_s();
         r.render(s.scene, s.X_FieldCamera, noise, pixels);
         cpu.push_back(1e3 * (thread_cpu_s() - c0));
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
         hits += static_cast<double>(r.stats().hit_tests);
         shadows += static_cast<double>(r.stats().shadow_tests);
       }
       const double cpu_ms = 1e3 * (thread_cpu_s() - cpu0) / frames;
       const double median = percentile(cpu, 0.5);
       std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %.0f | %.1f%% |\n",
-                  field.lighting.kind == model::Lighting::kSpotlights ? "spotlights" : "overhead", frames, median,
-                  percentile(cpu, 0.1), percentile(cpu, 0.9), cpu_ms, percentile(ms, 0.5), hits / frames,
-                  shadows / frames, 100.0 * median * 1e-3 * 6 * 15);
+                  field.lighting.kind == model::Lighting::kSpotlights ? "spotlights" : "overhead",
+                  frames, median, percentile(cpu, 0.1), percentile(cpu, 0.9), cpu_ms,
+                  percentile(ms, 0.5), hits / frames, shadows / frames,
+                  100.0 * median * 1e-3 * 6 * 15);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_bench: %s\n", e.what());

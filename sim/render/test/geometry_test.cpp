@@ -47,8 +47,9 @@ TEST(RenderGeometry, OffAxisBallCoversThePixelsWhoseRaysMeetIt) {
   const model::FieldModel field = overhead_field();
   const RenderOptions o = clean_options();
   const Pinhole p = Pinhole::of(o);
-  for (const Eigen::Vector3d& ball : {Eigen::Vector3d(0.7, 0.25, 0.04), Eigen::Vector3d(0.45, -0.12, 0.04),
-                                      Eigen::Vector3d(1.2, 0.1, 0.04)}) {
+  for (const Eigen::Vector3d& ball :
+       {Eigen::Vector3d(0.7, 0.25, 0.04), Eigen::Vector3d(0.45, -0.12, 0.04),
+        Eigen::Vector3d(1.2, 0.1, 0.04)}) {
     Scene s;
     s.ball = ball;
     const Eigen::Isometry3d X = look_at({0, 0, 0.22}, {0.6, 0, 0.04});
@@ -129,7 +130,8 @@ TEST(RenderGeometry, PartlyHiddenBallLosesOnlyPixelsTheRobotTakes) {
     }
     if (free_view.labels[i] == Label::kBall && blocked.labels[i] != Label::kBall) {
       ++lost;
-      EXPECT_TRUE(blocked.labels[i] == Label::kRobotBlue || blocked.labels[i] == Label::kRobotLeg) << i;
+      EXPECT_TRUE(blocked.labels[i] == Label::kRobotBlue || blocked.labels[i] == Label::kRobotLeg)
+          << i;
     }
   }
   EXPECT_GT(lost, 0);
@@ -141,13 +143,16 @@ TEST(RenderGeometry, BeaconBandsAreInTheFieldFileOrderAndColours) {
   const RenderOptions o = clean_options();
   const Pinhole p = Pinhole::of(o);
   // the hue of each band colour: the angle of (U - 128, V - 128), which lighting scales
-  const auto hue = [](const Eigen::Vector3d& yuv) { return std::atan2(yuv[2] - 128, yuv[1] - 128); };
+  const auto hue = [](const Eigen::Vector3d& yuv) {
+    return std::atan2(yuv[2] - 128, yuv[1] - 128);
+  };
   const auto nearest_band_colour = [&](const Yuv& c) {
     std::string best;
     double best_d = 1e9;
     for (const char* name : {"pink", "yellow", "blue", "green"}) {
       const model::Rgb rgb = field.colour(name);
-      double d = std::abs(hue(rgb_to_yuv({rgb.r, rgb.g, rgb.b})) - std::atan2(c.v - 128, c.u - 128));
+      double d =
+          std::abs(hue(rgb_to_yuv({rgb.r, rgb.g, rgb.b})) - std::atan2(c.v - 128, c.u - 128));
       d = std::min(d, 2 * std::numbers::pi - d);
       if (d < best_d) best_d = d, best = name;
     }
@@ -155,10 +160,12 @@ TEST(RenderGeometry, BeaconBandsAreInTheFieldFileOrderAndColours) {
   };
   for (const model::Beacon& b : field.beacons) {
     const Eigen::Vector3d base(b.position.x(), b.position.y(), 0);
-    const Eigen::Vector3d band_edge = base + Eigen::Vector3d(0, 0, field.beacon_base_height + field.beacon_band_height);
+    const Eigen::Vector3d band_edge =
+        base + Eigen::Vector3d(0, 0, field.beacon_base_height + field.beacon_band_height);
     // from 0.8 m inside the field, at the height where the bands meet
     const Eigen::Vector3d eye(0.55 * b.position.x(), 0.45 * b.position.y(), band_edge.z());
-    const RenderedFrame f = render_frame(field, robot_model(), no_ball(), look_at(eye, band_edge), o);
+    const RenderedFrame f =
+        render_frame(field, robot_model(), no_ball(), look_at(eye, band_edge), o);
     const Blob top = blob(f, beacon_label(b.id, true)), bottom = blob(f, beacon_label(b.id, false));
     ASSERT_GT(top.n, 50) << b.name;
     ASSERT_GT(bottom.n, 50) << b.name;
@@ -189,15 +196,18 @@ TEST(RenderGeometry, GoalsSeenFromTheCentreSpotSpanTheirMouths) {
     ASSERT_GT(g.n, 500);
     EXPECT_EQ(count(f, side > 0 ? Label::kGoalYellow : Label::kGoalBlue), 0);
     // widest: the front faces' outer edges at the goal line, y = +-(mouth / 2 + thickness)
-    const double half = std::atan2(0.5 * field.goal_width + field.wall_thickness, 0.5 * field.length);
+    const double half =
+        std::atan2(0.5 * field.goal_width + field.wall_thickness, 0.5 * field.length);
     EXPECT_NEAR(g.col0, p.cx - p.f * std::tan(half), 1.5);
     EXPECT_NEAR(g.col1, p.cx + p.f * std::tan(half), 1.5);
     EXPECT_NEAR(g.col, p.cx, 0.5);
     // the top edge: seen from above, the far edge of the back wall's top is highest
-    const double up = std::atan2(field.goal_height - z, 0.5 * field.length + field.goal_depth + field.wall_thickness);
+    const double up = std::atan2(field.goal_height - z,
+                                 0.5 * field.length + field.goal_depth + field.wall_thickness);
     EXPECT_NEAR(g.row0, p.cy - p.f * std::tan(up), 1.5);
     // the white walls either side of the mouth, at half their height
-    const int wall_row = static_cast<int>(std::lround(p.cy + p.f * (z - 0.5 * field.wall_height) / (0.5 * field.length)));
+    const int wall_row = static_cast<int>(
+        std::lround(p.cy + p.f * (z - 0.5 * field.wall_height) / (0.5 * field.length)));
     EXPECT_EQ(label_at(f, g.col0 - 3, wall_row), Label::kWall);
     EXPECT_EQ(label_at(f, g.col1 + 3, wall_row), Label::kWall);
     // the colour is the goal's: blue has U well above 128, yellow well below
@@ -220,15 +230,17 @@ TEST(RenderGeometry, RobotsWearTheirTeamColoursAndGreyLegs) {
   const RenderOptions o = clean_options();
   Scene s;
   s.has_ball = false;
-  s.robots = {standing_robot(m, Team::kRed, 0.5, 0.12, 0.4), standing_robot(m, Team::kBlue, 0.5, -0.12, -0.4)};
+  s.robots = {standing_robot(m, Team::kRed, 0.5, 0.12, 0.4),
+              standing_robot(m, Team::kBlue, 0.5, -0.12, -0.4)};
   const RenderedFrame f = render_frame(field, m, s, look_at({0, 0, 0.18}, {0.5, 0, 0.1}), o);
-  const Blob red = blob(f, Label::kRobotRed), blue = blob(f, Label::kRobotBlue), legs = blob(f, Label::kRobotLeg);
+  const Blob red = blob(f, Label::kRobotRed), blue = blob(f, Label::kRobotBlue),
+             legs = blob(f, Label::kRobotLeg);
   ASSERT_GT(red.n, 300);
   ASSERT_GT(blue.n, 300);
   ASSERT_GT(legs.n, 100);
   EXPECT_LT(red.col, blue.col) << "red stands to the left (+y)";
-  EXPECT_GT(red.mean.v, 165);   // red: V high
-  EXPECT_LT(blue.mean.y, 45);   // dark blue: dark, U above 128
+  EXPECT_GT(red.mean.v, 165);  // red: V high
+  EXPECT_LT(blue.mean.y, 45);  // dark blue: dark, U above 128
   EXPECT_GT(blue.mean.u, 135);
   EXPECT_NEAR(legs.mean.u, 128, 2);  // grey legs
   EXPECT_NEAR(legs.mean.v, 128, 2);
@@ -242,10 +254,12 @@ TEST(RenderGeometry, OwnHeadIsNotInTheImageAndTheStandPoseStandsOnTheCarpet) {
   Scene s;
   s.has_ball = false;
   s.robots = {me};
-  const RenderedFrame f = render_frame(field, m, s, camera_pose(m, me.X_FieldTrunk, 0.3, -0.2), clean_options());
+  const RenderedFrame f =
+      render_frame(field, m, s, camera_pose(m, me.X_FieldTrunk, 0.3, -0.2), clean_options());
   EXPECT_EQ(count(f, Label::kRobotRed), 0);
   // looking down as far as the head goes: the carpet ahead, not its own body
-  const RenderedFrame down = render_frame(field, m, s, camera_pose(m, me.X_FieldTrunk, 0.0, -1.2), clean_options());
+  const RenderedFrame down =
+      render_frame(field, m, s, camera_pose(m, me.X_FieldTrunk, 0.0, -1.2), clean_options());
   EXPECT_EQ(count(down, Label::kCarpet), static_cast<int>(down.labels.size()));
 }
 
@@ -262,13 +276,15 @@ TEST(RenderGeometry, FieldLinesAreOptional) {
 TEST(RenderFrame, BufferSizesFollowTheLayout) {
   const model::FieldModel field = overhead_field();
   RenderOptions o;
-  const RenderedFrame yuyv = render_frame(field, robot_model(), Scene{}, look_at({0, 0, 0.2}, {1, 0, 0.1}), o);
+  const RenderedFrame yuyv =
+      render_frame(field, robot_model(), Scene{}, look_at({0, 0, 0.2}, {1, 0, 0.1}), o);
   EXPECT_EQ(yuyv.pixels.size(), 176u * 144u * 2u);
   EXPECT_EQ(yuyv.labels.size(), 176u * 144u);
   o.layout = PixelLayout::kYuv444;
   o.width = 88;
   o.height = 72;
-  const RenderedFrame yuv = render_frame(field, robot_model(), Scene{}, look_at({0, 0, 0.2}, {1, 0, 0.1}), o);
+  const RenderedFrame yuv =
+      render_frame(field, robot_model(), Scene{}, look_at({0, 0, 0.2}, {1, 0, 0.1}), o);
   EXPECT_EQ(yuv.pixels.size(), 88u * 72u * 3u);
   EXPECT_EQ(yuv.labels.size(), 88u * 72u);
 }
@@ -278,8 +294,10 @@ TEST(RenderFrame, YuyvIsTheYuv444FrameWithChromaAveragedOverPixelPairs) {
   Scene s;
   s.ball = {0.4, 0.1, 0.04};
   const Eigen::Isometry3d X = look_at({0, 0, 0.2}, s.ball);
-  const RenderedFrame a = render_frame(field, robot_model(), s, X, clean_options(PixelLayout::kYuyv));
-  const RenderedFrame b = render_frame(field, robot_model(), s, X, clean_options(PixelLayout::kYuv444));
+  const RenderedFrame a =
+      render_frame(field, robot_model(), s, X, clean_options(PixelLayout::kYuyv));
+  const RenderedFrame b =
+      render_frame(field, robot_model(), s, X, clean_options(PixelLayout::kYuv444));
   int worst = 0;
   for (size_t i = 0; i < a.labels.size(); i += 2) {
     const uint8_t* pair = &a.pixels[2 * i];
@@ -287,7 +305,8 @@ TEST(RenderFrame, YuyvIsTheYuv444FrameWithChromaAveragedOverPixelPairs) {
     const uint8_t* p1 = p0 + 3;
     EXPECT_EQ(pair[0], p0[0]);
     EXPECT_EQ(pair[2], p1[0]);
-    worst = std::max({worst, std::abs(2 * pair[1] - p0[1] - p1[1]), std::abs(2 * pair[3] - p0[2] - p1[2])});
+    worst = std::max(
+        {worst, std::abs(2 * pair[1] - p0[1] - p1[1]), std::abs(2 * pair[3] - p0[2] - p1[2])});
   }
   EXPECT_LE(worst, 2);  // rounding of the mean of two rounded values
 }
@@ -320,7 +339,8 @@ TEST(RenderFrame, InvalidOptionsAreRefusedNamingTheField) {
 TEST(RenderFrame, SkyAndNonFinitePosesRenderAsTheRoom) {
   const model::FieldModel field = overhead_field();
   RenderOptions o = clean_options();
-  const RenderedFrame up = render_frame(field, robot_model(), Scene{}, look_at({0, 0, 0.2}, {0.1, 0, 5}), o);
+  const RenderedFrame up =
+      render_frame(field, robot_model(), Scene{}, look_at({0, 0, 0.2}, {0.1, 0, 5}), o);
   EXPECT_EQ(count(up, Label::kNone), static_cast<int>(up.labels.size()));
   Eigen::Isometry3d bad = Eigen::Isometry3d::Identity();
   bad.translation().x() = std::nan("");
@@ -329,7 +349,8 @@ TEST(RenderFrame, SkyAndNonFinitePosesRenderAsTheRoom) {
   s.robots[0].X_FieldTrunk.translation().y() = std::nan("");
   const RenderedFrame f = render_frame(field, robot_model(), s, bad, o);
   EXPECT_EQ(count(f, Label::kNone), static_cast<int>(f.labels.size()));
-  const RenderedFrame g = render_frame(field, robot_model(), s, look_at({0, 0, 0.2}, {1, 0, 0.1}), o);
+  const RenderedFrame g =
+      render_frame(field, robot_model(), s, look_at({0, 0, 0.2}, {1, 0, 0.1}), o);
   EXPECT_EQ(count(g, Label::kRobotRed), 0);  // the broken robot is left out
 }
 

@@ -33,7 +33,9 @@ void darker_carpet(const ShadowViews& v, double by, int* darker, int* brighter) 
   *darker = *brighter = 0;
   for (int r = 0; r < v.with_ball.height; ++r)
     for (int c = 0; c < v.with_ball.width; ++c) {
-      if (label_at(v.with_ball, c, r) != Label::kCarpet || label_at(v.without_ball, c, r) != Label::kCarpet) continue;
+      if (label_at(v.with_ball, c, r) != Label::kCarpet ||
+          label_at(v.without_ball, c, r) != Label::kCarpet)
+        continue;
       const double dy = yuv_at(v.with_ball, c, r).y - yuv_at(v.without_ball, c, r).y;
       *darker += dy <= -by;
       *brighter += dy > 0;
@@ -117,20 +119,22 @@ TEST(RenderLighting, SpotlightHighlightsSaturateOnTheBallTheOverheadLightDoesNot
 
 TEST(RenderLighting, CarpetUnderTheOverheadLightHasItsOwnColourAndShadedSidesAreDarker) {
   const model::FieldModel field = overhead_field();
-  const RenderedFrame f =
-      render_frame(field, robot_model(), no_ball(), look_at({0.3, 0, 0.4}, {0.301, 0, 0}), clean_options());
+  const RenderedFrame f = render_frame(field, robot_model(), no_ball(),
+                                       look_at({0.3, 0, 0.4}, {0.301, 0, 0}), clean_options());
   // straight below the light the carpet gets ambient + (1 - ambient) * cos ~ 1 x its colour
   const model::Rgb c = field.colour("carpet");
   const Eigen::Vector3d expected = rgb_to_yuv({c.r, c.g, c.b});
   const Yuv centre = yuv_at(f, f.width / 2, f.height / 2);
-  const double k = field.lighting.ambient + (1 - field.lighting.ambient) * 2.5 / std::hypot(2.5, 0.3);
+  const double k =
+      field.lighting.ambient + (1 - field.lighting.ambient) * 2.5 / std::hypot(2.5, 0.3);
   EXPECT_NEAR(centre.y, k * expected[0], 1.0);
   EXPECT_NEAR(centre.u - 128, k * (expected[1] - 128), 1.0);
   EXPECT_NEAR(centre.v - 128, k * (expected[2] - 128), 1.0);
 
   // the walls' vertical faces are darker than their tops (the light is overhead)
   Scene s = no_ball();
-  const RenderedFrame w = render_frame(field, robot_model(), s, look_at({0, 0.5, 0.3}, {0, 0.91, 0.05}), clean_options());
+  const RenderedFrame w = render_frame(field, robot_model(), s,
+                                       look_at({0, 0.5, 0.3}, {0, 0.91, 0.05}), clean_options());
   double face = 0, top = 0;
   int nf = 0, nt = 0;
   const Pinhole p = Pinhole::of(clean_options());
@@ -198,7 +202,8 @@ TEST(RenderNoise, NoiseHasTheFieldFilesSigmaAndNoBias) {
   const double mean = sum / n, sigma = std::sqrt(sum2 / n - mean * mean);
   EXPECT_NEAR(mean, 0, 0.05);
   // rounding adds 1/12 level^2 of variance
-  EXPECT_NEAR(sigma, std::sqrt(field.lighting.noise_sigma * field.lighting.noise_sigma + 1.0 / 12), 0.1);
+  EXPECT_NEAR(sigma, std::sqrt(field.lighting.noise_sigma * field.lighting.noise_sigma + 1.0 / 12),
+              0.1);
 }
 
 TEST(RenderNoise, GaussianSamplesAreStandardNormal) {

@@ -22,7 +22,8 @@ TEST(RenderPhysicsAgreement, LinkPosesAreTheModelsForwardKinematics) {
   const int r = world.add_robot(RobotKey{qs_msg_TEAM_BLUE, 2}, {0.2, -0.3, 0.4});
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(0.3, 0.1, 0.2);
-  X.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+  X.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   std::array<double, kLegJoints> q{};
   for (int i = 0; i < kLegJoints; ++i) q[i] = m.stand_pose[i % 3] + 0.05 * (i - 6);

@@ -16,11 +16,15 @@ inline std::string source_dir() {
   const char* s = std::getenv("QS_SOURCE_DIR");
   return s ? s : ".";
 }
-inline model::FieldModel overhead_field() { return model::load_field_model(source_dir() + "/deploy/fields/default.yaml"); }
+inline model::FieldModel overhead_field() {
+  return model::load_field_model(source_dir() + "/deploy/fields/default.yaml");
+}
 inline model::FieldModel spotlight_field() {
   return model::load_field_model(source_dir() + "/deploy/fields/spotlights.yaml");
 }
-inline model::RobotModel robot_model() { return model::load_robot_model(source_dir() + "/deploy/robots/quadruped.yaml"); }
+inline model::RobotModel robot_model() {
+  return model::load_robot_model(source_dir() + "/deploy/robots/quadruped.yaml");
+}
 
 inline Scene no_ball() {
   Scene s;

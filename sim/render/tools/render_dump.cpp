@@ -48,21 +48,44 @@ cv::Mat labels_bgr(const render::RenderedFrame& f) {
       const Label l = f.labels[static_cast<size_t>(r) * f.width + c];
       cv::Vec3b v{0, 0, 0};
       switch (l) {
-        case Label::kCarpet: v = {40, 110, 30}; break;
-        case Label::kLine: v = {200, 200, 200}; break;
-        case Label::kWall: v = {255, 255, 255}; break;
-        case Label::kFloor: v = {90, 90, 90}; break;
-        case Label::kGoalYellow: v = {0, 220, 255}; break;
-        case Label::kGoalBlue: v = {255, 80, 0}; break;
-        case Label::kBall: v = {0, 128, 255}; break;
-        case Label::kRobotRed: v = {0, 0, 255}; break;
-        case Label::kRobotBlue: v = {140, 0, 0}; break;
-        case Label::kRobotLeg: v = {160, 0, 160}; break;
-        case Label::kBeaconPole: v = {180, 180, 140}; break;
+        case Label::kCarpet:
+          v = {40, 110, 30};
+          break;
+        case Label::kLine:
+          v = {200, 200, 200};
+          break;
+        case Label::kWall:
+          v = {255, 255, 255};
+          break;
+        case Label::kFloor:
+          v = {90, 90, 90};
+          break;
+        case Label::kGoalYellow:
+          v = {0, 220, 255};
+          break;
+        case Label::kGoalBlue:
+          v = {255, 80, 0};
+          break;
+        case Label::kBall:
+          v = {0, 128, 255};
+          break;
+        case Label::kRobotRed:
+          v = {0, 0, 255};
+          break;
+        case Label::kRobotBlue:
+          v = {140, 0, 0};
+          break;
+        case Label::kRobotLeg:
+          v = {160, 0, 160};
+          break;
+        case Label::kBeaconPole:
+          v = {180, 180, 140};
+          break;
         default:
           if (render::is_beacon(l)) {
             const int id = render::beacon_id(l);
-            v = render::is_top_band(l) ? cv::Vec3b(255, 0, 255) : cv::Vec3b(uchar(40 * id), 255, uchar(255 - 40 * id));
+            v = render::is_top_band(l) ? cv::Vec3b(255, 0, 255)
+                                       : cv::Vec3b(uchar(40 * id), 255, uchar(255 - 40 * id));
           }
       }
       out.at<cv::Vec3b>(r, c) = v;
@@ -95,11 +118,13 @@ render::Scene match_scene(const model::RobotModel& m) {
 }
 
 // Robot i of s with its head turned toward `target` (m, field frame), and its camera.
-View view_from(const model::RobotModel& m, render::Scene s, size_t i, const Eigen::Vector3d& target) {
+View view_from(const model::RobotModel& m, render::Scene s, size_t i,
+               const Eigen::Vector3d& target) {
   render::SceneRobot& r = s.robots[i];
   const Eigen::Vector3d d = target - render::camera_pose(m, r.X_FieldTrunk, 0, 0).translation();
   const Eigen::Vector3d fwd = r.X_FieldTrunk.linear().col(0);
-  const double pan = std::remainder(std::atan2(d.y(), d.x()) - std::atan2(fwd.y(), fwd.x()), 2 * M_PI);
+  const double pan =
+      std::remainder(std::atan2(d.y(), d.x()) - std::atan2(fwd.y(), fwd.x()), 2 * M_PI);
   const double tilt = std::atan2(d.z(), std::hypot(d.x(), d.y()));
   std::array<double, render::kLegJoints> q{};
   for (int j = 0; j < render::kLegJoints; ++j) q[j] = m.stand_pose[j % 3];
@@ -137,16 +162,20 @@ int main(int argc, char** argv) {
   int scale = 3, sheet_scale = 1;
   app.add_option("--out", out, "output folder");
   app.add_option("--source", source, "project folder (deploy/ is read from there)");
-  app.add_option("--scale", scale, "integer magnification of the single frames")->check(CLI::Range(1, 8));
-  app.add_option("--sheet-scale", sheet_scale, "integer magnification of the sheets")->check(CLI::Range(1, 8));
+  app.add_option("--scale", scale, "integer magnification of the single frames")
+      ->check(CLI::Range(1, 8));
+  app.add_option("--sheet-scale", sheet_scale, "integer magnification of the sheets")
+      ->check(CLI::Range(1, 8));
   CLI11_PARSE(app, argc, argv);
   try {
-    const model::RobotModel robot = model::load_robot_model(source + "/deploy/robots/quadruped.yaml");
+    const model::RobotModel robot =
+        model::load_robot_model(source + "/deploy/robots/quadruped.yaml");
     const std::vector<View> vs = views(robot);
     std::vector<cv::Mat> sheet_rows, label_rows;
     for (const char* name : {"overhead", "spotlights"}) {
       const std::string file = std::string(name) == "overhead" ? "default" : "spotlights";
-      const model::FieldModel field = model::load_field_model(source + "/deploy/fields/" + file + ".yaml");
+      const model::FieldModel field =
+          model::load_field_model(source + "/deploy/fields/" + file + ".yaml");
       render::CameraRenderer r(field, robot);
       std::vector<cv::Mat> frames, labels;
       for (size_t i = 0; i < vs.size(); ++i) {
@@ -158,7 +187,8 @@ int main(int argc, char** argv) {
         r.render(vs[i].scene, vs[i].X_FieldCamera, noise, f.pixels, &f.labels);
         if (i == 0) {
           const std::string path = out + "/render_" + name + ".png";
-          if (!cv::imwrite(path, scaled(to_bgr(f), scale))) throw std::runtime_error("cannot write " + path);
+          if (!cv::imwrite(path, scaled(to_bgr(f), scale)))
+            throw std::runtime_error("cannot write " + path);
           std::printf("wrote %s\n", path.c_str());
         }
         frames.push_back(scaled(to_bgr(f), sheet_scale));
@@ -172,11 +202,13 @@ int main(int argc, char** argv) {
     }
     cv::Mat sheet, lsheet;
     cv::vconcat(sheet_rows, sheet);
-    const std::string views_path = out + "/render_views.png", labels_path = out + "/render_labels.png";
+    const std::string views_path = out + "/render_views.png",
+                      labels_path = out + "/render_labels.png";
     if (!cv::imwrite(views_path, sheet)) throw std::runtime_error("cannot write " + views_path);
     cv::vconcat(label_rows[0], lsheet);
     if (!cv::imwrite(labels_path, lsheet)) throw std::runtime_error("cannot write " + labels_path);
-    std::printf("wrote %s (overhead above, spotlights below)\nwrote %s\n", views_path.c_str(), labels_path.c_str());
+    std::printf("wrote %s (overhead above, spotlights below)\nwrote %s\n", views_path.c_str(),
+                labels_path.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_dump: %s\n", e.what());
     return 1;
