@@ -4,6 +4,7 @@ add_library(qs_common STATIC
   dds/dds.cpp
   dds/discovery.cpp
   dds/raw.cpp
+  dds/cdr.cpp
   config/yaml_config.cpp
   config/match_config.cpp
   util/robot_id.cpp)
@@ -12,7 +13,7 @@ target_link_libraries(qs_common PUBLIC qs_idl CycloneDDS::ddsc yaml-cpp Threads:
 target_compile_options(qs_common PRIVATE ${QS_WARNINGS})
 
 qs_add_test(common_test
-  SOURCES test/dds_test.cpp test/idl_roundtrip_test.cpp test/config_test.cpp
+  SOURCES test/dds_test.cpp test/idl_roundtrip_test.cpp test/config_test.cpp test/cdr_test.cpp
   LIBS qs_common qs_testing)
 
 add_library(qs_testing STATIC testing/test_domain.cpp)
