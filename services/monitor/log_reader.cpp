@@ -1,5 +1,6 @@
 #include "services/monitor/log_reader.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "services/monitor/log_format.hpp"
@@ -83,8 +84,8 @@ std::vector<PartitionSummary> LogReader::summary() const {
   return out;
 }
 
-void LogReader::for_each(const std::function<bool(const LoggedSample&)>& fn) const {
-  sql::Stmt q(db_, "SELECT stream, source_ns, reception_ns, cdr FROM sample_data ORDER BY rowid");
+namespace {
+void visit(sql::Stmt& q, const std::function<bool(const LoggedSample&)>& fn) {
   while (q.step()) {
     LoggedSample s;
     s.stream = q.int_at(0);
@@ -93,6 +94,26 @@ void LogReader::for_each(const std::function<bool(const LoggedSample&)>& fn) con
     s.cdr = q.blob_at(3, s.size);
     if (!fn(s)) return;
   }
+}
+}  // namespace
+
+void LogReader::for_each(const std::function<bool(const LoggedSample&)>& fn) const {
+  sql::Stmt q(db_, "SELECT stream, source_ns, reception_ns, cdr FROM sample_data ORDER BY rowid");
+  visit(q, fn);
+}
+
+void LogReader::for_each_of(const std::vector<std::string>& topics,
+                            const std::function<bool(const LoggedSample&)>& fn) const {
+  std::string ids;
+  for (const auto& s : streams())
+    if (std::find(topics.begin(), topics.end(), s.topic) != topics.end()) {
+      if (!ids.empty()) ids += ',';
+      ids += std::to_string(s.id);
+    }
+  if (ids.empty()) return;
+  sql::Stmt q(db_, "SELECT stream, source_ns, reception_ns, cdr FROM sample_data WHERE stream IN (" + ids +
+                       ") ORDER BY rowid");
+  visit(q, fn);
 }
 
 }  // namespace qs::monitor

@@ -45,6 +45,9 @@ class LogReader {
   std::vector<PartitionSummary> summary() const;
   // Visits every sample in the order the monitor took them; fn returns false to stop.
   void for_each(const std::function<bool(const LoggedSample&)>& fn) const;
+  // The same, for the samples of the named topics only (the others are not read at all).
+  void for_each_of(const std::vector<std::string>& topics,
+                   const std::function<bool(const LoggedSample&)>& fn) const;
 
  private:
   std::string path_;

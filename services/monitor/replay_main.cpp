@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "services/monitor/log_format.hpp"
+#include "services/monitor/localisation_error.hpp"
 #include "services/monitor/log_reader.hpp"
 #include "services/monitor/replayer.hpp"
 
@@ -74,10 +75,17 @@ int do_main(int argc, char** argv) {
   CLI::App app{"quadsoccer replay: republishes a recording with its partitions and timing, or summarises it"};
   std::string file;
   bool info = false;
+  bool localisation = false;
+  double skip_s = 0;
   ReplayOptions options;
   double wait_timeout = 10;
   app.add_option("file", file, "recording (SQLite) written by quadsoccer-monitor")->required();
   app.add_flag("--info", info, "print what the recording holds and exit");
+  app.add_flag("--localisation", localisation,
+               "print the robots' self-localisation error against ground truth and exit");
+  app.add_option("--skip-after-kickoff", skip_s,
+                 "with --localisation: leave out the first seconds after each kick-off")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--rate", options.rate, "speed factor (0 = as fast as possible)")->check(CLI::NonNegativeNumber);
   app.add_option("--domain", options.domain.domain_id, "DDS domain id (0..230)");
   app.add_option("--dds-config", options.domain.config_file, "Cyclone XML for multi-host use (default: loopback only)");
@@ -91,6 +99,17 @@ int do_main(int argc, char** argv) {
     const LogReader log(file);
     if (info) {
       print_info(log, std::cout);
+      return 0;
+    }
+    if (localisation) {
+      const LocalisationReport r = localisation_error(log, skip_s);
+      if (r.all.samples == 0) {
+        std::cerr << "quadsoccer-replay: " << file
+                  << " holds no robot status in play with ground truth of its tick (record with the truth "
+                     "partition, e.g. ./quadsoccer match --log FILE)\n";
+        return 2;
+      }
+      std::cout << format_localisation_report(r);
       return 0;
     }
     options.domain.validate();
