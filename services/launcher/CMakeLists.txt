@@ -1,5 +1,5 @@
 # The launcher: `./quadsoccer match`.
 add_executable(quadsoccer-launch main.cpp process_group.cpp)
-target_link_libraries(quadsoccer-launch PRIVATE qs_common CLI11::CLI11 yaml-cpp)
+target_link_libraries(quadsoccer-launch PRIVATE qs_common qs_monitor CLI11::CLI11 yaml-cpp)
 target_compile_options(quadsoccer-launch PRIVATE ${QS_WARNINGS})
 set_target_properties(quadsoccer-launch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -19,6 +19,7 @@
 #include "common/config/yaml_config.hpp"
 #include "common/dds/types.hpp"
 #include "services/launcher/process_group.hpp"
+#include "services/monitor/localisation_error.hpp"
 
 using namespace qs;
 using namespace std::chrono_literals;
@@ -99,7 +100,23 @@ struct RobotSummary {
   float pose_sigma = -1;
 };
 
-void print_summaries(const std::map<RobotKey, RobotSummary>& all) {
+// The robots' self-localisation error over the match, from the recording (empty if there is
+// none or it cannot be read: the table then goes without it).
+std::map<std::string, monitor::PoseErrorStats> localisation_from(const std::string& log) {
+  std::map<std::string, monitor::PoseErrorStats> out;
+  if (log.empty() || !fs::exists(log)) return out;
+  try {
+    const monitor::LogReader reader(log);
+    const auto report = monitor::localisation_error(reader);
+    for (const auto& r : report.robots) out[r.robot] = r;
+  } catch (const std::exception& e) {
+    std::cerr << "quadsoccer match: no localisation error from " << log << ": " << e.what() << "\n";
+  }
+  return out;
+}
+
+void print_summaries(const std::map<RobotKey, RobotSummary>& all,
+                     const std::map<std::string, monitor::PoseErrorStats>& localisation) {
   static const char* roles[] = {"none", "go-to-ball", "kicker", "defender", "intercept", "search",
                                 "withdraw", "interceptor", "goalie"};
   for (const auto& [key, r] : all) {
@@ -113,6 +130,8 @@ void print_summaries(const std::map<RobotKey, RobotSummary>& all) {
       std::cout << "; weights";
       for (float w : r.weights) std::printf(" %.0f", w);
     }
+    if (const auto l = localisation.find(key.name()); l != localisation.end() && l->second.samples)
+      std::printf("; localisation error p50 %.2f m, p90 %.2f m", l->second.median_m, l->second.p90_m);
     std::cout << std::endl;
   }
 }
@@ -257,7 +276,7 @@ int do_main(int argc, char** argv) {
   if (have_game)
     std::cout << "final: red " << game.score_red << " : " << game.score_blue << " blue after " << game.match_time
               << " s of play" << std::endl;
-  print_summaries(summaries);
+  print_summaries(summaries, localisation_from(m.log));
   return failures ? 1 : 0;
 }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "common/dds/cdr.hpp"
+#include "common/util/stats.hpp"
 
 namespace qs::monitor {
 
@@ -26,15 +27,6 @@ double angle_diff(double a, double b) {
   if (d > std::numbers::pi) d -= 2 * std::numbers::pi;
   if (d < -std::numbers::pi) d += 2 * std::numbers::pi;
   return std::abs(d);
-}
-
-// The q-quantile of sorted values, linearly interpolated.
-double quantile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return 0;
-  const double pos = q * static_cast<double>(sorted.size() - 1);
-  const auto i = static_cast<size_t>(pos);
-  if (i + 1 >= sorted.size()) return sorted.back();
-  return sorted[i] + (pos - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
 }
 
 struct Status {

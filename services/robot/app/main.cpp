@@ -1,20 +1,24 @@
 // quadsoccer-robot: one robot's onboard program as its own process.
 #include <CLI/CLI.hpp>
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
 #include <cstring>
 #include <thread>
 #include <iostream>
 
 #include "common/config/match_config.hpp"
 #include "common/util/clock.hpp"
+#include "common/util/stats.hpp"
 #include "services/robot/app/onboard_program.hpp"
 #include "services/robot/app/robot_node.hpp"
+#include "services/robot/app/thread_priority.hpp"
 
 using namespace qs;
+using qs::robot::make_thread_background;
+using qs::robot::make_thread_realtime;
 using namespace std::chrono_literals;
 
 namespace {
@@ -55,34 +59,115 @@ int do_main(int argc, char** argv) {
 
   std::atomic<bool> finished{false};
   uint64_t missing_frames = 0;
-  // real time: the vision thread, at a lower priority than locomotion (SPEC 2: it is more
-  // important to put down a leg than to watch the scene); it pushes its results
-  std::thread vision_thread;
+  // Lockstep: one thread runs vision, then locomotion and supervision, then publishes the
+  // status, in that fixed order per tick, so a match is reproducible.
+  // Real time: the paper's three threads (thread_priority.hpp): locomotion and supervision
+  // (SCHED_FIFO: body sensors -> act() -> joint command every tick; fall detection and
+  // stand-up pre-empt the gait inside act()), monitoring (publishes the status the
+  // locomotion thread leaves, and watches both other threads), vision (nice 10: frames ->
+  // see() -> vision report; its percepts are pushed to locomotion, which never waits).
+  std::thread vision_thread, monitoring_thread;
+  std::mutex status_mutex;
+  std::condition_variable status_ready;
+  std::optional<qs_msg_RobotStatus> status_mailbox;
+  std::atomic<uint64_t> last_tick_steady_ns{steady_ns()}, last_frame_steady_ns{steady_ns()};
+  std::string schedule = "lockstep: vision, locomotion, status in a fixed order per tick";
   if (!lockstep) {
+    schedule = make_thread_realtime("locomotion", 20);
+    std::mutex started_mutex;
+    std::string vision_sched, monitoring_sched;
     vision_thread = std::thread([&] {
-      setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+      {
+        std::lock_guard<std::mutex> l(started_mutex);
+        vision_sched = make_thread_background("vision", 10);
+      }
       robot::CameraImage image;
       while (!finished && !dds::Shutdown::requested())
-        if (node.wait_new_frame(image, 200ms)) node.send(program.see(image));
+        if (node.wait_new_frame(image, 200ms)) {
+          node.send(program.see(image));
+          last_frame_steady_ns = steady_ns();
+        }
     });
+    monitoring_thread = std::thread([&] {
+      {
+        std::lock_guard<std::mutex> l(started_mutex);
+        monitoring_sched = make_thread_realtime("monitoring", 10);
+      }
+      bool warned_loco = false, warned_vision = false;
+      std::unique_lock<std::mutex> lock(status_mutex);
+      while (!finished && !dds::Shutdown::requested()) {
+        status_ready.wait_for(lock, 200ms, [&] { return status_mailbox.has_value() || finished.load(); });
+        if (status_mailbox) {
+          const qs_msg_RobotStatus st = *status_mailbox;
+          status_mailbox.reset();
+          lock.unlock();
+          node.send(st);
+          lock.lock();
+        }
+        // watchdog: say once when a thread stops making progress (the loop ends with the match)
+        const uint64_t now = steady_ns();
+        if (!warned_loco && now - last_tick_steady_ns > 1'000'000'000ull) {
+          std::cout << key.partition() << ": warning: no body sensors for 1 s (simulator gone or paused?)" << std::endl;
+          warned_loco = true;
+        }
+        if (now - last_tick_steady_ns < 100'000'000ull) warned_loco = false;
+        if (!warned_vision && now - last_frame_steady_ns > 2'000'000'000ull &&
+            now - last_tick_steady_ns < 100'000'000ull) {
+          std::cout << key.partition() << ": warning: vision produced nothing for 2 s while the body runs" << std::endl;
+          warned_vision = true;
+        }
+        if (now - last_frame_steady_ns < 200'000'000ull) warned_vision = false;
+      }
+    });
+    std::this_thread::sleep_for(10ms);  // let both threads say how they are scheduled
+    std::lock_guard<std::mutex> l(started_mutex);
+    schedule += ", " + monitoring_sched + ", " + vision_sched;
   }
+  std::cout << key.partition() << ": threads: " << schedule << std::endl;
+
+  // timings of the locomotion loop: act() itself, and the simulator's sensor sample to
+  // the command sent for it (DDS both ways included)
+  Samples act_us, sensor_to_command_us;
   qs_msg_BodySensors sensors;
   robot::CameraImage frame;
   while (!dds::Shutdown::requested()) {
     node.poll_game([&](const qs_msg_RefereeEvent& e) { program.on_event(e); });
     if (node.game().phase == qs_msg_PHASE_FINISHED) break;
     if (!node.next_sensors(sensors, 500ms)) continue;
+    last_tick_steady_ns = steady_ns();
     if (lockstep && sensors.camera_frame != 0) {
       // lockstep: the frame of this tick is seen before this tick's command, always
       if (node.wait_frame(sensors.camera_frame, frame, 2s)) node.send(program.see(frame));
       else ++missing_frames;
     }
+    const uint64_t t0 = steady_ns();
     const auto out = program.act(sensors, node.game());
     node.send(out.command);
-    if (out.status) node.send(*out.status);
+    act_us.add(static_cast<double>(steady_ns() - t0) / 1e3);
+    const int64_t source = node.last_sensors_source_ns();
+    if (source > 0) sensor_to_command_us.add(static_cast<double>(static_cast<int64_t>(wall_ns()) - source) / 1e3);
+    if (out.status) {
+      if (lockstep) {
+        node.send(*out.status);
+      } else {
+        std::lock_guard<std::mutex> l(status_mutex);
+        status_mailbox = out.status;
+        status_ready.notify_one();
+      }
+    }
   }
   finished = true;
+  status_ready.notify_all();
   if (vision_thread.joinable()) vision_thread.join();
+  if (monitoring_thread.joinable()) monitoring_thread.join();
+
+  char timing[256];
+  std::snprintf(timing, sizeof timing,
+                "locomotion tick p50 %.0f us, p99 %.0f us, max %.0f us; sensors to command p50 %.0f us, p99 %.0f us, "
+                "max %.0f us over %zu ticks",
+                act_us.quantile(0.5), act_us.quantile(0.99), act_us.max(), sensor_to_command_us.quantile(0.5),
+                sensor_to_command_us.quantile(0.99), sensor_to_command_us.max(), act_us.size());
+  std::cout << key.partition() << ": " << timing << std::endl;
 
   // audit for the isolation tests: who this robot's readers were matched with
   std::string peers;

@@ -77,15 +77,16 @@ void RobotNode::open_streams(bool lockstep) {
 bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    sensors_reader_->take_each([&](const qs_msg_BodySensors& s, const dds_sample_info_t&) {
+    sensors_reader_->take_each([&](const qs_msg_BodySensors& s, const dds_sample_info_t& info) {
       if (RobotKey::from_msg(s.robot) != key_) {
         ++foreign_samples_;  // never expected: partitions keep other robots' data away
         return;
       }
-      pending_sensors_.push_back(s);
+      pending_sensors_.emplace_back(s, info.source_timestamp);
     });
     if (!pending_sensors_.empty()) {
-      out = pending_sensors_.front();
+      out = pending_sensors_.front().first;
+      last_sensors_source_ns_ = pending_sensors_.front().second;
       pending_sensors_.erase(pending_sensors_.begin());
       ++sensor_samples_;
       return true;

@@ -42,6 +42,8 @@ class RobotNode {
 
   // Waits for the next body-sensor sample (oldest first); false on timeout or shutdown.
   bool next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds timeout);
+  // The writer's source timestamp (ns since the epoch) of the sample next_sensors gave last.
+  int64_t last_sensors_source_ns() const { return last_sensors_source_ns_; }
   // Waits until camera frame `number` (or a later one) arrived; false on timeout/shutdown.
   bool wait_frame(uint32_t number, CameraImage& out, std::chrono::nanoseconds timeout);
   // Real time, vision thread: waits for a frame newer than the last one taken; false on
@@ -89,7 +91,8 @@ class RobotNode {
   dds::WaitSet waitset_;         // sensors (and frames in lockstep), shutdown
   dds::WaitSet camera_waitset_;  // frames in real time, shutdown
   qs_msg_GameState game_{};
-  std::vector<qs_msg_BodySensors> pending_sensors_;
+  std::vector<std::pair<qs_msg_BodySensors, int64_t>> pending_sensors_;  // with source time
+  int64_t last_sensors_source_ns_ = 0;
   CameraImage latest_frame_;
   bool frame_fresh_ = false;
   uint64_t sensor_samples_ = 0;
