@@ -88,6 +88,8 @@ void MatchConfig::validate() const {
   if (!(lost_after_s > 0)) bad("lost_after_s", "must be positive");
   if (camera_every < 0) bad("camera_every", "must be 0 (no frames) or more");
   if (!(learning.epsilon >= 0 && learning.epsilon < 1)) bad("learning.epsilon", "must lie in [0, 1)");
+  if (!(learning.C >= 0 && learning.C <= 1e6)) bad("learning.C", "must lie in [0, 1e6]");
+  if (!(learning.B >= 0 && learning.B <= 1e7)) bad("learning.B", "must lie in [0, 1e7]");
 }
 
 MatchConfig load_match_config(const std::string& path) {

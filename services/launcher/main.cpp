@@ -152,7 +152,8 @@ int do_main(int argc, char** argv) {
   std::optional<double> duration;
   std::optional<uint64_t> seed;
   std::optional<uint32_t> domain;
-  std::optional<std::string> log, mode;
+  std::optional<std::string> log, mode, weights_dir;
+  std::optional<double> learning_c;
   bool no_log = false;
   app.add_option("--config", config_file, "match description (deploy/matches/NAME.yaml)");
   app.add_option("--red", red, "number of red robots (numbered 1..N)")->check(CLI::Range(0, kMaxRobotNumber));
@@ -163,6 +164,9 @@ int do_main(int argc, char** argv) {
   app.add_option("--log", log, "recording path (SQLite)");
   app.add_flag("--no-log", no_log, "no monitor, no recording");
   app.add_option("--mode", mode, "lockstep or realtime");
+  app.add_option("--weights-dir", weights_dir,
+                 "where learning robots load their rule weights at the start and save them at the end (\"\" = neither)");
+  app.add_option("--learning-c", learning_c, "weight a rule gains on a ball touch (the paper: 150, 120, 90)");
   CLI11_PARSE(app, argc, argv);
 
   config::MatchConfig m;
@@ -176,6 +180,8 @@ int do_main(int argc, char** argv) {
     if (log) m.log = *log;
     if (no_log) m.log.clear();
     if (mode) m.mode = config::parse_clock_mode(*mode);
+    if (weights_dir) m.learning.weights_dir = *weights_dir;
+    if (learning_c) m.learning.C = *learning_c;
     m.validate();
     if (!m.log.empty()) check_log_path(m.log);
   } catch (const std::exception& e) {
