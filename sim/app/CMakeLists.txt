@@ -7,3 +7,5 @@ add_executable(quadsoccer-sim main.cpp)
 target_link_libraries(quadsoccer-sim PRIVATE qs_sim_app CLI11::CLI11)
 target_compile_options(quadsoccer-sim PRIVATE ${QS_WARNINGS})
 set_target_properties(quadsoccer-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+qs_add_test(sim_app_test SOURCES test/camera_schedule_test.cpp LIBS qs_sim_app)

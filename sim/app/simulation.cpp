@@ -9,6 +9,7 @@
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
 #include "common/util/clock.hpp"
+#include "common/util/stats.hpp"
 #include "sim/app/camera_schedule.hpp"
 #include "sim/bridge/sim_bridge.hpp"
 #include "sim/physics/physics_world.hpp"
@@ -75,7 +76,6 @@ struct Simulation::Impl {
         physics(field, robot_model, physics_options(o.match)),
         referee(referee_config(o.match), field),
         bridge(o.domain, robot_model, keys, o.match.mode == config::ClockMode::kLockstep),
-        schedule(o.match.camera_rate, o.match.tick),
         steps_per_tick(static_cast<int>(std::lround(o.match.tick / o.match.physics_step))),
         renderer(field, robot_model, render_options(o.match)) {
     // robots start at the centre line until the referee's kick-off formation places them
@@ -84,7 +84,11 @@ struct Simulation::Impl {
       physics.add_robot(keys[i], {side * 0.3 * (1 + static_cast<double>(i / 2)), 0.3 * (i % 3) - 0.3,
                                   side > 0 ? M_PI : 0.0});
       camera_noise.emplace_back(o.match.seed * 1000 + i);
+      schedules.emplace_back(o.match.camera_rate, o.match.tick,
+                             CameraSchedule::staggered_phase(o.match.camera_rate, static_cast<int>(i),
+                                                             static_cast<int>(keys.size())));
       frame_numbers.push_back(0);
+      frame_due.push_back(0);
       missed.push_back(0);
       lost.push_back(false);
     }
@@ -151,8 +155,10 @@ struct Simulation::Impl {
   }
 
   void publish_sensors(uint32_t k) {
-    const bool frame_due = schedule.due(k);
-    if (frame_due) build_scene();
+    // every schedule advances every tick, lost robots' too, so a rejoining robot keeps its turn
+    bool any_due = false;
+    for (size_t i = 0; i < keys.size(); ++i) any_due |= (frame_due[i] = schedules[i].due(k));
+    if (any_due) build_scene();
     const uint64_t sim_ns = static_cast<uint64_t>(std::llround(k * opt.match.tick * 1e9));
     for (size_t i = 0; i < keys.size(); ++i) {
       if (lost[i]) continue;
@@ -172,7 +178,7 @@ struct Simulation::Impl {
       for (int a = 0; a < 3; ++a) s.accelerometer[a] = static_cast<float>(d.accelerometer[a]);
       for (int l = 0; l < model::kLegs; ++l) s.paw_contact[l] = d.paw_contact[l];
       s.ball_touch = referee.take_ball_touch(keys[i]);
-      if (frame_due) {
+      if (frame_due[i]) {
         qs_msg_CameraFrame f;
         std::memset(&f, 0, sizeof f);
         f.robot = s.robot;
@@ -379,8 +385,11 @@ struct Simulation::Impl {
     uint32_t rtf_tick = 0;
     while (!dds::Shutdown::requested()) {
       const uint32_t k = tick;
+      const auto tick_start = Clock::now();
       publish_sensors(k);
+      const auto sensors_done = Clock::now();
       collect_commands(k);
+      const auto commands_done = Clock::now();
       for (size_t i = 0; i < keys.size(); ++i) {
         const ServoTargets& t = bridge.targets(i);
         if (!lost[i]) physics.set_joint_targets(static_cast<int>(i), t.leg.data(), t.head_pan, t.head_tilt);
@@ -404,6 +413,12 @@ struct Simulation::Impl {
       if (finished) break;
       // real time: keep pace with the wall clock
       const auto now = Clock::now();
+      // the simulator's own work this tick (rendering, physics, referee, publishing), not
+      // the wait for the robots' commands
+      const double work = std::chrono::duration<double>((sensors_done - tick_start) + (now - commands_done)).count();
+      tick_work_us.add(work * 1e6);
+      render_us.add(std::chrono::duration<double>(sensors_done - tick_start).count() * 1e6);
+      if (!lockstep() && now - t0 > seconds((tick + 1) * opt.match.tick)) ++late_ticks;
       if (now - rtf_mark >= 1s) {
         rtf = (tick - rtf_tick) * opt.match.tick / std::chrono::duration<double>(now - rtf_mark).count();
         rtf_mark = now;
@@ -436,6 +451,11 @@ struct Simulation::Impl {
     std::printf("sim: finished: %llu ticks, %.1f s simulated in %.1f s wall (%.2fx real time)\n",
                 static_cast<unsigned long long>(s.ticks), s.simulated_s, s.wall_s, s.simulated_s / std::max(s.wall_s, 1e-9));
     std::printf("sim: score red %d : %d blue\n", s.score_red, s.score_blue);
+    std::printf("sim: work per tick p50 %.0f us, p99 %.0f us, max %.0f us (of it sensors and cameras p50 %.0f us, "
+                "p99 %.0f us, max %.0f us)%s\n",
+                tick_work_us.quantile(0.5), tick_work_us.quantile(0.99), tick_work_us.max(), render_us.quantile(0.5),
+                render_us.quantile(0.99), render_us.max(),
+                lockstep() ? "" : (", " + std::to_string(late_ticks) + " ticks more than a tick behind the wall clock").c_str());
     std::printf("sim: physics per step: collision %.1f us, solver %.1f us, other %.1f us\n",
                 t.collision_ns / 1e3 / std::max<uint64_t>(t.steps, 1), t.solver_ns / 1e3 / std::max<uint64_t>(t.steps, 1),
                 t.other_ns / 1e3 / std::max<uint64_t>(t.steps, 1));
@@ -463,7 +483,10 @@ struct Simulation::Impl {
   physics::PhysicsWorld physics;
   referee::Referee referee;
   SimBridge bridge;
-  CameraSchedule schedule;
+  Samples tick_work_us, render_us;  // per tick
+  uint64_t late_ticks = 0;          // real time: ticks that ended more than a tick late
+  std::vector<CameraSchedule> schedules;  // per robot, staggered
+  std::vector<char> frame_due;            // per robot, this tick
   int steps_per_tick;
   render::CameraRenderer renderer;
   std::vector<render::CameraNoise> camera_noise;  // per robot, seeded from the match seed
