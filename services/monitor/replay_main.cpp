@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -77,6 +78,7 @@ int do_main(int argc, char** argv) {
   bool info = false;
   bool localisation = false;
   double skip_s = 0;
+  std::string csv;
   ReplayOptions options;
   double wait_timeout = 10;
   app.add_option("file", file, "recording (SQLite) written by quadsoccer-monitor")->required();
@@ -86,6 +88,7 @@ int do_main(int argc, char** argv) {
   app.add_option("--skip-after-kickoff", skip_s,
                  "with --localisation: leave out the first seconds after each kick-off")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--csv", csv, "with --localisation: also write every matched status as CSV to this file");
   app.add_option("--rate", options.rate, "speed factor (0 = as fast as possible)")->check(CLI::NonNegativeNumber);
   app.add_option("--domain", options.domain.domain_id, "DDS domain id (0..230)");
   app.add_option("--dds-config", options.domain.config_file, "Cyclone XML for multi-host use (default: loopback only)");
@@ -102,7 +105,8 @@ int do_main(int argc, char** argv) {
       return 0;
     }
     if (localisation) {
-      const LocalisationReport r = localisation_error(log, skip_s);
+      std::vector<PoseErrorSample> pairs;
+      const LocalisationReport r = localisation_error(log, skip_s, &pairs);
       if (r.all.samples == 0) {
         std::cerr << "quadsoccer-replay: " << file
                   << " holds no robot status in play with ground truth of its tick (record with the truth "
@@ -110,6 +114,16 @@ int do_main(int argc, char** argv) {
         return 2;
       }
       std::cout << format_localisation_report(r);
+      if (!csv.empty()) {
+        std::ofstream f(csv);
+        f << "robot,tick,error_m,heading_error_rad,sigma_m\n";
+        for (const auto& p : pairs)
+          f << p.robot.name() << ',' << p.tick << ',' << p.error_m << ',' << p.heading_error_rad << ',' << p.sigma_m << '\n';
+        if (!f) {
+          std::cerr << "quadsoccer-replay: cannot write " << csv << "\n";
+          return 2;
+        }
+      }
       return 0;
     }
     options.domain.validate();
