@@ -20,6 +20,7 @@
 #include "common/dds/types.hpp"
 #include "services/launcher/process_group.hpp"
 #include "services/monitor/localisation_error.hpp"
+#include "services/monitor/match_summary.hpp"
 
 using namespace qs;
 using namespace std::chrono_literals;
@@ -93,12 +94,6 @@ void check_log_path(const std::string& log) {
   if (!existed) fs::remove(p, ec);
 }
 
-struct RobotSummary {
-  std::vector<float> role_seconds;  // s per role (qs_msg_Role order)
-  std::vector<float> weights;
-  uint32_t touches = 0, goals = 0, falls = 0;
-  float pose_sigma = -1;
-};
 
 // The robots' self-localisation error over the match, from the recording (empty if there is
 // none or it cannot be read: the table then goes without it).
@@ -115,21 +110,10 @@ std::map<std::string, monitor::PoseErrorStats> localisation_from(const std::stri
   return out;
 }
 
-void print_summaries(const std::map<RobotKey, RobotSummary>& all,
+void print_summaries(const std::map<RobotKey, monitor::RobotResult>& all,
                      const std::map<std::string, monitor::PoseErrorStats>& localisation) {
-  static const char* roles[] = {"none", "go-to-ball", "kicker", "defender", "intercept", "search",
-                                "withdraw", "interceptor", "goalie"};
   for (const auto& [key, r] : all) {
-    double total = 0;
-    for (float t : r.role_seconds) total += t;
-    std::cout << "  " << key.name() << ": touches " << r.touches << ", goals " << r.goals << ", falls " << r.falls
-              << "; roles";
-    for (size_t i = 1; i < r.role_seconds.size() && i < 9; ++i)
-      if (r.role_seconds[i] > 0) std::printf(" %s %.0f%%", roles[i], 100.0 * r.role_seconds[i] / std::max(total, 1e-9));
-    if (!r.weights.empty()) {
-      std::cout << "; weights";
-      for (float w : r.weights) std::printf(" %.0f", w);
-    }
+    std::cout << "  " << monitor::format_robot_result(r);
     if (const auto l = localisation.find(key.name()); l != localisation.end() && l->second.samples)
       std::printf("; localisation error p50 %.2f m, p90 %.2f m", l->second.median_m, l->second.p90_m);
     std::cout << std::endl;
@@ -206,16 +190,16 @@ int do_main(int argc, char** argv) {
   dds::Topic<qs_msg_RobotStatus> status_topic(participant, topics::kRobotStatus);
   dds::Subscriber status_sub(participant, {"robot/*"});
   dds::Reader<qs_msg_RobotStatus> status_reader(status_sub, status_topic, dds::Qos::state(1).history_depth(64));
-  std::map<RobotKey, RobotSummary> summaries;
+  std::map<RobotKey, monitor::RobotResult> summaries;
   auto take_status = [&] {
     status_reader.take_each([&](const qs_msg_RobotStatus& st, const dds_sample_info_t&) {
-      RobotSummary& r = summaries[RobotKey::from_msg(st.robot)];
+      monitor::RobotResult& r = summaries[RobotKey::from_msg(st.robot)];
+      r.robot = RobotKey::from_msg(st.robot);
       r.role_seconds.assign(st.role_seconds._buffer, st.role_seconds._buffer + st.role_seconds._length);
       r.weights.assign(st.rule_weights._buffer, st.rule_weights._buffer + st.rule_weights._length);
       r.touches = st.touches;
       r.goals = st.goals;
       r.falls = st.falls;
-      r.pose_sigma = st.pose_sigma;
     });
   };
 

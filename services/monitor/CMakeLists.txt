@@ -7,7 +7,8 @@ add_library(qs_monitor STATIC
   log_reader.cpp
   recorder.cpp
   replayer.cpp
-  localisation_error.cpp)
+  localisation_error.cpp
+  match_summary.cpp)
 target_link_libraries(qs_monitor PUBLIC qs_common SQLite::SQLite3)
 target_compile_options(qs_monitor PRIVATE ${QS_WARNINGS})
 
@@ -29,4 +30,4 @@ qs_add_test(monitor_process_test SOURCES test/monitor_process_test.cpp LIBS qs_m
   LABELS integration TIMEOUT 60)
 qs_add_test(replay_process_test SOURCES test/replay_process_test.cpp LIBS qs_monitor qs_testing
   LABELS integration TIMEOUT 60)
-qs_add_test(monitor_localisation_test SOURCES test/localisation_error_test.cpp LIBS qs_monitor qs_testing)
+qs_add_test(monitor_analysis_test SOURCES test/localisation_error_test.cpp test/match_summary_test.cpp LIBS qs_monitor qs_testing)

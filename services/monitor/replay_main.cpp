@@ -9,6 +9,7 @@
 #include "services/monitor/log_format.hpp"
 #include "services/monitor/localisation_error.hpp"
 #include "services/monitor/log_reader.hpp"
+#include "services/monitor/match_summary.hpp"
 #include "services/monitor/replayer.hpp"
 
 using namespace qs;
@@ -70,6 +71,13 @@ void print_info(const LogReader& log, std::ostream& out) {
         << seconds(static_cast<double>(p.last_ns - p.first_ns) / 1e9) << "\n";
   }
   out << "(first/last: source timestamps in seconds after the earliest one)\n";
+  const MatchSummary result = match_summary(log);
+  if (result.has_game) {
+    char line[160];
+    std::snprintf(line, sizeof line, "\nresult: red %d : %d blue after %.1f s of play%s\n", result.score_red,
+                  result.score_blue, result.match_time, result.finished ? "" : " (the match had not finished)");
+    out << line << format_robot_results(result);
+  }
 }
 
 int do_main(int argc, char** argv) {

@@ -1,0 +1,83 @@
+// The match's result as a recording tells it: the newest game state and each robot's newest status.
+#include "services/monitor/match_summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include "common/dds/cdr.hpp"
+#include "services/monitor/log_writer.hpp"
+#include "services/monitor/test/samples.hpp"
+#include "services/monitor/test/test_util.hpp"
+
+using namespace qs;
+using namespace qs::monitor;
+using qs::monitor::test::TempDir;
+using qs::monitor::test::zeroed;
+
+namespace {
+
+std::shared_ptr<Stream> stream(int64_t id, const char* topic, const std::string& partition) {
+  auto s = std::make_shared<Stream>();
+  s->id = id;
+  s->topic = topic;
+  s->partition = partition;
+  s->writer = "test";
+  return s;
+}
+
+std::vector<uint8_t> status(RobotKey k, uint32_t tick, uint32_t touches, std::vector<float> roles,
+                            std::vector<float> weights) {
+  auto s = zeroed<qs_msg_RobotStatus>();
+  s.robot = k.to_msg();
+  s.tick = tick;
+  s.touches = touches;
+  s.falls = 1;
+  qs_borrow(s.role_seconds, roles.data(), static_cast<uint32_t>(roles.size()));
+  qs_borrow(s.rule_weights, weights.data(), static_cast<uint32_t>(weights.size()));
+  return dds::cdr_encode(s);
+}
+
+}  // namespace
+
+TEST(MatchSummary, TakesTheNewestGameStateAndEachRobotsNewestStatus) {
+  TempDir dir;
+  const std::string path = dir.file("m.db");
+  const RobotKey red{qs_msg_TEAM_RED, 2}, blue{qs_msg_TEAM_BLUE, 1};
+  {
+    LogWriter log(path);
+    const auto game = stream(1, topics::kGameState, "game");
+    const auto rs = stream(2, topics::kRobotStatus, red.partition());
+    const auto bs = stream(3, topics::kRobotStatus, blue.partition());
+    auto g = test::game_state(100);
+    g.score_red = 1;
+    g.match_time = 1.0;
+    log.push({game, 1, 1, dds::cdr_encode(g)});
+    log.push({rs, 2, 2, status(red, 100, 4, {0, 1, 3}, {500, 620})});
+    g.tick = 200;
+    g.score_blue = 2;
+    g.match_time = 2.0;
+    g.phase = qs_msg_PHASE_FINISHED;
+    log.push({game, 3, 3, dds::cdr_encode(g)});
+    log.push({bs, 4, 4, status(blue, 200, 1, {1, 0, 0, 0, 0, 3}, {})});
+    log.push({rs, 5, 5, status(red, 80, 99, {}, {})});  // older than the one before: ignored
+    auto old = test::game_state(150);  // a late copy of an older game state: ignored
+    log.push({game, 6, 6, dds::cdr_encode(old)});
+    log.push({rs, 7, 7, {0, 1, 0, 0, 3}});  // corrupt: skipped
+    log.close();
+  }
+  const MatchSummary s = match_summary(LogReader(path));
+  ASSERT_TRUE(s.has_game);
+  EXPECT_EQ(s.score_red, 1);
+  EXPECT_EQ(s.score_blue, 2);
+  EXPECT_DOUBLE_EQ(s.match_time, 2.0);
+  EXPECT_TRUE(s.finished);
+  ASSERT_EQ(s.robots.size(), 2u);
+  EXPECT_EQ(s.robots[0].robot, red);
+  EXPECT_EQ(s.robots[0].touches, 4u);
+  EXPECT_EQ(s.robots[0].weights, (std::vector<float>{500, 620}));
+  EXPECT_EQ(s.robots[1].robot, blue);
+  const std::string text = format_robot_results(s);
+  EXPECT_NE(text.find("red/2: touches 4, goals 0, falls 1; roles go-to-ball 25% kicker 75%; weights 500 620"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("blue/1: touches 1, goals 0, falls 1; roles none 25% search 75%\n"), std::string::npos) << text;
+}
