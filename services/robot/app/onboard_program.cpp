@@ -147,7 +147,9 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   v.capture_ns = image.capture_ns;
   const uint64_t us = (steady_ns() - t0) / 1000;
   v.processing_us = static_cast<uint32_t>(us);
-  v.latency_us = static_cast<uint32_t>((wall_ns() - image.received_wall_ns) / 1000);
+  // capture (the simulator's publication of the frame) to this report, DDS transfer included
+  const uint64_t since = image.captured_wall_ns ? image.captured_wall_ns : image.received_wall_ns;
+  v.latency_us = static_cast<uint32_t>((wall_ns() - std::min(since, wall_ns())) / 1000);
   vision_us_ = static_cast<uint32_t>(us);
   qs_borrow(v.objects, report_objects_.data(), static_cast<uint32_t>(report_objects_.size()));
   return v;

@@ -107,6 +107,7 @@ void RobotNode::drain_frames() {
     latest_frame_.frame = f.frame;
     latest_frame_.tick = f.tick;
     latest_frame_.capture_ns = f.capture_ns;
+    latest_frame_.captured_wall_ns = f.wall_ns;
     latest_frame_.received_wall_ns = wall_ns();
     latest_frame_.layout = f.layout;
     latest_frame_.width = f.width;

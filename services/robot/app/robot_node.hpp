@@ -23,6 +23,7 @@ struct CameraImage {
   uint32_t frame = 0;
   uint32_t tick = 0;
   uint64_t capture_ns = 0;          // simulated capture time
+  uint64_t captured_wall_ns = 0;    // CLOCK_REALTIME when the simulator published it (0 if unknown)
   uint64_t received_wall_ns = 0;    // CLOCK_REALTIME when taken from DDS
   qs_msg_PixelLayout layout = qs_msg_PIXEL_YUYV;
   int width = 0, height = 0;        // px
