@@ -1,6 +1,8 @@
 #include "services/robot/vision/calibration.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "common/config/yaml_config.hpp"
@@ -249,6 +251,75 @@ VisionCalibration load_calibration(const std::string& path) {
   c.goal_height = read_table(d, "goal_height");
   c.validate();
   return c;
+}
+
+namespace {
+
+std::string range_text(const ChannelRange& r) {
+  std::ostringstream s;
+  s << "[" << r.min << ", " << r.max << "]";
+  return s.str();
+}
+
+std::string table_text(const DistanceTable& t) {
+  std::ostringstream s;
+  s << "[";
+  for (size_t i = 0; i < t.points.size(); ++i)
+    s << (i ? ", [" : "[") << num(t.points[i].feature) << ", " << num(t.points[i].distance) << "]";
+  s << "]";
+  return s.str();
+}
+
+// The most common value of f over the templates (ties: the smallest).
+int mode_of(const VisionCalibration& c, int ColourCalibration::*f) {
+  std::map<int, int> n;
+  for (const ColourCalibration& k : c.colours) ++n[k.*f];
+  return std::max_element(n.begin(), n.end(),
+                          [](const auto& a, const auto& b) { return a.second < b.second; })
+      ->first;
+}
+
+}  // namespace
+
+std::string calibration_to_yaml(const VisionCalibration& c, const std::string& header) {
+  std::ostringstream out;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);)
+    out << (line.empty() ? "#" : "# ") << line << "\n";
+  const int min_area = mode_of(c, &ColourCalibration::min_area_px);
+  const int merge_gap = mode_of(c, &ColourCalibration::merge_gap_px);
+  out << "name: " << c.name << "\n";
+  out << "reference_width_px: " << c.reference_width_px
+      << "        # px, image width the pixel figures below refer to\n";
+  out << "min_area_px: " << min_area << "                # px, default area filter\n";
+  out << "merge_gap_px: " << merge_gap
+      << "                # px, default merge gap between parts' boxes\n";
+  out << "too_close_area_px: " << c.too_close_area_px
+      << "        # px, a player object this large: stop\n\n";
+  out << "templates:                     # inclusive YUV levels (OpenCV COLOR_BGR2YUV)\n";
+  for (Colour k : kAllColours) {
+    const ColourCalibration& t = c.colours[static_cast<size_t>(colour_index(k))];
+    std::string name = std::string(colour_name(k)) + ":";
+    name.resize(11, ' ');
+    out << "  " << name << "{y: " << range_text(t.box.y) << ", u: " << range_text(t.box.u)
+        << ", v: " << range_text(t.box.v);
+    if (t.min_area_px != min_area) out << ", min_area_px: " << t.min_area_px;
+    if (t.merge_gap_px != merge_gap) out << ", merge_gap_px: " << t.merge_gap_px;
+    out << "}\n";
+  }
+  out << "\nbeacon:\n";
+  out << "  max_gap_px: " << c.beacon.max_gap_px
+      << "                # px, empty rows allowed between the two bands\n";
+  out << "  min_overlap: " << num(c.beacon.min_overlap)
+      << "             # 1, horizontal overlap / narrower band width\n";
+  out << "  max_area_ratio: " << num(c.beacon.max_area_ratio)
+      << "            # 1, larger band area / smaller\n\n";
+  out << "# [feature, metres]: horizontal distance from the camera to the object's centre\n";
+  out << "distance:\n";
+  out << "  ball_area:   " << table_text(c.ball_area) << "\n";
+  out << "  beacon_area: " << table_text(c.beacon_area) << "\n";
+  out << "  goal_height: " << table_text(c.goal_height) << "\n";
+  return out.str();
 }
 
 }  // namespace qs::vision

@@ -84,6 +84,12 @@ struct VisionCalibration {
 // services/robot/vision/default_calibration.yaml holds the same values.
 VisionCalibration default_calibration();
 
+// The calibration as a file load_calibration() reads back equal (same_as): the format
+// above, `header` as comment lines first (each line prefixed "# "). Template-level
+// min_area_px / merge_gap_px are written where they differ from the file-level defaults
+// (the most common values). Numbers are written with up to 6 significant digits.
+std::string calibration_to_yaml(const VisionCalibration& calibration, const std::string& header);
+
 // Loads a calibration file; strict: unknown or missing keys and out-of-range values throw
 // config::ConfigError with file, line, key and value.
 VisionCalibration load_calibration(const std::string& path);

@@ -21,6 +21,7 @@
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
 #include "services/robot/vision/cv_image.hpp"
+#include "services/robot/vision/overlay.hpp"
 #include "services/robot/vision/pipeline.hpp"
 
 namespace {
@@ -123,33 +124,7 @@ Loaded load_image(const Options& o) {
 }
 
 void write_overlay(const Options& o, const Loaded& l, const VisionPipeline& pipeline) {
-  // the image with the opened segmentation blended in, scaled up, boxes and labels on top
-  const cv::Mat seg = class_image_to_bgr(pipeline.opened());
-  cv::Mat mask;
-  cv::Mat gray = class_image_to_mat(pipeline.opened());
-  cv::compare(gray, 0, mask, cv::CMP_GT);
-  cv::Mat blend = l.bgr.clone();
-  cv::Mat mixed;
-  cv::addWeighted(l.bgr, 0.35, seg, 0.65, 0, mixed);
-  mixed.copyTo(blend, mask);
-  const int k = std::max(1, o.overlay_scale);
-  cv::Mat big;
-  cv::resize(blend, big, cv::Size(), k, k, cv::INTER_NEAREST);
-  for (const ObjectPercept& p : pipeline.percept().objects) {
-    const cv::Vec3b c = display_bgr(static_cast<Colour>(__builtin_ctz(p.colours ? p.colours : 1)));
-    const cv::Scalar colour(c[0], c[1], c[2]);
-    const cv::Rect r(p.bbox.x0 * k, p.bbox.y0 * k, p.bbox.width() * k, p.bbox.height() * k);
-    cv::rectangle(big, r, cv::Scalar(0, 0, 0), 3);
-    cv::rectangle(big, r, colour, 1);
-    cv::drawMarker(
-        big, cv::Point(static_cast<int>((p.cx + 0.5) * k), static_cast<int>((p.cy + 0.5) * k)),
-        colour, cv::MARKER_CROSS, 2 * k, 1);
-    std::string text = percept_name(p, pipeline.beacons());
-    if (p.distance >= 0) text += " " + number(p.distance, 2) + "m";
-    const cv::Point at(r.x, std::max(12, r.y - 4));
-    cv::putText(big, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-    cv::putText(big, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, colour, 1, cv::LINE_AA);
-  }
+  const cv::Mat big = draw_percepts(l.bgr, pipeline, o.overlay_scale);
   bool ok = false;
   try {
     ok = cv::imwrite(o.overlay, big);
