@@ -20,6 +20,14 @@ double Pinhole::azimuth(double x) const { return std::atan((cx - x) / f); }
 
 double Pinhole::elevation(double y) const { return std::atan((cy - y) / f); }
 
+double Pinhole::ray_elevation(double x, double y, double tilt) const {
+  const double left = (cx - x) / f;
+  const double up = (cy - y) / f;
+  const double c = std::cos(tilt);
+  const double s = std::sin(tilt);
+  return std::atan2(s + up * c, std::hypot(c - up * s, left));
+}
+
 double Pinhole::ground_distance(double x, double y, double height, double tilt) const {
   // the ray in camera axes (forward, left, up) turned by the tilt about the left axis
   const double left = (cx - x) / f;
@@ -31,6 +39,11 @@ double Pinhole::ground_distance(double x, double y, double height, double tilt) 
   if (!(down > 1e-9)) return -1.0;
   const double scale = height / down;
   return scale * std::hypot(forward_h, left);
+}
+
+double goal_bottom_limit(double camera_height, double d) {
+  const double depression = d > 0 && camera_height > 0 ? std::atan(camera_height / d) : 0.0;
+  return -0.5 * depression + kGoalBottomSlack;
 }
 
 BeaconTable default_beacon_table() {
@@ -220,9 +233,12 @@ void identify(const ObjectsByColour& objects, int width, int height, const Visio
     const auto list = of(colour);
     for (size_t j = 0; j < list.size(); ++j) {
       if (j < kBeaconCandidates && band_used[colour_index(colour)][j]) continue;
+      const double d = cal.goal_height.distance(list[j].bbox.height() * spot.length_scale);
+      if (spot.pinhole.ray_elevation(list[j].cx, list[j].bbox.y1 + 0.5, camera.tilt) >
+          goal_bottom_limit(camera.height, d))
+        continue;
       ObjectPercept p = spot.percept(label, list[j]);
-      p.distance =
-          static_cast<float>(cal.goal_height.distance(p.bbox.height() * spot.length_scale));
+      p.distance = static_cast<float>(d);
       push(p);
       break;
     }

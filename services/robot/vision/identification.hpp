@@ -14,7 +14,12 @@
 //           the BeaconTable; pairs that name no beacon are not beacons. The best pairs
 //           (fewest rows apart) are taken first; each object and each beacon id once.
 //           Only the kBeaconCandidates largest objects of each colour are considered.
-//   goal    the largest yellow (blue) object not part of a beacon (at most one per colour).
+//   goal    the largest yellow (blue) object not part of a beacon (at most one per colour)
+//           that stands on the carpet: the ray through its lower boundary (y1 + 0.5, at its
+//           centre column) must point down by at least half the angle at which the carpet
+//           is seen at the goal's table distance d (atan(height / d)), less a slack of
+//           kGoalBottomSlack for tilt errors. A lone beacon band (its pink partner hidden
+//           or outside the image) floats at or above the camera's height and fails this.
 //   player  every red or dark-blue object (kMaxPlayerObjects per team, largest first).
 //   edge    every white object (kMaxEdgeObjects, largest first).
 // Spotting (pinhole, square pixels, focal length f = (width / 2) / tan(fov / 2)):
@@ -61,6 +66,9 @@ struct Pinhole {
   static Pinhole of(int width, int height, double horizontal_fov);
   double azimuth(double x) const;    // rad, positive left of the axis
   double elevation(double y) const;  // rad, positive above the axis
+  // rad, elevation above the horizontal of the ray through (x, y) of a camera whose
+  // optical axis is `tilt` above the horizontal (no roll).
+  double ray_elevation(double x, double y, double tilt) const;
   // m, horizontal distance from the camera to where the ray through (x, y) meets the
   // carpet; negative if the ray does not go down.
   double ground_distance(double x, double y, double height, double tilt) const;
@@ -118,6 +126,10 @@ constexpr size_t kMaxPercepts = 64;      // as VisionReport.objects
 constexpr size_t kBeaconCandidates = 8;  // per colour
 constexpr size_t kMaxPlayerObjects = 8;  // per team
 constexpr size_t kMaxEdgeObjects = 4;
+// rad (1 degree): slack of the goal's stands-on-the-carpet test (camera tilt errors)
+constexpr double kGoalBottomSlack = std::numbers::pi / 180;
+// rad: the highest elevation the lower boundary of a goal at table distance d may have.
+double goal_bottom_limit(double camera_height, double d);
 
 // Objects of each colour, indexed by colour_index(), each largest first.
 using ObjectsByColour = std::array<std::span<const ImageObject>, kColours>;

@@ -137,41 +137,59 @@ std::array<TemplateFit, kColours> fit_templates(const ColourSamples& s,
       lo[static_cast<size_t>(c)] = q[0];
       hi[static_cast<size_t>(c)] = q[1];
     }
-    auto score = [&](const std::array<int, 3>& l, const std::array<int, 3>& h) {
+    auto score = [&](const std::array<int, 3>& l, const std::array<int, 3>& h, double cost) {
       const int64_t own = s.count_in(k, l, h);
-      return static_cast<double>(own) - o.false_cost * static_cast<double>(s.total_in(l, h) - own);
+      return static_cast<double>(own) - cost * static_cast<double>(s.total_in(l, h) - own);
     };
-    // greedy moves of one face at a time, the best first
-    double best = score(lo, hi);
-    for (int step = 0; step < o.max_steps; ++step) {
-      double best_move = best;
-      std::array<int, 3> best_lo = lo, best_hi = hi;
-      for (int c = 0; c < 3; ++c)
-        for (int d : {1, 2, 4, 8, -1, -2, -4, -8})
-          for (int face = 0; face < 2; ++face) {
-            std::array<int, 3> l = lo, h = hi;
-            if (face == 0)
-              l[static_cast<size_t>(c)] += d;
-            else
-              h[static_cast<size_t>(c)] -= d;
-            if (l[static_cast<size_t>(c)] < 0 || h[static_cast<size_t>(c)] > kB - 1 ||
-                l[static_cast<size_t>(c)] > h[static_cast<size_t>(c)])
-              continue;
-            const double v = score(l, h);
-            if (v > best_move) {
-              best_move = v;
-              best_lo = l;
-              best_hi = h;
+    // greedy moves of one face at a time, the best first, until none improves
+    auto climb = [&](std::array<int, 3>& l0, std::array<int, 3>& h0, double cost) {
+      double best = score(l0, h0, cost);
+      for (int step = 0; step < o.max_steps; ++step) {
+        double best_move = best;
+        std::array<int, 3> best_lo = l0, best_hi = h0;
+        for (size_t c = 0; c < 3; ++c)
+          for (int d : {1, 2, 4, 8, -1, -2, -4, -8})
+            for (int face = 0; face < 2; ++face) {
+              std::array<int, 3> l = l0, h = h0;
+              if (face == 0) l[c] += d;
+              else h[c] -= d;
+              if (l[c] < 0 || h[c] > kB - 1 || l[c] > h[c]) continue;
+              const double v = score(l, h, cost);
+              if (v > best_move) {
+                best_move = v;
+                best_lo = l;
+                best_hi = h;
+              }
             }
-          }
-      if (!(best_move > best)) break;
-      best = best_move;
-      lo = best_lo;
-      hi = best_hi;
+        if (!(best_move > best)) break;
+        best = best_move;
+        l0 = best_lo;
+        h0 = best_hi;
+      }
+    };
+    // continuation: climb at a high cost first (the colour's core), then at lower costs
+    // down to the target, so the box grows from the core instead of shrinking into the
+    // first local optimum; keep the best box at the target cost, the plain climb included
+    std::array<int, 3> best_lo = lo, best_hi = hi;
+    climb(best_lo, best_hi, o.false_cost);
+    double best = score(best_lo, best_hi, o.false_cost);
+    std::array<int, 3> l = lo, h = hi;
+    for (double cost = 64 * o.false_cost; cost >= o.false_cost * 0.999; cost /= 2) {
+      climb(l, h, cost);
+      const double v = score(l, h, o.false_cost);
+      if (v > best) {
+        best = v;
+        best_lo = l;
+        best_hi = h;
+      }
     }
+    lo = best_lo;
+    hi = best_hi;
     fit.box = {{2 * lo[0], 2 * hi[0] + 1}, {2 * lo[1], 2 * hi[1] + 1}, {2 * lo[2], 2 * hi[2] + 1}};
     fit.own_inside = s.count_in(k, lo, hi);
     fit.others_inside = s.total_in(lo, hi) - fit.own_inside;
+    for (int j = 0; j < ColourSamples::kClasses; ++j)
+      fit.inside_by_class[static_cast<size_t>(j)] = s.count_in(j, lo, hi);
     fit.fitted = true;
   }
   return out;

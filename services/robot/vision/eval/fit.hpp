@@ -73,6 +73,7 @@ struct TemplateFit {
   int64_t own = 0;            // px of the colour
   int64_t own_inside = 0;     // of them inside the box
   int64_t others_inside = 0;  // px of other classes inside the box
+  std::array<int64_t, ColourSamples::kClasses> inside_by_class{};  // px per class inside
   bool fitted = false;        // false: no samples, `box` is the template given
 };
 

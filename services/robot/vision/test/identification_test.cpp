@@ -156,7 +156,9 @@ TEST(VisionIdentification, AGoalIsAYellowObjectThatIsNoBeaconBand) {
   std::sort(s.by_colour[colour_index(Colour::kYellow)].begin(),
             s.by_colour[colour_index(Colour::kYellow)].end(),
             [](const ImageObject& a, const ImageObject& b) { return a.area > b.area; });
-  const auto out = s.identify();
+  CameraGeometry looking_down;  // the horizon at row 16: both objects end below it
+  looking_down.tilt = -0.3;
+  const auto out = s.identify(looking_down);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[0].label, ObjectLabel::kBeacon);
   EXPECT_EQ(out[0].beacon_id, 1);
@@ -165,8 +167,32 @@ TEST(VisionIdentification, AGoalIsAYellowObjectThatIsNoBeaconBand) {
   EXPECT_NEAR(out[1].distance, default_calibration().goal_height.distance(25), 1e-6);
 }
 
+// A goal stands on the carpet: a yellow or blue object whose lowest row is not well below
+// the horizon is a lone beacon band (its pink partner hidden), not a goal.
+TEST(VisionIdentification, ABandThatDoesNotStandOnTheCarpetIsNoGoal) {
+  Scene s;
+  s.add(object(Colour::kBlue, 300, {60, 20, 79, 34}));
+  CameraGeometry level;  // the horizon at row 71.5: the object floats above it
+  EXPECT_TRUE(s.identify(level).empty());
+  CameraGeometry down;  // the horizon at row 71.5 - f tan(0.3) = 15.7
+  down.tilt = -0.3;
+  const auto out = s.identify(down);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].label, ObjectLabel::kGoalBlue);
+  // the limit: half the carpet's depression at the table distance, plus the slack
+  const Pinhole pin = Pinhole::of(kW, kH, down.horizontal_fov);
+  const double limit = goal_bottom_limit(down.height, out[0].distance);
+  EXPECT_NEAR(limit, -0.5 * std::atan(down.height / out[0].distance) + kGoalBottomSlack, 1e-12);
+  CameraGeometry at = down;
+  at.tilt = down.tilt + (limit - pin.ray_elevation(69.5, 34.5, down.tilt)) - 0.002;
+  EXPECT_EQ(s.identify(at).size(), 1u);
+  at.tilt += 0.004;
+  EXPECT_TRUE(s.identify(at).empty());
+}
+
 TEST(VisionIdentification, PairsThatAreNotStackedAreNoBeacon) {
-  const CameraGeometry camera;
+  CameraGeometry camera;  // looking down: every object here ends below the horizon
+  camera.tilt = -0.3;
   {  // side by side
     Scene s;
     s.add(object(Colour::kPink, 200, {10, 10, 24, 24}));

@@ -47,7 +47,8 @@ TEST(VisionCli, PngInJsonOutWithOverlay) {
   const SceneSpec s = example_scene(2);
   const std::string png = tmp("scene.png"), overlay = tmp("overlay.png");
   ASSERT_TRUE(cv::imwrite(png, render_scene_bgr(s)));
-  const Result r = run(png + " --overlay " + overlay);
+  // the camera looks down (the scene's goal stands below the horizon)
+  const Result r = run(png + " --overlay " + overlay + " --tilt-deg -20");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.front(), '[');
   EXPECT_NE(r.out.find("{\"label\": \"ball\", \"azimuth_deg\": "), std::string::npos) << r.out;

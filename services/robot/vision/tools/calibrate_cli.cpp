@@ -109,6 +109,16 @@ int run(const Options& o, const std::string& command) {
       std::snprintf(line, sizeof line, "  %-9s no samples: kept from the base calibration\n",
                     colour_name(c));
     header += line;
+    // which classes the box also takes
+    std::string also;
+    for (int j = 0; t.fitted && j < eval::ColourSamples::kClasses; ++j) {
+      const int64_t n = t.inside_by_class[static_cast<size_t>(j)];
+      if (j == colour_index(c) || n == 0) continue;
+      also += std::string(also.empty() ? "" : ", ") +
+              (j < kColours ? colour_name(static_cast<Colour>(j)) : "background") + " " +
+              std::to_string(n);
+    }
+    if (!also.empty()) header += "            (" + also + ")\n";
   }
   header +=
       "Tables: median true horizontal distance per equal-count bin of the pipeline's "
