@@ -90,6 +90,16 @@ void MatchConfig::validate() const {
   if (!(learning.epsilon >= 0 && learning.epsilon < 1)) bad("learning.epsilon", "must lie in [0, 1)");
 }
 
+std::string calibration_for_field(const std::string& field_path) {
+  std::string kind = "overhead";
+  try {
+    const YAML::Node lighting = YAML::LoadFile(field_path)["lighting"];
+    if (lighting.IsMap() && lighting["kind"].IsScalar()) kind = lighting["kind"].as<std::string>();
+  } catch (const YAML::Exception&) {
+  }
+  return "deploy/calibration/" + kind + ".yaml";
+}
+
 MatchConfig load_match_config(const std::string& path) {
   const YAML::Node root = load_file(path);
   MapReader m(root, path);
@@ -108,7 +118,8 @@ MatchConfig load_match_config(const std::string& path) {
   c.log = m.text("log", c.log);
   c.field = m.text("field", c.field);
   c.robot_model = m.text("robot_model", c.robot_model);
-  c.calibration = m.text("calibration", c.calibration);
+  const std::string calibration = m.text("calibration", "auto");
+  c.calibration = calibration == "auto" ? calibration_for_field(c.field) : calibration;
   if (m.has("teams")) {
     MapReader teams = m.map("teams");
     teams.allow_only({"red", "blue"});

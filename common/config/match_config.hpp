@@ -36,7 +36,9 @@ struct MatchConfig {
   std::string log;                  // recording path; "" = no monitor
   std::string field = "deploy/fields/default.yaml";
   std::string robot_model = "deploy/robots/quadruped.yaml";
-  std::string calibration;          // vision calibration for the field and lighting; "" = built in
+  // vision calibration for the field and lighting; "" = the vision's built-in draft. A match
+  // file's `calibration: auto` (or no key) means calibration_for_field(field).
+  std::string calibration;
   TeamConfig red;
   TeamConfig blue;
   // simulator timing
@@ -62,6 +64,11 @@ struct MatchConfig {
 
 // Loads a match file; throws ConfigError with file, line, key and value.
 MatchConfig load_match_config(const std::string& path);
+// The calibration fitted for a field's lighting: deploy/calibration/<lighting.kind>.yaml
+// (overhead or spotlights, as the field file's `lighting.kind`; overhead if the file has no
+// such key or cannot be read, which the field's own loader reports). Relative to the working
+// folder, like the match's other paths.
+std::string calibration_for_field(const std::string& field_path);
 // Teams of N robots numbered 1..N.
 std::vector<int> numbers_1_to(int n);
 const char* clock_mode_name(ClockMode m);

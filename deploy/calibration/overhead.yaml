@@ -1,40 +1,49 @@
-# Vision calibration (draft) for deploy/fields/default.yaml under its overhead light: green
-# carpet, white walls, the field's colours. Format: services/robot/vision/calibration.hpp.
-# Until retuned against the renderer's frames this equals the vision's built-in default
-# (services/robot/vision/default_calibration.yaml; a test keeps them equal).
-#
-# Template bounds are inclusive 8-bit YUV levels as OpenCV's COLOR_BGR2YUV gives them
-# (Y = 0.299 R + 0.587 G + 0.114 B, U = 128 + 0.492 (B - Y), V = 128 + 0.877 (R - Y)).
-# They were derived from the field colours lit at brightness k (ambient 0.35 + direct
-# light): horizontal surfaces (carpet) k = 0.8..1.0, vertical ones (walls, bands, uniforms)
-# k = 0.45..0.95, the ball k = 0.55..1.0, with a margin for noise sigma 2. Weakest: the green
-# bands against carpet in shade (below k = 0.75 the carpet has the bands' U); pairing with
-# pink keeps such blobs out of beacons.
-# Retune with the renderer's frames.
-name: overhead-default
+# Vision calibration for deploy/fields/default.yaml (overhead lighting), fitted by quadsoccer-calibrate. Format: services/robot/vision/calibration.hpp.
+# Made with (from the project folder):
+#   ./quadsoccer calibrate --field deploy/fields/default.yaml --frames 1500 --seed 1 --out deploy/calibration/overhead.yaml --overlays docs/img/calibration/overhead --overlay-frames 2
+# fitted: seed 1, frames 1500, robot deploy/robots/quadruped.yaml
+# Frames: random match situations rendered by sim/render with label images (services/robot/vision/eval/dataset.hpp).
+# Templates: per colour the box maximising own pixels - 3.00 x other classes' pixels inside,
+# started from the 0.2..99.8 % quantiles (eval/fit.hpp). Training pixels, own inside / own, others inside:
+#   orange     98.72 % of 778748 px, 5394 px of others
+#             (yellow 170, red 5224)
+#   pink      100.00 % of 170378 px, 0 px of others
+#   yellow     99.99 % of 307480 px, 9 px of others
+#             (orange 9)
+#   blue       99.59 % of 308506 px, 909 px of others
+#             (dark-blue 909)
+#   green     100.00 % of 98972 px, 0 px of others
+#   dark-blue  99.41 % of 292440 px, 1189 px of others
+#             (blue 1150, background 39)
+#   red        94.54 % of 314104 px, 1070 px of others
+#             (orange 1034, pink 36)
+#   white     100.00 % of 2878962 px, 0 px of others
+# Tables: median true horizontal distance per equal-count bin of the pipeline's feature
+# (whole balls: 397, whole beacons: 647, goals: 474 samples), ends extended along the fitted power law.
+# Area filter, merge gaps, beacon pairing and too-close area from the built-in default.
+name: overhead
 reference_width_px: 176        # px, image width the pixel figures below refer to
-min_area_px: 12                # px, default area filter (a 3x3 opening leaves >= 9 px)
+min_area_px: 12                # px, default area filter
 merge_gap_px: 3                # px, default merge gap between parts' boxes
-too_close_area_px: 3000        # px, a player object this large: stop (about 0.3 m)
+too_close_area_px: 3000        # px, a player object this large: stop
 
-templates:
-  orange:    {y: [55, 210], u: [40, 97], v: [165, 235], min_area_px: 9}   # ball
-  pink:      {y: [55, 200], u: [127, 145], v: [150, 215]}                 # beacons
-  yellow:    {y: [75, 230], u: [35, 97], v: [132, 163]}                   # beacons, goal
-  blue:      {y: [40, 125], u: [148, 200], v: [60, 108]}                  # beacons, goal
-  green:     {y: [40, 130], u: [114, 127], v: [45, 100]}                  # beacons (lit carpet has U <= 112)
-  dark-blue: {y: [5, 40], u: [136, 180], v: [110, 130], merge_gap_px: 6}  # blue team
-  red:       {y: [25, 100], u: [99, 124], v: [165, 255], merge_gap_px: 6} # red team
-  white:     {y: [100, 255], u: [120, 136], v: [120, 136], min_area_px: 40, merge_gap_px: 6}  # walls
+templates:                     # inclusive YUV levels (OpenCV COLOR_BGR2YUV)
+  orange:    {y: [46, 157], u: [58, 109], v: [156, 221], min_area_px: 9}
+  pink:      {y: [46, 151], u: [124, 141], v: [146, 189]}
+  yellow:    {y: [64, 191], u: [50, 107], v: [132, 159]}
+  blue:      {y: [30, 101], u: [142, 187], v: [70, 111]}
+  green:     {y: [34, 79], u: [112, 131], v: [68, 107]}
+  dark-blue: {y: [4, 39], u: [136, 171], v: [112, 131], merge_gap_px: 6}
+  red:       {y: [22, 85], u: [110, 125], v: [162, 241], merge_gap_px: 6}
+  white:     {y: [76, 235], u: [120, 135], v: [120, 135], min_area_px: 40, merge_gap_px: 6}
 
 beacon:
   max_gap_px: 4                # px, empty rows allowed between the two bands
   min_overlap: 0.5             # 1, horizontal overlap / narrower band width
-  max_area_ratio: 4.0          # 1, larger band area / smaller
+  max_area_ratio: 4            # 1, larger band area / smaller
 
-# [feature, metres]; pinhole figures at 176 px and 52 deg (f = 180.4 px), interpolated in
-# log-log, extended as a power law beyond the ends
+# [feature, metres]: horizontal distance from the camera to the object's centre
 distance:
-  ball_area:   [[18, 3.0], [41, 2.0], [73, 1.5], [164, 1.0], [291, 0.75], [654, 0.5], [1818, 0.3], [4090, 0.2], [7272, 0.15]]
-  beacon_area: [[41, 4.0], [72, 3.0], [163, 2.0], [289, 1.5], [651, 1.0], [1157, 0.75], [2604, 0.5], [7234, 0.3]]
-  goal_height: [[7, 3.0], [11, 2.0], [14, 1.5], [22, 1.0], [29, 0.75], [43, 0.5], [72, 0.3]]
+  ball_area:   [[9, 4.09], [36, 2.002], [68, 1.539], [95, 1.27], [140, 1.059], [225, 0.828], [393.9, 0.636], [790, 0.432], [1222.9, 0.356], [1874.4, 0.282], [3304.1, 0.198], [13216.5, 0.097]]
+  beacon_area: [[20.6, 5.315], [82.5, 2.758], [102, 2.633], [124, 2.498], [145.5, 2.204], [178, 1.963], [229, 1.749], [273.5, 1.624], [358, 1.427], [435, 1.285], [810, 0.976], [3240, 0.507]]
+  goal_height: [[2.3, 8.249], [9, 2.475], [10, 2.359], [12, 1.982], [13, 1.759], [15, 1.534], [19, 1.26], [22, 1.055], [29, 0.795], [47.5, 0.585], [189.9, 0.175]]

@@ -9,6 +9,8 @@ domain: 7              # DDS domain id (0..230); give concurrent matches differe
 log: logs/default.db   # SQLite recording by the monitor; "" for none
 field: deploy/fields/default.yaml
 robot_model: deploy/robots/quadruped.yaml
+calibration: auto      # vision calibration: auto = deploy/calibration/<field's lighting.kind>.yaml
+                       # (fitted by ./quadsoccer calibrate); a file; or "" for the built-in draft
 teams:
   red:
     numbers: [1, 2, 3]

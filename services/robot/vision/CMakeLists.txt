@@ -53,8 +53,11 @@ qs_add_test(vision_test
   SOURCES test/classify_test.cpp test/morphology_test.cpp test/components_test.cpp test/objects_test.cpp
           test/identification_test.cpp test/calibration_test.cpp test/pipeline_test.cpp
   LIBS qs_vision qs_vision_synthetic)
+# the labelled data sets, ground truth and fitting (renders frames: a few seconds)
+qs_add_test(vision_eval_test SOURCES test/eval_test.cpp LIBS qs_vision_eval qs_testing TIMEOUT 60)
 # counts heap allocations, so it gets a binary of its own
 qs_add_test(vision_alloc_test SOURCES test/alloc_test.cpp LIBS qs_vision qs_vision_synthetic)
-qs_add_test(vision_cli_test SOURCES test/vision_cli_test.cpp LIBS qs_vision qs_vision_synthetic)
-add_dependencies(vision_cli_test quadsoccer-vision)
-target_compile_definitions(vision_cli_test PRIVATE QS_VISION_CLI="$<TARGET_FILE:quadsoccer-vision>")
+qs_add_test(vision_cli_test SOURCES test/vision_cli_test.cpp LIBS qs_vision qs_vision_synthetic qs_testing)
+add_dependencies(vision_cli_test quadsoccer-vision quadsoccer-calibrate vision_accuracy)
+target_compile_definitions(vision_cli_test PRIVATE QS_VISION_CLI="$<TARGET_FILE:quadsoccer-vision>"
+  QS_CALIBRATE_CLI="$<TARGET_FILE:quadsoccer-calibrate>" QS_VISION_ACCURACY="$<TARGET_FILE:vision_accuracy>")

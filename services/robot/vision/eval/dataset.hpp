@@ -7,9 +7,9 @@
 // Writes: per frame index: the situation (scene, camera pose, head angles), the YUYV pixels,
 //         the label image and a FrameTruth.
 // Situations (DatasetOptions): a camera robot of either team standing at a uniform random
-//         pose on the carpet, crouched by a random stand pose so that its camera is 0.11 to
-//         0.20 m high, head pan and tilt within the model's limits (often aimed at the ball
-//         with some jitter, otherwise uniform); the ball uniform on the carpet, sometimes
+//         pose on the carpet, crouched by a random stand pose so that its camera is about
+//         0.10 to 0.21 m high, head pan and tilt within the model's limits (often aimed at
+//         the ball with some jitter, otherwise uniform); the ball uniform on the carpet, sometimes
 //         near the camera robot, sometimes absent, sometimes behind a robot put between it
 //         and the camera; 0 to 5 other robots of random teams at random poses.
 // Seeds:  frame i depends only on (seed, i): situation and camera noise come from a

@@ -151,8 +151,10 @@ std::array<TemplateFit, kColours> fit_templates(const ColourSamples& s,
           for (int d : {1, 2, 4, 8, -1, -2, -4, -8})
             for (int face = 0; face < 2; ++face) {
               std::array<int, 3> l = l0, h = h0;
-              if (face == 0) l[c] += d;
-              else h[c] -= d;
+              if (face == 0)
+                l[c] += d;
+              else
+                h[c] -= d;
               if (l[c] < 0 || h[c] > kB - 1 || l[c] > h[c]) continue;
               const double v = score(l, h, cost);
               if (v > best_move) {

@@ -74,7 +74,7 @@ struct TemplateFit {
   int64_t own_inside = 0;     // of them inside the box
   int64_t others_inside = 0;  // px of other classes inside the box
   std::array<int64_t, ColourSamples::kClasses> inside_by_class{};  // px per class inside
-  bool fitted = false;        // false: no samples, `box` is the template given
+  bool fitted = false;  // false: no samples, `box` is the template given
 };
 
 // Fits every colour's box; `given` is kept for colours without samples.

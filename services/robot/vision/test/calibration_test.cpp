@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <regex>
 
+#include "common/config/match_config.hpp"
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
 
@@ -49,15 +50,54 @@ std::string variant(const std::string& from, const std::string& to) {
   return text;
 }
 
-TEST(VisionCalibrationFile, TheFilesEqualTheBuiltInDefault) {
+// The built-in draft (synthetic frames; tests and tools) and its file stay equal. The files in
+// deploy/calibration are fitted to rendered frames by quadsoccer-calibrate instead: they
+// load, name their lighting and say how they were made.
+TEST(VisionCalibrationFile, TheDraftFileEqualsTheBuiltInDefault) {
   const VisionCalibration d = default_calibration();
   EXPECT_NO_THROW(d.validate());
-  for (const char* f :
-       {"/services/robot/vision/default_calibration.yaml", "/deploy/calibration/overhead.yaml"}) {
-    const VisionCalibration c = load_calibration(source_dir() + f);
-    EXPECT_TRUE(c.same_as(d)) << f;
-    EXPECT_EQ(c.file, source_dir() + f);
+  const std::string f = source_dir() + "/services/robot/vision/default_calibration.yaml";
+  const VisionCalibration c = load_calibration(f);
+  EXPECT_TRUE(c.same_as(d));
+  EXPECT_EQ(c.file, f);
+}
+
+TEST(VisionCalibrationFile, TheDeployedFilesAreFittedPerLighting) {
+  for (const char* lighting : {"overhead", "spotlights"}) {
+    const std::string f = source_dir() + "/deploy/calibration/" + lighting + ".yaml";
+    const VisionCalibration c = load_calibration(f);
+    EXPECT_EQ(c.name, lighting);
+    EXPECT_FALSE(c.same_as(default_calibration())) << f;
+    const std::string text = read(f);
+    EXPECT_TRUE(std::regex_search(text, std::regex("#   \\./quadsoccer calibrate --field "
+                                                   "deploy/fields/[a-z]+\\.yaml .*--out "
+                                                   "deploy/calibration/" +
+                                                   std::string(lighting) + "\\.yaml")))
+        << f;
+    EXPECT_TRUE(std::regex_search(text, std::regex("# fitted: seed [0-9]+, frames [0-9]+"))) << f;
   }
+}
+
+// A match uses the calibration fitted for its field's lighting unless it names one.
+TEST(VisionCalibrationFile, AMatchTakesTheCalibrationOfItsFieldsLighting) {
+  const std::string src = source_dir();
+  EXPECT_EQ(config::calibration_for_field(src + "/deploy/fields/default.yaml"),
+            "deploy/calibration/overhead.yaml");
+  EXPECT_EQ(config::calibration_for_field(src + "/deploy/fields/spotlights.yaml"),
+            "deploy/calibration/spotlights.yaml");
+  EXPECT_EQ(config::load_match_config(src + "/deploy/matches/default.yaml").calibration,
+            "deploy/calibration/overhead.yaml");
+  const std::string teams = "teams: {red: {numbers: [1]}, blue: {numbers: [1]}}\n";
+  const std::string spot =
+      write_tmp("spot_match.yaml", teams + "field: " + src + "/deploy/fields/spotlights.yaml\n");
+  EXPECT_EQ(config::load_match_config(spot).calibration, "deploy/calibration/spotlights.yaml");
+  const std::string builtin = write_tmp("builtin_match.yaml", teams + "calibration: \"\"\n");
+  EXPECT_EQ(config::load_match_config(builtin).calibration, "");
+  const std::string named = write_tmp("named_match.yaml", teams + "calibration: my.yaml\n");
+  EXPECT_EQ(config::load_match_config(named).calibration, "my.yaml");
+  // every calibration a field rule names exists
+  for (const char* lighting : {"overhead", "spotlights"})
+    EXPECT_NO_THROW(load_calibration(src + "/deploy/calibration/" + lighting + ".yaml"));
 }
 
 TEST(VisionCalibrationFile, ErrorsNameFileLineKeyAndValue) {

@@ -1,13 +1,18 @@
-// quadsoccer-vision end to end: JSON out for a PNG and a raw YUYV file, one-line errors.
+// The vision's command-line tools end to end: quadsoccer-vision (JSON out for a PNG and a raw
+// YUYV file), quadsoccer-calibrate (a file that loads, overlays) and vision_accuracy (refuses
+// the training seed); one-line errors.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/testing/test_domain.hpp"
+#include "services/robot/vision/calibration.hpp"
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/tools/synthetic_scene.hpp"
 
@@ -24,9 +29,9 @@ std::string tmp(const std::string& name) {
   return "/tmp/qs_vision_cli_test_" + std::to_string(getpid()) + "_" + name;
 }
 
-Result run(const std::string& args) {
+Result run_tool(const std::string& exe, const std::string& args) {
   const std::string err_file = tmp("stderr.txt");
-  const std::string cmd = std::string(QS_VISION_CLI) + " " + args + " 2>" + err_file;
+  const std::string cmd = exe + " " + args + " 2>" + err_file;
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -40,6 +45,8 @@ Result run(const std::string& args) {
   std::remove(err_file.c_str());
   return r;
 }
+
+Result run(const std::string& args) { return run_tool(QS_VISION_CLI, args); }
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -105,6 +112,66 @@ TEST(VisionCli, BadInputIsOneLineAndNonZero) {
   EXPECT_EQ(lines(no_args.err), 1) << no_args.err;
   std::remove(junk.c_str());
   std::remove(cal.c_str());
+}
+
+std::string deploy(const std::string& f) { return test_support::source_dir() + "/deploy/" + f; }
+
+TEST(VisionCalibrateCli, BadFlagsAndFilesAreOneLineAndExit2) {
+  const std::string field = deploy("fields/default.yaml"), out = tmp("cal.yaml");
+  for (const std::string& args :
+       {std::string(""), "--out " + out, "--field " + field + " --out " + out + " --bogus",
+        "--field " + field + " --out " + out + " --frames 0",
+        "--field /nonexistent/field.yaml --out " + out,
+        "--field " + field + " --out /nonexistent/folder/cal.yaml",
+        "--field " + field + " --out " + out + " --robot /nonexistent/robot.yaml",
+        "--field " + field + " --out " + out + " --base /nonexistent/base.yaml"}) {
+    const Result r = run_tool(QS_CALIBRATE_CLI, args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("quadsoccer-calibrate: error: ", 0), 0u) << r.err;
+  }
+  const Result unreadable =
+      run_tool(QS_CALIBRATE_CLI, "--field /nonexistent/field.yaml --out " + out);
+  EXPECT_NE(unreadable.err.find("/nonexistent/field.yaml: cannot be read"), std::string::npos)
+      << unreadable.err;
+  std::remove(out.c_str());
+}
+
+TEST(VisionCalibrateCli, WritesACalibrationThatLoadsAndOverlays) {
+  const std::string out = tmp("fitted.yaml"), dir = tmp("overlays");
+  const Result r = run_tool(QS_CALIBRATE_CLI, "--field " + deploy("fields/default.yaml") +
+                                                  " --robot " + deploy("robots/quadruped.yaml") +
+                                                  " --frames 40 --seed 5 --out " + out +
+                                                  " --overlays " + dir + " --overlay-frames 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const VisionCalibration c = load_calibration(out);
+  EXPECT_EQ(c.name, "overhead");
+  EXPECT_FALSE(c.same_as(default_calibration()));
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("# fitted: seed 5, frames 40"), std::string::npos) << text;
+  EXPECT_NE(text.find("#   ./quadsoccer calibrate --field "), std::string::npos) << text;
+  int pictures = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const cv::Mat m = cv::imread(e.path().string());
+    EXPECT_FALSE(m.empty()) << e.path();
+    ++pictures;
+  }
+  EXPECT_EQ(pictures, 3);  // two frames and the tables
+  std::filesystem::remove_all(dir);
+  std::remove(out.c_str());
+}
+
+TEST(VisionAccuracyCli, RefusesTheCalibrationsTrainingSeed) {
+  const std::string args = "--frames 3 --field " + deploy("fields/default.yaml") +
+                           " --calibration " + deploy("calibration/overhead.yaml");
+  const Result same = run_tool(QS_VISION_ACCURACY, args + " --seed 1");
+  EXPECT_EQ(same.status, 2);
+  EXPECT_EQ(lines(same.err), 1) << same.err;
+  EXPECT_NE(same.err.find("was fitted with seed 1"), std::string::npos) << same.err;
+  const Result other = run_tool(QS_VISION_ACCURACY, args + " --seed 1000");
+  EXPECT_EQ(other.status, 0) << other.err;
+  EXPECT_NE(other.out.find("Ball recall at >= 20 visible px"), std::string::npos) << other.out;
 }
 
 }  // namespace
