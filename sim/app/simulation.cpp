@@ -161,7 +161,8 @@ struct Simulation::Impl {
     if (any_due) build_scene();
     const uint64_t sim_ns = static_cast<uint64_t>(std::llround(k * opt.match.tick * 1e9));
     for (size_t i = 0; i < keys.size(); ++i) {
-      if (lost[i]) continue;
+      // a lost robot still gets its body sensors (not its camera): a restarted process
+      // answers them, the referee sees its commands again and revives the body
       const int r = static_cast<int>(i);
       qs_msg_BodySensors s;
       std::memset(&s, 0, sizeof s);
@@ -178,7 +179,7 @@ struct Simulation::Impl {
       for (int a = 0; a < 3; ++a) s.accelerometer[a] = static_cast<float>(d.accelerometer[a]);
       for (int l = 0; l < model::kLegs; ++l) s.paw_contact[l] = d.paw_contact[l];
       s.ball_touch = referee.take_ball_touch(keys[i]);
-      if (frame_due[i]) {
+      if (frame_due[i] && !lost[i]) {
         qs_msg_CameraFrame f;
         std::memset(&f, 0, sizeof f);
         f.robot = s.robot;

@@ -69,6 +69,36 @@ TEST(LockstepMatch, KilledRobotIsReportedLostAndTheMatchFinishes) {
   EXPECT_EQ(blue1.wait(10s), 0);
 }
 
+// Every process restartable: a crashed robot process started again takes its body back.
+TEST(LockstepMatch, RestartedRobotRejoinsAndPlaysOn) {
+  const std::string match = write_match("restart", 2, 1, 12, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
+  ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
+  ChildProcess red1("red1", {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match", match});
+  auto red2 = std::make_unique<ChildProcess>(
+      "red2", std::vector<std::string>{bin("quadsoccer-robot"), "--team", "red", "--number", "2", "--match", match});
+  ChildProcess blue1("blue1", {bin("quadsoccer-robot"), "--team", "blue", "--number", "1", "--match", match});
+  ASSERT_TRUE(eventually([&] { return sim.output().find("kick-off") != std::string::npos; }, 30s)) << sim.output();
+  red2->kill_hard();
+  ASSERT_TRUE(eventually([&] { return sim.output().find("robot lost red/2") != std::string::npos; }, 30s))
+      << sim.output();
+  red2 = std::make_unique<ChildProcess>(
+      "red2b", std::vector<std::string>{bin("quadsoccer-robot"), "--team", "red", "--number", "2", "--match", match});
+  ASSERT_TRUE(eventually([&] { return sim.output().find("robot joined red/2") != std::string::npos; }, 30s))
+      << sim.output();
+  EXPECT_EQ(sim.wait(120s), 0) << sim.output();
+  const std::string out = sim.output();
+  EXPECT_NE(out.find("match end"), std::string::npos) << out;
+  // alive again at the end: the final report does not call it lost
+  std::smatch m;
+  static const std::regex red2_re("sim: red/2: missed ticks[^\n]*");
+  ASSERT_TRUE(std::regex_search(out, m, red2_re)) << out;
+  EXPECT_EQ(m[0].str().find(", lost"), std::string::npos) << m[0];
+  EXPECT_EQ(red2->wait(10s), 0) << red2->output();
+  EXPECT_NE(red2->output().find("foreign samples 0"), std::string::npos) << red2->output();
+  EXPECT_EQ(red1.wait(10s), 0);
+  EXPECT_EQ(blue1.wait(10s), 0);
+}
+
 // SPEC 2 end to end: six robot processes that see (rendered cameras), walk and choose
 // roles by themselves for 60 s of play in lockstep; red's weights change as SPEC 2.5 says.
 TEST(LockstepMatch, SixAutonomousRobotsMoveTouchTheBallChangeRolesAndLearn) {
