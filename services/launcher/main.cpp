@@ -138,6 +138,7 @@ int do_main(int argc, char** argv) {
   std::optional<uint32_t> domain;
   std::optional<std::string> log, mode, weights_dir;
   std::optional<double> learning_c;
+  int respawn = 0;
   bool no_log = false;
   app.add_option("--config", config_file, "match description (deploy/matches/NAME.yaml)");
   app.add_option("--red", red, "number of red robots (numbered 1..N)")->check(CLI::Range(0, kMaxRobotNumber));
@@ -150,6 +151,9 @@ int do_main(int argc, char** argv) {
   app.add_option("--mode", mode, "lockstep or realtime");
   app.add_option("--weights-dir", weights_dir,
                  "where learning robots load their rule weights at the start and save them at the end (\"\" = neither)");
+  app.add_option("--respawn", respawn,
+                 "start a robot process again, up to this many times, when it dies during the match")
+      ->check(CLI::Range(0, 100));
   app.add_option("--learning-c", learning_c, "weight a rule gains on a ball touch (the paper: 150, 120, 90)");
   CLI11_PARSE(app, argc, argv);
 
@@ -222,8 +226,20 @@ int do_main(int argc, char** argv) {
   bool have_game = false;
   auto last_progress = std::chrono::steady_clock::now() - 1h;
   bool interrupted = false;
+  std::map<std::string, int> respawned;  // per robot name
   while (sim.running) {
-    group.pump(100ms);
+    for (launcher::Child* c : group.pump(100ms)) {
+      // a robot that died while the match runs: start it again (the referee revives its
+      // body when its commands come back; docs/match.md)
+      if (c == &sim || c == monitor || !c->failed() || respawned[c->name] >= respawn) continue;
+      const int n = ++respawned[c->name];
+      c->replaced = true;
+      std::cerr << "quadsoccer match: " << c->name << " died (" << c->describe_exit() << "); starting it again ("
+                << n << " of " << respawn << ")" << std::endl;
+      const std::string name = c->name;
+      const std::vector<std::string> argv = c->argv;
+      group.start(name, argv);  // may move nothing: children live in a deque
+    }
     game_reader.take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) {
       game = g;
       have_game = true;
@@ -251,6 +267,10 @@ int do_main(int argc, char** argv) {
 
   int failures = 0;
   for (auto& c : group.children()) {
+    if (c.replaced) {
+      std::cerr << "quadsoccer match: " << c.name << " was restarted after it died (" << c.describe_exit() << ")\n";
+      continue;
+    }
     if (c.failed()) {
       std::cerr << "quadsoccer match: " << c.name << " failed (" << c.describe_exit() << ")\n";
       ++failures;

@@ -20,6 +20,8 @@ struct Child {
   std::string partial;            // an unfinished output line
   bool running = false;
   bool stop_requested = false;    // we asked it to stop: SIGTERM is then not a failure
+  bool replaced = false;          // it crashed and was started again (--respawn): its exit is
+                                  // reported, not counted as a failure
   int status = 0;                 // waitpid status once exited
   bool failed() const;
   std::string describe_exit() const;
