@@ -154,7 +154,8 @@ int do_main(int argc, char** argv) {
   app.add_option("--respawn", respawn,
                  "start a robot process again, up to this many times, when it dies during the match")
       ->check(CLI::Range(0, 100));
-  app.add_option("--learning-c", learning_c, "weight a rule gains on a ball touch (the paper: 150, 120, 90)");
+  app.add_option("--learning-c", learning_c, "weight a rule gains on a ball touch (the paper: 150, 120, 90)")
+      ->check(CLI::Range(0.0, 1e6));
   CLI11_PARSE(app, argc, argv);
 
   config::MatchConfig m;
