@@ -1,12 +1,12 @@
 # Vision calibration for deploy/fields/default.yaml (overhead lighting), fitted by quadsoccer-calibrate. Format: services/robot/vision/calibration.hpp.
 # Made with (from the project folder):
-#   ./quadsoccer calibrate --field deploy/fields/default.yaml --frames 1500 --seed 1 --out deploy/calibration/overhead.yaml --overlays docs/img/calibration/overhead --overlay-frames 2
+#   ./quadsoccer calibrate --field deploy/fields/default.yaml --frames 1500 --seed 1 --false-cost-for orange=8 --out deploy/calibration/overhead.yaml --overlays docs/img/calibration/overhead --overlay-frames 2
 # fitted: seed 1, frames 1500, robot deploy/robots/quadruped.yaml
 # Frames: random match situations rendered by sim/render with label images (services/robot/vision/eval/dataset.hpp).
-# Templates: per colour the box maximising own pixels - 3.00 x other classes' pixels inside,
+# Templates: per colour the box maximising own pixels - 3.00 (orange 8) x other classes' pixels inside,
 # started from the 0.2..99.8 % quantiles (eval/fit.hpp). Training pixels, own inside / own, others inside:
-#   orange     98.72 % of 778748 px, 5394 px of others
-#             (yellow 170, red 5224)
+#   orange     95.01 % of 778748 px, 1659 px of others
+#             (yellow 170, red 1489)
 #   pink      100.00 % of 170378 px, 0 px of others
 #   yellow     99.99 % of 307480 px, 9 px of others
 #             (orange 9)
@@ -28,7 +28,7 @@ merge_gap_px: 3                # px, default merge gap between parts' boxes
 too_close_area_px: 3000        # px, a player object this large: stop
 
 templates:                     # inclusive YUV levels (OpenCV COLOR_BGR2YUV)
-  orange:    {y: [46, 157], u: [58, 109], v: [156, 221], min_area_px: 9}
+  orange:    {y: [44, 157], u: [58, 107], v: [156, 221], min_area_px: 9}
   pink:      {y: [46, 151], u: [124, 141], v: [146, 189]}
   yellow:    {y: [64, 191], u: [50, 107], v: [132, 159]}
   blue:      {y: [30, 101], u: [142, 187], v: [70, 111]}
@@ -44,6 +44,6 @@ beacon:
 
 # [feature, metres]: horizontal distance from the camera to the object's centre
 distance:
-  ball_area:   [[9, 4.09], [36, 2.002], [68, 1.539], [95, 1.27], [140, 1.059], [225, 0.828], [393.9, 0.636], [790, 0.432], [1222.9, 0.356], [1874.4, 0.282], [3304.1, 0.198], [13216.5, 0.097]]
+  ball_area:   [[8.3, 4.032], [33, 2.002], [63.6, 1.539], [88.9, 1.278], [153.9, 1.059], [227, 0.828], [380.1, 0.636], [804.2, 0.432], [1256.6, 0.356], [1885.7, 0.282], [3421.2, 0.198], [13684.8, 0.098]]
   beacon_area: [[20.6, 5.315], [82.5, 2.758], [102, 2.633], [124, 2.498], [145.5, 2.204], [178, 1.963], [229, 1.749], [273.5, 1.624], [358, 1.427], [435, 1.285], [810, 0.976], [3240, 0.507]]
   goal_height: [[2.3, 8.249], [9, 2.475], [10, 2.359], [12, 1.982], [13, 1.759], [15, 1.534], [19, 1.26], [22, 1.055], [29, 0.795], [47.5, 0.585], [189.9, 0.175]]

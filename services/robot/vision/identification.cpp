@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
@@ -39,6 +40,11 @@ double Pinhole::ground_distance(double x, double y, double height, double tilt) 
   if (!(down > 1e-9)) return -1.0;
   const double scale = height / down;
   return scale * std::hypot(forward_h, left);
+}
+
+double ball_size_feature(uint32_t area, const BoundingBox& box) {
+  const double side = std::max(box.width(), box.height());
+  return std::max(static_cast<double>(area), 0.25 * std::numbers::pi * side * side);
 }
 
 double goal_bottom_limit(double camera_height, double d) {
@@ -155,7 +161,8 @@ void identify(const ObjectsByColour& objects, int width, int height, const Visio
   // ball: the largest orange object
   if (!of(Colour::kOrange).empty()) {
     ObjectPercept p = spot.percept(ObjectLabel::kBall, of(Colour::kOrange)[0]);
-    p.distance = static_cast<float>(cal.ball_area.distance(p.area * spot.area_scale));
+    p.distance = static_cast<float>(
+        cal.ball_area.distance(ball_size_feature(p.area, p.bbox) * spot.area_scale));
     push(p);
   }
 

@@ -26,7 +26,8 @@
 //   azimuth   = atan((cx0 - x) / f), x the centre of gravity, cx0 = (width - 1) / 2: the
 //               image's left edge (x = -0.5) is at +fov / 2;
 //   elevation = atan((cy0 - y) / f) likewise, positive up;
-//   distance  ball: ball_area(area); beacon: beacon_area(area of both bands); goal:
+//   distance  ball: ball_area(ball_size_feature(area, bbox)); beacon: beacon_area(area of both
+//   bands); goal:
 //             goal_height(bbox height); players: not estimated (-1) but too_close when the
 //             area exceeds too_close_area_px; edge: where the ray through the lower
 //             boundary of the object's lowest row (y1 + 0.5) at its centre column meets the
@@ -126,6 +127,11 @@ constexpr size_t kMaxPercepts = 64;      // as VisionReport.objects
 constexpr size_t kBeaconCandidates = 8;  // per colour
 constexpr size_t kMaxPlayerObjects = 8;  // per team
 constexpr size_t kMaxEdgeObjects = 4;
+// px: what the ball_area table reads: the ball's area, or the area of the disc whose
+// diameter is its box's larger side if that is larger. A ball cut by the image border or
+// partly hidden by a leg keeps its full extent in one direction, and a highlight or shadow
+// that is not classified makes holes in the area but not in the box.
+double ball_size_feature(uint32_t area, const BoundingBox& box);
 // rad (1 degree): slack of the goal's stands-on-the-carpet test (camera tilt errors)
 constexpr double kGoalBottomSlack = std::numbers::pi / 180;
 // rad: the highest elevation the lower boundary of a goal at table distance d may have.

@@ -128,6 +128,9 @@ std::array<TemplateFit, kColours> fit_templates(const ColourSamples& s,
   std::array<TemplateFit, kColours> out;
   for (int k = 0; k < kColours; ++k) {
     TemplateFit& fit = out[static_cast<size_t>(k)];
+    const double target = o.colour_false_cost[static_cast<size_t>(k)] > 0
+                              ? o.colour_false_cost[static_cast<size_t>(k)]
+                              : o.false_cost;
     fit.box = given[static_cast<size_t>(k)];
     fit.own = s.count(k);
     if (fit.own == 0) continue;
@@ -173,12 +176,12 @@ std::array<TemplateFit, kColours> fit_templates(const ColourSamples& s,
     // down to the target, so the box grows from the core instead of shrinking into the
     // first local optimum; keep the best box at the target cost, the plain climb included
     std::array<int, 3> best_lo = lo, best_hi = hi;
-    climb(best_lo, best_hi, o.false_cost);
-    double best = score(best_lo, best_hi, o.false_cost);
+    climb(best_lo, best_hi, target);
+    double best = score(best_lo, best_hi, target);
     std::array<int, 3> l = lo, h = hi;
-    for (double cost = 64 * o.false_cost; cost >= o.false_cost * 0.999; cost /= 2) {
+    for (double cost = 64 * target; cost >= target * 0.999; cost /= 2) {
       climb(l, h, cost);
-      const double v = score(l, h, o.false_cost);
+      const double v = score(l, h, target);
       if (v > best) {
         best = v;
         best_lo = l;
@@ -303,7 +306,7 @@ CalibrationFit fit_calibration(const std::vector<LabelledFrame>& frames,
       if (!m[i].identity_ok || m[i].truth == nullptr) continue;
       const ObjectTruth& t = *m[i].truth;
       if (m[i].kind == PerceptMatch::kBall && t.whole)
-        out.ball_samples.push_back({o.area * s * s, t.distance});
+        out.ball_samples.push_back({ball_size_feature(o.area, o.bbox) * s * s, t.distance});
       else if (m[i].kind == PerceptMatch::kBeacon && t.whole)
         out.beacon_samples.push_back({o.area * s * s, t.distance});
       else if (m[i].kind == PerceptMatch::kGoal && t.bbox.y0 > 0 && t.bbox.y1 < f.height - 1)

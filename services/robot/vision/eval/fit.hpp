@@ -11,7 +11,8 @@
 //   start    per channel the [tail, 1 - tail] quantiles of the colour's own pixels (robust
 //            to highlights, shadows and pixels at odd angles).
 //   search   greedy local search over the box's six faces (moves of 1, 2, 4, 8 bins in or
-//            out) maximising  own pixels inside - false_cost x other pixels inside, where
+//            out) maximising  own pixels inside - false_cost x other pixels inside (or the
+//            colour's own colour_false_cost), where
 //            "other" is every labelled pixel of another colour or of the background. This
 //            resolves overlaps between classes (carpet in shade against the green band,
 //            shadows against dark blue, orange against red and pink) by their pixel
@@ -64,8 +65,9 @@ class ColourSamples {
 
 struct TemplateFitOptions {
   double false_cost = 3.0;  // 1, cost of a lit pixel of another class per own pixel
-  double tail = 0.002;      // 1, start quantiles [tail, 1 - tail]
-  int max_steps = 4000;     // search moves at most
+  std::array<double, kColours> colour_false_cost{};  // per colour, overrides if > 0
+  double tail = 0.002;                               // 1, start quantiles [tail, 1 - tail]
+  int max_steps = 4000;                              // search moves at most
 };
 
 struct TemplateFit {
@@ -93,7 +95,8 @@ DistanceTable fit_table(std::vector<TableSample> samples, const DistanceTable& f
 
 // A whole calibration fitted to labelled frames: the templates of `base` refitted, then the
 // pipeline run with them over the same frames and its features paired with the truth:
-//   ball_area    area of ball percepts showing a whole ball (dataset.hpp) -> distance;
+//   ball_area    ball_size_feature of ball percepts showing a whole ball (dataset.hpp)
+//                -> distance;
 //   beacon_area  area (both bands) of beacon percepts with the right id on a whole beacon;
 //   goal_height  box height of goal percepts with the right colour whose visible goal
 //                pixels touch neither the top nor the bottom row -> distance to the mouth.

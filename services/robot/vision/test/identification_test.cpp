@@ -90,12 +90,26 @@ TEST(VisionSpotting, DistanceTablesInterpolateInLogSpace) {
 
 TEST(VisionIdentification, BallIsTheLargestOrangeObject) {
   Scene s;
-  s.add(object(Colour::kOrange, 654, {80, 80, 108, 108}));
+  s.add(object(Colour::kOrange, 654, {80, 80, 107, 107}));  // a 28 px disc has 616 px
   s.add(object(Colour::kOrange, 20, {10, 10, 14, 14}));
   const auto out = s.identify();
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].area, 654u);
   EXPECT_NEAR(out[0].distance, 0.5, 1e-6);  // a table point of the default calibration
+}
+
+// A ball cut by the image border (or partly hidden) reads its distance from the disc of its
+// box's larger side, not from the smaller area it shows.
+TEST(VisionIdentification, ACutBallReadsTheDiscOfItsBox) {
+  EXPECT_DOUBLE_EQ(ball_size_feature(654, {80, 80, 107, 107}), 654.0);
+  EXPECT_NEAR(ball_size_feature(300, {0, 80, 13, 107}), 0.25 * std::numbers::pi * 28 * 28, 1e-9);
+  Scene s;
+  s.add(object(Colour::kOrange, 300, {0, 80, 13, 107}));  // the left half of a 28 px ball
+  const auto out = s.identify();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].distance,
+              default_calibration().ball_area.distance(0.25 * std::numbers::pi * 28 * 28), 1e-6);
+  EXPECT_LT(out[0].distance, default_calibration().ball_area.distance(300));
 }
 
 struct PairCase {

@@ -117,23 +117,30 @@ TEST(VisionCli, BadInputIsOneLineAndNonZero) {
 std::string deploy(const std::string& f) { return test_support::source_dir() + "/deploy/" + f; }
 
 TEST(VisionCalibrateCli, BadFlagsAndFilesAreOneLineAndExit2) {
-  const std::string field = deploy("fields/default.yaml"), out = tmp("cal.yaml");
-  for (const std::string& args :
-       {std::string(""), "--out " + out, "--field " + field + " --out " + out + " --bogus",
-        "--field " + field + " --out " + out + " --frames 0",
-        "--field /nonexistent/field.yaml --out " + out,
-        "--field " + field + " --out /nonexistent/folder/cal.yaml",
-        "--field " + field + " --out " + out + " --robot /nonexistent/robot.yaml",
-        "--field " + field + " --out " + out + " --base /nonexistent/base.yaml"}) {
-    const Result r = run_tool(QS_CALIBRATE_CLI, args);
-    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
-    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+  const std::string field = deploy("fields/default.yaml") + " --robot " +
+                            deploy("robots/quadruped.yaml"),
+                    out = tmp("cal.yaml");
+  const struct {
+    std::string args, says;
+  } cases[] = {
+      {"--out " + out, "--field is required"},
+      {"--field " + field + " --out " + out + " --bogus", "--bogus"},
+      {"--field " + field + " --out " + out + " --frames 0", "--frames"},
+      {"--field /nonexistent/field.yaml --out " + out, "/nonexistent/field.yaml: cannot be read"},
+      {"--field " + deploy("fields/default.yaml") + " --out " + out +
+           " --robot /nonexistent/robot.yaml",
+       "/nonexistent/robot.yaml: cannot be read"},
+      {"--field " + field + " --out /nonexistent/folder/cal.yaml",
+       "/nonexistent/folder/cal.yaml: cannot be written"},
+      {"--field " + field + " --out " + out + " --frames 2 --false-cost-for purple=3",
+       "--false-cost-for purple=3: must be COLOUR=COST"}};
+  for (const auto& c : cases) {
+    const Result r = run_tool(QS_CALIBRATE_CLI, c.args);
+    EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
     EXPECT_EQ(r.err.rfind("quadsoccer-calibrate: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
   }
-  const Result unreadable =
-      run_tool(QS_CALIBRATE_CLI, "--field /nonexistent/field.yaml --out " + out);
-  EXPECT_NE(unreadable.err.find("/nonexistent/field.yaml: cannot be read"), std::string::npos)
-      << unreadable.err;
   std::remove(out.c_str());
 }
 

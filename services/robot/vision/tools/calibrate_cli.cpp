@@ -42,6 +42,7 @@ struct Options {
   uint64_t seed = 1;
   int overlay_frames = 8;
   double false_cost = 3.0;
+  std::vector<std::string> colour_costs;  // "colour=cost"
 };
 
 class InputError : public std::runtime_error {
@@ -79,6 +80,22 @@ int run(const Options& o, const std::string& command) {
   for (int i = 0; i < o.frames; ++i) frames.push_back(generator.frame(i));
   eval::TemplateFitOptions fit_options;
   fit_options.false_cost = o.false_cost;
+  std::string costs = std::to_string(o.false_cost).substr(0, 4);
+  for (const std::string& cc : o.colour_costs) {
+    const size_t eq = cc.find('=');
+    Colour c;
+    double v = 0;
+    try {
+      v = eq == std::string::npos ? 0 : std::stod(cc.substr(eq + 1));
+    } catch (const std::exception&) {
+      v = 0;
+    }
+    if (eq == std::string::npos || !parse_colour(cc.substr(0, eq), &c) || !(v > 0))
+      throw InputError("--false-cost-for " + cc +
+                       ": must be COLOUR=COST with a template colour and a positive cost");
+    fit_options.colour_false_cost[static_cast<size_t>(colour_index(c))] = v;
+    costs += " (" + cc.substr(0, eq) + " " + cc.substr(eq + 1) + ")";
+  }
   eval::CalibrationFit fit = eval::fit_calibration(frames, field, base, fit_options);
   const char* lighting =
       field.lighting.kind == model::Lighting::kSpotlights ? "spotlights" : "overhead";
@@ -95,7 +112,7 @@ int run(const Options& o, const std::string& command) {
                        "Frames: random match situations rendered by sim/render with label images "
                        "(services/robot/vision/eval/dataset.hpp).\n"
                        "Templates: per colour the box maximising own pixels - " +
-                       std::to_string(o.false_cost).substr(0, 4) +
+                       costs +
                        " x other classes' pixels inside,\nstarted from the 0.2..99.8 % quantiles "
                        "(eval/fit.hpp). Training pixels, own inside / own, others inside:\n";
   for (Colour c : kAllColours) {
@@ -186,6 +203,8 @@ int do_main(int argc, char** argv) {
   app.add_option("--false-cost", o.false_cost,
                  "template fit: cost of a lit pixel of another class per own pixel")
       ->check(CLI::Range(0.01, 1000.0));
+  app.add_option("--false-cost-for", o.colour_costs,
+                 "COLOUR=COST: another false cost for one template (repeatable), e.g. orange=8");
   app.add_option("--overlays", o.overlays, "folder for overlay PNGs (created)");
   app.add_option("--overlay-frames", o.overlay_frames, "frames drawn into the overlay folder")
       ->check(CLI::Range(1, 1000));
