@@ -7,19 +7,19 @@
 # started from the 0.2..99.8 % quantiles (eval/fit.hpp). Training pixels, own inside / own, others inside:
 #   orange     95.01 % of 778748 px, 1659 px of others
 #             (yellow 170, red 1489)
-#   pink      100.00 % of 170378 px, 0 px of others
+#   pink      100.00 % of 169898 px, 0 px of others
 #   yellow     99.99 % of 307480 px, 9 px of others
 #             (orange 9)
-#   blue       99.59 % of 308506 px, 909 px of others
+#   blue       99.59 % of 308174 px, 909 px of others
 #             (dark-blue 909)
-#   green     100.00 % of 98972 px, 0 px of others
-#   dark-blue  99.41 % of 292440 px, 1189 px of others
+#   green     100.00 % of 98504 px, 0 px of others
+#   dark-blue  99.41 % of 292214 px, 1189 px of others
 #             (blue 1150, background 39)
-#   red        94.54 % of 314104 px, 1070 px of others
+#   red        94.54 % of 314014 px, 1070 px of others
 #             (orange 1034, pink 36)
-#   white     100.00 % of 2878962 px, 0 px of others
+#   white     100.00 % of 2896270 px, 0 px of others
 # Tables: median true horizontal distance per equal-count bin of the pipeline's feature
-# (whole balls: 397, whole beacons: 647, goals: 474 samples), ends extended along the fitted power law.
+# (whole balls: 397, whole beacons: 645, goals: 473 samples), ends extended along the fitted power law.
 # Area filter, merge gaps, beacon pairing and too-close area from the built-in default.
 name: overhead
 reference_width_px: 176        # px, image width the pixel figures below refer to
@@ -45,5 +45,5 @@ beacon:
 # [feature, metres]: horizontal distance from the camera to the object's centre
 distance:
   ball_area:   [[8.3, 4.032], [33, 2.002], [63.6, 1.539], [88.9, 1.278], [153.9, 1.059], [227, 0.828], [380.1, 0.636], [804.2, 0.432], [1256.6, 0.356], [1885.7, 0.282], [3421.2, 0.198], [13684.8, 0.098]]
-  beacon_area: [[20.6, 5.315], [82.5, 2.758], [102, 2.633], [124, 2.498], [145.5, 2.204], [178, 1.963], [229, 1.749], [273.5, 1.624], [358, 1.427], [435, 1.285], [810, 0.976], [3240, 0.507]]
-  goal_height: [[2.3, 8.249], [9, 2.475], [10, 2.359], [12, 1.982], [13, 1.759], [15, 1.534], [19, 1.26], [22, 1.055], [29, 0.795], [47.5, 0.585], [189.9, 0.175]]
+  beacon_area: [[20.6, 5.315], [82.5, 2.758], [102, 2.633], [124, 2.5], [146, 2.197], [178, 1.962], [229, 1.749], [273.5, 1.624], [358, 1.427], [434.5, 1.285], [787, 0.979], [3148, 0.508]]
+  goal_height: [[2.3, 8.255], [9, 2.478], [10, 2.337], [12, 1.984], [13, 1.723], [15, 1.534], [19, 1.254], [22, 1.02], [29, 0.795], [47.5, 0.602], [189.9, 0.181]]

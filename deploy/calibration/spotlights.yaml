@@ -5,23 +5,23 @@
 # Frames: random match situations rendered by sim/render with label images (services/robot/vision/eval/dataset.hpp).
 # Templates: per colour the box maximising own pixels - 3.00 x other classes' pixels inside,
 # started from the 0.2..99.8 % quantiles (eval/fit.hpp). Training pixels, own inside / own, others inside:
-#   orange     73.17 % of 778748 px, 6232 px of others
-#             (yellow 1338, red 4894)
-#   pink      100.00 % of 170378 px, 0 px of others
+#   orange     73.17 % of 778748 px, 6230 px of others
+#             (yellow 1338, red 4892)
+#   pink      100.00 % of 169898 px, 0 px of others
 #   yellow     95.97 % of 307480 px, 4131 px of others
 #             (orange 4131)
-#   blue       99.73 % of 308506 px, 126 px of others
+#   blue       99.73 % of 308174 px, 126 px of others
 #             (dark-blue 126)
-#   green      27.06 % of 98972 px, 316 px of others
+#   green      27.10 % of 98504 px, 316 px of others
 #             (background 316)
-#   dark-blue  96.84 % of 292440 px, 988 px of others
+#   dark-blue  96.84 % of 292214 px, 988 px of others
 #             (blue 268, background 720)
-#   red        83.41 % of 314104 px, 758 px of others
+#   red        83.41 % of 314014 px, 758 px of others
 #             (orange 754, pink 4)
-#   white      99.74 % of 2878962 px, 28 px of others
+#   white      99.73 % of 2896270 px, 28 px of others
 #             (orange 28)
 # Tables: median true horizontal distance per equal-count bin of the pipeline's feature
-# (whole balls: 377, whole beacons: 456, goals: 471 samples), ends extended along the fitted power law.
+# (whole balls: 377, whole beacons: 455, goals: 470 samples), ends extended along the fitted power law.
 # Area filter, merge gaps, beacon pairing and too-close area from the built-in default.
 name: spotlights
 reference_width_px: 176        # px, image width the pixel figures below refer to
@@ -47,5 +47,5 @@ beacon:
 # [feature, metres]: horizontal distance from the camera to the object's centre
 distance:
   ball_area:   [[7.1, 3.159], [28.3, 1.657], [63.6, 1.42], [113.1, 1.204], [153.9, 0.961], [254.5, 0.797], [571.8, 0.539], [907.9, 0.423], [1256.6, 0.343], [1963.5, 0.274], [3524.9, 0.194], [14099.5, 0.102]]
-  beacon_area: [[19.3, 5.375], [77, 2.851], [88, 2.652], [104, 2.592], [118.5, 2.503], [136, 2.321], [152, 2.096], [183.5, 1.927], [235, 1.729], [322, 1.514], [471, 1.231], [1884, 0.653]]
-  goal_height: [[2.3, 8.159], [9, 2.457], [10, 2.347], [12, 1.96], [13, 1.735], [15, 1.532], [19, 1.247], [22, 1.05], [29, 0.788], [47.5, 0.602], [189.9, 0.181]]
+  beacon_area: [[19.3, 5.375], [77, 2.851], [88, 2.652], [104, 2.592], [119, 2.509], [136, 2.332], [152, 2.096], [186, 1.933], [235.5, 1.725], [323, 1.51], [471, 1.231], [1884, 0.653]]
+  goal_height: [[2.3, 8.213], [9, 2.474], [10, 2.33], [12, 1.957], [13, 1.725], [15, 1.532], [19, 1.247], [22, 1.02], [29, 0.795], [49, 0.601], [196, 0.181]]

@@ -83,7 +83,8 @@ Situation random_situation(const model::FieldModel& field, const model::RobotMod
   // the ball: near and ahead, or anywhere; never inside a robot
   s.scene.has_ball = !rng.chance(o.p_ball_absent);
   const bool near = rng.chance(o.p_ball_near);
-  for (int attempt = 0; attempt < 100; ++attempt) {
+  bool placed = false;
+  for (int attempt = 0; attempt < 100 && !placed; ++attempt) {
     Eigen::Vector3d b;
     if (near) {
       const double d = rng.uniform(0.12, 0.6), a = heading + rng.uniform(-0.7, 0.7);
@@ -94,8 +95,9 @@ Situation random_situation(const model::FieldModel& field, const model::RobotMod
     if (std::abs(b.x()) > hx - r || std::abs(b.y()) > hy - r) continue;
     if (dist2d(b, centres[0]) < kBallSpacing) continue;
     s.scene.ball = b;
-    break;
+    placed = true;
   }
+  s.scene.has_ball = s.scene.has_ball && placed;
 
   // other robots, the first possibly between the camera and the ball
   const int others = rng.integer(0, o.max_other_robots);

@@ -287,9 +287,11 @@ void AccuracyReport::print(std::FILE* out, const std::string& title) const {
     const std::string range = b + 2 < kBallBins.size() ? std::to_string(kBallBins[b]) + "-" +
                                                              std::to_string(kBallBins[b + 1] - 1)
                                                        : ">= " + std::to_string(kBallBins[b]);
-    std::fprintf(out, "| %s | %d | %d | %d | %.1f | %.1f |\n", range.c_str(), k.frames,
-                 k.detections, k.correct, pct(k.correct, k.frames),
-                 k.detections ? pct(k.correct, k.detections) : 100.0);
+    char precision[16] = "-";
+    if (k.detections)
+      std::snprintf(precision, sizeof precision, "%.1f", pct(k.correct, k.detections));
+    std::fprintf(out, "| %s | %d | %d | %d | %.1f | %s |\n", range.c_str(), k.frames, k.detections,
+                 k.correct, pct(k.correct, k.frames), precision);
   }
   std::fprintf(out,
                "\nBall recall at >= 20 visible px: %.1f %%; precision (all frames): %.2f %% "

@@ -51,10 +51,8 @@ long long fitted_seed(const std::string& path) {
 
 // Per colour: share of its labelled pixels that carry its bit after the opening, and
 // share of other pixels (background included) that carry it.
-void print_pixels(const model::FieldModel& field, const std::vector<int64_t>& own,
-                  const std::vector<int64_t>& own_hit, const std::vector<int64_t>& other_hit,
-                  int64_t total) {
-  (void)field;
+void print_pixels(const std::vector<int64_t>& own, const std::vector<int64_t>& own_hit,
+                  const std::vector<int64_t>& other_hit, int64_t total) {
   std::printf("\nPixels after classification and opening (label image as truth):\n\n");
   std::printf(
       "| colour | labelled px | with its bit %% | other px with the bit %% "
@@ -77,17 +75,14 @@ struct Run {
 };
 
 void run_one(const Run& r) {
-  const std::string& field_file = r.field_path;
-  const std::string& calibration_file = r.calibration_path;
-  const std::string& robot_file = r.robot_path;
   const int frames = r.frames;
   const uint64_t seed = r.seed;
-  const model::FieldModel field = model::load_field_model(field_file);
-  const model::RobotModel robot = model::load_robot_model(robot_file);
-  const VisionCalibration calibration = load_calibration(calibration_file);
-  const long long trained = fitted_seed(calibration_file);
+  const model::FieldModel field = model::load_field_model(r.field_path);
+  const model::RobotModel robot = model::load_robot_model(r.robot_path);
+  const VisionCalibration calibration = load_calibration(r.calibration_path);
+  const long long trained = fitted_seed(r.calibration_path);
   if (trained >= 0 && static_cast<uint64_t>(trained) == seed)
-    throw InputError(calibration_file + " was fitted with seed " + std::to_string(trained) +
+    throw InputError(r.calibration_path + " was fitted with seed " + std::to_string(trained) +
                      ": use another --seed (no overlap between training and test frames)");
 
   eval::DatasetOptions data;
@@ -97,7 +92,7 @@ void run_one(const Run& r) {
   eval::AccuracyReport report;
   std::vector<int64_t> own(kColours), own_hit(kColours), other_hit(kColours);
   int64_t total = 0;
-  double vision_s = 0;
+  std::vector<double> vision_us;
   int failures_written = 0;
   const char* lighting =
       field.lighting.kind == model::Lighting::kSpotlights ? "spotlights" : "overhead";
@@ -105,7 +100,8 @@ void run_one(const Run& r) {
     const eval::LabelledFrame f = generator.frame(i);
     const auto t0 = std::chrono::steady_clock::now();
     const VisionPercept& p = pipeline.process(f.view(), f.truth.camera);
-    vision_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    vision_us.push_back(
+        1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     const std::string failed = report.add(f, p);
     if (!failed.empty() && !r.failures.empty() && failures_written < r.max_failures) {
       const std::string path = r.failures + "/" + lighting + "_" + std::to_string(i) + ".png";
@@ -133,10 +129,12 @@ void run_one(const Run& r) {
   }
   report.print(stdout, std::string(lighting) + " (" + r.field + ", " + r.calibration + ", seed " +
                            std::to_string(seed) + ")");
-  print_pixels(field, own, own_hit, other_hit, total);
+  print_pixels(own, own_hit, other_hit, total);
+  const eval::Spread t = eval::spread_of(vision_us);
   std::printf(
-      "\nvision time over these frames: %.1f us per frame (mean, incl. first-frame set-up)\n",
-      1e6 * vision_s / frames);
+      "\nvision time per frame on these frames: median %.1f us, p95 %.1f us (not a timed "
+      "benchmark: see vision_bench)\n",
+      t.median, t.p95);
 }
 
 int do_main(int argc, char** argv) {
