@@ -9,9 +9,12 @@
 // Situations (DatasetOptions): a camera robot of either team standing at a uniform random
 //         pose on the carpet, crouched by a random stand pose so that its camera is about
 //         0.10 to 0.21 m high, head pan and tilt within the model's limits (often aimed at
-//         the ball with some jitter, otherwise uniform); the ball uniform on the carpet, sometimes
-//         near the camera robot, sometimes absent, sometimes behind a robot put between it
-//         and the camera; 0 to 5 other robots of random teams at random poses.
+//         the ball with some jitter, otherwise uniform); the ball uniform on the carpet,
+//         sometimes near the camera robot, sometimes absent, sometimes behind a robot put
+//         between it and the camera, never closer than 0.2 m to a robot's trunk centre; 0
+//         to 5 other robots of random teams at random poses. Robots stand level (no walking
+//         pitch or roll), so the camera has no roll and its true height and tilt are given
+//         to the vision (FrameTruth::camera).
 // Seeds:  frame i depends only on (seed, i): situation and camera noise come from a
 //         generator seeded with a hash of both, so data sets are reproducible and two seeds
 //         share no frames.

@@ -11,12 +11,15 @@
 //   start    per channel the [tail, 1 - tail] quantiles of the colour's own pixels (robust
 //            to highlights, shadows and pixels at odd angles).
 //   search   greedy local search over the box's six faces (moves of 1, 2, 4, 8 bins in or
-//            out) maximising  own pixels inside - false_cost x other pixels inside (or the
-//            colour's own colour_false_cost), where
-//            "other" is every labelled pixel of another colour or of the background. This
-//            resolves overlaps between classes (carpet in shade against the green band,
-//            shadows against dark blue, orange against red and pink) by their pixel
-//            counts; 3D prefix sums make each box evaluation 16 look-ups.
+//            out) maximising  own pixels inside - c x other pixels inside, c = false_cost
+//            or the colour's colour_false_cost, where "other" is every labelled pixel of
+//            another colour or of the background. This resolves overlaps between classes
+//            (carpet in shade against the green band, shadows against dark blue, orange
+//            against red and yellow) by their pixel counts; 3D prefix sums make each box
+//            evaluation 16 look-ups. By continuation: the climb runs at 64 c, then at
+//            halved costs down to c, each from the last box, and the best box at c (this
+//            or a plain climb at c) is kept: growing from the colour's core avoids the
+//            first local optimum a shrinking climb from the quantile box falls into.
 //   result   inclusive 8-bit bounds; a colour without samples keeps the given template.
 // Distance tables (fit_table): samples (feature, true distance) split into up to max_points
 //   bins of equal count along the feature; per bin the median feature and the median

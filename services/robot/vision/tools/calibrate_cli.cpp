@@ -6,10 +6,10 @@
 // pipeline's segmentation with its objects; and a plot of the fitted distance tables.
 //
 //   quadsoccer-calibrate --field deploy/fields/default.yaml --out deploy/calibration/overhead.yaml
-//                        [--robot FILE] [--frames 600] [--seed 1] [--name NAME]
-//                        [--base CALIBRATION] [--false-cost 3] [--overlays DIR] [--overlay-frames
-//                        8]
+//       [--robot FILE] [--frames 600] [--seed 1] [--name NAME] [--base CALIBRATION]
+//       [--false-cost 3] [--false-cost-for COLOUR=COST]... [--overlays DIR] [--overlay-frames 8]
 //
+// Paths are relative to the working folder (the project folder under ./quadsoccer).
 // Bad flags or files: one line on stderr, exit 2.
 #include <CLI/CLI.hpp>
 #include <cmath>

@@ -2,8 +2,9 @@
 // (services/robot/vision/eval), per lighting with that lighting's calibration file. A
 // benchmark: it prints figures (Markdown tables) and asserts nothing.
 //
-//   vision_accuracy [--frames 500] [--seed 1000] [--source DIR]
+//   vision_accuracy [--frames 500] [--seed 1000] [--source DIR] [--robot FILE]
 //                   [--field F --calibration C]...   (default: both lightings of deploy/)
+//                   [--failures DIR]   (panels of frames with false objects, missed balls)
 //
 // The seed must differ from the one the calibration was fitted with (its header's "fitted:
 // seed N" line): frames depend on (seed, index) only, so another seed shares no frame with
