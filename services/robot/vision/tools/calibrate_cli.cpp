@@ -60,24 +60,6 @@ int run(const Options& o, const std::string& command) {
   const model::FieldModel field = model::load_field_model(o.field);
   const model::RobotModel robot = model::load_robot_model(o.robot);
   const VisionCalibration base = o.base.empty() ? default_calibration() : load_calibration(o.base);
-  if (!o.overlays.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.overlays, ec);
-    if (ec || !std::filesystem::is_directory(o.overlays))
-      throw InputError(o.overlays + ": cannot create the overlay folder");
-  }
-  {
-    std::ofstream probe(o.out, std::ios::app);
-    if (!probe) throw InputError(o.out + ": cannot be written");
-  }
-
-  // the frames, then the fit
-  eval::DatasetOptions data;
-  data.seed = o.seed;
-  eval::DatasetGenerator generator(field, robot, data);
-  std::vector<eval::LabelledFrame> frames;
-  frames.reserve(static_cast<size_t>(o.frames));
-  for (int i = 0; i < o.frames; ++i) frames.push_back(generator.frame(i));
   eval::TemplateFitOptions fit_options;
   fit_options.false_cost = o.false_cost;
   std::string costs = std::to_string(o.false_cost).substr(0, 4);
@@ -96,6 +78,28 @@ int run(const Options& o, const std::string& command) {
     fit_options.colour_false_cost[static_cast<size_t>(colour_index(c))] = v;
     costs += " (" + cc.substr(0, eq) + " " + cc.substr(eq + 1) + ")";
   }
+  if (!o.overlays.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.overlays, ec);
+    if (ec || !std::filesystem::is_directory(o.overlays))
+      throw InputError(o.overlays + ": cannot create the overlay folder");
+  }
+  // the output must be writable before the work; the probe leaves no file behind
+  {
+    std::error_code ec;
+    const bool existed = std::filesystem::exists(o.out, ec);
+    const bool ok = static_cast<bool>(std::ofstream(o.out, std::ios::app));
+    if (!existed) std::filesystem::remove(o.out, ec);
+    if (!ok) throw InputError(o.out + ": cannot be written");
+  }
+
+  // the frames, then the fit
+  eval::DatasetOptions data;
+  data.seed = o.seed;
+  eval::DatasetGenerator generator(field, robot, data);
+  std::vector<eval::LabelledFrame> frames;
+  frames.reserve(static_cast<size_t>(o.frames));
+  for (int i = 0; i < o.frames; ++i) frames.push_back(generator.frame(i));
   eval::CalibrationFit fit = eval::fit_calibration(frames, field, base, fit_options);
   const char* lighting =
       field.lighting.kind == model::Lighting::kSpotlights ? "spotlights" : "overhead";
