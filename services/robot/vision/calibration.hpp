@@ -80,8 +80,10 @@ struct VisionCalibration {
   bool same_as(const VisionCalibration& o) const;
 };
 
-// The draft for an overhead-lit green carpet with the colours of deploy/fields/default.yaml;
-// services/robot/vision/default_calibration.yaml holds the same values.
+// The hand-derived draft for an overhead-lit green carpet with the colours of
+// deploy/fields/default.yaml, tuned to the synthetic frames of tools/synthetic_scene.hpp;
+// services/robot/vision/default_calibration.yaml holds the same values. Matches use the
+// files fitted to rendered frames instead (deploy/calibration/*.yaml, quadsoccer-calibrate).
 VisionCalibration default_calibration();
 
 // The calibration as a file load_calibration() reads back equal (same_as): the format

@@ -10,7 +10,10 @@
 # k = 0.45..0.95, the ball k = 0.55..1.0, with a margin for noise sigma 2. Weakest: the green
 # bands against carpet in shade (below k = 0.75 the carpet has the bands' U); pairing with
 # pink keeps such blobs out of beacons.
-# Retune with the renderer's frames.
+# This draft serves the synthetic frames of tools/synthetic_scene.hpp (the unit tests) and
+# quadsoccer-vision without --calibration. The calibrations fitted to the simulator's
+# rendered frames are deploy/calibration/overhead.yaml and spotlights.yaml
+# (./quadsoccer calibrate, docs/vision.md); matches use those.
 name: overhead-default
 reference_width_px: 176        # px, image width the pixel figures below refer to
 min_area_px: 12                # px, default area filter (a 3x3 opening leaves >= 9 px)
