@@ -1,6 +1,8 @@
 #include "services/robot/app/onboard_program.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -112,6 +114,9 @@ OnboardProgram::OnboardProgram(RobotKey key, const config::MatchConfig& match)
       locomotion_(model_),
       strategy_(key, field_, program_for(key, match), team_of(key, match).rules, match.learning, strategy_params(match)) {
   weights_loaded_ = strategy_.load_weights();
+  if (const char* dir = std::getenv("QS_STRATEGY_TRACE"); dir && *dir)
+    trace_ = std::make_unique<std::ofstream>(std::string(dir) + "/" + team_name(key.team) + "_" +
+                                             std::to_string(key.number) + ".trace");
 }
 
 qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
@@ -184,10 +189,12 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     in.frame = pushed ? &pushed->percepts : nullptr;
     in.odometry = {motion.odometry_dx, motion.odometry_dy, motion.odometry_dtheta};
     in.head_pan = sensors.head_pan;
+    in.head_tilt = sensors.head_tilt;
     in.touched = sensors.ball_touch;
     in.scored = scored_;
     scored_ = false;
     req = to_request(strategy_.update(in));
+    if (trace_) *trace_ << sensors.tick << ' ' << strategy_.trace_line() << '\n';
   }
   if (!request_sent_ || differs(req, request_)) {
     locomotion_.set_request(req);
@@ -231,7 +238,7 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     s.gait_phase = static_cast<float>(info.phase);
     s.fallen = info.fallen_side != locomotion::FallSide::kNone;
     s.falls = static_cast<uint32_t>(info.falls);
-    s.touches = touches_;
+    s.touches = static_cast<uint32_t>(strategy_.touches());
     s.pose_sigma = static_cast<float>(strategy_.pose_sigma());
     s.timings.locomotion_us = static_cast<uint32_t>(loco_us);
     s.timings.locomotion_max_us = static_cast<uint32_t>(locomotion_max_us_);
@@ -252,10 +259,14 @@ std::string OnboardProgram::finish() {
   strategy_.save_weights();
   const locomotion::MotionInfo info = locomotion_.info();
   std::ostringstream s;
-  s << strategy::program_kind_name(strategy_.program()) << ": touches " << touches_ << ", goals " << strategy_.goals()
+  s << strategy::program_kind_name(strategy_.program()) << ": touches " << strategy_.touches() << " (contact ticks "
+    << touches_ << "), goals " << strategy_.goals()
     << ", falls " << info.falls << ", stand-ups " << info.stand_up_attempts << ", kicks " << info.kicks;
   const double played = std::max(strategy_.played_time(), 1e-9);
-  s << "; roles";
+  char ball[96];
+  std::snprintf(ball, sizeof ball, "; ball seen %.0f%%, seen or certain %.0f%%", 100 * strategy_.ball_seen_time() / played,
+                100 * strategy_.ball_usable_time() / played);
+  s << ball << "; roles";
   for (int r = 1; r < strategy::kRoleCount; ++r) {
     const double t = strategy_.role_time(static_cast<strategy::Role>(r));
     if (t > 0) s << " " << strategy::role_name(static_cast<strategy::Role>(r)) << " " << static_cast<int>(100 * t / played + 0.5) << "%";

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <atomic>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -87,6 +88,8 @@ class OnboardProgram {
   std::atomic<uint32_t> vision_us_{0};
   uint32_t strategy_us_ = 0;
   uint64_t ticks_ = 0;
+  // debug: one strategy trace line per tick when QS_STRATEGY_TRACE names a directory
+  std::unique_ptr<std::ofstream> trace_;
 };
 
 }  // namespace qs::robot

@@ -45,7 +45,21 @@ void BehaviourParams::validate() const {
           align_tolerance, "must lie in (0, aim_tolerance)");
   require(face_tolerance > 0, "face_tolerance", face_tolerance, "must be > 0");
   require(kick_min_x < kick_max_x, "kick_min_x", kick_min_x, "must be < kick_max_x");
-  require(kick_max_y > 0, "kick_max_y", kick_max_y, "must be > 0");
+  require(kick_paw_y >= 0, "kick_paw_y", kick_paw_y, "must be >= 0");
+  require(kick_max_dy > 0, "kick_max_dy", kick_max_dy, "must be > 0");
+  require(too_close_x < kick_min_x, "too_close_x", too_close_x, "must be < kick_min_x");
+  require(back_off_speed > 0 && back_off_speed <= walk_speed, "back_off_speed", back_off_speed,
+          "must lie in (0, walk_speed]");
+  require(loose_aim >= aim_tolerance, "loose_aim", loose_aim, "must be >= aim_tolerance");
+  require(behind_angle > 0, "behind_angle", behind_angle, "must be > 0");
+  require(orbit_radius > 0, "orbit_radius", orbit_radius, "must be > 0");
+  require(orbit_step > 0 && orbit_step < std::numbers::pi, "orbit_step", orbit_step,
+          "must lie in (0, pi)");
+  require(near_ball >= 0, "near_ball", near_ball, "must be >= 0");
+  require(back_off_time >= 0, "back_off_time", back_off_time, "must be >= 0");
+  require(under_front >= 0 && under_back >= 0 && under_side >= 0, "under_side", under_side,
+          "the trunk's footprint (under_front, under_back, under_side) must be >= 0");
+  require(under_memory >= 0, "under_memory", under_memory, "must be >= 0");
   require(behind_ball > 0, "behind_ball", behind_ball, "must be > 0");
   require(sweep_period > 0, "sweep_period", sweep_period, "must be > 0");
   require(search_rotate_time > 0, "search_rotate_time", search_rotate_time, "must be > 0");
@@ -120,7 +134,12 @@ MotionIntent Behaviours::face(double bearing, double tolerance) const {
 
 bool Behaviours::kickable(const Eigen::Vector2d& ball_body) const {
   return ball_body.x() >= params_.kick_min_x && ball_body.x() <= params_.kick_max_x &&
-         std::abs(ball_body.y()) <= params_.kick_max_y;
+         std::abs(std::abs(ball_body.y()) - params_.kick_paw_y) <= params_.kick_max_dy;
+}
+
+bool Behaviours::too_close(const Eigen::Vector2d& ball_body) const {
+  return ball_body.x() > 0 && ball_body.x() < params_.too_close_x &&
+         std::abs(ball_body.y()) < params_.kick_paw_y + params_.kick_max_dy;
 }
 
 HeadRequest Behaviours::look_at(const Eigen::Vector2d& p_body) const {
@@ -135,6 +154,12 @@ HeadRequest Behaviours::look_at(const Eigen::Vector2d& p_body) const {
 
 HeadRequest Behaviours::sweep(double phase) const {
   return HeadRequest{params_.pan_limit * std::sin(2 * std::numbers::pi * phase), params_.scan_tilt};
+}
+
+HeadRequest Behaviours::search_sweep(double phase) const {
+  HeadRequest h = sweep(phase);
+  if (static_cast<int64_t>(std::floor(phase)) % 2 != 0) h.tilt = params_.near_tilt;
+  return h;
 }
 
 bool Behaviours::ball_usable(const WorldModel& world) const {
@@ -192,52 +217,79 @@ StrategyOutput Behaviours::go_to(const WorldModel& world, const Eigen::Vector2d&
 }
 
 StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
-                                             const Eigen::Vector2d& aim_body) const {
+                                             const Eigen::Vector2d& aim_body,
+                                             double tolerance) const {
   const Eigen::Vector2d ball = world.ball.position_body;
   StrategyOutput out;
   out.head = look_at(ball);
-  // u: from the ball toward the aim; n: its left normal; the robot (origin) relative to the ball
+  // u: from the ball toward the aim; n: its left normal
   const Eigen::Vector2d u = unit_or(aim_body - ball, unit_or(ball, {1, 0}));
   const Eigen::Vector2d n{-u.y(), u.x()};
-  const double along = (-ball).dot(u);
-  const double lateral = (-ball).dot(n);
   const double misaim = bearing_of(u);  // the aim direction against the body axis
-  const bool aligned = std::abs(misaim) <= params_.aim_tolerance;
+  const bool aligned = std::abs(misaim) <= (tolerance < 0 ? params_.aim_tolerance : tolerance);
   if (kickable(ball) && aligned) {
     out.kick = true;
     out.kick_left = ball.y() > 0;
     return out;
   }
-  const Eigen::Vector2d behind = on_field(world, ball - params_.behind_ball * u);
-  if (along < 0 && std::abs(lateral) < params_.on_line && aligned) {
-    // behind the ball on the aim line, facing along it: walk through the ball along the line
-    out.motion = walk_to(ball + 0.5 * u);
-  } else if (behind.norm() < 2 * params_.arrive_distance) {
-    // at the approach point: turn in place to face along the aim line, then go
-    const MotionIntent turn = face(misaim, params_.align_tolerance);
-    out.motion = turn.kind == MotionIntent::Kind::kStop ? walk_to(ball + 0.5 * u) : turn;
-  } else if (along < 0) {
-    out.motion = walk_to(behind);
-  } else {  // on the wrong side: round the ball on the robot's side
-    const double side = lateral >= 0 ? 1.0 : -1.0;
-    out.motion =
-        walk_to(on_field(world, ball - 0.5 * params_.behind_ball * u + side * params_.detour * n));
+  if (too_close(ball)) {  // between the front legs: back off so that a paw can reach it
+    out.motion.kind = MotionIntent::Kind::kWalk;
+    out.motion.speed = -params_.back_off_speed;
+    return out;
   }
+  // the line the body centre follows: beside the ball by the paw's offset, on the side
+  // where the ball lies now (the left paw plays a ball on the left)
+  const double paw = ball.y() >= 0 ? 1.0 : -1.0;
+  const Eigen::Vector2d line = ball - paw * params_.kick_paw_y * n;
+  const Eigen::Vector2d behind = on_field(world, line - params_.behind_ball * u);
+  // the robot (origin) relative to the ball, as an angle round it: pi is straight behind
+  const Eigen::Vector2d r = -ball;
+  const double around = std::atan2(r.dot(n), r.dot(u));
+  const double to_go = wrap_angle(std::numbers::pi - around);
+  const double along = (-line).dot(u);     // < 0: behind the ball
+  const double lateral = (-line).dot(n);  // off the centre line
+  const bool room = along < -params_.steer_room || std::abs(lateral) < params_.on_line_close;
+  if (along < 0 && std::abs(lateral) < params_.on_line && aligned && !room) {
+    // facing along the line behind the ball but too close to steer onto it: back off
+    out.motion.kind = MotionIntent::Kind::kWalk;
+    out.motion.speed = -params_.back_off_speed;
+  } else if (along < 0 && std::abs(lateral) < params_.on_line && aligned) {
+    // on the line behind the ball, facing along it: walk into the ball, steering onto the
+    // line on the way
+    out.motion = walk_to(line + 0.1 * u);
+    out.motion.speed = std::min(out.motion.speed, params_.approach_speed);
+  } else if (behind.norm() < 2 * params_.arrive_distance) {
+    // at the approach point: turn in place to face along the line, then go
+    const MotionIntent turn = face(misaim, params_.align_tolerance);
+    out.motion = turn.kind == MotionIntent::Kind::kStop ? walk_to(line + 0.5 * u) : turn;
+  } else if (std::abs(to_go) <= params_.behind_angle) {
+    out.motion = walk_to(behind);
+  } else {
+    // round the ball: the next waypoint on a circle about it, a step further toward behind
+    const double next = around + std::clamp(to_go, -params_.orbit_step, params_.orbit_step);
+    out.motion = walk_to(
+        on_field(world, ball + params_.orbit_radius * (std::cos(next) * u + std::sin(next) * n)));
+  }
+  return out;
+}
+
+std::optional<StrategyOutput> Behaviours::free_trapped_ball(const WorldModel& world) const {
+  const ObjectModel& ball = world.ball;
+  const Eigen::Vector2d& p = ball.position_body;
+  if (!(world.time - ball.last_seen <= params_.under_memory) || p.x() > params_.under_front ||
+      p.x() < -params_.under_back || std::abs(p.y()) > params_.under_side)
+    return std::nullopt;
+  StrategyOutput out;
+  out.head = HeadRequest{0, params_.tilt_min};
+  out.motion.kind = MotionIntent::Kind::kWalk;
+  out.motion.speed = p.x() >= -0.02 ? -params_.back_off_speed : params_.back_off_speed;
   return out;
 }
 
 StrategyOutput Behaviours::go_to_ball(const WorldModel& world) {
   if (!ball_usable(world)) return search(world);
-  const Eigen::Vector2d ball = world.ball.position_body;
-  StrategyOutput out;
-  out.head = look_at(ball);
-  if (kickable(ball)) {
-    out.kick = true;
-    out.kick_left = ball.y() > 0;
-  } else {
-    out.motion = walk_to(ball);
-  }
-  return out;
+  // kick it on toward the opponent goal, loosely aimed: never back toward our own
+  return approach_and_kick(world, goal_body(world, false), params_.loose_aim);
 }
 
 StrategyOutput Behaviours::kicker(const WorldModel& world) {
@@ -279,21 +331,34 @@ StrategyOutput Behaviours::intercept(const WorldModel& world) {
 StrategyOutput Behaviours::search(const WorldModel& world) {
   const double elapsed = std::max(0.0, world.time - role_start_);
   StrategyOutput out;
-  out.head = sweep(elapsed / params_.sweep_period);
+  out.head = search_sweep(elapsed / params_.sweep_period);
   if (ball_usable(world)) {  // found: face it
     out.head = look_at(world.ball.position_body);
     out.motion = face(world.ball.bearing());
     return out;
   }
-  if (world.ball.known) {  // stale: go where it was, the head sweeping
-    out.motion = walk_to(world.ball.position_body);
+  const ObjectModel& ball = world.ball;
+  if (ball.known && ball.distance() < params_.near_ball &&
+      world.time - ball.last_seen < params_.back_off_time + 1.0 && elapsed < params_.back_off_time) {
+    // lost at the feet (under the trunk, or beside a leg): back off, looking down
+    out.head = HeadRequest{0.8 * params_.pan_limit * std::sin(2 * std::numbers::pi * elapsed / 1.5),
+                           params_.tilt_min};
+    out.motion.kind = MotionIntent::Kind::kWalk;
+    out.motion.speed = -params_.back_off_speed;
+    return out;
+  }
+  if (ball.known && ball.distance() >= params_.near_ball) {
+    // stale: go where it was, looking there
+    out.head = look_at(ball.position_body);
+    out.motion = walk_to(ball.position_body);
     return out;
   }
   // lost: turn about once, then walk toward the centre spot, and again
   const double t = std::fmod(elapsed, params_.search_rotate_time + params_.search_walk_time);
   const Eigen::Vector2d centre = world.to_body({0, 0});
   if (t < params_.search_rotate_time || centre.norm() < 0.3) {
-    out.motion = rotate(1, params_.rotation_rate);
+    // toward the side where the ball was last, if it is still remembered
+    out.motion = rotate(ball.known && ball.bearing() < 0 ? -1 : 1, params_.rotation_rate);
   } else {
     out.motion = walk_to(centre);
   }

@@ -32,14 +32,26 @@ struct BehaviourParams {
   double face_tolerance = 0.2;    // rad, a heading this close is faced
   // the ball
   double ball_min_certainty = 0.2;  // a remembered ball is used while at least this certain
-  double kick_min_x = 0.08;     // m, kick when the ball lies this far ahead of the body centre ...
-  double kick_max_x = 0.24;     // m, ... and not further ...
-  double kick_max_y = 0.07;     // m, ... and this close to the body axis
+  // the kick zone: the kicking paw strikes 6 cm ahead of its foothold (0.055 m, +-0.05 m)
+  // at the ball's centre height (docs/gait.md), so the ball must lie in front of that paw;
+  // a ball straight ahead passes between the front legs and under the trunk (its underside
+  // is 9.5 cm high, the ball 8 cm)
+  double kick_min_x = 0.11;     // m, kick when the ball lies this far ahead of the body centre ...
+  double kick_max_x = 0.20;     // m, ... and not further ...
+  double kick_paw_y = 0.05;     // m, ... and this close ...
+  double kick_max_dy = 0.035;   // m, ... to the kicking paw's line, y = +-kick_paw_y
+  double too_close_x = 0.09;    // m, a ball nearer than this in front of the legs: back off
+  double back_off_speed = 0.03;  // m/s
   double aim_tolerance = 0.15;  // rad, ball-to-target direction vs body axis for a kick
+  double loose_aim = 1.0;       // rad, go_to_ball kicks when the kick goes this near the aim
   double align_tolerance = 0.07;  // rad, turning on the approach point stops this close
-  double behind_ball = 0.3;       // m, approach point behind the ball on the aim line
-  double on_line = 0.08;          // m, lateral tolerance for the final approach
-  double detour = 0.25;           // m, sideways offset of the way round the ball
+  double behind_ball = 0.25;      // m, approach point behind the ball on the aim line
+  double on_line = 0.06;          // m, lateral tolerance for the final approach ...
+  double on_line_close = 0.025;   // m, ... and within steer_room of the ball
+  double steer_room = 0.15;       // m, behind the ball: room to steer onto the line
+  double behind_angle = 0.5;      // rad: a robot this close to the line behind the ball goes for it
+  double orbit_radius = 0.3;      // m, the way round the ball keeps this far from it
+  double orbit_step = 0.8;        // rad, how far round the ball each waypoint leads
   // places
   double wall_clearance = 0.08;       // m, targets stay this far inside the carpet
   double goalie_margin = 0.15;        // m, goalie in front of its goal line
@@ -55,11 +67,20 @@ struct BehaviourParams {
   double pan_limit = 1.5;       // rad
   double tilt_min = -1.1;       // rad
   double tilt_max = 0.3;        // rad
-  double scan_tilt = -0.3;      // rad, while sweeping
+  double scan_tilt = -0.3;      // rad, while sweeping (sees the ball beyond about 0.3 m)
+  double near_tilt = -0.85;     // rad, every other search sweep (the ball 0.15-0.4 m away)
   double sweep_period = 3.0;    // s, one left-right-left sweep of the head
   // search
   double search_rotate_time = 11;  // s, rotate in place (about one turn) ...
   double search_walk_time = 5;     // s, ... then walk toward the centre, and again
+  double near_ball = 0.35;         // m, a ball lost this close is near the feet: back off first
+  double back_off_time = 1.5;      // s
+  // a ball under the trunk (between the legs, where the camera cannot see it) is trapped:
+  // turning keeps it there, walking straight lets it out between two legs
+  double under_front = 0.08;   // m, body x: the front paws' line and a little more
+  double under_back = 0.12;    // m, behind the body centre
+  double under_side = 0.06;    // m, |body y|
+  double under_memory = 8.0;   // s, a ball seen this long ago may still be there
 
   void validate() const;  // throws std::invalid_argument naming the field
 };
@@ -91,10 +112,23 @@ class Behaviours {
   MotionIntent walk_to(const Eigen::Vector2d& target_body) const;
   // Rotates toward a body-frame bearing; stops within `tolerance` (rad, face_tolerance if < 0).
   MotionIntent face(double bearing, double tolerance = -1) const;
-  StrategyOutput approach_and_kick(const WorldModel& world, const Eigen::Vector2d& aim_body) const;
+  // Goes round the ball to the approach point behind it on the line from the aim through the
+  // ball, offset so that one front paw meets the ball, turns along the line, walks into the
+  // ball and kicks once the kick goes within `tolerance` of the aim (aim_tolerance if < 0).
+  StrategyOutput approach_and_kick(const WorldModel& world, const Eigen::Vector2d& aim_body,
+                                   double tolerance = -1) const;
+  // The ball lies in front of a front paw, in reach of its kick.
   bool kickable(const Eigen::Vector2d& ball_body) const;
+  // The ball lies between the front legs, too close to kick: walk back.
+  bool too_close(const Eigen::Vector2d& ball_body) const;
+  // The ball (seen lately, certain or not) lies under the trunk: walk straight out (back
+  // if it lies under the front half, forward otherwise), looking down. Every role yields
+  // to this (Strategy).
+  std::optional<StrategyOutput> free_trapped_ball(const WorldModel& world) const;
   HeadRequest look_at(const Eigen::Vector2d& p_body) const;
   HeadRequest sweep(double phase) const;  // phase in cycles: 0 ahead, 0.25 full left
+  // the search's sweep: far (scan_tilt) and near (near_tilt) in alternate cycles
+  HeadRequest search_sweep(double phase) const;
   bool ball_usable(const WorldModel& world) const;
   const BehaviourParams& params() const { return params_; }
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -158,15 +160,26 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
     started_ = true;
     last_time_ = next_decision_ = in.time;
   }
-  // the time since the last call was played in the role chosen before it
-  role_times_[static_cast<size_t>(role_)] += in.time - last_time_;
+  // the time since the last call was played in the role chosen before it, with the ball
+  // as the world model held it then
+  const double dt = in.time - last_time_;
+  role_times_[static_cast<size_t>(role_)] += dt;
+  if (modeller_.model().ball.seen) ball_seen_time_ += dt;
+  if (behaviours_.ball_usable(modeller_.model())) ball_usable_time_ += dt;
   last_time_ = in.time;
 
-  modeller_.update(in.time, in.frame, in.odometry, in.head_pan);
-  // events reward the rule that was selected while they happened
+  if (!std::isnan(in.head_tilt) && !std::isfinite(in.head_tilt)) {
+    ++rejected_inputs_;
+    in.head_tilt = std::numeric_limits<double>::quiet_NaN();
+  }
+  modeller_.update(in.time, in.frame, in.odometry, in.head_pan, in.head_tilt);
+  // events reward the rule that was selected while they happened; a touch once per episode
   if (in.touched) {
-    ++touches_;
-    if (learner_) learner_->on_touch();
+    if (in.time - last_contact_ >= params_.touch_debounce - kTimeSlack) {
+      ++touches_;
+      if (learner_) learner_->on_touch();
+    }
+    last_contact_ = in.time;
   }
   if (in.scored) {
     ++goals_;
@@ -203,9 +216,34 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   } else {
     out = behaviours_.run(role_, w);
   }
+  if (!out.kick)
+    if (const std::optional<StrategyOutput> freeing = behaviours_.free_trapped_ball(w)) {
+      out = *freeing;
+      ++trapped_ball_calls_;
+    }
   avoid_collisions(out);
   apply_head_policy(out);
+  last_output_ = out;
   return out;
+}
+
+std::string Strategy::trace_line() const {
+  const WorldModel& w = modeller_.model();
+  const MotionIntent& m = last_output_.motion;
+  static const char* kinds[] = {"stop", "walk", "turn", "rotate"};
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%.2f %s %d %d %d %.2f %.3f %.3f %.3f %.3f %.3f %.3f %s %.3f %.3f %d %.2f %.2f",
+                w.time, role_name(role_), selected_rule(), w.ball.known ? 1 : 0, w.ball.seen ? 1 : 0,
+                w.ball.certainty, w.ball.position_body.x(), w.ball.position_body.y(),
+                w.self.pose_field.x, w.self.pose_field.y, w.self.pose_field.theta, w.self.sigma,
+                last_output_.kick ? "kick" : kinds[static_cast<int>(m.kind)],
+                m.kind == MotionIntent::Kind::kRotate
+                    ? (m.rotation == MotionIntent::Rotation::kCcw ? m.rotation_rate : -m.rotation_rate)
+                    : m.speed,
+                m.turn_radius, fixed_case_ ? static_cast<int>(*fixed_case_) : -1,
+                last_output_.head.pan, last_output_.head.tilt);
+  return std::string(buf) + " | " + situation_.text();
 }
 
 void Strategy::decide() {

@@ -64,6 +64,10 @@ struct StrategyParams {
   // collision avoidance (SPEC 2.3's alert): stop walking while a player is too close,
   // unless the ball is closer than this
   double collision_ball_distance = 0.3;  // m
+  // a ball touch counts (and earns C) once per touch episode, as the referee's BALL_TOUCHED
+  // events do: a contact starts an episode when the previous contact is at least this old
+  // (the referee's touch_debounce_s, docs/referee.md); contacts closer together extend it
+  double touch_debounce = 0.2;  // s
 };
 
 // The kick-off pose this strategy assumes for a robot (field frame), after the referee's
@@ -106,9 +110,18 @@ class Strategy {
   const std::vector<uint64_t>& rule_selections() const { return rule_selections_; }
   uint64_t decisions() const { return decisions_; }
   uint64_t missed_decisions() const { return missed_decisions_; }  // periods skipped by late calls
-  uint64_t touches() const { return touches_; }
+  uint64_t touches() const { return touches_; }  // touch episodes (see touch_debounce)
+  // s of play with the ball in the newest frame / seen or remembered usably (certainty at
+  // least BehaviourParams.ball_min_certainty)
+  double ball_seen_time() const { return ball_seen_time_; }
+  double ball_usable_time() const { return ball_usable_time_; }
+  // One line on the last call for a debug trace (docs/strategy.md, "Trace"): time, role,
+  // rule, ball belief, pose estimate, motion and head.
+  std::string trace_line() const;
   uint64_t goals() const { return goals_; }
   uint64_t collision_stops() const { return collision_stops_; }  // calls that stopped for the alert
+  // calls that walked straight to free a ball trapped under the trunk
+  uint64_t trapped_ball_calls() const { return trapped_ball_calls_; }
   // Anomalies survived: non-finite odometry, head pan or percept fields (dropped), and time
   // running backwards (the decision clock restarts).
   uint64_t rejected_inputs() const { return rejected_inputs_; }
@@ -148,6 +161,10 @@ class Strategy {
   double next_decision_ = 0;
   uint64_t decisions_ = 0, missed_decisions_ = 0, touches_ = 0, goals_ = 0, collision_stops_ = 0;
   uint64_t rejected_inputs_ = 0, clock_restarts_ = 0;
+  double last_contact_ = -1e9;  // s, the latest call with a ball contact
+  uint64_t trapped_ball_calls_ = 0;
+  double ball_seen_time_ = 0, ball_usable_time_ = 0;
+  StrategyOutput last_output_;
   PerceptFrame clean_frame_;  // the newest frame without its non-finite percepts
   std::array<double, kRoleCount> role_times_{};
   std::vector<uint64_t> rule_selections_;

@@ -7,6 +7,7 @@
 // Angles: positive to the left (counter-clockwise seen from above) and up. SI units.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 namespace qs::strategy {
@@ -53,6 +54,9 @@ struct StrategyInput {
   double head_pan = 0;                  // rad, measured pan of the head, positive left
   bool touched = false;                 // this robot touched the ball since the last call
   bool scored = false;                  // this robot scored since the last call
+  // rad, measured tilt of the head, positive up; NaN if unknown (then a ball that should be
+  // in view but is not seen does not count as missing)
+  double head_tilt = std::numeric_limits<double>::quiet_NaN();
 };
 
 // What the strategy asks of locomotion (maps onto MotionRequest).

@@ -28,6 +28,14 @@ void WorldModelParams::validate() const {
   require(landmark_memory > 0, "landmark_memory", landmark_memory, "must be > 0");
   require(forget_below > 0 && forget_below < 1, "forget_below", forget_below, "must lie in (0, 1)");
   require(frame_timeout > 0, "frame_timeout", frame_timeout, "must be > 0");
+  require(miss_frames >= 1, "miss_frames", miss_frames, "must be >= 1");
+  require(missed_certainty > forget_below && missed_certainty < 1, "missed_certainty",
+          missed_certainty, "must lie in (forget_below, 1)");
+  require(view_margin >= 0, "view_margin", view_margin, "must be >= 0");
+  require(image_height > 0, "image_height", image_height, "must be > 0");
+  require(neck_height > ball_radius, "neck_height", neck_height, "must be > ball_radius");
+  require(min_depression > 0, "min_depression", min_depression, "must be > 0");
+  require(max_ground_range > 0, "max_ground_range", max_ground_range, "must be > 0");
   require(image_width > 0, "image_width", image_width, "must be > 0");
   require(horizontal_fov > 0 && horizontal_fov < std::numbers::pi, "horizontal_fov", horizontal_fov,
           "must lie in (0, pi)");
@@ -55,11 +63,26 @@ Eigen::Vector2d WorldModeller::camera_body(double head_pan) const {
           params_.camera_forward * std::sin(head_pan)};
 }
 
+bool WorldModeller::in_view(const Eigen::Vector2d& p_body, double head_pan,
+                            double head_tilt) const {
+  const Eigen::Vector2d rel = p_body - camera_body(head_pan);
+  const double horizontal = rel.norm();
+  if (horizontal > params_.view_max_distance || horizontal < 0.02) return false;
+  const double azimuth = wrap_angle(std::atan2(rel.y(), rel.x()) - head_pan);
+  const double elevation =
+      -std::atan2(camera_height(head_tilt) - params_.ball_radius, horizontal) - head_tilt;
+  const double half_h = 0.5 * params_.horizontal_fov;
+  const double half_v = std::atan(std::tan(half_h) * params_.image_height / params_.image_width);
+  return std::abs(azimuth) < half_h - params_.view_margin &&
+         std::abs(elevation) < half_v - params_.view_margin;
+}
+
 const WorldModel& WorldModeller::update(double time, const PerceptFrame* frame,
-                                        const Odometry& odometry, double head_pan) {
+                                        const Odometry& odometry, double head_pan,
+                                        double head_tilt) {
   model_.time = time;
   dead_reckon(odometry);
-  if (frame) apply_frame(*frame, head_pan);
+  if (frame) apply_frame(*frame, head_pan, head_tilt);
   age(time);
   model_.self = SelfModel{localiser_.estimate(), localiser_.sigma(), localiser_.heading_sigma()};
   return model_;
@@ -105,7 +128,56 @@ double WorldModeller::rough_distance(const Percept& p) const {
   }
 }
 
-void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan) {
+double WorldModeller::camera_height(double head_tilt) const {
+  return params_.neck_height + params_.camera_forward * std::sin(head_tilt) +
+         params_.camera_up * std::cos(head_tilt);
+}
+
+double WorldModeller::ground_range(double azimuth, double elevation, double head_tilt,
+                                   double point_height) const {
+  // the ray in camera axes (forward, left, up), turned down by the tilt
+  const double left = std::tan(azimuth), up = std::tan(elevation);
+  const double c = std::cos(head_tilt), s = std::sin(head_tilt);
+  const double forward = c - up * s;
+  const double down = -(s + up * c);
+  if (!(down > std::sin(params_.min_depression) * std::hypot(1.0, std::hypot(left, up)))) return -1;
+  const double range = (camera_height(head_tilt) - point_height) / down * std::hypot(forward, left);
+  return range > 0 && range <= params_.max_ground_range ? range : -1;
+}
+
+double WorldModeller::range_of(const Percept& p, double head_tilt) const {
+  if (std::isfinite(head_tilt)) {
+    double r = -1;
+    if (p.label == PerceptLabel::kBall) {
+      const double f = params_.focal_px();
+      if (p.bbox_y1 >= params_.image_height - 2 && p.bbox_y0 > 0) {
+        // cut off by the image's lower edge (a ball at the feet): its centroid lies too
+        // high; the top of its outline is the tangent ray, asin(radius / range) above the
+        // ray to the centre
+        const double top = std::atan((0.5 * (params_.image_height - 1) - (p.bbox_y0 - 0.5)) / f);
+        double elevation = top;
+        for (int i = 0; i < 3; ++i) {
+          const double d = ground_range(p.azimuth, elevation, head_tilt, params_.ball_radius);
+          if (d <= 0) break;
+          const double h = camera_height(head_tilt) - params_.ball_radius;
+          elevation = top - std::asin(std::min(1.0, params_.ball_radius / std::hypot(d, h)));
+        }
+        r = ground_range(p.azimuth, elevation, head_tilt, params_.ball_radius);
+      } else {
+        r = ground_range(p.azimuth, p.elevation, head_tilt, params_.ball_radius);
+      }
+    } else if (p.label == PerceptLabel::kPlayerRed || p.label == PerceptLabel::kPlayerBlue) {
+      // the lowest row of the blob: the paws on the carpet
+      const double f = params_.focal_px();
+      const double row_up = (0.5 * (params_.image_height - 1) - (p.bbox_y1 + 0.5)) / f;
+      r = ground_range(p.azimuth, std::atan(row_up), head_tilt, 0.0);
+    }
+    if (r > 0) return r;
+  }
+  return rough_distance(p);
+}
+
+void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan, double head_tilt) {
   // a frame replaces what the previous one showed
   model_.ball.seen = model_.own_goal.seen = model_.opponent_goal.seen = false;
   for (ObjectModel& b : model_.beacons) b.seen = false;
@@ -123,7 +195,7 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan) {
 
   for (const Percept& p : frame.objects) {
     const double bearing = wrap_angle(p.azimuth + head_pan);
-    const double range = rough_distance(p);
+    const double range = range_of(p, head_tilt);
     const Eigen::Vector2d direction{std::cos(bearing), std::sin(bearing)};
     const Eigen::Vector2d at = camera + std::max(range, 0.0) * direction;
     switch (p.label) {
@@ -167,8 +239,23 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan) {
     const double bearing = wrap_angle(ball->azimuth + head_pan);
     mark_seen(
         model_.ball,
-        camera + rough_distance(*ball) * Eigen::Vector2d(std::cos(bearing), std::sin(bearing)),
+        camera + range_of(*ball, head_tilt) * Eigen::Vector2d(std::cos(bearing), std::sin(bearing)),
         frame.capture_time);
+    model_.ball.misses = 0;
+  } else if (model_.ball.known && std::isfinite(head_tilt) &&
+             in_view(model_.ball.position_body, head_pan, head_tilt)) {
+    // it should be in this picture and is not
+    if (++model_.ball.misses >= params_.miss_frames) {
+      if (model_.ball.certainty <= params_.missed_certainty) {
+        // forgotten; the position stays dead-reckoned (a ball at the feet is still there)
+        model_.ball.known = model_.ball.seen = false;
+        model_.ball.certainty = 0;
+      } else {
+        model_.ball.last_seen =
+            std::min(model_.ball.last_seen, frame.capture_time - params_.ball_memory *
+                                                                     std::log(1 / params_.missed_certainty));
+      }
+    }
   }
   localiser_.correct(sightings);
   track_players(own_colour, partners, partners_close, frame.capture_time);

@@ -30,6 +30,7 @@ struct ObjectModel {
   Eigen::Vector2d position_body{0, 0};  // m, body frame now (dead-reckoned since last_seen)
   double last_seen = -std::numeric_limits<double>::infinity();  // s
   double certainty = 0;  // 0..1: 1 when seen now, exp(-age / memory) after
+  int misses = 0;        // ball: frames in a row that should have shown it and did not
 
   double distance() const { return position_body.norm(); }  // m, from the body centre
   double bearing() const;                                   // rad, body frame
@@ -71,10 +72,27 @@ struct WorldModelParams {
   double landmark_memory = 5.0;  // s, goals and beacons
   double forget_below = 0.05;    // an object whose certainty falls below this is forgotten
   double frame_timeout = 0.5;    // s: an older newest frame shows nothing ("seen" is false)
+  // negative information: a remembered ball that lies well inside the camera's view (by the
+  // measured pan and tilt) but is missing from miss_frames frames in a row is not there: its
+  // certainty drops to missed_certainty, and a ball already that uncertain is forgotten
+  int miss_frames = 3;
+  double missed_certainty = 0.15;
+  double view_margin = 0.08;        // rad, kept from the image edges
+  double view_max_distance = 1.5;   // m, farther balls may be too small to see
   // camera on the head (defaults: deploy/robots/quadruped.yaml)
   double neck_x = 0.075;           // m, pan axis ahead of the trunk centre
   double camera_forward = 0.035;   // m, camera ahead of the pan axis
+  double camera_up = 0.01;         // m, camera above the tilt axis
+  // m, the pan and tilt axes above the carpet: nominally 0.16 (body height 0.125 + neck
+  // 0.035); 0.145 fits the ground-truth ball ranges of recorded matches (docs/strategy.md)
+  double neck_height = 0.145;
+  // ranges on the carpet from the camera's angles (measured tilt): a ball's centre, a player's
+  // lowest pixel row, when the ray points down by at least this much; vision's own range
+  // (from the blob area) otherwise
+  double min_depression = 0.03;  // rad
+  double max_ground_range = 3.5;  // m
   double image_width = 176;        // px
+  double image_height = 144;       // px
   double horizontal_fov = 0.9076;  // rad (52 degrees)
   // rough distances where vision gives none
   double player_area = 0.006;  // m^2, apparent area of a player's uniform
@@ -95,8 +113,13 @@ class WorldModeller {
                 const LocalisationParams& localisation, uint64_t seed);
 
   // One call: dead reckoning by the odometry, then the frame's sightings if any.
+  // head_tilt NaN: unknown (no negative information).
   const WorldModel& update(double time, const PerceptFrame* frame, const Odometry& odometry,
-                           double head_pan);
+                           double head_pan,
+                           double head_tilt = std::numeric_limits<double>::quiet_NaN());
+  // Whether a point on the carpet (body frame, at the ball's centre height) lies well inside
+  // the camera's view for these head angles.
+  bool in_view(const Eigen::Vector2d& p_body, double head_pan, double head_tilt) const;
 
   // The robot was carried elsewhere: forgets every object and takes the self model from
   // the localiser again (call it after resetting the localiser).
@@ -110,11 +133,16 @@ class WorldModeller {
 
  private:
   void dead_reckon(const Odometry& odometry);
-  void apply_frame(const PerceptFrame& frame, double head_pan);
+  void apply_frame(const PerceptFrame& frame, double head_pan, double head_tilt);
   void track_players(PerceptLabel colour, const std::vector<Eigen::Vector2d>& seen,
                      const std::vector<bool>& too_close, double time);
   void age(double time);
   double rough_distance(const Percept& p) const;
+  // Range on the carpet (m, from the camera) of the ray through the image angles (azimuth,
+  // elevation) to a point at `point_height`; -1 if the ray does not point down enough.
+  double ground_range(double azimuth, double elevation, double head_tilt, double point_height) const;
+  double range_of(const Percept& p, double head_tilt) const;
+  double camera_height(double head_tilt) const;
 
   WorldModelParams params_;
   const model::FieldModel field_;

@@ -78,9 +78,24 @@ TEST_F(BehavioursTest, GoToBallKicksWithTheLegOnTheBallsSide) {
   out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.15, -0.03)));
   EXPECT_TRUE(out.kick);
   EXPECT_FALSE(out.kick_left);
+  // between the front legs: not in reach of a paw, too close to step in: it backs off
+  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.07, 0.0)));
+  EXPECT_FALSE(out.kick);
+  EXPECT_EQ(out.motion.kind, Kind::kWalk);
+  EXPECT_LT(out.motion.speed, 0);
+  // ahead: it walks on; near the ball it steers onto its left paw's line (body y +0.05)
   out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.6, 0.0)));
   EXPECT_FALSE(out.kick);
   EXPECT_EQ(out.motion.kind, Kind::kWalk);
+  EXPECT_GT(out.motion.speed, 0);
+  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.25, 0.0)));
+  EXPECT_EQ(out.motion.kind, Kind::kTurn);
+  EXPECT_LT(out.motion.turn_radius, 0) << "to the right, so that the ball comes to the left paw";
+  EXPECT_GT(out.motion.speed, 0);
+  // a ball in reach but the kick would go toward our own goal: no kick, it goes round
+  out = b_.go_to_ball(red_world({0, 0, std::numbers::pi}, Eigen::Vector2d(-0.15, -0.05)));
+  EXPECT_FALSE(out.kick);
+  EXPECT_NE(out.motion.kind, Kind::kStop);
 }
 
 TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
@@ -92,10 +107,13 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
   // it heads for the approach point 0.2 m behind the ball, up the slope of the line: to its left
   EXPECT_EQ(out.motion.kind, Kind::kTurn);
   EXPECT_GT(out.motion.turn_radius, 0);
-  // on the line, 0.15 m behind the ball and facing along it: kick
-  const Eigen::Vector2d at = ball - 0.15 * u;
+  // on the line, 0.15 m behind the ball, beside it by the left paw's offset, facing along it:
+  // kick with the left leg
+  const Eigen::Vector2d n(-u.y(), u.x());
+  const Eigen::Vector2d at = ball - 0.15 * u - 0.05 * n;
   out = b_.kicker(red_world({at.x(), at.y(), std::atan2(u.y(), u.x())}, ball));
   EXPECT_TRUE(out.kick);
+  EXPECT_TRUE(out.kick_left);
   // the goal seen lately is used instead of the pose estimate
   WorldModel w = red_world({at.x(), at.y(), std::atan2(u.y(), u.x())}, ball);
   w.opponent_goal.known = true;
@@ -105,8 +123,9 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
 }
 
 TEST_F(BehavioursTest, DefenderClearsInOurHalfAndHoldsItsSpotOtherwise) {
-  // ball at (-0.6, 0), robot between it and our goal, facing away from the goal: clear
-  StrategyOutput out = b_.defender(red_world({-0.75, 0, 0}, Eigen::Vector2d(-0.6, 0)));
+  // ball at (-0.6, 0), robot between it and our goal, facing away from the goal, the ball in
+  // front of its left paw: clear
+  StrategyOutput out = b_.defender(red_world({-0.75, -0.05, 0}, Eigen::Vector2d(-0.6, 0)));
   EXPECT_TRUE(out.kick);
   // ball in their half: stand at (-0.7, y_ball / 2) facing it
   const Eigen::Vector2d ball(0.5, 0.4);
@@ -127,8 +146,9 @@ TEST_F(BehavioursTest, GoalieKeepsItsLineAndClearsACloseBall) {
   out = b_.goalie(red_world({-1.25, -0.25, 0}, ball));
   EXPECT_NE(out.motion.kind, Kind::kStop);
   // close ball in our half: clear it
-  out = b_.goalie(red_world({-1.25, 0, 0}, Eigen::Vector2d(-1.1, 0.0)));
+  out = b_.goalie(red_world({-1.25, 0.05, 0}, Eigen::Vector2d(-1.1, 0.0)));
   EXPECT_TRUE(out.kick);
+  EXPECT_FALSE(out.kick_left);
 }
 
 TEST_F(BehavioursTest, WithdrawReturnsHomeThenFacesTheOpponentGoal) {

@@ -1,0 +1,259 @@
+#!/usr/bin/env python3
+"""Play figures from a match recording (docs/recording.md): per robot the ball touches,
+role shares, time with the ball in view, localisation error; per game the goals.
+
+    services/robot/strategy/tools/match_report.py LOG.db [--trace DIR]
+
+Decodes the XCDR1 samples of qs_ground_truth, qs_robot_status, qs_vision_report and
+qs_referee_event (idl/*.idl; every type is @final, little endian). With --trace DIR it
+also reads the robots' decision traces (QS_STRATEGY_TRACE=DIR, docs/strategy.md) and
+compares each robot's ball estimate with the ground truth.
+"""
+import argparse
+import math
+import os
+import sqlite3
+import struct
+import sys
+from collections import defaultdict
+
+ROLES = ["none", "go_to_ball", "kicker", "defender", "intercept", "search", "withdraw",
+         "interceptor", "goalie"]
+EVENTS = ["goal", "touch", "fallen", "reset", "lost", "joined", "ball_reset", "kickoff",
+          "halftime", "end", "rejected"]
+TEAMS = ["red", "blue"]
+
+
+class Cdr:
+    """XCDR1 reader: primitives aligned to their size from the start of the payload."""
+
+    def __init__(self, blob):
+        self.b = blob
+        self.o = 4  # encapsulation header
+
+    def _get(self, fmt, size):
+        rel = self.o - 4
+        if rel % size:
+            self.o += size - rel % size
+        v = struct.unpack_from("<" + fmt, self.b, self.o)[0]
+        self.o += size
+        return v
+
+    def u8(self): return self._get("B", 1)
+    def bool(self): return self._get("B", 1) != 0
+    def u16(self): return self._get("H", 2)
+    def i16(self): return self._get("h", 2)
+    def u32(self): return self._get("I", 4)
+    def i32(self): return self._get("i", 4)
+    def u64(self): return self._get("Q", 8)
+    def f32(self): return self._get("f", 4)
+    def f64(self): return self._get("d", 8)
+
+    def robot(self):
+        team = self.i32()
+        return "%s/%d" % (TEAMS[team], self.u8())
+
+    def string(self):
+        n = self.u32()
+        s = self.b[self.o:self.o + n - 1].decode("utf-8", "replace")
+        self.o += n
+        return s
+
+
+def body_truth(c):
+    pos = (c.f64(), c.f64(), c.f64())
+    q = (c.f64(), c.f64(), c.f64(), c.f64())
+    for _ in range(6):
+        c.f64()
+    w, x, y, z = q
+    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return pos, yaw
+
+
+def ground_truth(blob):
+    c = Cdr(blob)
+    tick = c.u32()
+    t = c.f64()
+    ball, _ = body_truth(c)
+    robots = {}
+    for _ in range(c.u32()):
+        name = c.robot()
+        pos, yaw = body_truth(c)
+        fallen = c.bool()
+        c.bool()
+        robots[name] = (pos[0], pos[1], yaw, fallen)
+    return tick, t, ball, robots
+
+
+def robot_status(blob):
+    c = Cdr(blob)
+    s = {"robot": c.robot(), "tick": c.u32(), "role": c.i32(), "rule": c.i16()}
+    s["weights"] = [c.f32() for _ in range(c.u32())]
+    s["gait"] = c.i32()
+    c.f32()
+    s["fallen"] = c.bool()
+    s["falls"] = c.u32()
+    s["touches"] = c.u32()
+    s["pose"] = (c.f64(), c.f64(), c.f64())
+    s["sigma"] = c.f32()
+    s["role_seconds"] = [c.f32() for _ in range(c.u32())]
+    s["goals"] = c.u32()
+    return s
+
+
+def vision_report(blob):
+    c = Cdr(blob)
+    robot = c.robot()
+    c.u32()
+    capture_ns = c.u64()
+    c.u32()
+    c.u32()
+    labels = []
+    for _ in range(c.u32()):
+        label = c.i32()
+        c.u8()
+        c.f32(); c.f32(); c.f32(); c.u32()
+        c.u16(); c.u16(); c.u16(); c.u16()
+        c.bool()
+        labels.append(label)
+    return robot, capture_ns, labels
+
+
+def referee_event(blob):
+    c = Cdr(blob)
+    c.u64()
+    kind = c.i32()
+    tick = c.u32()
+    t = c.f64()
+    team = TEAMS[c.i32()]
+    has_robot = c.bool()
+    robot = c.robot()
+    detail = c.string()
+    return EVENTS[kind] if kind < len(EVENTS) else str(kind), tick, t, team, robot if has_robot else None, detail
+
+
+def rows(db, topic):
+    return db.execute("SELECT cdr FROM samples WHERE topic = ? ORDER BY id", (topic,))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("log")
+    ap.add_argument("--trace", help="directory of the robots' decision traces")
+    ap.add_argument("--events", action="store_true", help="print the goal and ball-reset events")
+    a = ap.parse_args()
+    db = sqlite3.connect(a.log)
+
+    truth = {}  # tick -> (t, ball, robots)
+    for (blob,) in rows(db, "qs_ground_truth"):
+        tick, t, ball, robots = ground_truth(blob)
+        truth[tick] = (t, ball, robots)
+    ticks = sorted(truth)
+
+    # events
+    touches = defaultdict(int)
+    goals = {"red": 0, "blue": 0}
+    ball_resets = 0
+    events = []
+    seen_seq = set()
+    for (blob,) in rows(db, "qs_referee_event"):
+        ev = referee_event(blob)
+        key = (ev[0], ev[1], ev[4])
+        if key in seen_seq:
+            continue  # transient-local duplicates
+        seen_seq.add(key)
+        kind, tick, t, team, robot, detail = ev
+        if kind == "touch" and robot:
+            touches[robot] += 1
+        elif kind == "goal":
+            goals[team] += 1
+            events.append("  %6.1f s goal %s (%s) %s" % (t, team, robot, detail))
+        elif kind == "ball_reset":
+            ball_resets += 1
+            events.append("  %6.1f s ball reset %s" % (t, detail))
+
+    # statuses: role shares from the last status, localisation error against the truth
+    last_status = {}
+    loc_err = defaultdict(list)
+    for (blob,) in rows(db, "qs_robot_status"):
+        s = robot_status(blob)
+        last_status[s["robot"]] = s
+        tr = truth.get(s["tick"])
+        if tr and s["robot"] in tr[2] and s["sigma"] >= 0:
+            x, y, yaw, fallen = tr[2][s["robot"]]
+            loc_err[s["robot"]].append(math.hypot(s["pose"][0] - x, s["pose"][1] - y))
+
+    # vision: fraction of frames with the ball in view
+    frames = defaultdict(int)
+    ball_frames = defaultdict(int)
+    for (blob,) in rows(db, "qs_vision_report"):
+        robot, _, labels = vision_report(blob)
+        frames[robot] += 1
+        if 0 in labels:
+            ball_frames[robot] += 1
+
+    # truth: ball in each half, ball near walls, robots near walls
+    half = length = None
+    if ticks:
+        in_blue_half = sum(1 for k in ticks if truth[k][1][0] > 0)
+        print("ball in blue's half %.0f%% of %d truth samples" % (100.0 * in_blue_half / len(ticks), len(ticks)))
+
+    print("goals red %d : %d blue, ball resets %d" % (goals["red"], goals["blue"], ball_resets))
+    if a.events:
+        print("\n".join(events))
+    names = sorted(set(last_status) | set(frames), key=lambda n: (n.split("/")[0] != "red", n))
+    for n in names:
+        s = last_status.get(n)
+        line = "  %-7s touches %3d" % (n, touches[n])
+        if n in frames:
+            line += "  ball in view %3.0f%% of %d frames" % (100.0 * ball_frames[n] / max(frames[n], 1), frames[n])
+        if loc_err[n]:
+            e = sorted(loc_err[n])
+            line += "  loc err m p50 %.2f p90 %.2f" % (e[len(e) // 2], e[int(0.9 * len(e))])
+        if s:
+            tot = sum(s["role_seconds"]) or 1
+            shares = ["%s %.0f%%" % (ROLES[i], 100 * v / tot) for i, v in enumerate(s["role_seconds"])
+                      if i < len(ROLES) and v > 0 and i > 0]
+            line += "  roles " + " ".join(shares)
+        print(line)
+
+    if a.trace:
+        trace_report(a.trace, truth)
+
+
+def trace_report(directory, truth):
+    """Each trace line: tick t role rule ball_known ball_seen certainty bx by (body) px py pth sigma ..."""
+    for f in sorted(os.listdir(directory)):
+        if not f.endswith(".trace"):
+            continue
+        name = f[:-6].replace("_", "/")
+        n = known = seen = 0
+        errs = []
+        for line in open(os.path.join(directory, f)):
+            p = line.split()
+            if len(p) < 12 or p[0] == "#":
+                continue
+            tick = int(p[0])
+            tr = truth.get(tick)
+            if not tr:
+                continue
+            n += 1
+            k, sn, cert = int(p[4]), int(p[5]), float(p[6])
+            known += k and cert >= 0.2
+            seen += sn
+            if k and name in tr[2]:
+                x, y, yaw, _ = tr[2][name]
+                bx, by = float(p[7]), float(p[8])
+                # the robot's body-frame ball through the true pose vs the true ball
+                fx = x + math.cos(yaw) * bx - math.sin(yaw) * by
+                fy = y + math.sin(yaw) * bx + math.cos(yaw) * by
+                errs.append(math.hypot(fx - tr[1][0], fy - tr[1][1]))
+        if n:
+            errs.sort()
+            e = (" ball err m p50 %.2f p90 %.2f" % (errs[len(errs) // 2], errs[int(0.9 * len(errs))])) if errs else ""
+            print("  %-7s trace: ball seen %3.0f%%, seen or certain %3.0f%%%s" %
+                  (name, 100.0 * seen / n, 100.0 * known / n, e))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
