@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "services/robot/strategy/param_check.hpp"
@@ -41,17 +42,17 @@ void BehaviourParams::validate() const {
           "must lie in (0, rotate_above)");
   require(rotate_above < std::numbers::pi / 2, "rotate_above", rotate_above, "must be < pi/2");
   require(arrive_distance > 0, "arrive_distance", arrive_distance, "must be > 0");
-  require(align_tolerance > 0 && align_tolerance < aim_tolerance, "align_tolerance",
-          align_tolerance, "must lie in (0, aim_tolerance)");
+  require(aim_tolerance > 0, "aim_tolerance", aim_tolerance, "must be > 0");
   require(face_tolerance > 0, "face_tolerance", face_tolerance, "must be > 0");
   require(kick_min_x < kick_max_x, "kick_min_x", kick_min_x, "must be < kick_max_x");
   require(kick_paw_y >= 0, "kick_paw_y", kick_paw_y, "must be >= 0");
   require(kick_max_dy > 0, "kick_max_dy", kick_max_dy, "must be > 0");
-  require(too_close_x < kick_min_x, "too_close_x", too_close_x, "must be < kick_min_x");
+  require(too_close_x <= kick_min_x, "too_close_x", too_close_x, "must be <= kick_min_x");
   require(back_off_speed > 0 && back_off_speed <= walk_speed, "back_off_speed", back_off_speed,
           "must lie in (0, walk_speed]");
   require(loose_aim >= aim_tolerance, "loose_aim", loose_aim, "must be >= aim_tolerance");
   require(behind_angle > 0, "behind_angle", behind_angle, "must be > 0");
+  require(dribble_lead > 0, "dribble_lead", dribble_lead, "must be > 0");
   require(orbit_radius > 0, "orbit_radius", orbit_radius, "must be > 0");
   require(orbit_step > 0 && orbit_step < std::numbers::pi, "orbit_step", orbit_step,
           "must lie in (0, pi)");
@@ -60,7 +61,6 @@ void BehaviourParams::validate() const {
   require(under_front >= 0 && under_back >= 0 && under_side >= 0, "under_side", under_side,
           "the trunk's footprint (under_front, under_back, under_side) must be >= 0");
   require(under_memory >= 0, "under_memory", under_memory, "must be >= 0");
-  require(behind_ball > 0, "behind_ball", behind_ball, "must be > 0");
   require(sweep_period > 0, "sweep_period", sweep_period, "must be > 0");
   require(search_rotate_time > 0, "search_rotate_time", search_rotate_time, "must be > 0");
   require(search_walk_time >= 0, "search_walk_time", search_walk_time, "must be >= 0");
@@ -108,9 +108,9 @@ StrategyOutput Behaviours::run(Role role, const WorldModel& world) {
   return out;
 }
 
-MotionIntent Behaviours::walk_to(const Eigen::Vector2d& target_body) const {
+MotionIntent Behaviours::walk_to(const Eigen::Vector2d& target_body, double arrive) const {
   const double d = target_body.norm();
-  if (d < params_.arrive_distance) return stop();
+  if (d < (arrive < 0 ? params_.arrive_distance : arrive)) return stop();
   const double b = bearing_of(target_body);
   if (std::abs(b) > params_.rotate_above) return rotate(b, params_.rotation_rate);
   MotionIntent m;
@@ -139,7 +139,7 @@ bool Behaviours::kickable(const Eigen::Vector2d& ball_body) const {
 
 bool Behaviours::too_close(const Eigen::Vector2d& ball_body) const {
   return ball_body.x() > 0 && ball_body.x() < params_.too_close_x &&
-         std::abs(ball_body.y()) < params_.kick_paw_y + params_.kick_max_dy;
+         std::abs(ball_body.y()) < params_.kick_paw_y - params_.kick_max_dy;
 }
 
 HeadRequest Behaviours::look_at(const Eigen::Vector2d& p_body) const {
@@ -226,7 +226,8 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
   const Eigen::Vector2d u = unit_or(aim_body - ball, unit_or(ball, {1, 0}));
   const Eigen::Vector2d n{-u.y(), u.x()};
   const double misaim = bearing_of(u);  // the aim direction against the body axis
-  const bool aligned = std::abs(misaim) <= (tolerance < 0 ? params_.aim_tolerance : tolerance);
+  const double tol = tolerance < 0 ? params_.aim_tolerance : tolerance;
+  const bool aligned = std::abs(misaim) <= tol;
   if (kickable(ball) && aligned) {
     out.kick = true;
     out.kick_left = ball.y() > 0;
@@ -237,38 +238,40 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
     out.motion.speed = -params_.back_off_speed;
     return out;
   }
+  if (std::abs(bearing_of(ball)) < params_.paw_turn_bearing && ball.norm() >= params_.kick_min_x &&
+      ball.norm() <= std::hypot(params_.kick_max_x, params_.kick_paw_y) + params_.paw_turn_reach) {
+    // in reach but not in front of a paw: turning on the spot by phi moves the ball's
+    // bearing by -phi; do it if the kick still goes within the tolerance of the aim
+    double best = std::numeric_limits<double>::infinity();
+    for (double side : {1.0, -1.0}) {
+      const double phi = bearing_of(ball) - side * std::atan2(params_.kick_paw_y, ball.x());
+      if (std::abs(misaim - phi) <= tol && std::abs(phi) < std::abs(best)) best = phi;
+    }
+    if (std::isfinite(best) && !(std::abs(std::abs(ball.y()) - params_.kick_paw_y) <= params_.kick_max_dy)) {
+      out.motion = rotate(best, params_.paw_turn_rate);
+      return out;
+    }
+  }
   // the line the body centre follows: beside the ball by the paw's offset, on the side
   // where the ball lies now (the left paw plays a ball on the left)
   const double paw = ball.y() >= 0 ? 1.0 : -1.0;
   const Eigen::Vector2d line = ball - paw * params_.kick_paw_y * n;
-  const Eigen::Vector2d behind = on_field(world, line - params_.behind_ball * u);
   // the robot (origin) relative to the ball, as an angle round it: pi is straight behind
   const Eigen::Vector2d r = -ball;
   const double around = std::atan2(r.dot(n), r.dot(u));
   const double to_go = wrap_angle(std::numbers::pi - around);
-  const double along = (-line).dot(u);     // < 0: behind the ball
-  const double lateral = (-line).dot(n);  // off the centre line
-  const bool room = along < -params_.steer_room || std::abs(lateral) < params_.on_line_close;
-  if (along < 0 && std::abs(lateral) < params_.on_line && aligned && !room) {
-    // facing along the line behind the ball but too close to steer onto it: back off
-    out.motion.kind = MotionIntent::Kind::kWalk;
-    out.motion.speed = -params_.back_off_speed;
-  } else if (along < 0 && std::abs(lateral) < params_.on_line && aligned) {
-    // on the line behind the ball, facing along it: walk into the ball, steering onto the
-    // line on the way
-    out.motion = walk_to(line + 0.1 * u);
-    out.motion.speed = std::min(out.motion.speed, params_.approach_speed);
-  } else if (behind.norm() < 2 * params_.arrive_distance) {
-    // at the approach point: turn in place to face along the line, then go
-    const MotionIntent turn = face(misaim, params_.align_tolerance);
-    out.motion = turn.kind == MotionIntent::Kind::kStop ? walk_to(line + 0.5 * u) : turn;
-  } else if (std::abs(to_go) <= params_.behind_angle) {
-    out.motion = walk_to(behind);
+  if (std::abs(to_go) <= params_.behind_angle) {
+    // behind the ball: walk through it along the paw's line toward the aim; the paw pushes
+    // it on (a dribble) until it lies in the kick zone with the aim in tolerance
+    out.motion = walk_to(line + params_.dribble_lead * u);
+    if (ball.norm() < params_.slow_within) out.motion.speed = std::min(out.motion.speed, params_.approach_speed);
+    else if (out.motion.kind != MotionIntent::Kind::kRotate) out.motion.speed = params_.walk_speed;
   } else {
     // round the ball: the next waypoint on a circle about it, a step further toward behind
     const double next = around + std::clamp(to_go, -params_.orbit_step, params_.orbit_step);
     out.motion = walk_to(
         on_field(world, ball + params_.orbit_radius * (std::cos(next) * u + std::sin(next) * n)));
+    if (out.motion.kind != MotionIntent::Kind::kRotate) out.motion.speed = params_.walk_speed;
   }
   return out;
 }
@@ -294,7 +297,23 @@ StrategyOutput Behaviours::go_to_ball(const WorldModel& world) {
 
 StrategyOutput Behaviours::kicker(const WorldModel& world) {
   if (!ball_usable(world)) return search(world);
-  return approach_and_kick(world, goal_body(world, false));
+  // near the goal a wider miss still goes in: the mouth less a ball's width either side
+  const Eigen::Vector2d goal = goal_body(world, false);
+  const double to_goal = (goal - world.ball.position_body).norm();
+  const double tolerance = std::max(
+      params_.aim_tolerance, std::atan2(0.5 * goal_width_ - 2 * ball_radius_, std::max(to_goal, 0.1)));
+  StrategyOutput out = approach_and_kick(world, goal, tolerance);
+  // the aim comes from a goal seen lately, else from the pose estimate, whose heading drifts
+  // while the head follows the ball: glance at the goal now and then, unless about to kick
+  const ObjectModel& g = world.opponent_goal;
+  const bool goal_fresh = g.known && world.time - g.last_seen < params_.goal_glance_after;
+  const bool kicking_soon = world.ball.distance() < params_.goal_glance_min_ball;
+  if (!out.kick && !goal_fresh && !kicking_soon &&
+      std::fmod(world.time, params_.goal_glance_period) < params_.goal_glance_time) {
+    out.head = look_at(goal);
+    out.head.tilt = params_.scan_tilt + 0.2;
+  }
+  return out;
 }
 
 StrategyOutput Behaviours::defender(const WorldModel& world) {

@@ -36,20 +36,22 @@ struct BehaviourParams {
   // at the ball's centre height (docs/gait.md), so the ball must lie in front of that paw;
   // a ball straight ahead passes between the front legs and under the trunk (its underside
   // is 9.5 cm high, the ball 8 cm)
+  // (the paw's front reaches x = 0.125 m: a ball centre beyond 0.165 m is missed)
   double kick_min_x = 0.11;     // m, kick when the ball lies this far ahead of the body centre ...
-  double kick_max_x = 0.20;     // m, ... and not further ...
+  double kick_max_x = 0.155;    // m, ... and not further ...
   double kick_paw_y = 0.05;     // m, ... and this close ...
-  double kick_max_dy = 0.035;   // m, ... to the kicking paw's line, y = +-kick_paw_y
-  double too_close_x = 0.09;    // m, a ball nearer than this in front of the legs: back off
+  double kick_max_dy = 0.025;   // m, ... to the kicking paw's line, y = +-kick_paw_y
+  double too_close_x = 0.11;    // m, a ball nearer than this in front of the legs: back off
   double back_off_speed = 0.03;  // m/s
   double aim_tolerance = 0.15;  // rad, ball-to-target direction vs body axis for a kick
   double loose_aim = 1.0;       // rad, go_to_ball kicks when the kick goes this near the aim
-  double align_tolerance = 0.07;  // rad, turning on the approach point stops this close
-  double behind_ball = 0.25;      // m, approach point behind the ball on the aim line
-  double on_line = 0.06;          // m, lateral tolerance for the final approach ...
-  double on_line_close = 0.025;   // m, ... and within steer_room of the ball
-  double steer_room = 0.15;       // m, behind the ball: room to steer onto the line
-  double behind_angle = 0.5;      // rad: a robot this close to the line behind the ball goes for it
+  double behind_angle = 0.6;      // rad: a robot this close to the line behind the ball goes for it
+  double dribble_lead = 0.3;      // m: from behind, the robot walks to this point beyond the ball
+  // a ball in reach but between the paws: turn on the spot to bring it before one, if the
+  // kick then still goes within the aim's tolerance
+  double paw_turn_reach = 0.02;   // m, beyond the kick zone's farthest point
+  double paw_turn_rate = 0.4;     // rad/s
+  double paw_turn_bearing = 0.6;  // rad: only for a ball this near the body axis
   double orbit_radius = 0.3;      // m, the way round the ball keeps this far from it
   double orbit_step = 0.8;        // rad, how far round the ball each waypoint leads
   // places
@@ -70,6 +72,13 @@ struct BehaviourParams {
   double scan_tilt = -0.3;      // rad, while sweeping (sees the ball beyond about 0.3 m)
   double near_tilt = -0.85;     // rad, every other search sweep (the ball 0.15-0.4 m away)
   double sweep_period = 3.0;    // s, one left-right-left sweep of the head
+  // the kicker looks toward the opponent goal for goal_glance_time of every
+  // goal_glance_period while it has not seen it for goal_glance_after and the ball is
+  // farther than goal_glance_min_ball
+  double goal_glance_after = 2.0;     // s
+  double goal_glance_period = 3.0;    // s
+  double goal_glance_time = 0.8;      // s
+  double goal_glance_min_ball = 0.3;  // m
   // search
   double search_rotate_time = 11;  // s, rotate in place (about one turn) ...
   double search_walk_time = 5;     // s, ... then walk toward the centre, and again
@@ -109,7 +118,8 @@ class Behaviours {
   StrategyOutput wait(const WorldModel& world);
 
   // primitives, public for tests and for the facade's head policy
-  MotionIntent walk_to(const Eigen::Vector2d& target_body) const;
+  // Stops within `arrive` of the target (arrive_distance if < 0).
+  MotionIntent walk_to(const Eigen::Vector2d& target_body, double arrive = -1) const;
   // Rotates toward a body-frame bearing; stops within `tolerance` (rad, face_tolerance if < 0).
   MotionIntent face(double bearing, double tolerance = -1) const;
   // Goes round the ball to the approach point behind it on the line from the aim through the

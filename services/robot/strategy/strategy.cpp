@@ -107,6 +107,7 @@ void Strategy::on_kickoff() {
                                       -0.5 * field_width_, 0.5 * field_width_, facing,
                                       params_.kickoff_heading_spread);
   modeller_.forget_objects();
+  kick_until_ = -1e9;
 }
 
 const WorldModel& Strategy::world() const { return modeller_.model(); }
@@ -157,6 +158,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   }
   if (!started_ || in.time < last_time_) {
     if (started_) ++clock_restarts_;
+    kick_until_ = -1e9;
     started_ = true;
     last_time_ = next_decision_ = in.time;
   }
@@ -215,6 +217,18 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
     }
   } else {
     out = behaviours_.run(role_, w);
+  }
+  // a kick, once asked for, is held until the gait has stopped and the kick has begun:
+  // locomotion drops a kick whose request changes before it starts
+  if (in.time < kick_until_) {
+    out = StrategyOutput{};
+    out.kick = true;
+    out.kick_left = kick_left_;
+    out.head = behaviours_.ball_usable(w) ? behaviours_.look_at(w.ball.position_body)
+                                          : last_output_.head;
+  } else if (out.kick) {
+    kick_until_ = in.time + params_.kick_hold;
+    kick_left_ = out.kick_left;
   }
   if (!out.kick)
     if (const std::optional<StrategyOutput> freeing = behaviours_.free_trapped_ball(w)) {
@@ -300,7 +314,12 @@ void Strategy::apply_head_policy(StrategyOutput& out) {
     return;
   }
   const bool ball_close = w.ball.known && w.ball.distance() < params_.glance_ball_distance;
-  if (w.self.sigma > params_.glance_sigma && !ball_close &&
+  // landmarks unseen for long: the pose lives on odometry alone, which a robot pushing or
+  // pushed turns wrong (its sigma does not know that)
+  double landmark_seen = std::max(w.own_goal.last_seen, w.opponent_goal.last_seen);
+  for (const ObjectModel& b : w.beacons) landmark_seen = std::max(landmark_seen, b.last_seen);
+  const bool blind = t - landmark_seen > params_.glance_blind;
+  if ((w.self.sigma > params_.glance_sigma || blind) && !ball_close &&
       t - glance_end_ >= params_.glance_interval) {
     glance_start_ = t;
     glance_end_ = t + params_.glance_duration;

@@ -53,12 +53,14 @@ struct StrategyParams {
   double decision_period = 0.2;     // s, simulated (SPEC 2.5: every 200 ms)
   std::optional<Pose2> home_field;  // kick-off pose (withdraw goes there); default_home() if unset
   uint64_t seed = 1;                // mixed with the robot's identity
-  // the head's glance for localisation: when the pose sigma exceeds glance_sigma and the
-  // ball is not close, the head sweeps for glance_duration every glance_interval
+  // the head's glance for localisation: when the pose sigma exceeds glance_sigma or no goal
+  // or beacon was seen for glance_blind, and the ball is not close, the head sweeps for
+  // glance_duration every glance_interval
   double glance_sigma = 0.2;          // m
+  double glance_blind = 4.0;          // s
   double glance_interval = 4.0;       // s
   double glance_duration = 3.0;       // s (one sweep: the pan moves at up to 3 rad/s)
-  double glance_ball_distance = 0.5;  // m, no glance while the ball is closer
+  double glance_ball_distance = 0.25;  // m, no glance while the ball is closer
   // kick-off: the pose prior is the own half with headings this close to the attacked goal's
   double kickoff_heading_spread = 0.8;  // rad
   // collision avoidance (SPEC 2.3's alert): stop walking while a player is too close,
@@ -68,6 +70,9 @@ struct StrategyParams {
   // events do: a contact starts an episode when the previous contact is at least this old
   // (the referee's touch_debounce_s, docs/referee.md); contacts closer together extend it
   double touch_debounce = 0.2;  // s
+  // a kick request is held this long: the gait first stops (at worst one cycle, 1 s), and
+  // locomotion drops a kick whose request changes before it starts
+  double kick_hold = 1.2;  // s
 };
 
 // The kick-off pose this strategy assumes for a robot (field frame), after the referee's
@@ -163,6 +168,8 @@ class Strategy {
   uint64_t rejected_inputs_ = 0, clock_restarts_ = 0;
   double last_contact_ = -1e9;  // s, the latest call with a ball contact
   uint64_t trapped_ball_calls_ = 0;
+  double kick_until_ = -1e9;  // s, the held kick's end
+  bool kick_left_ = false;
   double ball_seen_time_ = 0, ball_usable_time_ = 0;
   StrategyOutput last_output_;
   PerceptFrame clean_frame_;  // the newest frame without its non-finite percepts

@@ -128,6 +128,17 @@ double WorldModeller::rough_distance(const Percept& p) const {
   }
 }
 
+bool WorldModeller::shadow_of(const Percept& player, const Percept& ball) const {
+  // the ball's dark lower rim and its shadow pass the player colours' thresholds: small
+  // blobs touching the ball's box from below or the sides are not players
+  const int margin = params_.shadow_margin_px;
+  const bool touches = player.bbox_x0 <= ball.bbox_x1 + margin &&
+                       player.bbox_x1 >= ball.bbox_x0 - margin &&
+                       player.bbox_y0 <= ball.bbox_y1 + margin &&
+                       player.bbox_y1 >= ball.bbox_y0;
+  return touches && player.area < params_.shadow_area_fraction * ball.area;
+}
+
 double WorldModeller::camera_height(double head_tilt) const {
   return params_.neck_height + params_.camera_forward * std::sin(head_tilt) +
          params_.camera_up * std::cos(head_tilt);
@@ -192,6 +203,10 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan, doub
   std::vector<Eigen::Vector2d> partners, opponents;
   std::vector<bool> partners_close, opponents_close;
   const Percept* ball = nullptr;
+  for (const Percept& p : frame.objects)
+    if (p.label == PerceptLabel::kBall && range_of(p, head_tilt) > 0 &&
+        (!ball || p.area > ball->area))
+      ball = &p;
 
   for (const Percept& p : frame.objects) {
     const double bearing = wrap_angle(p.azimuth + head_pan);
@@ -200,7 +215,6 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan, doub
     const Eigen::Vector2d at = camera + std::max(range, 0.0) * direction;
     switch (p.label) {
       case PerceptLabel::kBall:
-        if (range > 0 && (!ball || p.area > ball->area)) ball = &p;
         break;
       case PerceptLabel::kBeacon: {
         const auto it = std::find_if(field_.beacons.begin(), field_.beacons.end(),
@@ -225,7 +239,7 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan, doub
       }
       case PerceptLabel::kPlayerRed:
       case PerceptLabel::kPlayerBlue: {
-        if (range <= 0) break;
+        if (range <= 0 || (ball && shadow_of(p, *ball))) break;
         const bool partner = p.label == own_colour;
         (partner ? partners : opponents).push_back(at);
         (partner ? partners_close : opponents_close).push_back(p.too_close);

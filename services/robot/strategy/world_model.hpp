@@ -101,6 +101,10 @@ struct WorldModelParams {
   double player_merge = 0.15;  // m, two blobs of one colour this close are one player
   double player_gate = 0.35;   // m, a sighting this close to a track updates it
   int max_players = 5;         // tracks per colour
+  // a player blob smaller than this fraction of the ball's that touches the ball's box
+  // (within the margin, not above it) is the ball's shadow or dark rim, not a player
+  double shadow_area_fraction = 0.5;
+  int shadow_margin_px = 4;
 
   void validate() const;  // throws std::invalid_argument naming the field
   // Focal length of the pinhole camera, px.
@@ -142,6 +146,7 @@ class WorldModeller {
   // elevation) to a point at `point_height`; -1 if the ray does not point down enough.
   double ground_range(double azimuth, double elevation, double head_tilt, double point_height) const;
   double range_of(const Percept& p, double head_tilt) const;
+  bool shadow_of(const Percept& player, const Percept& ball) const;
   double camera_height(double head_tilt) const;
 
   WorldModelParams params_;
