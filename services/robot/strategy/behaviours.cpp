@@ -279,7 +279,10 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
 std::optional<StrategyOutput> Behaviours::free_trapped_ball(const WorldModel& world) const {
   const ObjectModel& ball = world.ball;
   const Eigen::Vector2d& p = ball.position_body;
-  if (!(world.time - ball.last_seen <= params_.under_memory) || p.x() > params_.under_front ||
+  // a ball believed just in front but not seen (the camera cannot look that low) lies
+  // closer: between the front legs or under the trunk
+  const double front = ball.seen ? params_.under_front : params_.unseen_front;
+  if (!(world.time - ball.last_seen <= params_.under_memory) || p.x() > front ||
       p.x() < -params_.under_back || std::abs(p.y()) > params_.under_side)
     return std::nullopt;
   StrategyOutput out;

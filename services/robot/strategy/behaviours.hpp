@@ -88,7 +88,8 @@ struct BehaviourParams {
   // turning keeps it there, walking straight lets it out between two legs
   double under_front = 0.08;   // m, body x: the front paws' line and a little more
   double under_back = 0.12;    // m, behind the body centre
-  double under_side = 0.06;    // m, |body y|
+  double under_side = 0.07;    // m, |body y|
+  double unseen_front = 0.16;  // m, body x: an unseen ball believed nearer than this is at the feet
   double under_memory = 8.0;   // s, a ball seen this long ago may still be there
 
   void validate() const;  // throws std::invalid_argument naming the field

@@ -88,10 +88,13 @@ TEST_F(BehavioursTest, GoToBallKicksWithTheLegOnTheBallsSide) {
   EXPECT_FALSE(out.kick);
   EXPECT_EQ(out.motion.kind, Kind::kWalk);
   EXPECT_GT(out.motion.speed, 0);
-  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.25, 0.0)));
-  EXPECT_EQ(out.motion.kind, Kind::kTurn);
-  EXPECT_LT(out.motion.turn_radius, 0) << "to the right, so that the ball comes to the left paw";
+  // the ball ahead a little to the right, the goal ahead: it walks on (its right paw's line,
+  // body y -0.05, toward the ball); well off to the side: it first goes round toward behind
+  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.5, -0.15)));
+  EXPECT_TRUE(out.motion.kind == Kind::kWalk || out.motion.kind == Kind::kTurn);
   EXPECT_GT(out.motion.speed, 0);
+  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.3, -0.3)));
+  EXPECT_EQ(out.motion.kind, Kind::kRotate);
   // a ball in reach but the kick would go toward our own goal: no kick, it goes round
   out = b_.go_to_ball(red_world({0, 0, std::numbers::pi}, Eigen::Vector2d(-0.15, -0.05)));
   EXPECT_FALSE(out.kick);
@@ -104,9 +107,16 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
   const Eigen::Vector2d u = (Eigen::Vector2d(1.4, 0) - ball).normalized();
   StrategyOutput out = b_.kicker(red_world({0, 0.3, 0}, ball));
   EXPECT_FALSE(out.kick);
-  // it heads for the approach point 0.2 m behind the ball, up the slope of the line: to its left
+  // it is behind the ball (within behind_angle of the line): it walks through the ball toward
+  // the goal, turning right onto the line
   EXPECT_EQ(out.motion.kind, Kind::kTurn);
-  EXPECT_GT(out.motion.turn_radius, 0);
+  EXPECT_LT(out.motion.turn_radius, 0);
+  // 0.2 m in front of the ball, facing it: it goes round (the next waypoint on the circle
+  // about the ball lies far to its side), not through it
+  const Eigen::Vector2d front = ball + 0.2 * u;
+  out = b_.kicker(red_world({front.x(), front.y(), std::atan2(-u.y(), -u.x())}, ball));
+  EXPECT_FALSE(out.kick);
+  EXPECT_EQ(out.motion.kind, Kind::kRotate);
   // on the line, 0.15 m behind the ball, beside it by the left paw's offset, facing along it:
   // kick with the left leg
   const Eigen::Vector2d n(-u.y(), u.x());
@@ -194,6 +204,64 @@ TEST_F(BehavioursTest, SearchGoesToAStaleBallAndTurnsWhenItIsLost) {
   EXPECT_EQ(b_.search(w).motion.kind, Kind::kRotate);
   w.self.pose_field = Pose2{1.0, 0, std::numbers::pi};
   EXPECT_EQ(b_.search(w).motion.kind, Kind::kWalk);
+}
+
+TEST_F(BehavioursTest, ATrappedBallIsFreedByWalkingStraightOut) {
+  // under the front half of the trunk: walk back; under the hind half: walk forward
+  WorldModel w = red_world({0, 0, 0}, Eigen::Vector2d(0.03, 0.01));
+  w.ball.last_seen = w.time = 5;
+  std::optional<StrategyOutput> out = b_.free_trapped_ball(w);
+  ASSERT_TRUE(out);
+  EXPECT_EQ(out->motion.kind, Kind::kWalk);
+  EXPECT_LT(out->motion.speed, 0);
+  EXPECT_EQ(out->head.tilt, b_.params().tilt_min) << "looks down for it";
+  w.ball.position_body = {-0.08, 0.0};
+  out = b_.free_trapped_ball(w);
+  ASSERT_TRUE(out);
+  EXPECT_GT(out->motion.speed, 0);
+  // seen in front of the paws: free, nothing to do
+  w.ball.position_body = {0.13, 0.05};
+  EXPECT_FALSE(b_.free_trapped_ball(w));
+  // believed there but not in the picture (the camera cannot look that low): it is nearer
+  w.ball.seen = false;
+  out = b_.free_trapped_ball(w);
+  ASSERT_TRUE(out);
+  EXPECT_LT(out->motion.speed, 0);
+  // beside the body, or seen long ago: not trapped
+  w.ball.position_body = {0.0, 0.2};
+  EXPECT_FALSE(b_.free_trapped_ball(w));
+  w.ball.position_body = {0.0, 0.0};
+  w.time = 5 + b_.params().under_memory + 1;
+  EXPECT_FALSE(b_.free_trapped_ball(w));
+}
+
+TEST_F(BehavioursTest, ABallStraightAheadIsPlayedWithAPawNotTheChest) {
+  // in reach between the paws, the aim loose: turn on the spot to bring it before a paw
+  StrategyOutput out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.14, 0.0)));
+  EXPECT_FALSE(out.kick);
+  EXPECT_EQ(out.motion.kind, Kind::kRotate);
+  // the kicker's tight aim forbids that turn: it walks on, its paw's line beside the ball
+  out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.14, 0.0)));
+  EXPECT_FALSE(out.kick);
+  EXPECT_NE(out.motion.kind, Kind::kRotate);
+  // in front of the left paw and aimed: kick with the left leg; farther than the paw reaches: no
+  out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.14, 0.05)));
+  EXPECT_TRUE(out.kick);
+  EXPECT_TRUE(out.kick_left);
+  EXPECT_FALSE(b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.19, 0.05))).kick);
+}
+
+TEST_F(BehavioursTest, SearchSweepsFarAndNearInTurnAndLooksAtAStaleBall) {
+  EXPECT_EQ(b_.search_sweep(0.3).tilt, b_.params().scan_tilt);
+  EXPECT_EQ(b_.search_sweep(1.3).tilt, b_.params().near_tilt);
+  EXPECT_NEAR(b_.search_sweep(1.25).pan, b_.params().pan_limit, 1e-9);
+  // a stale ball: walk there looking at the spot, not sweeping
+  WorldModel w = red_world({0, 0, 0}, Eigen::Vector2d(0.8, 0.3));
+  w.ball.seen = false;
+  w.ball.certainty = 0.1;
+  const StrategyOutput out = b_.search(w);
+  EXPECT_NEAR(out.head.pan, b_.look_at(w.ball.position_body).pan, 1e-12);
+  EXPECT_NE(out.motion.kind, Kind::kStop);
 }
 
 TEST_F(BehavioursTest, UnusableBallMakesBallRolesSearch) {

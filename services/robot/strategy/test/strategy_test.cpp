@@ -76,6 +76,48 @@ TEST_F(StrategyTest, LearningArithmeticThroughTheFacade) {
   EXPECT_EQ(s.goals(), 1u);
 }
 
+TEST_F(StrategyTest, ATouchEarnsCOncePerTouchEpisode) {
+  // the touch sensor is set on every tick with contact; the referee counts one BALL_TOUCHED
+  // per episode (contacts less than touch_debounce apart): so does the learning
+  Strategy s(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
+  s.update(StrategyInput{0.0, nullptr, {}, 0, false, false});
+  const double before = s.rule_weights()[1];
+  for (int i = 1; i <= 15; ++i) s.update(StrategyInput{i * 0.01, nullptr, {}, 0, true, false});
+  EXPECT_EQ(s.touches(), 1u) << "15 ticks of contact are one touch";
+  EXPECT_EQ(s.rule_weights()[1], before + 150.0);
+  // 0.1 s without contact: still the same episode; 0.25 s: a new one
+  s.update(StrategyInput{0.25, nullptr, {}, 0, true, false});
+  EXPECT_EQ(s.touches(), 1u);
+  s.update(StrategyInput{0.50, nullptr, {}, 0, true, false});
+  EXPECT_EQ(s.touches(), 2u);
+  EXPECT_NEAR(s.rule_weights()[1], before + 300.0, 1e-9) << "the selected rule kept its weight";
+}
+
+TEST_F(StrategyTest, AKickIsHeldUntilLocomotionCanStartIt) {
+  // one frame shows the ball in front of the left paw: the kick is asked for and held for
+  // kick_hold although the ball then lies elsewhere
+  Strategy s(red2_, field_, ProgramKind::kLearning,
+             rules("rules:\n  - {name: play, if: {ball_distance: [0, 1]}, then: go_to_ball}\n"),
+             learning_);
+  // camera at (0.11, 0) with the head straight: the ball 0.14 m ahead and 0.05 m left
+  const Eigen::Vector2d ball(0.14, 0.05);
+  const Eigen::Vector2d camera(0.11, 0);
+  const Eigen::Vector2d d = ball - camera;
+  Percept p{PerceptLabel::kBall, 0, std::atan2(d.y(), d.x()), 0, d.norm(), 3000};
+  PerceptFrame f{0.0, {p}};
+  StrategyOutput out = s.update(StrategyInput{0.0, &f, {}, 0, false, false});
+  ASSERT_TRUE(out.kick);
+  EXPECT_TRUE(out.kick_left);
+  // then the ball is seen 0.6 m ahead (it rolled away): the kick still stands
+  PerceptFrame away{0.1, {Percept{PerceptLabel::kBall, 0, 0.0, 0, 0.6, 300}}};
+  for (int i = 1; i < 110; ++i) {
+    out = s.update(StrategyInput{i * 0.01, i == 10 ? &away : nullptr, {}, 0, false, false});
+    ASSERT_TRUE(out.kick) << "at " << i * 0.01 << " s";
+  }
+  out = s.update(StrategyInput{1.25, nullptr, {}, 0, false, false});
+  EXPECT_FALSE(out.kick) << "held for kick_hold only";
+}
+
 TEST_F(StrategyTest, GivesUpItsPlanWithinOneDecisionWhenTheBallAppears) {
   Strategy s(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
   for (int i = 0; i < 30; ++i) s.update(StrategyInput{i * 0.01, nullptr, {}, 0, false, false});

@@ -51,6 +51,67 @@ TEST_F(WorldModelTest, BallPositionFromAzimuthHeadPanAndDistance) {
   EXPECT_TRUE(w.ball.bearing() > 0) << "positive azimuth and pan are to the left";
 }
 
+TEST_F(WorldModelTest, BallRangeFromTheTiltOnTheCarpetNotFromTheBlobArea) {
+  // head tilted down 0.5 rad, the ball's centre 0.1 rad below the image centre: the ray
+  // meets the ball's centre height at (h - r) / tan(0.6) from the camera
+  Percept p = ball_at(0.0, 2.5);  // vision's area range, far off
+  p.elevation = -0.1;
+  p.bbox_y0 = 60;
+  p.bbox_y1 = 90;
+  PerceptFrame f{0, {p}};
+  const double tilt = -0.5;
+  const WorldModel& w = modeller_.update(0, &f, {}, 0, tilt);
+  const double h = params_.neck_height + params_.camera_forward * std::sin(tilt) +
+                   params_.camera_up * std::cos(tilt);
+  const double expected = (h - params_.ball_radius) / std::tan(0.6);
+  EXPECT_NEAR(w.ball.position_body.x(), modeller_.camera_body(0).x() + expected, 1e-9);
+  // without a tilt (NaN), vision's range stands
+  WorldModeller plain(qs_msg_TEAM_RED, field_, {}, {}, 7);
+  PerceptFrame g{0, {p}};
+  EXPECT_NEAR(plain.update(0, &g, {}, 0).ball.distance(), 2.5 + plain.camera_body(0).x(), 1e-9);
+}
+
+TEST_F(WorldModelTest, TheBallsShadowIsNotAPlayer) {
+  // a small red blob touching the ball's box from below: the ball's dark rim, not a partner
+  Percept ball = ball_at(0.0, 0.4, 1000);
+  ball.bbox_x0 = 78, ball.bbox_y0 = 86, ball.bbox_x1 = 123, ball.bbox_y1 = 116;
+  Percept rim = player_at(PerceptLabel::kPlayerRed, 0.0, 40);
+  rim.bbox_x0 = 84, rim.bbox_y0 = 117, rim.bbox_x1 = 103, rim.bbox_y1 = 120;
+  const WorldModel& w = frame(0, {ball, rim});
+  EXPECT_TRUE(w.ball.seen);
+  EXPECT_TRUE(w.partners.empty());
+  // the same blob away from the ball is a player
+  rim.bbox_x0 = 10, rim.bbox_x1 = 29;
+  EXPECT_EQ(frame(0.1, {ball, rim}).partners.size(), 1u);
+}
+
+TEST_F(WorldModelTest, ABallMissingWhereTheCameraLooksIsSoonDoubted) {
+  // seen 0.6 m ahead; then three frames looking straight at it (tilt toward it) show nothing
+  const double tilt = -std::atan2(params_.neck_height - params_.ball_radius, 0.6);
+  PerceptFrame seen{0, {ball_at(0.0, 0.6)}};
+  modeller_.update(0, &seen, {}, 0, tilt);
+  ASSERT_TRUE(modeller_.model().ball.known);
+  for (int i = 1; i <= 2; ++i) {
+    PerceptFrame empty{i * 0.07, {}};
+    modeller_.update(i * 0.07, &empty, {}, 0, tilt);
+  }
+  EXPECT_GT(modeller_.model().ball.certainty, 0.9) << "two misses: still trusted";
+  PerceptFrame empty{0.21, {}};
+  const WorldModel& w = modeller_.update(0.21, &empty, {}, 0, tilt);
+  EXPECT_LE(w.ball.certainty, params_.missed_certainty + 1e-9);
+  EXPECT_TRUE(w.ball.known);
+  // looking elsewhere (head turned away) the ball is not missed
+  WorldModeller other(qs_msg_TEAM_RED, field_, {}, {}, 7);
+  PerceptFrame s2{0, {ball_at(0.0, 0.6)}};
+  other.update(0, &s2, {}, 0, tilt);
+  for (int i = 1; i <= 5; ++i) {
+    PerceptFrame e{i * 0.07, {}};
+    other.update(i * 0.07, &e, {}, 1.4, tilt);
+  }
+  EXPECT_GT(other.model().ball.certainty, 0.8);
+  EXPECT_FALSE(other.in_view(other.model().ball.position_body, 1.4, tilt));
+}
+
 TEST_F(WorldModelTest, LargestBallBlobWins) {
   const WorldModel& w = frame(0, {ball_at(0.3, 1.0, 50), ball_at(-0.2, 0.4, 300)});
   EXPECT_LT(w.ball.bearing(), 0);
