@@ -58,9 +58,9 @@ rules:
   - name: support_partner_attacking
     if: [partner_closest, in_opponent_half]
     then: interceptor
-  - name: fall_back_behind_partner
+  - name: back_up_partner_in_our_half
     if: [partner_closest, in_own_half, {not: {ball_distance: [0, 0.5]}}]
-    then: withdraw
+    then: interceptor
   - name: leave_far_ball_to_partner
     if: [partner_closest, {ball_distance: [1.0, .inf]}]
     then: withdraw
@@ -72,6 +72,9 @@ rules:
   - name: keep_goal_when_ball_far
     if: [in_own_half, see_own_goal, {ball_distance: [1.2, .inf]}]
     then: goalie
+  - name: chase_far_ball_in_view
+    if: [see_ball, {ball_distance: [1.2, .inf]}, {not: partner_closest}]
+    then: go_to_ball
   - name: look_for_remembered_ball
     if: [{not: see_ball}, {ball_distance: [1.2, .inf]}]
     then: search

@@ -50,6 +50,8 @@ void BehaviourParams::validate() const {
   require(too_close_x <= kick_min_x, "too_close_x", too_close_x, "must be <= kick_min_x");
   require(back_off_speed > 0 && back_off_speed <= walk_speed, "back_off_speed", back_off_speed,
           "must lie in (0, walk_speed]");
+  require(kick_approach_speed > 0 && kick_approach_speed <= walk_speed, "kick_approach_speed",
+          kick_approach_speed, "must lie in (0, walk_speed]");
   require(loose_aim >= aim_tolerance, "loose_aim", loose_aim, "must be >= aim_tolerance");
   require(behind_angle > 0, "behind_angle", behind_angle, "must be > 0");
   require(dribble_lead > 0, "dribble_lead", dribble_lead, "must be > 0");
@@ -264,8 +266,12 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
     // behind the ball: walk through it along the paw's line toward the aim; the paw pushes
     // it on (a dribble) until it lies in the kick zone with the aim in tolerance
     out.motion = walk_to(line + params_.dribble_lead * u);
-    if (ball.norm() < params_.slow_within) out.motion.speed = std::min(out.motion.speed, params_.approach_speed);
-    else if (out.motion.kind != MotionIntent::Kind::kRotate) out.motion.speed = params_.walk_speed;
+    // near the ball, creep: the gait stops at worst a cycle after a kick is asked for, and
+    // walking on meanwhile pushes the ball out of the paw's reach
+    if (out.motion.kind != MotionIntent::Kind::kRotate)
+      out.motion.speed = ball.norm() < params_.slow_within
+                             ? (aligned ? params_.kick_approach_speed : params_.approach_speed)
+                             : params_.walk_speed;
   } else {
     // round the ball: the next waypoint on a circle about it, a step further toward behind
     const double next = around + std::clamp(to_go, -params_.orbit_step, params_.orbit_step);

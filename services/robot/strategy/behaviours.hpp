@@ -23,6 +23,7 @@ struct BehaviourParams {
   // walking
   double walk_speed = 0.07;       // m/s, the crawl's top speed
   double approach_speed = 0.04;   // m/s, within slow_within of the target
+  double kick_approach_speed = 0.025;  // m/s, the last of the way to a ball to kick
   double slow_within = 0.25;      // m
   double rotation_rate = 0.6;     // rad/s, rotation in place
   double min_turn_radius = 0.15;  // m, the turning gait's smallest radius (SPEC 2.4)
@@ -39,7 +40,7 @@ struct BehaviourParams {
   // (the paw's front reaches x = 0.125 m: a ball centre beyond 0.165 m is missed)
   double kick_min_x = 0.11;     // m, kick when the ball lies this far ahead of the body centre ...
   double kick_max_x = 0.155;    // m, ... and not further ...
-  double kick_paw_y = 0.05;     // m, ... and this close ...
+  double kick_paw_y = 0.04;     // m, ... and this close ...
   double kick_max_dy = 0.025;   // m, ... to the kicking paw's line, y = +-kick_paw_y
   double too_close_x = 0.11;    // m, a ball nearer than this in front of the legs: back off
   double back_off_speed = 0.03;  // m/s
