@@ -37,12 +37,14 @@ struct BehaviourParams {
   // at the ball's centre height (docs/gait.md), so the ball must lie in front of that paw;
   // a ball straight ahead passes between the front legs and under the trunk (its underside
   // is 9.5 cm high, the ball 8 cm)
-  // (the paw's front reaches x = 0.125 m: a ball centre beyond 0.165 m is missed)
-  double kick_min_x = 0.11;     // m, kick when the ball lies this far ahead of the body centre ...
-  double kick_max_x = 0.155;    // m, ... and not further ...
-  double kick_paw_y = 0.04;     // m, ... and this close ...
+  // (the paw's front reaches x = 0.125 m: a ball centre beyond 0.165 m is missed; in the
+  // matches the ball lay 2-3 cm farther at the strike than when the kick was asked for, the
+  // gait walking on until it stops)
+  double kick_min_x = 0.095;    // m, kick when the ball lies this far ahead of the body centre ...
+  double kick_max_x = 0.14;     // m, ... and not further ...
+  double kick_paw_y = 0.05;     // m, ... and this close ...
   double kick_max_dy = 0.025;   // m, ... to the kicking paw's line, y = +-kick_paw_y
-  double too_close_x = 0.11;    // m, a ball nearer than this in front of the legs: back off
+  double too_close_x = 0.095;   // m, a ball nearer than this in front of the legs: back off
   double back_off_speed = 0.03;  // m/s
   double aim_tolerance = 0.15;  // rad, ball-to-target direction vs body axis for a kick
   double loose_aim = 1.0;       // rad, go_to_ball kicks when the kick goes this near the aim

@@ -71,11 +71,11 @@ TEST_F(BehavioursTest, LookAtPansTowardTheTargetAndTiltsDown) {
 }
 
 TEST_F(BehavioursTest, GoToBallKicksWithTheLegOnTheBallsSide) {
-  StrategyOutput out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.15, 0.03)));
+  StrategyOutput out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.12, 0.03)));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
   EXPECT_EQ(out.motion.kind, Kind::kStop);
-  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.15, -0.03)));
+  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.12, -0.03)));
   EXPECT_TRUE(out.kick);
   EXPECT_FALSE(out.kick_left);
   // between the front legs: not in reach of a paw, too close to step in: it backs off
@@ -117,10 +117,10 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
   out = b_.kicker(red_world({front.x(), front.y(), std::atan2(-u.y(), -u.x())}, ball));
   EXPECT_FALSE(out.kick);
   EXPECT_EQ(out.motion.kind, Kind::kRotate);
-  // on the line, 0.15 m behind the ball, beside it by the left paw's offset, facing along it:
+  // on the line, 0.12 m behind the ball, beside it by the left paw's offset, facing along it:
   // kick with the left leg
   const Eigen::Vector2d n(-u.y(), u.x());
-  const Eigen::Vector2d at = ball - 0.15 * u - 0.05 * n;
+  const Eigen::Vector2d at = ball - 0.12 * u - 0.05 * n;
   out = b_.kicker(red_world({at.x(), at.y(), std::atan2(u.y(), u.x())}, ball));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
@@ -135,7 +135,7 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
 TEST_F(BehavioursTest, DefenderClearsInOurHalfAndHoldsItsSpotOtherwise) {
   // ball at (-0.6, 0), robot between it and our goal, facing away from the goal, the ball in
   // front of its left paw: clear
-  StrategyOutput out = b_.defender(red_world({-0.75, -0.05, 0}, Eigen::Vector2d(-0.6, 0)));
+  StrategyOutput out = b_.defender(red_world({-0.72, -0.05, 0}, Eigen::Vector2d(-0.6, 0)));
   EXPECT_TRUE(out.kick);
   // ball in their half: stand at (-0.7, y_ball / 2) facing it
   const Eigen::Vector2d ball(0.5, 0.4);
@@ -156,7 +156,7 @@ TEST_F(BehavioursTest, GoalieKeepsItsLineAndClearsACloseBall) {
   out = b_.goalie(red_world({-1.25, -0.25, 0}, ball));
   EXPECT_NE(out.motion.kind, Kind::kStop);
   // close ball in our half: clear it
-  out = b_.goalie(red_world({-1.25, 0.05, 0}, Eigen::Vector2d(-1.1, 0.0)));
+  out = b_.goalie(red_world({-1.22, 0.05, 0}, Eigen::Vector2d(-1.1, 0.0)));
   EXPECT_TRUE(out.kick);
   EXPECT_FALSE(out.kick_left);
 }
@@ -245,7 +245,7 @@ TEST_F(BehavioursTest, ABallStraightAheadIsPlayedWithAPawNotTheChest) {
   EXPECT_FALSE(out.kick);
   EXPECT_NE(out.motion.kind, Kind::kRotate);
   // in front of the left paw and aimed: kick with the left leg; farther than the paw reaches: no
-  out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.14, 0.05)));
+  out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.12, 0.05)));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
   EXPECT_FALSE(b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.19, 0.05))).kick);

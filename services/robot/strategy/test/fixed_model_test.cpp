@@ -114,14 +114,14 @@ TEST_F(FixedBehaviourTest, DefendStandsOnTheLineFromTheBallToTheOwnGoal) {
 }
 
 TEST_F(FixedBehaviourTest, AttackKicksOnlyWithTheBallInFrontTowardTheOpponentGoal) {
-  // blue attacks the yellow goal at -1.4: robot at (-0.2, 0.05) facing -x, ball 0.15 m ahead
+  // blue attacks the yellow goal at -1.4: robot at (-0.2, 0.05) facing -x, ball 0.12 m ahead
   // in front of its left front paw (facing -x, its left is field -y: body y +0.05)
   StrategyOutput out =
-      b_.kicker(world(kBlue, {-0.2, 0.05, std::numbers::pi}, Eigen::Vector2d(-0.35, 0.0)));
+      b_.kicker(world(kBlue, {-0.2, 0.05, std::numbers::pi}, Eigen::Vector2d(-0.32, 0.0)));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
   // straight ahead, between the front legs: no kick (it would roll under the trunk)
-  out = b_.kicker(world(kBlue, {-0.2, 0.0, std::numbers::pi}, Eigen::Vector2d(-0.35, 0.0)));
+  out = b_.kicker(world(kBlue, {-0.2, 0.0, std::numbers::pi}, Eigen::Vector2d(-0.32, 0.0)));
   EXPECT_FALSE(out.kick);
   // the same ball, the robot facing it from the goal side: it walks round instead
   out = b_.kicker(world(kBlue, {-0.5, 0.0, 0.0}, Eigen::Vector2d(-0.35, 0.0)));

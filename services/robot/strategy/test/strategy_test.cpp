@@ -99,8 +99,8 @@ TEST_F(StrategyTest, AKickIsHeldUntilLocomotionCanStartIt) {
   Strategy s(red2_, field_, ProgramKind::kLearning,
              rules("rules:\n  - {name: play, if: {ball_distance: [0, 1]}, then: go_to_ball}\n"),
              learning_);
-  // camera at (0.11, 0) with the head straight: the ball 0.14 m ahead and 0.05 m left
-  const Eigen::Vector2d ball(0.14, 0.05);
+  // camera at (0.11, 0) with the head straight: the ball 0.12 m ahead and 0.05 m left
+  const Eigen::Vector2d ball(0.12, 0.05);
   const Eigen::Vector2d camera(0.11, 0);
   const Eigen::Vector2d d = ball - camera;
   Percept p{PerceptLabel::kBall, 0, std::atan2(d.y(), d.x()), 0, d.norm(), 3000};
