@@ -249,7 +249,8 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
       const double phi = bearing_of(ball) - side * std::atan2(params_.kick_paw_y, ball.x());
       if (std::abs(misaim - phi) <= tol && std::abs(phi) < std::abs(best)) best = phi;
     }
-    if (std::isfinite(best) && !(std::abs(std::abs(ball.y()) - params_.kick_paw_y) <= params_.kick_max_dy)) {
+    if (std::isfinite(best) &&
+        !(std::abs(std::abs(ball.y()) - params_.kick_paw_y) <= params_.kick_max_dy)) {
       out.motion = rotate(best, params_.paw_turn_rate);
       return out;
     }
@@ -309,8 +310,9 @@ StrategyOutput Behaviours::kicker(const WorldModel& world) {
   // near the goal a wider miss still goes in: the mouth less a ball's width either side
   const Eigen::Vector2d goal = goal_body(world, false);
   const double to_goal = (goal - world.ball.position_body).norm();
-  const double tolerance = std::max(
-      params_.aim_tolerance, std::atan2(0.5 * goal_width_ - 2 * ball_radius_, std::max(to_goal, 0.1)));
+  const double tolerance =
+      std::max(params_.aim_tolerance,
+               std::atan2(0.5 * goal_width_ - 2 * ball_radius_, std::max(to_goal, 0.1)));
   StrategyOutput out = approach_and_kick(world, goal, tolerance);
   // the aim comes from a goal seen lately, else from the pose estimate, whose heading drifts
   // while the head follows the ball: glance at the goal now and then, unless about to kick
@@ -367,7 +369,8 @@ StrategyOutput Behaviours::search(const WorldModel& world) {
   }
   const ObjectModel& ball = world.ball;
   if (ball.known && ball.distance() < params_.near_ball &&
-      world.time - ball.last_seen < params_.back_off_time + 1.0 && elapsed < params_.back_off_time) {
+      world.time - ball.last_seen < params_.back_off_time + 1.0 &&
+      elapsed < params_.back_off_time) {
     // lost at the feet (under the trunk, or beside a leg): back off, looking down
     out.head = HeadRequest{0.8 * params_.pan_limit * std::sin(2 * std::numbers::pi * elapsed / 1.5),
                            params_.tilt_min};

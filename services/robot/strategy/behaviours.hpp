@@ -21,12 +21,12 @@ namespace qs::strategy {
 
 struct BehaviourParams {
   // walking
-  double walk_speed = 0.07;       // m/s, the crawl's top speed
-  double approach_speed = 0.04;   // m/s, within slow_within of the target
+  double walk_speed = 0.07;            // m/s, the crawl's top speed
+  double approach_speed = 0.04;        // m/s, within slow_within of the target
   double kick_approach_speed = 0.025;  // m/s, the last of the way to a ball to kick
-  double slow_within = 0.25;      // m
-  double rotation_rate = 0.6;     // rad/s, rotation in place
-  double min_turn_radius = 0.15;  // m, the turning gait's smallest radius (SPEC 2.4)
+  double slow_within = 0.25;           // m
+  double rotation_rate = 0.6;          // rad/s, rotation in place
+  double min_turn_radius = 0.15;       // m, the turning gait's smallest radius (SPEC 2.4)
   double rotate_above = 0.6;      // rad: a target further off the body axis is faced by rotating
   double straight_below = 0.12;   // rad: a target nearer the axis is walked to straight
   double arrive_distance = 0.06;  // m, a target this close is reached
@@ -40,16 +40,16 @@ struct BehaviourParams {
   // (the paw's front reaches x = 0.125 m: a ball centre beyond 0.165 m is missed; in the
   // matches the ball lay 2-3 cm farther at the strike than when the kick was asked for, the
   // gait walking on until it stops)
-  double kick_min_x = 0.095;    // m, kick when the ball lies this far ahead of the body centre ...
-  double kick_max_x = 0.14;     // m, ... and not further ...
-  double kick_paw_y = 0.05;     // m, ... and this close ...
-  double kick_max_dy = 0.025;   // m, ... to the kicking paw's line, y = +-kick_paw_y
-  double too_close_x = 0.095;   // m, a ball nearer than this in front of the legs: back off
+  double kick_min_x = 0.095;     // m, kick when the ball lies this far ahead of the body centre ...
+  double kick_max_x = 0.14;      // m, ... and not further ...
+  double kick_paw_y = 0.05;      // m, ... and this close ...
+  double kick_max_dy = 0.025;    // m, ... to the kicking paw's line, y = +-kick_paw_y
+  double too_close_x = 0.095;    // m, a ball nearer than this in front of the legs: back off
   double back_off_speed = 0.03;  // m/s
-  double aim_tolerance = 0.15;  // rad, ball-to-target direction vs body axis for a kick
-  double loose_aim = 1.0;       // rad, go_to_ball kicks when the kick goes this near the aim
-  double behind_angle = 0.6;      // rad: a robot this close to the line behind the ball goes for it
-  double dribble_lead = 0.3;      // m: from behind, the robot walks to this point beyond the ball
+  double aim_tolerance = 0.15;   // rad, ball-to-target direction vs body axis for a kick
+  double loose_aim = 1.0;        // rad, go_to_ball kicks when the kick goes this near the aim
+  double behind_angle = 0.6;     // rad: a robot this close to the line behind the ball goes for it
+  double dribble_lead = 0.3;     // m: from behind, the robot walks to this point beyond the ball
   // a ball in reach but between the paws: turn on the spot to bring it before one, if the
   // kick then still goes within the aim's tolerance
   double paw_turn_reach = 0.02;   // m, beyond the kick zone's farthest point

@@ -224,8 +224,8 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
     out = StrategyOutput{};
     out.kick = true;
     out.kick_left = kick_left_;
-    out.head = behaviours_.ball_usable(w) ? behaviours_.look_at(w.ball.position_body)
-                                          : last_output_.head;
+    out.head =
+        behaviours_.ball_usable(w) ? behaviours_.look_at(w.ball.position_body) : last_output_.head;
   } else if (out.kick) {
     kick_until_ = in.time + params_.kick_hold;
     kick_left_ = out.kick_left;
@@ -246,17 +246,18 @@ std::string Strategy::trace_line() const {
   const MotionIntent& m = last_output_.motion;
   static const char* kinds[] = {"stop", "walk", "turn", "rotate"};
   char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "%.2f %s %d %d %d %.2f %.3f %.3f %.3f %.3f %.3f %.3f %s %.3f %.3f %d %.2f %.2f",
-                w.time, role_name(role_), selected_rule(), w.ball.known ? 1 : 0, w.ball.seen ? 1 : 0,
-                w.ball.certainty, w.ball.position_body.x(), w.ball.position_body.y(),
-                w.self.pose_field.x, w.self.pose_field.y, w.self.pose_field.theta, w.self.sigma,
-                last_output_.kick ? "kick" : kinds[static_cast<int>(m.kind)],
-                m.kind == MotionIntent::Kind::kRotate
-                    ? (m.rotation == MotionIntent::Rotation::kCcw ? m.rotation_rate : -m.rotation_rate)
-                    : m.speed,
-                m.turn_radius, fixed_case_ ? static_cast<int>(*fixed_case_) : -1,
-                last_output_.head.pan, last_output_.head.tilt);
+  std::snprintf(
+      buf, sizeof buf,
+      "%.2f %s %d %d %d %.2f %.3f %.3f %.3f %.3f %.3f %.3f %s %.3f %.3f %d %.2f %.2f", w.time,
+      role_name(role_), selected_rule(), w.ball.known ? 1 : 0, w.ball.seen ? 1 : 0,
+      w.ball.certainty, w.ball.position_body.x(), w.ball.position_body.y(), w.self.pose_field.x,
+      w.self.pose_field.y, w.self.pose_field.theta, w.self.sigma,
+      last_output_.kick ? "kick" : kinds[static_cast<int>(m.kind)],
+      m.kind == MotionIntent::Kind::kRotate
+          ? (m.rotation == MotionIntent::Rotation::kCcw ? m.rotation_rate : -m.rotation_rate)
+          : m.speed,
+      m.turn_radius, fixed_case_ ? static_cast<int>(*fixed_case_) : -1, last_output_.head.pan,
+      last_output_.head.tilt);
   return std::string(buf) + " | " + situation_.text();
 }
 

@@ -56,10 +56,10 @@ struct StrategyParams {
   // the head's glance for localisation: when the pose sigma exceeds glance_sigma or no goal
   // or beacon was seen for glance_blind, and the ball is not close, the head sweeps for
   // glance_duration every glance_interval
-  double glance_sigma = 0.2;          // m
-  double glance_blind = 4.0;          // s
-  double glance_interval = 4.0;       // s
-  double glance_duration = 3.0;       // s (one sweep: the pan moves at up to 3 rad/s)
+  double glance_sigma = 0.2;           // m
+  double glance_blind = 4.0;           // s
+  double glance_interval = 4.0;        // s
+  double glance_duration = 3.0;        // s (one sweep: the pan moves at up to 3 rad/s)
   double glance_ball_distance = 0.25;  // m, no glance while the ball is closer
   // kick-off: the pose prior is the own half with headings this close to the attacked goal's
   double kickoff_heading_spread = 0.8;  // rad
@@ -120,8 +120,8 @@ class Strategy {
   // least BehaviourParams.ball_min_certainty)
   double ball_seen_time() const { return ball_seen_time_; }
   double ball_usable_time() const { return ball_usable_time_; }
-  // One line on the last call for a debug trace (docs/strategy.md, "Trace"): time, role,
-  // rule, ball belief, pose estimate, motion and head.
+  // One line on the last call for a debug trace (docs/strategy.md, "Play in full
+  // matches"): time, role, rule, ball belief, pose estimate, motion, head, predicates.
   std::string trace_line() const;
   uint64_t goals() const { return goals_; }
   uint64_t collision_stops() const { return collision_stops_; }  // calls that stopped for the alert

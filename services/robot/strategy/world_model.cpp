@@ -134,8 +134,7 @@ bool WorldModeller::shadow_of(const Percept& player, const Percept& ball) const 
   const int margin = params_.shadow_margin_px;
   const bool touches = player.bbox_x0 <= ball.bbox_x1 + margin &&
                        player.bbox_x1 >= ball.bbox_x0 - margin &&
-                       player.bbox_y0 <= ball.bbox_y1 + margin &&
-                       player.bbox_y1 >= ball.bbox_y0;
+                       player.bbox_y0 <= ball.bbox_y1 + margin && player.bbox_y1 >= ball.bbox_y0;
   return touches && player.area < params_.shadow_area_fraction * ball.area;
 }
 
@@ -265,9 +264,9 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan, doub
         model_.ball.known = model_.ball.seen = false;
         model_.ball.certainty = 0;
       } else {
-        model_.ball.last_seen =
-            std::min(model_.ball.last_seen, frame.capture_time - params_.ball_memory *
-                                                                     std::log(1 / params_.missed_certainty));
+        model_.ball.last_seen = std::min(
+            model_.ball.last_seen,
+            frame.capture_time - params_.ball_memory * std::log(1 / params_.missed_certainty));
       }
     }
   }

@@ -77,20 +77,20 @@ struct WorldModelParams {
   // certainty drops to missed_certainty, and a ball already that uncertain is forgotten
   int miss_frames = 3;
   double missed_certainty = 0.15;
-  double view_margin = 0.08;        // rad, kept from the image edges
-  double view_max_distance = 1.5;   // m, farther balls may be too small to see
+  double view_margin = 0.08;       // rad, kept from the image edges
+  double view_max_distance = 1.5;  // m, farther balls may be too small to see
   // camera on the head (defaults: deploy/robots/quadruped.yaml)
-  double neck_x = 0.075;           // m, pan axis ahead of the trunk centre
-  double camera_forward = 0.035;   // m, camera ahead of the pan axis
-  double camera_up = 0.01;         // m, camera above the tilt axis
+  double neck_x = 0.075;          // m, pan axis ahead of the trunk centre
+  double camera_forward = 0.035;  // m, camera ahead of the pan axis
+  double camera_up = 0.01;        // m, camera above the tilt axis
   // m, the pan and tilt axes above the carpet: nominally 0.16 (body height 0.125 + neck
   // 0.035); 0.145 fits the ground-truth ball ranges of recorded matches (docs/strategy.md)
   double neck_height = 0.145;
   // ranges on the carpet from the camera's angles (measured tilt): a ball's centre, a player's
   // lowest pixel row, when the ray points down by at least this much; vision's own range
   // (from the blob area) otherwise
-  double min_depression = 0.03;  // rad
-  double max_ground_range = 3.5;  // m
+  double min_depression = 0.03;    // rad
+  double max_ground_range = 3.5;   // m
   double image_width = 176;        // px
   double image_height = 144;       // px
   double horizontal_fov = 0.9076;  // rad (52 degrees)
@@ -144,7 +144,8 @@ class WorldModeller {
   double rough_distance(const Percept& p) const;
   // Range on the carpet (m, from the camera) of the ray through the image angles (azimuth,
   // elevation) to a point at `point_height`; -1 if the ray does not point down enough.
-  double ground_range(double azimuth, double elevation, double head_tilt, double point_height) const;
+  double ground_range(double azimuth, double elevation, double head_tilt,
+                      double point_height) const;
   double range_of(const Percept& p, double head_tilt) const;
   bool shadow_of(const Percept& player, const Percept& ball) const;
   double camera_height(double head_tilt) const;

@@ -1,9 +1,9 @@
-#include <cstdio>
-#include <cstdlib>
 #include "services/robot/strategy/test/synthetic_world.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace qs::strategy::testing {
 
@@ -106,7 +106,8 @@ KickReport play_until_kick(Strategy& strategy, KinematicRobot& robot,
     const StrategyOutput out = strategy.update(in);
     if (std::getenv("QS_BENCH_TRACE") && tick % 50 == 0) {
       const Eigen::Vector2d b = robot.pose.to_child(ball_field);
-      std::printf("TRUE (%.2f %.2f %.2f) ball_b (%.3f %.3f) %s\n", robot.pose.x, robot.pose.y, robot.pose.theta, b.x(), b.y(), strategy.trace_line().c_str());
+      std::printf("TRUE (%.2f %.2f %.2f) ball_b (%.3f %.3f) %s\n", robot.pose.x, robot.pose.y,
+                  robot.pose.theta, b.x(), b.y(), strategy.trace_line().c_str());
     }
     if (out.kick) return KickReport{true, t, robot.pose, robot.pose.to_child(ball_field)};
     since_last = robot.step(out, 0.01);

@@ -66,7 +66,8 @@ struct KickReport {
 };
 
 // Runs the strategy on the robot (100 calls/s, a frame every 7th call: 14.3 frames/s)
-// with a still ball until the first kick or `seconds` of simulated time.
+// with a still ball until the first kick or `seconds` of simulated time. With QS_BENCH_TRACE
+// set, prints the true pose, the true ball and Strategy::trace_line() every 0.5 s.
 KickReport play_until_kick(Strategy& strategy, KinematicRobot& robot,
                            const Eigen::Vector2d& ball_field, double seconds,
                            uint64_t camera_seed = 9);
