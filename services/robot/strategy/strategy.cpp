@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -105,6 +107,7 @@ void Strategy::on_kickoff() {
                                       -0.5 * field_width_, 0.5 * field_width_, facing,
                                       params_.kickoff_heading_spread);
   modeller_.forget_objects();
+  kick_until_ = -1e9;
 }
 
 const WorldModel& Strategy::world() const { return modeller_.model(); }
@@ -155,18 +158,30 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   }
   if (!started_ || in.time < last_time_) {
     if (started_) ++clock_restarts_;
+    kick_until_ = -1e9;
     started_ = true;
     last_time_ = next_decision_ = in.time;
   }
-  // the time since the last call was played in the role chosen before it
-  role_times_[static_cast<size_t>(role_)] += in.time - last_time_;
+  // the time since the last call was played in the role chosen before it, with the ball
+  // as the world model held it then
+  const double dt = in.time - last_time_;
+  role_times_[static_cast<size_t>(role_)] += dt;
+  if (modeller_.model().ball.seen) ball_seen_time_ += dt;
+  if (behaviours_.ball_usable(modeller_.model())) ball_usable_time_ += dt;
   last_time_ = in.time;
 
-  modeller_.update(in.time, in.frame, in.odometry, in.head_pan);
-  // events reward the rule that was selected while they happened
+  if (!std::isnan(in.head_tilt) && !std::isfinite(in.head_tilt)) {
+    ++rejected_inputs_;
+    in.head_tilt = std::numeric_limits<double>::quiet_NaN();
+  }
+  modeller_.update(in.time, in.frame, in.odometry, in.head_pan, in.head_tilt);
+  // events reward the rule that was selected while they happened; a touch once per episode
   if (in.touched) {
-    ++touches_;
-    if (learner_) learner_->on_touch();
+    if (in.time - last_contact_ >= params_.touch_debounce - kTimeSlack) {
+      ++touches_;
+      if (learner_) learner_->on_touch();
+    }
+    last_contact_ = in.time;
   }
   if (in.scored) {
     ++goals_;
@@ -203,9 +218,47 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   } else {
     out = behaviours_.run(role_, w);
   }
+  // a kick, once asked for, is held until the gait has stopped and the kick has begun:
+  // locomotion drops a kick whose request changes before it starts
+  if (in.time < kick_until_) {
+    out = StrategyOutput{};
+    out.kick = true;
+    out.kick_left = kick_left_;
+    out.head =
+        behaviours_.ball_usable(w) ? behaviours_.look_at(w.ball.position_body) : last_output_.head;
+  } else if (out.kick) {
+    kick_until_ = in.time + params_.kick_hold;
+    kick_left_ = out.kick_left;
+  }
+  if (!out.kick)
+    if (const std::optional<StrategyOutput> freeing = behaviours_.free_trapped_ball(w)) {
+      out = *freeing;
+      ++trapped_ball_calls_;
+    }
   avoid_collisions(out);
   apply_head_policy(out);
+  last_output_ = out;
   return out;
+}
+
+std::string Strategy::trace_line() const {
+  const WorldModel& w = modeller_.model();
+  const MotionIntent& m = last_output_.motion;
+  static const char* kinds[] = {"stop", "walk", "turn", "rotate"};
+  char buf[320];
+  std::snprintf(
+      buf, sizeof buf,
+      "%.2f %s %d %d %d %.2f %.3f %.3f %.3f %.3f %.3f %.3f %s %.3f %.3f %d %.2f %.2f", w.time,
+      role_name(role_), selected_rule(), w.ball.known ? 1 : 0, w.ball.seen ? 1 : 0,
+      w.ball.certainty, w.ball.position_body.x(), w.ball.position_body.y(), w.self.pose_field.x,
+      w.self.pose_field.y, w.self.pose_field.theta, w.self.sigma,
+      last_output_.kick ? "kick" : kinds[static_cast<int>(m.kind)],
+      m.kind == MotionIntent::Kind::kRotate
+          ? (m.rotation == MotionIntent::Rotation::kCcw ? m.rotation_rate : -m.rotation_rate)
+          : m.speed,
+      m.turn_radius, fixed_case_ ? static_cast<int>(*fixed_case_) : -1, last_output_.head.pan,
+      last_output_.head.tilt);
+  return std::string(buf) + " | " + situation_.text();
 }
 
 void Strategy::decide() {
@@ -262,7 +315,12 @@ void Strategy::apply_head_policy(StrategyOutput& out) {
     return;
   }
   const bool ball_close = w.ball.known && w.ball.distance() < params_.glance_ball_distance;
-  if (w.self.sigma > params_.glance_sigma && !ball_close &&
+  // landmarks unseen for long: the pose lives on odometry alone, which a robot pushing or
+  // pushed turns wrong (its sigma does not know that)
+  double landmark_seen = std::max(w.own_goal.last_seen, w.opponent_goal.last_seen);
+  for (const ObjectModel& b : w.beacons) landmark_seen = std::max(landmark_seen, b.last_seen);
+  const bool blind = t - landmark_seen > params_.glance_blind;
+  if ((w.self.sigma > params_.glance_sigma || blind) && !ball_close &&
       t - glance_end_ >= params_.glance_interval) {
     glance_start_ = t;
     glance_end_ = t + params_.glance_duration;
