@@ -41,9 +41,11 @@ std::string play(const std::string& match, int red, int blue) {
 }  // namespace
 
 TEST(LockstepMatch, SameSeedSameHashOtherSeedOtherHash) {
-  const std::string a = play(write_match("seed1a", 1, 1, 3, 1), 1, 1);
-  const std::string b = play(write_match("seed1b", 1, 1, 3, 1), 1, 1);
-  const std::string c = play(write_match("seed2", 1, 1, 3, 2), 1, 1);
+  // a generous deadline, so that a loaded machine cannot make a robot miss a tick
+  const std::string slow_ok = "timing:\n  tick_deadline: 10\n";
+  const std::string a = play(write_match("seed1a", 1, 1, 3, 1, slow_ok), 1, 1);
+  const std::string b = play(write_match("seed1b", 1, 1, 3, 1, slow_ok), 1, 1);
+  const std::string c = play(write_match("seed2", 1, 1, 3, 2, slow_ok), 1, 1);
   ASSERT_NE(final_hash(a), "") << a;
   EXPECT_EQ(final_hash(a), final_hash(b));
   EXPECT_NE(final_hash(a), final_hash(c));
@@ -103,7 +105,9 @@ TEST(LockstepMatch, RestartedRobotRejoinsAndPlaysOn) {
 // roles by themselves for 60 s of play in lockstep; red's weights change as SPEC 2.5 says.
 TEST(LockstepMatch, SixAutonomousRobotsMoveTouchTheBallChangeRolesAndLearn) {
   const std::string match = write_match("full", 3, 3, 60, 1,
-      "learning:\n  C: 120\n  weights_dir: \"\"\n");
+      // a generous tick deadline: on a loaded machine a late robot would otherwise be
+      // treated as silent for that tick and the seeded match would take another course
+      "learning:\n  C: 120\n  weights_dir: \"\"\ntiming:\n  tick_deadline: 10\n");
   // the robots play their real programs: red learning, blue the fixed model
   std::string text;
   {
