@@ -1,8 +1,11 @@
 #include "services/robot/strategy/self_localiser.hpp"
 
 #include <algorithm>
+#include <cinttypes>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <string>
 #include <numbers>
 
 #include "common/util/check.hpp"
@@ -49,11 +52,27 @@ SelfLocaliser::SelfLocaliser(const model::FieldModel& field, const LocalisationP
       half_width_(0.5 * field.width),
       rng_(seed) {
   params_.validate();
+  if (const char* dir = std::getenv("QS_LOCALISER_TRACE"); dir && *dir) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/loc_%016" PRIx64 ".txt", seed);
+    trace_.reset(std::fopen((std::string(dir) + name).c_str(), "w"));
+    if (trace_) std::fprintf(trace_.get(), "S %" PRIu64 "\n", seed);
+  }
   reset_uniform(-half_length_, half_length_, -half_width_, half_width_);
+}
+
+void SelfLocaliser::trace_estimate() {
+  if (!trace_) return;
+  std::fprintf(trace_.get(), "E %.9g %.9g %.9g %.9g %.9g %d\n", estimate_.x, estimate_.y,
+               estimate_.theta, sigma_, heading_sigma_, resets_);
+  std::fflush(trace_.get());
 }
 
 void SelfLocaliser::reset_uniform(double x_min, double x_max, double y_min, double y_max,
                                   double theta_centre, double theta_spread) {
+  if (trace_)
+    std::fprintf(trace_.get(), "U %.17g %.17g %.17g %.17g %.17g %.17g\n", x_min, x_max, y_min,
+                 y_max, theta_centre, theta_spread);
   reset([&](Particle& p) {
     p.x = rng_.uniform(x_min, x_max);
     p.y = rng_.uniform(y_min, y_max);
@@ -62,6 +81,9 @@ void SelfLocaliser::reset_uniform(double x_min, double x_max, double y_min, doub
 }
 
 void SelfLocaliser::reset_around(const Pose2& pose_field, double sigma_xy, double sigma_theta) {
+  if (trace_)
+    std::fprintf(trace_.get(), "A %.17g %.17g %.17g %.17g %.17g\n", pose_field.x, pose_field.y,
+                 pose_field.theta, sigma_xy, sigma_theta);
   reset([&](Particle& p) {
     p.x = pose_field.x + sigma_xy * rng_.normal();
     p.y = pose_field.y + sigma_xy * rng_.normal();
@@ -86,6 +108,8 @@ void SelfLocaliser::predict(const Odometry& odometry) {
   const double travelled = std::hypot(odometry.dx, odometry.dy);
   const double turned = std::abs(odometry.dtheta);
   if (travelled == 0 && turned == 0) return;
+  if (trace_)
+    std::fprintf(trace_.get(), "P %.17g %.17g %.17g\n", odometry.dx, odometry.dy, odometry.dtheta);
   // compose the motion onto what is pending and onto the estimate
   const Eigen::Vector2d d{odometry.dx, odometry.dy};
   const Eigen::Vector2d p = pending_.to_parent(d);
@@ -137,6 +161,14 @@ double SelfLocaliser::likelihood(const Particle& p, const LandmarkSighting& s) c
 
 void SelfLocaliser::correct(std::span<const LandmarkSighting> sightings) {
   if (sightings.empty()) return;
+  if (trace_) {
+    std::fprintf(trace_.get(), "C %zu", sightings.size());
+    for (const LandmarkSighting& s : sightings)
+      std::fprintf(trace_.get(), " %.17g %.17g %.17g %.17g %.17g %.17g %.17g", s.landmark_field.x(),
+                   s.landmark_field.y(), s.camera_body.x(), s.camera_body.y(), s.bearing, s.range,
+                   s.half_width);
+    std::fprintf(trace_.get(), "\n");
+  }
   apply_pending_motion();
   // weigh: prior weight times the product of the sightings' likelihoods, after the frame's noise
   double total = 0;
@@ -175,6 +207,7 @@ void SelfLocaliser::correct(std::span<const LandmarkSighting> sightings) {
   if (n_eff < 0.5 * static_cast<double>(particles_.size()) || reset_fraction > 0)
     resample(sightings, reset_fraction);
   update_estimate();
+  trace_estimate();
 }
 
 bool SelfLocaliser::draw_from_sighting(const LandmarkSighting& s, Particle& out) {

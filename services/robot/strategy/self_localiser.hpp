@@ -10,7 +10,9 @@
 // Parameters: LocalisationParams. Deterministic for a seed.
 #pragma once
 
+#include <cstdio>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -100,6 +102,12 @@ class SelfLocaliser {
   const std::vector<Particle>& particles() const { return particles_; }
   int resets() const { return resets_; }  // particles redrawn by sensor resetting
 
+  // Debug trace (docs/localisation.md): when the environment variable
+  // QS_LOCALISER_TRACE names a directory, every localiser writes its inputs (seed, resets,
+  // odometry, sightings) and estimates there as text, loc_<seed>.txt, so that a match's
+  // localisation can be replayed offline against the recorded ground truth
+  // (tools/localisation_replay). Reading the variable and writing change nothing else.
+
  private:
   // Every particle drawn anew (weights equal), the pending motion and averages forgotten.
   void reset(const std::function<void(Particle&)>& draw);
@@ -109,6 +117,13 @@ class SelfLocaliser {
   void keep_on_field(Particle& p) const;
   void apply_pending_motion();
   void update_estimate();
+
+  void trace_estimate();
+
+  struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, FileCloser> trace_;
 
   LocalisationParams params_;
   double half_length_, half_width_;  // m, of the carpet
