@@ -26,11 +26,24 @@ void LocalisationParams::validate() const {
           "must lie in [10, 100000]");
   require(bearing_sigma > 0, "bearing_sigma", bearing_sigma, "must be > 0");
   require(log_range_sigma > 0, "log_range_sigma", log_range_sigma, "must be > 0");
+  require(log_range_sigma_long > 0, "log_range_sigma_long", log_range_sigma_long, "must be > 0");
+  require(goal_log_range_sigma_long > 0, "goal_log_range_sigma_long", goal_log_range_sigma_long,
+          "must be > 0");
+  require(long_range_share >= 0 && long_range_share <= 1, "long_range_share", long_range_share,
+          "must lie in [0, 1]");
   require(outlier_weight >= 0 && outlier_weight < 1, "outlier_weight", outlier_weight,
           "must lie in [0, 1)");
   require(xy_var_per_m >= 0, "xy_var_per_m", xy_var_per_m, "must be >= 0");
   require(theta_var_per_rad >= 0, "theta_var_per_rad", theta_var_per_rad, "must be >= 0");
   require(theta_var_per_m >= 0, "theta_var_per_m", theta_var_per_m, "must be >= 0");
+  require(blocked_share >= 0 && blocked_share < 1, "blocked_share", blocked_share,
+          "must lie in [0, 1)");
+  require(blocked_max_scale >= 0 && blocked_max_scale <= 1, "blocked_max_scale", blocked_max_scale,
+          "must lie in [0, 1]");
+  require(free_scale_sigma >= 0, "free_scale_sigma", free_scale_sigma, "must be >= 0");
+  require(scale_switch_per_m >= 0, "scale_switch_per_m", scale_switch_per_m, "must be >= 0");
+  require(range_outlier_weight >= 0 && range_outlier_weight < 1, "range_outlier_weight",
+          range_outlier_weight, "must lie in [0, 1)");
   require(frame_noise_xy >= 0, "frame_noise_xy", frame_noise_xy, "must be >= 0");
   require(frame_noise_theta >= 0, "frame_noise_theta", frame_noise_theta, "must be >= 0");
   require(jitter_xy >= 0, "jitter_xy", jitter_xy, "must be >= 0");
@@ -96,11 +109,13 @@ void SelfLocaliser::reset(const std::function<void(Particle&)>& draw) {
   for (Particle& p : particles_) {
     draw(p);
     p.weight = 1.0 / params_.particles;
+    p.scale = draw_scale();
     keep_on_field(p);
   }
   w_slow_ = w_fast_ = 0;
   pending_ = Pose2{};
   pending_travelled_ = pending_turned_ = 0;
+  pending_blind_frames_ = 0;
   update_estimate();
 }
 
@@ -116,13 +131,29 @@ void SelfLocaliser::predict(const Odometry& odometry) {
   pending_ = Pose2{p.x(), p.y(), pending_.theta + odometry.dtheta};
   pending_travelled_ += travelled;
   pending_turned_ += turned;
-  const Eigen::Vector2d e = estimate_.to_parent(d);
+  // the estimate moves as most of the weight assumes the robot does
+  const Eigen::Vector2d e = estimate_.to_parent(motion_scale_ * d);
   estimate_ = Pose2{e.x(), e.y(), wrap_angle(estimate_.theta + odometry.dtheta)};
-  // the uncertainty the particles will have
-  sigma_ = std::sqrt(settled_sigma_ * settled_sigma_ + params_.xy_var_per_m * pending_travelled_);
+  update_predicted_sigma();
+}
+
+void SelfLocaliser::update_predicted_sigma() {
+  // the uncertainty the particles will have: the settled one, the odometry noise, the
+  // spread of the particles' odometry scales over the pending translation, the noise of
+  // the frames without landmarks
+  const double pending_d2 = pending_.x * pending_.x + pending_.y * pending_.y;
+  const double blind = static_cast<double>(pending_blind_frames_);
+  sigma_ = std::sqrt(settled_sigma_ * settled_sigma_ + params_.xy_var_per_m * pending_travelled_ +
+                     scale_var_ * pending_d2 + blind * params_.frame_noise_xy * params_.frame_noise_xy);
   heading_sigma_ = std::sqrt(settled_heading_sigma_ * settled_heading_sigma_ +
                              params_.theta_var_per_rad * pending_turned_ +
-                             params_.theta_var_per_m * pending_travelled_);
+                             params_.theta_var_per_m * pending_travelled_ +
+                             blind * params_.frame_noise_theta * params_.frame_noise_theta);
+}
+
+double SelfLocaliser::draw_scale() {
+  if (rng_.uniform() < params_.blocked_share) return rng_.uniform(0, params_.blocked_max_scale);
+  return std::max(0.0, 1.0 + params_.free_scale_sigma * rng_.normal());
 }
 
 void SelfLocaliser::apply_pending_motion() {
@@ -130,9 +161,12 @@ void SelfLocaliser::apply_pending_motion() {
   const double s_xy = std::sqrt(params_.xy_var_per_m * pending_travelled_);
   const double s_theta = std::sqrt(params_.theta_var_per_rad * pending_turned_ +
                                    params_.theta_var_per_m * pending_travelled_);
+  const double p_switch = 1.0 - std::exp(-params_.scale_switch_per_m * pending_travelled_);
   for (Particle& p : particles_) {
+    if (p_switch > 0 && rng_.uniform() < p_switch) p.scale = draw_scale();
     // the motion happened in the particle's body frame: rotate it into the field frame
-    const Eigen::Vector2d d{pending_.x + s_xy * rng_.normal(), pending_.y + s_xy * rng_.normal()};
+    const Eigen::Vector2d d{p.scale * pending_.x + s_xy * rng_.normal(),
+                            p.scale * pending_.y + s_xy * rng_.normal()};
     const Eigen::Vector2d d_field = rotated(d, p.theta);
     p.x += d_field.x();
     p.y += d_field.y();
@@ -148,19 +182,40 @@ double SelfLocaliser::likelihood(const Particle& p, const LandmarkSighting& s) c
   const Eigen::Vector2d v = s.landmark_field - camera_field;
   const double dist = std::max(v.norm(), 1e-3);
   const double db = wrap_angle(s.bearing - (std::atan2(v.y(), v.x()) - p.theta));
-  // a wide landmark (a goal mouth) adds the spread of a point uniform across it
-  const double spread = s.half_width > 0 ? std::atan(s.half_width / dist) : 0.0;
-  const double var_b = params_.bearing_sigma * params_.bearing_sigma + spread * spread / 3.0;
-  double l = std::exp(-0.5 * db * db / var_b);
-  if (s.range > 0) {
-    const double dr = std::log(s.range / dist) / params_.log_range_sigma;
-    l *= std::exp(-0.5 * dr * dr);
-  }
-  return params_.outlier_weight + (1.0 - params_.outlier_weight) * l;
+  // a wide landmark (a goal mouth, seldom seen whole): its blob's centre may lie anywhere
+  // between its ends as seen from here, all equally likely, so the likelihood is flat over
+  // them (a spread about the centre would pull the pose until the blob's centre is the
+  // mouth's, a bias seen in matches); the ends as seen along the line of sight
+  const double half_angle =
+      s.half_width > 0 ? std::atan(s.half_width * std::abs(v.x()) / (dist * dist)) : 0.0;
+  const double excess = std::max(0.0, std::abs(db) - half_angle) / params_.bearing_sigma;
+  double l = params_.outlier_weight + (1.0 - params_.outlier_weight) * std::exp(-0.5 * excess * excess);
+  if (s.range > 0) l *= range_likelihood(std::log(s.range / dist), s);
+  return l;
+}
+
+double SelfLocaliser::range_likelihood(double e, const LandmarkSighting& s) const {
+  // e = ln(seen / expected range). The range tables turn a blob's size into a distance:
+  // a blob cut by the image edge or hidden in part by a robot is smaller, so the range
+  // comes out too long, seldom too short (matches: ln error 1 % -0.13, 50 % 0.01, 95 %
+  // 0.39, 99 % 0.63 for beacons; 90 % 0.76, 99 % 1.44 for goals). So: a narrow core on
+  // both sides, and for a share of the sightings a long tail toward too long a range.
+  const double sigma_core = s.log_range_sigma > 0 ? s.log_range_sigma : params_.log_range_sigma;
+  const double sigma_long =
+      s.half_width > 0 ? params_.goal_log_range_sigma_long : params_.log_range_sigma_long;
+  const double core = std::exp(-0.5 * e * e / (sigma_core * sigma_core));
+  const double longer = e > 0 ? std::exp(-0.5 * e * e / (sigma_long * sigma_long)) : core;
+  const double l = (1.0 - params_.long_range_share) * core + params_.long_range_share * longer;
+  return params_.range_outlier_weight + (1.0 - params_.range_outlier_weight) * l;
 }
 
 void SelfLocaliser::correct(std::span<const LandmarkSighting> sightings) {
-  if (sightings.empty()) return;
+  if (sightings.empty()) {
+    if (trace_) std::fprintf(trace_.get(), "B\n");
+    ++pending_blind_frames_;
+    update_predicted_sigma();
+    return;
+  }
   if (trace_) {
     std::fprintf(trace_.get(), "C %zu", sightings.size());
     for (const LandmarkSighting& s : sightings)
@@ -170,12 +225,17 @@ void SelfLocaliser::correct(std::span<const LandmarkSighting> sightings) {
     std::fprintf(trace_.get(), "\n");
   }
   apply_pending_motion();
-  // weigh: prior weight times the product of the sightings' likelihoods, after the frame's noise
+  // weigh: prior weight times the product of the sightings' likelihoods, after the noise of
+  // this frame and of the frames without landmarks before it
+  const double frames = std::sqrt(1.0 + static_cast<double>(pending_blind_frames_));
+  pending_blind_frames_ = 0;
+  const double noise_xy = frames * params_.frame_noise_xy;
+  const double noise_theta = frames * params_.frame_noise_theta;
   double total = 0;
   for (Particle& p : particles_) {
-    p.x += params_.frame_noise_xy * rng_.normal();
-    p.y += params_.frame_noise_xy * rng_.normal();
-    p.theta = wrap_angle(p.theta + params_.frame_noise_theta * rng_.normal());
+    p.x += noise_xy * rng_.normal();
+    p.y += noise_xy * rng_.normal();
+    p.theta = wrap_angle(p.theta + noise_theta * rng_.normal());
     keep_on_field(p);
     double l = 1;
     for (const LandmarkSighting& s : sightings) l *= likelihood(p, s);
@@ -214,7 +274,14 @@ bool SelfLocaliser::draw_from_sighting(const LandmarkSighting& s, Particle& out)
   // a camera position on the ring about the landmark at the (noisy) range, and the
   // heading that puts the landmark at the seen bearing
   for (int attempt = 0; attempt < 8; ++attempt) {
-    const double r = s.range * std::exp(params_.log_range_sigma * rng_.normal());
+    // a range from the range likelihood: the core, or (a share) shorter than seen
+    const double e = rng_.uniform() < params_.long_range_share
+                         ? std::abs((s.half_width > 0 ? params_.goal_log_range_sigma_long
+                                                      : params_.log_range_sigma_long) *
+                                    rng_.normal())
+                         : (s.log_range_sigma > 0 ? s.log_range_sigma : params_.log_range_sigma) *
+                               rng_.normal();
+    const double r = s.range * std::exp(-e);
     const double phi = rng_.uniform(-std::numbers::pi, std::numbers::pi);
     const Eigen::Vector2d camera_field =
         s.landmark_field + r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
@@ -263,6 +330,7 @@ void SelfLocaliser::resample(std::span<const LandmarkSighting> sightings, double
       Particle p;
       if (draw_from_sighting(s, p)) {
         p.weight = step;
+        p.scale = draw_scale();
         next[victim] = p;
         ++resets_;
       }
@@ -338,6 +406,19 @@ void SelfLocaliser::update_estimate() {
   sigma_ = std::sqrt(half_trace + std::sqrt(half_diff * half_diff + cxy * cxy));
   settled_sigma_ = sigma_;
   settled_heading_sigma_ = heading_sigma_;
+
+  // the odometry scale: that of the hypothesis (free or blocked) holding most of the weight
+  const double split = 0.5 * (1.0 + params_.blocked_max_scale);
+  double w_free = 0, k_free = 0, w_blocked = 0, k_blocked = 0, k_sum = 0, k2_sum = 0;
+  for (const Particle& p : particles_) {
+    (p.scale >= split ? w_free : w_blocked) += p.weight;
+    (p.scale >= split ? k_free : k_blocked) += p.weight * p.scale;
+    k_sum += p.weight * p.scale;
+    k2_sum += p.weight * p.scale * p.scale;
+  }
+  motion_scale_ = w_free >= w_blocked ? k_free / w_free : k_blocked / w_blocked;
+  const double k_mean = k_sum / total;
+  scale_var_ = std::max(0.0, k2_sum / total - k_mean * k_mean);
 }
 
 }  // namespace qs::strategy

@@ -31,22 +31,47 @@ struct LandmarkSighting {
   double range = -1;               // m, rough, from the camera; < 0 if not estimated
   double half_width = 0;           // m, half the landmark's width across the line of sight
                                    // (a goal's mouth: its blob's centre may lie anywhere on it)
+  double log_range_sigma = 0;      // 1, core noise of ln(range) of this sighting; 0: the
+                                   // params' (a caller may give a beacon cut by the image
+                                   // edge or a partly hidden one more)
 };
 
 struct LocalisationParams {
   int particles = 1000;
   double bearing_sigma = 0.05;    // rad, bearing noise of a point landmark
-  double log_range_sigma = 0.35;  // 1, noise of ln(range): the range is rough
+  // range: ln(seen / true range) has a narrow core on both sides and, for a share of the
+  // sightings (blobs cut by the image edge or hidden in part), a long tail toward too long
+  // a range, longer for goals (a blob's height)
+  double log_range_sigma = 0.25;           // 1, the core
+  double log_range_sigma_long = 0.6;       // 1, beacons' tail (too long only)
+  double goal_log_range_sigma_long = 1.2;  // 1, goals' tail
+  double long_range_share = 0.5;           // 0..1
   double outlier_weight = 0.05;   // 0..1, likelihood floor of one sighting (misidentifications)
   // odometry noise: variances growing with the motion, so that splitting a motion into
   // many small calls adds the same noise as one large call
   double xy_var_per_m = 0.004;      // m^2 of translation noise per m travelled
   double theta_var_per_rad = 0.02;  // rad^2 per rad turned
   double theta_var_per_m = 0.02;    // rad^2 per m travelled
+  // odometry is the gait's commanded motion: a robot pushing against a wall, the ball or
+  // another robot walks in odometry but not on the carpet. Each particle carries a scale,
+  // the share of the commanded translation it assumes was made: a share blocked_share of
+  // the particles assume a blocked robot (scale uniform in [0, blocked_max_scale]), the
+  // others a free one (scale normal about 1, free_scale_sigma, which also absorbs a
+  // systematic odometry error); a particle draws its scale anew with probability
+  // 1 - exp(-scale_switch_per_m * path), so either hypothesis is always at hand and the
+  // sightings pick the one that holds. The estimate moves by the scale most of the weight
+  // holds.
+  double blocked_share = 0.15;
+  double blocked_max_scale = 0.4;
+  double free_scale_sigma = 0.1;
+  double scale_switch_per_m = 2.0;
   // per corrected frame, whatever the odometry: robots get pushed, and a still robot's
   // particles must still be able to move toward the truth
   double frame_noise_xy = 0.005;     // m
   double frame_noise_theta = 0.005;  // rad
+  // likelihood floor of one sighting's range alone: a wrong range (a beacon cut by the
+  // image edge, a goal seen in part) must not outweigh a right bearing
+  double range_outlier_weight = 0.3;
   // after resampling: a little jitter, so that copies of one particle spread
   double jitter_xy = 0.004;     // m
   double jitter_theta = 0.004;  // rad
@@ -70,6 +95,7 @@ struct LocalisationParams {
 struct Particle {
   double x = 0, y = 0, theta = 0;  // m, m, rad: body pose in the field frame
   double weight = 1;               // normalised to sum 1
+  double scale = 1;                // share of the odometry's translation made (1: free, ~0: blocked)
 };
 
 class SelfLocaliser {
@@ -88,14 +114,17 @@ class SelfLocaliser {
   // per frame).
   void predict(const Odometry& odometry);
   // Weighs the particles by the sightings of one frame, resamples when the weights
-  // degenerate. An empty span changes nothing.
+  // degenerate. An empty span (a frame without landmarks) moves no particle but counts:
+  // the uncertainty grows by the frame noise of every such frame (the robot may have been
+  // pushed), and the particles get that noise at the next frame with sightings.
   void correct(std::span<const LandmarkSighting> sightings);
 
   // The weighted mean of the main cluster of particles (field frame): a few particles
   // drawn by sensor resetting far away do not pull it.
   Pose2 estimate() const { return estimate_; }
   // m, 1-sigma along the worst direction: of the main cluster when it holds at least 80 %
-  // of the weight, of all particles about the estimate otherwise.
+  // of the weight, of all particles about the estimate otherwise; plus what the odometry
+  // and the frames without landmarks since the particles last moved add.
   double sigma() const { return sigma_; }
   double heading_sigma() const { return heading_sigma_; }  // rad, circular deviation
   // As of the last correct() or reset (odometry since then is not yet applied to them).
@@ -112,10 +141,13 @@ class SelfLocaliser {
   // Every particle drawn anew (weights equal), the pending motion and averages forgotten.
   void reset(const std::function<void(Particle&)>& draw);
   double likelihood(const Particle& p, const LandmarkSighting& s) const;
+  double range_likelihood(double log_ratio, const LandmarkSighting& s) const;
   void resample(std::span<const LandmarkSighting> sightings, double reset_fraction);
   bool draw_from_sighting(const LandmarkSighting& s, Particle& out);
   void keep_on_field(Particle& p) const;
   void apply_pending_motion();
+  double draw_scale();
+  void update_predicted_sigma();
   void update_estimate();
 
   void trace_estimate();
@@ -133,6 +165,9 @@ class SelfLocaliser {
   // then, and the path length and turn it took
   Pose2 pending_;
   double pending_travelled_ = 0, pending_turned_ = 0;
+  int pending_blind_frames_ = 0;  // frames without landmarks since then
+  // the odometry scale most of the weight holds, and the variance of the particles' scales
+  double motion_scale_ = 1, scale_var_ = 0;
   double settled_sigma_ = 0, settled_heading_sigma_ = 0;  // of the particles as they stand
   double w_slow_ = 0, w_fast_ = 0;
   int resets_ = 0;

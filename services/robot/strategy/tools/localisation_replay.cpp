@@ -37,7 +37,7 @@ namespace qs::strategy {
 namespace {
 
 struct Truth {
-  double t = 0;
+  double t = 0;  // s, the tick's simulated time (tick * period), as capture times count
   std::map<RobotKey, Pose2> robots;
 };
 
@@ -115,7 +115,7 @@ const Pose2* truth_at(const std::vector<Truth>& truth, double t, const RobotKey&
                              [](const Truth& a, double b) { return a.t < b; });
   if (it == truth.end()) return nullptr;
   if (it != truth.begin() && std::abs(std::prev(it)->t - t) < std::abs(it->t - t)) --it;
-  if (std::abs(it->t - t) > 0.05) return nullptr;
+  if (std::abs(it->t - t) > 0.015) return nullptr;
   auto f = it->robots.find(r);
   return f == it->robots.end() ? nullptr : &f->second;
 }
@@ -127,6 +127,8 @@ void set_param(LocalisationParams& p, const std::string& name, double v) {
   QS_P(xy_var_per_m) QS_P(theta_var_per_rad) QS_P(theta_var_per_m) QS_P(frame_noise_xy)
   QS_P(frame_noise_theta) QS_P(jitter_xy) QS_P(jitter_theta) QS_P(reset_below) QS_P(drop_ratio)
   QS_P(alpha_slow) QS_P(alpha_fast) QS_P(max_reset_fraction) QS_P(cluster_radius)
+  QS_P(blocked_share) QS_P(blocked_max_scale) QS_P(free_scale_sigma) QS_P(scale_switch_per_m)
+  QS_P(range_outlier_weight) QS_P(log_range_sigma_long) QS_P(goal_log_range_sigma_long) QS_P(long_range_share)
 #ifdef QS_LOCALISER_EXTRA_PARAMS
   QS_LOCALISER_EXTRA_PARAMS
 #endif
@@ -143,10 +145,13 @@ int run(int argc, char** argv) {
   LocalisationParams params;
   std::string dump;
   bool diagnose = false;
+  std::string verbose;  // a robot's name: print its frames
   for (int i = 3; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--dump" && i + 1 < argc) {
       dump = argv[++i];
+    } else if (a == "--verbose" && i + 1 < argc) {
+      verbose = argv[++i];
     } else if (a == "--diagnose") {
       diagnose = true;
     } else if (auto eq = a.find('='); eq != std::string::npos) {
@@ -163,7 +168,7 @@ int run(int argc, char** argv) {
   std::map<RobotKey, std::vector<Report>> reports;
   std::map<RobotKey, std::map<uint32_t, float>> pans;  // by tick
   std::map<uint32_t, bool> playing;
-  double tick_s = 0.01;
+  const double tick_s = 0.01;  // s, the default match's control period
   dds::Decoded<qs_msg_GroundTruth> gt;
   dds::Decoded<qs_msg_VisionReport> vr;
   dds::Decoded<qs_msg_BodySensors> bs;
@@ -173,7 +178,7 @@ int run(int argc, char** argv) {
                     const std::string& topic = topic_of[s.stream];
                     if (topic == topics::kGroundTruth && gt.decode(s.cdr, s.size)) {
                       Truth t;
-                      t.t = gt->match_time;
+                      t.t = gt->tick * tick_s;
                       for (uint32_t i = 0; i < gt->robots._length; ++i) {
                         const auto& r = gt->robots._buffer[i];
                         const auto& q = r.trunk.orientation;
@@ -181,7 +186,6 @@ int run(int argc, char** argv) {
                             Pose2{r.trunk.position.x, r.trunk.position.y,
                                   std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))};
                       }
-                      if (gt->tick > 0) tick_s = gt->match_time / gt->tick;
                       truth.push_back(std::move(t));
                     } else if (topic == topics::kVisionReport && vr.decode(s.cdr, s.size)) {
                       Report r;
@@ -226,15 +230,27 @@ int run(int argc, char** argv) {
 
   for (const auto& entry : std::filesystem::directory_iterator(argv[2])) {
     const Trace trace = read_trace(entry.path().string());
-    // which robot: the one whose reports hold the first corrected frame's distances
+    // which robot: the one whose reports hold the most of the first corrected frames'
+    // distances in order (the range tables quantise: one frame alone is ambiguous)
     const RobotKey* robot = nullptr;
-    for (const auto& e : trace.events) {
-      if (e.kind != 'C') continue;
-      const auto k = key_of(e.sightings);
-      for (const auto& [key, rs] : reports)
-        for (const auto& r : rs)
-          if (r.key == k) robot = &key;
-      break;
+    size_t best = 0;
+    for (const auto& [key, rs] : reports) {
+      size_t ri = 0, matched = 0, tried = 0;
+      for (const auto& e : trace.events) {
+        if (e.kind != 'C') continue;
+        if (++tried > 200) break;
+        const auto k = key_of(e.sightings);
+        size_t j = ri;
+        while (j < rs.size() && rs[j].key != k) ++j;
+        if (j < rs.size() && j - ri < 400) {
+          ++matched;
+          ri = j + 1;
+        }
+      }
+      if (matched > best) {
+        best = matched;
+        robot = &key;
+      }
     }
     if (!robot) {
       std::fprintf(stderr, "%s: no robot matches\n", entry.path().c_str());
@@ -263,8 +279,12 @@ int run(int argc, char** argv) {
     const Pose2* prev_truth = nullptr;
     Pose2 prev_truth_v;
     double prev_t = -1;
+    const bool traced_blind = std::any_of(trace.events.begin(), trace.events.end(),
+                                          [](const Event& e) { return e.kind == 'B'; });
     for (const auto& e : trace.events) {
-      if (e.kind == 'U') {
+      if (e.kind == 'B') {
+        loc.correct({});
+      } else if (e.kind == 'U') {
         if (first_reset) {
           first_reset = false;
           continue;
@@ -279,8 +299,18 @@ int run(int argc, char** argv) {
         odo_travel += std::hypot(o.dx, o.dy);
       } else if (e.kind == 'C') {
         const auto k = key_of(e.sightings);
-        while (ri < rs.size() && rs[ri].key != k) ++ri;
-        if (ri == rs.size()) break;
+        // the report of this frame: the next one with these distances (within 400 frames)
+        size_t j = ri;
+        while (j < rs.size() && j - ri < 400 && rs[j].key != k) ++j;
+        if (j >= rs.size() || rs[j].key != k) {
+          loc.correct(e.sightings);
+          continue;
+        }
+        // frames between: those without landmarks are blind frames for the localiser
+        if (!traced_blind && ri > 0)
+          for (size_t b = ri; b < j; ++b)
+            if (rs[b].key.empty()) loc.correct({});
+        ri = j;
         const Report& r = rs[ri++];
         loc.correct(e.sightings);
         const Pose2* t = truth_at(truth, r.capture, *robot);
@@ -289,6 +319,18 @@ int run(int argc, char** argv) {
         const double pe = std::hypot(est.x - t->x, est.y - t->y);
         const double he = std::abs(wrap_angle(est.theta - t->theta));
         double trace_err = NAN;
+        if (!verbose.empty() && robot->name() == verbose) {
+          std::printf("t %7.2f err %.3f sigma %.3f est (%.2f %.2f %.2f) true (%.2f %.2f %.2f) |", r.capture, pe,
+                      loc.sigma(), est.x, est.y, est.theta, t->x, t->y, t->theta);
+          for (const LandmarkSighting& s : e.sightings) {
+            const Eigen::Vector2d cam = Eigen::Vector2d(t->x, t->y) + rotated(s.camera_body, t->theta);
+            const Eigen::Vector2d v = s.landmark_field - cam;
+            std::printf(" %s(%.1f,%.1f) b %.2f/%.2f r %.2f/%.2f", s.half_width > 0 ? "G" : "B", s.landmark_field.x(),
+                        s.landmark_field.y(), s.bearing,
+                        wrap_angle(std::atan2(v.y(), v.x()) - t->theta), s.range, v.norm());
+          }
+          std::printf("\n");
+        }
         if (diagnose && e.kind == 'C') {
           // sightings against the truth (bearing from the used head pan, as the strategy did)
           const uint32_t tick = static_cast<uint32_t>(std::lround(r.capture / tick_s));
@@ -324,14 +366,24 @@ int run(int argc, char** argv) {
           }
         }
         // odometry against truth between corrected frames
+        // (over about a second: the true displacement against the odometry's path)
         double true_travel = NAN;
-        if (prev_truth && r.capture - prev_t < 0.5) {
+        if (!prev_truth || r.capture - prev_t > 2.0) {
+          prev_truth = t;
+          prev_truth_v = *t;
+          prev_t = r.capture;
+          odo_travel = 0;
+        } else if (r.capture - prev_t >= 1.0) {
           true_travel = std::hypot(t->x - prev_truth_v.x, t->y - prev_truth_v.y);
-          if (odo_travel > 0.01) {
+          if (odo_travel > 0.02 && is_playing(r.capture)) {
             ++windows;
             odo_ratio.push_back(true_travel / odo_travel);
             if (true_travel < 0.3 * odo_travel) ++blocked;
           }
+          prev_truth = t;
+          prev_truth_v = *t;
+          prev_t = r.capture;
+          odo_travel = 0;
         }
         if (is_playing(r.capture)) {
           err.push_back(pe);
@@ -342,10 +394,6 @@ int run(int argc, char** argv) {
         if (csv)
           std::fprintf(csv, "%s,%.3f,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.4f\n", robot->name().c_str(), r.capture, pe,
                        he, loc.sigma(), e.sightings.size(), trace_err, odo_travel, true_travel);
-        prev_truth = t;
-        prev_truth_v = *t;
-        prev_t = r.capture;
-        odo_travel = 0;
       } else if (e.kind == 'E') {
         ++compared;
         const Pose2 est = loc.estimate();
@@ -382,8 +430,8 @@ int run(int argc, char** argv) {
     std::vector<double> pd;
     for (double d : pan_diff) pd.push_back(std::abs(d));
     row("|pan used - pan at capture| (deg)", pd, 180 / std::numbers::pi);
-    row("true/odometry travel between frames", odo_ratio, 1);
-    std::printf("  windows with odometry > 1 cm: %zu, true travel < 30%% of it: %zu (%.0f%%)\n", windows, blocked,
+    row("true/odometry travel over 1 s", odo_ratio, 1);
+    std::printf("  1 s windows with odometry > 2 cm: %zu, true travel < 30%% of it: %zu (%.0f%%)\n", windows, blocked,
                 windows ? 100.0 * static_cast<double>(blocked) / static_cast<double>(windows) : 0.0);
     row("time between landmark frames (s)", blind_s, 1);
     size_t long_blind = 0;

@@ -3,6 +3,10 @@
 //  1. self-localisation: robots at random poses on the default field pan their heads
 //     (1.4 rad amplitude, 3 s period) at 15 frames/s from a uniform prior over the whole
 //     field; then they walk a curve on odometry 10 % too long. Position and heading errors.
+//     Then, from each localised pose: 6 s in which the odometry says the robot walks at
+//     5 cm/s while it is blocked (against a wall, the ball, a robot), seeing; and 5 s of
+//     walking blind (no landmark in view) on exact odometry: the error and the claimed sigma.
+//     The CPU cost of WorldModeller::update per frame (localiser included).
 //  2. closed loop: a robot at a random pose, a still ball at a random spot, the kinematic
 //     robot model; go_to_ball and kicker: how often and how fast they kick, how well the
 //     kicker aims at the goal; the cost of Strategy::update.
@@ -102,7 +106,10 @@ int do_main(int poses, uint64_t seed) {
   Rng rng(seed);
   const std::vector<double> checkpoints = {1.0, 2.0, 4.0, 6.0};
   std::vector<Errors> at(checkpoints.size());
-  Errors walking;
+  Errors walking, blocked, blind;
+  size_t blocked_in_2sigma = 0, blind_in_2sigma = 0;
+  double update_ns = 0;
+  uint64_t updates = 0;
   Pose2 worst;
   double worst_error = -1;
   for (int k = 0; k < poses; ++k) {
@@ -125,7 +132,10 @@ int do_main(int poses, uint64_t seed) {
       const double t = frame / 15.0;
       const double pan = 1.4 * std::sin(2 * std::numbers::pi * t / 3.0);
       const PerceptFrame f = camera.see(truth, pan, t);
+      const std::clock_t start = std::clock();
       modeller.update(t, &f, {}, pan);
+      update_ns += 1e9 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+      ++updates;
       while (next < checkpoints.size() && t + 1e-9 >= checkpoints[next]) record(at[next++]);
     }
     if (at.back().position.back() > worst_error) {
@@ -142,9 +152,33 @@ int do_main(int poses, uint64_t seed) {
       truth.y = std::clamp(truth.y, -0.8, 0.8);
       const double pan = 1.4 * std::sin(2 * std::numbers::pi * t / 3.0);
       const PerceptFrame f = camera.see(truth, pan, t);
+      const std::clock_t start = std::clock();
       modeller.update(t, &f, Odometry{real.dx * 1.1, 0, real.dtheta}, pan);
+      update_ns += 1e9 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+      ++updates;
     }
     record(walking);
+    // blocked: the odometry walks 5 cm/s, the robot stays where it is, 6 s seeing
+    for (int i = 0; i < 90; ++i) {
+      const double t = frame++ / 15.0;
+      const double pan = 1.4 * std::sin(2 * std::numbers::pi * t / 3.0);
+      const PerceptFrame f = camera.see(truth, pan, t);
+      modeller.update(t, &f, Odometry{0.05 / 15, 0, 0}, pan);
+    }
+    record(blocked);
+    blocked_in_2sigma += blocked.position.back() <= 2 * blocked.sigma.back();
+    // blind: 5 s walking at 5 cm/s on exact odometry, frames without landmarks
+    for (int i = 0; i < 75; ++i) {
+      const double t = frame++ / 15.0;
+      const Odometry real{0.05 / 15, 0, 0};
+      truth = testing::moved(truth, real);
+      truth.x = std::clamp(truth.x, -1.3, 1.3);
+      truth.y = std::clamp(truth.y, -0.8, 0.8);
+      const PerceptFrame f{t, {}};
+      modeller.update(t, &f, real, 0);
+    }
+    record(blind);
+    blind_in_2sigma += blind.position.back() <= 2 * blind.sigma.back();
   }
   std::printf(
       "strategy_bench: %d poses, seed %llu, 15 frames/s, bearing noise 0.01 rad, range noise "
@@ -156,6 +190,14 @@ int do_main(int poses, uint64_t seed) {
     print(what, at[i]);
   }
   print("walking 10 s, odometry +10 %", walking);
+  print("then blocked 6 s, odometry 5 cm/s", blocked);
+  print("then blind 5 s walking, exact odo", blind);
+  std::printf("within 2 sigma: blocked %.0f %%, blind %.0f %%\n",
+              100.0 * static_cast<double>(blocked_in_2sigma) / poses,
+              100.0 * static_cast<double>(blind_in_2sigma) / poses);
+  std::printf("WorldModeller::update with a frame: %.1f us of CPU on average (%llu calls)\n",
+              update_ns / 1000.0 / static_cast<double>(updates),
+              static_cast<unsigned long long>(updates));
   std::printf("worst standing pose after %.0f s: (%.2f, %.2f, %.2f), error %.3f m\n",
               checkpoints.back(), worst.x, worst.y, worst.theta, worst_error);
   std::printf("\nclosed loop: kinematic robot, still ball, random starts at least 0.4 m apart\n");
