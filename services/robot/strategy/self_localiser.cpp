@@ -40,6 +40,8 @@ void LocalisationParams::validate() const {
           "must lie in [0, 1)");
   require(blocked_max_scale >= 0 && blocked_max_scale <= 1, "blocked_max_scale", blocked_max_scale,
           "must lie in [0, 1]");
+  require(free_scale_mean > blocked_max_scale, "free_scale_mean", free_scale_mean,
+          "must be > blocked_max_scale");
   require(free_scale_sigma >= 0, "free_scale_sigma", free_scale_sigma, "must be >= 0");
   require(scale_switch_per_m >= 0, "scale_switch_per_m", scale_switch_per_m, "must be >= 0");
   require(range_outlier_weight >= 0 && range_outlier_weight < 1, "range_outlier_weight",
@@ -153,7 +155,7 @@ void SelfLocaliser::update_predicted_sigma() {
 
 double SelfLocaliser::draw_scale() {
   if (rng_.uniform() < params_.blocked_share) return rng_.uniform(0, params_.blocked_max_scale);
-  return std::max(0.0, 1.0 + params_.free_scale_sigma * rng_.normal());
+  return std::max(0.0, params_.free_scale_mean + params_.free_scale_sigma * rng_.normal());
 }
 
 void SelfLocaliser::apply_pending_motion() {
@@ -408,7 +410,7 @@ void SelfLocaliser::update_estimate() {
   settled_heading_sigma_ = heading_sigma_;
 
   // the odometry scale: that of the hypothesis (free or blocked) holding most of the weight
-  const double split = 0.5 * (1.0 + params_.blocked_max_scale);
+  const double split = 0.5 * (params_.free_scale_mean + params_.blocked_max_scale);
   double w_free = 0, k_free = 0, w_blocked = 0, k_blocked = 0, k_sum = 0, k2_sum = 0;
   for (const Particle& p : particles_) {
     (p.scale >= split ? w_free : w_blocked) += p.weight;

@@ -63,6 +63,7 @@ struct LocalisationParams {
   // holds.
   double blocked_share = 0.15;
   double blocked_max_scale = 0.4;
+  double free_scale_mean = 1.0;  // the gait's odometry may be a little short or long
   double free_scale_sigma = 0.1;
   double scale_switch_per_m = 2.0;
   // per corrected frame, whatever the odometry: robots get pushed, and a still robot's

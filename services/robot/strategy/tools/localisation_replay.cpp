@@ -127,7 +127,7 @@ void set_param(LocalisationParams& p, const std::string& name, double v) {
   QS_P(xy_var_per_m) QS_P(theta_var_per_rad) QS_P(theta_var_per_m) QS_P(frame_noise_xy)
   QS_P(frame_noise_theta) QS_P(jitter_xy) QS_P(jitter_theta) QS_P(reset_below) QS_P(drop_ratio)
   QS_P(alpha_slow) QS_P(alpha_fast) QS_P(max_reset_fraction) QS_P(cluster_radius)
-  QS_P(blocked_share) QS_P(blocked_max_scale) QS_P(free_scale_sigma) QS_P(scale_switch_per_m)
+  QS_P(blocked_share) QS_P(blocked_max_scale) QS_P(free_scale_sigma) QS_P(free_scale_mean) QS_P(scale_switch_per_m)
   QS_P(range_outlier_weight) QS_P(log_range_sigma_long) QS_P(goal_log_range_sigma_long) QS_P(long_range_share)
 #ifdef QS_LOCALISER_EXTRA_PARAMS
   QS_LOCALISER_EXTRA_PARAMS
