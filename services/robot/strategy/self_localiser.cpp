@@ -134,7 +134,14 @@ void SelfLocaliser::predict(const Odometry& odometry) {
   pending_travelled_ += travelled;
   pending_turned_ += turned;
   // the estimate moves as most of the weight assumes the robot does
-  const Eigen::Vector2d e = estimate_.to_parent(motion_scale_ * d);
+  // (along a blind path the particles' scales would be redrawn from the prior, as they
+  // are when the motion is applied: the blocked hypothesis's weight decays toward its
+  // prior share)
+  const double w_blocked =
+      params_.blocked_share + (blocked_weight_ - params_.blocked_share) *
+                                  std::exp(-params_.scale_switch_per_m * pending_travelled_);
+  const double scale = w_blocked > 0.5 ? blocked_scale_ : free_scale_;
+  const Eigen::Vector2d e = estimate_.to_parent(scale * d);
   estimate_ = Pose2{e.x(), e.y(), wrap_angle(estimate_.theta + odometry.dtheta)};
   update_predicted_sigma();
 }
@@ -418,7 +425,9 @@ void SelfLocaliser::update_estimate() {
     k_sum += p.weight * p.scale;
     k2_sum += p.weight * p.scale * p.scale;
   }
-  motion_scale_ = w_free >= w_blocked ? k_free / w_free : k_blocked / w_blocked;
+  blocked_weight_ = w_blocked / total;
+  free_scale_ = w_free > 0 ? k_free / w_free : params_.free_scale_mean;
+  blocked_scale_ = w_blocked > 0 ? k_blocked / w_blocked : 0.5 * params_.blocked_max_scale;
   const double k_mean = k_sum / total;
   scale_var_ = std::max(0.0, k2_sum / total - k_mean * k_mean);
 }

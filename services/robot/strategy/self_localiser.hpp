@@ -59,8 +59,8 @@ struct LocalisationParams {
   // others a free one (scale normal about 1, free_scale_sigma, which also absorbs a
   // systematic odometry error); a particle draws its scale anew with probability
   // 1 - exp(-scale_switch_per_m * path), so either hypothesis is always at hand and the
-  // sightings pick the one that holds. The estimate moves by the scale most of the weight
-  // holds.
+  // sightings pick the one that holds. The estimate moves by the scale of the hypothesis
+  // holding most of the weight (that weight decaying toward its prior along a blind path).
   double blocked_share = 0.15;
   double blocked_max_scale = 0.4;
   double free_scale_mean = 1.0;  // the gait's odometry may be a little short or long
@@ -167,8 +167,9 @@ class SelfLocaliser {
   Pose2 pending_;
   double pending_travelled_ = 0, pending_turned_ = 0;
   int pending_blind_frames_ = 0;  // frames without landmarks since then
-  // the odometry scale most of the weight holds, and the variance of the particles' scales
-  double motion_scale_ = 1, scale_var_ = 0;
+  // the weight of the blocked hypothesis, the mean scales of either, the variance of the
+  // particles' scales
+  double blocked_weight_ = 0, free_scale_ = 1, blocked_scale_ = 0.2, scale_var_ = 0;
   double settled_sigma_ = 0, settled_heading_sigma_ = 0;  // of the particles as they stand
   double w_slow_ = 0, w_fast_ = 0;
   int resets_ = 0;
