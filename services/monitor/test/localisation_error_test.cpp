@@ -18,15 +18,6 @@ using qs::monitor::test::zeroed;
 
 namespace {
 
-std::shared_ptr<Stream> stream(int64_t id, const char* topic, const std::string& partition) {
-  auto s = std::make_shared<Stream>();
-  s->id = id;
-  s->topic = topic;
-  s->partition = partition;
-  s->writer = "test";
-  return s;
-}
-
 const RobotKey kRed1{qs_msg_TEAM_RED, 1};
 const RobotKey kBlue2{qs_msg_TEAM_BLUE, 2};
 
@@ -84,10 +75,10 @@ std::vector<uint8_t> game_sample(uint32_t tick, qs_msg_GamePhase phase) {
 std::string write_log(const TempDir& dir) {
   const std::string path = dir.file("loc.db");
   LogWriter log(path);
-  const auto truth = stream(1, topics::kGroundTruth, "truth");
-  const auto game = stream(2, topics::kGameState, "game");
-  const auto red = stream(3, topics::kRobotStatus, kRed1.partition());
-  const auto blue = stream(4, topics::kRobotStatus, kBlue2.partition());
+  const auto truth = test::log_stream(1, topics::kGroundTruth, "truth");
+  const auto game = test::log_stream(2, topics::kGameState, "game");
+  const auto red = test::log_stream(3, topics::kRobotStatus, kRed1.partition());
+  const auto blue = test::log_stream(4, topics::kRobotStatus, kBlue2.partition());
   int n = 0;
   for (uint32_t t = 0; t < 1000; ++t) {
     const auto phase = t == 0 || t == 510 ? qs_msg_PHASE_KICKOFF

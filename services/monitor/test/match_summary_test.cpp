@@ -15,15 +15,6 @@ using qs::monitor::test::zeroed;
 
 namespace {
 
-std::shared_ptr<Stream> stream(int64_t id, const char* topic, const std::string& partition) {
-  auto s = std::make_shared<Stream>();
-  s->id = id;
-  s->topic = topic;
-  s->partition = partition;
-  s->writer = "test";
-  return s;
-}
-
 std::vector<uint8_t> status(RobotKey k, uint32_t tick, uint32_t touches, std::vector<float> roles,
                             std::vector<float> weights) {
   auto s = zeroed<qs_msg_RobotStatus>();
@@ -44,9 +35,9 @@ TEST(MatchSummary, TakesTheNewestGameStateAndEachRobotsNewestStatus) {
   const RobotKey red{qs_msg_TEAM_RED, 2}, blue{qs_msg_TEAM_BLUE, 1};
   {
     LogWriter log(path);
-    const auto game = stream(1, topics::kGameState, "game");
-    const auto rs = stream(2, topics::kRobotStatus, red.partition());
-    const auto bs = stream(3, topics::kRobotStatus, blue.partition());
+    const auto game = test::log_stream(1, topics::kGameState, "game");
+    const auto rs = test::log_stream(2, topics::kRobotStatus, red.partition());
+    const auto bs = test::log_stream(3, topics::kRobotStatus, blue.partition());
     auto g = test::game_state(100);
     g.score_red = 1;
     g.match_time = 1.0;

@@ -7,6 +7,7 @@
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
 #include "common/util/robot_id.hpp"
+#include "services/monitor/log_writer.hpp"
 
 namespace qs::monitor::test {
 
@@ -21,6 +22,16 @@ T zeroed() {
   T t;
   std::memset(&t, 0, sizeof t);
   return t;
+}
+
+// A stream of `topic` in `partition` written by participant "test", for hand-built logs.
+inline std::shared_ptr<Stream> log_stream(int64_t id, const char* topic, const std::string& partition) {
+  auto s = std::make_shared<Stream>();
+  s->id = id;
+  s->topic = topic;
+  s->partition = partition;
+  s->writer = "test";
+  return s;
 }
 
 inline qs_msg_BodySensors body_sensors(RobotKey k, uint32_t tick) {
