@@ -237,9 +237,16 @@ struct Simulation::Impl {
       r.yaw = yaw_of(t.X_FieldTrunk.orientation);
       r.fallen = physics.is_fallen(static_cast<int>(i));
       r.touched_ball = touched[i];
-      const auto last = bridge.last_command_time(i);
-      r.command_age_s = bridge.last_command_tick(i) < 0 ? std::chrono::duration<double>(now - start_wall).count()
-                                                         : std::chrono::duration<double>(now - last).count();
+      if (lockstep()) {
+        // lockstep: the age counts ticks, so no wall-clock reading changes a seeded match
+        const int64_t last = bridge.last_command_tick(i);
+        const int64_t ticks = last < 0 ? static_cast<int64_t>(k) + 1 : static_cast<int64_t>(k) - last;
+        r.command_age_s = static_cast<double>(std::max<int64_t>(ticks, 0)) * opt.match.tick;
+      } else {
+        const auto last = bridge.last_command_time(i);
+        r.command_age_s = bridge.last_command_tick(i) < 0 ? std::chrono::duration<double>(now - start_wall).count()
+                                                           : std::chrono::duration<double>(now - last).count();
+      }
       w.robots.push_back(r);
     }
     return w;
@@ -334,6 +341,7 @@ struct Simulation::Impl {
     g.real_time_factor = rtf;
     g.world_hash = world_hash();
     g.seed = opt.match.seed;
+    g.event_seq = event_seq;
     bridge.publish_game_state(g);
   }
 
@@ -342,6 +350,7 @@ struct Simulation::Impl {
     std::memset(&t, 0, sizeof t);
     t.tick = k;
     t.match_time = referee.state().match_time;
+    t.world_hash = world_hash();
     const physics::BallState b = physics.ball_state();
     t.ball.position = v3(b.position);
     t.ball.orientation = {1, 0, 0, 0};
@@ -411,6 +420,7 @@ struct Simulation::Impl {
       const bool finished = referee.state().phase == qs_msg_PHASE_FINISHED;
       publish_game_state(referee.state().phase);
       publish_truth(k);
+      trail_digest = mix(trail_digest, world_hash());
       if (finished) break;
       // real time: keep pace with the wall clock
       const auto now = Clock::now();
@@ -468,6 +478,9 @@ struct Simulation::Impl {
                   static_cast<unsigned long long>(c.non_finite + c.stale + c.wrong_robot), walked[i], lost[i] ? ", lost" : "");
     }
     std::printf("sim: final world hash 0x%016llx\n", static_cast<unsigned long long>(s.final_hash));
+    // one number for the whole per-tick hash trail: equal digests, equal trails
+    std::printf("sim: hash trail digest 0x%016llx over %llu ticks\n", static_cast<unsigned long long>(trail_digest),
+                static_cast<unsigned long long>(s.ticks));
     std::fflush(stdout);
   }
 
@@ -505,6 +518,7 @@ struct Simulation::Impl {
   uint64_t rejections = 0;
   std::mt19937_64 placement_rng{opt.match.seed};
   uint64_t event_seq = 0;
+  uint64_t trail_digest = 1469598103934665603ull;  // FNV offset basis, mixed with each tick's world hash
   uint32_t tick = 0;
   double rtf = 0;
   Clock::time_point start_wall = Clock::now();

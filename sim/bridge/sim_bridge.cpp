@@ -103,12 +103,17 @@ std::vector<bool> SimBridge::wait_commands(uint32_t tick, const std::vector<bool
     bool all = true;
     for (size_t i = 0; i < robots_.size(); ++i) {
       answered[i] = robots_[i]->last_tick >= static_cast<int64_t>(tick);
-      all = all && (answered[i] || !need[i]);
+      // a robot whose command writer is gone (its process died or stopped, and its DDS
+      // lease ran out) is not waited for: it misses this tick, and the lost rule, which
+      // counts ticks, declares it lost; a dead robot never costs the tick deadline
+      const bool waiting = need[i] && robots_[i]->commands.matched_writers() > 0;
+      all = all && (answered[i] || !waiting);
     }
     if (all || dds::Shutdown::requested()) return answered;
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) return answered;
-    waitset_.wait(deadline - now);
+    // wake at least every 50 ms to see a writer vanish
+    waitset_.wait(std::min<std::chrono::nanoseconds>(deadline - now, std::chrono::milliseconds(50)));
   }
 }
 

@@ -39,7 +39,8 @@ class SimBridge {
   // Returns how many were rejected (each also reported through take_rejections).
   size_t poll_commands();
   // Lockstep: waits until every robot i with need[i] has answered `tick` (or a later
-  // tick) or the wall deadline passes. Returns which robots answered.
+  // tick) or the wall deadline passes; a robot with no matched command writer (process
+  // gone, lease expired) is not waited for. Returns which robots answered.
   std::vector<bool> wait_commands(uint32_t tick, const std::vector<bool>& need,
                                   std::chrono::steady_clock::time_point deadline);
 

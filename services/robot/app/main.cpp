@@ -130,11 +130,18 @@ int do_main(int argc, char** argv) {
   Samples act_us, sensor_to_command_us;
   qs_msg_BodySensors sensors;
   robot::CameraImage frame;
+  const auto on_event = [&](const qs_msg_RefereeEvent& e) { program.on_event(e); };
   while (!dds::Shutdown::requested()) {
-    node.poll_game([&](const qs_msg_RefereeEvent& e) { program.on_event(e); });
+    if (!lockstep) node.poll_game(on_event);
     if (node.game().phase == qs_msg_PHASE_FINISHED) break;
-    if (!node.next_sensors(sensors, 500ms)) continue;
+    if (!node.next_sensors(sensors, 500ms)) {
+      if (lockstep) node.refresh_game();  // only to notice the end; events wait for their tick
+      continue;
+    }
     last_tick_steady_ns = steady_ns();
+    // lockstep: act on the simulator's game state and events for this very tick, never on
+    // whichever arrived first (sensors and game state travel on different topics)
+    if (lockstep) node.sync_game(sensors.tick, 2s, on_event);
     if (lockstep && sensors.camera_frame != 0) {
       // lockstep: the frame of this tick is seen before this tick's command, always
       if (node.wait_frame(sensors.camera_frame, frame, 2s)) node.send(program.see(frame));
@@ -173,7 +180,8 @@ int do_main(int argc, char** argv) {
   std::string peers;
   for (const auto& p : node.matched_writer_participants()) peers += (peers.empty() ? "" : ",") + p;
   std::cout << key.partition() << ": sensor samples " << node.sensor_samples() << ", foreign samples "
-            << node.foreign_samples() << ", missing frames " << missing_frames
+            << node.foreign_samples() << ", missing frames " << missing_frames << ", late game states "
+            << node.late_game_states()
             << ", matched writers [" << peers << "]" << std::endl;
   std::cout << key.partition() << ": " << program.finish() << std::endl;
   return 0;

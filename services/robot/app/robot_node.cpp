@@ -30,10 +30,16 @@ RobotNode::RobotNode(const dds::DomainConfig& domain, RobotKey key)
       event_reader_(game_sub_, event_topic_, dds::Qos::events(64)),
       shutdown_guard_(participant_),
       waitset_(participant_),
-      camera_waitset_(participant_) {
+      camera_waitset_(participant_),
+      game_waitset_(participant_) {
   dds::Shutdown::watch(shutdown_guard_);
   waitset_.attach(shutdown_guard_, kShutdown);
   camera_waitset_.attach(shutdown_guard_, kShutdown);
+  game_ready_ = std::make_unique<dds::ReadCondition>(game_reader_.handle());
+  event_ready_ = std::make_unique<dds::ReadCondition>(event_reader_.handle());
+  game_waitset_.attach(shutdown_guard_, kShutdown);
+  game_waitset_.attach(*game_ready_, 1);
+  game_waitset_.attach(*event_ready_, 2);
   // status is state: a monitor joining late sees every robot's latest
   status_writer_ = std::make_unique<dds::Writer<qs_msg_RobotStatus>>(own_pub_, status_topic_, dds::Qos::state(1));
   vision_writer_ = std::make_unique<dds::Writer<qs_msg_VisionReport>>(own_pub_, vision_topic_,
@@ -53,7 +59,12 @@ std::optional<qs_msg_GameState> RobotNode::wait_for_game() {
       game_ = g;
       got = true;
     });
-    if (got) return game_;
+    if (got) {
+      // events before this robot joined are history (a restarted robot does not replay
+      // the goals and kick-offs of its previous life); the first start sees seq 0 here
+      delivered_seq_ = game_.event_seq;
+      return game_;
+    }
     if (dds::Shutdown::requested()) return std::nullopt;
     ws.wait(1s);
   }
@@ -151,9 +162,53 @@ void RobotNode::send(const qs_msg_JointCommand& c) const { command_writer_->writ
 void RobotNode::send(const qs_msg_VisionReport& v) const { vision_writer_->write(v); }
 void RobotNode::send(const qs_msg_RobotStatus& s) const { status_writer_->write(s); }
 
+void RobotNode::take_game() {
+  game_reader_.take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) {
+    if (g.tick >= game_.tick || g.phase == qs_msg_PHASE_FINISHED) game_ = g;
+  });
+  event_reader_.take_each([&](const qs_msg_RefereeEvent& e, const dds_sample_info_t&) {
+    if (e.seq > delivered_seq_) events_.emplace(e.seq, e);
+  });
+}
+
+void RobotNode::deliver_events(uint64_t up_to, const std::function<void(const qs_msg_RefereeEvent&)>& on_event) {
+  while (!events_.empty() && events_.begin()->first <= up_to) {
+    const qs_msg_RefereeEvent e = events_.begin()->second;
+    events_.erase(events_.begin());
+    delivered_seq_ = std::max(delivered_seq_, e.seq);
+    on_event(e);
+  }
+}
+
 void RobotNode::poll_game(const std::function<void(const qs_msg_RefereeEvent&)>& on_event) {
-  game_reader_.take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) { game_ = g; });
-  event_reader_.take_each([&](const qs_msg_RefereeEvent& e, const dds_sample_info_t&) { on_event(e); });
+  take_game();
+  // real time has no "state of tick k": deliver everything that came, in order
+  deliver_events(events_.empty() ? 0 : events_.rbegin()->first, on_event);
+}
+
+bool RobotNode::sync_game(uint32_t tick, std::chrono::nanoseconds timeout,
+                          const std::function<void(const qs_msg_RefereeEvent&)>& on_event) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    take_game();
+    // every event the state counts has arrived: contiguous seqs from the last delivered
+    auto complete = [&] {
+      uint64_t next = delivered_seq_ + 1;
+      for (auto it = events_.begin(); it != events_.end() && it->first == next; ++it) ++next;
+      return next > game_.event_seq;
+    };
+    if (game_.tick >= tick && complete()) {
+      deliver_events(game_.event_seq, on_event);
+      return true;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (dds::Shutdown::requested() || now >= deadline) {
+      ++late_game_states_;
+      deliver_events(game_.event_seq, on_event);
+      return false;
+    }
+    game_waitset_.wait(deadline - now);
+  }
 }
 
 std::vector<std::string> RobotNode::matched_writer_participants() const {

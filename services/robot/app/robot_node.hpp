@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -55,10 +56,21 @@ class RobotNode {
   void send(const qs_msg_VisionReport& v) const;
   void send(const qs_msg_RobotStatus& s) const;
 
-  // Latest game state seen (updated by poll_game).
+  // Latest game state seen (updated by poll_game and sync_game).
   const qs_msg_GameState& game() const { return game_; }
-  // Takes pending game states and referee events; calls on_event for each event.
+  // Takes pending game states and referee events; calls on_event for each event not yet
+  // delivered, in seq order, up to the newest state's event_seq (real time: whatever came).
   void poll_game(const std::function<void(const qs_msg_RefereeEvent&)>& on_event);
+  // Lockstep: waits until the game state for `tick` (GameState.tick >= tick) and every
+  // referee event it counts (seq <= its event_seq) have arrived, then delivers those
+  // events in seq order. So act() for tick k sees exactly the simulator's state for tick
+  // k, however late a sample travels. False on timeout or shutdown (whatever arrived
+  // is delivered); `late_game_states` counts those.
+  // Takes pending game states (and buffers events) without delivering any event.
+  void refresh_game() { take_game(); }
+  bool sync_game(uint32_t tick, std::chrono::nanoseconds timeout,
+                 const std::function<void(const qs_msg_RefereeEvent&)>& on_event);
+  uint64_t late_game_states() const { return late_game_states_; }
 
   // Participant names of every writer the robot's readers are matched with.
   std::vector<std::string> matched_writer_participants() const;
@@ -67,6 +79,8 @@ class RobotNode {
 
  private:
   void drain_frames();
+  void take_game();
+  void deliver_events(uint64_t up_to, const std::function<void(const qs_msg_RefereeEvent&)>& on_event);
   RobotKey key_;
   dds::Participant participant_;
   dds::Topic<qs_msg_GameState> game_topic_;
@@ -92,6 +106,12 @@ class RobotNode {
   dds::WaitSet waitset_;         // sensors (and frames in lockstep), shutdown
   dds::WaitSet camera_waitset_;  // frames in real time, shutdown
   qs_msg_GameState game_{};
+  std::unique_ptr<dds::ReadCondition> game_ready_;
+  std::unique_ptr<dds::ReadCondition> event_ready_;
+  dds::WaitSet game_waitset_;               // game state, events, shutdown
+  std::map<uint64_t, qs_msg_RefereeEvent> events_;  // received, not yet delivered, by seq
+  uint64_t delivered_seq_ = 0;              // every event up to this seq is delivered (or predates joining)
+  uint64_t late_game_states_ = 0;
   std::vector<std::pair<qs_msg_BodySensors, int64_t>> pending_sensors_;  // with source time
   int64_t last_sensors_source_ns_ = 0;
   CameraImage latest_frame_;
