@@ -47,12 +47,14 @@ struct MatchConfig {
   double camera_rate = 15.0;        // frames/s
   int camera_width = 176;           // px
   int camera_height = 144;          // px
-  double tick_deadline = 0.5;       // s of wall time a lockstep tick waits for commands
+  double tick_deadline = 10.0;      // s of wall time a lockstep tick waits for a live robot's command
+                                    // (a dead or stopped process is not waited for: its DDS lease ends)
   double join_timeout = 60.0;       // s of wall time to wait for every robot at start
   // referee
   double ball_stuck_s = 15.0;
   double fallen_reset_s = 0.0;      // 0 = off: robots get up by themselves
-  double lost_after_s = 2.0;        // wall s without commands before a robot is lost
+  double lost_after_s = 2.0;        // s without commands before a robot is lost: simulated s (ticks)
+                                    // in lockstep, wall s in real time
   // monitor
   int camera_every = 15;            // record every Nth camera frame per robot
   LearningConfig learning;

@@ -22,7 +22,9 @@ teams:
 timing:
   tick: 0.01           # s, control period: sensors out, joint commands in
   physics_step: 0.002  # s
-  tick_deadline: 0.5   # s wall, how long a lockstep tick waits for a robot's command
+  tick_deadline: 10    # s wall, how long a lockstep tick waits for a live robot's command; only a
+                       # hung process meets it (a dead or stopped one is not waited for once its
+                       # DDS lease of 1 s runs out), and a missed tick makes the match unreproducible
   join_timeout: 60     # s wall, how long the start waits for every robot
 camera:
   rate: 15             # frames/s per robot
@@ -31,7 +33,8 @@ camera:
 referee:
   ball_stuck_s: 15     # s untouched before the ball is dropped at the centre
   fallen_reset_s: 0    # s lying before the referee puts a robot back; 0 = never
-  lost_after_s: 2      # s wall without commands before a robot is reported lost
+  lost_after_s: 2      # s without commands before a robot is reported lost (lockstep: simulated
+                       # s, i.e. 200 missed ticks; real time: wall s)
 monitor:
   camera_every: 15     # record every 15th camera frame per robot (1 per second)
 learning:

@@ -206,8 +206,15 @@ struct Simulation::Impl {
       for (size_t i = 0; i < keys.size(); ++i) need[i] = !lost[i];
       const auto answered =
           bridge.wait_commands(k, need, Clock::now() + seconds(opt.match.tick_deadline));
-      for (size_t i = 0; i < keys.size(); ++i)
-        if (need[i] && !answered[i]) ++missed[i];
+      for (size_t i = 0; i < keys.size(); ++i) {
+        if (!need[i] || answered[i]) continue;
+        ++missed[i];
+        // a live process that missed the deadline made the course depend on timing
+        if (bridge.command_writer_alive(i) && deadline_misses++ == 0)
+          std::cout << "sim: warning: " << keys[i].name() << " missed tick " << k << " while its process is alive (tick_deadline "
+                    << opt.match.tick_deadline << " s): this lockstep match no longer follows from its seed alone"
+                    << std::endl;
+      }
     } else {
       bridge.poll_commands();
     }
@@ -477,6 +484,9 @@ struct Simulation::Impl {
                   static_cast<unsigned long long>(c.accepted), static_cast<unsigned long long>(c.clamped),
                   static_cast<unsigned long long>(c.non_finite + c.stale + c.wrong_robot), walked[i], lost[i] ? ", lost" : "");
     }
+    if (lockstep())
+      std::printf("sim: lockstep deadline misses %llu%s\n", static_cast<unsigned long long>(deadline_misses),
+                  deadline_misses ? " (the course depended on timing)" : " (the course follows from the seed)");
     std::printf("sim: final world hash 0x%016llx\n", static_cast<unsigned long long>(s.final_hash));
     // one number for the whole per-tick hash trail: equal digests, equal trails
     std::printf("sim: hash trail digest 0x%016llx over %llu ticks\n", static_cast<unsigned long long>(trail_digest),
@@ -516,6 +526,7 @@ struct Simulation::Impl {
   std::vector<qs_msg_RobotTruth> truth_robots;
   std::vector<PendingEvent> pending_events;
   uint64_t rejections = 0;
+  uint64_t deadline_misses = 0;  // lockstep: ticks a live robot did not answer in time
   std::mt19937_64 placement_rng{opt.match.seed};
   uint64_t event_seq = 0;
   uint64_t trail_digest = 1469598103934665603ull;  // FNV offset basis, mixed with each tick's world hash

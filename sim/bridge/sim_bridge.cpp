@@ -106,7 +106,7 @@ std::vector<bool> SimBridge::wait_commands(uint32_t tick, const std::vector<bool
       // a robot whose command writer is gone (its process died or stopped, and its DDS
       // lease ran out) is not waited for: it misses this tick, and the lost rule, which
       // counts ticks, declares it lost; a dead robot never costs the tick deadline
-      const bool waiting = need[i] && robots_[i]->commands.matched_writers() > 0;
+      const bool waiting = need[i] && command_writer_alive(i);
       all = all && (answered[i] || !waiting);
     }
     if (all || dds::Shutdown::requested()) return answered;
@@ -126,6 +126,8 @@ std::vector<std::pair<size_t, Verdict>> SimBridge::take_rejections() {
 bool SimBridge::robot_connected(size_t i) const {
   return robots_[i]->commands.matched_writers() > 0 && robots_[i]->sensors.matched_readers() > 0;
 }
+
+bool SimBridge::command_writer_alive(size_t i) const { return robots_[i]->commands.matched_writers() > 0; }
 
 bool SimBridge::sleep_or_shutdown(std::chrono::nanoseconds d) const {
   if (dds::Shutdown::requested()) return true;

@@ -58,6 +58,8 @@ class SimBridge {
 
   // Discovery: robot i's command writer and sensor reader are matched.
   bool robot_connected(size_t i) const;
+  // Robot i's command writer is matched (its process is alive as far as DDS knows).
+  bool command_writer_alive(size_t i) const;
   size_t truth_readers() const { return truth_writer_->matched_readers(); }
   // Sleeps until the shutdown guard fires or `d` passes; true if shutdown was requested.
   bool sleep_or_shutdown(std::chrono::nanoseconds d) const;

@@ -1,0 +1,10 @@
+# The fault matrix of docs/reliability.md: multi-process tests, each on its own DDS domain,
+# bounded in time, killing every process they start. Label "faults"; the long checks
+# (20 runs of one seed) are built from the same sources with QS_LONG_CHECKS, carry the
+# label "long" and run with ./quadsoccer test --long.
+set(QS_MATCH_TOOLS quadsoccer-sim quadsoccer-robot quadsoccer-launch quadsoccer-monitor)
+qs_add_test(determinism_test SOURCES determinism_test.cpp LIBS qs_itest TIMEOUT 240 LABELS faults)
+add_dependencies(determinism_test ${QS_MATCH_TOOLS})
+qs_add_test(determinism_long_test SOURCES determinism_test.cpp LIBS qs_itest TIMEOUT 1500 LABELS long)
+target_compile_definitions(determinism_long_test PRIVATE QS_LONG_CHECKS)
+add_dependencies(determinism_long_test ${QS_MATCH_TOOLS})
