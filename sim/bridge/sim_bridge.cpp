@@ -29,11 +29,20 @@ struct SimBridge::RobotLink {
   ServoTargets targets;
   int64_t last_tick = -1;
   std::chrono::steady_clock::time_point last_time{};
+  // lockstep: this tick's samples, written again to a reader that matches while the tick
+  // waits (a restarted robot process would otherwise wait for sensors already sent)
+  qs_msg_BodySensors last_sensors{};
+  bool have_sensors = false;
+  qs_msg_CameraFrame last_frame{};
+  std::vector<uint8_t> last_pixels;
+  bool frame_this_tick = false;
+  size_t readers_at_publish = 0;
 };
 
 SimBridge::SimBridge(const dds::DomainConfig& domain, const model::RobotModel& model,
                      const std::vector<RobotKey>& robots, bool lockstep)
-    : participant_(domain, "sim"),
+    : lockstep_(lockstep),
+      participant_(domain, "sim"),
       camera_topic_(participant_, topics::kCameraFrame),
       sensors_topic_(participant_, topics::kBodySensors),
       command_topic_(participant_, topics::kJointCommand),
@@ -68,8 +77,36 @@ std::chrono::steady_clock::time_point SimBridge::last_command_time(size_t i) con
 const CommandCounters& SimBridge::command_counters(size_t i) const { return robots_[i]->validator.counters(); }
 void SimBridge::reset_command_tick(size_t i, uint32_t tick) { robots_[i]->validator.reset_tick(tick); }
 
-void SimBridge::publish_sensors(size_t i, const qs_msg_BodySensors& s) const { robots_[i]->sensors.write(s); }
-void SimBridge::publish_frame(size_t i, const qs_msg_CameraFrame& f) const { robots_[i]->camera.write(f); }
+void SimBridge::publish_sensors(size_t i, const qs_msg_BodySensors& s) {
+  RobotLink& r = *robots_[i];
+  r.sensors.write(s);
+  r.last_sensors = s;
+  r.have_sensors = true;
+  r.frame_this_tick = s.camera_frame != 0 && r.last_frame.frame == s.camera_frame;
+  r.readers_at_publish = r.sensors.matched_readers();
+}
+
+void SimBridge::publish_frame(size_t i, const qs_msg_CameraFrame& f) {
+  RobotLink& r = *robots_[i];
+  r.camera.write(f);
+  if (!lockstep_) return;
+  r.last_frame = f;
+  r.last_pixels.assign(f.data._buffer, f.data._buffer + f.data._length);
+  qs_borrow(r.last_frame.data, r.last_pixels.data(), static_cast<uint32_t>(r.last_pixels.size()));
+}
+
+void SimBridge::republish_to_new_readers(size_t i) {
+  RobotLink& r = *robots_[i];
+  const size_t readers = r.sensors.matched_readers();
+  if (!r.have_sensors || readers <= r.readers_at_publish) {
+    r.readers_at_publish = std::min(r.readers_at_publish, readers);  // a reader left
+    return;
+  }
+  r.readers_at_publish = readers;
+  if (r.frame_this_tick) r.camera.write(r.last_frame);
+  r.sensors.write(r.last_sensors);
+  ++republished_;
+}
 void SimBridge::publish_game_state(const qs_msg_GameState& g) const { game_writer_->write(g); }
 void SimBridge::publish_event(const qs_msg_RefereeEvent& e) const { event_writer_->write(e); }
 void SimBridge::publish_truth(const qs_msg_GroundTruth& t) const { truth_writer_->write(t); }
@@ -107,6 +144,7 @@ std::vector<bool> SimBridge::wait_commands(uint32_t tick, const std::vector<bool
       // lease ran out) is not waited for: it misses this tick, and the lost rule, which
       // counts ticks, declares it lost; a dead robot never costs the tick deadline
       const bool waiting = need[i] && command_writer_alive(i);
+      if (waiting && !answered[i]) republish_to_new_readers(i);
       all = all && (answered[i] || !waiting);
     }
     if (all || dds::Shutdown::requested()) return answered;

@@ -29,8 +29,11 @@ class SimBridge {
   size_t robot_count() const { return robots_.size(); }
   const RobotKey& robot(size_t i) const;
 
-  void publish_sensors(size_t i, const qs_msg_BodySensors& s) const;
-  void publish_frame(size_t i, const qs_msg_CameraFrame& f) const;
+  // Lockstep keeps the tick's sensors and frame of robot i to write them again, while the
+  // tick waits, to a sensor reader that matched after they were sent (a restarted robot).
+  void publish_sensors(size_t i, const qs_msg_BodySensors& s);
+  void publish_frame(size_t i, const qs_msg_CameraFrame& f);  // before publish_sensors of the tick
+  uint64_t republished() const { return republished_; }
   void publish_game_state(const qs_msg_GameState& g) const;
   void publish_event(const qs_msg_RefereeEvent& e) const;
   void publish_truth(const qs_msg_GroundTruth& t) const;
@@ -66,6 +69,8 @@ class SimBridge {
 
  private:
   struct RobotLink;
+  void republish_to_new_readers(size_t i);
+  bool lockstep_;
   dds::Participant participant_;
   dds::Topic<qs_msg_CameraFrame> camera_topic_;
   dds::Topic<qs_msg_BodySensors> sensors_topic_;
@@ -83,6 +88,7 @@ class SimBridge {
   dds::WaitSet waitset_;
   dds::WaitSet sleep_waitset_;  // only the shutdown guard
   std::vector<std::pair<size_t, Verdict>> rejections_;
+  uint64_t republished_ = 0;
 };
 
 }  // namespace qs::sim

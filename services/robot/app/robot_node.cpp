@@ -93,10 +93,22 @@ bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds t
         ++foreign_samples_;  // never expected: partitions keep other robots' data away
         return;
       }
+      // a tick is answered once: the simulator writes a tick's sensors again when a new
+      // reader matches while it waits (a restarted robot), and this robot may be matched
+      if (have_sensors_tick_ && s.tick <= last_sensors_tick_) {
+        ++repeated_sensors_;
+        return;
+      }
+      if (!pending_sensors_.empty() && s.tick <= pending_sensors_.back().first.tick) {
+        ++repeated_sensors_;
+        return;
+      }
       pending_sensors_.emplace_back(s, info.source_timestamp);
     });
     if (!pending_sensors_.empty()) {
       out = pending_sensors_.front().first;
+      last_sensors_tick_ = out.tick;
+      have_sensors_tick_ = true;
       last_sensors_source_ns_ = pending_sensors_.front().second;
       pending_sensors_.erase(pending_sensors_.begin());
       ++sensor_samples_;

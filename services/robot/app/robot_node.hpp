@@ -76,6 +76,7 @@ class RobotNode {
   std::vector<std::string> matched_writer_participants() const;
   uint64_t sensor_samples() const { return sensor_samples_; }
   uint64_t foreign_samples() const { return foreign_samples_; }
+  uint64_t repeated_sensors() const { return repeated_sensors_; }  // ticks seen again, dropped
 
  private:
   void drain_frames();
@@ -114,6 +115,9 @@ class RobotNode {
   uint64_t late_game_states_ = 0;
   std::vector<std::pair<qs_msg_BodySensors, int64_t>> pending_sensors_;  // with source time
   int64_t last_sensors_source_ns_ = 0;
+  uint32_t last_sensors_tick_ = 0;
+  bool have_sensors_tick_ = false;
+  uint64_t repeated_sensors_ = 0;
   CameraImage latest_frame_;
   bool frame_fresh_ = false;
   uint64_t sensor_samples_ = 0;
