@@ -8,3 +8,5 @@ add_executable(quadsoccer-robot main.cpp)
 target_link_libraries(quadsoccer-robot PRIVATE qs_robot_app CLI11::CLI11)
 target_compile_options(quadsoccer-robot PRIVATE ${QS_WARNINGS})
 set_target_properties(quadsoccer-robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+qs_add_test(robot_node_test SOURCES test/robot_node_test.cpp LIBS qs_robot_app qs_testing)

@@ -1,0 +1,171 @@
+// The robot's DDS edge in lockstep: act() for tick k must see exactly the simulator's game
+// state and referee events for tick k, however the samples of the different topics race.
+// A real Cyclone participant plays the simulator on this test's own domain.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <thread>
+#include <vector>
+
+#include "common/dds/types.hpp"
+#include "common/testing/test_domain.hpp"
+#include "services/robot/app/robot_node.hpp"
+
+using namespace qs;
+using namespace std::chrono_literals;
+
+namespace {
+
+dds::DomainConfig cfg() {
+  dds::DomainConfig c;
+  c.domain_id = test_support::test_domain();
+  return c;
+}
+
+// The simulator's side of one robot: game state, events and the robot's sensors.
+struct FakeSim {
+  explicit FakeSim(const RobotKey& key)
+      : p(cfg(), "sim"),
+        game_topic(p, topics::kGameState),
+        event_topic(p, topics::kRefereeEvent),
+        sensors_topic(p, topics::kBodySensors),
+        game_pub(p, {topics::kGamePartition}),
+        robot_pub(p, {key.partition()}),
+        game(game_pub, game_topic, dds::Qos::state(1)),
+        events(game_pub, event_topic, dds::Qos::events(64)),
+        sensors(robot_pub, sensors_topic, dds::Qos::sensor_stream(4, true)),
+        key_(key) {}
+
+  void state(uint32_t tick, qs_msg_GamePhase phase, uint64_t event_seq) {
+    qs_msg_GameState g;
+    std::memset(&g, 0, sizeof g);
+    g.tick = tick;
+    g.phase = phase;
+    g.clock = qs_msg_CLOCK_LOCKSTEP;
+    g.event_seq = event_seq;
+    game.write(g);
+  }
+  void event(uint64_t seq, uint32_t tick) {
+    qs_msg_RefereeEvent e;
+    std::memset(&e, 0, sizeof e);
+    e.seq = seq;
+    e.tick = tick;
+    e.kind = qs_msg_EVENT_BALL_TOUCHED;
+    events.write(e);
+  }
+  void sense(uint32_t tick) {
+    qs_msg_BodySensors s;
+    std::memset(&s, 0, sizeof s);
+    s.robot = key_.to_msg();
+    s.tick = tick;
+    sensors.write(s);
+  }
+
+  dds::Participant p;
+  dds::Topic<qs_msg_GameState> game_topic;
+  dds::Topic<qs_msg_RefereeEvent> event_topic;
+  dds::Topic<qs_msg_BodySensors> sensors_topic;
+  dds::Publisher game_pub, robot_pub;
+  dds::Writer<qs_msg_GameState> game;
+  dds::Writer<qs_msg_RefereeEvent> events;
+  dds::Writer<qs_msg_BodySensors> sensors;
+  RobotKey key_;
+};
+
+}  // namespace
+
+TEST(RobotNodeLockstep, ActsOnTheStateOfItsTickAndEveryEventItCountsInSeqOrder) {
+  const RobotKey key{qs_msg_TEAM_RED, 1};
+  FakeSim sim(key);
+  robot::RobotNode node(cfg(), key);
+  sim.state(0, qs_msg_PHASE_INITIAL, 0);
+  ASSERT_TRUE(node.wait_for_game().has_value());
+  node.open_streams(true);
+  ASSERT_TRUE(sim.sensors.wait_for_readers(1, 5s));
+
+  std::vector<uint64_t> delivered;
+  auto on_event = [&](const qs_msg_RefereeEvent& e) { delivered.push_back(e.seq); };
+  // tick 0: the INITIAL state is the state of tick 0
+  sim.sense(0);
+  qs_msg_BodySensors s;
+  ASSERT_TRUE(node.next_sensors(s, 2s));
+  ASSERT_TRUE(node.sync_game(s.tick, 2s, on_event));
+  EXPECT_EQ(node.game().phase, qs_msg_PHASE_INITIAL);
+  EXPECT_TRUE(delivered.empty());
+
+  // tick 1: its sensors come first, the state later, and the last event it counts later still
+  sim.sense(1);
+  sim.event(2, 0);
+  sim.event(1, 0);
+  std::thread late([&] {
+    std::this_thread::sleep_for(200ms);
+    sim.state(1, qs_msg_PHASE_PLAYING, 3);
+    std::this_thread::sleep_for(200ms);
+    sim.event(3, 0);
+  });
+  ASSERT_TRUE(node.next_sensors(s, 2s));
+  EXPECT_EQ(s.tick, 1u);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_TRUE(node.sync_game(s.tick, 5s, on_event));
+  late.join();
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, 350ms) << "acted before the last event of the tick arrived";
+  EXPECT_EQ(node.game().phase, qs_msg_PHASE_PLAYING);
+  EXPECT_EQ(node.game().tick, 1u);
+  EXPECT_EQ(delivered, (std::vector<uint64_t>{1, 2, 3}));
+
+  // an event of a later tick (not yet counted by the state) waits for its tick
+  sim.event(4, 1);
+  std::this_thread::sleep_for(100ms);
+  sim.sense(2);
+  ASSERT_TRUE(node.next_sensors(s, 2s));
+  EXPECT_FALSE(node.sync_game(s.tick, 300ms, on_event));  // the state of tick 2 never came
+  EXPECT_EQ(node.late_game_states(), 1u);
+  EXPECT_EQ(delivered.size(), 3u) << "an event was delivered before the state counting it";
+  sim.state(3, qs_msg_PHASE_PLAYING, 4);
+  sim.sense(3);
+  ASSERT_TRUE(node.next_sensors(s, 2s));
+  EXPECT_TRUE(node.sync_game(s.tick, 2s, on_event));
+  EXPECT_EQ(delivered, (std::vector<uint64_t>{1, 2, 3, 4}));
+}
+
+TEST(RobotNodeLockstep, ATickIsAnsweredOnceEvenWhenItsSensorsArriveTwice) {
+  const RobotKey key{qs_msg_TEAM_BLUE, 2};
+  FakeSim sim(key);
+  robot::RobotNode node(cfg(), key);
+  sim.state(0, qs_msg_PHASE_INITIAL, 0);
+  ASSERT_TRUE(node.wait_for_game().has_value());
+  node.open_streams(true);
+  ASSERT_TRUE(sim.sensors.wait_for_readers(1, 5s));
+  sim.sense(5);
+  sim.sense(5);  // written again for a reader that matched late
+  sim.sense(6);
+  qs_msg_BodySensors s;
+  ASSERT_TRUE(node.next_sensors(s, 2s));
+  EXPECT_EQ(s.tick, 5u);
+  ASSERT_TRUE(node.next_sensors(s, 2s));
+  EXPECT_EQ(s.tick, 6u);
+  EXPECT_FALSE(node.next_sensors(s, 200ms));
+  EXPECT_EQ(node.repeated_sensors(), 1u);
+}
+
+// A restarted robot: the events before it joined (kept for late joiners) are history.
+TEST(RobotNodeLockstep, ARobotJoiningMidMatchDoesNotReplayEarlierEvents) {
+  const RobotKey key{qs_msg_TEAM_RED, 3};
+  FakeSim sim(key);
+  sim.event(1, 0);
+  sim.event(2, 10);
+  sim.state(11, qs_msg_PHASE_PLAYING, 2);
+  robot::RobotNode node(cfg(), key);
+  ASSERT_TRUE(node.wait_for_game().has_value());
+  node.open_streams(true);
+  ASSERT_TRUE(sim.sensors.wait_for_readers(1, 5s));
+  std::vector<uint64_t> delivered;
+  auto on_event = [&](const qs_msg_RefereeEvent& e) { delivered.push_back(e.seq); };
+  sim.event(3, 11);
+  sim.state(12, qs_msg_PHASE_PLAYING, 3);
+  sim.sense(12);
+  qs_msg_BodySensors s;
+  ASSERT_TRUE(node.next_sensors(s, 2s));
+  EXPECT_TRUE(node.sync_game(s.tick, 2s, on_event));
+  EXPECT_EQ(delivered, (std::vector<uint64_t>{3}));
+}
