@@ -181,7 +181,7 @@ int do_main(int argc, char** argv) {
   for (const auto& p : node.matched_writer_participants()) peers += (peers.empty() ? "" : ",") + p;
   std::cout << key.partition() << ": sensor samples " << node.sensor_samples() << ", foreign samples "
             << node.foreign_samples() << ", missing frames " << missing_frames << ", late game states "
-            << node.late_game_states() << ", repeated sensor samples " << node.repeated_sensors()
+            << node.late_game_states() << ", ticks received twice " << node.repeated_sensors()
             << ", matched writers [" << peers << "]" << std::endl;
   std::cout << key.partition() << ": " << program.finish() << std::endl;
   return 0;
