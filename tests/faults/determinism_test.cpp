@@ -85,10 +85,20 @@ std::pair<Outcome, Outcome> play_side_by_side(uint64_t seed, double duration) {
   return {oa, b.finish()};
 }
 
+size_t count(const std::string& text, const std::string& needle) {
+  size_t n = 0;
+  for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
+// A clean run: no process missed a sample in time (which the processes would announce as
+// making the course timing-dependent).
 void expect_clean(const Outcome& o, const std::string& what) {
   EXPECT_EQ(o.rc, 0) << what << "\n" << o.output;
   ASSERT_NE(o.digest, "") << what << "\n" << o.output;
   EXPECT_NE(o.output.find("lockstep deadline misses 0 "), std::string::npos) << what << "\n" << o.output;
+  EXPECT_EQ(count(o.output, "missing frames 0, late game states 0,"), 6u) << what << "\n" << o.output;
+  EXPECT_EQ(o.output.find("no longer follows from its seed"), std::string::npos) << what << "\n" << o.output;
 }
 
 }  // namespace
@@ -137,5 +147,9 @@ TEST(OneSeedOneMatchLong, TwentyRunsOfOneSeedGiveOneHashTrail) {
   }
   EXPECT_EQ(runs.size(), 20u);
   EXPECT_EQ(digests.size(), 1u) << "distinct hash trails in 20 runs of one seed";
+  if (digests.size() > 1)
+    for (size_t i = 0; i < runs.size(); ++i)
+      if (runs[i].digest != runs[0].digest)
+        std::cout << "run " << i + 1 << " differs from run 1; its output:\n" << runs[i].output << "\n";
 }
 #endif

@@ -131,6 +131,17 @@ int do_main(int argc, char** argv) {
   qs_msg_BodySensors sensors;
   robot::CameraImage frame;
   const auto on_event = [&](const qs_msg_RefereeEvent& e) { program.on_event(e); };
+  // lockstep: how long a tick's game state or frame may take (as long as the simulator waits
+  // for this robot's command); acting without it would make the course depend on timing
+  const auto sample_wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(std::max(match.tick_deadline, 2.0)));
+  bool said_unreproducible = false;
+  const auto say_unreproducible = [&](const std::string& what) {
+    if (said_unreproducible) return;
+    said_unreproducible = true;
+    std::cout << key.partition() << ": warning: " << what << " did not arrive in time; acting without it, so this "
+              << "lockstep match no longer follows from its seed alone" << std::endl;
+  };
   while (!dds::Shutdown::requested()) {
     if (!lockstep) node.poll_game(on_event);
     if (node.game().phase == qs_msg_PHASE_FINISHED) break;
@@ -141,11 +152,17 @@ int do_main(int argc, char** argv) {
     last_tick_steady_ns = steady_ns();
     // lockstep: act on the simulator's game state and events for this very tick, never on
     // whichever arrived first (sensors and game state travel on different topics)
-    if (lockstep) node.sync_game(sensors.tick, 2s, on_event);
+    if (lockstep && !node.sync_game(sensors.tick, sample_wait, on_event) && !dds::Shutdown::requested())
+      say_unreproducible("the game state of tick " + std::to_string(sensors.tick));
     if (lockstep && sensors.camera_frame != 0) {
       // lockstep: the frame of this tick is seen before this tick's command, always
-      if (node.wait_frame(sensors.camera_frame, frame, 2s)) node.send(program.see(frame));
-      else ++missing_frames;
+      if (node.wait_frame(sensors.camera_frame, frame, sample_wait)) {
+        node.send(program.see(frame));
+      } else if (!dds::Shutdown::requested()) {
+        ++missing_frames;
+        say_unreproducible("camera frame " + std::to_string(sensors.camera_frame) + " of tick " +
+                           std::to_string(sensors.tick));
+      }
     }
     const uint64_t t0 = steady_ns();
     const auto out = program.act(sensors, node.game());
