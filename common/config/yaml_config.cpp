@@ -1,18 +1,57 @@
 #include "common/config/yaml_config.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <iterator>
+#include <map>
 #include <fstream>
 #include <sstream>
 
 namespace qs::config {
 
+namespace {
+
+// A configuration file larger than this is refused before it is parsed (the project's own
+// files are a few KB).
+constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
+
+// yaml-cpp keeps both entries of a map that repeats a key (and node[key] returns the
+// first), so every map of the tree is checked here.
+void check_duplicate_keys(const YAML::Node& node, const std::string& path) {
+  if (node.IsMap()) {
+    std::map<std::string, int> seen;  // key -> line of its first use
+    for (const auto& kv : node) {
+      if (kv.first.IsScalar()) {
+        const auto [it, fresh] = seen.emplace(kv.first.Scalar(), kv.first.Mark().line + 1);
+        if (!fresh)
+          throw ConfigError(path + ":" + std::to_string(kv.first.Mark().line + 1) + ": duplicate key '" +
+                            kv.first.Scalar() + "' (first at line " + std::to_string(it->second) + ")");
+      }
+      check_duplicate_keys(kv.second, path);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) check_duplicate_keys(item, path);
+  }
+}
+
+}  // namespace
+
 YAML::Node load_file(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a directory, not a YAML file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot be read");
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxConfigBytes)
+    throw ConfigError(path + ": " + std::to_string(bytes) + " bytes is too large for a configuration file (at most " +
+                      std::to_string(kMaxConfigBytes) + ")");
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  if (text.find('\0') != std::string::npos) throw ConfigError(path + ": binary data, not a YAML file");
   try {
-    YAML::Node n = YAML::Load(in);
+    YAML::Node n = YAML::Load(text);
     if (!n.IsDefined() || n.IsNull()) throw ConfigError(path + ": file is empty");
     if (!n.IsMap()) throw ConfigError(path + ":1: expected a map of keys at the top level");
+    check_duplicate_keys(n, path);
     return n;
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);

@@ -17,8 +17,9 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Loads a YAML file; throws ConfigError with the file and line on a syntax error or an
-// unreadable file.
+// Loads a YAML file; throws ConfigError with the file and line on a syntax error, a key
+// repeated in one map ("file:line: duplicate key 'x'"), an unreadable file, a directory,
+// binary data or a file over 1 MB (refused before parsing).
 YAML::Node load_file(const std::string& path);
 
 // Reads keys of one YAML map, remembering the file for messages.
