@@ -2,6 +2,7 @@
 # its benchmark and its tests. No DDS here; vision_msg.hpp converts to the IDL types.
 add_library(qs_vision STATIC
   image.cpp
+  image_header.cpp
   simd.cpp
   classify.cpp
   morphology.cpp
@@ -52,6 +53,7 @@ set_target_properties(vision_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT
 qs_add_test(vision_test
   SOURCES test/classify_test.cpp test/morphology_test.cpp test/components_test.cpp test/objects_test.cpp
           test/identification_test.cpp test/calibration_test.cpp test/pipeline_test.cpp
+          test/image_header_test.cpp
   LIBS qs_vision qs_vision_synthetic)
 # the labelled data sets, ground truth and fitting (renders frames: a few seconds)
 qs_add_test(vision_eval_test SOURCES test/eval_test.cpp LIBS qs_vision_eval qs_testing TIMEOUT 60)

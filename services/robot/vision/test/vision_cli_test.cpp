@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +113,24 @@ TEST(VisionCli, BadInputIsOneLineAndNonZero) {
   EXPECT_EQ(lines(no_args.err), 1) << no_args.err;
   std::remove(junk.c_str());
   std::remove(cal.c_str());
+}
+
+// A real PNG of 10000 x 10000 px (a few hundred KB, 300 MB decoded) is refused from its
+// header: the tool answers at once, without the memory and time of a decode.
+TEST(VisionCli, AHugePngIsRefusedFromItsHeaderBeforeDecoding) {
+  const std::string png = tmp("huge.png");
+  {
+    const cv::Mat black(10000, 10000, CV_8UC1, cv::Scalar(0));
+    ASSERT_TRUE(cv::imwrite(png, black));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = run(png);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(png + ": PNG of 10000 x 10000 px is larger than 4096 x 4096 px"), std::string::npos) << r.err;
+  EXPECT_LT(s, 1.0);
+  std::remove(png.c_str());
 }
 
 std::string deploy(const std::string& f) { return test_support::source_dir() + "/deploy/" + f; }

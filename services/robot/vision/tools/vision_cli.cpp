@@ -21,6 +21,7 @@
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
 #include "services/robot/vision/cv_image.hpp"
+#include "services/robot/vision/image_header.hpp"
 #include "services/robot/vision/overlay.hpp"
 #include "services/robot/vision/pipeline.hpp"
 
@@ -112,8 +113,11 @@ Loaded load_image(const Options& o) {
     l.view = view_yuyv(l.yuyv, o.width, o.height);
     l.bgr = yuyv_to_bgr(l.yuyv.data(), o.width, o.height);
   } else {
-    std::ifstream probe(o.image);
-    if (!probe) throw InputError(o.image + ": cannot be read");
+    try {
+      check_image_file_size(o.image, kMaxImageSide);  // the size from the header, before any decoding
+    } catch (const ImageHeaderError& e) {
+      throw InputError(e.what());
+    }
     l.bgr = cv::imread(o.image, cv::IMREAD_COLOR);
     if (l.bgr.empty()) throw InputError(o.image + ": not an image OpenCV can decode");
     l.yuv444 = bgr_to_yuv444(l.bgr);
@@ -185,10 +189,12 @@ int do_main(int argc, char** argv) {
   }
   try {
     return run(o);
-  } catch (const qs::config::ConfigError& e) {
+  } catch (const qs::config::ConfigError& e) {  // bad input: exit 2, like every tool here
     std::fprintf(stderr, "quadsoccer-vision: error: %s\n", e.what());
+    return 2;
   } catch (const InputError& e) {
     std::fprintf(stderr, "quadsoccer-vision: error: %s\n", e.what());
+    return 2;
   } catch (const cv::Exception& e) {
     std::fprintf(stderr, "quadsoccer-vision: error: OpenCV: %s\n", e.err.c_str());
   }
