@@ -29,6 +29,10 @@ int do_main(int argc, char** argv) {
   app.add_option("--blue", blue, "number of blue robots")->check(CLI::Range(0, kMaxRobotNumber));
   app.add_flag("--wait-monitor", opt.wait_monitor, "start only when a monitor reads ground truth");
   app.add_flag("--no-wait-monitor", no_wait, "start without waiting for a monitor (default)");
+  app.add_option("--start-timeout", opt.start_timeout,
+                 "exit 2 naming who is missing if not every robot (and the monitor) is matched within S s, "
+                 "instead of starting anyway after the match's join timeout (0 = that)")
+      ->check(CLI::Range(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);
   try {
     opt.match = config::load_match_config(match_file);
@@ -46,7 +50,13 @@ int do_main(int argc, char** argv) {
   }
   if (no_wait) opt.wait_monitor = false;
   sim::Simulation simulation(opt);
-  simulation.run();
+  try {
+    simulation.run();
+  } catch (const sim::StartTimeout& e) {
+    std::cout << std::flush;
+    std::cerr << "quadsoccer-sim: " << e.what() << "\n";
+    return 2;
+  }
   return 0;
 }
 

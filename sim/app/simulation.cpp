@@ -115,9 +115,12 @@ struct Simulation::Impl {
   bool lockstep() const { return opt.match.mode == config::ClockMode::kLockstep; }
 
   // Waits for every robot (and the monitor if asked) to be discovered, publishing the
-  // INITIAL game state so robots learn the clock mode.
+  // INITIAL game state so robots learn the clock mode. With a start timeout, throws
+  // StartTimeout when it passes; else starts anyway after the join timeout.
   void wait_for_participants() {
-    const auto deadline = Clock::now() + seconds(opt.match.join_timeout);
+    const bool strict = opt.start_timeout > 0;
+    const double wait_s = strict ? opt.start_timeout : opt.match.join_timeout;
+    const auto deadline = Clock::now() + seconds(wait_s);
     auto last_report = Clock::now();
     for (;;) {
       publish_game_state(qs_msg_PHASE_INITIAL);
@@ -125,6 +128,16 @@ struct Simulation::Impl {
       for (size_t i = 0; i < keys.size(); ++i) connected += bridge.robot_connected(i);
       const bool monitor_ok = !opt.wait_monitor || bridge.truth_readers() > 0;
       if (connected == keys.size() && monitor_ok) break;
+      if (Clock::now() > deadline && strict) {
+        std::string missing;
+        for (size_t i = 0; i < keys.size(); ++i)
+          if (!bridge.robot_connected(i))
+            missing += (missing.empty() ? "" : "; ") + keys[i].name() + " (" + bridge.robot_missing(i) + ")";
+        if (!monitor_ok) missing += std::string(missing.empty() ? "" : "; ") + "monitor (no ground-truth reader)";
+        char head[96];
+        std::snprintf(head, sizeof head, "start timeout: not ready after %.0f s: ", wait_s);
+        throw StartTimeout(head + missing);
+      }
       if (Clock::now() > deadline) {
         std::cout << "sim: join timeout: " << connected << " of " << keys.size() << " robots connected"
                   << (monitor_ok ? "" : ", no monitor") << "; starting anyway" << std::endl;

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,17 @@ struct SimulationOptions {
   config::MatchConfig match;
   dds::DomainConfig domain;
   bool wait_monitor = false;   // start only once a monitor reads ground truth
+  // > 0: s of wall time for every robot (and the monitor if waited for) to be matched;
+  // after it run() throws StartTimeout naming who is missing instead of starting with
+  // fewer (the launcher's supervision). 0: match.join_timeout, then start anyway.
+  double start_timeout = 0;
+};
+
+// Not every participant was ready within SimulationOptions::start_timeout; what() names
+// each one missing and what it lacks.
+class StartTimeout : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct SimulationSummary {

@@ -127,6 +127,13 @@ bool SimBridge::robot_connected(size_t i) const {
   return robots_[i]->commands.matched_writers() > 0 && robots_[i]->sensors.matched_readers() > 0;
 }
 
+std::string SimBridge::robot_missing(size_t i) const {
+  std::string out;
+  if (robots_[i]->commands.matched_writers() == 0) out = "no command writer";
+  if (robots_[i]->sensors.matched_readers() == 0) out += std::string(out.empty() ? "" : ", ") + "no sensor reader";
+  return out;
+}
+
 bool SimBridge::sleep_or_shutdown(std::chrono::nanoseconds d) const {
   if (dds::Shutdown::requested()) return true;
   sleep_waitset_.wait(d);

@@ -58,6 +58,9 @@ class SimBridge {
 
   // Discovery: robot i's command writer and sensor reader are matched.
   bool robot_connected(size_t i) const;
+  // What robot i still lacks to be connected ("" if nothing): "no command writer",
+  // "no sensor reader" or both.
+  std::string robot_missing(size_t i) const;
   size_t truth_readers() const { return truth_writer_->matched_readers(); }
   // Sleeps until the shutdown guard fires or `d` passes; true if shutdown was requested.
   bool sleep_or_shutdown(std::chrono::nanoseconds d) const;
