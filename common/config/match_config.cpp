@@ -86,7 +86,10 @@ void MatchConfig::validate() const {
     bad("camera", "size " + std::to_string(camera_width) + "x" + std::to_string(camera_height) + " must lie within 16x16..640x480");
   if (!(tick_deadline > 0 && tick_deadline <= 60)) bad("tick_deadline", "must lie in (0, 60] s");
   if (!(lost_after_s > 0)) bad("lost_after_s", "must be positive");
-  if (camera_every < 0) bad("camera_every", "must be 0 (no frames) or more");
+  if (camera_every < 1 || camera_every > 100000) bad("camera_every", std::to_string(camera_every) + " must lie in [1, 100000] (1 = every frame)");
+  if (seed > kMaxSeed) bad("seed", std::to_string(seed) + " must lie in [0, " + std::to_string(kMaxSeed) + "]");
+  if (!(join_timeout >= 1 && join_timeout <= 3600)) bad("join_timeout", "must lie in [1, 3600] s");
+  if (!(start_timeout >= 1 && start_timeout <= 3600)) bad("start_timeout_s", "must lie in [1, 3600] s");
   if (!(learning.epsilon >= 0 && learning.epsilon < 1)) bad("learning.epsilon", "must lie in [0, 1)");
   if (!(learning.C >= 0 && learning.C <= 1e6)) bad("learning.C", "must lie in [0, 1e6]");
   if (!(learning.B >= 0 && learning.B <= 1e7)) bad("learning.B", "must lie in [0, 1e7]");
@@ -112,7 +115,8 @@ MatchConfig load_match_config(const std::string& path) {
   c.name = m.text("name", c.name);
   c.duration = m.number_in("duration", c.duration, 1e-3, 86400);
   c.halves = m.integer_in("halves", c.halves, 1, 4);
-  c.seed = static_cast<uint64_t>(m.number_in("seed", static_cast<double>(c.seed), 0, 9.0e15));
+  c.seed = static_cast<uint64_t>(m.number_in("seed", static_cast<double>(c.seed), 0, static_cast<double>(kMaxSeed)));
+  if (static_cast<double>(c.seed) != m.number("seed", static_cast<double>(c.seed))) m.fail("seed", "must be a whole number");
   const std::string mode = m.text("mode", clock_mode_name(c.mode));
   if (mode != "lockstep" && mode != "realtime") m.fail("mode", "must be lockstep or realtime");
   c.mode = parse_clock_mode(mode);
@@ -130,11 +134,12 @@ MatchConfig load_match_config(const std::string& path) {
   }
   if (m.has("timing")) {
     MapReader t = m.map("timing");
-    t.allow_only({"tick", "physics_step", "tick_deadline", "join_timeout"});
+    t.allow_only({"tick", "physics_step", "tick_deadline", "join_timeout", "start_timeout_s"});
     c.tick = t.number_in("tick", c.tick, 1e-4, 0.05);
     c.physics_step = t.number_in("physics_step", c.physics_step, 1e-4, 0.01);
     c.tick_deadline = t.number_in("tick_deadline", c.tick_deadline, 1e-3, 60);
     c.join_timeout = t.number_in("join_timeout", c.join_timeout, 1, 3600);
+    c.start_timeout = t.number_in("start_timeout_s", c.start_timeout, 1, 3600);
   }
   if (m.has("camera")) {
     MapReader t = m.map("camera");
@@ -153,7 +158,7 @@ MatchConfig load_match_config(const std::string& path) {
   if (m.has("monitor")) {
     MapReader t = m.map("monitor");
     t.allow_only({"camera_every"});
-    c.camera_every = t.integer_in("camera_every", c.camera_every, 0, 100000);
+    c.camera_every = t.integer_in("camera_every", c.camera_every, 1, 100000);
   }
   if (m.has("learning")) {
     MapReader t = m.map("learning");

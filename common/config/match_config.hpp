@@ -25,6 +25,8 @@ struct LearningConfig {
   std::string weights_dir = "logs/weights";  // weights saved at the end, loaded at the start
 };
 
+inline constexpr uint64_t kMaxSeed = 9'000'000'000'000'000;  // exact as a YAML number (double)
+
 struct MatchConfig {
   std::string name = "default";
   std::string file;                 // where it was read from ("" for built-in defaults)
@@ -49,12 +51,15 @@ struct MatchConfig {
   int camera_height = 144;          // px
   double tick_deadline = 0.5;       // s of wall time a lockstep tick waits for commands
   double join_timeout = 60.0;       // s of wall time to wait for every robot at start
+  // s of wall time the launcher gives every process to be ready (each robot joined, the
+  // monitor recording) before kick-off; not ready by then: the match does not start
+  double start_timeout = 10.0;
   // referee
   double ball_stuck_s = 15.0;
   double fallen_reset_s = 0.0;      // 0 = off: robots get up by themselves
   double lost_after_s = 2.0;        // wall s without commands before a robot is lost
   // monitor
-  int camera_every = 15;            // record every Nth camera frame per robot
+  int camera_every = 15;            // record every Nth camera frame per robot (1 = all)
   LearningConfig learning;
 
   std::vector<RobotKey> robots() const;

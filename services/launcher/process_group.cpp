@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
@@ -90,13 +91,18 @@ void ProcessGroup::forward(Child& c, bool flush_all) {
     c.partial.append(buf, static_cast<size_t>(n));
   }
   std::string out;
+  auto line = [&](std::string text) {
+    out += "[" + c.name + "] " + text + "\n";
+    c.tail.push_back(std::move(text));
+    if (c.tail.size() > kTailLines) c.tail.pop_front();
+  };
   size_t pos;
   while ((pos = c.partial.find('\n')) != std::string::npos) {
-    out += "[" + c.name + "] " + c.partial.substr(0, pos + 1);
+    line(c.partial.substr(0, pos));
     c.partial.erase(0, pos + 1);
   }
   if (flush_all && !c.partial.empty()) {
-    out += "[" + c.name + "] " + c.partial + "\n";
+    line(c.partial);
     c.partial.clear();
   }
   if (!out.empty()) emit(out);
@@ -131,6 +137,7 @@ void ProcessGroup::stop(Child& c, std::chrono::milliseconds grace) {
   if (!c.running) return;
   c.stop_requested = true;
   kill(c.pid, SIGTERM);
+  kill(c.pid, SIGCONT);
   const auto deadline = std::chrono::steady_clock::now() + grace;
   while (c.running && std::chrono::steady_clock::now() < deadline) pump(std::chrono::milliseconds(20));
   if (c.running) {
@@ -144,8 +151,12 @@ void ProcessGroup::stop_all(std::chrono::milliseconds grace) {
     if (c.running) {
       c.stop_requested = true;
       kill(c.pid, SIGTERM);
+      kill(c.pid, SIGCONT);
     }
-  for (auto& c : children_) stop(c, grace);
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  for (auto& c : children_)
+    stop(c, std::max(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()),
+                     std::chrono::milliseconds(0)));
 }
 
 }  // namespace qs::launcher

@@ -12,12 +12,15 @@
 
 namespace qs::launcher {
 
+inline constexpr size_t kTailLines = 10;
+
 struct Child {
   std::string name;               // "sim", "red/2", "monitor"
   std::vector<std::string> argv;
   pid_t pid = -1;
   int out_fd = -1;                // stdout and stderr, merged
   std::string partial;            // an unfinished output line
+  std::deque<std::string> tail;   // its last kTailLines complete lines (for a failure report)
   bool running = false;
   bool stop_requested = false;    // we asked it to stop: SIGTERM is then not a failure
   bool replaced = false;          // it crashed and was started again (--respawn): its exit is
@@ -35,8 +38,10 @@ class ProcessGroup {
   // Forwards output and reaps children for up to `wait`; returns the children that
   // exited during the call.
   std::vector<Child*> pump(std::chrono::milliseconds wait);
-  // SIGTERM to one child, SIGKILL after `grace` if it is still running.
+  // SIGTERM (and SIGCONT, for a stopped child) to one child, SIGKILL after `grace` if it is
+  // still running; returns once it is reaped.
   void stop(Child& c, std::chrono::milliseconds grace);
+  // SIGTERM to every child at once, then as stop() for each: at most about `grace` in all.
   void stop_all(std::chrono::milliseconds grace);
   std::deque<Child>& children() { return children_; }
   // Where forwarded lines go; a progress line is erased first and redrawn by the caller.

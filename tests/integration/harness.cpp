@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -87,6 +89,37 @@ std::string write_match(const std::string& name, int red, int blue, double durat
   for (int i = 1; i <= blue; ++i) out << (i > 1 ? ", " : "") << i;
   out << "]\n    program: stand\n" << extra;
   return path;
+}
+
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> out;
+  std::error_code ec;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(parent) + "/task", ec)) {
+    std::ifstream children(task.path() / "children");
+    pid_t pid;
+    while (children >> pid) out.push_back(pid);
+  }
+  return out;
+}
+
+pid_t child_with(pid_t parent, const std::string& needle) {
+  for (const pid_t pid : children_of(parent)) {
+    std::ifstream cmd("/proc/" + std::to_string(pid) + "/cmdline");
+    std::stringstream ss;
+    ss << cmd.rdbuf();
+    std::string text = ss.str();
+    std::replace(text.begin(), text.end(), '\0', ' ');
+    if (text.find(needle) != std::string::npos) return pid;
+  }
+  return -1;
+}
+
+bool process_running(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return false;
+  const size_t paren = line.rfind(')');
+  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] != 'Z' && line[paren + 2] != 'X';
 }
 
 bool eventually(const std::function<bool()>& cond, std::chrono::milliseconds timeout) {

@@ -40,6 +40,12 @@ std::string source_path(const std::string& rel);
 // Writes a match file for `red` v `blue` robots of `duration` s, lockstep, returns its path.
 std::string write_match(const std::string& name, int red, int blue, double duration, uint64_t seed,
                         const std::string& extra = "");
+// The children of process `parent` (of every thread of it), from /proc.
+std::vector<pid_t> children_of(pid_t parent);
+// The pid of `parent`'s child whose command line contains `needle`, or -1.
+pid_t child_with(pid_t parent, const std::string& needle);
+// True while `pid` runs (a zombie or a vanished pid does not).
+bool process_running(pid_t pid);
 // Polls `cond` every 50 ms until true or timeout.
 bool eventually(const std::function<bool()>& cond, std::chrono::milliseconds timeout);
 

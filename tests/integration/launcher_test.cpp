@@ -1,38 +1,17 @@
 // The launcher (./quadsoccer match) keeps a match going when a robot process dies: with
-// --respawn it starts the robot again and the referee gives it its body back.
+// --respawn it starts the robot again and the referee gives it its body back; either way
+// the match ends with exit 1 (degraded) naming the robot.
 #include <gtest/gtest.h>
 
 #include <signal.h>
-
-#include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "tests/integration/harness.hpp"
 
 using namespace qs::itest;
 using namespace std::chrono_literals;
 
-namespace {
-
-// The pid of the launcher's child whose command line contains `needle`, or -1.
-pid_t child_with(pid_t parent, const std::string& needle) {
-  std::ifstream children("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) + "/children");
-  pid_t pid;
-  while (children >> pid) {
-    std::ifstream cmd("/proc/" + std::to_string(pid) + "/cmdline");
-    std::stringstream ss;
-    ss << cmd.rdbuf();
-    std::string text = ss.str();
-    std::replace(text.begin(), text.end(), '\0', ' ');
-    if (text.find(needle) != std::string::npos) return pid;
-  }
-  return -1;
-}
-
-}  // namespace
-
-TEST(Launcher, RespawnStartsADeadRobotAgainAndTheMatchEndsCleanly) {
+// The match is played to its end, but a robot was out for a while: exit 1, saying which.
+TEST(Launcher, RespawnStartsADeadRobotAgainAndTheMatchEndsDegraded) {
   const std::string match = write_match("respawn", 1, 1, 10, 1, "referee:\n  lost_after_s: 1\n");
   ChildProcess launch("launch", {bin("quadsoccer-launch"), "--config", match, "--no-log", "--respawn", "1"});
   ASSERT_TRUE(eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
@@ -42,11 +21,12 @@ TEST(Launcher, RespawnStartsADeadRobotAgainAndTheMatchEndsCleanly) {
   ASSERT_EQ(kill(red, SIGKILL), 0);
   ASSERT_TRUE(eventually([&] { return launch.output().find("robot joined red/1") != std::string::npos; }, 60s))
       << launch.output();
-  EXPECT_EQ(launch.wait(120s), 0) << launch.output();
+  EXPECT_EQ(launch.wait(120s), 1) << launch.output();
   const std::string out = launch.output();
   EXPECT_NE(out.find("red/1 died (killed by signal Killed); starting it again (1 of 1)"), std::string::npos) << out;
   EXPECT_NE(out.find("red/1 was restarted after it died"), std::string::npos) << out;
   EXPECT_NE(out.find("final: red 0 : 0 blue"), std::string::npos) << out;
+  EXPECT_NE(out.find("the match finished degraded: red/1 died and was restarted"), std::string::npos) << out;
 }
 
 TEST(Launcher, WithoutRespawnADeadRobotFailsTheMatchButItStillEnds) {
@@ -61,4 +41,7 @@ TEST(Launcher, WithoutRespawnADeadRobotFailsTheMatchButItStillEnds) {
   const std::string out = launch.output();
   EXPECT_NE(out.find("robot lost red/1"), std::string::npos) << out;
   EXPECT_NE(out.find("red/1 failed (killed by signal Killed)"), std::string::npos) << out;
+  EXPECT_NE(out.find("the match finished degraded: red/1 failed (killed by signal Killed); red/1 lost at t "),
+            std::string::npos)
+      << out;
 }

@@ -43,6 +43,9 @@ enum class ProgramKind {
 // learning for red, fixed for blue. Throws std::invalid_argument for another text.
 ProgramKind parse_program_kind(const std::string& text, qs_msg_Team team);
 const char* program_kind_name(ProgramKind kind);
+// Where a learning robot keeps its weights: <weights_dir>/<team>_<number>.yaml ("" when
+// weights_dir is empty).
+std::string weights_file(const std::string& weights_dir, const RobotKey& robot);
 
 struct StrategyParams {
   WorldModelParams world;
