@@ -86,10 +86,14 @@ void MatchConfig::validate() const {
     bad("camera", "size " + std::to_string(camera_width) + "x" + std::to_string(camera_height) + " must lie within 16x16..640x480");
   if (!(tick_deadline > 0 && tick_deadline <= 60)) bad("tick_deadline", "must lie in (0, 60] s");
   if (!(lost_after_s > 0)) bad("lost_after_s", "must be positive");
-  if (camera_every < 1 || camera_every > 100000) bad("camera_every", std::to_string(camera_every) + " must lie in [1, 100000] (1 = every frame)");
-  if (seed > kMaxSeed) bad("seed", std::to_string(seed) + " must lie in [0, " + std::to_string(kMaxSeed) + "]");
+  if (camera_every < 1 || camera_every > 100000)
+    bad("camera_every",
+        std::to_string(camera_every) + " must lie in [1, 100000] (1 = every frame)");
+  if (seed > kMaxSeed)
+    bad("seed", std::to_string(seed) + " must lie in [0, " + std::to_string(kMaxSeed) + "]");
   if (!(join_timeout >= 1 && join_timeout <= 3600)) bad("join_timeout", "must lie in [1, 3600] s");
-  if (!(start_timeout >= 1 && start_timeout <= 3600)) bad("start_timeout_s", "must lie in [1, 3600] s");
+  if (!(start_timeout >= 1 && start_timeout <= 3600))
+    bad("start_timeout_s", "must lie in [1, 3600] s");
   if (!(learning.epsilon >= 0 && learning.epsilon < 1)) bad("learning.epsilon", "must lie in [0, 1)");
   if (!(learning.C >= 0 && learning.C <= 1e6)) bad("learning.C", "must lie in [0, 1e6]");
   if (!(learning.B >= 0 && learning.B <= 1e7)) bad("learning.B", "must lie in [0, 1e7]");
@@ -115,8 +119,10 @@ MatchConfig load_match_config(const std::string& path) {
   c.name = m.text("name", c.name);
   c.duration = m.number_in("duration", c.duration, 1e-3, 86400);
   c.halves = m.integer_in("halves", c.halves, 1, 4);
-  c.seed = static_cast<uint64_t>(m.number_in("seed", static_cast<double>(c.seed), 0, static_cast<double>(kMaxSeed)));
-  if (static_cast<double>(c.seed) != m.number("seed", static_cast<double>(c.seed))) m.fail("seed", "must be a whole number");
+  c.seed = static_cast<uint64_t>(
+      m.number_in("seed", static_cast<double>(c.seed), 0, static_cast<double>(kMaxSeed)));
+  if (static_cast<double>(c.seed) != m.number("seed", static_cast<double>(c.seed)))
+    m.fail("seed", "must be a whole number");
   const std::string mode = m.text("mode", clock_mode_name(c.mode));
   if (mode != "lockstep" && mode != "realtime") m.fail("mode", "must be lockstep or realtime");
   c.mode = parse_clock_mode(mode);

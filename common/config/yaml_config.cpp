@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <map>
-#include <fstream>
 #include <sstream>
 
 namespace qs::config {
@@ -24,8 +24,9 @@ void check_duplicate_keys(const YAML::Node& node, const std::string& path) {
       if (kv.first.IsScalar()) {
         const auto [it, fresh] = seen.emplace(kv.first.Scalar(), kv.first.Mark().line + 1);
         if (!fresh)
-          throw ConfigError(path + ":" + std::to_string(kv.first.Mark().line + 1) + ": duplicate key '" +
-                            kv.first.Scalar() + "' (first at line " + std::to_string(it->second) + ")");
+          throw ConfigError(path + ":" + std::to_string(kv.first.Mark().line + 1) +
+                            ": duplicate key '" + kv.first.Scalar() + "' (first at line " +
+                            std::to_string(it->second) + ")");
       }
       check_duplicate_keys(kv.second, path);
     }
@@ -38,15 +39,18 @@ void check_duplicate_keys(const YAML::Node& node, const std::string& path) {
 
 YAML::Node load_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a directory, not a YAML file");
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(path + ": is a directory, not a YAML file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot be read");
   const auto bytes = std::filesystem::file_size(path, ec);
   if (!ec && bytes > kMaxConfigBytes)
-    throw ConfigError(path + ": " + std::to_string(bytes) + " bytes is too large for a configuration file (at most " +
+    throw ConfigError(path + ": " + std::to_string(bytes) +
+                      " bytes is too large for a configuration file (at most " +
                       std::to_string(kMaxConfigBytes) + ")");
   std::string text(std::istreambuf_iterator<char>(in), {});
-  if (text.find('\0') != std::string::npos) throw ConfigError(path + ": binary data, not a YAML file");
+  if (text.find('\0') != std::string::npos)
+    throw ConfigError(path + ": binary data, not a YAML file");
   try {
     YAML::Node n = YAML::Load(text);
     if (!n.IsDefined() || n.IsNull()) throw ConfigError(path + ": file is empty");

@@ -52,25 +52,32 @@ TEST(YamlConfig, UnknownKeyAndRangeErrorsNameKeyValueAndLine) {
 
 TEST(YamlConfig, DuplicateKeyNamesFileLineAndKey) {
   const auto path = write_tmp("dup.yaml", "name: a\nseed: 3\nname: b\n");
-  EXPECT_EQ(error_of([&] { qs::config::load_file(path); }), path + ":3: duplicate key 'name' (first at line 1)");
+  EXPECT_EQ(error_of([&] { qs::config::load_file(path); }),
+            path + ":3: duplicate key 'name' (first at line 1)");
 }
 
 TEST(YamlConfig, DuplicateKeyInANestedMapOrAListIsFound) {
-  const auto nested = write_tmp("dup_nested.yaml", "teams:\n  red:\n    program: stand\n    program: fixed\n");
-  EXPECT_EQ(error_of([&] { qs::config::load_file(nested); }), nested + ":4: duplicate key 'program' (first at line 3)");
+  const auto nested =
+      write_tmp("dup_nested.yaml", "teams:\n  red:\n    program: stand\n    program: fixed\n");
+  EXPECT_EQ(error_of([&] { qs::config::load_file(nested); }),
+            nested + ":4: duplicate key 'program' (first at line 3)");
   const auto listed = write_tmp("dup_list.yaml", "rules:\n  - {role: a, role: b}\n");
-  EXPECT_NE(error_of([&] { qs::config::load_file(listed); }).find(listed + ":2: duplicate key 'role'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { qs::config::load_file(listed); }).find(listed + ":2: duplicate key 'role'"),
+      std::string::npos);
   // the same key in two different maps is no duplicate
   const auto fine = write_tmp("dup_none.yaml", "red:\n  program: a\nblue:\n  program: b\n");
   EXPECT_EQ(error_of([&] { qs::config::load_file(fine); }), "");
 }
 
 TEST(YamlConfig, DirectoryBinaryAndHugeFilesAreRefusedWithOneLine) {
-  EXPECT_EQ(error_of([] { qs::config::load_file("/tmp"); }), "/tmp: is a directory, not a YAML file");
+  EXPECT_EQ(error_of([] { qs::config::load_file("/tmp"); }),
+            "/tmp: is a directory, not a YAML file");
   const auto binary = write_tmp("binary.yaml", std::string("a: 1\n\0\x01\x02", 8));
-  EXPECT_EQ(error_of([&] { qs::config::load_file(binary); }), binary + ": binary data, not a YAML file");
+  EXPECT_EQ(error_of([&] { qs::config::load_file(binary); }),
+            binary + ": binary data, not a YAML file");
   const auto huge = write_tmp("huge.yaml", "a: " + std::string(2 << 20, 'x') + "\n");
-  EXPECT_NE(error_of([&] { qs::config::load_file(huge); }).find("too large for a configuration file"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { qs::config::load_file(huge); }).find("too large for a configuration file"),
+      std::string::npos);
 }

@@ -23,7 +23,8 @@ timing:
   tick: 0.01           # s, control period: sensors out, joint commands in
   physics_step: 0.002  # s
   tick_deadline: 0.5   # s wall, how long a lockstep tick waits for a robot's command
-  join_timeout: 60     # s wall, how long the start waits for every robot
+  join_timeout: 60     # s wall, how long a simulator started by hand waits for every robot
+  start_timeout_s: 10  # s wall, under ./quadsoccer match: every process ready by then, or exit 2
 camera:
   rate: 15             # frames/s per robot
   width: 176           # px

@@ -6,11 +6,11 @@
 // monitor at once; stops everything cleanly at the end or on Ctrl-C. Exit codes: kExitCodes.
 // Reads the game state and referee events (the launcher is a participant in "game") and the
 // robots' status; costs one DDS participant and a poll every 100 ms.
-#include <CLI/CLI.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -65,10 +65,11 @@ std::string write_effective_match(const config::MatchConfig& m, const std::strin
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
-  out << YAML::Key << "timing" << YAML::Value << YAML::BeginMap << YAML::Key << "tick" << YAML::Value << m.tick
-      << YAML::Key << "physics_step" << YAML::Value << m.physics_step << YAML::Key << "tick_deadline"
-      << YAML::Value << m.tick_deadline << YAML::Key << "join_timeout" << YAML::Value << m.join_timeout
-      << YAML::Key << "start_timeout_s" << YAML::Value << m.start_timeout << YAML::EndMap;
+  out << YAML::Key << "timing" << YAML::Value << YAML::BeginMap << YAML::Key << "tick"
+      << YAML::Value << m.tick << YAML::Key << "physics_step" << YAML::Value << m.physics_step
+      << YAML::Key << "tick_deadline" << YAML::Value << m.tick_deadline << YAML::Key
+      << "join_timeout" << YAML::Value << m.join_timeout << YAML::Key << "start_timeout_s"
+      << YAML::Value << m.start_timeout << YAML::EndMap;
   out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap << YAML::Key << "rate" << YAML::Value
       << m.camera_rate << YAML::Key << "width" << YAML::Value << m.camera_width << YAML::Key << "height"
       << YAML::Value << m.camera_height << YAML::EndMap;
@@ -104,10 +105,12 @@ std::map<std::string, monitor::PoseErrorStats> localisation_from(const std::stri
 
 // `truncated`: "" for a complete recording, else what the figures are from (they then say so).
 void print_summaries(const std::map<RobotKey, monitor::RobotResult>& all,
-                     const std::map<std::string, monitor::PoseErrorStats>& localisation, const std::string& truncated) {
+                     const std::map<std::string, monitor::PoseErrorStats>& localisation,
+                     const std::string& truncated) {
   for (const auto& [key, r] : all) {
     std::cout << "  " << monitor::format_robot_result(r);
-    if (const auto l = localisation.find(key.name()); l != localisation.end() && l->second.samples) {
+    if (const auto l = localisation.find(key.name());
+        l != localisation.end() && l->second.samples) {
       std::printf("; localisation error p50 %.2f m, p90 %.2f m", l->second.median_m, l->second.p90_m);
       if (!truncated.empty()) std::cout << " (" << truncated << ")";
     }
@@ -116,28 +119,42 @@ void print_summaries(const std::map<RobotKey, monitor::RobotResult>& all,
 }
 
 // The exit codes of ./quadsoccer match, the first that applies (also in --help and README).
-enum ExitCode : int { kClean = 0, kDegraded = 1, kBadStart = 2, kMonitorLost = 3, kInterrupted = 130 };
+enum ExitCode : int {
+  kClean = 0,
+  kDegraded = 1,
+  kBadStart = 2,
+  kMonitorLost = 3,
+  kInterrupted = 130
+};
 constexpr std::pair<int, const char*> kExitCodes[] = {
-    {kClean, "the match was played to its end, recorded, every robot in it throughout"},
-    {kDegraded, "the match finished degraded: a process failed during play or a robot was lost (the output says which)"},
-    {kBadStart, "bad input (flags, match or referenced files; nothing started) or a failed start (a process died or "
-                "was not ready within the start timeout; everything stopped)"},
+    {kClean,
+     "the match was played to its end, every robot in it throughout, recorded (unless --no-log)"},
+    {kDegraded,
+     "the match finished degraded: a process failed during play or a robot was lost (the output "
+     "says which)"},
+    {kBadStart,
+     "bad input (flags, match or referenced files; nothing started) or a failed start (a process "
+     "died or "
+     "was not ready within the start timeout; everything stopped)"},
     {kMonitorLost, "the monitor was lost during the match: the recording is incomplete"},
     {kInterrupted, "interrupted (Ctrl-C, SIGTERM)"},
 };
 
 std::string exit_code_help() {
   std::string text = "Exit codes (the first that applies):\n";
-  for (const auto& [code, what] : kExitCodes) text += "  " + std::to_string(code) + "  " + what + "\n";
+  for (const auto& [code, what] : kExitCodes)
+    text += "  " + std::to_string(code) + "  " + what + "\n";
   return text;
 }
 
 // "--seed 42": a whole number in [0, kMaxSeed] (a negative or fractional seed is refused,
 // never wrapped).
 uint64_t parse_seed(const std::string& text) {
-  const bool digits = !text.empty() && text.size() <= 16 && text.find_first_not_of("0123456789") == std::string::npos;
+  const bool digits = !text.empty() && text.size() <= 16 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
   if (!digits || std::stoull(text) > config::kMaxSeed)
-    throw config::ConfigError("--seed '" + text + "': must be a whole number in [0, " + std::to_string(config::kMaxSeed) + "]");
+    throw config::ConfigError("--seed '" + text + "': must be a whole number in [0, " +
+                              std::to_string(config::kMaxSeed) + "]");
   return std::stoull(text);
 }
 
@@ -191,7 +208,8 @@ int do_main(int argc, char** argv) {
   app.add_option("--learning-c", learning_c, "weight a rule gains on a ball touch (the paper: 150, 120, 90)")
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--on-monitor-loss", on_monitor_loss,
-                 "when the monitor dies during the match: stop (the match, exit 3) or continue (play on unrecorded, "
+                 "when the monitor dies during the match: stop (the match, exit 3) or continue "
+                 "(play on unrecorded, "
                  "exit 3 at the end)")
       ->check(CLI::IsMember({"stop", "continue"}));
   try {
@@ -259,13 +277,15 @@ int do_main(int argc, char** argv) {
     });
   };
   // robots the referee declared lost during play, and when they came back
-  std::map<std::string, std::string> lost_robots;  // name -> "lost at t 3.1 s[, rejoined at t 5.0 s]"
+  std::map<std::string, std::string>
+      lost_robots;  // name -> "lost at t 3.1 s[, rejoined at t 5.0 s]"
   auto take_events = [&] {
     event_reader.take_each([&](const qs_msg_RefereeEvent& e, const dds_sample_info_t&) {
       if (!e.has_robot) return;
       const std::string name = RobotKey::from_msg(e.robot).name();
-      if (e.kind == qs_msg_EVENT_ROBOT_LOST) lost_robots[name] += std::string(lost_robots[name].empty() ? "" : ", ") +
-                                                                   "lost at t " + seconds_text(e.match_time) + " s";
+      if (e.kind == qs_msg_EVENT_ROBOT_LOST)
+        lost_robots[name] += std::string(lost_robots[name].empty() ? "" : ", ") + "lost at t " +
+                             seconds_text(e.match_time) + " s";
       if (e.kind == qs_msg_EVENT_ROBOT_JOINED && lost_robots.count(name))
         lost_robots[name] += ", rejoined at t " + seconds_text(e.match_time) + " s";
     });
@@ -300,9 +320,9 @@ int do_main(int argc, char** argv) {
   bool started = false;  // the simulator left PHASE_INITIAL: every process was ready
   auto last_progress = std::chrono::steady_clock::now() - 1h;
   bool interrupted = false;
-  std::string start_failure;                    // one line: who and why
+  std::string start_failure;                     // one line: who and why
   std::vector<const launcher::Child*> culprits;  // whose last lines follow it
-  std::string monitor_lost;                     // "" or "at t 12.3 s (tick 1230)"
+  std::string monitor_lost;                      // "" or "at t 12.3 s (tick 1230)"
   bool stop_match = false;
   std::map<std::string, int> respawned;  // per robot name
   auto robots_running = [&] {
@@ -310,7 +330,9 @@ int do_main(int argc, char** argv) {
     for (auto& c : group.children()) n += c.running && &c != &sim && &c != monitor;
     return n;
   };
-  auto progress_suffix = [&] { return monitor_lost.empty() ? std::string() : "  MONITOR LOST " + monitor_lost + ": unrecorded"; };
+  auto progress_suffix = [&] {
+    return monitor_lost.empty() ? std::string() : "  MONITOR LOST " + monitor_lost + ": unrecorded";
+  };
   while (sim.running && !stop_match) {
     const std::vector<launcher::Child*> exited = group.pump(100ms);
     game_reader.take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) {
@@ -320,13 +342,16 @@ int do_main(int argc, char** argv) {
     if (!started && have_game && game.phase != qs_msg_PHASE_INITIAL) {
       started = true;
       std::cout << "quadsoccer match: every process ready after "
-                << seconds_text(std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count())
+                << seconds_text(
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at)
+                           .count())
                 << " s; kick-off" << std::endl;
     }
     for (launcher::Child* c : exited) {
       if (!started) {
         // before kick-off any exit is a failed start
-        start_failure = c->name + " " + (c->failed() ? "failed" : "exited") + " before kick-off (" + c->describe_exit() + ")";
+        start_failure = c->name + " " + (c->failed() ? "failed" : "exited") + " before kick-off (" +
+                        c->describe_exit() + ")";
         culprits = {c};
         if (c == &sim && WIFEXITED(c->status) && WEXITSTATUS(c->status) == 2)
           for (const auto& l : c->tail)
@@ -342,8 +367,9 @@ int do_main(int argc, char** argv) {
         char at[64];
         std::snprintf(at, sizeof at, "at t %.1f s (tick %u)", game.match_time, game.tick);
         monitor_lost = at;
-        std::cerr << (isatty(STDERR_FILENO) ? "\n" : "") << "quadsoccer match: monitor lost " << monitor_lost << " ("
-                  << c->describe_exit() << "): the recording " << m.log << " ends there; "
+        std::cerr << (isatty(STDERR_FILENO) ? "\n" : "") << "quadsoccer match: monitor lost "
+                  << monitor_lost << " (" << c->describe_exit() << "): the recording " << m.log
+                  << " ends there; "
                   << (stop_on_monitor_loss ? "stopping the match (--on-monitor-loss stop)"
                                            : "playing on unrecorded (--on-monitor-loss continue)")
                   << std::endl;
@@ -364,8 +390,8 @@ int do_main(int argc, char** argv) {
       group.start(name, argv);  // may move nothing: children live in a deque
     }
     if (!started && start_failure.empty() && std::chrono::steady_clock::now() > start_deadline) {
-      start_failure = "the simulator did not start the match within " + seconds_text(m.start_timeout) +
-                      " s (start timeout) and did not say why";
+      start_failure = "the simulator did not start the match within " +
+                      seconds_text(m.start_timeout) + " s (start timeout) and did not say why";
       culprits = {&sim};
     }
     if (dds::Shutdown::requested()) {
@@ -417,13 +443,16 @@ int do_main(int argc, char** argv) {
   take_status();
   for (const auto& [name, what] : lost_robots) degraded.push_back(name + " " + what);
   if (have_game)
-    std::cout << "final: red " << game.score_red << " : " << game.score_blue << " blue after " << game.match_time
-              << " s of play" << (stop_match ? " (stopped: the monitor was lost)" : "") << std::endl;
+    std::cout << "final: red " << game.score_red << " : " << game.score_blue << " blue after "
+              << game.match_time << " s of play"
+              << (stop_match ? " (stopped: the monitor was lost)" : "") << std::endl;
   print_summaries(summaries, localisation_from(m.log),
-                  monitor_lost.empty() ? "" : "from a truncated recording, up to the monitor's loss " + monitor_lost);
+                  monitor_lost.empty()
+                      ? ""
+                      : "from a truncated recording, up to the monitor's loss " + monitor_lost);
   if (!monitor_lost.empty()) {
-    std::cerr << "quadsoccer match: the recording is incomplete: the monitor was lost " << monitor_lost << "; " << m.log
-              << " holds the match up to there\n";
+    std::cerr << "quadsoccer match: the recording is incomplete: the monitor was lost "
+              << monitor_lost << "; " << m.log << " holds the match up to there\n";
     return kMonitorLost;
   }
   if (!degraded.empty()) {

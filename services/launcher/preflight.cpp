@@ -31,7 +31,8 @@ void check_writable_folder(const fs::path& dir, const std::string& what) {
   std::error_code probe_ec;
   if (!fs::is_directory(d, probe_ec))
     throw ConfigError(what + " '" + d.string() + "' cannot be written: " +
-                      (fs::exists(d, probe_ec) ? std::string("not a folder") : "cannot be created (" + ec.message() + ")"));
+                      (fs::exists(d, probe_ec) ? std::string("not a folder")
+                                               : "cannot be created (" + ec.message() + ")"));
   const fs::path probe = d / (".quadsoccer-probe-" + std::to_string(getpid()));
   FILE* f = std::fopen(probe.c_str(), "w");
   const bool ok = f && std::fputs("probe\n", f) >= 0;
@@ -41,7 +42,8 @@ void check_writable_folder(const fs::path& dir, const std::string& what) {
     throw ConfigError(what + " '" + d.string() + "' cannot be written: " + std::strerror(errno));
   }
   fs::remove(probe, ec);
-  if (!ok) throw ConfigError(what + " '" + d.string() + "' cannot be written: " + std::strerror(err));
+  if (!ok)
+    throw ConfigError(what + " '" + d.string() + "' cannot be written: " + std::strerror(err));
 }
 
 void check_log_path(const std::string& log) {
@@ -59,7 +61,8 @@ void check_log_path(const std::string& log) {
 void check_program(const std::string& bin_dir, const std::string& name) {
   const std::string path = bin_dir + "/" + name;
   if (access(path.c_str(), X_OK) != 0)
-    throw ConfigError("cannot start " + path + ": " + std::strerror(errno) + " (build it with ./quadsoccer build)");
+    throw ConfigError("cannot start " + path + ": " + std::strerror(errno) +
+                      " (build it with ./quadsoccer build)");
 }
 
 }  // namespace
@@ -85,14 +88,16 @@ void preflight(const config::MatchConfig& m, const std::string& bin_dir, bool wi
     }
     if (kind != strategy::ProgramKind::kLearning) continue;
     if (team->rules.empty())
-      throw ConfigError(where + ": teams." + team_name(colour) + ": the learning program needs a rules file");
+      throw ConfigError(where + ": teams." + team_name(colour) +
+                        ": the learning program needs a rules file");
     const strategy::RuleSet rules = strategy::load_rule_set(team->rules);
     for (int number : team->numbers) {
       const std::string weights = strategy::weights_file(m.learning.weights_dir, {colour, number});
       std::error_code ec;
       if (!weights.empty() && fs::exists(weights, ec)) strategy::load_weights(weights, rules);
     }
-    if (!m.learning.weights_dir.empty()) check_writable_folder(m.learning.weights_dir, "weights folder");
+    if (!m.learning.weights_dir.empty())
+      check_writable_folder(m.learning.weights_dir, "weights folder");
   }
   if (!m.log.empty()) check_log_path(m.log);
 }

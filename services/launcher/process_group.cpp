@@ -7,8 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
@@ -155,7 +155,8 @@ void ProcessGroup::stop_all(std::chrono::milliseconds grace) {
     }
   const auto deadline = std::chrono::steady_clock::now() + grace;
   for (auto& c : children_)
-    stop(c, std::max(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()),
+    stop(c, std::max(std::chrono::duration_cast<std::chrono::milliseconds>(
+                         deadline - std::chrono::steady_clock::now()),
                      std::chrono::milliseconds(0)));
 }
 

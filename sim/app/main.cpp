@@ -29,9 +29,10 @@ int do_main(int argc, char** argv) {
   app.add_option("--blue", blue, "number of blue robots")->check(CLI::Range(0, kMaxRobotNumber));
   app.add_flag("--wait-monitor", opt.wait_monitor, "start only when a monitor reads ground truth");
   app.add_flag("--no-wait-monitor", no_wait, "start without waiting for a monitor (default)");
-  app.add_option("--start-timeout", opt.start_timeout,
-                 "exit 2 naming who is missing if not every robot (and the monitor) is matched within S s, "
-                 "instead of starting anyway after the match's join timeout (0 = that)")
+  app.add_option(
+         "--start-timeout", opt.start_timeout,
+         "exit 2 naming who is missing if not every robot (and the monitor) is matched within S s, "
+         "instead of starting anyway after the match's join timeout (0 = that)")
       ->check(CLI::Range(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);
   try {

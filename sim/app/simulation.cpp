@@ -132,8 +132,10 @@ struct Simulation::Impl {
         std::string missing;
         for (size_t i = 0; i < keys.size(); ++i)
           if (!bridge.robot_connected(i))
-            missing += (missing.empty() ? "" : "; ") + keys[i].name() + " (" + bridge.robot_missing(i) + ")";
-        if (!monitor_ok) missing += std::string(missing.empty() ? "" : "; ") + "monitor (no ground-truth reader)";
+            missing += (missing.empty() ? "" : "; ") + keys[i].name() + " (" +
+                       bridge.robot_missing(i) + ")";
+        if (!monitor_ok)
+          missing += std::string(missing.empty() ? "" : "; ") + "monitor (no ground-truth reader)";
         char head[96];
         std::snprintf(head, sizeof head, "start timeout: not ready after %.0f s: ", wait_s);
         throw StartTimeout(head + missing);

@@ -130,7 +130,8 @@ bool SimBridge::robot_connected(size_t i) const {
 std::string SimBridge::robot_missing(size_t i) const {
   std::string out;
   if (robots_[i]->commands.matched_writers() == 0) out = "no command writer";
-  if (robots_[i]->sensors.matched_readers() == 0) out += std::string(out.empty() ? "" : ", ") + "no sensor reader";
+  if (robots_[i]->sensors.matched_readers() == 0)
+    out += std::string(out.empty() ? "" : ", ") + "no sensor reader";
   return out;
 }
 

@@ -55,7 +55,8 @@ const std::string kTeam = "teams:\n  red:\n    numbers: [1]\n    program: stand\
 
 // A match file on the test's domain, no recording, with `body` after that.
 std::string match_with(const std::string& name, const std::string& body) {
-  return write_file(name, "domain: " + std::to_string(qs::test_support::test_domain()) + "\nduration: 2\nlog: ''\n" + body);
+  return write_file(name, "domain: " + std::to_string(qs::test_support::test_domain()) +
+                              "\nduration: 2\nlog: ''\n" + body);
 }
 
 void expect_refused_up_front(const Run& r, const std::string& needle) {
@@ -80,23 +81,36 @@ TEST(StartFault, MalformedMatchFilesAreRefusedBeforeAnythingStarts) {
     std::string file;
     std::string needle;
   } cases[] = {
-      {"truncated", match_with("truncated.yaml", "teams:\n  red:\n    numbers: [1, 2"), "malformed YAML"},
-      {"wrong type", match_with("type.yaml", "halves: two\n"), "key 'halves' = 'two': must be an integer"},
+      {"truncated", match_with("truncated.yaml", "teams:\n  red:\n    numbers: [1, 2"),
+       "malformed YAML"},
+      {"wrong type", match_with("type.yaml", "halves: two\n"),
+       "key 'halves' = 'two': must be an integer"},
       {"wrong shape", match_with("shape.yaml", "teams: 3\n"), "'teams' must be a map"},
-      {"duplicate key", match_with("dup.yaml", "seed: 1\nseed: 2\n"), ":5: duplicate key 'seed' (first at line 4)"},
+      {"duplicate key", match_with("dup.yaml", "seed: 1\nseed: 2\n"),
+       ":5: duplicate key 'seed' (first at line 4)"},
       {"huge", write_file("huge.yaml", "name: x\n#" + std::string(50u << 20, 'x') + "\n"),
        "too large for a configuration file"},
-      {"binary", write_file("binary.yaml", std::string("\x7f" "ELF\x02\x01\x01\0\0\0\0\0", 12) + std::string(4096, '\0')),
+      {"binary",
+       write_file("binary.yaml", std::string("\x7f"
+                                             "ELF\x02\x01\x01\0\0\0\0\0",
+                                             12) +
+                                     std::string(4096, '\0')),
        "binary data, not a YAML file"},
       {"a directory", "/tmp", "/tmp: is a directory"},
       {"missing field file", match_with("field.yaml", "field: /nonexistent/field.yaml\n" + kTeam),
        "/nonexistent/field.yaml: cannot be read"},
-      {"missing calibration", match_with("cal.yaml", "calibration: /nonexistent/cal.yaml\n" + kTeam),
+      {"missing calibration",
+       match_with("cal.yaml", "calibration: /nonexistent/cal.yaml\n" + kTeam),
        "/nonexistent/cal.yaml: cannot be read"},
-      {"missing rules", match_with("rules.yaml", "teams:\n  red:\n    numbers: [1]\n    program: learning\n    rules: /nonexistent/r.yaml\n"),
+      {"missing rules",
+       match_with("rules.yaml",
+                  "teams:\n  red:\n    numbers: [1]\n    program: learning\n    rules: "
+                  "/nonexistent/r.yaml\n"),
        "/nonexistent/r.yaml: cannot be read"},
-      {"camera_every 0", match_with("every.yaml", "monitor:\n  camera_every: 0\n" + kTeam), "key 'monitor.camera_every' = '0'"},
-      {"start timeout 0", match_with("start.yaml", "timing:\n  start_timeout_s: 0\n" + kTeam), "key 'timing.start_timeout_s'"},
+      {"camera_every 0", match_with("every.yaml", "monitor:\n  camera_every: 0\n" + kTeam),
+       "key 'monitor.camera_every' = '0'"},
+      {"start timeout 0", match_with("start.yaml", "timing:\n  start_timeout_s: 0\n" + kTeam),
+       "key 'timing.start_timeout_s'"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.what);
@@ -107,22 +121,28 @@ TEST(StartFault, MalformedMatchFilesAreRefusedBeforeAnythingStarts) {
 
 TEST(StartFault, BadFilesTheMatchReferencesAndBadFlagsAreRefusedBeforeAnythingStarts) {
   const std::string match = match_with("plain.yaml", kTeam);
-  expect_refused_up_front(run_launcher({"--config", match, "--seed", "-1"}), "--seed '-1': must be a whole number");
+  expect_refused_up_front(run_launcher({"--config", match, "--seed", "-1"}),
+                          "--seed '-1': must be a whole number");
   expect_refused_up_front(run_launcher({"--config", match, "--seed", "1.5"}), "--seed '1.5'");
-  expect_refused_up_front(run_launcher({"--config", match, "--on-monitor-loss", "maybe"}), "--on-monitor-loss");
+  expect_refused_up_front(run_launcher({"--config", match, "--on-monitor-loss", "maybe"}),
+                          "--on-monitor-loss");
   const std::string field = write_file("dup-field.yaml", "field:\n  length: 2.8\n  length: 3\n");
-  expect_refused_up_front(run_launcher({"--config", match_with("dupfield.yaml", "field: " + field + "\n" + kTeam)}),
-                          field + ":3: duplicate key 'length'");
+  expect_refused_up_front(
+      run_launcher({"--config", match_with("dupfield.yaml", "field: " + field + "\n" + kTeam)}),
+      field + ":3: duplicate key 'length'");
   // saved weights that do not parse: the learning robot would die on them at its start
   const std::string weights = "/tmp/qs-fault-" + std::to_string(getpid()) + "-weights";
   std::filesystem::create_directories(weights);
   std::ofstream(weights + "/red_1.yaml") << "weights: [1, 2\n";
   expect_refused_up_front(
-      run_launcher({"--config", match_with("weights.yaml", "teams:\n  red:\n    numbers: [1]\n    program: learning\n"
-                                                           "    rules: deploy/rules/red.yaml\n"),
+      run_launcher({"--config",
+                    match_with("weights.yaml",
+                               "teams:\n  red:\n    numbers: [1]\n    program: learning\n"
+                               "    rules: deploy/rules/red.yaml\n"),
                     "--weights-dir", weights}),
       weights + "/red_1.yaml:");
-  expect_refused_up_front(run_launcher({"--config", match, "--log", "/proc/quadsoccer/m.db"}), "cannot be");
+  expect_refused_up_front(run_launcher({"--config", match, "--log", "/proc/quadsoccer/m.db"}),
+                          "cannot be");
   std::filesystem::remove_all(weights);
 }
 
@@ -167,12 +187,15 @@ TEST(StartFault, ARobotNotReadyWithinTheStartTimeoutStopsEverything) {
   ASSERT_EQ(kill(h.sim, SIGCONT), 0);
   const double s = seconds_to_exit(launch, 2);
   const std::string out = launch.output();
-  EXPECT_NE(out.find("quadsoccer match: not ready after 2 s: red/1 (no command writer, no sensor reader); stopping "
+  EXPECT_NE(out.find("quadsoccer match: not ready after 2 s: red/1 (no command writer, no sensor "
+                     "reader); stopping "
                      "everything"),
             std::string::npos)
       << out;
   // its last lines follow (held from its start, it may have had nothing to say)
-  EXPECT_NE(out.find("\n  [sim] quadsoccer-sim: start timeout: not ready after 2 s: red/1"), std::string::npos) << out;
+  EXPECT_NE(out.find("\n  [sim] quadsoccer-sim: start timeout: not ready after 2 s: red/1"),
+            std::string::npos)
+      << out;
   EXPECT_NE(out.find("\n  [red/1] "), std::string::npos) << out;
   EXPECT_EQ(out.find("every process ready"), std::string::npos) << out;
   EXPECT_LT(s, 2.0 + 5.0) << out;
@@ -189,7 +212,8 @@ TEST(StartFault, AChildDyingBeforeKickOffStopsEverythingAtOnce) {
   ASSERT_EQ(kill(h.red, SIGKILL), 0);
   const double s = seconds_to_exit(launch, 2);
   const std::string out = launch.output();
-  EXPECT_NE(out.find("quadsoccer match: red/1 failed before kick-off (killed by signal Killed); stopping everything"),
+  EXPECT_NE(out.find("quadsoccer match: red/1 failed before kick-off (killed by signal Killed); "
+                     "stopping everything"),
             std::string::npos)
       << out;
   EXPECT_LT(s, 5.0) << out;  // at once, far inside the 20 s start timeout
@@ -200,12 +224,16 @@ TEST(StartFault, AChildDyingBeforeKickOffStopsEverythingAtOnce) {
 // The simulator alone, no robot ever comes: it exits 2 naming each one missing.
 TEST(StartFault, TheSimulatorsStartTimeoutNamesWhoIsMissing) {
   const std::string match = write_match("simalone", 1, 1, 30, 1);
-  ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match, "--wait-monitor", "--start-timeout", "1"});
+  ChildProcess sim(
+      "sim", {bin("quadsoccer-sim"), "--match", match, "--wait-monitor", "--start-timeout", "1"});
   EXPECT_EQ(sim.wait(30s), 2) << sim.output();
   const std::string out = sim.output();
-  EXPECT_NE(out.find("quadsoccer-sim: start timeout: not ready after 1 s: red/1 (no command writer, no sensor "
-                     "reader); blue/1 (no command writer, no sensor reader); monitor (no ground-truth reader)"),
-            std::string::npos)
+  EXPECT_NE(
+      out.find(
+          "quadsoccer-sim: start timeout: not ready after 1 s: red/1 (no command writer, no sensor "
+          "reader); blue/1 (no command writer, no sensor reader); monitor (no ground-truth "
+          "reader)"),
+      std::string::npos)
       << out;
   EXPECT_EQ(out.find("starting anyway"), std::string::npos) << out;
 }

@@ -94,7 +94,8 @@ std::string write_match(const std::string& name, int red, int blue, double durat
 std::vector<pid_t> children_of(pid_t parent) {
   std::vector<pid_t> out;
   std::error_code ec;
-  for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(parent) + "/task", ec)) {
+  for (const auto& task :
+       std::filesystem::directory_iterator("/proc/" + std::to_string(parent) + "/task", ec)) {
     std::ifstream children(task.path() / "children");
     pid_t pid;
     while (children >> pid) out.push_back(pid);
@@ -119,7 +120,8 @@ bool process_running(pid_t pid) {
   std::string line;
   if (!std::getline(stat, line)) return false;
   const size_t paren = line.rfind(')');
-  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] != 'Z' && line[paren + 2] != 'X';
+  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] != 'Z' &&
+         line[paren + 2] != 'X';
 }
 
 bool eventually(const std::function<bool()>& cond, std::chrono::milliseconds timeout) {

@@ -2,7 +2,6 @@
 // --respawn it starts the robot again and the referee gives it its body back; either way
 // the match ends with exit 1 (degraded) naming the robot.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include "tests/integration/harness.hpp"
@@ -26,7 +25,9 @@ TEST(Launcher, RespawnStartsADeadRobotAgainAndTheMatchEndsDegraded) {
   EXPECT_NE(out.find("red/1 died (killed by signal Killed); starting it again (1 of 1)"), std::string::npos) << out;
   EXPECT_NE(out.find("red/1 was restarted after it died"), std::string::npos) << out;
   EXPECT_NE(out.find("final: red 0 : 0 blue"), std::string::npos) << out;
-  EXPECT_NE(out.find("the match finished degraded: red/1 died and was restarted"), std::string::npos) << out;
+  EXPECT_NE(out.find("the match finished degraded: red/1 died and was restarted"),
+            std::string::npos)
+      << out;
 }
 
 TEST(Launcher, WithoutRespawnADeadRobotFailsTheMatchButItStillEnds) {
@@ -41,7 +42,9 @@ TEST(Launcher, WithoutRespawnADeadRobotFailsTheMatchButItStillEnds) {
   const std::string out = launch.output();
   EXPECT_NE(out.find("robot lost red/1"), std::string::npos) << out;
   EXPECT_NE(out.find("red/1 failed (killed by signal Killed)"), std::string::npos) << out;
-  EXPECT_NE(out.find("the match finished degraded: red/1 failed (killed by signal Killed); red/1 lost at t "),
-            std::string::npos)
+  EXPECT_NE(
+      out.find(
+          "the match finished degraded: red/1 failed (killed by signal Killed); red/1 lost at t "),
+      std::string::npos)
       << out;
 }

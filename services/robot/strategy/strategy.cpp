@@ -330,11 +330,14 @@ void Strategy::apply_head_policy(StrategyOutput& out) {
 
 std::string weights_file(const std::string& weights_dir, const RobotKey& robot) {
   if (weights_dir.empty()) return "";
-  return (std::filesystem::path(weights_dir) / (std::string(team_name(robot.team)) + "_" + std::to_string(robot.number) + ".yaml"))
+  return (std::filesystem::path(weights_dir) /
+          (std::string(team_name(robot.team)) + "_" + std::to_string(robot.number) + ".yaml"))
       .string();
 }
 
-std::string Strategy::weights_path() const { return weights_file(learning_config_.weights_dir, robot_); }
+std::string Strategy::weights_path() const {
+  return weights_file(learning_config_.weights_dir, robot_);
+}
 
 bool Strategy::load_weights() {
   const std::string path = weights_path();

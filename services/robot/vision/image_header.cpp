@@ -15,13 +15,17 @@ constexpr size_t kHeaderBytes = 64 * 1024;  // JPEG markers before the SOF may t
 uint32_t be16(const uint8_t* p) { return (uint32_t{p[0]} << 8) | p[1]; }
 uint32_t be32(const uint8_t* p) { return (be16(p) << 16) | be16(p + 2); }
 int32_t le32(const uint8_t* p) {
-  return static_cast<int32_t>(uint32_t{p[0]} | (uint32_t{p[1]} << 8) | (uint32_t{p[2]} << 16) | (uint32_t{p[3]} << 24));
+  return static_cast<int32_t>(uint32_t{p[0]} | (uint32_t{p[1]} << 8) | (uint32_t{p[2]} << 16) |
+                              (uint32_t{p[3]} << 24));
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) { throw ImageHeaderError(path + ": " + what); }
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw ImageHeaderError(path + ": " + what);
+}
 
 int side(const std::string& path, const char* format, int64_t v) {
-  if (v <= 0 || v > (int64_t{1} << 30)) fail(path, std::string(format) + " header declares an invalid size");
+  if (v <= 0 || v > (int64_t{1} << 30))
+    fail(path, std::string(format) + " header declares an invalid size");
   return static_cast<int>(v);
 }
 
@@ -46,12 +50,14 @@ ImageFileSize jpeg(const std::string& path, const std::vector<uint8_t>& b) {
       continue;
     }
     const size_t length = be16(&b[i + 2]);
-    const bool sof = marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc;
+    const bool sof =
+        marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc;
     if (sof) {
       if (i + 9 > b.size()) break;
       return {side(path, "JPEG", be16(&b[i + 7])), side(path, "JPEG", be16(&b[i + 5])), "JPEG"};
     }
-    if (marker == 0xd9 || marker == 0xda || length < 2) fail(path, "JPEG header has no frame size before its data");
+    if (marker == 0xd9 || marker == 0xda || length < 2)
+      fail(path, "JPEG header has no frame size before its data");
     i += 2 + length;
   }
   fail(path, "JPEG header is truncated (no frame size in the first 64 KB)");
@@ -77,7 +83,8 @@ ImageFileSize pnm(const std::string& path, const std::vector<uint8_t>& b) {
       break;
     }
     if (i >= b.size() || !std::isdigit(b[i])) fail(path, "PNM header is truncated or malformed");
-    while (i < b.size() && std::isdigit(b[i]) && v[k] <= (int64_t{1} << 31)) v[k] = v[k] * 10 + (b[i++] - '0');
+    while (i < b.size() && std::isdigit(b[i]) && v[k] <= (int64_t{1} << 31))
+      v[k] = v[k] * 10 + (b[i++] - '0');
   }
   return {side(path, "PNM", v[0]), side(path, "PNM", v[1]), "PNM"};
 }
@@ -101,9 +108,9 @@ ImageFileSize read_image_file_size(const std::string& path) {
 ImageFileSize check_image_file_size(const std::string& path, int max_side) {
   const ImageFileSize s = read_image_file_size(path);
   if (s.width > max_side || s.height > max_side)
-    fail(path, std::string(s.format) + " of " + std::to_string(s.width) + " x " + std::to_string(s.height) +
-                   " px is larger than " + std::to_string(max_side) + " x " + std::to_string(max_side) +
-                   " px: refused before decoding");
+    fail(path, std::string(s.format) + " of " + std::to_string(s.width) + " x " +
+                   std::to_string(s.height) + " px is larger than " + std::to_string(max_side) +
+                   " x " + std::to_string(max_side) + " px: refused before decoding");
   return s;
 }
 

@@ -1,18 +1,20 @@
 // Image sizes from file headers: every format OpenCV writes for us is read back at its
 // true size without decoding; a header declaring 10000 x 10000 px is refused; a file that
 // is no image, or whose header is cut short, gets one line naming the file.
+#include "services/robot/vision/image_header.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "services/robot/vision/image_header.hpp"
-
 namespace qs::vision {
 namespace {
 
-std::string tmp(const std::string& name) { return "/tmp/qs_image_header_test_" + std::to_string(getpid()) + "_" + name; }
+std::string tmp(const std::string& name) {
+  return "/tmp/qs_image_header_test_" + std::to_string(getpid()) + "_" + name;
+}
 
 std::string write_bytes(const std::string& name, const std::string& bytes) {
   const std::string path = tmp(name);
@@ -53,13 +55,15 @@ TEST(ImageHeader, EveryFormatOpenCvWritesIsReadAtItsSize) {
 
 TEST(ImageHeader, AHugeDeclaredSizeIsRefusedNamingBothSizes) {
   const std::string path = write_bytes("huge.png", png_header(10000, 10000));
-  EXPECT_EQ(error_of(path),
-            path + ": PNG of 10000 x 10000 px is larger than 4096 x 4096 px: refused before decoding");
+  EXPECT_EQ(
+      error_of(path),
+      path + ": PNG of 10000 x 10000 px is larger than 4096 x 4096 px: refused before decoding");
   EXPECT_EQ(read_image_file_size(path).width, 10000);
   EXPECT_EQ(error_of(write_bytes("ok.png", png_header(4096, 4096))), "");
   EXPECT_NE(error_of(write_bytes("wide.png", png_header(4097, 10))), "");
   const std::string ppm = write_bytes("huge.ppm", "P6\n# a comment\n20000 30\n255\n");
-  EXPECT_EQ(error_of(ppm), ppm + ": PNM of 20000 x 30 px is larger than 4096 x 4096 px: refused before decoding");
+  EXPECT_EQ(error_of(ppm),
+            ppm + ": PNM of 20000 x 30 px is larger than 4096 x 4096 px: refused before decoding");
 }
 
 TEST(ImageHeader, NoImageOrACutHeaderIsOneLineNamingTheFile) {
@@ -72,7 +76,8 @@ TEST(ImageHeader, NoImageOrACutHeaderIsOneLineNamingTheFile) {
   const std::string jpeg = write_bytes("cut.jpg", std::string("\xff\xd8\xff\xe0\x00\x10JFIF", 10));
   EXPECT_NE(error_of(jpeg).find(jpeg + ": JPEG header"), std::string::npos) << error_of(jpeg);
   EXPECT_EQ(error_of("/nonexistent/x.png"), "/nonexistent/x.png: cannot be read");
-  EXPECT_EQ(error_of(write_bytes("empty.png", "")), tmp("empty.png") + ": not a PNG, JPEG, BMP or PNM image");
+  EXPECT_EQ(error_of(write_bytes("empty.png", "")),
+            tmp("empty.png") + ": not a PNG, JPEG, BMP or PNM image");
 }
 
 }  // namespace

@@ -128,7 +128,9 @@ TEST(VisionCli, AHugePngIsRefusedFromItsHeaderBeforeDecoding) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(png + ": PNG of 10000 x 10000 px is larger than 4096 x 4096 px"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(png + ": PNG of 10000 x 10000 px is larger than 4096 x 4096 px"),
+            std::string::npos)
+      << r.err;
   EXPECT_LT(s, 1.0);
   std::remove(png.c_str());
 }

@@ -114,7 +114,8 @@ Loaded load_image(const Options& o) {
     l.bgr = yuyv_to_bgr(l.yuyv.data(), o.width, o.height);
   } else {
     try {
-      check_image_file_size(o.image, kMaxImageSide);  // the size from the header, before any decoding
+      check_image_file_size(o.image,
+                            kMaxImageSide);  // the size from the header, before any decoding
     } catch (const ImageHeaderError& e) {
       throw InputError(e.what());
     }
