@@ -25,7 +25,8 @@ timing:
   tick_deadline: 10    # s wall, how long a lockstep tick waits for a live robot's command; only a
                        # hung process meets it (a dead or stopped one is not waited for once its
                        # DDS lease of 1 s runs out), and a missed tick makes the match unreproducible
-  join_timeout: 60     # s wall, how long the start waits for every robot
+  join_timeout: 60     # s wall, how long a simulator started by hand waits for every robot
+  start_timeout_s: 10  # s wall, under ./quadsoccer match: every process ready by then, or exit 2
 camera:
   rate: 15             # frames/s per robot
   width: 176           # px

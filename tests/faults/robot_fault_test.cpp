@@ -20,21 +20,6 @@ using namespace std::chrono_literals;
 
 namespace {
 
-// The pid of the launcher's child whose command line contains `needle`, or -1.
-pid_t child_with(pid_t parent, const std::string& needle) {
-  std::ifstream children("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) + "/children");
-  pid_t pid;
-  while (children >> pid) {
-    std::ifstream cmd("/proc/" + std::to_string(pid) + "/cmdline");
-    std::stringstream ss;
-    ss << cmd.rdbuf();
-    std::string text = ss.str();
-    std::replace(text.begin(), text.end(), '\0', ' ');
-    if (text.find(needle) != std::string::npos) return pid;
-  }
-  return -1;
-}
-
 uint64_t number_after(const std::string& text, const std::string& prefix) {
   std::smatch m;
   return std::regex_search(text, m, std::regex(prefix + "([0-9]+)")) ? std::stoull(m[1].str()) : 0;
@@ -83,8 +68,9 @@ TEST(RobotFaults, StoppedFiveSecondsIsLostInTicksAndRejoinsWhenContinued) {
   const int rc = launch.wait(120s);
   const std::string out = launch.output();
   expect_lost_in_ticks_and_rejoined(out);
-  // the robot came back and the match finished: a clean exit, the loss is in the report
-  EXPECT_EQ(rc, 0) << out;
+  // the robot came back and the match finished, degraded: the exit code and last line say so
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("the match finished degraded: red/2"), std::string::npos) << out;
 }
 
 // Killed and started again at once (--respawn): the new process joins before the old one's
@@ -106,7 +92,8 @@ TEST(RobotFaults, KilledAndRespawnedTakesItsBodyBackWithoutAStall) {
   EXPECT_EQ(out.find("while its process is alive"), std::string::npos) << out;
   EXPECT_LE(number_after(out, "red/2: missed ticks "), 200u) << out;
   EXPECT_EQ(number_after(out, "red/1: missed ticks "), 0u) << out;
-  EXPECT_EQ(rc, 0) << out;
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("the match finished degraded: red/2 died and was restarted"), std::string::npos) << out;
 }
 
 // Killed for good (no respawn): lost after exactly lost_after_s of simulated time.
@@ -123,5 +110,6 @@ TEST(RobotFaults, KilledIsLostAfterTwoHundredTicksAndTheMatchFinishes) {
   EXPECT_NE(out.find("robot lost red/2 red/2: no valid command for 2.00 s; limp"), std::string::npos) << out;
   EXPECT_EQ(number_after(out, "red/2: missed ticks "), 200u) << out;
   EXPECT_NE(out.find("match end"), std::string::npos) << out;
-  EXPECT_NE(rc, 0) << "a robot process died and was not restarted: the exit code must say so\n" << out;
+  EXPECT_EQ(rc, 1) << "a robot process died and was not restarted: the exit code must say so\n" << out;
+  EXPECT_NE(out.find("the match finished degraded: "), std::string::npos) << out;
 }
