@@ -8,6 +8,7 @@ add_library(qs_monitor STATIC
   recorder.cpp
   replayer.cpp
   localisation_error.cpp
+  log_diff.cpp
   match_summary.cpp)
 target_link_libraries(qs_monitor PUBLIC qs_common SQLite::SQLite3)
 target_compile_options(qs_monitor PRIVATE ${QS_WARNINGS})
@@ -31,3 +32,5 @@ qs_add_test(monitor_process_test SOURCES test/monitor_process_test.cpp LIBS qs_m
 qs_add_test(replay_process_test SOURCES test/replay_process_test.cpp LIBS qs_monitor qs_testing
   LABELS integration TIMEOUT 60)
 qs_add_test(monitor_analysis_test SOURCES test/localisation_error_test.cpp test/match_summary_test.cpp LIBS qs_monitor qs_testing)
+qs_add_test(monitor_diff_test SOURCES test/log_diff_test.cpp LIBS qs_monitor qs_testing)
+add_dependencies(monitor_diff_test quadsoccer-replay)

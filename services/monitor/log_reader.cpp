@@ -88,17 +88,18 @@ namespace {
 void visit(sql::Stmt& q, const std::function<bool(const LoggedSample&)>& fn) {
   while (q.step()) {
     LoggedSample s;
-    s.stream = q.int_at(0);
-    s.source_ns = q.int_at(1);
-    s.reception_ns = q.int_at(2);
-    s.cdr = q.blob_at(3, s.size);
+    s.rowid = q.int_at(0);
+    s.stream = q.int_at(1);
+    s.source_ns = q.int_at(2);
+    s.reception_ns = q.int_at(3);
+    s.cdr = q.blob_at(4, s.size);
     if (!fn(s)) return;
   }
 }
 }  // namespace
 
 void LogReader::for_each(const std::function<bool(const LoggedSample&)>& fn) const {
-  sql::Stmt q(db_, "SELECT stream, source_ns, reception_ns, cdr FROM sample_data ORDER BY rowid");
+  sql::Stmt q(db_, "SELECT rowid, stream, source_ns, reception_ns, cdr FROM sample_data ORDER BY rowid");
   visit(q, fn);
 }
 
@@ -111,9 +112,19 @@ void LogReader::for_each_of(const std::vector<std::string>& topics,
       ids += std::to_string(s.id);
     }
   if (ids.empty()) return;
-  sql::Stmt q(db_, "SELECT stream, source_ns, reception_ns, cdr FROM sample_data WHERE stream IN (" + ids +
+  sql::Stmt q(db_, "SELECT rowid, stream, source_ns, reception_ns, cdr FROM sample_data WHERE stream IN (" + ids +
                        ") ORDER BY rowid");
   visit(q, fn);
+}
+
+bool LogReader::cdr_of(int64_t rowid, std::vector<uint8_t>& cdr) const {
+  sql::Stmt q(db_, "SELECT cdr FROM sample_data WHERE rowid = ?");
+  q.bind(1, rowid);
+  if (!q.step()) return false;
+  size_t size = 0;
+  const uint8_t* p = q.blob_at(0, size);
+  cdr.assign(p, p + size);
+  return true;
 }
 
 }  // namespace qs::monitor

@@ -26,6 +26,7 @@ struct PartitionSummary {
 
 // One recorded sample; `cdr` points into the reader, valid during the visit only.
 struct LoggedSample {
+  int64_t rowid = 0;  // the row of sample_data: fetch it again with LogReader::cdr_of
   int64_t stream = 0;
   int64_t source_ns = 0;
   int64_t reception_ns = 0;
@@ -48,6 +49,8 @@ class LogReader {
   // The same, for the samples of the named topics only (the others are not read at all).
   void for_each_of(const std::vector<std::string>& topics,
                    const std::function<bool(const LoggedSample&)>& fn) const;
+  // The serialized sample of one row of sample_data; false if there is no such row.
+  bool cdr_of(int64_t rowid, std::vector<uint8_t>& cdr) const;
 
  private:
   std::string path_;

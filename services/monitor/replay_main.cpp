@@ -8,6 +8,7 @@
 
 #include "services/monitor/log_format.hpp"
 #include "services/monitor/localisation_error.hpp"
+#include "services/monitor/log_diff.hpp"
 #include "services/monitor/log_reader.hpp"
 #include "services/monitor/match_summary.hpp"
 #include "services/monitor/replayer.hpp"
@@ -89,7 +90,14 @@ int do_main(int argc, char** argv) {
   std::string csv;
   ReplayOptions options;
   double wait_timeout = 10;
-  app.add_option("file", file, "recording (SQLite) written by quadsoccer-monitor")->required();
+  std::vector<std::string> diff;
+  bool json = false, trail = false, digest = false;
+  app.add_option("file", file, "recording (SQLite) written by quadsoccer-monitor");
+  app.add_option("--diff", diff, "compare two recordings tick by tick (A.db B.db): exit 0 identical, 1 different, "
+                 "3 no difference but gaps or unequal lengths")->expected(2);
+  app.add_flag("--json", json, "with --diff: one JSON object instead of a line per finding");
+  app.add_flag("--trail", trail, "print the recording's hash trail, a line 'tick world_hash' per tick, and exit");
+  app.add_flag("--digest", digest, "with --trail: one digest of the whole trail instead");
   app.add_flag("--info", info, "print what the recording holds and exit");
   app.add_flag("--localisation", localisation,
                "print the robots' self-localisation error against ground truth and exit");
@@ -103,10 +111,23 @@ int do_main(int argc, char** argv) {
   app.add_option("--wait-readers", options.wait_readers,
                  "readers every writer must have matched before the start (0 = do not wait)");
   app.add_option("--wait-timeout", wait_timeout, "seconds to wait for those readers")->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "quadsoccer-replay: " << e.what() << "\n";
+    return 2;
+  }
   options.wait_timeout = std::chrono::milliseconds(static_cast<int64_t>(wait_timeout * 1000));
+  if (file.empty() == diff.empty()) {
+    std::cerr << "quadsoccer-replay: give one recording, or --diff A B (see --help)\n";
+    return 2;
+  }
 
   try {
+    if (!diff.empty()) return run_diff(diff[0], diff[1], json, std::cout);
+    if (trail) return run_trail(file, digest, std::cout, std::cerr);
     const LogReader log(file);
     if (info) {
       print_info(log, std::cout);

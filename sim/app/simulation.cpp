@@ -8,6 +8,7 @@
 
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
+#include "common/util/hash.hpp"
 #include "common/util/clock.hpp"
 #include "common/util/stats.hpp"
 #include "sim/app/camera_schedule.hpp"
@@ -55,14 +56,6 @@ render::RenderOptions render_options(const config::MatchConfig& m) {
   o.height = m.camera_height;
   o.layout = render::PixelLayout::kYuyv;
   return o;
-}
-
-uint64_t mix(uint64_t h, uint64_t v) {
-  for (int i = 0; i < 8; ++i) {
-    h ^= (v >> (8 * i)) & 0xff;
-    h *= 1099511628211ull;
-  }
-  return h;
 }
 
 }  // namespace
@@ -323,8 +316,8 @@ struct Simulation::Impl {
 
   uint64_t world_hash() const {
     uint64_t h = physics.state_hash();
-    h = mix(h, static_cast<uint64_t>(referee.state().score_red));
-    h = mix(h, static_cast<uint64_t>(referee.state().score_blue));
+    h = fnv_mix(h, static_cast<uint64_t>(referee.state().score_red));
+    h = fnv_mix(h, static_cast<uint64_t>(referee.state().score_blue));
     return h;
   }
 
@@ -427,7 +420,7 @@ struct Simulation::Impl {
       const bool finished = referee.state().phase == qs_msg_PHASE_FINISHED;
       publish_game_state(referee.state().phase);
       publish_truth(k);
-      trail_digest = mix(trail_digest, world_hash());
+      trail_digest = fnv_mix(trail_digest, world_hash());
       if (finished) break;
       // real time: keep pace with the wall clock
       const auto now = Clock::now();
@@ -529,7 +522,7 @@ struct Simulation::Impl {
   uint64_t deadline_misses = 0;  // lockstep: ticks a live robot did not answer in time
   std::mt19937_64 placement_rng{opt.match.seed};
   uint64_t event_seq = 0;
-  uint64_t trail_digest = 1469598103934665603ull;  // FNV offset basis, mixed with each tick's world hash
+  uint64_t trail_digest = kFnvOffsetBasis;  // mixed with each tick's world hash (replay --trail --digest)
   uint32_t tick = 0;
   double rtf = 0;
   Clock::time_point start_wall = Clock::now();
