@@ -81,7 +81,7 @@ struct Entry {
 };
 
 struct Index {
-  std::map<std::string, std::vector<Entry>> commands;  // by robot name
+  std::map<RobotKey, std::vector<Entry>> commands;
   std::vector<Entry> truth, game;
   std::vector<Entry> events;        // one per event, by tick then seq
   std::vector<Entry> event_ticks;   // one per tick with events: the fingerprint of all of them
@@ -162,9 +162,7 @@ Index read_index(const LogReader& log, bool everything) {
         if (!p || n < L.command_tick + 4) break;
         e.tick = static_cast<uint32_t>(le_at(p + L.command_tick, 4));
         e.print = fnv_bytes(p, n);
-        ix.commands[RobotKey{static_cast<qs_msg_Team>(le_at(p + L.command_team, 4)),
-                             static_cast<int>(p[L.command_number])}
-                        .name()]
+        ix.commands[RobotKey{static_cast<qs_msg_Team>(le_at(p + L.command_team, 4)), p[L.command_number]}]
             .push_back(e);
         return true;
       case 1:
@@ -555,12 +553,17 @@ LogDiff diff_logs(const LogReader& la, const LogReader& lb) {
   std::vector<DiffFinding> findings;
   if (d.ticks) {
     // joint commands, per robot: the robots whose first difference is the earliest one
-    std::map<std::string, std::pair<std::vector<Entry>, std::vector<Entry>>> robots;
-    for (const auto& [name, v] : a.commands) robots[name].first = v;
-    for (const auto& [name, v] : b.commands) robots[name].second = v;
+    std::map<RobotKey, std::pair<const std::vector<Entry>*, const std::vector<Entry>*>> robots;
+    static const std::vector<Entry> kNone;
+    for (const auto& [key, v] : a.commands) robots[key] = {&v, &kNone};
+    for (const auto& [key, v] : b.commands) {
+      if (!robots.count(key)) robots[key].first = &kNone;
+      robots[key].second = &v;
+    }
     std::vector<std::pair<std::string, Walk>> first_commands;
-    for (const auto& [name, ab] : robots) {
-      const Walk w = walk(ab.first, ab.second, d.first, d.last, same_print, {&d.gaps, topics::kJointCommand, name});
+    for (const auto& [key, ab] : robots) {
+      const std::string name = key.name();
+      const Walk w = walk(*ab.first, *ab.second, d.first, d.last, same_print, {&d.gaps, topics::kJointCommand, name});
       d.commands += w.pairs;
       if (!w.first) continue;
       if (!first_commands.empty() && *w.first < *first_commands.front().second.first) first_commands.clear();
@@ -626,22 +629,22 @@ int diff_exit_code(const LogDiff& d) {
 std::string format_diff(const LogDiff& d, const std::string& a_name, const std::string& b_name) {
   std::string out;
   char line[512];
-  const std::string compared =
-      d.ticks ? "ticks " + range(d.first, d.last) + " (" + std::to_string(d.ticks) + ")" : std::string("no common tick");
-  std::snprintf(line, sizeof line, "%llu joint commands, %llu ground truths, %llu game states, %llu referee events",
+  std::snprintf(line, sizeof line,
+                "compared %llu ticks (%s): %llu joint commands, %llu ground truths, %llu game states, %llu referee "
+                "events",
+                static_cast<unsigned long long>(d.ticks), d.ticks ? range(d.first, d.last).c_str() : "none in common",
                 static_cast<unsigned long long>(d.commands), static_cast<unsigned long long>(d.truths),
                 static_cast<unsigned long long>(d.game_states), static_cast<unsigned long long>(d.events));
-  const std::string samples = line;
+  const std::string compared = line;
   switch (d.result) {
     case LogDiff::Result::kIdentical:
-      out += "identical: " + compared + " compared, " + samples + "\n";
+      out += "identical: " + compared + "\n";
       break;
     case LogDiff::Result::kDifferent:
-      out += "different: first difference at tick " + std::to_string(*d.first_difference) + " (compared " + compared +
-             ", " + samples + ")\n";
+      out += "different: first difference at tick " + std::to_string(*d.first_difference) + "; " + compared + "\n";
       break;
     case LogDiff::Result::kIncomplete:
-      out += "no difference in what both hold, but not identical: compared " + compared + ", " + samples + "\n";
+      out += "no difference in what both hold, but not identical: " + compared + "\n";
       break;
   }
   for (const DiffFinding& f : d.findings) {
@@ -650,12 +653,11 @@ std::string format_diff(const LogDiff& d, const std::string& a_name, const std::
       what = "command " + f.subject + ": " + f.field + " " + f.a + " vs " + f.b;
       if (f.fields_differing > 1) what += " (" + std::to_string(f.fields_differing) + " fields differ)";
     } else if (f.kind == "body") {
-      what = "body " + (f.subject.empty() ? std::string("-") : f.subject) + ": " + f.field;
-      if (f.distance_m >= 0) {
-        std::snprintf(line, sizeof line, " (positions %.3g m apart)", f.distance_m);
+      what = "body " + (f.subject.empty() ? std::string("-") : f.subject) + ": " + f.field + " " + f.a + " vs " + f.b;
+      if (f.field == "position") {
+        std::snprintf(line, sizeof line, " (%.3g m apart)", f.distance_m);
         what += line;
       }
-      what += ": " + f.a + " vs " + f.b;
     } else if (f.kind == "hash") {
       what = "hash trail: world_hash " + f.a + " vs " + f.b;
     } else if (f.kind == "game_state") {

@@ -66,7 +66,7 @@ TEST(ReplayDiff, OneSeedRecordsOneGameAndAnotherSeedPartsAtANamedTick) {
 
   ChildProcess same("diff-same", {bin("quadsoccer-replay"), "--diff", a.db, b.db});
   EXPECT_EQ(same.wait(60s), 0) << same.output();
-  EXPECT_EQ(same.output().rfind("identical: ticks 0..", 0), 0u) << same.output();
+  EXPECT_EQ(same.output().rfind("identical: compared ", 0), 0u) << same.output();
 
   const Played c = play("diff-c", 6);
   EXPECT_NE(c.log_digest, a.log_digest);

@@ -126,7 +126,7 @@ TEST(LogDiff, IdenticalGamesCompareEqualAndSayHowManyTicks) {
   EXPECT_EQ(d.truths, 50u);
   EXPECT_EQ(d.game_states, 50u);
   EXPECT_EQ(d.events, 3u);
-  EXPECT_EQ(format_diff(d, a, b).rfind("identical: ticks 0..50 (51) compared, 100 joint commands", 0), 0u)
+  EXPECT_EQ(format_diff(d, a, b).rfind("identical: compared 51 ticks (0..50): 100 joint commands", 0), 0u)
       << format_diff(d, a, b);
 }
 
@@ -153,7 +153,7 @@ TEST(LogDiff, AChangedCommandNamesTheTickTheRobotAndTheField) {
   EXPECT_EQ(f.fields_differing, 1);
   EXPECT_NE(f.a, f.b);
   const std::string text = format_diff(d, a, b);
-  EXPECT_NE(text.find("different: first difference at tick 23"), std::string::npos) << text;
+  EXPECT_NE(text.find("different: first difference at tick 23; compared 51 ticks"), std::string::npos) << text;
   EXPECT_NE(text.find("tick 23  command blue/1: leg_target[5]"), std::string::npos) << text;
   const std::string json = diff_json(d, a, b);
   EXPECT_NE(json.find("\"result\":\"different\""), std::string::npos) << json;
@@ -183,6 +183,9 @@ TEST(LogDiff, AMovedBodyIsNamedWithItsDistanceAndTheHashTrailPartsThere) {
   EXPECT_EQ(body->subject, "blue/1");
   EXPECT_EQ(body->field, "position");
   EXPECT_NEAR(body->distance_m, 0.005, 1e-9);
+  EXPECT_NE(format_diff(d, a, b).find("  tick 31  body blue/1: position 1 0.031 0.12 vs 1.003 0.027 0.12 (0.005 m apart)"),
+            std::string::npos)
+      << format_diff(d, a, b);
   const DiffFinding* hash = find(d, "hash");
   ASSERT_NE(hash, nullptr);
   EXPECT_EQ(hash->tick, 31u);
@@ -402,7 +405,7 @@ TEST(ReplayTool, DiffAndTrailExitCodes) {
   const std::string replay = test::tool("quadsoccer-replay");
   auto r = test::run_tool({replay, "--diff", a, same}, dir);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_EQ(r.out.rfind("identical: ticks 0..50 (51) compared", 0), 0u) << r.out;
+  EXPECT_EQ(r.out.rfind("identical: compared 51 ticks (0..50)", 0), 0u) << r.out;
   r = test::run_tool({replay, "--diff", a, other, "--json"}, dir);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(r.out.rfind("{\"result\":\"different\",\"exit_code\":1,", 0), 0u) << r.out;
