@@ -667,6 +667,18 @@ std::string format_diff(const LogDiff& d, const std::string& a_name, const std::
     }
     out += "  tick " + std::to_string(f.tick) + "  " + what + "\n";
   }
+  // the world after tick t holds the commands of ticks <= t: parting earlier than any
+  // recorded command means the simulator's input or computation differed otherwise
+  std::optional<uint32_t> world, command;
+  for (const DiffFinding& f : d.findings) {
+    if ((f.kind == "body" || f.kind == "hash") && !world) world = f.tick;
+    if (f.kind == "command" && !command) command = f.tick;
+  }
+  if (world && (!command || *world < *command))
+    out += "  the world parts at tick " + std::to_string(*world) + " while every recorded joint command up to tick " +
+           std::to_string(command ? *command - 1 : d.last) +
+           " is equal: a command applied at another tick than recorded (e.g. after a lockstep tick deadline) or "
+           "another input of the simulator\n";
   auto longer = [&](const std::string& name, uint32_t first, uint32_t last, bool head) {
     out += "  " + name + " also holds ticks " + range(first, last) + " (" + std::to_string(uint64_t{last} - first + 1) +
            ", " + (head ? "before" : "after") + " the other one's), not compared\n";

@@ -146,6 +146,7 @@ TEST(LogDiff, AChangedCommandNamesTheTickTheRobotAndTheField) {
   EXPECT_EQ(*d.first_difference, 23u);
   ASSERT_EQ(d.findings.size(), 1u) << format_diff(d, a, b);
   const DiffFinding& f = d.findings[0];
+  EXPECT_EQ(format_diff(d, a, b).find("the world parts"), std::string::npos);
   EXPECT_EQ(f.kind, "command");
   EXPECT_EQ(f.tick, 23u);
   EXPECT_EQ(f.subject, "blue/1");
@@ -196,6 +197,7 @@ TEST(LogDiff, AMovedBodyIsNamedWithItsDistanceAndTheHashTrailPartsThere) {
   }());
   EXPECT_EQ(find(d, "command"), nullptr);
   EXPECT_EQ(d.findings.size(), 2u) << format_diff(d, a, b);
+  EXPECT_NE(format_diff(d, a, b).find("the world parts at tick 31 while every recorded joint command up to tick 50 is equal"), std::string::npos);
 }
 
 TEST(LogDiff, AHashThatPartsBeforeAnyVisibleBodyIsReportedAlone) {
