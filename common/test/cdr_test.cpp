@@ -117,7 +117,7 @@ TEST(Cdr, RefusesTruncatedAndForeignBytesWithAReason) {
   EXPECT_NE(why.find("unknown encapsulation 0x0003"), std::string::npos) << why;
   // a sequence length far beyond the bytes
   auto huge = bytes;
-  const size_t seq_len_at = 4 + 4 + 4 + 8 + 13 * 8;  // tick, pad, match_time, BodyTruth
+  const size_t seq_len_at = 4 + 4 + 4 + 8 + 8 + 13 * 8;  // tick, pad, match_time, world_hash, BodyTruth
   ASSERT_LT(seq_len_at + 4, huge.size());
   huge[seq_len_at + 3] = 0x7f;
   EXPECT_FALSE(out.decode(huge.data(), huge.size(), &why));

@@ -53,7 +53,8 @@ struct Layout {
     truth_hash = offset_in_encoding<Truth>([](Truth& t) { t.world_hash = kU64Probe; });
     using Game = qs_msg_GameState;
     game_tick = offset_in_encoding<Game>([](Game& g) { g.tick = kU32Probe; });
-    game_rtf = offset_in_encoding<Game>([](Game& g) { std::memcpy(&g.real_time_factor, &kU64Probe, 8); });
+    game_rtf =
+        offset_in_encoding<Game>([](Game& g) { std::memcpy(&g.real_time_factor, &kU64Probe, 8); });
     using Event = qs_msg_RefereeEvent;
     event_seq = offset_in_encoding<Event>([](Event& e) { e.seq = kU64Probe; });
     event_tick = offset_in_encoding<Event>([](Event& e) { e.tick = kU32Probe; });
@@ -83,8 +84,8 @@ struct Entry {
 struct Index {
   std::map<RobotKey, std::vector<Entry>> commands;
   std::vector<Entry> truth, game;
-  std::vector<Entry> events;        // one per event, by tick then seq
-  std::vector<Entry> event_ticks;   // one per tick with events: the fingerprint of all of them
+  std::vector<Entry> events;       // one per event, by tick then seq
+  std::vector<Entry> event_ticks;  // one per tick with events: the fingerprint of all of them
   uint64_t undecodable = 0;
   bool empty() const { return commands.empty() && truth.empty() && game.empty() && events.empty(); }
   std::pair<uint32_t, uint32_t> span() const {
@@ -126,7 +127,8 @@ uint64_t print_without(const uint8_t* p, size_t size, size_t skip) {
 
 // Sorted by tick, then recording order; the last sample of each tick kept.
 void last_per_tick(std::vector<Entry>& v) {
-  std::stable_sort(v.begin(), v.end(), [](const Entry& x, const Entry& y) { return x.tick < y.tick; });
+  std::stable_sort(v.begin(), v.end(),
+                   [](const Entry& x, const Entry& y) { return x.tick < y.tick; });
   std::vector<Entry> out;
   for (const Entry& e : v) {
     if (!out.empty() && out.back().tick == e.tick)
@@ -141,57 +143,59 @@ Index read_index(const LogReader& log, bool everything) {
   const Layout& L = layout();
   Index ix;
   std::map<int64_t, int> kind_of;  // stream -> 0 command, 1 truth, 2 game, 3 event
-  const std::vector<std::string> topics = everything ? std::vector<std::string>{topics::kJointCommand, topics::kGroundTruth,
-                                                                               topics::kGameState, topics::kRefereeEvent}
-                                                     : std::vector<std::string>{topics::kGroundTruth};
+  const std::vector<std::string> topics =
+      everything ? std::vector<std::string>{topics::kJointCommand, topics::kGroundTruth,
+                                            topics::kGameState, topics::kRefereeEvent}
+                 : std::vector<std::string>{topics::kGroundTruth};
   for (const auto& s : log.streams())
     for (size_t k = 0; k < topics.size(); ++k)
       if (s.topic == topics[k]) kind_of[s.id] = everything ? static_cast<int>(k) : 1;
   std::vector<uint8_t> buf;
   try {
-  log.for_each_of(topics, [&](const LoggedSample& s) {
-    const auto kind = kind_of.find(s.stream);
-    if (kind == kind_of.end()) return true;
-    size_t n = 0;
-    const uint8_t* p = nullptr;
-    Entry e;
-    e.rowid = s.rowid;
-    switch (kind->second) {
-      case 0:
-        p = canonical<qs_msg_JointCommand>(s, buf, n);
-        if (!p || n < L.command_tick + 4) break;
-        e.tick = static_cast<uint32_t>(le_at(p + L.command_tick, 4));
-        e.print = fnv_bytes(p, n);
-        ix.commands[RobotKey{static_cast<qs_msg_Team>(le_at(p + L.command_team, 4)), p[L.command_number]}]
-            .push_back(e);
-        return true;
-      case 1:
-        p = canonical<qs_msg_GroundTruth>(s, buf, n);
-        if (!p || n < L.truth_hash + 8) break;
-        e.tick = static_cast<uint32_t>(le_at(p + L.truth_tick, 4));
-        e.value = le_at(p + L.truth_hash, 8);
-        e.print = print_without(p, n, L.truth_hash);
-        ix.truth.push_back(e);
-        return true;
-      case 2:
-        p = canonical<qs_msg_GameState>(s, buf, n);
-        if (!p || n < L.game_rtf + 8) break;
-        e.tick = static_cast<uint32_t>(le_at(p + L.game_tick, 4));
-        e.print = print_without(p, n, L.game_rtf);
-        ix.game.push_back(e);
-        return true;
-      case 3:
-        p = canonical<qs_msg_RefereeEvent>(s, buf, n);
-        if (!p || n < L.event_tick + 4) break;
-        e.tick = static_cast<uint32_t>(le_at(p + L.event_tick, 4));
-        e.value = le_at(p + L.event_seq, 8);
-        e.print = fnv_bytes(p, n);
-        ix.events.push_back(e);
-        return true;
-    }
-    ++ix.undecodable;
-    return true;
-  });
+    log.for_each_of(topics, [&](const LoggedSample& s) {
+      const auto kind = kind_of.find(s.stream);
+      if (kind == kind_of.end()) return true;
+      size_t n = 0;
+      const uint8_t* p = nullptr;
+      Entry e;
+      e.rowid = s.rowid;
+      switch (kind->second) {
+        case 0:
+          p = canonical<qs_msg_JointCommand>(s, buf, n);
+          if (!p || n < L.command_tick + 4) break;
+          e.tick = static_cast<uint32_t>(le_at(p + L.command_tick, 4));
+          e.print = fnv_bytes(p, n);
+          ix.commands[RobotKey{static_cast<qs_msg_Team>(le_at(p + L.command_team, 4)),
+                               p[L.command_number]}]
+              .push_back(e);
+          return true;
+        case 1:
+          p = canonical<qs_msg_GroundTruth>(s, buf, n);
+          if (!p || n < L.truth_hash + 8) break;
+          e.tick = static_cast<uint32_t>(le_at(p + L.truth_tick, 4));
+          e.value = le_at(p + L.truth_hash, 8);
+          e.print = print_without(p, n, L.truth_hash);
+          ix.truth.push_back(e);
+          return true;
+        case 2:
+          p = canonical<qs_msg_GameState>(s, buf, n);
+          if (!p || n < L.game_rtf + 8) break;
+          e.tick = static_cast<uint32_t>(le_at(p + L.game_tick, 4));
+          e.print = print_without(p, n, L.game_rtf);
+          ix.game.push_back(e);
+          return true;
+        case 3:
+          p = canonical<qs_msg_RefereeEvent>(s, buf, n);
+          if (!p || n < L.event_tick + 4) break;
+          e.tick = static_cast<uint32_t>(le_at(p + L.event_tick, 4));
+          e.value = le_at(p + L.event_seq, 8);
+          e.print = fnv_bytes(p, n);
+          ix.events.push_back(e);
+          return true;
+      }
+      ++ix.undecodable;
+      return true;
+    });
   } catch (const sql::Error& e) {
     throw LogError("'" + log.path() + "' cannot be read: " + e.what());
   }
@@ -203,7 +207,9 @@ Index read_index(const LogReader& log, bool everything) {
     return std::tie(x.tick, x.value, x.rowid) < std::tie(y.tick, y.value, y.rowid);
   });
   ix.events.erase(std::unique(ix.events.begin(), ix.events.end(),
-                              [](const Entry& x, const Entry& y) { return x.value == y.value && x.print == y.print; }),
+                              [](const Entry& x, const Entry& y) {
+                                return x.value == y.value && x.print == y.print;
+                              }),
                   ix.events.end());
   for (const Entry& e : ix.events) {
     if (ix.event_ticks.empty() || ix.event_ticks.back().tick != e.tick)
@@ -249,11 +255,14 @@ struct Walk {
 // `absent_is_empty`, a tick one series lacks compares as an empty entry (referee events:
 // no event is a value); else it is a gap.
 Walk walk(const std::vector<Entry>& a, const std::vector<Entry>& b, uint32_t lo, uint32_t hi,
-          const std::function<bool(const Entry&, const Entry&)>& same, GapRuns gaps, bool absent_is_empty = false) {
+          const std::function<bool(const Entry&, const Entry&)>& same, GapRuns gaps,
+          bool absent_is_empty = false) {
   Walk w;
   static const Entry kEmpty{0, 0, kFnvOffsetBasis, 0};
-  auto i = std::lower_bound(a.begin(), a.end(), lo, [](const Entry& e, uint32_t t) { return e.tick < t; });
-  auto j = std::lower_bound(b.begin(), b.end(), lo, [](const Entry& e, uint32_t t) { return e.tick < t; });
+  auto i = std::lower_bound(a.begin(), a.end(), lo,
+                            [](const Entry& e, uint32_t t) { return e.tick < t; });
+  auto j = std::lower_bound(b.begin(), b.end(), lo,
+                            [](const Entry& e, uint32_t t) { return e.tick < t; });
   auto differ = [&](uint32_t tick, const Entry& x, const Entry& y) {
     if (!w.first && !same(x, y)) {
       w.first = tick;
@@ -292,7 +301,8 @@ bool same_value(const Entry& x, const Entry& y) { return x.value == y.value; }
 // Holes in a recording's referee event numbers (the simulator numbers them 1, 2, ...
 // without a hole, so a hole is a recorder gap): one gap per run of missing numbers, its
 // ticks those of the events around it, if they meet [lo, hi].
-void event_number_gaps(const Index& ix, char only_in_other, uint32_t lo, uint32_t hi, std::vector<DiffGap>& gaps) {
+void event_number_gaps(const Index& ix, char only_in_other, uint32_t lo, uint32_t hi,
+                       std::vector<DiffGap>& gaps) {
   std::map<uint64_t, uint32_t> seqs;  // seq -> tick
   for (const Entry& e : ix.events) seqs.emplace(e.value, e.tick);
   uint64_t expected = 1;
@@ -332,8 +342,8 @@ const char* phase_name(qs_msg_GamePhase p) {
 }
 
 const char* event_name(qs_msg_RefereeEventKind k) {
-  static const char* names[] = {"goal",       "ball touched", "robot fallen", "robot reset",
-                                "robot lost", "robot joined", "ball reset",   "kick-off",
+  static const char* names[] = {"goal",       "ball touched", "robot fallen",    "robot reset",
+                                "robot lost", "robot joined", "ball reset",      "kick-off",
                                 "half-time",  "match end",    "command rejected"};
   return k <= qs_msg_EVENT_COMMAND_REJECTED ? names[k] : "?";
 }
@@ -349,8 +359,8 @@ bool load(const LogReader& log, int64_t rowid, dds::Decoded<T>& out, std::string
   return out.decode(cdr.data(), cdr.size(), why);
 }
 
-DiffFinding finding(const char* kind, uint32_t tick, std::string subject, std::string field, std::string a,
-                    std::string b) {
+DiffFinding finding(const char* kind, uint32_t tick, std::string subject, std::string field,
+                    std::string a, std::string b) {
   DiffFinding f;
   f.kind = kind;
   f.tick = tick;
@@ -362,22 +372,25 @@ DiffFinding finding(const char* kind, uint32_t tick, std::string subject, std::s
 }
 
 template <class T>
-bool load_pair(const LogReader& la, const LogReader& lb, const Walk& w, dds::Decoded<T>& a, dds::Decoded<T>& b,
-               const char* kind, const std::string& subject, std::vector<DiffFinding>& out) {
+bool load_pair(const LogReader& la, const LogReader& lb, const Walk& w, dds::Decoded<T>& a,
+               dds::Decoded<T>& b, const char* kind, const std::string& subject,
+               std::vector<DiffFinding>& out) {
   std::string why_a, why_b;
   const bool ok_a = load(la, w.a->rowid, a, &why_a), ok_b = load(lb, w.b->rowid, b, &why_b);
   if (ok_a && ok_b) return true;
-  out.push_back(finding(kind, *w.first, subject, "encoding", ok_a ? "valid" : "undecodable: " + why_a,
+  out.push_back(finding(kind, *w.first, subject, "encoding",
+                        ok_a ? "valid" : "undecodable: " + why_a,
                         ok_b ? "valid" : "undecodable: " + why_b));
   return false;
 }
 
-void command_finding(const LogReader& la, const LogReader& lb, const std::string& robot, const Walk& w,
-                     std::vector<DiffFinding>& out) {
+void command_finding(const LogReader& la, const LogReader& lb, const std::string& robot,
+                     const Walk& w, std::vector<DiffFinding>& out) {
   dds::Decoded<qs_msg_JointCommand> a, b;
   if (!load_pair(la, lb, w, a, b, "command", robot, out)) return;
   std::vector<DiffFinding> fields;
-  auto field = [&](const std::string& name, const std::string& x, const std::string& y, bool differ) {
+  auto field = [&](const std::string& name, const std::string& x, const std::string& y,
+                   bool differ) {
     if (differ) fields.push_back(finding("command", *w.first, robot, name, x, y));
   };
   field("robot", RobotKey::from_msg(a->robot).name(), RobotKey::from_msg(b->robot).name(),
@@ -389,7 +402,8 @@ void command_finding(const LogReader& la, const LogReader& lb, const std::string
   field("head_pan", num(a->head_pan), num(b->head_pan), bits_differ(a->head_pan, b->head_pan));
   field("head_tilt", num(a->head_tilt), num(b->head_tilt), bits_differ(a->head_tilt, b->head_tilt));
   if (fields.empty()) {
-    out.push_back(finding("command", *w.first, robot, "bytes", "equal values", "differently encoded"));
+    out.push_back(
+        finding("command", *w.first, robot, "bytes", "equal values", "differently encoded"));
     return;
   }
   fields.front().fields_differing = static_cast<int>(fields.size());
@@ -397,33 +411,41 @@ void command_finding(const LogReader& la, const LogReader& lb, const std::string
 }
 
 // The first differing member of one body, or nothing.
-std::optional<DiffFinding> body_finding(uint32_t tick, const std::string& name, const qs_msg_BodyTruth& a,
-                                        const qs_msg_BodyTruth& b) {
+std::optional<DiffFinding> body_finding(uint32_t tick, const std::string& name,
+                                        const qs_msg_BodyTruth& a, const qs_msg_BodyTruth& b) {
   std::optional<DiffFinding> f;
   if (bits_differ(a.position, b.position))
     f = finding("body", tick, name, "position", vec3(a.position), vec3(b.position));
   else if (bits_differ(a.orientation, b.orientation))
     f = finding("body", tick, name, "orientation",
-                num(a.orientation.w) + " " + num(a.orientation.x) + " " + num(a.orientation.y) + " " + num(a.orientation.z),
-                num(b.orientation.w) + " " + num(b.orientation.x) + " " + num(b.orientation.y) + " " + num(b.orientation.z));
+                num(a.orientation.w) + " " + num(a.orientation.x) + " " + num(a.orientation.y) +
+                    " " + num(a.orientation.z),
+                num(b.orientation.w) + " " + num(b.orientation.x) + " " + num(b.orientation.y) +
+                    " " + num(b.orientation.z));
   else if (bits_differ(a.linear_velocity, b.linear_velocity))
-    f = finding("body", tick, name, "linear_velocity", vec3(a.linear_velocity), vec3(b.linear_velocity));
+    f = finding("body", tick, name, "linear_velocity", vec3(a.linear_velocity),
+                vec3(b.linear_velocity));
   else if (bits_differ(a.angular_velocity, b.angular_velocity))
-    f = finding("body", tick, name, "angular_velocity", vec3(a.angular_velocity), vec3(b.angular_velocity));
+    f = finding("body", tick, name, "angular_velocity", vec3(a.angular_velocity),
+                vec3(b.angular_velocity));
   if (f)
-    f->distance_m = std::hypot(a.position.x - b.position.x, a.position.y - b.position.y, a.position.z - b.position.z);
+    f->distance_m = std::hypot(a.position.x - b.position.x, a.position.y - b.position.y,
+                               a.position.z - b.position.z);
   return f;
 }
 
-void truth_findings(const LogReader& la, const LogReader& lb, const Walk& w, std::vector<DiffFinding>& out) {
+void truth_findings(const LogReader& la, const LogReader& lb, const Walk& w,
+                    std::vector<DiffFinding>& out) {
   dds::Decoded<qs_msg_GroundTruth> a, b;
   if (!load_pair(la, lb, w, a, b, "body", "", out)) return;
   const size_t before = out.size();
   const uint32_t tick = *w.first;
   if (auto f = body_finding(tick, "ball", a->ball, b->ball)) out.push_back(*f);
-  auto find = [](const qs_msg_GroundTruth& t, const qs_msg_RobotId& id) -> const qs_msg_RobotTruth* {
+  auto find = [](const qs_msg_GroundTruth& t,
+                 const qs_msg_RobotId& id) -> const qs_msg_RobotTruth* {
     for (uint32_t i = 0; i < t.robots._length; ++i)
-      if (t.robots._buffer[i].robot.team == id.team && t.robots._buffer[i].robot.number == id.number)
+      if (t.robots._buffer[i].robot.team == id.team &&
+          t.robots._buffer[i].robot.number == id.number)
         return &t.robots._buffer[i];
     return nullptr;
   };
@@ -436,24 +458,27 @@ void truth_findings(const LogReader& la, const LogReader& lb, const Walk& w, std
     } else if (auto f = body_finding(tick, name, ra.trunk, rb->trunk)) {
       out.push_back(*f);
     } else if (ra.fallen != rb->fallen || ra.lost != rb->lost) {
-      out.push_back(finding("body", tick, name, ra.fallen != rb->fallen ? "fallen" : "lost",
-                            ra.fallen != rb->fallen ? std::to_string(ra.fallen) : std::to_string(ra.lost),
-                            ra.fallen != rb->fallen ? std::to_string(rb->fallen) : std::to_string(rb->lost)));
+      out.push_back(
+          finding("body", tick, name, ra.fallen != rb->fallen ? "fallen" : "lost",
+                  ra.fallen != rb->fallen ? std::to_string(ra.fallen) : std::to_string(ra.lost),
+                  ra.fallen != rb->fallen ? std::to_string(rb->fallen) : std::to_string(rb->lost)));
     }
   }
   for (uint32_t i = 0; i < b->robots._length; ++i)
     if (!find(*a, b->robots._buffer[i].robot))
-      out.push_back(finding("body", tick, RobotKey::from_msg(b->robots._buffer[i].robot).name(), "presence", "absent",
-                            "present"));
+      out.push_back(finding("body", tick, RobotKey::from_msg(b->robots._buffer[i].robot).name(),
+                            "presence", "absent", "present"));
   if (out.size() == before) {
     if (bits_differ(a->match_time, b->match_time))
-      out.push_back(finding("body", tick, "", "match_time", num(a->match_time), num(b->match_time)));
+      out.push_back(
+          finding("body", tick, "", "match_time", num(a->match_time), num(b->match_time)));
     else
       out.push_back(finding("body", tick, "", "bytes", "equal values", "differently encoded"));
   }
 }
 
-void game_findings(const LogReader& la, const LogReader& lb, const Walk& w, std::vector<DiffFinding>& out) {
+void game_findings(const LogReader& la, const LogReader& lb, const Walk& w,
+                   std::vector<DiffFinding>& out) {
   dds::Decoded<qs_msg_GameState> a, b;
   if (!load_pair(la, lb, w, a, b, "game_state", "", out)) return;
   const size_t before = out.size();
@@ -478,7 +503,8 @@ void game_findings(const LogReader& la, const LogReader& lb, const Walk& w, std:
         b->clock == qs_msg_CLOCK_LOCKSTEP ? "lockstep" : "realtime");
   field("tick", std::to_string(a->tick), std::to_string(b->tick));
   if (out.size() == before)
-    out.push_back(finding("game_state", *w.first, "", "bytes", "equal values", "differently encoded"));
+    out.push_back(
+        finding("game_state", *w.first, "", "bytes", "equal values", "differently encoded"));
 }
 
 // The referee events of one tick as text: "kick-off red #3; ball touched blue/1 #4".
@@ -521,15 +547,19 @@ std::string json_string(const std::string& s) {
 
 const char* result_name(LogDiff::Result r) {
   switch (r) {
-    case LogDiff::Result::kIdentical: return "identical";
-    case LogDiff::Result::kDifferent: return "different";
-    case LogDiff::Result::kIncomplete: return "incomplete";
+    case LogDiff::Result::kIdentical:
+      return "identical";
+    case LogDiff::Result::kDifferent:
+      return "different";
+    case LogDiff::Result::kIncomplete:
+      return "incomplete";
   }
   return "?";
 }
 
 std::string range(uint32_t first, uint32_t last) {
-  return first == last ? std::to_string(first) : std::to_string(first) + ".." + std::to_string(last);
+  return first == last ? std::to_string(first)
+                       : std::to_string(first) + ".." + std::to_string(last);
 }
 
 }  // namespace
@@ -540,8 +570,9 @@ LogDiff diff_logs(const LogReader& la, const LogReader& lb) {
   const Index b = other.get();
   for (const auto& [ix, log] : {std::pair{&a, &la}, std::pair{&b, &lb}})
     if (ix->empty())
-      throw LogError("'" + log->path() +
-                     "' holds no joint command, ground truth, game state or referee event to compare");
+      throw LogError(
+          "'" + log->path() +
+          "' holds no joint command, ground truth, game state or referee event to compare");
   LogDiff d;
   std::tie(d.a_first, d.a_last) = a.span();
   std::tie(d.b_first, d.b_last) = b.span();
@@ -563,23 +594,29 @@ LogDiff diff_logs(const LogReader& la, const LogReader& lb) {
     std::vector<std::pair<std::string, Walk>> first_commands;
     for (const auto& [key, ab] : robots) {
       const std::string name = key.name();
-      const Walk w = walk(*ab.first, *ab.second, d.first, d.last, same_print, {&d.gaps, topics::kJointCommand, name});
+      const Walk w = walk(*ab.first, *ab.second, d.first, d.last, same_print,
+                          {&d.gaps, topics::kJointCommand, name});
       d.commands += w.pairs;
       if (!w.first) continue;
-      if (!first_commands.empty() && *w.first < *first_commands.front().second.first) first_commands.clear();
+      if (!first_commands.empty() && *w.first < *first_commands.front().second.first)
+        first_commands.clear();
       if (first_commands.empty() || *w.first == *first_commands.front().second.first)
         first_commands.emplace_back(name, w);
     }
     for (const auto& [name, w] : first_commands) command_finding(la, lb, name, w, findings);
 
     // ground truth: the bodies (and match time), then the hash trail
-    const Walk bodies = walk(a.truth, b.truth, d.first, d.last, same_print, {&d.gaps, topics::kGroundTruth, ""});
+    const Walk bodies =
+        walk(a.truth, b.truth, d.first, d.last, same_print, {&d.gaps, topics::kGroundTruth, ""});
     d.truths = bodies.pairs;
     if (bodies.first) truth_findings(la, lb, bodies, findings);
     const Walk trail = walk(a.truth, b.truth, d.first, d.last, same_value, {nullptr, "", ""});
-    if (trail.first) findings.push_back(finding("hash", *trail.first, "", "world_hash", hex(trail.a->value), hex(trail.b->value)));
+    if (trail.first)
+      findings.push_back(finding("hash", *trail.first, "", "world_hash", hex(trail.a->value),
+                                 hex(trail.b->value)));
 
-    const Walk game = walk(a.game, b.game, d.first, d.last, same_print, {&d.gaps, topics::kGameState, ""});
+    const Walk game =
+        walk(a.game, b.game, d.first, d.last, same_print, {&d.gaps, topics::kGameState, ""});
     d.game_states = game.pairs;
     if (game.first) game_findings(la, lb, game, findings);
 
@@ -598,7 +635,8 @@ LogDiff diff_logs(const LogReader& la, const LogReader& lb) {
       if (!in_gap(e.tick)) ea.push_back(e);
     for (const Entry& e : b.event_ticks)
       if (!in_gap(e.tick)) eb.push_back(e);
-    const Walk events = walk(ea, eb, d.first, d.last, same_print, {nullptr, "", ""}, /*absent_is_empty=*/true);
+    const Walk events =
+        walk(ea, eb, d.first, d.last, same_print, {nullptr, "", ""}, /*absent_is_empty=*/true);
     for (const Entry& e : a.events) d.events += e.tick >= d.first && e.tick <= d.last;
     if (events.first)
       findings.push_back(finding("events", *events.first, "", "", events_text(la, a, *events.first),
@@ -619,9 +657,12 @@ LogDiff diff_logs(const LogReader& la, const LogReader& lb) {
 
 int diff_exit_code(const LogDiff& d) {
   switch (d.result) {
-    case LogDiff::Result::kIdentical: return 0;
-    case LogDiff::Result::kDifferent: return 1;
-    case LogDiff::Result::kIncomplete: return 3;
+    case LogDiff::Result::kIdentical:
+      return 0;
+    case LogDiff::Result::kDifferent:
+      return 1;
+    case LogDiff::Result::kIncomplete:
+      return 3;
   }
   return 1;
 }
@@ -629,19 +670,23 @@ int diff_exit_code(const LogDiff& d) {
 std::string format_diff(const LogDiff& d, const std::string& a_name, const std::string& b_name) {
   std::string out;
   char line[512];
-  std::snprintf(line, sizeof line,
-                "compared %llu ticks (%s): %llu joint commands, %llu ground truths, %llu game states, %llu referee "
-                "events",
-                static_cast<unsigned long long>(d.ticks), d.ticks ? range(d.first, d.last).c_str() : "none in common",
-                static_cast<unsigned long long>(d.commands), static_cast<unsigned long long>(d.truths),
-                static_cast<unsigned long long>(d.game_states), static_cast<unsigned long long>(d.events));
+  std::snprintf(
+      line, sizeof line,
+      "compared %llu ticks (%s): %llu joint commands, %llu ground truths, %llu game states, %llu "
+      "referee "
+      "events",
+      static_cast<unsigned long long>(d.ticks),
+      d.ticks ? range(d.first, d.last).c_str() : "none in common",
+      static_cast<unsigned long long>(d.commands), static_cast<unsigned long long>(d.truths),
+      static_cast<unsigned long long>(d.game_states), static_cast<unsigned long long>(d.events));
   const std::string compared = line;
   switch (d.result) {
     case LogDiff::Result::kIdentical:
       out += "identical: " + compared + "\n";
       break;
     case LogDiff::Result::kDifferent:
-      out += "different: first difference at tick " + std::to_string(*d.first_difference) + "; " + compared + "\n";
+      out += "different: first difference at tick " + std::to_string(*d.first_difference) + "; " +
+             compared + "\n";
       break;
     case LogDiff::Result::kIncomplete:
       out += "no difference in what both hold, but not identical: " + compared + "\n";
@@ -651,9 +696,11 @@ std::string format_diff(const LogDiff& d, const std::string& a_name, const std::
     std::string what;
     if (f.kind == "command") {
       what = "command " + f.subject + ": " + f.field + " " + f.a + " vs " + f.b;
-      if (f.fields_differing > 1) what += " (" + std::to_string(f.fields_differing) + " fields differ)";
+      if (f.fields_differing > 1)
+        what += " (" + std::to_string(f.fields_differing) + " fields differ)";
     } else if (f.kind == "body") {
-      what = "body " + (f.subject.empty() ? std::string("-") : f.subject) + ": " + f.field + " " + f.a + " vs " + f.b;
+      what = "body " + (f.subject.empty() ? std::string("-") : f.subject) + ": " + f.field + " " +
+             f.a + " vs " + f.b;
       if (f.field == "position") {
         std::snprintf(line, sizeof line, " (%.3g m apart)", f.distance_m);
         what += line;
@@ -675,13 +722,16 @@ std::string format_diff(const LogDiff& d, const std::string& a_name, const std::
     if (f.kind == "command" && !command) command = f.tick;
   }
   if (world && (!command || *world < *command))
-    out += "  the world parts at tick " + std::to_string(*world) + " while every recorded joint command up to tick " +
+    out += "  the world parts at tick " + std::to_string(*world) +
+           " while every recorded joint command up to tick " +
            std::to_string(command ? *command - 1 : d.last) +
-           " is equal: a command applied at another tick than recorded (e.g. after a lockstep tick deadline) or "
+           " is equal: a command applied at another tick than recorded (e.g. after a lockstep tick "
+           "deadline) or "
            "another input of the simulator\n";
   auto longer = [&](const std::string& name, uint32_t first, uint32_t last, bool head) {
-    out += "  " + name + " also holds ticks " + range(first, last) + " (" + std::to_string(uint64_t{last} - first + 1) +
-           ", " + (head ? "before" : "after") + " the other one's), not compared\n";
+    out += "  " + name + " also holds ticks " + range(first, last) + " (" +
+           std::to_string(uint64_t{last} - first + 1) + ", " + (head ? "before" : "after") +
+           " the other one's), not compared\n";
   };
   if (d.ticks) {
     if (d.a_first < d.first) longer(a_name, d.a_first, d.first - 1, true);
@@ -689,19 +739,21 @@ std::string format_diff(const LogDiff& d, const std::string& a_name, const std::
     if (d.a_last > d.last) longer(a_name, d.last + 1, d.a_last, false);
     if (d.b_last > d.last) longer(b_name, d.last + 1, d.b_last, false);
   } else {
-    out += "  " + a_name + " spans ticks " + range(d.a_first, d.a_last) + ", " + b_name + " ticks " +
-           range(d.b_first, d.b_last) + "\n";
+    out += "  " + a_name + " spans ticks " + range(d.a_first, d.a_last) + ", " + b_name +
+           " ticks " + range(d.b_first, d.b_last) + "\n";
   }
   const size_t shown = 20;
   for (size_t i = 0; i < d.gaps.size() && i < shown; ++i) {
     const DiffGap& g = d.gaps[i];
-    out += "  gap: " + std::to_string(g.count) + " " + g.topic + (g.series.empty() ? "" : " " + g.series) +
-           (g.topic == topics::kRefereeEvent ? " event numbers around ticks " : " at ticks ") + range(g.first, g.last) +
-           " only in " + (g.only_in == 'a' ? a_name : b_name) + " (recorder gap or never sent), not compared\n";
+    out += "  gap: " + std::to_string(g.count) + " " + g.topic +
+           (g.series.empty() ? "" : " " + g.series) +
+           (g.topic == topics::kRefereeEvent ? " event numbers around ticks " : " at ticks ") +
+           range(g.first, g.last) + " only in " + (g.only_in == 'a' ? a_name : b_name) +
+           " (recorder gap or never sent), not compared\n";
   }
   if (d.gaps.size() > shown)
-    out += "  ... " + std::to_string(d.gaps.size() - shown) + " more gaps; " + std::to_string(d.gap_samples) +
-           " samples in all gaps\n";
+    out += "  ... " + std::to_string(d.gaps.size() - shown) + " more gaps; " +
+           std::to_string(d.gap_samples) + " samples in all gaps\n";
   if (d.undecodable) out += "  " + std::to_string(d.undecodable) + " undecodable samples skipped\n";
   return out;
 }
@@ -724,8 +776,10 @@ std::string diff_json(const LogDiff& d, const std::string& a_name, const std::st
        ",\"last_tick\":" + std::to_string(d.b_last) + "}";
   key("compared");
   o += "{\"first_tick\":" + std::to_string(d.first) + ",\"last_tick\":" + std::to_string(d.last) +
-       ",\"ticks\":" + std::to_string(d.ticks) + ",\"joint_commands\":" + std::to_string(d.commands) +
-       ",\"ground_truths\":" + std::to_string(d.truths) + ",\"game_states\":" + std::to_string(d.game_states) +
+       ",\"ticks\":" + std::to_string(d.ticks) +
+       ",\"joint_commands\":" + std::to_string(d.commands) +
+       ",\"ground_truths\":" + std::to_string(d.truths) +
+       ",\"game_states\":" + std::to_string(d.game_states) +
        ",\"referee_events\":" + std::to_string(d.events) + "}";
   key("first_difference");
   o += d.first_difference ? std::to_string(*d.first_difference) : "null";
@@ -733,8 +787,9 @@ std::string diff_json(const LogDiff& d, const std::string& a_name, const std::st
   o += '[';
   for (size_t i = 0; i < d.findings.size(); ++i) {
     const DiffFinding& f = d.findings[i];
-    o += std::string(i ? "," : "") + "{\"kind\":" + json_string(f.kind) + ",\"tick\":" + std::to_string(f.tick) +
-         ",\"subject\":" + json_string(f.subject) + ",\"field\":" + json_string(f.field) + ",\"a\":" + json_string(f.a) +
+    o += std::string(i ? "," : "") + "{\"kind\":" + json_string(f.kind) +
+         ",\"tick\":" + std::to_string(f.tick) + ",\"subject\":" + json_string(f.subject) +
+         ",\"field\":" + json_string(f.field) + ",\"a\":" + json_string(f.a) +
          ",\"b\":" + json_string(f.b);
     if (f.distance_m >= 0) o += ",\"distance_m\":" + num(f.distance_m);
     if (f.fields_differing) o += ",\"fields_differing\":" + std::to_string(f.fields_differing);
@@ -745,8 +800,9 @@ std::string diff_json(const LogDiff& d, const std::string& a_name, const std::st
   o += '[';
   for (size_t i = 0; i < d.gaps.size(); ++i) {
     const DiffGap& g = d.gaps[i];
-    o += std::string(i ? "," : "") + "{\"topic\":" + json_string(g.topic) + ",\"series\":" + json_string(g.series) +
-         ",\"only_in\":\"" + g.only_in + "\",\"first_tick\":" + std::to_string(g.first) +
+    o += std::string(i ? "," : "") + "{\"topic\":" + json_string(g.topic) +
+         ",\"series\":" + json_string(g.series) + ",\"only_in\":\"" + g.only_in +
+         "\",\"first_tick\":" + std::to_string(g.first) +
          ",\"last_tick\":" + std::to_string(g.last) + ",\"count\":" + std::to_string(g.count) + "}";
   }
   o += ']';
@@ -797,7 +853,9 @@ int run_trail(const std::string& file, bool digest, std::ostream& out, std::ostr
       out << line;
     }
   }
-  if (t.undecodable) err << "quadsoccer-replay: " << file << ": " << t.undecodable << " undecodable ground truths skipped\n";
+  if (t.undecodable)
+    err << "quadsoccer-replay: " << file << ": " << t.undecodable
+        << " undecodable ground truths skipped\n";
   if (t.missing) {
     err << "quadsoccer-replay: " << file << ": the trail lacks " << t.missing << " of the ticks "
         << range(t.links.front().tick, t.links.back().tick) << " (recorder gaps)\n";

@@ -13,8 +13,9 @@
 //          differing sample of each kind is read again and decoded to name what differs.
 // Gaps:    a sample one recording holds and the other lacks in the ticks both span (a
 //          recorder gap, or a sample never sent), and referee event numbers missing in
-//          one recording (the simulator numbers them without a hole), are reported as gaps, never as a difference or as equality.
-//          Ticks only one recording spans (one is longer) are named, not compared.
+//          one recording (the simulator numbers them without a hole), are reported as gaps, never
+//          as a difference or as equality. Ticks only one recording spans (one is longer) are
+//          named, not compared.
 // Cost:    memory about 32 bytes per compared sample (16 MB for a 10-minute 3 v 3
 //          recording); time bounded by reading the rows (see docs/recording.md).
 #pragma once
@@ -31,36 +32,36 @@ namespace qs::monitor {
 
 // One thing that differs at one tick.
 struct DiffFinding {
-  std::string kind;     // "command", "body", "hash", "game_state", "events"
+  std::string kind;  // "command", "body", "hash", "game_state", "events"
   uint32_t tick = 0;
-  std::string subject;  // "red/1" (command), "ball" / "blue/2" (body), "" otherwise
-  std::string field;    // "leg_target[3]", "position", "phase", ...; "" for hash and events
-  std::string a, b;     // the values in each recording, as text
-  double distance_m = -1;  // body: how far apart the two positions are (m), else -1
+  std::string subject;       // "red/1" (command), "ball" / "blue/2" (body), "" otherwise
+  std::string field;         // "leg_target[3]", "position", "phase", ...; "" for hash and events
+  std::string a, b;          // the values in each recording, as text
+  double distance_m = -1;    // body: how far apart the two positions are (m), else -1
   int fields_differing = 0;  // command: how many of its fields differ
 };
 
 // Samples one recording holds and the other lacks, for consecutive ticks.
 struct DiffGap {
-  std::string topic;    // "qs_joint_command"
-  std::string series;   // "red/1" for commands, "" for the simulator's topics
-  char only_in = 'a';   // 'a' or 'b': which recording holds them
+  std::string topic;             // "qs_joint_command"
+  std::string series;            // "red/1" for commands, "" for the simulator's topics
+  char only_in = 'a';            // 'a' or 'b': which recording holds them
   uint32_t first = 0, last = 0;  // tick range (events: the ticks of the events around the hole)
-  uint64_t count = 0;   // samples (ticks; events: missing event numbers)
+  uint64_t count = 0;            // samples (ticks; events: missing event numbers)
 };
 
 struct LogDiff {
   enum class Result { kIdentical, kDifferent, kIncomplete };
   Result result = Result::kIdentical;
   uint32_t a_first = 0, a_last = 0, b_first = 0, b_last = 0;  // ticks each recording spans
-  uint32_t first = 0, last = 0;             // the common range, compared
-  uint64_t ticks = 0;                       // ticks in the common range (0: none)
+  uint32_t first = 0, last = 0;                               // the common range, compared
+  uint64_t ticks = 0;                                         // ticks in the common range (0: none)
   uint64_t commands = 0, truths = 0, game_states = 0, events = 0;  // samples compared (pairs)
   std::optional<uint32_t> first_difference;  // the earliest tick of any finding
-  std::vector<DiffFinding> findings;        // the first difference of each kind, by tick
+  std::vector<DiffFinding> findings;         // the first difference of each kind, by tick
   std::vector<DiffGap> gaps;
-  uint64_t gap_samples = 0;                 // samples in all gaps
-  uint64_t undecodable = 0;                 // samples that were no valid instance of their type
+  uint64_t gap_samples = 0;  // samples in all gaps
+  uint64_t undecodable = 0;  // samples that were no valid instance of their type
 };
 
 // Throws LogError naming the file when a recording holds none of the compared topics.
@@ -80,7 +81,7 @@ struct HashTrail {
     uint64_t hash;
   };
   std::vector<Link> links;
-  uint64_t missing = 0;      // ticks between the first and the last one without a link
+  uint64_t missing = 0;  // ticks between the first and the last one without a link
   uint64_t undecodable = 0;
   // FNV-1a of the hashes in tick order, as the simulator prints it at the end of a
   // match ("hash trail digest"): equal digests of complete trails, equal trails.

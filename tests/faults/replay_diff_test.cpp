@@ -3,7 +3,6 @@
 // and their hash trails (replay --trail --digest) are equal and equal to the digest the
 // simulator printed; a third match with another seed parts at a tick --diff names.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <string>
@@ -39,9 +38,10 @@ struct Played {
 Played play(const std::string& name, uint64_t seed) {
   Played r;
   r.db = db_path(name);
-  ChildProcess launch(name, {bin("quadsoccer-launch"), "--config", "deploy/matches/default.yaml", "--red", "1",
-                             "--blue", "1", "--duration", "3", "--seed", std::to_string(seed), "--domain",
-                             std::to_string(test_support::test_domain()), "--log", r.db, "--weights-dir", ""});
+  ChildProcess launch(
+      name, {bin("quadsoccer-launch"), "--config", "deploy/matches/default.yaml", "--red", "1",
+             "--blue", "1", "--duration", "3", "--seed", std::to_string(seed), "--domain",
+             std::to_string(test_support::test_domain()), "--log", r.db, "--weights-dir", ""});
   const int rc = launch.wait(90s);
   const std::string out = launch.output();
   EXPECT_EQ(rc, 0) << out;

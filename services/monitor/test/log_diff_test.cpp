@@ -31,9 +31,8 @@ struct Match {
   uint32_t ticks = 50;
   double real_time_factor = 2.5;  // wall-clock measure: never compared
   std::function<bool(qs_msg_JointCommand&)> command = [](qs_msg_JointCommand&) { return true; };
-  std::function<bool(qs_msg_GroundTruth&, qs_msg_RobotTruth*)> truth = [](qs_msg_GroundTruth&, qs_msg_RobotTruth*) {
-    return true;
-  };
+  std::function<bool(qs_msg_GroundTruth&, qs_msg_RobotTruth*)> truth =
+      [](qs_msg_GroundTruth&, qs_msg_RobotTruth*) { return true; };
   std::function<bool(qs_msg_GameState&)> game = [](qs_msg_GameState&) { return true; };
   std::function<bool(qs_msg_RefereeEvent&)> event = [](qs_msg_RefereeEvent&) { return true; };
 };
@@ -58,13 +57,16 @@ std::string write(const TempDir& dir, const std::string& name, const Match& m) {
   for (uint32_t t = 0; t < m.ticks; ++t) {
     for (const RobotKey& k : {kRed1, kBlue1}) {
       auto c = test::joint_command(k, t);
-      for (int j = 0; j < 12; ++j) c.leg_target[j] = 0.01f * static_cast<float>(j) + 0.001f * static_cast<float>(t);
+      for (int j = 0; j < 12; ++j)
+        c.leg_target[j] = 0.01f * static_cast<float>(j) + 0.001f * static_cast<float>(t);
       if (m.command(c)) push(k == kRed1 ? red : blue, dds::cdr_encode(c));
     }
     if (t == 10 || t == 20 || t == 30) {
       auto e = test::referee_event(++seq);
       e.tick = t;
-      e.kind = t == 10 ? qs_msg_EVENT_KICKOFF : t == 20 ? qs_msg_EVENT_BALL_TOUCHED : qs_msg_EVENT_GOAL;
+      e.kind = t == 10   ? qs_msg_EVENT_KICKOFF
+               : t == 20 ? qs_msg_EVENT_BALL_TOUCHED
+                         : qs_msg_EVENT_GOAL;
       e.has_robot = t == 20;
       e.robot = kRed1.to_msg();
       if (t == 30) ++score_red;
@@ -96,7 +98,9 @@ std::string write(const TempDir& dir, const std::string& name, const Match& m) {
   return path;
 }
 
-LogDiff diff(const std::string& a, const std::string& b) { return diff_logs(LogReader(a), LogReader(b)); }
+LogDiff diff(const std::string& a, const std::string& b) {
+  return diff_logs(LogReader(a), LogReader(b));
+}
 
 const DiffFinding* find(const LogDiff& d, const std::string& kind) {
   for (const auto& f : d.findings)
@@ -126,7 +130,8 @@ TEST(LogDiff, IdenticalGamesCompareEqualAndSayHowManyTicks) {
   EXPECT_EQ(d.truths, 50u);
   EXPECT_EQ(d.game_states, 50u);
   EXPECT_EQ(d.events, 3u);
-  EXPECT_EQ(format_diff(d, a, b).rfind("identical: compared 51 ticks (0..50): 100 joint commands", 0), 0u)
+  EXPECT_EQ(
+      format_diff(d, a, b).rfind("identical: compared 51 ticks (0..50): 100 joint commands", 0), 0u)
       << format_diff(d, a, b);
 }
 
@@ -154,12 +159,15 @@ TEST(LogDiff, AChangedCommandNamesTheTickTheRobotAndTheField) {
   EXPECT_EQ(f.fields_differing, 1);
   EXPECT_NE(f.a, f.b);
   const std::string text = format_diff(d, a, b);
-  EXPECT_NE(text.find("different: first difference at tick 23; compared 51 ticks"), std::string::npos) << text;
+  EXPECT_NE(text.find("different: first difference at tick 23; compared 51 ticks"),
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("tick 23  command blue/1: leg_target[5]"), std::string::npos) << text;
   const std::string json = diff_json(d, a, b);
   EXPECT_NE(json.find("\"result\":\"different\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"first_difference\":23"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"subject\":\"blue/1\",\"field\":\"leg_target[5]\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"subject\":\"blue/1\",\"field\":\"leg_target[5]\""), std::string::npos)
+      << json;
 }
 
 TEST(LogDiff, AMovedBodyIsNamedWithItsDistanceAndTheHashTrailPartsThere) {
@@ -184,20 +192,26 @@ TEST(LogDiff, AMovedBodyIsNamedWithItsDistanceAndTheHashTrailPartsThere) {
   EXPECT_EQ(body->subject, "blue/1");
   EXPECT_EQ(body->field, "position");
   EXPECT_NEAR(body->distance_m, 0.005, 1e-9);
-  EXPECT_NE(format_diff(d, a, b).find("  tick 31  body blue/1: position 1 0.031 0.12 vs 1.003 0.027 0.12 (0.005 m apart)"),
-            std::string::npos)
+  EXPECT_NE(
+      format_diff(d, a, b).find(
+          "  tick 31  body blue/1: position 1 0.031 0.12 vs 1.003 0.027 0.12 (0.005 m apart)"),
+      std::string::npos)
       << format_diff(d, a, b);
   const DiffFinding* hash = find(d, "hash");
   ASSERT_NE(hash, nullptr);
   EXPECT_EQ(hash->tick, 31u);
-  EXPECT_EQ(hash->a, "0x" + [] {
-    char b[17];
-    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(hash_of_tick(31)));
-    return std::string(b);
-  }());
+  EXPECT_EQ(
+      hash->a, "0x" + [] {
+        char b[17];
+        std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(hash_of_tick(31)));
+        return std::string(b);
+      }());
   EXPECT_EQ(find(d, "command"), nullptr);
   EXPECT_EQ(d.findings.size(), 2u) << format_diff(d, a, b);
-  EXPECT_NE(format_diff(d, a, b).find("the world parts at tick 31 while every recorded joint command up to tick 50 is equal"), std::string::npos);
+  EXPECT_NE(
+      format_diff(d, a, b).find(
+          "the world parts at tick 31 while every recorded joint command up to tick 50 is equal"),
+      std::string::npos);
 }
 
 TEST(LogDiff, AHashThatPartsBeforeAnyVisibleBodyIsReportedAlone) {
@@ -240,7 +254,8 @@ TEST(LogDiff, GameStateAndRefereeEventsAtTheirTick) {
   EXPECT_EQ(game->field, "score");
   EXPECT_EQ(game->a, "1:0");
   EXPECT_EQ(game->b, "0:0");
-  EXPECT_TRUE(d.gaps.empty()) << "a missing last event is a difference, not a hole in the numbering";
+  EXPECT_TRUE(d.gaps.empty())
+      << "a missing last event is a difference, not a hole in the numbering";
 }
 
 TEST(LogDiff, DifferentLengthsCompareTheCommonRangeAndSayWhichIsLonger) {
@@ -256,8 +271,10 @@ TEST(LogDiff, DifferentLengthsCompareTheCommonRangeAndSayWhichIsLonger) {
   EXPECT_EQ(d.b_last, 60u);
   EXPECT_TRUE(d.findings.empty());
   const std::string text = format_diff(d, "A", "B");
-  EXPECT_NE(text.find("no difference in what both hold, but not identical"), std::string::npos) << text;
-  EXPECT_NE(text.find("B also holds ticks 51..60 (10, after the other one's), not compared"), std::string::npos)
+  EXPECT_NE(text.find("no difference in what both hold, but not identical"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("B also holds ticks 51..60 (10, after the other one's), not compared"),
+            std::string::npos)
       << text;
 
   // a difference in the common range is still a difference
@@ -277,7 +294,9 @@ TEST(LogDiff, RecorderGapsAreReportedNeverCalledADifferenceOrEquality) {
   TempDir dir;
   Match m;
   const std::string a = write(dir, "a.db", m);
-  m.command = [](qs_msg_JointCommand& c) { return !(c.robot.team == qs_msg_TEAM_RED && c.tick >= 12 && c.tick <= 14); };
+  m.command = [](qs_msg_JointCommand& c) {
+    return !(c.robot.team == qs_msg_TEAM_RED && c.tick >= 12 && c.tick <= 14);
+  };
   m.truth = [](qs_msg_GroundTruth& t, qs_msg_RobotTruth*) { return t.tick != 40; };
   m.event = [](qs_msg_RefereeEvent& e) { return e.seq != 2; };  // a hole in the numbering
   const std::string b = write(dir, "b.db", m);
@@ -302,13 +321,15 @@ TEST(LogDiff, RecorderGapsAreReportedNeverCalledADifferenceOrEquality) {
   EXPECT_EQ(d.gap_samples, 5u);
   EXPECT_EQ(d.commands, 97u);
   const std::string text = format_diff(d, "A", "B");
-  EXPECT_NE(text.find("gap: 3 qs_joint_command red/1 at ticks 12..14 only in A (recorder gap or never sent), not "
+  EXPECT_NE(text.find("gap: 3 qs_joint_command red/1 at ticks 12..14 only in A (recorder gap or "
+                      "never sent), not "
                       "compared"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("gap: 1 qs_ground_truth at ticks 40 only in A"), std::string::npos) << text;
-  EXPECT_NE(diff_json(d, "A", "B").find("\"gaps\":[{\"topic\":\"qs_joint_command\",\"series\":\"red/1\",\"only_in\":"
-                                        "\"a\",\"first_tick\":12,\"last_tick\":14,\"count\":3}"),
+  EXPECT_NE(diff_json(d, "A", "B")
+                .find("\"gaps\":[{\"topic\":\"qs_joint_command\",\"series\":\"red/1\",\"only_in\":"
+                      "\"a\",\"first_tick\":12,\"last_tick\":14,\"count\":3}"),
             std::string::npos);
 }
 
@@ -358,7 +379,8 @@ TEST(HashTrail, ListsEveryTickAndDigestsLikeTheSimulator) {
   EXPECT_EQ(run_trail(b, false, lines, err_b), 1);
   EXPECT_EQ(test::count_lines(lines.str()), 28u);
   char first[40];
-  std::snprintf(first, sizeof first, "0 0x%016llx\n", static_cast<unsigned long long>(hash_of_tick(0)));
+  std::snprintf(first, sizeof first, "0 0x%016llx\n",
+                static_cast<unsigned long long>(hash_of_tick(0)));
   EXPECT_EQ(lines.str().substr(0, 21), first);
   EXPECT_NE(err_b.str().find("lacks 2 of the ticks 0..29"), std::string::npos) << err_b.str();
 }
@@ -388,7 +410,8 @@ TEST(LogDiff, BadInputIsALogErrorNamingTheFile) {
     run_diff(good, empty, false, out);
     ADD_FAILURE() << "no error for a recording without the compared topics";
   } catch (const LogError& e) {
-    EXPECT_NE(std::string(e.what()).find("empty.db' holds no joint command"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("empty.db' holds no joint command"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(run_trail(empty, false, out, out), LogError);
   EXPECT_EQ(out.str(), "");
