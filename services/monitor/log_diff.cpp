@@ -146,10 +146,11 @@ Index read_index(const LogReader& log, bool everything) {
   const std::vector<std::string> topics =
       everything ? std::vector<std::string>{topics::kJointCommand, topics::kGroundTruth,
                                             topics::kGameState, topics::kRefereeEvent}
-                 : std::vector<std::string>{topics::kGroundTruth};
+                 : std::vector<std::string>{topics::kGroundTruth, topics::kGameState};
   for (const auto& s : log.streams())
     for (size_t k = 0; k < topics.size(); ++k)
-      if (s.topic == topics[k]) kind_of[s.id] = everything ? static_cast<int>(k) : 1;
+      if (s.topic == topics[k])
+        kind_of[s.id] = everything ? static_cast<int>(k) : static_cast<int>(k) + 1;
   std::vector<uint8_t> buf;
   try {
     log.for_each_of(topics, [&](const LoggedSample& s) {
@@ -827,6 +828,12 @@ HashTrail hash_trail(const LogReader& log) {
     if (!t.links.empty()) t.missing += e.tick - t.links.back().tick - 1;
     t.links.push_back({e.tick, e.value});
   }
+  if (t.links.empty()) return t;
+  // the simulator's trail starts at tick 0 and ends at the tick before its last game state
+  t.first = 0;
+  t.last = t.links.back().tick;
+  if (!ix.game.empty() && ix.game.back().tick > t.last + 1) t.last = ix.game.back().tick - 1;
+  t.missing += t.links.front().tick + (t.last - t.links.back().tick);
   return t;
 }
 
@@ -858,7 +865,7 @@ int run_trail(const std::string& file, bool digest, std::ostream& out, std::ostr
         << " undecodable ground truths skipped\n";
   if (t.missing) {
     err << "quadsoccer-replay: " << file << ": the trail lacks " << t.missing << " of the ticks "
-        << range(t.links.front().tick, t.links.back().tick) << " (recorder gaps)\n";
+        << range(t.first, t.last) << " (recorder gaps)\n";
     return 1;
   }
   return t.undecodable ? 1 : 0;

@@ -74,14 +74,18 @@ std::string diff_json(const LogDiff& d, const std::string& a_name, const std::st
 // 0 identical, 1 different, 3 no difference in what both hold but incomplete.
 int diff_exit_code(const LogDiff& d);
 
-// The world_hash of every recorded ground truth, by tick (the last one of a tick).
+// The world_hash of every recorded ground truth, by tick (the last one of a tick). Reads
+// the recording's ground truth and game states.
 struct HashTrail {
   struct Link {
     uint32_t tick;
     uint64_t hash;
   };
   std::vector<Link> links;
-  uint64_t missing = 0;  // ticks between the first and the last one without a link
+  // The ticks the simulator walked: from 0 to the tick before the last recorded game state
+  // (or the last link); `missing` of them have no link (recorder gaps, at the ends too).
+  uint32_t first = 0, last = 0;
+  uint64_t missing = 0;
   uint64_t undecodable = 0;
   // FNV-1a of the hashes in tick order, as the simulator prints it at the end of a
   // match ("hash trail digest"): equal digests of complete trails, equal trails.

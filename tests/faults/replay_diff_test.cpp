@@ -65,7 +65,12 @@ TEST(ReplayDiff, OneSeedRecordsOneGameAndAnotherSeedPartsAtANamedTick) {
   EXPECT_EQ(a.log_digest, b.log_digest);
 
   ChildProcess same("diff-same", {bin("quadsoccer-replay"), "--diff", a.db, b.db});
-  EXPECT_EQ(same.wait(60s), 0) << same.output();
+  const int same_rc = same.wait(60s);
+  EXPECT_EQ(same_rc, 0) << same.output()
+                        << (same_rc == 3
+                                ? "(exit 3: no difference, but a recording lacks samples the other "
+                                  "holds: the monitor lost them)"
+                                : "");
   EXPECT_EQ(same.output().rfind("identical: compared ", 0), 0u) << same.output();
 
   const Played c = play("diff-c", 6);

@@ -383,6 +383,14 @@ TEST(HashTrail, ListsEveryTickAndDigestsLikeTheSimulator) {
                 static_cast<unsigned long long>(hash_of_tick(0)));
   EXPECT_EQ(lines.str().substr(0, 21), first);
   EXPECT_NE(err_b.str().find("lacks 2 of the ticks 0..29"), std::string::npos) << err_b.str();
+
+  // the ends count too: the game states say the simulator walked ticks 0..29
+  m.truth = [](qs_msg_GroundTruth& g, qs_msg_RobotTruth*) { return g.tick != 0 && g.tick != 29; };
+  const std::string c = write(dir, "c.db", m);
+  std::ostringstream out_c, err_c;
+  EXPECT_EQ(run_trail(c, true, out_c, err_c), 1);
+  EXPECT_NE(out_c.str().find("over 28 ticks (1..28)"), std::string::npos) << out_c.str();
+  EXPECT_NE(err_c.str().find("lacks 2 of the ticks 0..29"), std::string::npos) << err_c.str();
 }
 
 TEST(LogDiff, BadInputIsALogErrorNamingTheFile) {
