@@ -117,6 +117,12 @@ Qos& Qos::history_depth(int32_t depth) {
   return *this;
 }
 
+Qos& Qos::keep_all(std::chrono::milliseconds max_blocking) {
+  dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_MSECS(max_blocking.count()));
+  dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  return *this;
+}
+
 // ---- entities
 
 Entity& Entity::operator=(Entity&& other) noexcept {

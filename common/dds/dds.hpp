@@ -80,6 +80,10 @@ class Qos {
   Qos& entity_name(const std::string& name);
   Qos& partitions(const std::vector<std::string>& names);
   Qos& history_depth(int32_t depth);
+  // Reliable keep-all: a writer keeps every sample until each reliable reader acknowledged
+  // it and a write waits (up to `max_blocking`, then fails with a timeout) while too much
+  // is unacknowledged: flow control instead of loss.
+  Qos& keep_all(std::chrono::milliseconds max_blocking);
 
  private:
   dds_qos_t* qos_;

@@ -49,6 +49,10 @@ const WriterInfo& WriterDirectory::lookup(dds_entity_t reader, dds_instance_hand
       }
       dds_free(names);
     }
+    dds_reliability_kind_t kind;
+    dds_duration_t blocking;
+    info.reliable = ep->qos && dds_qget_reliability(ep->qos, &kind, &blocking) &&
+                    kind == DDS_RELIABILITY_RELIABLE;
     info.participant = participant_name(ep->participant_key);
     dds_builtintopic_free_endpoint(ep);
   }
@@ -111,6 +115,7 @@ size_t RawReader::take(const std::function<void(RawSample&&)>& fn, uint32_t max)
         s.source_time = infos[i].source_timestamp;
         s.reception_time = now;
         s.publication = infos[i].publication_handle;
+        s.instance = infos[i].instance_handle;
       }
       ddsi_serdata_unref(data[i]);
     }
@@ -129,6 +134,14 @@ size_t RawReader::matched_writers() const {
   dds_subscription_matched_status_t st;
   check(dds_get_subscription_matched_status(handle(), &st), "dds_get_subscription_matched_status");
   return st.current_count;
+}
+
+RawReader::LossStatus RawReader::loss_status() const {
+  dds_sample_lost_status_t lost;
+  dds_sample_rejected_status_t rejected;
+  check(dds_get_sample_lost_status(handle(), &lost), "dds_get_sample_lost_status");
+  check(dds_get_sample_rejected_status(handle(), &rejected), "dds_get_sample_rejected_status");
+  return {lost.total_count, rejected.total_count};
 }
 
 // ---- writer

@@ -46,6 +46,8 @@ struct WriterInfo {
   // The entity name of the writer's participant ("sim", "robot/red/2", ...); empty if
   // it has none or could not be found.
   std::string participant;
+  // Whether the writer is reliable (then a reliable reader gets all it keeps).
+  bool reliable = false;
   // False when the writer had gone before it could be looked up: the fields are empty.
   bool known = false;
 };
@@ -77,6 +79,7 @@ struct RawSample {
   dds_time_t source_time = 0;         // ns since the epoch, stamped by the writer
   dds_time_t reception_time = 0;      // ns since the epoch, when this process took it
   dds_instance_handle_t publication = 0;  // the writer's handle in this process
+  dds_instance_handle_t instance = 0;     // the sample's instance (its key) in this process
   const WriterInfo* writer = nullptr;     // never null; owned by the WriterDirectory
 };
 
@@ -92,6 +95,12 @@ class RawReader : public Entity {
   // unregister notifications are skipped). Returns the number passed to fn.
   size_t take(const std::function<void(RawSample&&)>& fn, uint32_t max = UINT32_MAX);
   size_t matched_writers() const;
+  // The reader's cumulative DDS loss statuses.
+  struct LossStatus {
+    uint64_t lost = 0;      // sample lost: samples DDS knows it never delivered
+    uint64_t rejected = 0;  // sample rejected: refused by the reader's resource limits
+  };
+  LossStatus loss_status() const;
   bool wait_for_writers(size_t n, std::chrono::milliseconds timeout) const {
     return wait_until([this] { return matched_writers(); }, n, timeout);
   }

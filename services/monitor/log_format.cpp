@@ -31,6 +31,14 @@ CREATE VIEW samples AS
   SELECT d.rowid AS id, s.topic, s.type_name, s.partition, s.writer, s.robot_team,
          s.robot_number, d.source_ns, d.reception_ns, d.cdr
   FROM sample_data d JOIN streams s ON s.id = d.stream;
+CREATE TABLE losses (
+  topic TEXT NOT NULL,
+  partition TEXT NOT NULL,
+  writer TEXT NOT NULL,
+  cause TEXT NOT NULL,
+  first INTEGER,
+  last INTEGER,
+  count INTEGER NOT NULL);
 )sql";
   return sql;
 }

@@ -10,14 +10,18 @@
 //                          them (rowid); cdr is the serialized sample with its 4-byte
 //                          encapsulation header
 //   samples                view joining both: one row per sample with every column
+//   losses(topic, partition, writer, cause, first, last, count)   (schema 2)
+//                          what the recording lacks, by stream and cause (losses.hpp):
+//                          first..last the missing ticks, frames or event seqs when known
 #pragma once
 
 #include <string>
 
 namespace qs::monitor::log_format {
 
-// Bumped on any change a reader of old logs must know about.
-inline constexpr int kSchemaVersion = 1;
+// Bumped on any change a reader of old logs must know about. 2: the losses table and the
+// complete, first_tick, last_tick, error keys (a schema 1 log has none of them).
+inline constexpr int kSchemaVersion = 2;
 
 // The statements that create an empty recording.
 const std::string& schema_sql();
@@ -35,7 +39,11 @@ inline constexpr const char* kKeyEndNs = "end_ns";
 inline constexpr const char* kKeyDomain = "domain";            // DDS domain id recorded
 inline constexpr const char* kKeyCameraEvery = "camera_every"; // camera decimation N
 inline constexpr const char* kKeySamples = "samples";          // rows written, at a clean stop
-inline constexpr const char* kKeyDropped = "dropped";          // samples lost to a full queue
+inline constexpr const char* kKeyDropped = "dropped";          // samples lost, every cause (schema 1: queue only)
+inline constexpr const char* kKeyComplete = "complete";        // "1" after a clean end, "0" while recording
+inline constexpr const char* kKeyFirstTick = "first_tick";     // tick range of the recorded samples,
+inline constexpr const char* kKeyLastTick = "last_tick";       //   updated with every commit
+inline constexpr const char* kKeyError = "error";              // the write error that stopped the recording
 
 // ns since the epoch as "2026-12-13T06:21:08.123Z".
 std::string iso_time(int64_t ns);

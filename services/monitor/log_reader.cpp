@@ -61,6 +61,24 @@ std::vector<Stream> LogReader::streams() const {
   return out;
 }
 
+std::vector<LossRow> LogReader::losses() const {
+  std::vector<LossRow> out;
+  sql::Stmt has(db_, "SELECT COUNT(*) FROM sqlite_master WHERE name = 'losses'");
+  has.step();
+  if (has.int_at(0) == 0) return out;
+  sql::Stmt q(db_,
+              "SELECT topic, partition, writer, cause, first, last, count FROM losses "
+              "ORDER BY topic, partition, writer, cause, first");
+  while (q.step()) {
+    LossRow r{q.text_at(0), q.text_at(1), q.text_at(2), q.text_at(3), std::nullopt,
+              static_cast<uint64_t>(q.int_at(6))};
+    if (!q.is_null(4))
+      r.range = Range{static_cast<uint64_t>(q.int_at(4)), static_cast<uint64_t>(q.int_at(5))};
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 std::vector<PartitionSummary> LogReader::summary() const {
   std::vector<PartitionSummary> out;
   // per stream first (served by the (stream, source_ns) index), then merged per partition

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "services/monitor/log_writer.hpp"
+#include "services/monitor/losses.hpp"
 #include "services/monitor/sqlite.hpp"
 
 namespace qs::monitor {
@@ -41,6 +42,8 @@ class LogReader {
   std::map<std::string, std::string> match() const;
   // Every row of `streams`, by id (Stream::robot is not filled in).
   std::vector<Stream> streams() const;
+  // The rows of `losses`, by topic, partition, writer, cause, first; none in a schema 1 log.
+  std::vector<LossRow> losses() const;
   // Per topic and partition, sorted by both.
   std::vector<PartitionSummary> summary() const;
   // Visits every sample in the order the monitor took them; fn returns false to stop.

@@ -1,4 +1,6 @@
 // quadsoccer-monitor: records every topic of every partition of a domain into SQLite.
+// Exit codes: 0 clean stop; 2 bad input (flags, an unwritable log path), before joining DDS;
+// 3 the log failed while recording (disk full, I/O error), announced at once on stderr.
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -14,6 +16,7 @@
 #include "qs_idl_text.hpp"
 #include "services/monitor/log_format.hpp"
 #include "services/monitor/log_writer.hpp"
+#include "services/monitor/losses.hpp"
 #include "services/monitor/recorder.hpp"
 
 using namespace qs;
@@ -101,9 +104,12 @@ int do_main(int argc, char** argv) {
     options.domain = domain;
     options.camera_every = camera_every;
     options.seed_from_game_state = seed.empty();
+    // the log is open and writable: only now the readers appear (the simulator's check that a
+    // monitor reads ground truth then means a recording)
     Recorder recorder(options, *log);
-    std::cout << "monitor: recording domain " << domain.domain_id << " into " << log_path
-              << " (camera frames: 1 in " << camera_every << ")" << std::endl;
+    log->on_failure([&recorder] { recorder.interrupt(); });
+    std::cout << "monitor: recording " << log_path << std::endl;
+    std::cerr << "monitor: domain " << domain.domain_id << ", camera frames: 1 in " << camera_every << std::endl;
 
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
@@ -119,26 +125,37 @@ int do_main(int argc, char** argv) {
       if (stop || clock::now() >= end || log->failed()) break;
       const auto s = log->stats();
       std::cerr << "monitor: " << s.written << " samples (+" << s.written - last_written << "), "
-                << megabytes(file_bytes(log_path)) << ", queued " << megabytes(s.queued_bytes)
-                << ", dropped " << s.dropped << std::endl;
+                << megabytes(file_bytes(log_path)) << ", queued " << megabytes(s.queued_bytes) << ", "
+                << format_losses(log->losses().by_cause()) << std::endl;
       last_written = s.written;
       next_stats += period;
+    }
+
+    if (log->failed()) {
+      // loud at once: the file, the error, what is safe; then stop without draining
+      const auto s = log->stats();
+      std::cerr << "quadsoccer-monitor: writing log '" << log_path << "' failed: " << s.error
+                << "; recording stopped, last tick safely recorded: "
+                << (s.last_tick >= 0 ? std::to_string(s.last_tick) : std::string("none")) << std::endl;
+      log->close();
+      std::cerr << "quadsoccer-monitor: " << log_path << " keeps " << s.written << " samples; "
+                << format_losses(log->losses().by_cause()) << std::endl;
+      return 3;
     }
 
     // flush: what the readers still hold, then everything queued
     recorder.drain();
     const double seconds = std::chrono::duration<double>(clock::now() - start).count();
     const int64_t end_ns = static_cast<int64_t>(wall_ns());
-    const auto before_close = log->stats();
     log->set_match(log_format::kKeyEndTime, log_format::iso_time(end_ns));
     log->set_match(log_format::kKeyEndNs, std::to_string(end_ns));
-    log->set_match(log_format::kKeyDropped, std::to_string(before_close.dropped));
     log->close();
     const auto s = log->stats();
 
     std::cout << "monitor: recorded " << s.written << " samples in " << std::fixed
               << std::setprecision(1) << seconds << " s into " << log_path << " ("
-              << megabytes(file_bytes(log_path)) << ")" << std::endl;
+              << megabytes(file_bytes(log_path)) << "), " << format_losses(log->losses().by_cause())
+              << std::endl;
     for (const auto& [topic, rs] : recorder.stats()) {
       const auto it = s.topics.find(topic);
       const LogWriter::TopicCount c = it == s.topics.end() ? LogWriter::TopicCount{} : it->second;
@@ -146,12 +163,15 @@ int do_main(int argc, char** argv) {
                 << c.written;
       if (rs.skipped) std::cout << "  (" << rs.skipped << " frames skipped: 1 in " << camera_every << " kept)";
       if (c.dropped) std::cout << "  (" << c.dropped << " dropped: queue full)";
+      if (c.disk) std::cout << "  (" << c.disk << " lost: log failed)";
       std::cout << "\n";
     }
     std::cout << std::flush;
     if (!s.error.empty()) {
-      std::cerr << "quadsoccer-monitor: writing log '" << log_path << "' failed: " << s.error << "\n";
-      return 1;
+      std::cerr << "quadsoccer-monitor: writing log '" << log_path << "' failed: " << s.error
+                << "; last tick safely recorded: "
+                << (s.last_tick >= 0 ? std::to_string(s.last_tick) : std::string("none")) << "\n";
+      return 3;
     }
     return 0;
   } catch (const LogError& e) {

@@ -1,5 +1,9 @@
 #include "services/monitor/recorded_topics.hpp"
 
+#include <cstring>
+
+#include "common/dds/cdr.hpp"
+
 namespace qs::monitor {
 
 namespace {
@@ -29,7 +33,48 @@ const RecordedTopic* find_recorded_topic(const std::string& name) {
   return nullptr;
 }
 
-dds::Qos recording_qos(const RecordedTopic& topic) {
+namespace {
+// decodes `T` and hands it to `fn`, which fills the numbers
+template <class T, class Fn>
+SampleNumbers numbers_of(const uint8_t* cdr, size_t size, Fn fn) {
+  SampleNumbers n;
+  dds::Decoded<T> d;
+  if (d.decode(cdr, size)) fn(*d, n);
+  return n;
+}
+}  // namespace
+
+SampleNumbers sample_numbers(const RecordedTopic& topic, const uint8_t* cdr, size_t size) {
+  const auto is = [&](const char* name) { return std::strcmp(topic.name, name) == 0; };
+  if (is(topics::kCameraFrame))
+    return numbers_of<qs_msg_CameraFrame>(cdr, size, [](const auto& s, SampleNumbers& n) {
+      n.seq = s.frame;
+      n.tick = s.tick;
+    });
+  if (is(topics::kBodySensors))
+    return numbers_of<qs_msg_BodySensors>(cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = n.tick = s.tick; });
+  if (is(topics::kJointCommand))
+    return numbers_of<qs_msg_JointCommand>(cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = n.tick = s.tick; });
+  if (is(topics::kVisionReport))
+    return numbers_of<qs_msg_VisionReport>(cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = s.frame; });
+  if (is(topics::kRobotStatus))
+    return numbers_of<qs_msg_RobotStatus>(cdr, size, [](const auto& s, SampleNumbers& n) { n.tick = s.tick; });
+  if (is(topics::kGameState))
+    return numbers_of<qs_msg_GameState>(cdr, size, [](const auto& s, SampleNumbers& n) {
+      n.seq = n.tick = s.tick;
+      n.lockstep = s.clock == qs_msg_CLOCK_LOCKSTEP;
+    });
+  if (is(topics::kRefereeEvent))
+    return numbers_of<qs_msg_RefereeEvent>(cdr, size, [](const auto& s, SampleNumbers& n) {
+      n.seq = s.seq;
+      n.tick = s.tick;
+    });
+  if (is(topics::kGroundTruth))
+    return numbers_of<qs_msg_GroundTruth>(cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = n.tick = s.tick; });
+  return {};
+}
+
+dds::Qos recording_qos(const RecordedTopic& topic, bool reliable) {
   switch (topic.kind) {
     case TopicKind::kState:
       return dds::Qos::state(1).history_depth(topic.recording_depth);
@@ -38,19 +83,20 @@ dds::Qos recording_qos(const RecordedTopic& topic) {
     case TopicKind::kStream:
       break;
   }
-  return dds::Qos::sensor_stream(topic.recording_depth, false);
+  return dds::Qos::sensor_stream(topic.recording_depth, reliable);
 }
 
 dds::Qos replay_qos(const RecordedTopic& topic) {
+  // late joiners still get what the original writers would give them (durability service)
   switch (topic.kind) {
     case TopicKind::kState:
-      return dds::Qos::state(1);
+      return dds::Qos::state(1).keep_all(kReplayMaxBlocking);
     case TopicKind::kEvents:
-      return dds::Qos::events(kEventsDepth);
+      return dds::Qos::events(kEventsDepth).keep_all(kReplayMaxBlocking);
     case TopicKind::kStream:
       break;
   }
-  return dds::Qos::sensor_stream(16, true);
+  return dds::Qos::sensor_stream(1, true).keep_all(kReplayMaxBlocking);
 }
 
 }  // namespace qs::monitor

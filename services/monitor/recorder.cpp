@@ -9,21 +9,29 @@
 namespace qs::monitor {
 
 struct Recorder::TopicReader {
-  TopicReader(const Recorder& r, const RecordedTopic& t, dds::WriterDirectory& directory)
+  // `best_effort` makes the twin that keeps only the samples of best-effort writers
+  TopicReader(const Recorder& r, const RecordedTopic& t, const dds::RawTopic& raw, bool best_effort,
+              dds::WriterDirectory& directory)
       : topic(&t),
-        raw_topic(r.participant_, t.name, t.descriptor),
-        reader(r.subscriber_, raw_topic, recording_qos(t), directory),
-        is_camera(std::strcmp(t.name, topics::kCameraFrame) == 0) {}
+        raw_topic(&raw),
+        reader(r.subscriber_, raw, recording_qos(t, !best_effort), directory),
+        best_effort_twin(best_effort),
+        is_camera(std::strcmp(t.name, topics::kCameraFrame) == 0),
+        is_game_state(std::strcmp(t.name, topics::kGameState) == 0),
+        is_vision(std::strcmp(t.name, topics::kVisionReport) == 0) {}
   const RecordedTopic* topic;
-  dds::RawTopic raw_topic;
+  const dds::RawTopic* raw_topic;
   dds::RawReader reader;
-  bool is_camera;
+  bool best_effort_twin;
+  bool is_camera, is_game_state, is_vision;
   TopicStats stats;
+  dds::RawReader::LossStatus reported;  // DDS loss statuses already in the loss book
 };
 
 namespace {
 constexpr intptr_t kShutdownTag = -1;
 constexpr intptr_t kSeedTag = -2;
+constexpr auto kStatusPeriod = std::chrono::milliseconds(100);
 
 std::string join(const std::vector<std::string>& parts) {
   std::string out;
@@ -39,13 +47,19 @@ Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
       directory_(participant_),
       subscriber_(participant_, {"*"}),
       shutdown_(participant_),
+      interrupt_(participant_),
       waitset_(participant_),
       camera_(options.camera_every) {
   for (const auto& t : recorded_topics()) {
-    readers_.push_back(std::make_unique<TopicReader>(*this, t, directory_));
-    readers_.back()->reader.attach(waitset_, static_cast<intptr_t>(readers_.size() - 1));
+    raw_topics_.push_back(std::make_unique<dds::RawTopic>(participant_, t.name, t.descriptor));
+    for (bool best_effort : {false, true}) {
+      if (best_effort && t.kind != TopicKind::kStream) continue;
+      readers_.push_back(std::make_unique<TopicReader>(*this, t, *raw_topics_.back(), best_effort, directory_));
+      readers_.back()->reader.attach(waitset_, static_cast<intptr_t>(readers_.size() - 1));
+    }
   }
   waitset_.attach(shutdown_, kShutdownTag);
+  waitset_.attach(interrupt_, kShutdownTag);
   dds::Shutdown::watch(shutdown_);
   if (options.seed_from_game_state) {
     seed_topic_ = std::make_unique<dds::Topic<qs_msg_GameState>>(participant_, topics::kGameState);
@@ -58,10 +72,16 @@ Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
 
 Recorder::~Recorder() { dds::Shutdown::unwatch(shutdown_); }
 
+void Recorder::interrupt() { interrupt_.trigger(); }
+
 bool Recorder::run_until(std::chrono::steady_clock::time_point deadline) {
   for (;;) {
-    if (dds::Shutdown::requested()) return true;
+    if (dds::Shutdown::requested() || interrupt_.triggered()) return true;
     const auto now = std::chrono::steady_clock::now();
+    if (now >= next_status_) {
+      poll_loss_status();
+      next_status_ = now + kStatusPeriod;
+    }
     if (now >= deadline) return false;
     // bounded wait: a far deadline would overflow the nanosecond count
     const auto wait = std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::seconds(1));
@@ -78,6 +98,7 @@ bool Recorder::run_until(std::chrono::steady_clock::time_point deadline) {
 
 void Recorder::drain() {
   for (auto& t : readers_) take(*t);
+  poll_loss_status();
   // a game state was recorded: its seed is on the way to the seed reader too
   bool have_state = false;
   for (auto& t : readers_)
@@ -90,15 +111,37 @@ void Recorder::drain() {
   }
 }
 
+void Recorder::poll_loss_status() {
+  for (auto& t : readers_) {
+    const dds::RawReader::LossStatus now = t->reader.loss_status();
+    log_.losses().add_count(t->topic->name, "", "", loss_cause::kSampleLost, now.lost - t->reported.lost);
+    log_.losses().add_count(t->topic->name, "", "", loss_cause::kSampleRejected,
+                            now.rejected - t->reported.rejected);
+    t->reported = now;
+  }
+}
+
 void Recorder::take(TopicReader& t) {
   t.reader.take([&](dds::RawSample&& s) {
+    // a reliable writer's samples are the reliable twin's
+    if (t.best_effort_twin && s.writer->reliable) return;
     ++t.stats.received;
     std::shared_ptr<const Stream> stream = stream_for(t, s);
+    const SampleNumbers n = sample_numbers(*t.topic, s.cdr.data(), s.cdr.size());
+    if (t.is_game_state && n.seq) lockstep_ = n.lockstep;
+    // real-time vision skips frames by design; in lockstep every frame gets its report
+    if (n.seq && (!t.is_vision || lockstep_)) {
+      SequenceGaps& gaps = sequences_[{s.publication, s.instance}];
+      if (const auto gap = gaps.observe(*n.seq))
+        log_.losses().add_range(stream->topic, stream->partition, stream->writer,
+                                t.is_game_state ? loss_cause::kSuperseded : loss_cause::kGap, *gap);
+    }
     if (t.is_camera && !camera_.keep(stream->id)) {
       ++t.stats.skipped;
       return;
     }
-    log_.push(Record{std::move(stream), s.source_time, s.reception_time, std::move(s.cdr)});
+    log_.push(Record{std::move(stream), s.source_time, s.reception_time, std::move(s.cdr),
+                     n.tick ? static_cast<int64_t>(*n.tick) : -1, n.seq ? static_cast<int64_t>(*n.seq) : -1});
   });
 }
 
@@ -111,7 +154,7 @@ std::shared_ptr<const Stream> Recorder::stream_for(const TopicReader& t, const d
     auto stream = std::make_shared<Stream>();
     stream->id = next_stream_id_++;
     stream->topic = t.topic->name;
-    stream->type_name = t.raw_topic.type_name();
+    stream->type_name = t.raw_topic->type_name();
     stream->partition = partition;
     stream->writer = s.writer->participant;
     RobotKey robot;
@@ -140,7 +183,15 @@ void Recorder::poll_seed() {
 
 std::vector<std::pair<std::string, Recorder::TopicStats>> Recorder::stats() const {
   std::vector<std::pair<std::string, TopicStats>> out;
-  for (const auto& t : readers_) out.emplace_back(t->topic->name, t->stats);
+  for (const auto& t : readers_) {
+    // the twins of a topic are next to each other
+    if (!out.empty() && out.back().first == t->topic->name) {
+      out.back().second.received += t->stats.received;
+      out.back().second.skipped += t->stats.skipped;
+    } else {
+      out.emplace_back(t->topic->name, t->stats);
+    }
+  }
   return out;
 }
 

@@ -6,6 +6,12 @@
 // LogWriter, which never blocks; camera frames are decimated to every Nth frame per
 // stream (one stream per robot: its partition). When asked, the seed of the first
 // game state goes into the match table.
+// Losses: every received sample's number (tick, frame, seq: recorded_topics.hpp) is checked
+// per writer and instance before the decimation; skipped numbers go to the LogWriter's loss
+// book as gaps (a game state's as `superseded`: keep-last 1, expected under load; a vision
+// report's only in lockstep, as real-time vision skips frames by design), and so do the
+// readers' DDS sample-lost and sample-rejected counts (polled every 100 ms).
+// Cost: one decode of each sample's header fields (cdr.hpp) and one map lookup per sample.
 // Threads: one; the caller's. Shutdown (dds::Shutdown) wakes run_until.
 #pragma once
 
@@ -56,8 +62,11 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  // Records until `deadline` or a shutdown request; true if shutdown was requested.
+  // Records until `deadline` or a shutdown request; true if shutdown was requested (or
+  // interrupt() was called).
   bool run_until(std::chrono::steady_clock::time_point deadline);
+  // Makes run_until return true at once; callable from any thread (a failed log).
+  void interrupt();
   // Takes whatever the readers hold now (at the end, so nothing that arrived is lost).
   void drain();
   // Per topic name, in recorded_topics() order.
@@ -69,19 +78,26 @@ class Recorder {
   void take(TopicReader& t);
   std::shared_ptr<const Stream> stream_for(const TopicReader& t, const dds::RawSample& s);
   void poll_seed();
+  void poll_loss_status();
 
   RecorderOptions options_;
   LogWriter& log_;
   dds::Participant participant_;
   dds::WriterDirectory directory_;
   dds::Subscriber subscriber_;
+  std::vector<std::unique_ptr<dds::RawTopic>> raw_topics_;
   std::vector<std::unique_ptr<TopicReader>> readers_;
   dds::GuardCondition shutdown_;
+  dds::GuardCondition interrupt_;
   dds::WaitSet waitset_;
   Decimator camera_;
   int64_t next_stream_id_ = 1;
   std::map<std::pair<const TopicReader*, dds_instance_handle_t>, std::shared_ptr<const Stream>> by_writer_;
   std::map<std::tuple<std::string, std::string, std::string>, std::shared_ptr<const Stream>> by_name_;
+  // per (writer, instance): the numbers seen
+  std::map<std::pair<dds_instance_handle_t, dds_instance_handle_t>, SequenceGaps> sequences_;
+  bool lockstep_ = false;  // the clock mode of the newest game state
+  std::chrono::steady_clock::time_point next_status_{};
   // the seed's source, dropped once read
   std::unique_ptr<dds::Topic<qs_msg_GameState>> seed_topic_;
   std::unique_ptr<dds::Reader<qs_msg_GameState>> seed_reader_;

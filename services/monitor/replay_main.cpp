@@ -9,6 +9,7 @@
 #include "services/monitor/log_format.hpp"
 #include "services/monitor/localisation_error.hpp"
 #include "services/monitor/log_reader.hpp"
+#include "services/monitor/losses.hpp"
 #include "services/monitor/match_summary.hpp"
 #include "services/monitor/replayer.hpp"
 
@@ -26,6 +27,44 @@ std::string seconds(double s) {
 std::string value_or(const std::map<std::string, std::string>& m, const char* key, const char* fallback) {
   const auto it = m.find(key);
   return it == m.end() || it->second.empty() ? fallback : it->second;
+}
+
+// Whether the recording ended cleanly, its tick range, and what it lost.
+void print_state(const LogReader& log, const std::map<std::string, std::string>& match, std::ostream& out) {
+  const std::string first = value_or(match, log_format::kKeyFirstTick, "");
+  const std::string last = value_or(match, log_format::kKeyLastTick, "");
+  const std::string ticks = first.empty() ? "no ticks" : "ticks " + first + ".." + last;
+  const auto complete = match.find(log_format::kKeyComplete);
+  const bool clean = complete == match.end() ? match.count(log_format::kKeyEndTime) > 0 : complete->second == "1";
+  if (clean) {
+    out << "  complete: clean end, " << ticks << "\n";
+  } else if (complete == match.end()) {
+    out << "  truncated: the recording has no clean end (schema 1 log: tick range not recorded)\n";
+  } else {
+    out << "  truncated: recording ends at tick " << (last.empty() ? std::string("?") : last)
+        << " without a clean end (" << ticks << " recorded)\n";
+  }
+  const std::string error = value_or(match, log_format::kKeyError, "");
+  if (!error.empty()) out << "  log failed: " << error << "\n";
+  if (complete == match.end()) return;  // schema 1: no loss account
+  const std::vector<LossRow> rows = log.losses();
+  std::map<std::string, uint64_t> by_cause;
+  for (const LossRow& r : rows) by_cause[r.cause] += r.count;
+  out << "  losses: " << format_losses(by_cause) << "\n";
+  constexpr size_t kMaxRows = 100;
+  size_t shown = 0;
+  for (const LossRow& r : rows) {
+    if (shown++ == kMaxRows) {
+      out << "    ... " << rows.size() - kMaxRows << " more rows (sqlite3 FILE \"SELECT * FROM losses\")\n";
+      break;
+    }
+    out << "    " << std::left << std::setw(18) << r.topic << std::setw(14)
+        << (r.partition.empty() && r.writer.empty() ? "(reader)" : r.partition) << std::setw(10) << r.writer
+        << std::setw(16) << r.cause << std::right << std::setw(8) << r.count;
+    if (r.range) out << "  " << (r.cause == loss_cause::kDisk || r.cause == loss_cause::kQueueFull ? "numbers " : "missing ")
+                     << r.range->first << ".." << r.range->last;
+    out << "\n";
+  }
 }
 
 void print_info(const LogReader& log, std::ostream& out) {
@@ -51,6 +90,7 @@ void print_info(const LogReader& log, std::ostream& out) {
       << value_or(match, log_format::kKeyEndTime, "unknown (monitor did not stop cleanly)") << "\n"
       << "  config: " << (config.empty() ? std::string("none") : std::to_string(config_lines) + " lines")
       << ", idl: " << value_or(match, log_format::kKeyIdl, "").size() << " bytes\n";
+  print_state(log, match, out);
   if (parts.empty()) {
     out << "  no samples\n";
     return;
@@ -148,7 +188,18 @@ int do_main(int argc, char** argv) {
     if (s.refused) std::cout << ", refused " << s.refused << " corrupt";
     if (s.skipped) std::cout << ", skipped " << s.skipped << " of unknown topics";
     if (s.interrupted) std::cout << " (interrupted)";
+    if (s.undelivered == 0 && s.unacknowledged.empty() && !s.interrupted)
+      std::cout << ", every reliable reader acknowledged every sample";
     std::cout << std::endl;
+    if (s.undelivered || !s.unacknowledged.empty()) {
+      std::string writers;
+      for (const auto& w : s.unacknowledged) writers += (writers.empty() ? "" : ", ") + w;
+      std::cerr << "quadsoccer-replay: " << s.undelivered << " samples not delivered (no acknowledgement for "
+                << kReplayMaxBlocking.count() / 1000 << " s)";
+      if (!writers.empty()) std::cerr << "; not acknowledged at the end: " << writers;
+      std::cerr << "\n";
+      return 1;
+    }
     return 0;
   } catch (const LogError& e) {
     std::cerr << "quadsoccer-replay: " << e.what() << "\n";

@@ -124,6 +124,11 @@ ReplayStats Replayer::run(std::ostream& warnings) {
       w->write(s.cdr, s.size, s.source_ns);
       ++stats.published;
     } catch (const dds::Error& e) {
+      if (e.code() == DDS_RETCODE_TIMEOUT) {
+        // a reliable reader acknowledged nothing for kReplayMaxBlocking: it gets no more
+        ++stats.undelivered;
+        return true;
+      }
       ++stats.refused;
       if (warned.insert(s.stream).second)
         warnings << "replay: refused a sample of stream " << s.stream << " (" << e.what() << ")\n";
@@ -131,7 +136,12 @@ ReplayStats Replayer::run(std::ostream& warnings) {
     return true;
   });
   // reliable readers get everything before the writers go
-  for (const Output& o : writers_) o.writer->wait_for_acks(std::chrono::seconds(5));
+  const auto ack_deadline = clock::now() + kAckTimeout;
+  for (const Output& o : writers_) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(ack_deadline - clock::now());
+    if (!o.writer->wait_for_acks(std::max(left, std::chrono::milliseconds(0))))
+      stats.unacknowledged.push_back(o.topic + " [" + o.partition + "]");
+  }
   stats.seconds = std::chrono::duration<double>(clock::now() - start).count();
   return stats;
 }

@@ -4,7 +4,10 @@
 // from a participant named "replay" with one publisher per recorded partition and one
 // writer per (topic, partition), all created up front (writers created on the fly lose
 // samples to discovery, DDS-NOTES). Timing: the gaps between samples as the monitor took
-// them, divided by `rate`; rate 0 publishes as fast as possible. Samples the topic's type
+// them, divided by `rate`; rate 0 publishes as fast as possible. Writers are reliable
+// keep-all (recorded_topics.hpp): at any rate a write waits while the reliable readers lag,
+// and the end waits for their acknowledgements, so every sample reaches every reliable
+// reader or is counted as undelivered (best-effort readers get no such promise). Samples the topic's type
 // refuses (a corrupt blob) are counted and skipped, as are topics the project no longer has.
 #pragma once
 
@@ -37,7 +40,10 @@ struct ReplayOptions {
 };
 
 struct ReplayStats {
-  uint64_t published = 0;
+  uint64_t published = 0;    // written and kept by the writer until acknowledged
+  uint64_t undelivered = 0;  // a write waited kReplayMaxBlocking for acknowledgements in vain
+  // writers whose reliable readers had not acknowledged everything at the end (kAckTimeout)
+  std::vector<std::string> unacknowledged;
   uint64_t refused = 0;   // not a valid sample of its topic's type
   uint64_t skipped = 0;   // topic unknown to this build
   bool interrupted = false;
@@ -46,6 +52,9 @@ struct ReplayStats {
 
 class Replayer {
  public:
+  // How long the end waits, for all writers together, for the readers' acknowledgements.
+  static constexpr std::chrono::milliseconds kAckTimeout{10000};
+
   // Creates the participant, publishers and writers; throws dds::Error.
   Replayer(const LogReader& log, const ReplayOptions& options);
   ~Replayer();
