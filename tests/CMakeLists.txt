@@ -8,6 +8,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
 endif()
 
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/faults/CMakeLists.txt)
+  add_subdirectory(faults)
+endif()
+
 if(TARGET qs_locomotion AND TARGET qs_physics)
   add_subdirectory(gait)
 endif()
