@@ -59,7 +59,7 @@ void print_state(const LogReader& log, const std::map<std::string, std::string>&
       break;
     }
     out << "    " << std::left << std::setw(18) << r.topic << std::setw(14)
-        << (r.partition.empty() && r.writer.empty() ? "(reader)" : r.partition) << std::setw(10) << r.writer
+        << (r.partition.empty() && r.writer.empty() ? "(reader)" : r.partition) << std::setw(14) << r.writer
         << std::setw(16) << r.cause << std::right << std::setw(8) << r.count;
     if (r.range) out << "  " << (r.cause == loss_cause::kDisk || r.cause == loss_cause::kQueueFull ? "numbers " : "missing ")
                      << r.range->first << ".." << r.range->last;

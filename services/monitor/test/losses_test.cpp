@@ -133,3 +133,18 @@ TEST(LogWriterLosses, QueueLossesTickRangeAndCleanEndReachTheFile) {
   EXPECT_EQ(rows[1].range->last, 16u);
   EXPECT_EQ(rows[1].count, 7u);
 }
+
+TEST(LogReaderLosses, ASchemaOneLogStaysReadableWithoutALossAccount) {
+  TempDir dir;
+  const std::string path = dir.file("v1.db");
+  {
+    // what a schema 1 monitor wrote: no losses table, no complete key
+    qs::monitor::sql::Db db(path, qs::monitor::sql::Db::Mode::kCreate);
+    std::string schema = log_format::schema_sql();
+    schema.erase(schema.find("CREATE TABLE losses"));
+    db.exec(schema + "INSERT INTO match VALUES ('schema_version', '1'), ('dropped', '0');");
+  }
+  LogReader r(path);
+  EXPECT_TRUE(r.losses().empty());
+  EXPECT_EQ(r.match().count(log_format::kKeyComplete), 0u);
+}
