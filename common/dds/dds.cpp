@@ -123,6 +123,12 @@ Qos& Qos::keep_all(std::chrono::milliseconds max_blocking) {
   return *this;
 }
 
+Qos& Qos::keep_all_up_to(int32_t per_instance) {
+  dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  dds_qset_resource_limits(qos_, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, per_instance);
+  return *this;
+}
+
 // ---- entities
 
 Entity& Entity::operator=(Entity&& other) noexcept {

@@ -84,6 +84,10 @@ class Qos {
   // it and a write waits (up to `max_blocking`, then fails with a timeout) while too much
   // is unacknowledged: flow control instead of loss.
   Qos& keep_all(std::chrono::milliseconds max_blocking);
+  // Reader side: keep-all history holding at most `per_instance` untaken samples per
+  // instance; a reliable sample beyond that is rejected (sample-rejected status) and the
+  // writer resends it later instead of the reader overwriting an older one.
+  Qos& keep_all_up_to(int32_t per_instance);
 
  private:
   dds_qos_t* qos_;

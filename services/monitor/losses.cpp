@@ -1,11 +1,14 @@
 #include "services/monitor/losses.hpp"
 
-#include <cstring>
 
 namespace qs::monitor {
 
 namespace {
-bool counts_as_lost(const std::string& cause) { return cause != loss_cause::kSuperseded; }
+// superseded game states are expected; a sample a full reliable reader rejected is resent by
+// its writer (one the writer no longer holds shows as a gap)
+bool counts_as_lost(const std::string& cause) {
+  return cause != loss_cause::kSuperseded && cause != loss_cause::kSampleRejected;
+}
 }  // namespace
 
 void LossBook::add_range(const std::string& topic, const std::string& partition,
@@ -86,7 +89,8 @@ std::string format_losses(const std::map<std::string, uint64_t>& by_cause) {
   std::string lost, superseded;
   for (const auto& [cause, count] : by_cause) {
     if (!counts_as_lost(cause)) {
-      superseded = ", " + std::to_string(count) + " game states superseded";
+      superseded += ", " + std::to_string(count) +
+                    (cause == loss_cause::kSuperseded ? " game states superseded" : " rejected by a full reader (resent)");
       continue;
     }
     total += count;

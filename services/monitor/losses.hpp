@@ -23,7 +23,9 @@ namespace loss_cause {
 inline constexpr const char* kGap = "gap";                  // numbers the stream skipped
 inline constexpr const char* kSuperseded = "superseded";    // state topic: a newer state replaced it
 inline constexpr const char* kSampleLost = "sample_lost";   // DDS sample-lost status of a reader
-inline constexpr const char* kSampleRejected = "sample_rejected";  // DDS sample-rejected status
+// DDS sample-rejected status: a reliable reader's full history (flow control; the writer
+// resends, and a sample it no longer holds shows as a gap), so not counted as lost
+inline constexpr const char* kSampleRejected = "sample_rejected";
 inline constexpr const char* kQueueFull = "queue_full";     // the log writer's queue was full
 inline constexpr const char* kDisk = "disk";                // never written: the log failed
 }  // namespace loss_cause
@@ -81,7 +83,7 @@ class LossBook {
                  const std::string& cause, uint64_t count, std::optional<uint64_t> number = {});
 
   std::vector<LossRow> snapshot() const;
-  // Samples lost, all causes but `superseded` (expected on state topics).
+  // Samples lost, all causes but `superseded` and `sample_rejected` (not losses).
   uint64_t total() const;
   // Per cause, every cause with a loss.
   std::map<std::string, uint64_t> by_cause() const;

@@ -83,7 +83,9 @@ dds::Qos recording_qos(const RecordedTopic& topic, bool reliable) {
     case TopicKind::kStream:
       break;
   }
-  return dds::Qos::sensor_stream(topic.recording_depth, reliable);
+  if (!reliable) return dds::Qos::sensor_stream(topic.recording_depth, false);
+  // a full history makes a reliable writer wait (and resend) rather than lose samples
+  return dds::Qos::sensor_stream(topic.recording_depth, true).keep_all_up_to(topic.recording_depth);
 }
 
 dds::Qos replay_qos(const RecordedTopic& topic) {

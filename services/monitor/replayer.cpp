@@ -25,6 +25,7 @@ std::vector<std::string> split_partitions(const std::string& joined) {
 // A reader that matched the writer may not yet know the writer itself: a best-effort
 // reader drops what comes before that. Discovery completes both ways within this.
 constexpr auto kDiscoverySettle = std::chrono::milliseconds(300);
+constexpr auto kSettleLimit = std::chrono::seconds(5);
 }  // namespace
 
 Replayer::Replayer(const LogReader& log, const ReplayOptions& options)
@@ -84,7 +85,22 @@ void Replayer::wait_for_readers() const {
                       std::to_string(options_.wait_readers) + " reader(s) asked for (--wait-readers): " +
                       missing);
   }
-  std::this_thread::sleep_for(kDiscoverySettle);
+  // a process may have several readers per topic (a monitor reads a stream with a reliable
+  // and a best-effort reader), matched one after the other: start once the matches have
+  // stopped changing for kDiscoverySettle (a volatile reader matched later misses the start)
+  auto matched = [this] {
+    size_t n = 0;
+    for (const Output& o : writers_) n += o.writer->matched_readers();
+    return n;
+  };
+  const auto settle_deadline = std::chrono::steady_clock::now() + kSettleLimit;
+  size_t before = matched();
+  for (;;) {
+    std::this_thread::sleep_for(kDiscoverySettle);
+    const size_t now = matched();
+    if (now == before || std::chrono::steady_clock::now() >= settle_deadline) break;
+    before = now;
+  }
 }
 
 bool Replayer::sleep_until(std::chrono::steady_clock::time_point t) const {

@@ -218,7 +218,12 @@ TEST(MonitorFaults, ReplayAsFastAsPossibleDeliversEverySampleByteForByte) {
     total += samples.size();
     const auto it = b.find(k);
     ASSERT_NE(it, b.end()) << k.first << " [" << k.second << "] missing from the replay's recording";
-    EXPECT_EQ(it->second.size(), samples.size()) << k.first << " [" << k.second << "]";
+    EXPECT_EQ(it->second.size(), samples.size())
+        << k.first << " [" << k.second << "]: first numbers "
+        << monitor::test::u32_at_12(samples.front().data(), samples.front().size()) << " and "
+        << monitor::test::u32_at_12(it->second.front().data(), it->second.front().size()) << ", last "
+        << monitor::test::u32_at_12(samples.back().data(), samples.back().size()) << " and "
+        << monitor::test::u32_at_12(it->second.back().data(), it->second.back().size());
     EXPECT_TRUE(it->second == samples) << k.first << " [" << k.second << "] differs";
   }
   EXPECT_EQ(a.size(), b.size());

@@ -62,7 +62,10 @@ TEST(LossBook, KeepsRangesPerStreamAndCauseAndMergesAdjacentOnes) {
   EXPECT_EQ(rows[4].cause, loss_cause::kSuperseded);
   // superseded game states are expected, not losses
   EXPECT_EQ(b.total(), 3u + 4u + 1u + 1u);
-  EXPECT_EQ(format_losses(b.by_cause()), "9 lost (gap 6, sample_lost 3), 2 game states superseded");
+  b.add_count("qs_body_sensors", "", "", loss_cause::kSampleRejected, 5);  // resent: flow control
+  EXPECT_EQ(b.total(), 9u);
+  EXPECT_EQ(format_losses(b.by_cause()),
+            "9 lost (gap 6, sample_lost 3), 5 rejected by a full reader (resent), 2 game states superseded");
   EXPECT_EQ(format_losses({}), "0 lost");
 }
 
