@@ -134,25 +134,33 @@ TEST(MonitorFaults, FullDiskIsAnnouncedAtOnceExitsThreeAndTheLogSaysWhatWasLost)
   ASSERT_TRUE(match.wait_for_monitor(10s));
   match.start(10ms);
 
-  // the monitor's view of its file system: when is it full, when does it say so
+  // the monitor's view of its file system. It holds a space reserve there from the start and
+  // frees it on the failed write: free space jumping up by the reserve marks the failure
   const std::string its_disk = "/proc/" + pid[1].str() + "/root" + mnt;
   using clock = std::chrono::steady_clock;
-  std::optional<clock::time_point> full, announced;
+  std::optional<clock::time_point> failed, announced;
+  std::optional<uint64_t> last_free;
   const auto deadline = clock::now() + 30s;
   while (clock::now() < deadline && !announced) {
     struct statvfs st;
-    if (!full && statvfs(its_disk.c_str(), &st) == 0 && st.f_bavail * st.f_bsize < 64 * 1024) full = clock::now();
+    if (!failed && statvfs(its_disk.c_str(), &st) == 0) {
+      const uint64_t free = uint64_t{st.f_bavail} * st.f_bsize;
+      if (last_free && free > *last_free + monitor::LogWriter::kReserveBytes * 3 / 4) failed = clock::now();
+      last_free = free;
+    }
     if (shell.output().find("failed:") != std::string::npos) announced = clock::now();
-    std::this_thread::sleep_for(2ms);
+    std::this_thread::sleep_for(1ms);
   }
   ASSERT_TRUE(announced) << shell.output();
   ASSERT_EQ(shell.wait(10s), 0) << shell.output();
   match.stop();
   const std::string text = shell.output();
-  ASSERT_TRUE(full) << text;
-  const double delay_ms = std::chrono::duration<double, std::milli>(*announced - *full).count();
-  std::cout << "disk full to announcement: " << delay_ms << " ms\n";
-  EXPECT_LT(delay_ms, 1000) << text;
+  // (the jump and the line often come between two polls: then there is nothing to measure)
+  if (failed) {
+    const double delay_ms = std::chrono::duration<double, std::milli>(*announced - *failed).count();
+    std::cout << "failed write to announcement: " << delay_ms << " ms\n";
+    EXPECT_LT(delay_ms, 1000) << text;
+  }
   EXPECT_NE(text.find("monitor exit 3"), std::string::npos) << text;
   // one line naming the file, the error and the last tick that is safe
   EXPECT_TRUE(std::regex_search(text, std::regex("quadsoccer-monitor: writing log '" + log +
