@@ -61,7 +61,7 @@ SampleNumbers sample_numbers(const RecordedTopic& topic, const uint8_t* cdr, siz
     return numbers_of<qs_msg_RobotStatus>(cdr, size, [](const auto& s, SampleNumbers& n) { n.tick = s.tick; });
   if (is(topics::kGameState))
     return numbers_of<qs_msg_GameState>(cdr, size, [](const auto& s, SampleNumbers& n) {
-      n.seq = n.tick = s.tick;
+      n.seq = s.tick;  // the tick played next, not one played: no `tick`
       n.lockstep = s.clock == qs_msg_CLOCK_LOCKSTEP;
     });
   if (is(topics::kRefereeEvent))

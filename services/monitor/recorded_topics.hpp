@@ -49,7 +49,7 @@ struct SampleNumbers {
   // tick (body sensors, joint commands, ground truth, game state), frame (camera frames,
   // vision reports), seq (referee events). Robot statuses have none (every 200 ms).
   std::optional<uint64_t> seq;
-  std::optional<uint64_t> tick;  // the simulator tick the sample belongs to, when it says
+  std::optional<uint64_t> tick;  // the simulator tick played that the sample belongs to, when it says
   bool lockstep = false;         // game state only: its clock mode
 };
 SampleNumbers sample_numbers(const RecordedTopic& topic, const uint8_t* cdr, size_t size);
