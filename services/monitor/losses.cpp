@@ -1,6 +1,5 @@
 #include "services/monitor/losses.hpp"
 
-
 namespace qs::monitor {
 
 namespace {
@@ -15,7 +14,8 @@ void LossBook::add_range(const std::string& topic, const std::string& partition,
                          const std::string& writer, const std::string& cause, Range range) {
   std::lock_guard lock(mutex_);
   Entry& e = entries_[{topic, partition, writer, cause}];
-  if (!e.ranges.empty() && (e.ranges.size() >= kMaxRanges || range.first == e.ranges.back().last + 1)) {
+  if (!e.ranges.empty() &&
+      (e.ranges.size() >= kMaxRanges || range.first == e.ranges.back().last + 1)) {
     Range& last = e.ranges.back();
     if (range.first < last.first) last.first = range.first;
     if (range.last > last.last) last.last = range.last;
@@ -61,7 +61,8 @@ std::vector<LossRow> LossBook::snapshot() const {
     const auto& [topic, partition, writer, cause] = key;
     for (size_t i = 0; i < e.ranges.size(); ++i)
       out.push_back(LossRow{topic, partition, writer, cause, e.ranges[i], e.counts[i]});
-    if (e.unranged) out.push_back(LossRow{topic, partition, writer, cause, std::nullopt, e.unranged});
+    if (e.unranged)
+      out.push_back(LossRow{topic, partition, writer, cause, std::nullopt, e.unranged});
   }
   return out;
 }
@@ -90,7 +91,8 @@ std::string format_losses(const std::map<std::string, uint64_t>& by_cause) {
   for (const auto& [cause, count] : by_cause) {
     if (!counts_as_lost(cause)) {
       superseded += ", " + std::to_string(count) +
-                    (cause == loss_cause::kSuperseded ? " game states superseded" : " rejected by a full reader (resent)");
+                    (cause == loss_cause::kSuperseded ? " game states superseded"
+                                                      : " rejected by a full reader (resent)");
       continue;
     }
     total += count;

@@ -20,14 +20,14 @@ namespace qs::monitor {
 
 // Why samples are missing from a recording (the `cause` column of `losses`).
 namespace loss_cause {
-inline constexpr const char* kGap = "gap";                  // numbers the stream skipped
-inline constexpr const char* kSuperseded = "superseded";    // state topic: a newer state replaced it
-inline constexpr const char* kSampleLost = "sample_lost";   // DDS sample-lost status of a reader
+inline constexpr const char* kGap = "gap";                 // numbers the stream skipped
+inline constexpr const char* kSuperseded = "superseded";   // state topic: a newer state replaced it
+inline constexpr const char* kSampleLost = "sample_lost";  // DDS sample-lost status of a reader
 // DDS sample-rejected status: a reliable reader's full history (flow control; the writer
 // resends, and a sample it no longer holds shows as a gap), so not counted as lost
 inline constexpr const char* kSampleRejected = "sample_rejected";
-inline constexpr const char* kQueueFull = "queue_full";     // the log writer's queue was full
-inline constexpr const char* kDisk = "disk";                // never written: the log failed
+inline constexpr const char* kQueueFull = "queue_full";  // the log writer's queue was full
+inline constexpr const char* kDisk = "disk";             // never written: the log failed
 }  // namespace loss_cause
 
 // A run of missing numbers [first, last].
@@ -61,11 +61,11 @@ class SequenceGaps {
 // One row of the `losses` table.
 struct LossRow {
   std::string topic;
-  std::string partition;  // "" when the loss is the reader's, not one writer's
-  std::string writer;     // participant name; "" as above
-  std::string cause;      // loss_cause
+  std::string partition;       // "" when the loss is the reader's, not one writer's
+  std::string writer;          // participant name; "" as above
+  std::string cause;           // loss_cause
   std::optional<Range> range;  // the numbers missing (ticks, frames, seqs), when known
-  uint64_t count = 0;     // samples missing; for a merged tail row, less than its span
+  uint64_t count = 0;          // samples missing; for a merged tail row, less than its span
 };
 
 // The losses of a recording, accumulated from every thread.

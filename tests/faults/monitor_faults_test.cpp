@@ -48,8 +48,15 @@ struct Dir {
 };
 
 std::vector<std::string> monitor_args(const std::string& log) {
-  return {bin("quadsoccer-monitor"), "--log", log, "--domain", std::to_string(domain().domain_id),
-          "--stats-every", "0", "--camera-every", "1"};
+  return {bin("quadsoccer-monitor"),
+          "--log",
+          log,
+          "--domain",
+          std::to_string(domain().domain_id),
+          "--stats-every",
+          "0",
+          "--camera-every",
+          "1"};
 }
 
 std::string integrity(const std::string& path) {
@@ -78,7 +85,9 @@ int64_t highest_tick(const monitor::LogReader& log) {
   return highest;
 }
 
-bool recording(const ChildProcess& p) { return p.output().find("monitor: recording ") != std::string::npos; }
+bool recording(const ChildProcess& p) {
+  return p.output().find("monitor: recording ") != std::string::npos;
+}
 
 }  // namespace
 
@@ -100,9 +109,10 @@ TEST(MonitorFaults, KilledAtRandomMomentsTheLogIsIntactAndSaysWhereItEnds) {
     const auto [rc, out] = info(path);
     ASSERT_EQ(rc, 0) << out;
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(out, m,
-                                  std::regex("truncated: recording ends at tick (\\d+) without a clean end "
-                                             "\\(ticks (\\d+)\\.\\.(\\d+) recorded\\)")))
+    ASSERT_TRUE(
+        std::regex_search(out, m,
+                          std::regex("truncated: recording ends at tick (\\d+) without a clean end "
+                                     "\\(ticks (\\d+)\\.\\.(\\d+) recorded\\)")))
         << out;
     // the tick it names is the last one the log holds, and the range is the log's own
     const monitor::LogReader log(path);
@@ -125,7 +135,8 @@ TEST(MonitorFaults, FullDiskIsAnnouncedAtOnceExitsThreeAndTheLogSaysWhatWasLost)
   const std::string log = mnt + "/log.db";
   std::string command = "mount -t tmpfs -o size=3m tmpfs " + mnt + " || exit 90; ";
   for (const auto& a : monitor_args(log)) command += "'" + a + "' ";
-  command += "& echo \"monitor pid $!\"; wait $!; echo \"monitor exit $?\"; cp " + mnt + "/log.db* " + out + "/";
+  command += "& echo \"monitor pid $!\"; wait $!; echo \"monitor exit $?\"; cp " + mnt +
+             "/log.db* " + out + "/";
   ChildProcess shell("disk-full", {"/usr/bin/unshare", "-m", "/bin/bash", "-c", command});
   ASSERT_TRUE(eventually([&] { return recording(shell); }, 10s)) << shell.output();
   std::smatch pid;
@@ -145,7 +156,8 @@ TEST(MonitorFaults, FullDiskIsAnnouncedAtOnceExitsThreeAndTheLogSaysWhatWasLost)
     struct statvfs st;
     if (!failed && statvfs(its_disk.c_str(), &st) == 0) {
       const uint64_t free = uint64_t{st.f_bavail} * st.f_bsize;
-      if (last_free && free > *last_free + monitor::LogWriter::kReserveBytes * 3 / 4) failed = clock::now();
+      if (last_free && free > *last_free + monitor::LogWriter::kReserveBytes * 3 / 4)
+        failed = clock::now();
       last_free = free;
     }
     if (shell.output().find("failed:") != std::string::npos) announced = clock::now();
@@ -163,9 +175,10 @@ TEST(MonitorFaults, FullDiskIsAnnouncedAtOnceExitsThreeAndTheLogSaysWhatWasLost)
   }
   EXPECT_NE(text.find("monitor exit 3"), std::string::npos) << text;
   // one line naming the file, the error and the last tick that is safe
-  EXPECT_TRUE(std::regex_search(text, std::regex("quadsoccer-monitor: writing log '" + log +
-                                                 "' failed: database or disk is full; recording stopped, "
-                                                 "last tick safely recorded: \\d+")))
+  EXPECT_TRUE(
+      std::regex_search(text, std::regex("quadsoccer-monitor: writing log '" + log +
+                                         "' failed: database or disk is full; recording stopped, "
+                                         "last tick safely recorded: \\d+")))
       << text;
   EXPECT_EQ(text.find("queue_full"), std::string::npos) << text;  // disk losses are not the queue's
 
@@ -175,7 +188,8 @@ TEST(MonitorFaults, FullDiskIsAnnouncedAtOnceExitsThreeAndTheLogSaysWhatWasLost)
   ASSERT_EQ(rc, 0) << summary;
   EXPECT_NE(summary.find("truncated: recording ends at tick"), std::string::npos) << summary;
   EXPECT_NE(summary.find("log failed: database or disk is full"), std::string::npos) << summary;
-  EXPECT_TRUE(std::regex_search(summary, std::regex("losses: [1-9]\\d* lost \\([^)]*disk [1-9]"))) << summary;
+  EXPECT_TRUE(std::regex_search(summary, std::regex("losses: [1-9]\\d* lost \\([^)]*disk [1-9]")))
+      << summary;
   const monitor::LogReader reader(copy);
   EXPECT_EQ(reader.match().at("complete"), "0");
   EXPECT_EQ(reader.match().at("last_tick"), std::to_string(highest_tick(reader)));
@@ -202,7 +216,8 @@ TEST(MonitorFaults, ReplayAsFastAsPossibleDeliversEverySampleByteForByte) {
   ChildProcess replay("replay", {bin("quadsoccer-replay"), original, "--rate", "0", "--domain",
                                  std::to_string(domain().domain_id)});
   ASSERT_EQ(replay.wait(60s), 0) << replay.output();
-  EXPECT_NE(replay.output().find("every reliable reader acknowledged every sample"), std::string::npos)
+  EXPECT_NE(replay.output().find("every reliable reader acknowledged every sample"),
+            std::string::npos)
       << replay.output();
   std::this_thread::sleep_for(200ms);
   ASSERT_EQ(second.terminate(10s), 0) << second.output();
@@ -225,18 +240,20 @@ TEST(MonitorFaults, ReplayAsFastAsPossibleDeliversEverySampleByteForByte) {
   for (const auto& [k, samples] : a) {
     total += samples.size();
     const auto it = b.find(k);
-    ASSERT_NE(it, b.end()) << k.first << " [" << k.second << "] missing from the replay's recording";
+    ASSERT_NE(it, b.end()) << k.first << " [" << k.second
+                           << "] missing from the replay's recording";
     EXPECT_EQ(it->second.size(), samples.size())
         << k.first << " [" << k.second << "]: first numbers "
         << monitor::test::u32_at_12(samples.front().data(), samples.front().size()) << " and "
-        << monitor::test::u32_at_12(it->second.front().data(), it->second.front().size()) << ", last "
-        << monitor::test::u32_at_12(samples.back().data(), samples.back().size()) << " and "
-        << monitor::test::u32_at_12(it->second.back().data(), it->second.back().size());
+        << monitor::test::u32_at_12(it->second.front().data(), it->second.front().size())
+        << ", last " << monitor::test::u32_at_12(samples.back().data(), samples.back().size())
+        << " and " << monitor::test::u32_at_12(it->second.back().data(), it->second.back().size());
     EXPECT_TRUE(it->second == samples) << k.first << " [" << k.second << "] differs";
   }
   EXPECT_EQ(a.size(), b.size());
   EXPECT_GT(total, 15000u);  // 1500 ticks of 2 v 2
-  std::cout << "replay --rate 0: " << total << " samples recorded, the second monitor's copy identical\n";
+  std::cout << "replay --rate 0: " << total
+            << " samples recorded, the second monitor's copy identical\n";
   const auto [rc, out] = info(copy);
   EXPECT_NE(out.find("losses: 0 lost"), std::string::npos) << out;
 }

@@ -39,7 +39,8 @@ class SyntheticMatch {
         truth_(truth_pub_, truth_t_, dds::Qos::sensor_stream(4, true)),
         camera_every_(camera_every_ticks) {
     for (qs_msg_Team team : {qs_msg_TEAM_RED, qs_msg_TEAM_BLUE})
-      for (int n = 1; n <= robots_per_team; ++n) robots_.push_back(std::make_unique<Robot>(*this, RobotKey{team, n}));
+      for (int n = 1; n <= robots_per_team; ++n)
+        robots_.push_back(std::make_unique<Robot>(*this, RobotKey{team, n}));
   }
   ~SyntheticMatch() { stop(); }
 
@@ -61,7 +62,9 @@ class SyntheticMatch {
   uint32_t tick() const { return tick_; }
   // Samples written so far, all topics.
   uint64_t written() const { return written_; }
-  bool wait_for_monitor(std::chrono::milliseconds timeout) const { return truth_.wait_for_readers(1, timeout); }
+  bool wait_for_monitor(std::chrono::milliseconds timeout) const {
+    return truth_.wait_for_readers(1, timeout);
+  }
 
   void publish_tick(uint32_t tick) {
     for (auto& r : robots_) {

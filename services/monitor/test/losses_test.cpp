@@ -65,7 +65,8 @@ TEST(LossBook, KeepsRangesPerStreamAndCauseAndMergesAdjacentOnes) {
   b.add_count("qs_body_sensors", "", "", loss_cause::kSampleRejected, 5);  // resent: flow control
   EXPECT_EQ(b.total(), 9u);
   EXPECT_EQ(format_losses(b.by_cause()),
-            "9 lost (gap 6, sample_lost 3), 5 rejected by a full reader (resent), 2 game states superseded");
+            "9 lost (gap 6, sample_lost 3), 5 rejected by a full reader (resent), 2 game states "
+            "superseded");
   EXPECT_EQ(format_losses({}), "0 lost");
 }
 
@@ -112,7 +113,8 @@ TEST(LogWriterLosses, QueueLossesTickRangeAndCleanEndReachTheFile) {
     EXPECT_EQ(accepted, 3);  // 3 x 30 bytes fit
     log.losses().add_range("qs_body_sensors", "robot/red/1", "sim", loss_cause::kGap, {3, 4});
     // while recording the file already says: not complete, ticks so far
-    ASSERT_TRUE(qs::monitor::test::eventually([&] { return log.stats().written == 3; }, std::chrono::seconds(5)));
+    ASSERT_TRUE(qs::monitor::test::eventually([&] { return log.stats().written == 3; },
+                                              std::chrono::seconds(5)));
     {
       LogReader live(path);
       EXPECT_EQ(live.match().at(log_format::kKeyComplete), "0");
