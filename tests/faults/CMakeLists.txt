@@ -18,3 +18,8 @@ if(TARGET qs_itest AND TARGET quadsoccer-monitor)
 endif()
 qs_add_test(replay_diff_test SOURCES replay_diff_test.cpp LIBS qs_itest TIMEOUT 240 LABELS faults)
 add_dependencies(replay_diff_test ${QS_MATCH_TOOLS} quadsoccer-replay)
+if(TARGET quadsoccer-monitor)
+  qs_add_test(monitor_faults_test SOURCES monitor_faults_test.cpp
+    LIBS qs_itest qs_monitor SQLite::SQLite3 TIMEOUT 180 LABELS faults)
+  add_dependencies(monitor_faults_test quadsoccer-monitor quadsoccer-replay)
+endif()
