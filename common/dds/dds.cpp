@@ -199,6 +199,13 @@ Publisher::Publisher(const Participant& participant, const std::vector<std::stri
                                         Qos().partitions(partitions).get(), nullptr),
                    "dds_create_publisher")) {}
 
+bool Publisher::wait_for_acks(std::chrono::milliseconds timeout) const {
+  const dds_return_t rc = dds_wait_for_acks(handle(), DDS_MSECS(timeout.count()));
+  if (rc == DDS_RETCODE_TIMEOUT) return false;
+  check(rc, "dds_wait_for_acks");
+  return true;
+}
+
 Subscriber::Subscriber(const Participant& participant, const std::vector<std::string>& partitions)
     : Entity(check(dds_create_subscriber(participant.handle(),
                                          Qos().partitions(partitions).get(), nullptr),

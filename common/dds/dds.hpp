@@ -143,6 +143,9 @@ class Topic : public Entity {
 class Publisher : public Entity {
  public:
   Publisher(const Participant& participant, const std::vector<std::string>& partitions);
+  // Waits until every matched reliable reader acknowledged every sample of this
+  // publisher's writers (a process about to exit); false on timeout.
+  bool wait_for_acks(std::chrono::milliseconds timeout) const;
 };
 class Subscriber : public Entity {
  public:

@@ -468,6 +468,9 @@ struct Simulation::Impl {
       publish_game_state(qs_msg_PHASE_FINISHED);
       if (bridge.sleep_or_shutdown(100ms)) break;
     }
+    // the recording gets the last tick too: every reliable reader acknowledged every sample
+    if (!bridge.flush(3s))
+      std::cout << "sim: warning: not every reader acknowledged the last samples within 3 s" << std::endl;
     report(sum);
     return sum;
   }

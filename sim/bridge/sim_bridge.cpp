@@ -175,6 +175,17 @@ std::string SimBridge::robot_missing(size_t i) const {
   return out;
 }
 
+bool SimBridge::flush(std::chrono::milliseconds timeout) const {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  auto left = [&] {
+    return std::max(std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now()),
+                    std::chrono::milliseconds(0));
+  };
+  bool all = game_pub_.wait_for_acks(left()) && truth_pub_.wait_for_acks(left());
+  for (const auto& r : robots_) all = r->pub.wait_for_acks(left()) && all;
+  return all;
+}
+
 bool SimBridge::sleep_or_shutdown(std::chrono::nanoseconds d) const {
   if (dds::Shutdown::requested()) return true;
   sleep_waitset_.wait(d);

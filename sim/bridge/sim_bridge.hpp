@@ -67,6 +67,9 @@ class SimBridge {
   // "no sensor reader" or both.
   std::string robot_missing(size_t i) const;
   size_t truth_readers() const { return truth_writer_->matched_readers(); }
+  // Before exit: waits (up to `timeout` in all) until every reliable reader, the monitor's
+  // among them, acknowledged every sample written; false if some did not.
+  bool flush(std::chrono::milliseconds timeout) const;
   // Sleeps until the shutdown guard fires or `d` passes; true if shutdown was requested.
   bool sleep_or_shutdown(std::chrono::nanoseconds d) const;
 

@@ -184,6 +184,8 @@ int do_main(int argc, char** argv) {
   status_ready.notify_all();
   if (vision_thread.joinable()) vision_thread.join();
   if (monitoring_thread.joinable()) monitoring_thread.join();
+  if (!node.flush(2000ms))
+    std::cout << key.partition() << ": warning: not every reader acknowledged the last samples within 2 s" << std::endl;
 
   char timing[256];
   std::snprintf(timing, sizeof timing,

@@ -52,6 +52,9 @@ class RobotNode {
   // timeout or shutdown. Uses its own waitset, so it may run beside next_sensors().
   bool wait_new_frame(CameraImage& out, std::chrono::nanoseconds timeout);
 
+  // Before exit: waits until every reliable reader (the simulator, the monitor)
+  // acknowledged what this robot wrote; false on timeout.
+  bool flush(std::chrono::milliseconds timeout) const { return own_pub_.wait_for_acks(timeout); }
   void send(const qs_msg_JointCommand& c) const;
   void send(const qs_msg_VisionReport& v) const;
   void send(const qs_msg_RobotStatus& s) const;
