@@ -199,8 +199,8 @@ Publisher::Publisher(const Participant& participant, const std::vector<std::stri
                                         Qos().partitions(partitions).get(), nullptr),
                    "dds_create_publisher")) {}
 
-bool Publisher::wait_for_acks(std::chrono::milliseconds timeout) const {
-  const dds_return_t rc = dds_wait_for_acks(handle(), DDS_MSECS(timeout.count()));
+bool writer_wait_for_acks(dds_entity_t writer, std::chrono::milliseconds timeout) {
+  const dds_return_t rc = dds_wait_for_acks(writer, DDS_MSECS(timeout.count()));
   if (rc == DDS_RETCODE_TIMEOUT) return false;
   check(rc, "dds_wait_for_acks");
   return true;

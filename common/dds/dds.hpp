@@ -143,9 +143,6 @@ class Topic : public Entity {
 class Publisher : public Entity {
  public:
   Publisher(const Participant& participant, const std::vector<std::string>& partitions);
-  // Waits until every matched reliable reader acknowledged every sample of this
-  // publisher's writers (a process about to exit); false on timeout.
-  bool wait_for_acks(std::chrono::milliseconds timeout) const;
 };
 class Subscriber : public Entity {
  public:
@@ -155,6 +152,8 @@ class Subscriber : public Entity {
 // Waits until `count()` reaches `expected` or the timeout passes; true on success.
 bool wait_until(const std::function<size_t()>& count, size_t expected,
                 std::chrono::milliseconds timeout);
+
+bool writer_wait_for_acks(dds_entity_t writer, std::chrono::milliseconds timeout);
 
 template <class T>
 class Writer : public Entity {
@@ -167,6 +166,9 @@ class Writer : public Entity {
   bool wait_for_readers(size_t n, std::chrono::milliseconds timeout) const {
     return wait_until([this] { return matched_readers(); }, n, timeout);
   }
+  // Waits until every matched reliable reader acknowledged every sample written (a
+  // process about to exit); false on timeout. (Cyclone 0.10.2 supports it per writer only.)
+  bool wait_for_acks(std::chrono::milliseconds timeout) const { return writer_wait_for_acks(handle(), timeout); }
 };
 
 template <class T>

@@ -296,11 +296,6 @@ size_t RawWriter::matched_readers() const {
   return st.current_count;
 }
 
-bool RawWriter::wait_for_acks(std::chrono::milliseconds timeout) const {
-  const dds_return_t rc = dds_wait_for_acks(handle(), DDS_MSECS(timeout.count()));
-  if (rc == DDS_RETCODE_TIMEOUT) return false;
-  check(rc, "dds_wait_for_acks");
-  return true;
-}
+bool RawWriter::wait_for_acks(std::chrono::milliseconds timeout) const { return writer_wait_for_acks(handle(), timeout); }
 
 }  // namespace qs::dds

@@ -181,8 +181,13 @@ bool SimBridge::flush(std::chrono::milliseconds timeout) const {
     return std::max(std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now()),
                     std::chrono::milliseconds(0));
   };
-  bool all = game_pub_.wait_for_acks(left()) && truth_pub_.wait_for_acks(left());
-  for (const auto& r : robots_) all = r->pub.wait_for_acks(left()) && all;
+  bool all = game_writer_->wait_for_acks(left());
+  all = event_writer_->wait_for_acks(left()) && all;
+  all = truth_writer_->wait_for_acks(left()) && all;
+  for (const auto& r : robots_) {
+    all = r->sensors.wait_for_acks(left()) && all;
+    all = r->camera.wait_for_acks(left()) && all;
+  }
   return all;
 }
 

@@ -170,6 +170,18 @@ bool RobotNode::wait_new_frame(CameraImage& out, std::chrono::nanoseconds timeou
   }
 }
 
+bool RobotNode::flush(std::chrono::milliseconds timeout) const {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  bool all = true;
+  for (const dds::Entity* w : std::initializer_list<const dds::Entity*>{command_writer_.get(), vision_writer_.get(),
+                                                                        status_writer_.get()}) {
+    if (!w) continue;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
+    all = dds::writer_wait_for_acks(w->handle(), std::max(left, std::chrono::milliseconds(0))) && all;
+  }
+  return all;
+}
+
 void RobotNode::send(const qs_msg_JointCommand& c) const { command_writer_->write(c); }
 void RobotNode::send(const qs_msg_VisionReport& v) const { vision_writer_->write(v); }
 void RobotNode::send(const qs_msg_RobotStatus& s) const { status_writer_->write(s); }

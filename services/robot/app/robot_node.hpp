@@ -54,7 +54,7 @@ class RobotNode {
 
   // Before exit: waits until every reliable reader (the simulator, the monitor)
   // acknowledged what this robot wrote; false on timeout.
-  bool flush(std::chrono::milliseconds timeout) const { return own_pub_.wait_for_acks(timeout); }
+  bool flush(std::chrono::milliseconds timeout) const;
   void send(const qs_msg_JointCommand& c) const;
   void send(const qs_msg_VisionReport& v) const;
   void send(const qs_msg_RobotStatus& s) const;
