@@ -47,16 +47,22 @@ void expect_lost_in_ticks_and_rejoined(const std::string& out) {
   EXPECT_EQ(number_after(out, "blue/1: missed ticks "), 0u) << out;
 }
 
+// Waits for kick-off and a second of play, then sends `sig` to the launcher's red/2;
+// returns its pid (-1 if it was not found or the match did not start).
+pid_t signal_red2_in_play(ChildProcess& launch, int sig) {
+  if (!eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s)) return -1;
+  std::this_thread::sleep_for(1s);
+  const pid_t red2 = child_with(launch.pid(), "--team red --number 2");
+  if (red2 <= 0 || kill(red2, sig) != 0) return -1;
+  return red2;
+}
+
 }  // namespace
 
 TEST(RobotFaults, StoppedFiveSecondsIsLostInTicksAndRejoinsWhenContinued) {
   ChildProcess launch("launch", launch_args(40, {}));
-  ASSERT_TRUE(eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
-      << launch.output();
-  std::this_thread::sleep_for(1s);
-  const pid_t red2 = child_with(launch.pid(), "--team red --number 2");
+  const pid_t red2 = signal_red2_in_play(launch, SIGSTOP);
   ASSERT_GT(red2, 0) << launch.output();
-  ASSERT_EQ(kill(red2, SIGSTOP), 0);
   const auto stopped = std::chrono::steady_clock::now();
   // the match goes on without it: the lost event arrives long before the 5 s are over
   const bool lost = eventually([&] { return launch.output().find("robot lost red/2") != std::string::npos; }, 5s);
@@ -78,12 +84,7 @@ TEST(RobotFaults, StoppedFiveSecondsIsLostInTicksAndRejoinsWhenContinued) {
 // so the match neither stalls for the tick deadline nor loses the robot.
 TEST(RobotFaults, KilledAndRespawnedTakesItsBodyBackWithoutAStall) {
   ChildProcess launch("launch", launch_args(12, {"--respawn", "1"}));
-  ASSERT_TRUE(eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
-      << launch.output();
-  std::this_thread::sleep_for(1s);
-  const pid_t red2 = child_with(launch.pid(), "--team red --number 2");
-  ASSERT_GT(red2, 0) << launch.output();
-  ASSERT_EQ(kill(red2, SIGKILL), 0);
+  ASSERT_GT(signal_red2_in_play(launch, SIGKILL), 0) << launch.output();
   const int rc = launch.wait(120s);
   const std::string out = launch.output();
   EXPECT_NE(out.find("red/2 died (killed by signal Killed); starting it again (1 of 1)"), std::string::npos) << out;
@@ -99,12 +100,7 @@ TEST(RobotFaults, KilledAndRespawnedTakesItsBodyBackWithoutAStall) {
 // Killed for good (no respawn): lost after exactly lost_after_s of simulated time.
 TEST(RobotFaults, KilledIsLostAfterTwoHundredTicksAndTheMatchFinishes) {
   ChildProcess launch("launch", launch_args(10, {}));
-  ASSERT_TRUE(eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
-      << launch.output();
-  std::this_thread::sleep_for(1s);
-  const pid_t red2 = child_with(launch.pid(), "--team red --number 2");
-  ASSERT_GT(red2, 0) << launch.output();
-  ASSERT_EQ(kill(red2, SIGKILL), 0);
+  ASSERT_GT(signal_red2_in_play(launch, SIGKILL), 0) << launch.output();
   const int rc = launch.wait(120s);
   const std::string out = launch.output();
   EXPECT_NE(out.find("robot lost red/2 red/2: no valid command for 2.00 s; limp"), std::string::npos) << out;

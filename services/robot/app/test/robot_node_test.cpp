@@ -72,16 +72,22 @@ struct FakeSim {
   RobotKey key_;
 };
 
+// The robot's node joined through the fake simulator's INITIAL state, its lockstep
+// streams open and matched.
+void join(FakeSim& sim, robot::RobotNode& node) {
+  sim.state(0, qs_msg_PHASE_INITIAL, 0);
+  ASSERT_TRUE(node.wait_for_game().has_value());
+  node.open_streams(true);
+  ASSERT_TRUE(sim.sensors.wait_for_readers(1, 5s));
+}
+
 }  // namespace
 
 TEST(RobotNodeLockstep, ActsOnTheStateOfItsTickAndEveryEventItCountsInSeqOrder) {
   const RobotKey key{qs_msg_TEAM_RED, 1};
   FakeSim sim(key);
   robot::RobotNode node(cfg(), key);
-  sim.state(0, qs_msg_PHASE_INITIAL, 0);
-  ASSERT_TRUE(node.wait_for_game().has_value());
-  node.open_streams(true);
-  ASSERT_TRUE(sim.sensors.wait_for_readers(1, 5s));
+  ASSERT_NO_FATAL_FAILURE(join(sim, node));
 
   std::vector<uint64_t> delivered;
   auto on_event = [&](const qs_msg_RefereeEvent& e) { delivered.push_back(e.seq); };
@@ -132,10 +138,7 @@ TEST(RobotNodeLockstep, ATickIsAnsweredOnceEvenWhenItsSensorsArriveTwice) {
   const RobotKey key{qs_msg_TEAM_BLUE, 2};
   FakeSim sim(key);
   robot::RobotNode node(cfg(), key);
-  sim.state(0, qs_msg_PHASE_INITIAL, 0);
-  ASSERT_TRUE(node.wait_for_game().has_value());
-  node.open_streams(true);
-  ASSERT_TRUE(sim.sensors.wait_for_readers(1, 5s));
+  ASSERT_NO_FATAL_FAILURE(join(sim, node));
   sim.sense(5);
   sim.sense(5);  // written again for a reader that matched late
   sim.sense(6);
