@@ -24,6 +24,8 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+constexpr uint32_t kRealTimeCommandWindow = 25;  // ticks a real-time command may lag the simulator
+
 qs_msg_Vector3 v3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 qs_msg_Quaternion q4(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
@@ -224,7 +226,8 @@ struct Simulation::Impl {
                     << std::endl;
       }
     } else {
-      bridge.poll_commands();
+      // real time: a robot answers sensors already a tick or two old; older ones are gone
+      bridge.poll_commands(k, kRealTimeCommandWindow);
     }
     for (const auto& [i, verdict] : bridge.take_rejections()) {
       ++rejections;
@@ -490,10 +493,13 @@ struct Simulation::Impl {
                 t.other_ns / 1e3 / std::max<uint64_t>(t.steps, 1));
     for (size_t i = 0; i < keys.size(); ++i) {
       const CommandCounters& c = bridge.command_counters(i);
-      std::printf("sim: %s: missed ticks %llu, commands accepted %llu, clamped %llu, rejected %llu, walked %.2f m%s\n",
-                  keys[i].name().c_str(), static_cast<unsigned long long>(missed[i]),
-                  static_cast<unsigned long long>(c.accepted), static_cast<unsigned long long>(c.clamped),
-                  static_cast<unsigned long long>(c.non_finite + c.stale + c.wrong_robot), walked[i], lost[i] ? ", lost" : "");
+      using ull = unsigned long long;
+      std::printf("sim: %s: missed ticks %llu, commands accepted %llu, clamped %llu, rejected %llu (stale %llu, "
+                  "future %llu, non-finite %llu, foreign %llu), walked %.2f m%s\n",
+                  keys[i].name().c_str(), static_cast<ull>(missed[i]), static_cast<ull>(c.accepted),
+                  static_cast<ull>(c.clamped), static_cast<ull>(c.non_finite + c.stale + c.wrong_robot + c.future),
+                  static_cast<ull>(c.stale), static_cast<ull>(c.future), static_cast<ull>(c.non_finite),
+                  static_cast<ull>(c.wrong_robot), walked[i], lost[i] ? ", lost" : "");
     }
     if (lockstep())
       std::printf("sim: lockstep deadline misses %llu%s\n", static_cast<unsigned long long>(deadline_misses),

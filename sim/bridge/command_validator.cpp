@@ -12,6 +12,7 @@ const char* verdict_name(Verdict v) {
     case Verdict::kNonFinite: return "rejected: non-finite target";
     case Verdict::kStale: return "rejected: tick from the past";
     case Verdict::kWrongRobot: return "rejected: robot id not of this partition";
+    case Verdict::kFuture: return "rejected: tick not sent yet";
   }
   return "?";
 }
@@ -24,7 +25,12 @@ Verdict CommandValidator::check(const qs_msg_JointCommand& cmd, ServoTargets& ou
     ++counters_.wrong_robot;
     return Verdict::kWrongRobot;
   }
-  if (static_cast<int64_t>(cmd.tick) <= last_tick_) {
+  if (bounded_ && cmd.tick > current_) {
+    ++counters_.future;
+    return Verdict::kFuture;
+  }
+  if (static_cast<int64_t>(cmd.tick) <= last_tick_ ||
+      (bounded_ && static_cast<int64_t>(cmd.tick) < static_cast<int64_t>(current_) - window_)) {
     ++counters_.stale;
     return Verdict::kStale;
   }

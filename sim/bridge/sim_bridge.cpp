@@ -111,10 +111,11 @@ void SimBridge::publish_game_state(const qs_msg_GameState& g) const { game_write
 void SimBridge::publish_event(const qs_msg_RefereeEvent& e) const { event_writer_->write(e); }
 void SimBridge::publish_truth(const qs_msg_GroundTruth& t) const { truth_writer_->write(t); }
 
-size_t SimBridge::poll_commands() {
+size_t SimBridge::poll_commands(uint32_t current, uint32_t window) {
   size_t rejected = 0;
   for (size_t i = 0; i < robots_.size(); ++i) {
     RobotLink& r = *robots_[i];
+    r.validator.expect(current, window);
     r.commands.take_each([&](const qs_msg_JointCommand& c, const dds_sample_info_t&) {
       ServoTargets t = r.targets;
       const Verdict v = r.validator.check(c, t);
@@ -136,7 +137,7 @@ std::vector<bool> SimBridge::wait_commands(uint32_t tick, const std::vector<bool
                                            std::chrono::steady_clock::time_point deadline) {
   std::vector<bool> answered(robots_.size(), false);
   for (;;) {
-    poll_commands();
+    poll_commands(tick, 0);
     bool all = true;
     for (size_t i = 0; i < robots_.size(); ++i) {
       answered[i] = robots_[i]->last_tick >= static_cast<int64_t>(tick);

@@ -40,7 +40,9 @@ class SimBridge {
 
   // Takes every command that arrived; the valid ones update the robot's targets.
   // Returns how many were rejected (each also reported through take_rejections).
-  size_t poll_commands();
+  // Only commands for ticks in [current - window, current] are accepted (the others are
+  // counted as stale or future).
+  size_t poll_commands(uint32_t current, uint32_t window);
   // Lockstep: waits until every robot i with need[i] has answered `tick` (or a later
   // tick) or the wall deadline passes; a robot with no matched command writer (process
   // gone, lease expired) is not waited for. Returns which robots answered.

@@ -201,6 +201,7 @@ int do_main(int argc, char** argv) {
   std::cout << key.partition() << ": sensor samples " << node.sensor_samples() << ", foreign samples "
             << node.foreign_samples() << ", missing frames " << missing_frames << ", late game states "
             << node.late_game_states() << ", ticks received twice " << node.repeated_sensors()
+            << ", frames refused " << node.refused_frames()
             << ", matched writers [" << peers << "]" << std::endl;
   std::cout << key.partition() << ": " << program.finish() << std::endl;
   return 0;

@@ -11,6 +11,23 @@ using namespace std::chrono_literals;
 
 namespace {
 enum Tag : intptr_t { kShutdown = 0, kSensors = 1, kCamera = 2 };
+constexpr size_t kPendingFrames = 4;     // lockstep: frames held for the tick that names them
+constexpr uint32_t kFramesInFlight = 2;
+constexpr uint32_t kRepeatWindow = 64;   // ticks: sensors this close below the newest are repeats  // real time: a frame may arrive before the sensors naming it
+
+CameraImage to_image(const qs_msg_CameraFrame& f) {
+  CameraImage im;
+  im.frame = f.frame;
+  im.tick = f.tick;
+  im.capture_ns = f.capture_ns;
+  im.captured_wall_ns = f.wall_ns;
+  im.received_wall_ns = wall_ns();
+  im.layout = f.layout;
+  im.width = f.width;
+  im.height = f.height;
+  im.data.assign(f.data._buffer, f.data._buffer + f.data._length);
+  return im;
+}
 }
 
 RobotNode::RobotNode(const dds::DomainConfig& domain, RobotKey key)
@@ -71,6 +88,7 @@ std::optional<qs_msg_GameState> RobotNode::wait_for_game() {
 }
 
 void RobotNode::open_streams(bool lockstep) {
+  lockstep_ = lockstep;
   sensors_reader_ = std::make_unique<dds::Reader<qs_msg_BodySensors>>(
       own_sub_, sensors_topic_, dds::Qos::sensor_stream(lockstep ? 64 : 1, lockstep));
   camera_reader_ = std::make_unique<dds::Reader<qs_msg_CameraFrame>>(
@@ -95,15 +113,16 @@ bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds t
       }
       // a tick is answered once: the simulator writes a tick's sensors again when a new
       // reader matches while it waits (a restarted robot), and this robot may be matched
-      if (have_sensors_tick_ && s.tick <= last_sensors_tick_) {
-        ++repeated_sensors_;
-        return;
-      }
-      if (!pending_sensors_.empty() && s.tick <= pending_sensors_.back().first.tick) {
+      // (a repeat is a tick just answered: a sample far from the stream is not taken for
+      // the stream's new position, so one rogue tick number cannot make it drop the rest)
+      auto repeats = [&](uint32_t newest) { return s.tick <= newest && newest - s.tick < kRepeatWindow; };
+      if ((have_sensors_tick_ && repeats(last_sensors_tick_)) ||
+          (!pending_sensors_.empty() && repeats(pending_sensors_.back().first.tick))) {
         ++repeated_sensors_;
         return;
       }
       pending_sensors_.emplace_back(s, info.source_timestamp);
+      if (s.camera_frame > announced_frame_) announced_frame_ = s.camera_frame;
     });
     if (!pending_sensors_.empty()) {
       out = pending_sensors_.front().first;
@@ -126,16 +145,23 @@ void RobotNode::drain_frames() {
       ++foreign_samples_;
       return;
     }
-    if (f.frame < latest_frame_.frame) return;
-    latest_frame_.frame = f.frame;
-    latest_frame_.tick = f.tick;
-    latest_frame_.capture_ns = f.capture_ns;
-    latest_frame_.captured_wall_ns = f.wall_ns;
-    latest_frame_.received_wall_ns = wall_ns();
-    latest_frame_.layout = f.layout;
-    latest_frame_.width = f.width;
-    latest_frame_.height = f.height;
-    latest_frame_.data.assign(f.data._buffer, f.data._buffer + f.data._length);
+    if (lockstep_) {
+      // held by number until its tick asks for it; a frame numbered beyond what fits is
+      // the one to refuse (the genuine ones come in order, one per due tick)
+      if (f.frame <= latest_frame_.frame) return;  // its tick is past
+      pending_frames_[f.frame] = to_image(f);
+      if (pending_frames_.size() > kPendingFrames) {
+        pending_frames_.erase(std::prev(pending_frames_.end()));
+        ++refused_frames_;
+      }
+      return;
+    }
+    if (f.frame <= latest_frame_.frame) return;
+    if (f.frame > announced_frame_ + kFramesInFlight) {
+      ++refused_frames_;  // never announced by the sensors: not the simulator's camera
+      return;
+    }
+    latest_frame_ = to_image(f);
     frame_fresh_ = true;
   });
 }
@@ -144,15 +170,28 @@ bool RobotNode::wait_frame(uint32_t number, CameraImage& out, std::chrono::nanos
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     drain_frames();
-    if (latest_frame_.frame >= number && frame_fresh_) {
-      out = latest_frame_;
-      frame_fresh_ = false;
+    // frames older than the one asked for were never asked for: their ticks are past
+    while (!pending_frames_.empty() && pending_frames_.begin()->first < number) {
+      pending_frames_.erase(pending_frames_.begin());
+      ++refused_frames_;
+    }
+    const auto it = pending_frames_.find(number);
+    if (it != pending_frames_.end()) {
+      out = std::move(it->second);
+      pending_frames_.erase(it);
+      latest_frame_.frame = number;
       return true;
     }
     const auto now = std::chrono::steady_clock::now();
     if (dds::Shutdown::requested() || now >= deadline) return false;
     waitset_.wait(std::min<std::chrono::nanoseconds>(deadline - now, 5ms));
   }
+}
+
+uint64_t RobotNode::refused_frames() const {
+  uint64_t held = 0;  // lockstep: frames still held whose number no sensors ever named
+  for (const auto& [number, image] : pending_frames_) held += number > announced_frame_;
+  return refused_frames_ + held;
 }
 
 bool RobotNode::wait_new_frame(CameraImage& out, std::chrono::nanoseconds timeout) {

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -46,11 +47,16 @@ class RobotNode {
   bool next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds timeout);
   // The writer's source timestamp (ns since the epoch) of the sample next_sensors gave last.
   int64_t last_sensors_source_ns() const { return last_sensors_source_ns_; }
-  // Waits until camera frame `number` (or a later one) arrived; false on timeout/shutdown.
+  // Lockstep: waits until camera frame `number` (the one the tick's sensors announce)
+  // arrived; frames of other numbers never stand in for it (a rogue frame numbered far ahead
+  // is refused, not taken for the newest). False on timeout or shutdown.
   bool wait_frame(uint32_t number, CameraImage& out, std::chrono::nanoseconds timeout);
-  // Real time, vision thread: waits for a frame newer than the last one taken; false on
-  // timeout or shutdown. Uses its own waitset, so it may run beside next_sensors().
+  // Real time, vision thread: waits for a frame newer than the last one taken and no newer
+  // than the sensors have announced (plus the one in flight); false on timeout or shutdown.
+  // Uses its own waitset, so it may run beside next_sensors().
   bool wait_new_frame(CameraImage& out, std::chrono::nanoseconds timeout);
+  // Frames refused because the sensors never announced their number (or announced it long ago).
+  uint64_t refused_frames() const;
 
   // Before exit: waits until every reliable reader (the simulator, the monitor)
   // acknowledged what this robot wrote; false on timeout.
@@ -123,6 +129,10 @@ class RobotNode {
   uint64_t repeated_sensors_ = 0;
   CameraImage latest_frame_;
   bool frame_fresh_ = false;
+  bool lockstep_ = false;
+  std::map<uint32_t, CameraImage> pending_frames_;  // lockstep: by number, at most kPendingFrames
+  std::atomic<uint32_t> announced_frame_{0};        // newest frame number the sensors named
+  std::atomic<uint64_t> refused_frames_{0};
   uint64_t sensor_samples_ = 0;
   uint64_t foreign_samples_ = 0;
 };

@@ -77,3 +77,23 @@ TEST(CommandValidator, RejectsPastTicksAndForeignRobots) {
   EXPECT_EQ(v.counters().stale, 2u);
   EXPECT_EQ(v.counters().wrong_robot, 1u);
 }
+
+// One command with a far-future tick must not make every genuine command after it stale.
+TEST(CommandValidator, AcceptsOnlyTheTicksTheSimulatorSentWithinItsWindow) {
+  model::RobotModel m;
+  CommandValidator v(m, kRed2);
+  ServoTargets t;
+  v.expect(100, 0);
+  EXPECT_EQ(v.check(stand_command(1000000), t), Verdict::kFuture);
+  EXPECT_EQ(v.check(stand_command(99), t), Verdict::kStale);
+  EXPECT_EQ(v.check(stand_command(100), t), Verdict::kAccepted);
+  v.expect(101, 0);
+  EXPECT_EQ(v.check(stand_command(101), t), Verdict::kAccepted);
+  v.expect(130, 25);  // real time: a lag of up to 25 ticks
+  EXPECT_EQ(v.check(stand_command(104), t), Verdict::kStale);
+  EXPECT_EQ(v.check(stand_command(105), t), Verdict::kAccepted);
+  EXPECT_EQ(v.check(stand_command(131), t), Verdict::kFuture);
+  EXPECT_EQ(v.counters().future, 2u);
+  EXPECT_EQ(v.counters().stale, 2u);
+  EXPECT_EQ(v.counters().accepted, 3u);
+}

@@ -1,0 +1,121 @@
+// Bounded inputs (issue 14, item 1): a rogue participant on the match's domain, named like
+// the simulator, publishes one camera frame numbered 1000000 into robot/red/2 and one joint
+// command for red/1 with a far-future tick. Both are refused and counted; the match keeps
+// its pace and every robot's play is unchanged: the same hash trail as without them.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstring>
+#include <regex>
+#include <thread>
+#include <vector>
+
+#include "common/dds/types.hpp"
+#include "common/testing/test_domain.hpp"
+#include "common/util/robot_id.hpp"
+#include "tests/integration/harness.hpp"
+
+using namespace qs;
+using namespace qs::itest;
+using namespace std::chrono_literals;
+
+namespace {
+
+std::string find(const std::string& text, const std::string& pattern) {
+  std::smatch m;
+  return std::regex_search(text, m, std::regex(pattern)) ? m[1].str() : "";
+}
+
+std::vector<std::string> launch_args() {
+  return {bin("quadsoccer-launch"), "--config", source_path("deploy/matches/default.yaml"), "--red", "2",
+          "--blue", "1", "--duration", "6", "--seed", "3", "--domain",
+          std::to_string(test_support::test_domain()), "--no-log", "--weights-dir", ""};
+}
+
+struct Played {
+  std::string output;
+  int rc = -1;
+  double wall_s = 0;
+};
+
+// The rogue: a participant named "sim" writing where only the simulator should.
+void publish_rogue_samples() {
+  dds::DomainConfig cfg;
+  cfg.domain_id = test_support::test_domain();
+  dds::Participant p(cfg, "sim");
+  dds::Topic<qs_msg_CameraFrame> camera_topic(p, topics::kCameraFrame);
+  dds::Topic<qs_msg_JointCommand> command_topic(p, topics::kJointCommand);
+  const RobotKey red2{qs_msg_TEAM_RED, 2}, red1{qs_msg_TEAM_RED, 1};
+  dds::Publisher to_red2(p, {red2.partition()}), to_red1(p, {red1.partition()});
+  dds::Writer<qs_msg_CameraFrame> camera(to_red2, camera_topic, dds::Qos::sensor_stream(2, true));
+  dds::Writer<qs_msg_JointCommand> command(to_red1, command_topic, dds::Qos::command(16));
+  ASSERT_TRUE(camera.wait_for_readers(1, 10s));
+  ASSERT_TRUE(command.wait_for_readers(1, 10s));
+
+  // an orange blob filling the image: a "ball" right in front of red/2
+  std::vector<uint8_t> pixels(176 * 144 * 2);
+  for (size_t i = 0; i < pixels.size(); i += 4) {
+    pixels[i] = 150;      // Y0
+    pixels[i + 1] = 60;   // U
+    pixels[i + 2] = 150;  // Y1
+    pixels[i + 3] = 220;  // V
+  }
+  qs_msg_CameraFrame f;
+  std::memset(&f, 0, sizeof f);
+  f.robot = red2.to_msg();
+  f.frame = 1000000;
+  f.tick = 1000000;
+  f.layout = qs_msg_PIXEL_YUYV;
+  f.width = 176;
+  f.height = 144;
+  qs_borrow(f.data, pixels.data(), static_cast<uint32_t>(pixels.size()));
+  camera.write(f);
+
+  qs_msg_JointCommand c;
+  std::memset(&c, 0, sizeof c);
+  c.robot = red1.to_msg();
+  c.tick = 1000000;
+  command.write(c);
+  // stay until both are delivered
+  EXPECT_TRUE(camera.wait_for_acks(5000ms));
+  EXPECT_TRUE(command.wait_for_acks(5000ms));
+}
+
+Played play(bool rogue) {
+  Played out;
+  const auto t0 = std::chrono::steady_clock::now();
+  ChildProcess launch("launch" + std::string(rogue ? "-rogue" : ""), launch_args());
+  if (rogue) {
+    EXPECT_TRUE(eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
+        << launch.output();
+    std::this_thread::sleep_for(500ms);
+    publish_rogue_samples();
+  }
+  out.rc = launch.wait(120s);
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.output = launch.output();
+  return out;
+}
+
+}  // namespace
+
+TEST(RogueSamples, AFarFutureFrameAndCommandAreRefusedCountedAndChangeNothing) {
+  const Played clean = play(false);
+  ASSERT_EQ(clean.rc, 0) << clean.output;
+  const Played attacked = play(true);
+  ASSERT_EQ(attacked.rc, 0) << attacked.output;
+  const std::string digest = "hash trail digest (0x[0-9a-f]+ over [0-9]+ ticks)";
+  ASSERT_NE(find(clean.output, digest), "") << clean.output;
+  // every robot's play unchanged: the world took the same course, tick by tick
+  EXPECT_EQ(find(attacked.output, digest), find(clean.output, digest)) << attacked.output;
+  // refused and counted where they arrived
+  EXPECT_EQ(find(attacked.output, "red/1: missed ticks [0-9]+, commands accepted [0-9]+, clamped [0-9]+, rejected [0-9]+ "
+                                  "\\(stale [0-9]+, future ([0-9]+)"),
+            "1")
+      << attacked.output;
+  EXPECT_EQ(find(attacked.output, "robot/red/2: sensor samples [^\\n]*frames refused ([0-9]+)"), "1") << attacked.output;
+  EXPECT_EQ(find(attacked.output, "robot/red/2: sensor samples [^\\n]*missing frames ([0-9]+)"), "0") << attacked.output;
+  // the pace holds (before the bound, one such frame cut the match to 3.6 ticks/s)
+  EXPECT_LT(attacked.wall_s, 2 * clean.wall_s + 3) << "clean " << clean.wall_s << " s, attacked " << attacked.wall_s << " s";
+  std::cout << "clean match " << clean.wall_s << " s wall, with the rogue samples " << attacked.wall_s << " s\n";
+}
