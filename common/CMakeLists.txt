@@ -1,27 +1,29 @@
-# common/: the DDS layer, configuration loading and small utilities. Knows nothing of
-# sim/ or services/.
-add_library(qs_common STATIC
-  dds/dds.cpp
-  dds/discovery.cpp
-  dds/raw.cpp
-  dds/cdr.cpp
-  config/yaml_config.cpp
-  config/match_config.cpp
-  util/robot_id.cpp)
-target_include_directories(qs_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(qs_common PUBLIC qs_idl CycloneDDS::ddsc yaml-cpp Threads::Threads)
-target_compile_options(qs_common PRIVATE ${QS_WARNINGS})
+# common/: the vocabulary and small utilities (qs_util), configuration loading (qs_config)
+# and the DDS layer (qs_dds). Knows nothing of sim/ or services/. Only qs_dds links
+# Cyclone DDS and the IDL types: plain libraries link qs_util and qs_config alone.
+add_library(qs_util STATIC util/robot_id.cpp util/run_summary.cpp)
+target_include_directories(qs_util PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(qs_util PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_options(qs_util PRIVATE ${QS_WARNINGS})
+
+add_library(qs_config STATIC config/yaml_config.cpp config/match_config.cpp)
+target_link_libraries(qs_config PUBLIC qs_util yaml-cpp)
+target_compile_options(qs_config PRIVATE ${QS_WARNINGS})
+
+add_library(qs_dds STATIC dds/dds.cpp dds/discovery.cpp dds/raw.cpp dds/cdr.cpp)
+target_link_libraries(qs_dds PUBLIC qs_util qs_idl CycloneDDS::ddsc Threads::Threads)
+target_compile_options(qs_dds PRIVATE ${QS_WARNINGS})
 
 qs_add_test(common_test
   SOURCES test/dds_test.cpp test/idl_roundtrip_test.cpp test/config_test.cpp test/cdr_test.cpp
-  LIBS qs_common qs_testing)
+  LIBS qs_dds qs_config qs_testing)
 
 add_library(qs_testing STATIC testing/test_domain.cpp)
-target_link_libraries(qs_testing PUBLIC qs_common)
+target_link_libraries(qs_testing PUBLIC qs_dds)
 target_compile_definitions(qs_testing PRIVATE QS_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QS_DEFAULT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/CMakeLists.txt)
   add_subdirectory(model)
 endif()
 
-qs_add_test(raw_test SOURCES test/raw_test.cpp LIBS qs_common qs_testing)
+qs_add_test(raw_test SOURCES test/raw_test.cpp LIBS qs_dds qs_testing)

@@ -1,6 +1,6 @@
 # tests/: what spans processes (integration tests) and the benchmark programs.
 add_executable(dds_latency_bench bench/dds_latency_bench.cpp)
-target_link_libraries(dds_latency_bench PRIVATE qs_common CLI11::CLI11)
+target_link_libraries(dds_latency_bench PRIVATE qs_dds CLI11::CLI11)
 target_compile_options(dds_latency_bench PRIVATE ${QS_WARNINGS})
 set_target_properties(dds_latency_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

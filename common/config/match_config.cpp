@@ -57,8 +57,8 @@ ClockMode parse_clock_mode(const std::string& text) {
 
 std::vector<RobotKey> MatchConfig::robots() const {
   std::vector<RobotKey> r;
-  for (int n : red.numbers) r.push_back({qs_msg_TEAM_RED, n});
-  for (int n : blue.numbers) r.push_back({qs_msg_TEAM_BLUE, n});
+  for (int n : red.numbers) r.push_back({Team::kRed, n});
+  for (int n : blue.numbers) r.push_back({Team::kBlue, n});
   return r;
 }
 

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <thread>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
 #include "common/util/robot_id.hpp"
@@ -20,7 +21,7 @@ dds::DomainConfig cfg() {
 qs_msg_JointCommand command_for(RobotKey key, uint32_t tick) {
   qs_msg_JointCommand c;
   std::memset(&c, 0, sizeof c);
-  c.robot = key.to_msg();
+  c.robot = dds::to_msg(key);
   c.tick = tick;
   return c;
 }
@@ -57,7 +58,7 @@ TEST(DdsLayer, ErrorsCarryCycloneText) {
 TEST(DdsLayer, PartitionsSeparateRobots) {
   dds::Participant p(cfg(), "test/partitions");
   dds::Topic<qs_msg_JointCommand> topic(p, topics::kJointCommand);
-  const RobotKey red2{qs_msg_TEAM_RED, 2}, blue1{qs_msg_TEAM_BLUE, 1};
+  const RobotKey red2{Team::kRed, 2}, blue1{Team::kBlue, 1};
   dds::Publisher pub_red(p, {red2.partition()});
   dds::Subscriber sub_red(p, {red2.partition()});
   dds::Subscriber sub_blue(p, {blue1.partition()});
@@ -73,7 +74,7 @@ TEST(DdsLayer, PartitionsSeparateRobots) {
   for (int i = 0; i < 200 && got == 0; ++i) {
     got += r_red.take_each([&](const qs_msg_JointCommand& c, const dds_sample_info_t&) {
       EXPECT_EQ(c.tick, 7u);
-      EXPECT_EQ(RobotKey::from_msg(c.robot), red2);
+      EXPECT_EQ(dds::from_msg(c.robot), red2);
     });
     std::this_thread::sleep_for(10ms);
   }
@@ -141,7 +142,7 @@ TEST(RobotId, ParsesAndRejects) {
   EXPECT_THROW(make_robot_key("red", 12), std::invalid_argument);
   RobotKey k;
   EXPECT_TRUE(parse_robot_partition("robot/red/11", k));
-  EXPECT_EQ(k, (RobotKey{qs_msg_TEAM_RED, 11}));
+  EXPECT_EQ(k, (RobotKey{Team::kRed, 11}));
   EXPECT_FALSE(parse_robot_partition("robot/red/x", k));
   EXPECT_FALSE(parse_robot_partition("game", k));
 }

@@ -1,3 +1,4 @@
+#include "common/dds/convert.hpp"
 #include "common/dds/raw.hpp"
 
 #include <gtest/gtest.h>
@@ -43,7 +44,7 @@ std::vector<T> take_typed(const dds::Reader<T>& reader, size_t n) {
 qs_msg_JointCommand command(RobotKey key, uint32_t tick) {
   qs_msg_JointCommand c;
   std::memset(&c, 0, sizeof c);
-  c.robot = key.to_msg();
+  c.robot = dds::to_msg(key);
   c.tick = tick;
   for (int j = 0; j < 12; ++j) c.leg_target[j] = 0.1f * static_cast<float>(j) + static_cast<float>(tick);
   c.head_pan = 0.25f;
@@ -71,7 +72,7 @@ TEST(RawTopic, CarriesItsTypeName) {
 
 TEST(RawReader, TakesBytesWithTimestampPartitionAndParticipant) {
   Pair p;
-  const RobotKey red2{qs_msg_TEAM_RED, 2};
+  const RobotKey red2{Team::kRed, 2};
   dds::Publisher pub(p.writer_side, {red2.partition()});
   dds::Writer<qs_msg_JointCommand> w(pub, p.topic_w, dds::Qos::command());
   dds::RawReader r(p.all, p.topic_r, dds::Qos::command(), p.directory);
@@ -110,8 +111,8 @@ TEST(RawReader, SeesEveryPartitionOfAWriterAndTheDefaultOne) {
   dds::RawReader r(p.all, p.topic_r, dds::Qos::command(), p.directory);
   ASSERT_TRUE(w2.wait_for_readers(1, 5s));
   ASSERT_TRUE(w0.wait_for_readers(1, 5s));
-  w2.write(command({qs_msg_TEAM_RED, 1}, 1));
-  w0.write(command({qs_msg_TEAM_RED, 1}, 2));
+  w2.write(command({Team::kRed, 1}, 1));
+  w0.write(command({Team::kRed, 1}, 2));
   const auto got = take_n(r, 2);
   ASSERT_EQ(got.size(), 2u);
   for (const auto& s : got) {
@@ -136,7 +137,7 @@ TEST(RawReader, RemembersAWriterThatLeftBeforeItsSamplesWereTaken) {
     ASSERT_TRUE(r.wait_for_writers(1, 5s));
     // what the monitor's waitset does on the match: the reader notes its new writer
     EXPECT_EQ(r.take([](dds::RawSample&&) {}), 0u);
-    w.write(command({qs_msg_TEAM_BLUE, 3}, 9));
+    w.write(command({Team::kBlue, 3}, 9));
     std::this_thread::sleep_for(100ms);
   }
   const auto got = take_n(r, 1);
@@ -148,7 +149,7 @@ TEST(RawReader, RemembersAWriterThatLeftBeforeItsSamplesWereTaken) {
 
 TEST(RawWriter, RepublishesRecordedBytesIdenticallyWithTheirTimestamp) {
   Pair p;
-  const RobotKey blue1{qs_msg_TEAM_BLUE, 1};
+  const RobotKey blue1{Team::kBlue, 1};
   dds::Publisher pub(p.writer_side, {blue1.partition()});
   dds::Writer<qs_msg_JointCommand> w(pub, p.topic_w, dds::Qos::command());
   dds::RawReader r(p.all, p.topic_r, dds::Qos::command(), p.directory);
@@ -176,7 +177,7 @@ TEST(RawWriter, RepublishesRecordedBytesIdenticallyWithTheirTimestamp) {
   const auto decoded = take_typed(typed, 1);
   ASSERT_EQ(decoded.size(), 1u);
   const qs_msg_JointCommand want = command(blue1, 42);
-  EXPECT_EQ(RobotKey::from_msg(decoded[0].robot), blue1);
+  EXPECT_EQ(dds::from_msg(decoded[0].robot), blue1);
   EXPECT_EQ(decoded[0].tick, want.tick);
   for (int j = 0; j < 12; ++j) EXPECT_EQ(decoded[0].leg_target[j], want.leg_target[j]);
   EXPECT_EQ(decoded[0].head_pan, want.head_pan);
@@ -196,7 +197,7 @@ TEST(RawWriter, RepublishesLargeAndVariableSizeSamples) {
   for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<uint8_t>(i * 7);
   qs_msg_CameraFrame f;
   std::memset(&f, 0, sizeof f);
-  f.robot = RobotKey{qs_msg_TEAM_RED, 1}.to_msg();
+  f.robot = dds::to_msg(RobotKey{Team::kRed, 1});
   f.frame = 3;
   f.width = 176;
   f.height = 144;
@@ -226,7 +227,7 @@ TEST(RawWriter, RefusesCorruptBlobsAndSendsNothing) {
   dds::Publisher wpub(p.writer_side, {"x"});
   dds::Writer<qs_msg_JointCommand> w(wpub, p.topic_w, dds::Qos::command());
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
-  w.write(command({qs_msg_TEAM_RED, 1}, 5));
+  w.write(command({Team::kRed, 1}, 5));
   const auto good = take_n(r, 1);
   ASSERT_EQ(good.size(), 1u);
   const std::vector<uint8_t> valid = good[0].cdr;

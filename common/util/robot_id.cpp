@@ -8,26 +8,15 @@ std::string RobotKey::name() const { return std::string(team_name(team)) + "/" +
 
 std::string RobotKey::partition() const { return "robot/" + name(); }
 
-qs_msg_RobotId RobotKey::to_msg() const {
-  qs_msg_RobotId id;
-  id.team = team;
-  id.number = static_cast<uint8_t>(number);
-  return id;
-}
-
-RobotKey RobotKey::from_msg(const qs_msg_RobotId& id) { return RobotKey{id.team, id.number}; }
-
-qs_msg_Team parse_team(const std::string& text) {
-  if (text == "red") return qs_msg_TEAM_RED;
-  if (text == "blue") return qs_msg_TEAM_BLUE;
+Team parse_team(const std::string& text) {
+  if (text == "red") return Team::kRed;
+  if (text == "blue") return Team::kBlue;
   throw std::invalid_argument("unknown team '" + text + "' (expected red or blue)");
 }
 
-const char* team_name(qs_msg_Team team) { return team == qs_msg_TEAM_BLUE ? "blue" : "red"; }
+const char* team_name(Team team) { return team == Team::kBlue ? "blue" : "red"; }
 
-qs_msg_Team other_team(qs_msg_Team team) {
-  return team == qs_msg_TEAM_BLUE ? qs_msg_TEAM_RED : qs_msg_TEAM_BLUE;
-}
+Team other_team(Team team) { return team == Team::kBlue ? Team::kRed : Team::kBlue; }
 
 RobotKey make_robot_key(const std::string& team, int number) {
   RobotKey k;

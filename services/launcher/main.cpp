@@ -20,6 +20,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/dds/convert.hpp"
 #include "common/config/match_config.hpp"
 #include "common/config/yaml_config.hpp"
 #include "common/dds/types.hpp"
@@ -267,8 +268,8 @@ int do_main(int argc, char** argv) {
   std::map<RobotKey, monitor::RobotResult> summaries;
   auto take_status = [&] {
     status_reader.take_each([&](const qs_msg_RobotStatus& st, const dds_sample_info_t&) {
-      monitor::RobotResult& r = summaries[RobotKey::from_msg(st.robot)];
-      r.robot = RobotKey::from_msg(st.robot);
+      monitor::RobotResult& r = summaries[dds::from_msg(st.robot)];
+      r.robot = dds::from_msg(st.robot);
       r.role_seconds.assign(st.role_seconds._buffer, st.role_seconds._buffer + st.role_seconds._length);
       r.weights.assign(st.rule_weights._buffer, st.rule_weights._buffer + st.rule_weights._length);
       r.touches = st.touches;
@@ -282,7 +283,7 @@ int do_main(int argc, char** argv) {
   auto take_events = [&] {
     event_reader.take_each([&](const qs_msg_RefereeEvent& e, const dds_sample_info_t&) {
       if (!e.has_robot) return;
-      const std::string name = RobotKey::from_msg(e.robot).name();
+      const std::string name = dds::from_msg(e.robot).name();
       if (e.kind == qs_msg_EVENT_ROBOT_LOST)
         lost_robots[name] += std::string(lost_robots[name].empty() ? "" : ", ") + "lost at t " +
                              seconds_text(e.match_time) + " s";

@@ -78,7 +78,7 @@ void preflight(const config::MatchConfig& m, const std::string& bin_dir, bool wi
   if (!m.calibration.empty()) vision::load_calibration(m.calibration);
   const std::string where = m.file.empty() ? std::string("match") : m.file;
   for (const auto* team : {&m.red, &m.blue}) {
-    const qs_msg_Team colour = team == &m.red ? qs_msg_TEAM_RED : qs_msg_TEAM_BLUE;
+    const Team colour = team == &m.red ? Team::kRed : Team::kBlue;
     if (team->numbers.empty()) continue;
     strategy::ProgramKind kind;
     try {

@@ -11,7 +11,7 @@ add_library(qs_monitor STATIC
   localisation_error.cpp
   log_diff.cpp
   match_summary.cpp)
-target_link_libraries(qs_monitor PUBLIC qs_common SQLite::SQLite3)
+target_link_libraries(qs_monitor PUBLIC qs_dds qs_config SQLite::SQLite3)
 target_compile_options(qs_monitor PRIVATE ${QS_WARNINGS})
 
 add_executable(quadsoccer-monitor monitor_main.cpp)

@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
 #include "common/util/stats.hpp"
 
@@ -88,7 +89,7 @@ LocalisationReport localisation_error(const LogReader& log, double skip_after_ki
         ++report.undecodable;
         return true;
       }
-      statuses.push_back({RobotKey::from_msg(status->robot), status->tick, status->pose_estimate.x,
+      statuses.push_back({dds::from_msg(status->robot), status->tick, status->pose_estimate.x,
                           status->pose_estimate.y, status->pose_estimate.theta, status->pose_sigma});
     } else if (topic == topics::kGroundTruth) {
       if (!gt.decode(s.cdr, s.size)) {
@@ -100,7 +101,7 @@ LocalisationReport localisation_error(const LogReader& log, double skip_after_ki
       truth_time[gt->tick] = gt->match_time;
       for (uint32_t i = 0; i < gt->robots._length; ++i) {
         const auto& r = gt->robots._buffer[i];
-        poses.push_back({RobotKey::from_msg(r.robot), r.trunk.position.x, r.trunk.position.y,
+        poses.push_back({dds::from_msg(r.robot), r.trunk.position.x, r.trunk.position.y,
                          yaw_of(r.trunk.orientation)});
       }
     } else if (topic == topics::kGameState) {

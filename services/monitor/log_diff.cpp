@@ -10,6 +10,7 @@
 #include <ostream>
 #include <tuple>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
 #include "common/util/hash.hpp"
 #include "common/util/robot_id.hpp"
@@ -166,7 +167,7 @@ Index read_index(const LogReader& log, bool everything) {
           if (!p || n < L.command_tick + 4) break;
           e.tick = static_cast<uint32_t>(le_at(p + L.command_tick, 4));
           e.print = fnv_bytes(p, n);
-          ix.commands[RobotKey{static_cast<qs_msg_Team>(le_at(p + L.command_team, 4)),
+          ix.commands[RobotKey{dds::from_msg(static_cast<qs_msg_Team>(le_at(p + L.command_team, 4))),
                                p[L.command_number]}]
               .push_back(e);
           return true;
@@ -394,7 +395,7 @@ void command_finding(const LogReader& la, const LogReader& lb, const std::string
                    bool differ) {
     if (differ) fields.push_back(finding("command", *w.first, robot, name, x, y));
   };
-  field("robot", RobotKey::from_msg(a->robot).name(), RobotKey::from_msg(b->robot).name(),
+  field("robot", dds::from_msg(a->robot).name(), dds::from_msg(b->robot).name(),
         bits_differ(a->robot, b->robot));
   field("tick", std::to_string(a->tick), std::to_string(b->tick), a->tick != b->tick);
   for (int i = 0; i < 12; ++i)
@@ -452,7 +453,7 @@ void truth_findings(const LogReader& la, const LogReader& lb, const Walk& w,
   };
   for (uint32_t i = 0; i < a->robots._length; ++i) {
     const qs_msg_RobotTruth& ra = a->robots._buffer[i];
-    const std::string name = RobotKey::from_msg(ra.robot).name();
+    const std::string name = dds::from_msg(ra.robot).name();
     const qs_msg_RobotTruth* rb = find(*b, ra.robot);
     if (!rb) {
       out.push_back(finding("body", tick, name, "presence", "present", "absent"));
@@ -467,7 +468,7 @@ void truth_findings(const LogReader& la, const LogReader& lb, const Walk& w,
   }
   for (uint32_t i = 0; i < b->robots._length; ++i)
     if (!find(*a, b->robots._buffer[i].robot))
-      out.push_back(finding("body", tick, RobotKey::from_msg(b->robots._buffer[i].robot).name(),
+      out.push_back(finding("body", tick, dds::from_msg(b->robots._buffer[i].robot).name(),
                             "presence", "absent", "present"));
   if (out.size() == before) {
     if (bits_differ(a->match_time, b->match_time))
@@ -492,7 +493,7 @@ void game_findings(const LogReader& la, const LogReader& lb, const Walk& w,
   field("phase", phase_name(a->phase), phase_name(b->phase));
   field("score", score(*a), score(*b));
   field("half", std::to_string(a->half), std::to_string(b->half));
-  field("kickoff", team_name(a->kickoff), team_name(b->kickoff));
+  field("kickoff", team_name(dds::from_msg(a->kickoff)), team_name(dds::from_msg(b->kickoff)));
   field("match_time", num(a->match_time), num(b->match_time));
   field("robots_alive", std::to_string(a->robots_alive), std::to_string(b->robots_alive));
   field("robots_total", std::to_string(a->robots_total), std::to_string(b->robots_total));
@@ -522,7 +523,7 @@ std::string events_text(const LogReader& log, const Index& ix, uint32_t tick) {
     }
     text += event_name(e->kind);
     text += " ";
-    text += e->has_robot ? RobotKey::from_msg(e->robot).name() : team_name(e->team);
+    text += e->has_robot ? dds::from_msg(e->robot).name() : team_name(dds::from_msg(e->team));
     if (e->detail[0]) text += std::string(" (") + e->detail + ")";
     text += " #" + std::to_string(e->seq);
   }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <map>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
 
 namespace qs::monitor {
@@ -34,7 +35,7 @@ MatchSummary match_summary(const LogReader& log) {
       return true;
     }
     if (!st.decode(s.cdr, s.size)) return true;
-    const RobotKey key = RobotKey::from_msg(st->robot);
+    const RobotKey key = dds::from_msg(st->robot);
     // the newest status by tick (a transient-local copy may arrive late)
     if (auto t = last_tick.find(key); t != last_tick.end() && st->tick < t->second) return true;
     last_tick[key] = st->tick;

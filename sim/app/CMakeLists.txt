@@ -1,6 +1,6 @@
 # The referee-simulator process.
 add_library(qs_sim_app STATIC simulation.cpp)
-target_link_libraries(qs_sim_app PUBLIC qs_sim_bridge qs_physics qs_referee qs_render qs_model qs_common)
+target_link_libraries(qs_sim_app PUBLIC qs_sim_bridge qs_physics qs_referee qs_render qs_model qs_dds qs_config)
 target_compile_options(qs_sim_app PRIVATE ${QS_WARNINGS})
 
 add_executable(quadsoccer-sim main.cpp)

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <random>
 
+#include "common/dds/convert.hpp"
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
 #include "common/util/hash.hpp"
@@ -41,7 +42,7 @@ double yaw_of(const Eigen::Quaterniond& q) {
 // What the cameras see of robot i: its links from the physics, its team's uniform.
 render::SceneRobot scene_robot(const physics::RobotLinkPoses& p, const RobotKey& key) {
   render::SceneRobot r;
-  r.team = key.team == qs_msg_TEAM_RED ? render::Team::kRed : render::Team::kBlue;
+  r.team = key.team;
   r.X_FieldTrunk = p.trunk.isometry();
   r.X_FieldHead = p.head.isometry();
   for (int leg = 0; leg < model::kLegs; ++leg) {
@@ -75,7 +76,7 @@ struct Simulation::Impl {
         renderer(field, robot_model, render_options(o.match)) {
     // robots start at the centre line until the referee's kick-off formation places them
     for (size_t i = 0; i < keys.size(); ++i) {
-      const double side = keys[i].team == qs_msg_TEAM_RED ? -1.0 : 1.0;
+      const double side = keys[i].team == Team::kRed ? -1.0 : 1.0;
       physics.add_robot(keys[i], {side * 0.3 * (1 + static_cast<double>(i / 2)), 0.3 * (i % 3) - 0.3,
                                   side > 0 ? M_PI : 0.0});
       camera_noise.emplace_back(o.match.seed * 1000 + i);
@@ -176,7 +177,7 @@ struct Simulation::Impl {
       const int r = static_cast<int>(i);
       qs_msg_BodySensors s;
       std::memset(&s, 0, sizeof s);
-      s.robot = keys[i].to_msg();
+      s.robot = dds::to_msg(keys[i]);
       s.tick = k;
       s.sim_ns = sim_ns;
       const physics::RobotSensorData d = physics.robot_sensors(r);
@@ -295,16 +296,16 @@ struct Simulation::Impl {
       qs_msg_RefereeEvent m;
       std::memset(&m, 0, sizeof m);
       m.seq = ++event_seq;
-      m.kind = e.kind;
+      m.kind = dds::to_msg(e.kind);
       m.tick = e.tick;
       m.match_time = e.match_time;
-      m.team = e.team;
+      m.team = dds::to_msg(e.team);
       m.has_robot = e.robot.has_value();
-      if (e.robot) m.robot = e.robot->to_msg();
+      if (e.robot) m.robot = dds::to_msg(*e.robot);
       std::strncpy(m.detail, e.detail.c_str(), sizeof m.detail - 1);
       bridge.publish_event(m);
-      if (e.kind != qs_msg_EVENT_BALL_TOUCHED)
-        std::cout << "sim: t " << e.time << " s: " << event_name(e.kind) << " " << (e.robot ? e.robot->name() : "")
+      if (e.kind != EventKind::kBallTouched)
+        std::cout << "sim: t " << e.time << " s: " << event_name(dds::to_msg(e.kind)) << " " << (e.robot ? e.robot->name() : "")
                   << " " << e.detail << std::endl;
     }
   }
@@ -317,9 +318,9 @@ struct Simulation::Impl {
       m.kind = p.kind;
       m.tick = k;
       m.match_time = referee.state().match_time;
-      m.team = p.robot.team;
+      m.team = dds::to_msg(p.robot.team);
       m.has_robot = true;
-      m.robot = p.robot.to_msg();
+      m.robot = dds::to_msg(p.robot);
       std::strncpy(m.detail, p.detail.c_str(), sizeof m.detail - 1);
       bridge.publish_event(m);
     }
@@ -351,7 +352,7 @@ struct Simulation::Impl {
     g.half = static_cast<uint8_t>(r.half);
     g.score_red = static_cast<uint16_t>(r.score_red);
     g.score_blue = static_cast<uint16_t>(r.score_blue);
-    g.kickoff = r.kickoff;
+    g.kickoff = dds::to_msg(r.kickoff);
     size_t alive = 0;
     for (bool l : lost) alive += !l;
     g.robots_alive = static_cast<uint16_t>(alive);
@@ -378,7 +379,7 @@ struct Simulation::Impl {
     for (size_t i = 0; i < keys.size(); ++i) {
       const physics::TrunkState s = physics.trunk_state(static_cast<int>(i));
       qs_msg_RobotTruth& r = truth_robots[i];
-      r.robot = keys[i].to_msg();
+      r.robot = dds::to_msg(keys[i]);
       r.trunk.position = v3(s.X_FieldTrunk.position);
       r.trunk.orientation = q4(s.X_FieldTrunk.orientation);
       r.trunk.linear_velocity = v3(s.velocity);
@@ -435,8 +436,8 @@ struct Simulation::Impl {
       track_walked(/*after_placement=*/true);
       publish_pending_events(k);
       ++tick;
-      const bool finished = referee.state().phase == qs_msg_PHASE_FINISHED;
-      publish_game_state(referee.state().phase);
+      const bool finished = referee.state().phase == GamePhase::kFinished;
+      publish_game_state(dds::to_msg(referee.state().phase));
       publish_truth(k);
       trail_digest = fnv_mix(trail_digest, world_hash());
       if (finished) break;

@@ -1,5 +1,7 @@
 #include "sim/bridge/command_validator.hpp"
 
+#include "common/dds/convert.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,7 +23,7 @@ CommandValidator::CommandValidator(const model::RobotModel& model, RobotKey owne
     : model_(model), owner_(owner) {}
 
 Verdict CommandValidator::check(const qs_msg_JointCommand& cmd, ServoTargets& out) {
-  if (RobotKey::from_msg(cmd.robot) != owner_) {
+  if (!dds::names(cmd.robot, owner_)) {
     ++counters_.wrong_robot;
     return Verdict::kWrongRobot;
   }

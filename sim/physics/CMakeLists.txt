@@ -1,6 +1,6 @@
 # qs_physics: the simulator's rigid-body world (ODE behind physics_world.hpp).
 add_library(qs_physics STATIC physics_world.cpp)
-target_link_libraries(qs_physics PUBLIC qs_model qs_common PRIVATE PkgConfig::ODE)
+target_link_libraries(qs_physics PUBLIC qs_model qs_util PRIVATE PkgConfig::ODE)
 target_compile_options(qs_physics PRIVATE ${QS_WARNINGS})
 
 qs_add_test(physics_ball_test SOURCES test/ball_test.cpp LIBS qs_physics TIMEOUT 60)

@@ -10,7 +10,7 @@ add_library(qs_referee STATIC
   fallen_robot_rule.cpp
   lost_robot_rule.cpp
   match_clock.cpp)
-target_link_libraries(qs_referee PUBLIC qs_common qs_model Eigen3::Eigen)
+target_link_libraries(qs_referee PUBLIC qs_config qs_model Eigen3::Eigen)
 target_compile_options(qs_referee PRIVATE ${QS_WARNINGS})
 
 qs_add_test(referee_test

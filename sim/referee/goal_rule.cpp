@@ -14,15 +14,15 @@ GoalRule::GoalRule(double goal_line_x, double mouth_width, double ball_radius)
 GoalRule::GoalRule(const model::FieldModel& field)
     : GoalRule(0.5 * field.length, field.goal_width, field.ball.radius) {}
 
-std::optional<qs_msg_Team> GoalRule::goal_at(const Eigen::Vector3d& ball) const {
+std::optional<Team> GoalRule::goal_at(const Eigen::Vector3d& ball) const {
   // NaN fails every comparison below and so is never a goal
   if (!(std::abs(ball.y()) < half_mouth_)) return std::nullopt;
-  if (ball.x() > goal_line_x_ + ball_radius_) return qs_msg_TEAM_RED;
-  if (ball.x() < -goal_line_x_ - ball_radius_) return qs_msg_TEAM_BLUE;
+  if (ball.x() > goal_line_x_ + ball_radius_) return Team::kRed;
+  if (ball.x() < -goal_line_x_ - ball_radius_) return Team::kBlue;
   return std::nullopt;
 }
 
-std::optional<qs_msg_Team> GoalRule::update(const Eigen::Vector3d& ball) {
+std::optional<Team> GoalRule::update(const Eigen::Vector3d& ball) {
   if (!armed_) return std::nullopt;
   const auto scorer = goal_at(ball);
   if (scorer) armed_ = false;

@@ -21,7 +21,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "common.h"
+#include "common/util/robot_id.hpp"
 #include "common/model/field_model.hpp"
 
 namespace qs::referee {
@@ -32,9 +32,9 @@ class GoalRule {
   explicit GoalRule(const model::FieldModel& field);
 
   // The team that scores if the ball lies wholly in a goal now; pure geometry.
-  std::optional<qs_msg_Team> goal_at(const Eigen::Vector3d& ball) const;
+  std::optional<Team> goal_at(const Eigen::Vector3d& ball) const;
   // While armed: the scoring team if the ball lies wholly in a goal, then disarmed.
-  std::optional<qs_msg_Team> update(const Eigen::Vector3d& ball);
+  std::optional<Team> update(const Eigen::Vector3d& ball);
 
   void arm() { armed_ = true; }
   bool armed() const { return armed_; }

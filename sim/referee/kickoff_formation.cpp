@@ -30,7 +30,7 @@ KickoffFormation::KickoffFormation(double length, double width, FormationParams 
 KickoffFormation::KickoffFormation(const model::FieldModel& field, FormationParams params)
     : KickoffFormation(field.length, field.width, params) {}
 
-std::vector<RobotPose> KickoffFormation::team_poses(qs_msg_Team team, int count,
+std::vector<RobotPose> KickoffFormation::team_poses(Team team, int count,
                                                     bool kicking) const {
   if (count < 1 || count > kMaxRobotNumber)
     throw std::invalid_argument("KickoffFormation: team size " + std::to_string(count) +
@@ -97,7 +97,7 @@ std::vector<RobotPose> KickoffFormation::team_poses(qs_msg_Team team, int count,
   std::vector<RobotPose> poses;
   for (const auto& p : placed) {
     RobotPose pose{p.x(), p.y(), std::atan2(0.0 - p.y(), half_length - p.x())};  // no -0
-    if (team == qs_msg_TEAM_BLUE) {
+    if (team == Team::kBlue) {
       pose.x = -pose.x;
       pose.y = -pose.y;
       pose.theta = pose.theta > 0 ? pose.theta - std::numbers::pi : pose.theta + std::numbers::pi;
@@ -108,9 +108,9 @@ std::vector<RobotPose> KickoffFormation::team_poses(qs_msg_Team team, int count,
 }
 
 std::map<RobotKey, RobotPose> KickoffFormation::place(const std::vector<RobotKey>& robots,
-                                                      qs_msg_Team kicking) const {
+                                                      Team kicking) const {
   std::map<RobotKey, RobotPose> out;
-  for (const qs_msg_Team team : {qs_msg_TEAM_RED, qs_msg_TEAM_BLUE}) {
+  for (const Team team : {Team::kRed, Team::kBlue}) {
     std::vector<RobotKey> members;
     for (const auto& r : robots)
       if (r.team == team) members.push_back(r);

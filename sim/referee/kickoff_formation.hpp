@@ -23,7 +23,7 @@
 #include <map>
 #include <vector>
 
-#include "common.h"
+#include "common/util/robot_id.hpp"
 #include "common/model/field_model.hpp"
 #include "common/util/robot_id.hpp"
 #include "sim/referee/referee_actions.hpp"
@@ -46,10 +46,10 @@ class KickoffFormation {
 
   // Poses of slots 0 .. count-1 of `team`. Throws std::invalid_argument unless
   // 1 <= count <= kMaxRobotNumber and the team fits with min_spacing.
-  std::vector<RobotPose> team_poses(qs_msg_Team team, int count, bool kicking) const;
+  std::vector<RobotPose> team_poses(Team team, int count, bool kicking) const;
   // Every robot's pose: within each team, robots by ascending number take slots 0, 1, ...
   std::map<RobotKey, RobotPose> place(const std::vector<RobotKey>& robots,
-                                      qs_msg_Team kicking) const;
+                                      Team kicking) const;
 
   const FormationParams& params() const { return params_; }
 

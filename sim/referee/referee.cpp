@@ -65,7 +65,7 @@ RefereeActions Referee::step(const WorldSnapshot& world) {
   tick_ = world.tick;
   time_ = world.time;
   RefereeActions out;
-  if (phase_ != qs_msg_PHASE_FINISHED) {
+  if (phase_ != GamePhase::kFinished) {
     apply_robot_rules(world, out);
     apply_ball_sanity(world, out);
     step_phase(world, out);
@@ -88,13 +88,13 @@ void Referee::apply_robot_rules(const WorldSnapshot& world, RefereeActions& out)
   for (const auto& r : world.robots) commands.push_back({r.robot, r.command_age_s});
   const LostUpdate lost = lost_.update(commands);
   for (const auto& key : lost.lost) {
-    emit(out, qs_msg_EVENT_ROBOT_LOST, key.team, key,
+    emit(out, EventKind::kRobotLost, key.team, key,
          format("%s: no valid command for %.2f s; limp", key.name().c_str(), config_.lost_after_s));
     out.make_limp.push_back(key);
     fallen_.forget(key);
   }
   for (const auto& key : lost.joined) {
-    emit(out, qs_msg_EVENT_ROBOT_JOINED, key.team, key,
+    emit(out, EventKind::kRobotJoined, key.team, key,
          format("%s sends commands", key.name().c_str()));
     out.revive.push_back(key);
   }
@@ -110,7 +110,7 @@ void Referee::apply_robot_rules(const WorldSnapshot& world, RefereeActions& out)
   std::vector<RobotKey> touchers;
   for (const auto& [distance, key] : touching) touchers.push_back(key);
   for (const auto& key : touch_.update(world.time, touchers))
-    emit(out, qs_msg_EVENT_BALL_TOUCHED, key.team, key,
+    emit(out, EventKind::kBallTouched, key.team, key,
          format("%s touched the ball", key.name().c_str()));
   if (!touchers.empty()) stuck_.touched(world.time);
 
@@ -122,7 +122,7 @@ void Referee::apply_robot_rules(const WorldSnapshot& world, RefereeActions& out)
   for (const auto& key : fallen.fell) {
     const auto it = std::find_if(world.robots.begin(), world.robots.end(),
                                  [&](const RobotSnapshot& r) { return r.robot == key; });
-    emit(out, qs_msg_EVENT_ROBOT_FALLEN, key.team, key,
+    emit(out, EventKind::kRobotFallen, key.team, key,
          format("%s fell at (%.2f, %.2f)", key.name().c_str(), it->trunk_position.x(),
                 it->trunk_position.y()));
   }
@@ -136,7 +136,7 @@ void Referee::apply_robot_rules(const WorldSnapshot& world, RefereeActions& out)
     pose.x = std::clamp(pose.x, -0.5 * length_ + margin, 0.5 * length_ - margin);
     pose.y = std::clamp(pose.y, -0.5 * width_ + margin, 0.5 * width_ - margin);
     out.robot_placements[reset.robot] = pose;
-    emit(out, qs_msg_EVENT_ROBOT_RESET, reset.robot.team, reset.robot,
+    emit(out, EventKind::kRobotReset, reset.robot.team, reset.robot,
          format("%s lay fallen %.1f s; put back at (%.2f, %.2f)", reset.robot.name().c_str(),
                 reset.lay_s, pose.x, pose.y));
   }
@@ -146,14 +146,14 @@ void Referee::apply_ball_sanity(const WorldSnapshot& world, RefereeActions& out)
   if (world.ball_position.allFinite() && world.ball_velocity.allFinite()) return;
   const auto last = touch_.last_toucher();
   const Eigen::Vector2d spot = place_ball_free(world, out);
-  emit(out, qs_msg_EVENT_BALL_RESET, last ? last->team : qs_msg_TEAM_RED, std::nullopt,
+  emit(out, EventKind::kBallReset, last ? last->team : Team::kRed, std::nullopt,
        format("ball state not finite; dropped at (%.2f, %.2f)", spot.x(), spot.y()));
 }
 
 void Referee::step_phase(const WorldSnapshot& world, RefereeActions& out) {
   const double time = world.time;
   switch (phase_) {
-    case qs_msg_PHASE_INITIAL: {
+    case GamePhase::kInitial: {
       const bool all_live =
           !world.robots.empty() &&
           std::none_of(world.robots.begin(), world.robots.end(),
@@ -162,15 +162,15 @@ void Referee::step_phase(const WorldSnapshot& world, RefereeActions& out) {
         enter_kickoff(world, kickoff_of_half(1), format("half 1 of %d", clock_.halves()), out);
       break;
     }
-    case qs_msg_PHASE_KICKOFF:
+    case GamePhase::kKickoff:
       if (reached(time - phase_since_, config_.kickoff_pause_s)) {
-        phase_ = qs_msg_PHASE_PLAYING;
+        phase_ = GamePhase::kPlaying;
         phase_since_ = time;
         clock_.run(time);
         stuck_.restart(time);
       }
       break;
-    case qs_msg_PHASE_PLAYING:
+    case GamePhase::kPlaying:
       // a goal counts even on the half's last tick
       if (!goal_time_) {
         if (const auto scorer = goal_.update(world.ball_position)) on_goal(*scorer, out);
@@ -187,32 +187,32 @@ void Referee::step_phase(const WorldSnapshot& world, RefereeActions& out) {
       } else if (stuck_.update(time)) {
         const auto last = touch_.last_toucher();
         const Eigen::Vector2d spot = place_ball_free(world, out);
-        emit(out, qs_msg_EVENT_BALL_RESET, last ? last->team : qs_msg_TEAM_RED, std::nullopt,
+        emit(out, EventKind::kBallReset, last ? last->team : Team::kRed, std::nullopt,
              format("ball untouched for %.1f s; dropped at (%.2f, %.2f)", config_.ball_stuck_s,
                     spot.x(), spot.y()));
       }
       break;
-    case qs_msg_PHASE_HALFTIME:
+    case GamePhase::kHalftime:
       if (reached(time - phase_since_, config_.halftime_s)) {
         clock_.next_half();
         enter_kickoff(world, kickoff_of_half(clock_.half()),
                       format("half %d of %d", clock_.half(), clock_.halves()), out);
       }
       break;
-    case qs_msg_PHASE_FINISHED:
+    case GamePhase::kFinished:
       break;
   }
 }
 
-void Referee::on_goal(qs_msg_Team scorer, RefereeActions& out) {
-  (scorer == qs_msg_TEAM_RED ? score_red_ : score_blue_) += 1;
+void Referee::on_goal(Team scorer, RefereeActions& out) {
+  (scorer == Team::kRed ? score_red_ : score_blue_) += 1;
   goal_time_ = time_;
   kickoff_team_ = other_team(scorer);
   const auto last = touch_.last_toucher();
   const std::string by = !last                  ? ""
                          : last->team != scorer ? "; own goal by " + last->name()
                                                 : "; by " + last->name();
-  emit(out, qs_msg_EVENT_GOAL, scorer, last,
+  emit(out, EventKind::kGoal, scorer, last,
        format("%s scores, %s%s", team_name(scorer), score_text().c_str(), by.c_str()));
 }
 
@@ -222,23 +222,23 @@ void Referee::end_half(RefereeActions& out) {
   goal_time_.reset();
   phase_since_ = time_;
   if (!last) {
-    phase_ = qs_msg_PHASE_HALFTIME;
+    phase_ = GamePhase::kHalftime;
     kickoff_team_ = kickoff_of_half(half + 1);
-    emit(out, qs_msg_EVENT_HALFTIME, kickoff_team_, std::nullopt,
+    emit(out, EventKind::kHalftime, kickoff_team_, std::nullopt,
          format("end of half %d, %s", half, score_text().c_str()));
     return;
   }
-  phase_ = qs_msg_PHASE_FINISHED;
+  phase_ = GamePhase::kFinished;
   const bool draw = score_red_ == score_blue_;
-  const qs_msg_Team winner = score_blue_ > score_red_ ? qs_msg_TEAM_BLUE : qs_msg_TEAM_RED;
-  emit(out, qs_msg_EVENT_MATCH_END, winner, std::nullopt,
+  const Team winner = score_blue_ > score_red_ ? Team::kBlue : Team::kRed;
+  emit(out, EventKind::kMatchEnd, winner, std::nullopt,
        format("final score %s; %s%s", score_text().c_str(), draw ? "draw" : team_name(winner),
               draw ? "" : " wins"));
 }
 
-void Referee::enter_kickoff(const WorldSnapshot& world, qs_msg_Team team, const std::string& why,
+void Referee::enter_kickoff(const WorldSnapshot& world, Team team, const std::string& why,
                             RefereeActions& out) {
-  phase_ = qs_msg_PHASE_KICKOFF;
+  phase_ = GamePhase::kKickoff;
   phase_since_ = time_;
   kickoff_team_ = team;
   goal_time_.reset();
@@ -253,7 +253,7 @@ void Referee::enter_kickoff(const WorldSnapshot& world, qs_msg_Team team, const 
   goal_.arm();
   touch_.forget_last_toucher();
   stuck_.restart(time_);
-  emit(out, qs_msg_EVENT_KICKOFF, team, std::nullopt,
+  emit(out, EventKind::kKickoff, team, std::nullopt,
        format("%s: %s kicks off, %s", why.c_str(), team_name(team), score_text().c_str()));
 }
 
@@ -268,7 +268,7 @@ Eigen::Vector2d Referee::place_ball_free(const WorldSnapshot& world, RefereeActi
   return spot;
 }
 
-void Referee::emit(RefereeActions& out, qs_msg_RefereeEventKind kind, qs_msg_Team team,
+void Referee::emit(RefereeActions& out, EventKind kind, Team team,
                    std::optional<RobotKey> robot, std::string detail) {
   RefereeEvent e;
   e.seq = ++seq_;
@@ -283,7 +283,7 @@ void Referee::emit(RefereeActions& out, qs_msg_RefereeEventKind kind, qs_msg_Tea
   out.events.push_back(std::move(e));
 }
 
-qs_msg_Team Referee::kickoff_of_half(int half) const {
+Team Referee::kickoff_of_half(int half) const {
   return half % 2 == 1 ? config_.first_kickoff : other_team(config_.first_kickoff);
 }
 

@@ -8,7 +8,7 @@
 // Plain C++: no DDS, no physics, no clock, no randomness; the same snapshots give the
 // same actions.
 //
-// Phases (qs_msg_GamePhase):
+// Phases (GamePhase):
 //   INITIAL  -> KICKOFF   when every robot in the snapshot is live (sends commands), or
 //                         at the first step after request_start();
 //   KICKOFF  -> PLAYING   after kickoff_pause_s (and at least one tick);
@@ -58,7 +58,7 @@ namespace qs::referee {
 // The referee's part of qs_msg_GameState (clock mode, real-time factor, world hash and
 // seed are the bridge's).
 struct RefereeState {
-  qs_msg_GamePhase phase = qs_msg_PHASE_INITIAL;
+  GamePhase phase = GamePhase::kInitial;
   uint32_t tick = 0;        // of the last step
   double match_time = 0.0;  // s, playing time (MatchClock)
   double duration = 0.0;    // s, whole match
@@ -66,7 +66,7 @@ struct RefereeState {
   int score_red = 0;
   int score_blue = 0;
   // kicking off now (KICKOFF), next (INITIAL, HALFTIME, after a goal), else the last
-  qs_msg_Team kickoff = qs_msg_TEAM_RED;
+  Team kickoff = Team::kRed;
   int robots_alive = 0;  // observed and sending commands
   int robots_total = 0;  // observed
 };
@@ -92,15 +92,15 @@ class Referee {
   void apply_robot_rules(const WorldSnapshot& world, RefereeActions& out);
   void apply_ball_sanity(const WorldSnapshot& world, RefereeActions& out);
   void step_phase(const WorldSnapshot& world, RefereeActions& out);
-  void on_goal(qs_msg_Team scorer, RefereeActions& out);
+  void on_goal(Team scorer, RefereeActions& out);
   void end_half(RefereeActions& out);
-  void enter_kickoff(const WorldSnapshot& world, qs_msg_Team team, const std::string& why,
+  void enter_kickoff(const WorldSnapshot& world, Team team, const std::string& why,
                      RefereeActions& out);
   // Drops the ball at free_ball_spot() and restarts the stuck rule; returns the spot.
   Eigen::Vector2d place_ball_free(const WorldSnapshot& world, RefereeActions& out);
-  void emit(RefereeActions& out, qs_msg_RefereeEventKind kind, qs_msg_Team team,
+  void emit(RefereeActions& out, EventKind kind, Team team,
             std::optional<RobotKey> robot, std::string detail);
-  qs_msg_Team kickoff_of_half(int half) const;
+  Team kickoff_of_half(int half) const;
   std::string score_text() const;
 
   RefereeConfig config_;
@@ -115,10 +115,10 @@ class Referee {
   LostRobotRule lost_;
   MatchClock clock_;
 
-  qs_msg_GamePhase phase_ = qs_msg_PHASE_INITIAL;
+  GamePhase phase_ = GamePhase::kInitial;
   double phase_since_ = 0.0;         // s, simulated time the phase began
   std::optional<double> goal_time_;  // s, a goal awaits its kick-off reset
-  qs_msg_Team kickoff_team_;
+  Team kickoff_team_;
   int score_red_ = 0;
   int score_blue_ = 0;
   bool start_requested_ = false;

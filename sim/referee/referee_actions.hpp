@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "common/util/robot_id.hpp"
-#include "game.h"
+#include "common/util/game.hpp"
 
 namespace qs::referee {
 
@@ -20,11 +20,11 @@ namespace qs::referee {
 //   BALL_RESET: the last toucher's team (red if nobody touched); robot events: the robot's.
 struct RefereeEvent {
   uint64_t seq = 0;  // 1, 2, ... over the match
-  qs_msg_RefereeEventKind kind = qs_msg_EVENT_KICKOFF;
+  EventKind kind = EventKind::kKickoff;
   uint32_t tick = 0;
   double time = 0.0;        // s, simulated since start (WorldSnapshot::time)
   double match_time = 0.0;  // s, playing time (GameState.match_time)
-  qs_msg_Team team = qs_msg_TEAM_RED;
+  Team team = Team::kRed;
   std::optional<RobotKey> robot;  // GOAL: the last toucher if known; robot events: the robot
   std::string detail;             // at most kMaxEventDetail characters, for people
 };

@@ -39,8 +39,8 @@ void RefereeConfig::validate() const {
   check_seconds("fallen_reset_s", fallen_reset_s, true);
   check_seconds("lost_after_s", lost_after_s, false);
   check_seconds("touch_debounce_s", touch_debounce_s, true);
-  if (first_kickoff != qs_msg_TEAM_RED && first_kickoff != qs_msg_TEAM_BLUE)
-    broken("first_kickoff", first_kickoff, "must be red or blue");
+  if (first_kickoff != Team::kRed && first_kickoff != Team::kBlue)
+    broken("first_kickoff", static_cast<int>(first_kickoff), "must be red or blue");
 }
 
 RefereeConfig load_referee_config(const config::MapReader& map) {

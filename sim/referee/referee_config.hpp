@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "common.h"
+#include "common/util/robot_id.hpp"
 #include "common/config/yaml_config.hpp"
 
 namespace qs::referee {
@@ -19,7 +19,7 @@ struct RefereeConfig {
   double fallen_reset_s = 0.0;      // s, fallen robot put back standing; 0 = off
   double lost_after_s = 2.0;        // s, without a valid joint command a robot is lost
   double touch_debounce_s = 0.2;    // s, without contact before a robot's touch counts anew
-  qs_msg_Team first_kickoff = qs_msg_TEAM_RED;  // kicks off the first half
+  Team first_kickoff = Team::kRed;  // kicks off the first half
 
   // Throws std::invalid_argument naming the field, its value and the broken constraint,
   // e.g. "RefereeConfig.halves = 0: must lie in [1, 9]".

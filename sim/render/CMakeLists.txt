@@ -1,6 +1,6 @@
 # qs_render: the simulator's head cameras (a CPU ray caster, no ODE, no OpenCV).
 add_library(qs_render STATIC camera_renderer.cpp scene.cpp)
-target_link_libraries(qs_render PUBLIC qs_model qs_common Eigen3::Eigen)
+target_link_libraries(qs_render PUBLIC qs_model qs_util Eigen3::Eigen)
 # -fno-math-errno: std::sqrt becomes one instruction (no errno branch); results unchanged
 target_compile_options(qs_render PRIVATE ${QS_WARNINGS} -fno-math-errno)
 

@@ -17,13 +17,14 @@
 
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
+#include "common/util/robot_id.hpp"
 
 namespace qs::render {
 
 using model::kLegJoints;
 using model::kLegs;
 
-enum class Team : uint8_t { kRed, kBlue };
+using qs::Team;
 
 // One byte per pixel of the label image: the object the pixel's ray hits first.
 enum class Label : uint8_t {

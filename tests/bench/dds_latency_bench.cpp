@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
 #include "common/util/clock.hpp"
 #include "common/util/robot_id.hpp"
@@ -34,7 +35,7 @@ struct Options {
   dds::DomainConfig domain;
 };
 
-RobotKey robot_key(int i) { return RobotKey{i % 2 ? qs_msg_TEAM_BLUE : qs_msg_TEAM_RED, i / 2 + 1}; }
+RobotKey robot_key(int i) { return RobotKey{i % 2 ? Team::kBlue : Team::kRed, i / 2 + 1}; }
 
 // One robot's reader: writes "latency_ns..." and the highest frame seen to `out_path`.
 int run_subscriber(const Options& o, int index, const std::string& out_path) {
@@ -97,7 +98,7 @@ int run_publisher(const Options& o) {
   auto next = std::chrono::steady_clock::now();
   for (int n = 1; n <= frames; ++n) {
     for (int i = 0; i < o.robots; ++i) {
-      f.robot = robot_key(i).to_msg();
+      f.robot = dds::to_msg(robot_key(i));
       f.frame = static_cast<uint32_t>(n);
       f.wall_ns = wall_ns();
       writers[i]->write(f);
@@ -107,7 +108,7 @@ int run_publisher(const Options& o) {
   }
   std::this_thread::sleep_for(300ms);
   for (int i = 0; i < o.robots; ++i) {
-    f.robot = robot_key(i).to_msg();
+    f.robot = dds::to_msg(robot_key(i));
     f.frame = 0;
     for (int k = 0; k < 5; ++k) writers[i]->write(f);
   }

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
 #include "common/util/robot_id.hpp"
@@ -45,7 +46,7 @@ void publish_rogue_samples() {
   dds::Participant p(cfg, "sim");
   dds::Topic<qs_msg_CameraFrame> camera_topic(p, topics::kCameraFrame);
   dds::Topic<qs_msg_JointCommand> command_topic(p, topics::kJointCommand);
-  const RobotKey red2{qs_msg_TEAM_RED, 2}, red1{qs_msg_TEAM_RED, 1};
+  const RobotKey red2{Team::kRed, 2}, red1{Team::kRed, 1};
   dds::Publisher to_red2(p, {red2.partition()}), to_red1(p, {red1.partition()});
   dds::Writer<qs_msg_CameraFrame> camera(to_red2, camera_topic, dds::Qos::sensor_stream(2, true));
   dds::Writer<qs_msg_JointCommand> command(to_red1, command_topic, dds::Qos::command(16));
@@ -62,7 +63,7 @@ void publish_rogue_samples() {
   }
   qs_msg_CameraFrame f;
   std::memset(&f, 0, sizeof f);
-  f.robot = red2.to_msg();
+  f.robot = dds::to_msg(red2);
   f.frame = 1000000;
   f.tick = 1000000;
   f.layout = qs_msg_PIXEL_YUYV;
@@ -73,7 +74,7 @@ void publish_rogue_samples() {
 
   qs_msg_JointCommand c;
   std::memset(&c, 0, sizeof c);
-  c.robot = red1.to_msg();
+  c.robot = dds::to_msg(red1);
   c.tick = 1000000;
   command.write(c);
   // stay until both are delivered

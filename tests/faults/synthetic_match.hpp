@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/dds.hpp"
 #include "common/dds/types.hpp"
 #include "common/util/robot_id.hpp"
@@ -38,7 +39,7 @@ class SyntheticMatch {
         events_(game_pub_, events_t_, dds::Qos::events(64)),
         truth_(truth_pub_, truth_t_, dds::Qos::sensor_stream(4, true)),
         camera_every_(camera_every_ticks) {
-    for (qs_msg_Team team : {qs_msg_TEAM_RED, qs_msg_TEAM_BLUE})
+    for (Team team : {Team::kRed, Team::kBlue})
       for (int n = 1; n <= robots_per_team; ++n)
         robots_.push_back(std::make_unique<Robot>(*this, RobotKey{team, n}));
   }
@@ -75,14 +76,14 @@ class SyntheticMatch {
         ++r->frame;
         r->camera.write(monitor::test::camera_frame(r->key, r->frame, pixels_));
         auto v = monitor::test::zeroed<qs_msg_VisionReport>();
-        v.robot = r->key.to_msg();
+        v.robot = dds::to_msg(r->key);
         v.frame = r->frame;
         r->vision.write(v);
         written_ += 2;
       }
       if (tick % 20 == 0) {
         auto s = monitor::test::zeroed<qs_msg_RobotStatus>();
-        s.robot = r->key.to_msg();
+        s.robot = dds::to_msg(r->key);
         s.tick = tick;
         r->status.write(s);
         ++written_;

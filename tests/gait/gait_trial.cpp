@@ -73,7 +73,7 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
   std::mt19937_64 rng(o.seed * 7919 + static_cast<uint64_t>(run));
   physics::PhysicsWorld world(open_carpet(), robot);
   std::uniform_real_distribution<double> jitter(-0.01, 0.01);
-  world.add_robot(RobotKey{qs_msg_TEAM_RED, 1}, {-8.0 + jitter(rng), jitter(rng), jitter(rng)});
+  world.add_robot(RobotKey{Team::kRed, 1}, {-8.0 + jitter(rng), jitter(rng), jitter(rng)});
   world.set_ball(Eigen::Vector3d(12, 12, robot.paw_radius + 0.04), Eigen::Vector3d::Zero());
   locomotion::LocomotionParameters lp;
   lp.gait.sway = !o.no_sway;
@@ -180,7 +180,7 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
 RunResult run_standup(const Options& o, const model::RobotModel& robot, int run) {
   std::mt19937_64 rng(o.seed * 104729 + static_cast<uint64_t>(run));
   physics::PhysicsWorld world(open_carpet(), robot);
-  world.add_robot(RobotKey{qs_msg_TEAM_RED, 1}, {0, 0, 0});
+  world.add_robot(RobotKey{Team::kRed, 1}, {0, 0, 0});
   world.set_ball(Eigen::Vector3d(12, 12, 0.05), Eigen::Vector3d::Zero());
   // lying on its side: rolled +-90 degrees about the trunk's x axis, legs relaxed,
   // with a little seeded variation of the roll and the joint angles
@@ -224,7 +224,7 @@ RunResult run_standup(const Options& o, const model::RobotModel& robot, int run)
 
 PushOverResult run_push_over(const model::RobotModel& robot, double impulse) {
   physics::PhysicsWorld world(open_carpet(), robot);
-  world.add_robot(RobotKey{qs_msg_TEAM_RED, 1}, {0, 0, 0});
+  world.add_robot(RobotKey{Team::kRed, 1}, {0, 0, 0});
   world.set_ball(Eigen::Vector3d(12, 12, 0.05), Eigen::Vector3d::Zero());
   locomotion::LocomotionParameters lp;
   lp.fall_recovery = false;  // watch the detector only

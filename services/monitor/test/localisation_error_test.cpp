@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
 #include "services/monitor/log_writer.hpp"
 #include "services/monitor/test/samples.hpp"
@@ -18,8 +19,8 @@ using qs::monitor::test::zeroed;
 
 namespace {
 
-const RobotKey kRed1{qs_msg_TEAM_RED, 1};
-const RobotKey kBlue2{qs_msg_TEAM_BLUE, 2};
+const RobotKey kRed1{Team::kRed, 1};
+const RobotKey kBlue2{Team::kBlue, 2};
 
 // Where robot k truly is at tick t: walking along x, heading +x turned by a quarter for blue.
 void truth_of(const RobotKey& k, uint32_t t, double& x, double& y, double& yaw) {
@@ -32,7 +33,7 @@ std::vector<uint8_t> truth_sample(uint32_t tick) {
   std::vector<qs_msg_RobotTruth> robots;
   for (const RobotKey& k : {kRed1, kBlue2}) {
     auto r = zeroed<qs_msg_RobotTruth>();
-    r.robot = k.to_msg();
+    r.robot = dds::to_msg(k);
     double x, y, yaw;
     truth_of(k, tick, x, y, yaw);
     r.trunk.position = {x, y, 0.12};
@@ -50,7 +51,7 @@ std::vector<uint8_t> truth_sample(uint32_t tick) {
 // off and 0.2 rad, claiming 0.1 (not within); blue/2 reports "not localised" every 4th time.
 std::vector<uint8_t> status_sample(const RobotKey& k, uint32_t tick, int n) {
   auto s = zeroed<qs_msg_RobotStatus>();
-  s.robot = k.to_msg();
+  s.robot = dds::to_msg(k);
   s.tick = tick;
   double x, y, yaw;
   truth_of(k, tick, x, y, yaw);

@@ -8,6 +8,7 @@
 #include <functional>
 #include <sstream>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
 #include "common/util/hash.hpp"
 #include "services/monitor/log_writer.hpp"
@@ -21,8 +22,8 @@ using qs::monitor::test::zeroed;
 
 namespace {
 
-const RobotKey kRed1{qs_msg_TEAM_RED, 1};
-const RobotKey kBlue1{qs_msg_TEAM_BLUE, 1};
+const RobotKey kRed1{Team::kRed, 1};
+const RobotKey kBlue1{Team::kBlue, 1};
 
 // A synthetic match of `ticks` ticks: per tick a command of each robot, the ground truth
 // and the game state of the next tick; referee events at ticks 10 (kick-off), 20 (touch)
@@ -68,7 +69,7 @@ std::string write(const TempDir& dir, const std::string& name, const Match& m) {
                : t == 20 ? qs_msg_EVENT_BALL_TOUCHED
                          : qs_msg_EVENT_GOAL;
       e.has_robot = t == 20;
-      e.robot = kRed1.to_msg();
+      e.robot = dds::to_msg(kRed1);
       if (t == 30) ++score_red;
       if (m.event(e)) push(events, dds::cdr_encode(e));
     }
@@ -81,7 +82,7 @@ std::string write(const TempDir& dir, const std::string& name, const Match& m) {
     qs_msg_RobotTruth robots[2];
     for (int i = 0; i < 2; ++i) {
       robots[i] = zeroed<qs_msg_RobotTruth>();
-      robots[i].robot = (i == 0 ? kRed1 : kBlue1).to_msg();
+      robots[i].robot = dds::to_msg((i == 0 ? kRed1 : kBlue1));
       robots[i].trunk.position = {i == 0 ? -1.0 : 1.0, 0.001 * t, 0.12};
       robots[i].trunk.orientation = {1, 0, 0, 0};
     }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
 #include "services/monitor/log_writer.hpp"
 #include "services/monitor/test/samples.hpp"
@@ -18,7 +19,7 @@ namespace {
 std::vector<uint8_t> status(RobotKey k, uint32_t tick, uint32_t touches, std::vector<float> roles,
                             std::vector<float> weights) {
   auto s = zeroed<qs_msg_RobotStatus>();
-  s.robot = k.to_msg();
+  s.robot = dds::to_msg(k);
   s.tick = tick;
   s.touches = touches;
   s.falls = 1;
@@ -32,7 +33,7 @@ std::vector<uint8_t> status(RobotKey k, uint32_t tick, uint32_t touches, std::ve
 TEST(MatchSummary, TakesTheNewestGameStateAndEachRobotsNewestStatus) {
   TempDir dir;
   const std::string path = dir.file("m.db");
-  const RobotKey red{qs_msg_TEAM_RED, 2}, blue{qs_msg_TEAM_BLUE, 1};
+  const RobotKey red{Team::kRed, 2}, blue{Team::kBlue, 1};
   {
     LogWriter log(path);
     const auto game = test::log_stream(1, topics::kGameState, "game");

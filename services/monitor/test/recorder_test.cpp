@@ -46,7 +46,7 @@ std::map<Row, int64_t> rows_of(const std::string& path) {
 TEST(Recorder, RecordsEveryTopicWithPartitionWriterAndRobotColumns) {
   TempDir dir;
   const std::string path = dir.file("log.db");
-  const RobotKey red1{qs_msg_TEAM_RED, 1}, blue2{qs_msg_TEAM_BLUE, 2};
+  const RobotKey red1{Team::kRed, 1}, blue2{Team::kBlue, 2};
 
   dds::Participant sim(domain(), "sim");
   dds::Participant robot(domain(), "robot/red/1");
@@ -117,7 +117,7 @@ TEST(Recorder, RecordsEveryTopicWithPartitionWriterAndRobotColumns) {
 TEST(Recorder, KeepsEveryNthCameraFramePerRobot) {
   TempDir dir;
   const std::string path = dir.file("log.db");
-  const RobotKey red1{qs_msg_TEAM_RED, 1}, blue3{qs_msg_TEAM_BLUE, 3};
+  const RobotKey red1{Team::kRed, 1}, blue3{Team::kBlue, 3};
   dds::Participant sim(domain(), "sim");
   dds::Topic<qs_msg_CameraFrame> camera_t(sim, topics::kCameraFrame);
   dds::Publisher red_pub(sim, {red1.partition()}), blue_pub(sim, {blue3.partition()});

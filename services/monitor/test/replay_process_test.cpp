@@ -4,6 +4,7 @@
 #include <regex>
 #include <set>
 
+#include "common/dds/convert.hpp"
 #include "services/monitor/log_reader.hpp"
 #include "services/monitor/recorder.hpp"
 #include "services/monitor/test/samples.hpp"
@@ -16,7 +17,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const RobotKey kRed1{qs_msg_TEAM_RED, 1}, kBlue2{qs_msg_TEAM_BLUE, 2};
+const RobotKey kRed1{Team::kRed, 1}, kBlue2{Team::kBlue, 2};
 
 // Records a small match in this process: sensors and frames of two robots, a robot's
 // commands, game state, an event and ground truth. Every DDS entity is gone on return.
@@ -127,7 +128,7 @@ TEST(ReplayProcess, RoundTripRepublishesIdenticalBytesInTheOriginalPartitions) {
     while (replay.running() && std::chrono::steady_clock::now() < deadline) {
       recorder.run_until(std::chrono::steady_clock::now() + 20ms);
       typed.take_each([&](const qs_msg_BodySensors& s, const dds_sample_info_t&) {
-        EXPECT_EQ(RobotKey::from_msg(s.robot), kRed1);
+        EXPECT_EQ(dds::from_msg(s.robot), kRed1);
         EXPECT_FLOAT_EQ(s.accelerometer[2], 9.81f);
         typed_ticks.push_back(s.tick);
       });

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <vector>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
 #include "common/util/robot_id.hpp"
@@ -36,7 +37,7 @@ inline std::shared_ptr<Stream> log_stream(int64_t id, const char* topic, const s
 
 inline qs_msg_BodySensors body_sensors(RobotKey k, uint32_t tick) {
   auto s = zeroed<qs_msg_BodySensors>();
-  s.robot = k.to_msg();
+  s.robot = dds::to_msg(k);
   s.tick = tick;
   s.sim_ns = uint64_t{tick} * 10000000;
   for (int j = 0; j < 12; ++j) s.joint_angle[j] = 0.01f * static_cast<float>(j + tick);
@@ -46,7 +47,7 @@ inline qs_msg_BodySensors body_sensors(RobotKey k, uint32_t tick) {
 
 inline qs_msg_JointCommand joint_command(RobotKey k, uint32_t tick) {
   auto c = zeroed<qs_msg_JointCommand>();
-  c.robot = k.to_msg();
+  c.robot = dds::to_msg(k);
   c.tick = tick;
   c.head_pan = 0.5f;
   return c;
@@ -73,7 +74,7 @@ inline qs_msg_RefereeEvent referee_event(uint64_t seq) {
 inline qs_msg_CameraFrame camera_frame(RobotKey k, uint32_t frame, std::vector<uint8_t>& pixels) {
   pixels.assign(176 * 144 * 2, static_cast<uint8_t>(frame));
   auto f = zeroed<qs_msg_CameraFrame>();
-  f.robot = k.to_msg();
+  f.robot = dds::to_msg(k);
   f.frame = frame;
   f.width = 176;
   f.height = 144;

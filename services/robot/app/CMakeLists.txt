@@ -1,7 +1,7 @@
 # The robot process: DDS edge (robot_node), onboard program (vision, locomotion,
 # behaviour), main (lockstep order or real-time threads).
 add_library(qs_robot_app STATIC robot_node.cpp onboard_program.cpp thread_priority.cpp)
-target_link_libraries(qs_robot_app PUBLIC qs_common qs_model qs_vision qs_locomotion qs_strategy)
+target_link_libraries(qs_robot_app PUBLIC qs_dds qs_config qs_model qs_vision qs_locomotion qs_strategy)
 target_compile_options(qs_robot_app PRIVATE ${QS_WARNINGS})
 
 add_executable(quadsoccer-robot main.cpp)

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "common/dds/convert.hpp"
 #include "common/util/clock.hpp"
 #include "services/robot/vision/vision_msg.hpp"
 
@@ -36,7 +37,7 @@ qs_msg_GaitMode gait_mode(const locomotion::MotionInfo& i) {
   return qs_msg_GAIT_STAND;
 }
 const config::TeamConfig& team_of(const RobotKey& k, const config::MatchConfig& m) {
-  return k.team == qs_msg_TEAM_RED ? m.red : m.blue;
+  return k.team == Team::kRed ? m.red : m.blue;
 }
 
 strategy::ProgramKind program_for(const RobotKey& k, const config::MatchConfig& m) {
@@ -147,7 +148,7 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
 
   qs_msg_VisionReport v;
   std::memset(&v, 0, sizeof v);
-  v.robot = key_.to_msg();
+  v.robot = dds::to_msg(key_);
   v.frame = image.frame;
   v.capture_ns = image.capture_ns;
   const uint64_t us = (steady_ns() - t0) / 1000;
@@ -210,7 +211,7 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
   const locomotion::JointCommand& jc = locomotion_.tick(tick_, accel);
   TickOutput out;
   std::memset(&out.command, 0, sizeof out.command);
-  out.command.robot = key_.to_msg();
+  out.command.robot = dds::to_msg(key_);
   out.command.tick = sensors.tick;
   for (int i = 0; i < model::kLegJoints; ++i) out.command.leg_target[i] = static_cast<float>(jc.legs[i]);
   out.command.head_pan = static_cast<float>(jc.head_pan);
@@ -224,7 +225,7 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     const locomotion::MotionInfo info = locomotion_.info();
     qs_msg_RobotStatus s;
     std::memset(&s, 0, sizeof s);
-    s.robot = key_.to_msg();
+    s.robot = dds::to_msg(key_);
     s.tick = sensors.tick;
     s.role = static_cast<qs_msg_Role>(strategy_.role());
     s.selected_rule = static_cast<int16_t>(strategy_.selected_rule());
@@ -253,7 +254,7 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
 
 void OnboardProgram::on_event(const qs_msg_RefereeEvent& e) {
   if (e.kind == qs_msg_EVENT_KICKOFF) strategy_.on_kickoff();
-  if (e.kind == qs_msg_EVENT_GOAL && e.has_robot && RobotKey::from_msg(e.robot) == key_ && e.team == key_.team)
+  if (e.kind == qs_msg_EVENT_GOAL && e.has_robot && dds::names(e.robot, key_) && e.team == dds::to_msg(key_.team))
     scored_ = true;
 }
 

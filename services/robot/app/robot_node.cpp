@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/discovery.hpp"
 #include "common/util/clock.hpp"
 
@@ -107,7 +108,7 @@ bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds t
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     sensors_reader_->take_each([&](const qs_msg_BodySensors& s, const dds_sample_info_t& info) {
-      if (RobotKey::from_msg(s.robot) != key_) {
+      if (!dds::names(s.robot, key_)) {
         ++foreign_samples_;  // never expected: partitions keep other robots' data away
         return;
       }
@@ -141,7 +142,7 @@ bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds t
 
 void RobotNode::drain_frames() {
   camera_reader_->take_each([&](const qs_msg_CameraFrame& f, const dds_sample_info_t&) {
-    if (RobotKey::from_msg(f.robot) != key_) {
+    if (!dds::names(f.robot, key_)) {
       ++foreign_samples_;
       return;
     }

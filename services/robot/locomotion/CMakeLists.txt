@@ -13,7 +13,7 @@ add_library(qs_locomotion STATIC
   keyframe_motion.cpp
   locomotion.cpp)
 target_include_directories(qs_locomotion PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(qs_locomotion PUBLIC qs_model qs_common Eigen3::Eigen)
+target_link_libraries(qs_locomotion PUBLIC qs_model qs_config Eigen3::Eigen)
 target_compile_options(qs_locomotion PRIVATE ${QS_WARNINGS})
 
 # gait_stability: prints the stability table and draws docs/gait_stability.png

@@ -12,7 +12,7 @@ add_library(qs_strategy STATIC
   behaviours.cpp
   fixed_model.cpp
   strategy.cpp)
-target_link_libraries(qs_strategy PUBLIC qs_common qs_model Eigen3::Eigen yaml-cpp)
+target_link_libraries(qs_strategy PUBLIC qs_config qs_model Eigen3::Eigen yaml-cpp)
 target_compile_options(qs_strategy PRIVATE ${QS_WARNINGS})
 
 qs_add_test(strategy_test

@@ -70,7 +70,7 @@ void BehaviourParams::validate() const {
   require(pan_limit > 0, "pan_limit", pan_limit, "must be > 0");
 }
 
-Behaviours::Behaviours(qs_msg_Team team, const model::FieldModel& field, const Pose2& home_field,
+Behaviours::Behaviours(Team team, const model::FieldModel& field, const Pose2& home_field,
                        const BehaviourParams& params)
     : team_(team),
       half_length_(0.5 * field.length),

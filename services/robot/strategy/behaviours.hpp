@@ -100,7 +100,7 @@ struct BehaviourParams {
 
 class Behaviours {
  public:
-  Behaviours(qs_msg_Team team, const model::FieldModel& field, const Pose2& home_field,
+  Behaviours(Team team, const model::FieldModel& field, const Pose2& home_field,
              const BehaviourParams& params);
 
   // A new role begins (restarts the search's clock).

@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "common.h"
+#include "common/util/robot_id.hpp"
 
 namespace qs::strategy {
 
@@ -38,7 +38,7 @@ struct Pose2 {
 // The team frame of one team (see the top of this file).
 class TeamFrame {
  public:
-  explicit TeamFrame(qs_msg_Team team) : sign_(team == qs_msg_TEAM_BLUE ? -1.0 : 1.0) {}
+  explicit TeamFrame(Team team) : sign_(team == Team::kBlue ? -1.0 : 1.0) {}
   Eigen::Vector2d to_team(const Eigen::Vector2d& p_field) const { return sign_ * p_field; }
   Eigen::Vector2d to_field(const Eigen::Vector2d& p_team) const { return sign_ * p_team; }
   Pose2 to_team(const Pose2& pose_field) const;

@@ -23,18 +23,18 @@ bool finite(const Percept& p) {
 }
 
 uint64_t mix_seed(uint64_t seed, const RobotKey& robot) {
-  Rng r(seed ^ (0x9e3779b97f4a7c15ULL * static_cast<uint64_t>(robot.team * 16 + robot.number + 1)));
+  Rng r(seed ^ (0x9e3779b97f4a7c15ULL * static_cast<uint64_t>(static_cast<int>(robot.team) * 16 + robot.number + 1)));
   return r.next();
 }
 
 }  // namespace
 
-ProgramKind parse_program_kind(const std::string& text, qs_msg_Team team) {
+ProgramKind parse_program_kind(const std::string& text, Team team) {
   if (text == "learning") return ProgramKind::kLearning;
   if (text == "fixed") return ProgramKind::kFixed;
   if (text == "stand") return ProgramKind::kStand;
   if (text == "default")
-    return team == qs_msg_TEAM_BLUE ? ProgramKind::kFixed : ProgramKind::kLearning;
+    return team == Team::kBlue ? ProgramKind::kFixed : ProgramKind::kLearning;
   throw std::invalid_argument("unknown program '" + text +
                               "' (expected learning, fixed, stand or default)");
 }
@@ -101,8 +101,8 @@ Strategy::Strategy(const RobotKey& robot, const model::FieldModel& field, Progra
 void Strategy::on_kickoff() {
   // the formation puts every robot in its own half, facing the goal it attacks; what it
   // remembered of the ball and the players no longer holds
-  const double x_own = robot_.team == qs_msg_TEAM_BLUE ? 0.5 * field_length_ : -0.5 * field_length_;
-  const double facing = robot_.team == qs_msg_TEAM_BLUE ? std::numbers::pi : 0.0;
+  const double x_own = robot_.team == Team::kBlue ? 0.5 * field_length_ : -0.5 * field_length_;
+  const double facing = robot_.team == Team::kBlue ? std::numbers::pi : 0.0;
   modeller_.localiser().reset_uniform(std::min(x_own, 0.0), std::max(x_own, 0.0),
                                       -0.5 * field_width_, 0.5 * field_width_, facing,
                                       params_.kickoff_heading_spread);

@@ -41,7 +41,7 @@ enum class ProgramKind {
 };
 // TeamConfig.program: "learning", "fixed", "stand"; "default" is the paper's set-up:
 // learning for red, fixed for blue. Throws std::invalid_argument for another text.
-ProgramKind parse_program_kind(const std::string& text, qs_msg_Team team);
+ProgramKind parse_program_kind(const std::string& text, Team team);
 const char* program_kind_name(ProgramKind kind);
 // Where a learning robot keeps its weights: <weights_dir>/<team>_<number>.yaml ("" when
 // weights_dir is empty).

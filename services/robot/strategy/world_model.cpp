@@ -50,7 +50,7 @@ double WorldModelParams::focal_px() const {
   return 0.5 * image_width / std::tan(0.5 * horizontal_fov);
 }
 
-WorldModeller::WorldModeller(qs_msg_Team team, const model::FieldModel& field,
+WorldModeller::WorldModeller(Team team, const model::FieldModel& field,
                              const WorldModelParams& params, const LocalisationParams& localisation,
                              uint64_t seed)
     : params_(params), field_(field), localiser_(field, localisation, seed) {
@@ -195,9 +195,9 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan, doub
 
   const Eigen::Vector2d camera = camera_body(head_pan);
   const PerceptLabel own_colour =
-      model_.team == qs_msg_TEAM_BLUE ? PerceptLabel::kPlayerBlue : PerceptLabel::kPlayerRed;
+      model_.team == Team::kBlue ? PerceptLabel::kPlayerBlue : PerceptLabel::kPlayerRed;
   const model::Goal& own_goal_model =
-      model_.team == qs_msg_TEAM_BLUE ? field_.goals[1] : field_.goals[0];
+      model_.team == Team::kBlue ? field_.goals[1] : field_.goals[0];
   std::vector<LandmarkSighting> sightings;
   std::vector<Eigen::Vector2d> partners, opponents;
   std::vector<bool> partners_close, opponents_close;
@@ -280,7 +280,7 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan, doub
 void WorldModeller::track_players(PerceptLabel colour, const std::vector<Eigen::Vector2d>& seen,
                                   const std::vector<bool>& too_close, double time) {
   const PerceptLabel own_colour =
-      model_.team == qs_msg_TEAM_BLUE ? PerceptLabel::kPlayerBlue : PerceptLabel::kPlayerRed;
+      model_.team == Team::kBlue ? PerceptLabel::kPlayerBlue : PerceptLabel::kPlayerRed;
   std::vector<PlayerModel>& tracks = colour == own_colour ? model_.partners : model_.opponents;
   for (PlayerModel& t : tracks) {
     t.seen = false;

@@ -48,7 +48,7 @@ struct SelfModel {
 
 struct WorldModel {
   double time = 0;  // s, of the last update
-  qs_msg_Team team = qs_msg_TEAM_RED;
+  Team team = Team::kRed;
   SelfModel self;
   ObjectModel ball;
   ObjectModel own_goal;  // the goal this robot's team defends
@@ -113,7 +113,7 @@ struct WorldModelParams {
 
 class WorldModeller {
  public:
-  WorldModeller(qs_msg_Team team, const model::FieldModel& field, const WorldModelParams& params,
+  WorldModeller(Team team, const model::FieldModel& field, const WorldModelParams& params,
                 const LocalisationParams& localisation, uint64_t seed);
 
   // One call: dead reckoning by the odometry, then the frame's sightings if any.

@@ -13,7 +13,7 @@ add_library(qs_vision STATIC
   pipeline.cpp
   cv_image.cpp
   overlay.cpp)
-target_link_libraries(qs_vision PUBLIC qs_common qs_model qs_opencv Eigen3::Eigen yaml-cpp)
+target_link_libraries(qs_vision PUBLIC qs_config qs_model qs_idl qs_opencv Eigen3::Eigen yaml-cpp)
 target_compile_options(qs_vision PRIVATE ${QS_WARNINGS})
 
 # synthetic camera frames for the benchmark and the tests

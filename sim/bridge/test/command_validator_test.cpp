@@ -1,5 +1,7 @@
 #include "sim/bridge/command_validator.hpp"
 
+#include "common/dds/convert.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,12 +12,12 @@ using namespace qs;
 using namespace qs::sim;
 
 namespace {
-const RobotKey kRed2{qs_msg_TEAM_RED, 2};
+const RobotKey kRed2{Team::kRed, 2};
 
 qs_msg_JointCommand stand_command(uint32_t tick) {
   qs_msg_JointCommand c;
   std::memset(&c, 0, sizeof c);
-  c.robot = kRed2.to_msg();
+  c.robot = dds::to_msg(kRed2);
   c.tick = tick;
   return c;
 }
@@ -71,7 +73,7 @@ TEST(CommandValidator, RejectsPastTicksAndForeignRobots) {
   EXPECT_EQ(v.check(stand_command(10), t), Verdict::kStale);
   EXPECT_EQ(v.check(stand_command(9), t), Verdict::kStale);
   auto foreign = stand_command(11);
-  foreign.robot = RobotKey{qs_msg_TEAM_BLUE, 2}.to_msg();
+  foreign.robot = dds::to_msg(RobotKey{Team::kBlue, 2});
   EXPECT_EQ(v.check(foreign, t), Verdict::kWrongRobot);
   EXPECT_EQ(v.check(stand_command(11), t), Verdict::kAccepted);
   EXPECT_EQ(v.counters().stale, 2u);

@@ -38,7 +38,7 @@ Row run(int robots, double seconds, const PhysicsOptions& options) {
   // a 6 x 4 grid, 40 cm apart: no two robots touch
   for (int i = 0; i < robots; ++i) {
     const double x = -1.0 + 0.4 * (i % 6), y = -0.6 + 0.4 * (i / 6);
-    w.add_robot(qs::RobotKey{i % 2 ? qs_msg_TEAM_BLUE : qs_msg_TEAM_RED, i / 2 + 1}, {x, y, i % 2 ? 3.14159 : 0.0});
+    w.add_robot(qs::RobotKey{i % 2 ? qs::Team::kBlue : qs::Team::kRed, i / 2 + 1}, {x, y, i % 2 ? 3.14159 : 0.0});
   }
   w.set_ball({0.0, 0.8, w.field().ball.radius}, {0.3, 0.0, 0.0});
   std::array<double, qs::physics::kLegJoints> stand{};

@@ -10,8 +10,8 @@ namespace qs::physics::testing {
 inline model::FieldModel test_field() { return model::default_field_model(); }
 inline model::RobotModel test_robot() { return model::RobotModel{}; }
 
-inline RobotKey red(int n) { return RobotKey{qs_msg_TEAM_RED, n}; }
-inline RobotKey blue(int n) { return RobotKey{qs_msg_TEAM_BLUE, n}; }
+inline RobotKey red(int n) { return RobotKey{Team::kRed, n}; }
+inline RobotKey blue(int n) { return RobotKey{Team::kBlue, n}; }
 
 inline std::array<double, kLegJoints> stand_targets(const model::RobotModel& m) {
   std::array<double, kLegJoints> q{};

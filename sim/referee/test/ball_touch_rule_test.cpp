@@ -5,8 +5,8 @@
 namespace qs::referee {
 namespace {
 
-const RobotKey kRed2{qs_msg_TEAM_RED, 2};
-const RobotKey kBlue1{qs_msg_TEAM_BLUE, 1};
+const RobotKey kRed2{Team::kRed, 2};
+const RobotKey kBlue1{Team::kBlue, 1};
 
 TEST(BallTouchRule, OneEventPerTouchEpisode) {
   BallTouchRule rule(0.2);

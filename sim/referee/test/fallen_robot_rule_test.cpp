@@ -7,8 +7,8 @@
 namespace qs::referee {
 namespace {
 
-const RobotKey kRed1{qs_msg_TEAM_RED, 1};
-const RobotKey kBlue3{qs_msg_TEAM_BLUE, 3};
+const RobotKey kRed1{Team::kRed, 1};
+const RobotKey kBlue3{Team::kBlue, 3};
 
 TEST(FallenRobotRule, OffByDefaultRobotsMustGetUpThemselves) {
   FallenRobotRule rule(RefereeConfig{}.fallen_reset_s);

@@ -24,9 +24,9 @@ GoalRule armed_rule() {
 
 TEST(GoalRule, BallWhollyInBlueGoalIsRedGoalAndYellowIsBlue) {
   const GoalRule rule(model::default_field_model());
-  EXPECT_EQ(rule.goal_at(ball(kLine + kRadius + 1e-6, 0.0)), qs_msg_TEAM_RED);
-  EXPECT_EQ(rule.goal_at(ball(-kLine - kRadius - 1e-6, 0.1)), qs_msg_TEAM_BLUE);
-  EXPECT_EQ(rule.goal_at(ball(kLine + 0.15, -0.29)), qs_msg_TEAM_RED);
+  EXPECT_EQ(rule.goal_at(ball(kLine + kRadius + 1e-6, 0.0)), Team::kRed);
+  EXPECT_EQ(rule.goal_at(ball(-kLine - kRadius - 1e-6, 0.1)), Team::kBlue);
+  EXPECT_EQ(rule.goal_at(ball(kLine + 0.15, -0.29)), Team::kRed);
   EXPECT_EQ(rule.goal_at(ball(0.0, 0.0)), std::nullopt);
 }
 
@@ -53,7 +53,7 @@ TEST(GoalRule, CountedOncePerCrossingAndReArmedOnlyByTheKickoffReset) {
   // after the kick-off reset the next crossing counts
   rule.arm();
   EXPECT_EQ(rule.update(ball(0.0, 0.0)), std::nullopt);
-  EXPECT_EQ(rule.update(ball(-kLine - 0.1, 0.0)), qs_msg_TEAM_BLUE);
+  EXPECT_EQ(rule.update(ball(-kLine - 0.1, 0.0)), Team::kBlue);
 }
 
 TEST(GoalRule, StartsDisarmed) {
@@ -100,7 +100,7 @@ TEST(GoalRule, BallBehindTheLineOutsideTheMouthIsNoGoal) {
   EXPECT_EQ(rule.update(ball(-kLine - 0.1, -0.85)), std::nullopt);
   EXPECT_TRUE(rule.armed());
   // just inside the post counts (the goal box is as wide as the mouth)
-  EXPECT_EQ(rule.update(ball(-kLine - 0.1, -0.29)), qs_msg_TEAM_BLUE);
+  EXPECT_EQ(rule.update(ball(-kLine - 0.1, -0.29)), Team::kBlue);
 }
 
 TEST(GoalRule, NonFiniteBallIsNoGoal) {

@@ -7,9 +7,9 @@
 namespace qs::referee {
 namespace {
 
-const RobotKey kRed1{qs_msg_TEAM_RED, 1};
-const RobotKey kRed2{qs_msg_TEAM_RED, 2};
-const RobotKey kBlue1{qs_msg_TEAM_BLUE, 1};
+const RobotKey kRed1{Team::kRed, 1};
+const RobotKey kRed2{Team::kRed, 2};
+const RobotKey kBlue1{Team::kBlue, 1};
 
 TEST(LostRobotRule, FirstObservationJoinsLiveRobotsAndLosesSilentOnes) {
   LostRobotRule rule(2.0);
@@ -20,7 +20,7 @@ TEST(LostRobotRule, FirstObservationJoinsLiveRobotsAndLosesSilentOnes) {
   EXPECT_EQ(rule.robots_alive(), 2);
   EXPECT_TRUE(rule.is_lost(kBlue1));
   EXPECT_FALSE(rule.is_lost(kRed1));
-  EXPECT_FALSE(rule.is_lost({qs_msg_TEAM_BLUE, 9}));  // never observed
+  EXPECT_FALSE(rule.is_lost({Team::kBlue, 9}));  // never observed
 }
 
 TEST(LostRobotRule, LostAfterTheConfiguredSilenceAndRejoins) {

@@ -68,7 +68,7 @@ TEST(RefereeConfig, LoadsKeysFromYaml) {
   EXPECT_EQ(c.lost_after_s, 3.0);
   EXPECT_EQ(c.goal_reset_pause_s, 1.5);
   EXPECT_EQ(c.touch_debounce_s, 0.1);
-  EXPECT_EQ(c.first_kickoff, qs_msg_TEAM_BLUE);
+  EXPECT_EQ(c.first_kickoff, Team::kBlue);
   // missing keys keep their defaults
   const auto d = load("halves: 4\n");
   EXPECT_EQ(d.halves, 4);

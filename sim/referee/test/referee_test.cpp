@@ -28,17 +28,17 @@ RefereeConfig short_match() {
 // the way the bridge would.
 struct Match {
   explicit Match(const RefereeConfig& config) : referee(config, model::default_field_model()) {
-    for (const qs_msg_Team team : {qs_msg_TEAM_RED, qs_msg_TEAM_BLUE})
+    for (const Team team : {Team::kRed, Team::kBlue})
       for (int n = 1; n <= 3; ++n) {
         RobotSnapshot r;
         r.robot = {team, n};
-        r.trunk_position = {team == qs_msg_TEAM_RED ? -0.8 : 0.8, 0.4 * (n - 2), 0.08};
+        r.trunk_position = {team == Team::kRed ? -0.8 : 0.8, 0.4 * (n - 2), 0.08};
         world.robots.push_back(r);
       }
     world.ball_position = {0.3, 0.2, 0.04};
   }
 
-  RobotSnapshot& robot(qs_msg_Team team, int n) {
+  RobotSnapshot& robot(Team team, int n) {
     return *std::find_if(world.robots.begin(), world.robots.end(), [&](const RobotSnapshot& r) {
       return r.robot == RobotKey{team, n};
     });
@@ -61,12 +61,12 @@ struct Match {
     return last;
   }
 
-  void step_until(qs_msg_GamePhase phase, int max_ticks = 100000) {
+  void step_until(GamePhase phase, int max_ticks = 100000) {
     for (int i = 0; i < max_ticks && referee.state().phase != phase; ++i) step();
     ASSERT_EQ(referee.state().phase, phase);
   }
 
-  std::vector<RefereeEvent> of_kind(qs_msg_RefereeEventKind kind) const {
+  std::vector<RefereeEvent> of_kind(EventKind kind) const {
     std::vector<RefereeEvent> out;
     for (const auto& e : events)
       if (e.kind == kind) out.push_back(e);
@@ -74,10 +74,10 @@ struct Match {
   }
 
   // events other than per-robot chatter (touches, joins)
-  std::vector<qs_msg_RefereeEventKind> game_events() const {
-    std::vector<qs_msg_RefereeEventKind> out;
+  std::vector<EventKind> game_events() const {
+    std::vector<EventKind> out;
     for (const auto& e : events)
-      if (e.kind != qs_msg_EVENT_BALL_TOUCHED && e.kind != qs_msg_EVENT_ROBOT_JOINED)
+      if (e.kind != EventKind::kBallTouched && e.kind != EventKind::kRobotJoined)
         out.push_back(e.kind);
     return out;
   }
@@ -90,66 +90,66 @@ struct Match {
 
 TEST(Referee, StateMachineRunsAWholeMatch) {
   Match m(short_match());
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_INITIAL);
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kInitial);
 
   // tick 0: every robot is live, so the first kick-off: red, formation, ball at the centre
   m.step();
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_KICKOFF);
-  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_JOINED).size(), 6u);
-  ASSERT_EQ(m.of_kind(qs_msg_EVENT_KICKOFF).size(), 1u);
-  EXPECT_EQ(m.of_kind(qs_msg_EVENT_KICKOFF)[0].team, qs_msg_TEAM_RED);
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kKickoff);
+  EXPECT_EQ(m.of_kind(EventKind::kRobotJoined).size(), 6u);
+  ASSERT_EQ(m.of_kind(EventKind::kKickoff).size(), 1u);
+  EXPECT_EQ(m.of_kind(EventKind::kKickoff)[0].team, Team::kRed);
   EXPECT_EQ(m.last.robot_placements.size(), 6u);
   ASSERT_TRUE(m.last.ball);
   EXPECT_EQ(m.last.ball->position, Eigen::Vector3d(0, 0, 0.04));
-  EXPECT_EQ(m.referee.state().kickoff, qs_msg_TEAM_RED);
+  EXPECT_EQ(m.referee.state().kickoff, Team::kRed);
 
   // play starts after the kick-off pause, the clock with it
-  m.step_until(qs_msg_PHASE_PLAYING);
+  m.step_until(GamePhase::kPlaying);
   EXPECT_NEAR(m.world.time, 1.0, 1e-9);
   EXPECT_EQ(m.referee.state().match_time, 0.0);
 
   // red/2 shoots into the blue goal
   for (int i = 0; i < 100; ++i) m.step();
-  m.robot(qs_msg_TEAM_RED, 2).touched_ball = true;
+  m.robot(Team::kRed, 2).touched_ball = true;
   m.step();
   m.world.ball_position = {1.5, 0.0, 0.04};
   m.step();
-  ASSERT_EQ(m.of_kind(qs_msg_EVENT_GOAL).size(), 1u);
-  const RefereeEvent goal = m.of_kind(qs_msg_EVENT_GOAL)[0];
-  EXPECT_EQ(goal.team, qs_msg_TEAM_RED);
-  EXPECT_EQ(goal.robot, (RobotKey{qs_msg_TEAM_RED, 2}));
+  ASSERT_EQ(m.of_kind(EventKind::kGoal).size(), 1u);
+  const RefereeEvent goal = m.of_kind(EventKind::kGoal)[0];
+  EXPECT_EQ(goal.team, Team::kRed);
+  EXPECT_EQ(goal.robot, (RobotKey{Team::kRed, 2}));
   EXPECT_NEAR(goal.match_time, 1.02, 1e-9);  // 102 ticks of play
   EXPECT_EQ(m.referee.state().score_red, 1);
-  EXPECT_EQ(m.referee.state().kickoff, qs_msg_TEAM_BLUE);
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_PLAYING);  // the goal pause
+  EXPECT_EQ(m.referee.state().kickoff, Team::kBlue);
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kPlaying);  // the goal pause
 
   // after the pause, blue (conceding) kicks off
-  m.step_until(qs_msg_PHASE_KICKOFF);
+  m.step_until(GamePhase::kKickoff);
   EXPECT_NEAR(m.events.back().time - goal.time, 1.0, 1e-9);
-  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_KICKOFF);
-  EXPECT_EQ(m.events.back().team, qs_msg_TEAM_BLUE);
+  EXPECT_EQ(m.events.back().kind, EventKind::kKickoff);
+  EXPECT_EQ(m.events.back().team, Team::kBlue);
   EXPECT_EQ(m.last.robot_placements.size(), 6u);
 
   // the first half ends at 10 s of playing time
-  m.step_until(qs_msg_PHASE_HALFTIME);
-  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_HALFTIME);
+  m.step_until(GamePhase::kHalftime);
+  EXPECT_EQ(m.events.back().kind, EventKind::kHalftime);
   EXPECT_DOUBLE_EQ(m.referee.state().match_time, 10.0);
   EXPECT_EQ(m.referee.state().half, 1);
-  EXPECT_EQ(m.referee.state().kickoff, qs_msg_TEAM_BLUE);  // halves alternate
+  EXPECT_EQ(m.referee.state().kickoff, Team::kBlue);  // halves alternate
   const double halftime_at = m.events.back().time;
 
   // half-time lasts 2 s; the second half: blue kicks off
-  m.step_until(qs_msg_PHASE_KICKOFF);
+  m.step_until(GamePhase::kKickoff);
   EXPECT_NEAR(m.events.back().time - halftime_at, 2.0, 1e-9);
-  EXPECT_EQ(m.events.back().team, qs_msg_TEAM_BLUE);
+  EXPECT_EQ(m.events.back().team, Team::kBlue);
   EXPECT_EQ(m.referee.state().half, 2);
   EXPECT_DOUBLE_EQ(m.referee.state().match_time, 10.0);
 
   // the match ends at 20 s of playing time (the ball, untouched for 5 s then 10 s, is
   // dropped once: not again at the final whistle)
-  m.step_until(qs_msg_PHASE_FINISHED);
-  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_MATCH_END);
-  EXPECT_EQ(m.events.back().team, qs_msg_TEAM_RED);
+  m.step_until(GamePhase::kFinished);
+  EXPECT_EQ(m.events.back().kind, EventKind::kMatchEnd);
+  EXPECT_EQ(m.events.back().team, Team::kRed);
   EXPECT_NE(m.events.back().detail.find("red 1 - 0 blue"), std::string::npos);
   EXPECT_DOUBLE_EQ(m.referee.state().match_time, 20.0);
 
@@ -157,11 +157,11 @@ TEST(Referee, StateMachineRunsAWholeMatch) {
   m.world.ball_position = {-1.5, 0.0, 0.04};
   EXPECT_TRUE(m.step().empty());
 
-  const std::vector<qs_msg_RefereeEventKind> expected = {
-      qs_msg_EVENT_KICKOFF,    qs_msg_EVENT_GOAL,     qs_msg_EVENT_KICKOFF,  // first half
-      qs_msg_EVENT_BALL_RESET,                                               // 5 s untouched
-      qs_msg_EVENT_HALFTIME,   qs_msg_EVENT_KICKOFF,                         // second half
-      qs_msg_EVENT_BALL_RESET, qs_msg_EVENT_MATCH_END};
+  const std::vector<EventKind> expected = {
+      EventKind::kKickoff,    EventKind::kGoal,     EventKind::kKickoff,  // first half
+      EventKind::kBallReset,                                               // 5 s untouched
+      EventKind::kHalftime,   EventKind::kKickoff,                         // second half
+      EventKind::kBallReset, EventKind::kMatchEnd};
   EXPECT_EQ(m.game_events(), expected);
   // events numbered from 1 without gaps
   for (std::size_t i = 0; i < m.events.size(); ++i) EXPECT_EQ(m.events[i].seq, i + 1);
@@ -169,46 +169,46 @@ TEST(Referee, StateMachineRunsAWholeMatch) {
 
 TEST(Referee, GoalCountedOnceWhileTheBallSitsInTheGoal) {
   Match m(short_match());
-  m.step_until(qs_msg_PHASE_PLAYING);
+  m.step_until(GamePhase::kPlaying);
   m.world.ball_position = {-1.5, 0.1, 0.04};  // yellow goal: blue scores
   for (int i = 0; i < 100; ++i) m.step();     // the goal and the whole pause after it
-  EXPECT_EQ(m.of_kind(qs_msg_EVENT_GOAL).size(), 1u);
+  EXPECT_EQ(m.of_kind(EventKind::kGoal).size(), 1u);
   EXPECT_EQ(m.referee.state().score_blue, 1);
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_PLAYING);
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kPlaying);
   m.step();  // the reset puts the ball back at the centre
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_KICKOFF);
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kKickoff);
   EXPECT_EQ(m.world.ball_position, Eigen::Vector3d(0, 0, 0.04));
-  EXPECT_EQ(m.events.back().team, qs_msg_TEAM_RED);
+  EXPECT_EQ(m.events.back().team, Team::kRed);
   // re-armed: the next crossing counts
-  m.step_until(qs_msg_PHASE_PLAYING);
+  m.step_until(GamePhase::kPlaying);
   m.world.ball_position = {-1.5, 0.1, 0.04};
   m.step();
-  EXPECT_EQ(m.of_kind(qs_msg_EVENT_GOAL).size(), 2u);
+  EXPECT_EQ(m.of_kind(EventKind::kGoal).size(), 2u);
   EXPECT_EQ(m.referee.state().score_blue, 2);
 }
 
 TEST(Referee, OwnGoalNamesTheRobotInTheDetail) {
   Match m(short_match());
-  m.step_until(qs_msg_PHASE_PLAYING);
-  m.robot(qs_msg_TEAM_RED, 3).touched_ball = true;
+  m.step_until(GamePhase::kPlaying);
+  m.robot(Team::kRed, 3).touched_ball = true;
   m.step();
   m.world.ball_position = {-1.5, 0.0, 0.04};
   m.step();
-  const auto goals = m.of_kind(qs_msg_EVENT_GOAL);
+  const auto goals = m.of_kind(EventKind::kGoal);
   ASSERT_EQ(goals.size(), 1u);
-  EXPECT_EQ(goals[0].team, qs_msg_TEAM_BLUE);
-  EXPECT_EQ(goals[0].robot, (RobotKey{qs_msg_TEAM_RED, 3}));
+  EXPECT_EQ(goals[0].team, Team::kBlue);
+  EXPECT_EQ(goals[0].robot, (RobotKey{Team::kRed, 3}));
   EXPECT_NE(goals[0].detail.find("own goal by red/3"), std::string::npos) << goals[0].detail;
   EXPECT_EQ(m.referee.state().score_blue, 1);
 }
 
 TEST(Referee, GoalWithNoToucherSinceTheKickoffNamesNoRobot) {
   Match m(short_match());
-  m.robot(qs_msg_TEAM_BLUE, 1).touched_ball = true;  // before the kick-off reset
-  m.step_until(qs_msg_PHASE_PLAYING);
+  m.robot(Team::kBlue, 1).touched_ball = true;  // before the kick-off reset
+  m.step_until(GamePhase::kPlaying);
   m.world.ball_position = {1.5, 0.0, 0.04};
   m.step();
-  const auto goals = m.of_kind(qs_msg_EVENT_GOAL);
+  const auto goals = m.of_kind(EventKind::kGoal);
   ASSERT_EQ(goals.size(), 1u);
   EXPECT_EQ(goals[0].robot, std::nullopt);
 }
@@ -217,42 +217,42 @@ TEST(Referee, GoalOnTheLastTickOfAHalfCounts) {
   RefereeConfig c = short_match();
   c.ball_stuck_s = 0;
   Match m(c);
-  m.step_until(qs_msg_PHASE_PLAYING);
+  m.step_until(GamePhase::kPlaying);
   // the half's playing time ends 10 s after play started
   const double end = m.world.time + 10.0;
   while (m.world.tick * kDt < end - 1e-9) m.step();
   m.world.ball_position = {1.5, 0.0, 0.04};
   m.step();
   EXPECT_EQ(m.referee.state().score_red, 1);
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_HALFTIME);
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kHalftime);
   const auto kinds = m.game_events();
-  EXPECT_EQ(kinds[kinds.size() - 2], qs_msg_EVENT_GOAL);
-  EXPECT_EQ(kinds.back(), qs_msg_EVENT_HALFTIME);
+  EXPECT_EQ(kinds[kinds.size() - 2], EventKind::kGoal);
+  EXPECT_EQ(kinds.back(), EventKind::kHalftime);
 }
 
 TEST(Referee, StuckBallDroppedAtTheCentreAfterExactlyTheConfiguredTime) {
   Match m(short_match());
-  m.step_until(qs_msg_PHASE_PLAYING);
+  m.step_until(GamePhase::kPlaying);
   const double play_from = m.world.time;
   m.world.ball_position = {0.9, -0.7, 0.04};
   // touched 2 s into play, then left alone
   for (int i = 0; i < 200; ++i) m.step();
-  m.robot(qs_msg_TEAM_BLUE, 2).touched_ball = true;
+  m.robot(Team::kBlue, 2).touched_ball = true;
   m.step();
   const double touched_at = play_from + 2.01;
-  while (m.of_kind(qs_msg_EVENT_BALL_RESET).empty()) m.step();
-  const RefereeEvent reset = m.of_kind(qs_msg_EVENT_BALL_RESET)[0];
+  while (m.of_kind(EventKind::kBallReset).empty()) m.step();
+  const RefereeEvent reset = m.of_kind(EventKind::kBallReset)[0];
   EXPECT_NEAR(reset.time - touched_at, 5.0, 1e-9);
-  EXPECT_EQ(reset.team, qs_msg_TEAM_BLUE);
+  EXPECT_EQ(reset.team, Team::kBlue);
   ASSERT_TRUE(m.last.ball);
   EXPECT_EQ(m.last.ball->position, Eigen::Vector3d(0, 0, 0.04));
 }
 
 TEST(Referee, StuckBallAvoidsARobotOnTheCentreSpot) {
   Match m(short_match());
-  m.step_until(qs_msg_PHASE_PLAYING);
-  m.robot(qs_msg_TEAM_RED, 2).trunk_position = {0.0, 0.0, 0.08};
-  while (m.of_kind(qs_msg_EVENT_BALL_RESET).empty()) m.step();
+  m.step_until(GamePhase::kPlaying);
+  m.robot(Team::kRed, 2).trunk_position = {0.0, 0.0, 0.08};
+  while (m.of_kind(EventKind::kBallReset).empty()) m.step();
   ASSERT_TRUE(m.last.ball);
   EXPECT_GE(m.last.ball->position.head<2>().norm(), 0.15 - 1e-9);
   EXPECT_LT(m.last.ball->position.head<2>().norm(), 0.3);
@@ -260,32 +260,32 @@ TEST(Referee, StuckBallAvoidsARobotOnTheCentreSpot) {
 
 TEST(Referee, FallenRobotResetIsOffByDefault) {
   Match m(short_match());
-  m.step_until(qs_msg_PHASE_PLAYING);
-  m.robot(qs_msg_TEAM_RED, 1).fallen = true;
+  m.step_until(GamePhase::kPlaying);
+  m.robot(Team::kRed, 1).fallen = true;
   for (int i = 0; i < 300; ++i) {
     m.step();
-    ASSERT_EQ(m.last.robot_placements.count({qs_msg_TEAM_RED, 1}), 0u);
+    ASSERT_EQ(m.last.robot_placements.count({Team::kRed, 1}), 0u);
   }
-  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_FALLEN).size(), 1u);
-  EXPECT_TRUE(m.of_kind(qs_msg_EVENT_ROBOT_RESET).empty());
+  EXPECT_EQ(m.of_kind(EventKind::kRobotFallen).size(), 1u);
+  EXPECT_TRUE(m.of_kind(EventKind::kRobotReset).empty());
 }
 
 TEST(Referee, FallenRobotPutBackStandingWhereItLiesWhenConfigured) {
   RefereeConfig c = short_match();
   c.fallen_reset_s = 2.0;
   Match m(c);
-  m.step_until(qs_msg_PHASE_PLAYING);
-  RobotSnapshot& r = m.robot(qs_msg_TEAM_BLUE, 3);
+  m.step_until(GamePhase::kPlaying);
+  RobotSnapshot& r = m.robot(Team::kBlue, 3);
   r.trunk_position = {0.5, 0.3, 0.03};
   r.yaw = 1.0;
   r.fallen = true;
   const double fell_at = m.world.tick * kDt;
-  while (m.of_kind(qs_msg_EVENT_ROBOT_RESET).empty()) m.step();
-  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_FALLEN).size(), 1u);
-  const RefereeEvent reset = m.of_kind(qs_msg_EVENT_ROBOT_RESET)[0];
+  while (m.of_kind(EventKind::kRobotReset).empty()) m.step();
+  EXPECT_EQ(m.of_kind(EventKind::kRobotFallen).size(), 1u);
+  const RefereeEvent reset = m.of_kind(EventKind::kRobotReset)[0];
   EXPECT_NEAR(reset.time - fell_at, 2.0, 1e-9);
-  EXPECT_EQ(reset.robot, (RobotKey{qs_msg_TEAM_BLUE, 3}));
-  const RobotPose pose = m.last.robot_placements.at({qs_msg_TEAM_BLUE, 3});
+  EXPECT_EQ(reset.robot, (RobotKey{Team::kBlue, 3}));
+  const RobotPose pose = m.last.robot_placements.at({Team::kBlue, 3});
   EXPECT_DOUBLE_EQ(pose.x, 0.5);
   EXPECT_DOUBLE_EQ(pose.y, 0.3);
   EXPECT_DOUBLE_EQ(pose.theta, 1.0);
@@ -293,8 +293,8 @@ TEST(Referee, FallenRobotPutBackStandingWhereItLiesWhenConfigured) {
 
 TEST(Referee, LostRobotGoesLimpTheMatchGoesOnAndItRejoins) {
   Match m(short_match());
-  m.step_until(qs_msg_PHASE_PLAYING);
-  RobotSnapshot& r = m.robot(qs_msg_TEAM_RED, 2);
+  m.step_until(GamePhase::kPlaying);
+  RobotSnapshot& r = m.robot(Team::kRed, 2);
   // its process stops: command age grows
   bool limp = false;
   for (int i = 0; i <= 200 && !limp; ++i) {
@@ -304,8 +304,8 @@ TEST(Referee, LostRobotGoesLimpTheMatchGoesOnAndItRejoins) {
   }
   EXPECT_TRUE(limp);
   EXPECT_NEAR(r.command_age_s, 2.0, 1e-9);
-  ASSERT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_LOST).size(), 1u);
-  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_LOST)[0].robot, r.robot);
+  ASSERT_EQ(m.of_kind(EventKind::kRobotLost).size(), 1u);
+  EXPECT_EQ(m.of_kind(EventKind::kRobotLost)[0].robot, r.robot);
   EXPECT_EQ(m.referee.state().robots_alive, 5);
   EXPECT_EQ(m.referee.state().robots_total, 6);
   // its limp body falls: no fall event for a lost robot
@@ -314,53 +314,53 @@ TEST(Referee, LostRobotGoesLimpTheMatchGoesOnAndItRejoins) {
     r.command_age_s += kDt;
     m.step();
   }
-  EXPECT_TRUE(m.of_kind(qs_msg_EVENT_ROBOT_FALLEN).empty());
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_PLAYING);
+  EXPECT_TRUE(m.of_kind(EventKind::kRobotFallen).empty());
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kPlaying);
   // restarted, it commands again
   r.command_age_s = 0.0;
   m.step();
   EXPECT_EQ(m.last.revive, std::vector{r.robot});
-  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_ROBOT_FALLEN);  // still lying: now noticed
-  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_JOINED).back().robot, r.robot);
+  EXPECT_EQ(m.events.back().kind, EventKind::kRobotFallen);  // still lying: now noticed
+  EXPECT_EQ(m.of_kind(EventKind::kRobotJoined).back().robot, r.robot);
   EXPECT_EQ(m.referee.state().robots_alive, 6);
 }
 
 TEST(Referee, InitialWaitsForEveryRobotOrAStartRequest) {
   Match m(short_match());
-  m.robot(qs_msg_TEAM_BLUE, 3).command_age_s = 5.0;  // never started
+  m.robot(Team::kBlue, 3).command_age_s = 5.0;  // never started
   for (int i = 0; i < 50; ++i) m.step();
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_INITIAL);
-  EXPECT_EQ(m.of_kind(qs_msg_EVENT_ROBOT_LOST).size(), 1u);
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kInitial);
+  EXPECT_EQ(m.of_kind(EventKind::kRobotLost).size(), 1u);
   m.referee.request_start();
   m.step();
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_KICKOFF);
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kKickoff);
   // the silent robot is placed in formation all the same
   EXPECT_EQ(m.last.robot_placements.size(), 6u);
 
   Match late(short_match());
-  late.robot(qs_msg_TEAM_RED, 1).command_age_s = 5.0;
+  late.robot(Team::kRed, 1).command_age_s = 5.0;
   late.step();
-  EXPECT_EQ(late.referee.state().phase, qs_msg_PHASE_INITIAL);
-  late.robot(qs_msg_TEAM_RED, 1).command_age_s = 0.0;  // it joins
+  EXPECT_EQ(late.referee.state().phase, GamePhase::kInitial);
+  late.robot(Team::kRed, 1).command_age_s = 0.0;  // it joins
   late.step();
-  EXPECT_EQ(late.referee.state().phase, qs_msg_PHASE_KICKOFF);
+  EXPECT_EQ(late.referee.state().phase, GamePhase::kKickoff);
 }
 
 TEST(Referee, TouchEventsAndSensorFlag) {
   Match m(short_match());
-  m.step_until(qs_msg_PHASE_PLAYING);
-  const RobotKey red1{qs_msg_TEAM_RED, 1};
-  const RobotKey blue1{qs_msg_TEAM_BLUE, 1};
+  m.step_until(GamePhase::kPlaying);
+  const RobotKey red1{Team::kRed, 1};
+  const RobotKey blue1{Team::kBlue, 1};
   // both touch in one tick: the nearer one is the last toucher
-  m.robot(qs_msg_TEAM_RED, 1).trunk_position = {0.1, 0.0, 0.08};
-  m.robot(qs_msg_TEAM_BLUE, 1).trunk_position = {0.3, 0.0, 0.08};
+  m.robot(Team::kRed, 1).trunk_position = {0.1, 0.0, 0.08};
+  m.robot(Team::kBlue, 1).trunk_position = {0.3, 0.0, 0.08};
   m.world.ball_position = {0.0, 0.0, 0.04};
   for (int i = 0; i < 10; ++i) {
-    m.robot(qs_msg_TEAM_RED, 1).touched_ball = true;
-    m.robot(qs_msg_TEAM_BLUE, 1).touched_ball = true;
+    m.robot(Team::kRed, 1).touched_ball = true;
+    m.robot(Team::kBlue, 1).touched_ball = true;
     m.step();
   }
-  const auto touches = m.of_kind(qs_msg_EVENT_BALL_TOUCHED);
+  const auto touches = m.of_kind(EventKind::kBallTouched);
   ASSERT_EQ(touches.size(), 2u);
   EXPECT_EQ(touches[0].robot, red1);
   EXPECT_EQ(touches[1].robot, blue1);
@@ -372,13 +372,13 @@ TEST(Referee, TouchEventsAndSensorFlag) {
 
 TEST(Referee, NonFiniteBallIsResetNotACrash) {
   Match m(short_match());
-  m.step_until(qs_msg_PHASE_PLAYING);
+  m.step_until(GamePhase::kPlaying);
   m.world.ball_position.x() = std::numeric_limits<double>::quiet_NaN();
   m.step();
-  EXPECT_EQ(m.events.back().kind, qs_msg_EVENT_BALL_RESET);
+  EXPECT_EQ(m.events.back().kind, EventKind::kBallReset);
   ASSERT_TRUE(m.last.ball);
   EXPECT_TRUE(m.world.ball_position.allFinite());
-  EXPECT_EQ(m.referee.state().phase, qs_msg_PHASE_PLAYING);
+  EXPECT_EQ(m.referee.state().phase, GamePhase::kPlaying);
 }
 
 TEST(Referee, SameSnapshotsGiveTheSameActions) {
@@ -388,7 +388,7 @@ TEST(Referee, SameSnapshotsGiveTheSameActions) {
       // a scripted ball that wanders into both goals
       const double t = m.world.tick * kDt;
       m.world.ball_position = {1.6 * std::sin(0.3 * t), 0.1 * std::cos(t), 0.04};
-      m.robot(qs_msg_TEAM_RED, 1 + i % 3).touched_ball = i % 11 == 0;
+      m.robot(Team::kRed, 1 + i % 3).touched_ball = i % 11 == 0;
       m.step();
     }
     return m.events;

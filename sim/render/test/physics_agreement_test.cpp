@@ -19,7 +19,7 @@ TEST(RenderPhysicsAgreement, LinkPosesAreTheModelsForwardKinematics) {
   const model::FieldModel field = model::default_field_model();
   const model::RobotModel m;
   physics::PhysicsWorld world(field, m);
-  const int r = world.add_robot(RobotKey{qs_msg_TEAM_BLUE, 2}, {0.2, -0.3, 0.4});
+  const int r = world.add_robot(RobotKey{Team::kBlue, 2}, {0.2, -0.3, 0.4});
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(0.3, 0.1, 0.2);
   X.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *

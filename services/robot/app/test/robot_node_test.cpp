@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
 #include "services/robot/app/robot_node.hpp"
@@ -56,7 +57,7 @@ struct FakeSim {
   void sense(uint32_t tick) {
     qs_msg_BodySensors s;
     std::memset(&s, 0, sizeof s);
-    s.robot = key_.to_msg();
+    s.robot = dds::to_msg(key_);
     s.tick = tick;
     sensors.write(s);
   }
@@ -84,7 +85,7 @@ void join(FakeSim& sim, robot::RobotNode& node) {
 }  // namespace
 
 TEST(RobotNodeLockstep, ActsOnTheStateOfItsTickAndEveryEventItCountsInSeqOrder) {
-  const RobotKey key{qs_msg_TEAM_RED, 1};
+  const RobotKey key{Team::kRed, 1};
   FakeSim sim(key);
   robot::RobotNode node(cfg(), key);
   ASSERT_NO_FATAL_FAILURE(join(sim, node));
@@ -135,7 +136,7 @@ TEST(RobotNodeLockstep, ActsOnTheStateOfItsTickAndEveryEventItCountsInSeqOrder) 
 }
 
 TEST(RobotNodeLockstep, ATickIsAnsweredOnceEvenWhenItsSensorsArriveTwice) {
-  const RobotKey key{qs_msg_TEAM_BLUE, 2};
+  const RobotKey key{Team::kBlue, 2};
   FakeSim sim(key);
   robot::RobotNode node(cfg(), key);
   ASSERT_NO_FATAL_FAILURE(join(sim, node));
@@ -153,7 +154,7 @@ TEST(RobotNodeLockstep, ATickIsAnsweredOnceEvenWhenItsSensorsArriveTwice) {
 
 // A restarted robot: the events before it joined (kept for late joiners) are history.
 TEST(RobotNodeLockstep, ARobotJoiningMidMatchDoesNotReplayEarlierEvents) {
-  const RobotKey key{qs_msg_TEAM_RED, 3};
+  const RobotKey key{Team::kRed, 3};
   FakeSim sim(key);
   sim.event(1, 0);
   sim.event(2, 10);

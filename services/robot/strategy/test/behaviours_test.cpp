@@ -12,7 +12,7 @@ using Kind = MotionIntent::Kind;
 
 WorldModel red_world(const Pose2& pose, std::optional<Eigen::Vector2d> ball_field) {
   WorldModel w;
-  w.team = qs_msg_TEAM_RED;
+  w.team = Team::kRed;
   w.self.pose_field = pose;
   w.self.sigma = 0.03;
   if (ball_field) {
@@ -36,7 +36,7 @@ class BehavioursTest : public ::testing::Test {
   BehavioursTest()
       : field_(model::default_field_model()),
         home_{-0.5, 0, 0},
-        b_(qs_msg_TEAM_RED, field_, home_, {}) {}
+        b_(Team::kRed, field_, home_, {}) {}
   model::FieldModel field_;
   Pose2 home_;
   Behaviours b_;

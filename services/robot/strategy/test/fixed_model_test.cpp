@@ -10,7 +10,7 @@ namespace qs::strategy {
 namespace {
 
 // A robot localised at `pose` (field frame) that knows the ball at `ball_field`.
-WorldModel world(qs_msg_Team team, const Pose2& pose, std::optional<Eigen::Vector2d> ball_field,
+WorldModel world(Team team, const Pose2& pose, std::optional<Eigen::Vector2d> ball_field,
                  double certainty = 1.0) {
   WorldModel w;
   w.team = team;
@@ -26,8 +26,8 @@ WorldModel world(qs_msg_Team team, const Pose2& pose, std::optional<Eigen::Vecto
   return w;
 }
 
-constexpr qs_msg_Team kRed = qs_msg_TEAM_RED;
-constexpr qs_msg_Team kBlue = qs_msg_TEAM_BLUE;
+constexpr Team kRed = Team::kRed;
+constexpr Team kBlue = Team::kBlue;
 
 TEST(FixedModelTest, WingFromRobotNumber) {
   EXPECT_EQ(wing_of(1), Wing::kCentre);

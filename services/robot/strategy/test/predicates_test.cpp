@@ -22,7 +22,7 @@ PlayerModel player(double x, double y, double certainty = 1.0, bool seen = true)
   return p;
 }
 
-WorldModel localised_at(double x, double y, qs_msg_Team team = qs_msg_TEAM_RED) {
+WorldModel localised_at(double x, double y, Team team = Team::kRed) {
   WorldModel w;
   w.team = team;
   w.self.pose_field = Pose2{x, y, 0};
@@ -90,7 +90,7 @@ TEST(PredicatesTest, HalvesFromThePoseInTheTeamFrameAndFalseWhenLost) {
   s = assess(localised_at(0.2, 0), {});
   EXPECT_TRUE(s.holds(Predicate::kInOpponentHalf));
   // blue defends the blue goal at +x: x = -0.5 is blue's opponent half
-  s = assess(localised_at(-0.5, 0.3, qs_msg_TEAM_BLUE), {});
+  s = assess(localised_at(-0.5, 0.3, Team::kBlue), {});
   EXPECT_FALSE(s.holds(Predicate::kInOwnHalf));
   EXPECT_TRUE(s.holds(Predicate::kInOpponentHalf));
   WorldModel lost = localised_at(-0.5, 0);
@@ -132,7 +132,7 @@ TEST(PredicatesTest, ClosestToTheBallAmongWhatIsKnown) {
 
 TEST(PredicatesTest, FromPerceptsSeeingIsFalseOutsideTheFieldOfView) {
   const model::FieldModel field = model::default_field_model();
-  WorldModeller modeller(qs_msg_TEAM_RED, field, {}, {}, 3);
+  WorldModeller modeller(Team::kRed, field, {}, {}, 3);
   testing::SyntheticCameraParams cp;
   cp.bearing_noise = 0;
   cp.range_noise = 0;

@@ -21,7 +21,7 @@ class LocalisationTest : public ::testing::Test {
  protected:
   LocalisationTest()
       : field_(model::default_field_model()),
-        modeller_(qs_msg_TEAM_RED, field_, {}, {}, 11),
+        modeller_(Team::kRed, field_, {}, {}, 11),
         camera_(field_, {}, 5) {}
 
   double pan_at(double t) const { return 1.4 * std::sin(2 * std::numbers::pi * t / 3.0); }

@@ -31,7 +31,7 @@ class StrategyTest : public ::testing::Test {
   testing::TempDir dir_;
   model::FieldModel field_ = model::default_field_model();
   config::LearningConfig learning_;
-  RobotKey red2_{qs_msg_TEAM_RED, 2};
+  RobotKey red2_{Team::kRed, 2};
 };
 
 using testing::KickReport;
@@ -39,12 +39,12 @@ using testing::KinematicRobot;
 using testing::play_until_kick;
 
 TEST_F(StrategyTest, ProgramKinds) {
-  EXPECT_EQ(parse_program_kind("learning", qs_msg_TEAM_BLUE), ProgramKind::kLearning);
-  EXPECT_EQ(parse_program_kind("fixed", qs_msg_TEAM_RED), ProgramKind::kFixed);
-  EXPECT_EQ(parse_program_kind("stand", qs_msg_TEAM_RED), ProgramKind::kStand);
-  EXPECT_EQ(parse_program_kind("default", qs_msg_TEAM_RED), ProgramKind::kLearning);
-  EXPECT_EQ(parse_program_kind("default", qs_msg_TEAM_BLUE), ProgramKind::kFixed);
-  EXPECT_THROW(parse_program_kind("clever", qs_msg_TEAM_RED), std::invalid_argument);
+  EXPECT_EQ(parse_program_kind("learning", Team::kBlue), ProgramKind::kLearning);
+  EXPECT_EQ(parse_program_kind("fixed", Team::kRed), ProgramKind::kFixed);
+  EXPECT_EQ(parse_program_kind("stand", Team::kRed), ProgramKind::kStand);
+  EXPECT_EQ(parse_program_kind("default", Team::kRed), ProgramKind::kLearning);
+  EXPECT_EQ(parse_program_kind("default", Team::kBlue), ProgramKind::kFixed);
+  EXPECT_THROW(parse_program_kind("clever", Team::kRed), std::invalid_argument);
 }
 
 TEST_F(StrategyTest, DecidesEvery200MillisecondsAndCountsRoleTime) {
@@ -216,7 +216,7 @@ TEST_F(StrategyTest, NonFiniteInputsAndABackwardClockAreCountedAndSurvived) {
 }
 
 TEST_F(StrategyTest, FixedProgramReportsItsCaseAndLearnsNothing) {
-  Strategy s(RobotKey{qs_msg_TEAM_BLUE, 2}, field_, ProgramKind::kFixed, "", learning_);
+  Strategy s(RobotKey{Team::kBlue, 2}, field_, ProgramKind::kFixed, "", learning_);
   s.update(StrategyInput{0, nullptr, {}, 0, true, false});
   EXPECT_EQ(s.fixed_case(), FixedCase::kSearch);
   EXPECT_EQ(s.role(), Role::kSearch);
@@ -246,7 +246,7 @@ TEST_F(StrategyTest, BadRuleFileIsAConfigError) {
 }
 
 TEST_F(StrategyTest, KickOffForgetsTheBallAndPutsThePosePriorInTheOwnHalf) {
-  Strategy s(RobotKey{qs_msg_TEAM_BLUE, 3}, field_, ProgramKind::kFixed, "", learning_);
+  Strategy s(RobotKey{Team::kBlue, 3}, field_, ProgramKind::kFixed, "", learning_);
   PerceptFrame f{0, {Percept{PerceptLabel::kBall, 0, 0.1, 0, 0.8, 100}}};
   s.update(StrategyInput{0, &f, {}, 0, false, false});
   ASSERT_TRUE(s.world().ball.known);
@@ -257,10 +257,10 @@ TEST_F(StrategyTest, KickOffForgetsTheBallAndPutsThePosePriorInTheOwnHalf) {
 }
 
 TEST_F(StrategyTest, DefaultHomeFollowsTheFormation) {
-  const Pose2 red1 = default_home(RobotKey{qs_msg_TEAM_RED, 1}, field_);
+  const Pose2 red1 = default_home(RobotKey{Team::kRed, 1}, field_);
   EXPECT_NEAR(red1.x, -1.25, 1e-12);
   EXPECT_NEAR(red1.theta, 0, 1e-12);
-  const Pose2 blue1 = default_home(RobotKey{qs_msg_TEAM_BLUE, 1}, field_);
+  const Pose2 blue1 = default_home(RobotKey{Team::kBlue, 1}, field_);
   EXPECT_NEAR(blue1.x, 1.25, 1e-12);
   EXPECT_NEAR(std::abs(blue1.theta), std::numbers::pi, 1e-12);
 }

@@ -30,7 +30,7 @@ Percept player_at(PerceptLabel colour, double azimuth, double area, bool too_clo
 class WorldModelTest : public ::testing::Test {
  protected:
   WorldModelTest()
-      : field_(model::default_field_model()), modeller_(qs_msg_TEAM_RED, field_, {}, {}, 7) {}
+      : field_(model::default_field_model()), modeller_(Team::kRed, field_, {}, {}, 7) {}
   const WorldModel& frame(double time, std::vector<Percept> objects, double pan = 0,
                           Odometry odo = {}) {
     PerceptFrame f{time, std::move(objects)};
@@ -66,7 +66,7 @@ TEST_F(WorldModelTest, BallRangeFromTheTiltOnTheCarpetNotFromTheBlobArea) {
   const double expected = (h - params_.ball_radius) / std::tan(0.6);
   EXPECT_NEAR(w.ball.position_body.x(), modeller_.camera_body(0).x() + expected, 1e-9);
   // without a tilt (NaN), vision's range stands
-  WorldModeller plain(qs_msg_TEAM_RED, field_, {}, {}, 7);
+  WorldModeller plain(Team::kRed, field_, {}, {}, 7);
   PerceptFrame g{0, {p}};
   EXPECT_NEAR(plain.update(0, &g, {}, 0).ball.distance(), 2.5 + plain.camera_body(0).x(), 1e-9);
 }
@@ -101,7 +101,7 @@ TEST_F(WorldModelTest, ABallMissingWhereTheCameraLooksIsSoonDoubted) {
   EXPECT_LE(w.ball.certainty, params_.missed_certainty + 1e-9);
   EXPECT_TRUE(w.ball.known);
   // looking elsewhere (head turned away) the ball is not missed
-  WorldModeller other(qs_msg_TEAM_RED, field_, {}, {}, 7);
+  WorldModeller other(Team::kRed, field_, {}, {}, 7);
   PerceptFrame s2{0, {ball_at(0.0, 0.6)}};
   other.update(0, &s2, {}, 0, tilt);
   for (int i = 1; i <= 5; ++i) {
@@ -162,7 +162,7 @@ TEST_F(WorldModelTest, PlayersByUniformColourWithRoughDistanceFromArea) {
   EXPECT_NEAR(w.partners[0].position_body.x(), 0.11 + 1.0, 1e-9);
   EXPECT_NEAR(w.opponents[0].distance(), 2.1, 0.02);
 
-  WorldModeller blue(qs_msg_TEAM_BLUE, field_, {}, {}, 7);
+  WorldModeller blue(Team::kBlue, field_, {}, {}, 7);
   PerceptFrame f2{0, {player_at(PerceptLabel::kPlayerRed, 0.0, 1000)}};
   blue.update(0, &f2, {}, 0);
   EXPECT_EQ(blue.model().partners.size(), 0u);

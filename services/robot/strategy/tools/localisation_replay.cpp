@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
 #include "common/model/field_model.hpp"
 #include "services/monitor/log_reader.hpp"
@@ -182,7 +183,7 @@ int run(int argc, char** argv) {
                       for (uint32_t i = 0; i < gt->robots._length; ++i) {
                         const auto& r = gt->robots._buffer[i];
                         const auto& q = r.trunk.orientation;
-                        t.robots[RobotKey::from_msg(r.robot)] =
+                        t.robots[dds::from_msg(r.robot)] =
                             Pose2{r.trunk.position.x, r.trunk.position.y,
                                   std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))};
                       }
@@ -199,9 +200,9 @@ int run(int argc, char** argv) {
                           r.key.push_back(o.distance);
                       }
                       std::sort(r.key.begin(), r.key.end());
-                      reports[RobotKey::from_msg(vr->robot)].push_back(std::move(r));
+                      reports[dds::from_msg(vr->robot)].push_back(std::move(r));
                     } else if (topic == topics::kBodySensors && bs.decode(s.cdr, s.size)) {
-                      pans[RobotKey::from_msg(bs->robot)][bs->tick] = bs->head_pan;
+                      pans[dds::from_msg(bs->robot)][bs->tick] = bs->head_pan;
                     } else if (topic == topics::kGameState && gs.decode(s.cdr, s.size)) {
                       playing[gs->tick] = gs->phase == qs_msg_PHASE_PLAYING;
                     }

@@ -69,7 +69,7 @@ void closed_loop(const char* role, int trials, Rng& rng) {
   for (int k = 0; k < trials; ++k) {
     StrategyParams params;
     params.seed = rng.next();
-    Strategy s(RobotKey{qs_msg_TEAM_RED, 2}, field, ProgramKind::kLearning, rules, learning,
+    Strategy s(RobotKey{Team::kRed, 2}, field, ProgramKind::kLearning, rules, learning,
                params);
     testing::KinematicRobot robot{Pose2{rng.uniform(-1.2, 1.2), rng.uniform(-0.7, 0.7),
                                         rng.uniform(-std::numbers::pi, std::numbers::pi)}};
@@ -113,7 +113,7 @@ int do_main(int poses, uint64_t seed) {
   Pose2 worst;
   double worst_error = -1;
   for (int k = 0; k < poses; ++k) {
-    WorldModeller modeller(qs_msg_TEAM_RED, field, {}, {}, rng.next());
+    WorldModeller modeller(Team::kRed, field, {}, {}, rng.next());
     testing::SyntheticCamera camera(field, {}, rng.next());
     modeller.localiser().reset_uniform(-0.5 * field.length, 0.5 * field.length, -0.5 * field.width,
                                        0.5 * field.width);
