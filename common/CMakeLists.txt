@@ -3,7 +3,7 @@
 # Cyclone DDS and the IDL types: plain libraries link qs_util and qs_config alone.
 add_library(qs_util STATIC util/robot_id.cpp util/run_summary.cpp)
 target_include_directories(qs_util PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(qs_util PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(qs_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(qs_util PRIVATE ${QS_WARNINGS})
 
 add_library(qs_config STATIC config/yaml_config.cpp config/match_config.cpp)
@@ -21,6 +21,8 @@ qs_add_test(common_test
 add_library(qs_testing STATIC testing/test_domain.cpp)
 target_link_libraries(qs_testing PUBLIC qs_dds)
 target_compile_definitions(qs_testing PRIVATE QS_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QS_DEFAULT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+add_subdirectory(recording)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/CMakeLists.txt)
   add_subdirectory(model)

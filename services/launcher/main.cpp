@@ -26,8 +26,8 @@
 #include "common/dds/types.hpp"
 #include "services/launcher/preflight.hpp"
 #include "services/launcher/process_group.hpp"
-#include "services/monitor/localisation_error.hpp"
-#include "services/monitor/match_summary.hpp"
+#include "common/recording/localisation_error.hpp"
+#include "common/recording/match_summary.hpp"
 
 using namespace qs;
 using namespace std::chrono_literals;
@@ -91,12 +91,12 @@ std::string write_effective_match(const config::MatchConfig& m, const std::strin
 
 // The robots' self-localisation error over the match, from the recording (empty if there is
 // none or it cannot be read: the table then goes without it).
-std::map<std::string, monitor::PoseErrorStats> localisation_from(const std::string& log) {
-  std::map<std::string, monitor::PoseErrorStats> out;
+std::map<std::string, recording::PoseErrorStats> localisation_from(const std::string& log) {
+  std::map<std::string, recording::PoseErrorStats> out;
   if (log.empty() || !fs::exists(log)) return out;
   try {
-    const monitor::LogReader reader(log);
-    const auto report = monitor::localisation_error(reader);
+    const recording::LogReader reader(log);
+    const auto report = recording::localisation_error(reader);
     for (const auto& r : report.robots) out[r.robot] = r;
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer match: no localisation error from " << log << ": " << e.what() << "\n";
@@ -105,11 +105,11 @@ std::map<std::string, monitor::PoseErrorStats> localisation_from(const std::stri
 }
 
 // `truncated`: "" for a complete recording, else what the figures are from (they then say so).
-void print_summaries(const std::map<RobotKey, monitor::RobotResult>& all,
-                     const std::map<std::string, monitor::PoseErrorStats>& localisation,
+void print_summaries(const std::map<RobotKey, recording::RobotResult>& all,
+                     const std::map<std::string, recording::PoseErrorStats>& localisation,
                      const std::string& truncated) {
   for (const auto& [key, r] : all) {
-    std::cout << "  " << monitor::format_robot_result(r);
+    std::cout << "  " << recording::format_robot_result(r);
     if (const auto l = localisation.find(key.name());
         l != localisation.end() && l->second.samples) {
       std::printf("; localisation error p50 %.2f m, p90 %.2f m", l->second.median_m, l->second.p90_m);
@@ -265,10 +265,10 @@ int do_main(int argc, char** argv) {
   dds::Topic<qs_msg_RobotStatus> status_topic(participant, topics::kRobotStatus);
   dds::Subscriber status_sub(participant, {"robot/*"});
   dds::Reader<qs_msg_RobotStatus> status_reader(status_sub, status_topic, dds::Qos::state(1).history_depth(64));
-  std::map<RobotKey, monitor::RobotResult> summaries;
+  std::map<RobotKey, recording::RobotResult> summaries;
   auto take_status = [&] {
     status_reader.take_each([&](const qs_msg_RobotStatus& st, const dds_sample_info_t&) {
-      monitor::RobotResult& r = summaries[dds::from_msg(st.robot)];
+      recording::RobotResult& r = summaries[dds::from_msg(st.robot)];
       r.robot = dds::from_msg(st.robot);
       r.role_seconds.assign(st.role_seconds._buffer, st.role_seconds._buffer + st.role_seconds._length);
       r.weights.assign(st.rule_weights._buffer, st.rule_weights._buffer + st.rule_weights._length);

@@ -1,17 +1,6 @@
 # services/monitor: the recorder (quadsoccer-monitor) and replay (quadsoccer-replay).
-add_library(qs_monitor STATIC
-  recorded_topics.cpp
-  sqlite.cpp
-  log_format.cpp
-  losses.cpp
-  log_writer.cpp
-  log_reader.cpp
-  recorder.cpp
-  replayer.cpp
-  localisation_error.cpp
-  log_diff.cpp
-  match_summary.cpp)
-target_link_libraries(qs_monitor PUBLIC qs_dds qs_config SQLite::SQLite3)
+add_library(qs_monitor STATIC recorded_topics.cpp recorder.cpp replayer.cpp)
+target_link_libraries(qs_monitor PUBLIC qs_recording qs_dds qs_config)
 target_compile_options(qs_monitor PRIVATE ${QS_WARNINGS})
 
 add_executable(quadsoccer-monitor monitor_main.cpp)

@@ -14,13 +14,14 @@
 
 #include "common/util/clock.hpp"
 #include "qs_idl_text.hpp"
-#include "services/monitor/log_format.hpp"
-#include "services/monitor/log_writer.hpp"
-#include "services/monitor/losses.hpp"
+#include "common/recording/log_format.hpp"
+#include "common/recording/log_writer.hpp"
+#include "common/recording/losses.hpp"
 #include "services/monitor/recorder.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
+using namespace qs::recording;
 
 namespace {
 

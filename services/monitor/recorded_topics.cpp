@@ -6,6 +6,7 @@
 
 namespace qs::monitor {
 
+
 namespace {
 constexpr int32_t kEventsDepth = 64;  // as the referee keeps them (dds::Qos::events)
 }  // namespace

@@ -4,9 +4,11 @@
 #include <cstring>
 #include <thread>
 
-#include "services/monitor/log_format.hpp"
+#include "common/recording/log_format.hpp"
 
 namespace qs::monitor {
+
+using namespace qs::recording;
 
 struct Recorder::TopicReader {
   // `best_effort` makes the twin that keeps only the samples of best-effort writers

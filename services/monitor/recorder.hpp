@@ -26,10 +26,13 @@
 
 #include "common/dds/raw.hpp"
 #include "common/dds/types.hpp"
-#include "services/monitor/log_writer.hpp"
+#include "common/recording/log_writer.hpp"
 #include "services/monitor/recorded_topics.hpp"
 
 namespace qs::monitor {
+
+using recording::SequenceGaps;
+using recording::Stream;
 
 // Keeps the first of every `every` samples of each stream.
 class Decimator {
@@ -57,7 +60,7 @@ class Recorder {
   };
 
   // Creates every reader; throws dds::Error. `log` must outlive the recorder.
-  Recorder(const RecorderOptions& options, LogWriter& log);
+  Recorder(const RecorderOptions& options, recording::LogWriter& log);
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -81,7 +84,7 @@ class Recorder {
   void poll_loss_status();
 
   RecorderOptions options_;
-  LogWriter& log_;
+  recording::LogWriter& log_;
   dds::Participant participant_;
   dds::WriterDirectory directory_;
   dds::Subscriber subscriber_;

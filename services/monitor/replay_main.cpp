@@ -6,16 +6,17 @@
 #include <iomanip>
 #include <iostream>
 
-#include "services/monitor/log_format.hpp"
-#include "services/monitor/localisation_error.hpp"
-#include "services/monitor/log_diff.hpp"
-#include "services/monitor/log_reader.hpp"
-#include "services/monitor/losses.hpp"
-#include "services/monitor/match_summary.hpp"
+#include "common/recording/log_format.hpp"
+#include "common/recording/localisation_error.hpp"
+#include "common/recording/log_diff.hpp"
+#include "common/recording/log_reader.hpp"
+#include "common/recording/losses.hpp"
+#include "common/recording/match_summary.hpp"
 #include "services/monitor/replayer.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
+using namespace qs::recording;
 
 namespace {
 

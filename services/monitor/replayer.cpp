@@ -8,6 +8,8 @@
 
 namespace qs::monitor {
 
+using namespace qs::recording;
+
 namespace {
 // "a,b" -> {"a", "b"}; "" -> {} (the default partition)
 std::vector<std::string> split_partitions(const std::string& joined) {

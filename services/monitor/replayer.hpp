@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "common/dds/raw.hpp"
-#include "services/monitor/log_reader.hpp"
+#include "common/recording/log_reader.hpp"
 #include "services/monitor/recorded_topics.hpp"
 
 namespace qs::monitor {
@@ -56,7 +56,7 @@ class Replayer {
   static constexpr std::chrono::milliseconds kAckTimeout{10000};
 
   // Creates the participant, publishers and writers; throws dds::Error.
-  Replayer(const LogReader& log, const ReplayOptions& options);
+  Replayer(const recording::LogReader& log, const ReplayOptions& options);
   ~Replayer();
   Replayer(const Replayer&) = delete;
   Replayer& operator=(const Replayer&) = delete;
@@ -79,7 +79,7 @@ class Replayer {
   // false if shutdown was requested during the wait
   bool sleep_until(std::chrono::steady_clock::time_point t) const;
 
-  const LogReader& log_;
+  const recording::LogReader& log_;
   ReplayOptions options_;
   dds::Participant participant_;
   std::map<std::string, std::unique_ptr<dds::RawTopic>> topics_;

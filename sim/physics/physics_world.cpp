@@ -204,7 +204,7 @@ struct PhysicsWorld::Impl {
     Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();
     std::array<bool, kLegs> paw_contact{};
     Eigen::Vector3d pending_impulse = Eigen::Vector3d::Zero();
-    Pose2D last_good;
+    Pose2 last_good;
   };
 
   model::FieldModel field;
@@ -310,7 +310,7 @@ struct PhysicsWorld::Impl {
     return g;
   }
 
-  Eigen::Isometry3d trunk_frame(const Pose2D& p) const {
+  Eigen::Isometry3d trunk_frame(const Pose2& p) const {
     Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
     x.translation() = Eigen::Vector3d(p.x, p.y, rmodel.stand_height());
     x.linear() = Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -357,7 +357,7 @@ struct PhysicsWorld::Impl {
     return out;
   }
 
-  int add_robot(const RobotKey& key, const Pose2D& start) {
+  int add_robot(const RobotKey& key, const Pose2& start) {
     for (const Robot& r : robots)
       if (r.key == key) throw std::invalid_argument("robot " + key.name() + " added twice");
     if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.theta))
@@ -459,10 +459,10 @@ struct PhysicsWorld::Impl {
     set_enabled(i, true);
     update_head_geom(r);
     const Eigen::Vector3d fwd = X_FT.linear().col(0);
-    r.last_good = Pose2D{X_FT.translation().x(), X_FT.translation().y(), std::atan2(fwd.y(), fwd.x())};
+    r.last_good = Pose2{X_FT.translation().x(), X_FT.translation().y(), std::atan2(fwd.y(), fwd.x())};
   }
 
-  void reset_robot(int i, const Pose2D& p) { place(i, trunk_frame(p), stand_pose(), 0, 0); }
+  void reset_robot(int i, const Pose2& p) { place(i, trunk_frame(p), stand_pose(), 0, 0); }
 
   void set_enabled(int i, bool on) {
     Robot& r = at(i);
@@ -661,7 +661,7 @@ struct PhysicsWorld::Impl {
       const Eigen::Matrix3d R = rotation(dBodyGetRotation(r.trunk));
       r.accelerometer = R.transpose() * (accel + Eigen::Vector3d(0, 0, opt.gravity));
       const Eigen::Vector3d p = vec(dBodyGetPosition(r.trunk));
-      r.last_good = Pose2D{p.x(), p.y(), std::atan2(R(1, 0), R(0, 0))};
+      r.last_good = Pose2{p.x(), p.y(), std::atan2(R(1, 0), R(0, 0))};
     }
     if (!body_finite(ball)) {
       ++anomalies.ball_resets;
@@ -703,7 +703,7 @@ PhysicsWorld::PhysicsWorld(const model::FieldModel& field, const model::RobotMod
 
 PhysicsWorld::~PhysicsWorld() = default;
 
-int PhysicsWorld::add_robot(const RobotKey& key, const Pose2D& start) { return impl_->add_robot(key, start); }
+int PhysicsWorld::add_robot(const RobotKey& key, const Pose2& start) { return impl_->add_robot(key, start); }
 
 int PhysicsWorld::robot_count() const { return static_cast<int>(impl_->robots.size()); }
 
@@ -845,7 +845,7 @@ void PhysicsWorld::set_ball(const BallState& state) {
   impl_->set_ball_state(state);
 }
 
-void PhysicsWorld::reset_robot(int robot, const Pose2D& pose) {
+void PhysicsWorld::reset_robot(int robot, const Pose2& pose) {
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) {
     ++impl_->anomalies.nonfinite_inputs;
     return;

@@ -35,6 +35,7 @@
 
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
+#include "common/util/pose2.hpp"
 #include "common/util/robot_id.hpp"
 
 namespace qs::physics {
@@ -60,12 +61,6 @@ struct PhysicsOptions {
 
   // Throws std::invalid_argument naming the field, its value and the constraint.
   void validate() const;
-};
-
-struct Pose2D {
-  double x = 0;      // m, field frame
-  double y = 0;      // m
-  double theta = 0;  // rad, heading of the trunk's x axis, counter-clockwise from field +x
 };
 
 // A rigid pose in the field frame: X_Field<Frame>.
@@ -135,7 +130,7 @@ class PhysicsWorld {
 
   // Adds a robot standing in its stand pose on the carpet at `start`; returns its index
   // (0, 1, ... in call order). Throws std::invalid_argument if the key is already used.
-  int add_robot(const RobotKey& key, const Pose2D& start);
+  int add_robot(const RobotKey& key, const Pose2& start);
   int robot_count() const;
   const RobotKey& robot_key(int robot) const;
   // Index of the robot with `key`, -1 if none.
@@ -170,7 +165,7 @@ class PhysicsWorld {
 
   // Puts the robot back standing in its stand pose at `pose`, at rest, enabled, not limp,
   // with the stand pose as target.
-  void reset_robot(int robot, const Pose2D& pose);
+  void reset_robot(int robot, const Pose2& pose);
   // Puts the robot's trunk at X_FieldTrunk with leg joint angles q (rad, clamped to the
   // limits) and head angles, at rest, enabled, not limp; targets become q. For tests and
   // stand-up scenarios.

@@ -30,7 +30,7 @@ KickoffFormation::KickoffFormation(double length, double width, FormationParams 
 KickoffFormation::KickoffFormation(const model::FieldModel& field, FormationParams params)
     : KickoffFormation(field.length, field.width, params) {}
 
-std::vector<RobotPose> KickoffFormation::team_poses(Team team, int count,
+std::vector<Pose2> KickoffFormation::team_poses(Team team, int count,
                                                     bool kicking) const {
   if (count < 1 || count > kMaxRobotNumber)
     throw std::invalid_argument("KickoffFormation: team size " + std::to_string(count) +
@@ -94,9 +94,9 @@ std::vector<RobotPose> KickoffFormation::team_poses(Team team, int count,
   }
 
   // face the attacked goal's centre; blue is red turned by half a turn
-  std::vector<RobotPose> poses;
+  std::vector<Pose2> poses;
   for (const auto& p : placed) {
-    RobotPose pose{p.x(), p.y(), std::atan2(0.0 - p.y(), half_length - p.x())};  // no -0
+    Pose2 pose{p.x(), p.y(), std::atan2(0.0 - p.y(), half_length - p.x())};  // no -0
     if (team == Team::kBlue) {
       pose.x = -pose.x;
       pose.y = -pose.y;
@@ -107,9 +107,9 @@ std::vector<RobotPose> KickoffFormation::team_poses(Team team, int count,
   return poses;
 }
 
-std::map<RobotKey, RobotPose> KickoffFormation::place(const std::vector<RobotKey>& robots,
+std::map<RobotKey, Pose2> KickoffFormation::place(const std::vector<RobotKey>& robots,
                                                       Team kicking) const {
-  std::map<RobotKey, RobotPose> out;
+  std::map<RobotKey, Pose2> out;
   for (const Team team : {Team::kRed, Team::kBlue}) {
     std::vector<RobotKey> members;
     for (const auto& r : robots)

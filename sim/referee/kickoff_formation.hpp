@@ -46,9 +46,9 @@ class KickoffFormation {
 
   // Poses of slots 0 .. count-1 of `team`. Throws std::invalid_argument unless
   // 1 <= count <= kMaxRobotNumber and the team fits with min_spacing.
-  std::vector<RobotPose> team_poses(Team team, int count, bool kicking) const;
+  std::vector<Pose2> team_poses(Team team, int count, bool kicking) const;
   // Every robot's pose: within each team, robots by ascending number take slots 0, 1, ...
-  std::map<RobotKey, RobotPose> place(const std::vector<RobotKey>& robots,
+  std::map<RobotKey, Pose2> place(const std::vector<RobotKey>& robots,
                                       Team kicking) const;
 
   const FormationParams& params() const { return params_; }

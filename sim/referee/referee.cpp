@@ -130,7 +130,7 @@ void Referee::apply_robot_rules(const WorldSnapshot& world, RefereeActions& out)
   for (const auto& reset : fallen.reset) {
     const auto it = std::find_if(world.robots.begin(), world.robots.end(),
                                  [&](const RobotSnapshot& r) { return r.robot == reset.robot; });
-    RobotPose pose{it->trunk_position.x(), it->trunk_position.y(), it->yaw};
+    Pose2 pose{it->trunk_position.x(), it->trunk_position.y(), it->yaw};
     if (!std::isfinite(pose.x) || !std::isfinite(pose.y)) pose.x = pose.y = 0.0;
     if (!std::isfinite(pose.theta)) pose.theta = 0.0;
     pose.x = std::clamp(pose.x, -0.5 * length_ + margin, 0.5 * length_ - margin);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/util/pose2.hpp"
 #include "common/util/robot_id.hpp"
 #include "common/util/game.hpp"
 
@@ -31,13 +32,6 @@ struct RefereeEvent {
 
 constexpr std::size_t kMaxEventDetail = 128;  // string<128> in game.idl
 
-// A planar pose to put a robot at, standing upright. Field frame.
-struct RobotPose {
-  double x = 0.0;      // m
-  double y = 0.0;      // m
-  double theta = 0.0;  // rad, heading counter-clockwise from +x
-};
-
 // The ball put at `position` (its centre, m, field frame) with zero linear and angular
 // velocity.
 struct BallPlacement {
@@ -47,7 +41,7 @@ struct BallPlacement {
 struct RefereeActions {
   std::vector<RefereeEvent> events;                // in the order they happened
   std::optional<BallPlacement> ball;               // move the ball before the next step
-  std::map<RobotKey, RobotPose> robot_placements;  // move these robots, standing
+  std::map<RobotKey, Pose2> robot_placements;  // X_FieldRobot: move these robots, standing
   std::vector<RobotKey> make_limp;                 // lost: servos off until revived
   std::vector<RobotKey> revive;                    // joined (again): servos on
 

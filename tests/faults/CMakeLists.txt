@@ -20,7 +20,7 @@ qs_add_test(replay_diff_test SOURCES replay_diff_test.cpp LIBS qs_itest TIMEOUT 
 add_dependencies(replay_diff_test ${QS_MATCH_TOOLS} quadsoccer-replay)
 if(TARGET quadsoccer-monitor)
   qs_add_test(monitor_faults_test SOURCES monitor_faults_test.cpp
-    LIBS qs_itest qs_monitor SQLite::SQLite3 TIMEOUT 180 LABELS faults)
+    LIBS qs_itest qs_monitor TIMEOUT 180 LABELS faults)
   add_dependencies(monitor_faults_test quadsoccer-monitor quadsoccer-replay)
 endif()
 qs_add_test(rogue_sample_test SOURCES rogue_sample_test.cpp LIBS qs_itest TIMEOUT 180 LABELS faults)

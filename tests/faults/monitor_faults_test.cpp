@@ -11,9 +11,9 @@
 #include <thread>
 
 #include "common/testing/test_domain.hpp"
-#include "services/monitor/log_reader.hpp"
+#include "common/recording/log_reader.hpp"
 #include "services/monitor/recorded_topics.hpp"
-#include "services/monitor/sqlite.hpp"
+#include "common/recording/sqlite.hpp"
 #include "tests/faults/synthetic_match.hpp"
 #include "tests/integration/harness.hpp"
 
@@ -60,8 +60,8 @@ std::vector<std::string> monitor_args(const std::string& log) {
 }
 
 std::string integrity(const std::string& path) {
-  monitor::sql::Db db(path, monitor::sql::Db::Mode::kReadOnly);
-  monitor::sql::Stmt q(db, "PRAGMA integrity_check");
+  recording::sql::Db db(path, recording::sql::Db::Mode::kReadOnly);
+  recording::sql::Stmt q(db, "PRAGMA integrity_check");
   return q.step() ? q.text_at(0) : "no answer";
 }
 
@@ -73,11 +73,11 @@ std::pair<int, std::string> info(const std::string& path) {
 }
 
 // The highest tick any sample of the log names (decoded from the samples themselves).
-int64_t highest_tick(const monitor::LogReader& log) {
+int64_t highest_tick(const recording::LogReader& log) {
   std::map<int64_t, const monitor::RecordedTopic*> topic_of;
   for (const auto& s : log.streams()) topic_of[s.id] = monitor::find_recorded_topic(s.topic);
   int64_t highest = -1;
-  log.for_each([&](const monitor::LoggedSample& s) {
+  log.for_each([&](const recording::LoggedSample& s) {
     const auto n = monitor::sample_numbers(*topic_of.at(s.stream), s.cdr, s.size);
     if (n.tick) highest = std::max(highest, static_cast<int64_t>(*n.tick));
     return true;
@@ -85,7 +85,7 @@ int64_t highest_tick(const monitor::LogReader& log) {
   return highest;
 }
 
-bool recording(const ChildProcess& p) {
+bool is_recording(const ChildProcess& p) {
   return p.output().find("monitor: recording ") != std::string::npos;
 }
 
@@ -101,7 +101,7 @@ TEST(MonitorFaults, KilledAtRandomMomentsTheLogIsIntactAndSaysWhereItEnds) {
     SCOPED_TRACE("kill " + std::to_string(i));
     const std::string path = dir.file("killed-" + std::to_string(i) + ".db");
     ChildProcess monitor("monitor-kill", monitor_args(path));
-    ASSERT_TRUE(eventually([&] { return recording(monitor); }, 10s)) << monitor.output();
+    ASSERT_TRUE(eventually([&] { return is_recording(monitor); }, 10s)) << monitor.output();
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
     monitor.kill_hard();
     ASSERT_EQ(monitor.wait(5s), -1);  // killed, no exit code
@@ -115,7 +115,7 @@ TEST(MonitorFaults, KilledAtRandomMomentsTheLogIsIntactAndSaysWhereItEnds) {
                                      "\\(ticks (\\d+)\\.\\.(\\d+) recorded\\)")))
         << out;
     // the tick it names is the last one the log holds, and the range is the log's own
-    const monitor::LogReader log(path);
+    const recording::LogReader log(path);
     EXPECT_EQ(std::stoll(m[1]), highest_tick(log)) << out;
     EXPECT_EQ(m[1], m[3]);
     EXPECT_LE(std::stoll(m[2]), std::stoll(m[3]));
@@ -138,7 +138,7 @@ TEST(MonitorFaults, FullDiskIsAnnouncedAtOnceExitsThreeAndTheLogSaysWhatWasLost)
   command += "& echo \"monitor pid $!\"; wait $!; echo \"monitor exit $?\"; cp " + mnt +
              "/log.db* " + out + "/";
   ChildProcess shell("disk-full", {"/usr/bin/unshare", "-m", "/bin/bash", "-c", command});
-  ASSERT_TRUE(eventually([&] { return recording(shell); }, 10s)) << shell.output();
+  ASSERT_TRUE(eventually([&] { return is_recording(shell); }, 10s)) << shell.output();
   std::smatch pid;
   const std::string started = shell.output();
   ASSERT_TRUE(std::regex_search(started, pid, std::regex("monitor pid (\\d+)"))) << started;
@@ -156,7 +156,7 @@ TEST(MonitorFaults, FullDiskIsAnnouncedAtOnceExitsThreeAndTheLogSaysWhatWasLost)
     struct statvfs st;
     if (!failed && statvfs(its_disk.c_str(), &st) == 0) {
       const uint64_t free = uint64_t{st.f_bavail} * st.f_bsize;
-      if (last_free && free > *last_free + monitor::LogWriter::kReserveBytes * 3 / 4)
+      if (last_free && free > *last_free + recording::LogWriter::kReserveBytes * 3 / 4)
         failed = clock::now();
       last_free = free;
     }
@@ -190,7 +190,7 @@ TEST(MonitorFaults, FullDiskIsAnnouncedAtOnceExitsThreeAndTheLogSaysWhatWasLost)
   EXPECT_NE(summary.find("log failed: database or disk is full"), std::string::npos) << summary;
   EXPECT_TRUE(std::regex_search(summary, std::regex("losses: [1-9]\\d* lost \\([^)]*disk [1-9]")))
       << summary;
-  const monitor::LogReader reader(copy);
+  const recording::LogReader reader(copy);
   EXPECT_EQ(reader.match().at("complete"), "0");
   EXPECT_EQ(reader.match().at("last_tick"), std::to_string(highest_tick(reader)));
 }
@@ -202,7 +202,7 @@ TEST(MonitorFaults, ReplayAsFastAsPossibleDeliversEverySampleByteForByte) {
   {
     faults::SyntheticMatch match(domain(), 2);
     ChildProcess monitor("monitor-a", monitor_args(original));
-    ASSERT_TRUE(eventually([&] { return recording(monitor); }, 10s)) << monitor.output();
+    ASSERT_TRUE(eventually([&] { return is_recording(monitor); }, 10s)) << monitor.output();
     ASSERT_TRUE(match.wait_for_monitor(10s));
     std::this_thread::sleep_for(300ms);
     match.start(2ms);
@@ -212,7 +212,7 @@ TEST(MonitorFaults, ReplayAsFastAsPossibleDeliversEverySampleByteForByte) {
     ASSERT_EQ(monitor.terminate(10s), 0) << monitor.output();
   }
   ChildProcess second("monitor-b", monitor_args(copy));
-  ASSERT_TRUE(eventually([&] { return recording(second); }, 10s)) << second.output();
+  ASSERT_TRUE(eventually([&] { return is_recording(second); }, 10s)) << second.output();
   ChildProcess replay("replay", {bin("quadsoccer-replay"), original, "--rate", "0", "--domain",
                                  std::to_string(domain().domain_id)});
   ASSERT_EQ(replay.wait(60s), 0) << replay.output();
@@ -225,11 +225,11 @@ TEST(MonitorFaults, ReplayAsFastAsPossibleDeliversEverySampleByteForByte) {
   // per topic and partition, the same samples in the same order, byte for byte
   using Blobs = std::map<std::pair<std::string, std::string>, std::vector<std::vector<uint8_t>>>;
   auto blobs = [](const std::string& path) {
-    const monitor::LogReader log(path);
+    const recording::LogReader log(path);
     std::map<int64_t, std::pair<std::string, std::string>> key;
     for (const auto& s : log.streams()) key[s.id] = {s.topic, s.partition};
     Blobs out;
-    log.for_each([&](const monitor::LoggedSample& s) {
+    log.for_each([&](const recording::LoggedSample& s) {
       out[key.at(s.stream)].emplace_back(s.cdr, s.cdr + s.size);
       return true;
     });

@@ -1,6 +1,6 @@
 // The localisation error of a recording: statuses matched with the ground truth of their
 // tick, in play only, with exact figures on a hand-built log.
-#include "services/monitor/localisation_error.hpp"
+#include "common/recording/localisation_error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +8,13 @@
 
 #include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
-#include "services/monitor/log_writer.hpp"
+#include "common/recording/log_writer.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
+using namespace qs::recording;
 using qs::monitor::test::TempDir;
 using qs::monitor::test::zeroed;
 

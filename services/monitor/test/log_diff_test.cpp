@@ -1,7 +1,7 @@
 // replay --diff and --trail on hand-built recordings (LogWriter): identical games, a
 // changed command, a moved body, a hash-only difference, game state and referee events,
 // different lengths, recorder gaps, and bad input; then the tool's exit codes.
-#include "services/monitor/log_diff.hpp"
+#include "common/recording/log_diff.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +11,13 @@
 #include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
 #include "common/util/hash.hpp"
-#include "services/monitor/log_writer.hpp"
+#include "common/recording/log_writer.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
+using namespace qs::recording;
 using qs::monitor::test::TempDir;
 using qs::monitor::test::zeroed;
 

@@ -1,16 +1,17 @@
-#include "services/monitor/log_writer.hpp"
+#include "common/recording/log_writer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "services/monitor/log_format.hpp"
-#include "services/monitor/log_reader.hpp"
+#include "common/recording/log_format.hpp"
+#include "common/recording/log_reader.hpp"
 #include "services/monitor/recorder.hpp"
 #include "services/monitor/test/test_util.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
+using namespace qs::recording;
 using qs::monitor::test::TempDir;
 
 namespace {

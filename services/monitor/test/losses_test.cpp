@@ -1,15 +1,16 @@
 // Loss accounting: gap counting per stream, the loss book's rows, and what a LogWriter
 // puts in the `losses` table and the match table (queue full, tick range, complete).
-#include "services/monitor/losses.hpp"
+#include "common/recording/losses.hpp"
 
 #include <gtest/gtest.h>
 
-#include "services/monitor/log_format.hpp"
-#include "services/monitor/log_reader.hpp"
-#include "services/monitor/log_writer.hpp"
+#include "common/recording/log_format.hpp"
+#include "common/recording/log_reader.hpp"
+#include "common/recording/log_writer.hpp"
 #include "services/monitor/test/test_util.hpp"
 
 using namespace qs::monitor;
+using namespace qs::recording;
 using qs::monitor::test::TempDir;
 
 namespace {
@@ -144,7 +145,7 @@ TEST(LogReaderLosses, ASchemaOneLogStaysReadableWithoutALossAccount) {
   const std::string path = dir.file("v1.db");
   {
     // what a schema 1 monitor wrote: no losses table, no complete key
-    qs::monitor::sql::Db db(path, qs::monitor::sql::Db::Mode::kCreate);
+    qs::recording::sql::Db db(path, qs::recording::sql::Db::Mode::kCreate);
     std::string schema = log_format::schema_sql();
     schema.erase(schema.find("CREATE TABLE losses"));
     db.exec(schema + "INSERT INTO match VALUES ('schema_version', '1'), ('dropped', '0');");

@@ -1,16 +1,17 @@
 // The match's result as a recording tells it: the newest game state and each robot's newest status.
-#include "services/monitor/match_summary.hpp"
+#include "common/recording/match_summary.hpp"
 
 #include <gtest/gtest.h>
 
 #include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
-#include "services/monitor/log_writer.hpp"
+#include "common/recording/log_writer.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
+using namespace qs::recording;
 using qs::monitor::test::TempDir;
 using qs::monitor::test::zeroed;
 

@@ -4,13 +4,14 @@
 #include <regex>
 
 #include "qs_idl_text.hpp"
-#include "services/monitor/log_format.hpp"
-#include "services/monitor/log_reader.hpp"
+#include "common/recording/log_format.hpp"
+#include "common/recording/log_reader.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
+using namespace qs::recording;
 using namespace qs::monitor::test;
 using namespace std::chrono_literals;
 

@@ -5,12 +5,13 @@
 #include <map>
 #include <tuple>
 
-#include "services/monitor/log_reader.hpp"
+#include "common/recording/log_reader.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
+using namespace qs::recording;
 using namespace qs::monitor::test;
 using namespace std::chrono_literals;
 

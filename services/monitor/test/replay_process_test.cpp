@@ -5,13 +5,14 @@
 #include <set>
 
 #include "common/dds/convert.hpp"
-#include "services/monitor/log_reader.hpp"
+#include "common/recording/log_reader.hpp"
 #include "services/monitor/recorder.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
+using namespace qs::recording;
 using namespace qs::monitor::test;
 using namespace std::chrono_literals;
 

@@ -235,7 +235,7 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     roles_out_.assign(strategy_.role_times().begin(), strategy_.role_times().end());
     qs_borrow(s.role_seconds, roles_out_.data(), static_cast<uint32_t>(roles_out_.size()));
     s.goals = static_cast<uint32_t>(strategy_.goals());
-    const strategy::Pose2 pose = strategy_.pose_estimate();
+    const Pose2 pose = strategy_.pose_estimate();
     s.pose_estimate = {pose.x, pose.y, pose.theta};
     s.gait = gait_mode(info);
     s.gait_phase = static_cast<float>(info.phase);

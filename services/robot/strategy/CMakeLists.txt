@@ -33,6 +33,3 @@ target_link_libraries(strategy_bench PRIVATE qs_strategy)
 target_compile_options(strategy_bench PRIVATE ${QS_WARNINGS})
 
 # offline replay of a match's localisation traces against its recorded ground truth
-add_executable(localisation_replay tools/localisation_replay.cpp)
-target_link_libraries(localisation_replay PRIVATE qs_strategy qs_monitor)
-target_compile_options(localisation_replay PRIVATE ${QS_WARNINGS})

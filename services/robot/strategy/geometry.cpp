@@ -5,27 +5,6 @@
 
 namespace qs::strategy {
 
-double wrap_angle(double a) {
-  constexpr double kTwoPi = 2 * std::numbers::pi;
-  a = std::fmod(a, kTwoPi);
-  if (a <= -std::numbers::pi) a += kTwoPi;
-  if (a > std::numbers::pi) a -= kTwoPi;
-  return a;
-}
-
-Eigen::Vector2d rotated(const Eigen::Vector2d& v, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
-Eigen::Vector2d Pose2::to_parent(const Eigen::Vector2d& p_child) const {
-  return position() + rotated(p_child, theta);
-}
-
-Eigen::Vector2d Pose2::to_child(const Eigen::Vector2d& p_parent) const {
-  return rotated(p_parent - position(), -theta);
-}
-
 Pose2 TeamFrame::to_team(const Pose2& pose_field) const {
   if (sign_ > 0) return pose_field;
   return Pose2{-pose_field.x, -pose_field.y, wrap_angle(pose_field.theta + std::numbers::pi)};

@@ -12,28 +12,10 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "common/util/pose2.hpp"
 #include "common/util/robot_id.hpp"
 
 namespace qs::strategy {
-
-// The angle brought into (-pi, pi].
-double wrap_angle(double a);
-
-// The vector v turned counter-clockwise by angle a (rad).
-Eigen::Vector2d rotated(const Eigen::Vector2d& v, double a);
-
-// A planar pose of a child frame in a parent frame (X_ParentChild).
-struct Pose2 {
-  double x = 0;      // m
-  double y = 0;      // m
-  double theta = 0;  // rad, child x axis counter-clockwise from the parent x axis
-
-  Eigen::Vector2d position() const { return {x, y}; }
-  // A point given in the child frame, expressed in the parent frame.
-  Eigen::Vector2d to_parent(const Eigen::Vector2d& p_child) const;
-  // A point given in the parent frame, expressed in the child frame.
-  Eigen::Vector2d to_child(const Eigen::Vector2d& p_parent) const;
-};
 
 // The team frame of one team (see the top of this file).
 class TeamFrame {

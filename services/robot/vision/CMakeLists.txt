@@ -21,24 +21,6 @@ add_library(qs_vision_synthetic STATIC tools/synthetic_scene.cpp)
 target_link_libraries(qs_vision_synthetic PUBLIC qs_vision)
 target_compile_options(qs_vision_synthetic PRIVATE ${QS_WARNINGS})
 
-# labelled data sets rendered by the simulator, fitting and accuracy (tools and tests only;
-# the robot's vision does not depend on sim/)
-add_library(qs_vision_eval STATIC eval/dataset.cpp eval/evaluate.cpp eval/fit.cpp eval/pictures.cpp)
-target_link_libraries(qs_vision_eval PUBLIC qs_vision qs_render)
-target_compile_options(qs_vision_eval PRIVATE ${QS_WARNINGS})
-
-add_executable(quadsoccer-calibrate tools/calibrate_cli.cpp)
-target_link_libraries(quadsoccer-calibrate PRIVATE qs_vision_eval CLI11::CLI11)
-target_compile_options(quadsoccer-calibrate PRIVATE ${QS_WARNINGS})
-set_target_properties(quadsoccer-calibrate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-
-# accuracy against ground truth: a program that prints figures, not a test
-add_executable(vision_accuracy tools/vision_accuracy.cpp)
-target_link_libraries(vision_accuracy PRIVATE qs_vision_eval CLI11::CLI11)
-target_compile_options(vision_accuracy PRIVATE ${QS_WARNINGS})
-target_compile_definitions(vision_accuracy PRIVATE QS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(vision_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-
 add_executable(quadsoccer-vision tools/vision_cli.cpp)
 target_link_libraries(quadsoccer-vision PRIVATE qs_vision CLI11::CLI11)
 target_compile_options(quadsoccer-vision PRIVATE ${QS_WARNINGS})
@@ -55,8 +37,6 @@ qs_add_test(vision_test
           test/identification_test.cpp test/calibration_test.cpp test/pipeline_test.cpp
           test/image_header_test.cpp
   LIBS qs_vision qs_vision_synthetic)
-# the labelled data sets, ground truth and fitting (renders frames: a few seconds)
-qs_add_test(vision_eval_test SOURCES test/eval_test.cpp LIBS qs_vision_eval qs_testing TIMEOUT 60)
 # counts heap allocations, so it gets a binary of its own
 qs_add_test(vision_alloc_test SOURCES test/alloc_test.cpp LIBS qs_vision qs_vision_synthetic)
 qs_add_test(vision_cli_test SOURCES test/vision_cli_test.cpp LIBS qs_vision qs_vision_synthetic qs_testing)

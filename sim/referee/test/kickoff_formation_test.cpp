@@ -20,7 +20,7 @@ std::vector<RobotKey> teams(int n) {
   return robots;
 }
 
-double distance(const RobotPose& a, const RobotPose& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 // Every property the header promises, for an N v N kick-off.
 void expect_valid(const model::FieldModel& field, int n, Team kicking) {
@@ -64,7 +64,7 @@ void expect_valid(const model::FieldModel& field, int n, Team kicking) {
   // a goalie on each team (from 2 players up; a lone kicker plays forward)
   for (const Team team : {Team::kRed, Team::kBlue}) {
     if (n == 1 && team == kicking) continue;
-    const RobotPose& goalie = poses.at({team, 1});
+    const Pose2& goalie = poses.at({team, 1});
     const double own_goal_x = team == Team::kRed ? -0.5 * field.length : 0.5 * field.length;
     EXPECT_NEAR(std::abs(goalie.x - own_goal_x), p.wall_margin, 1e-9) << team_name(team);
     EXPECT_NEAR(goalie.y, 0.0, 1e-12);

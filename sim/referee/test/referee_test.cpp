@@ -285,7 +285,7 @@ TEST(Referee, FallenRobotPutBackStandingWhereItLiesWhenConfigured) {
   const RefereeEvent reset = m.of_kind(EventKind::kRobotReset)[0];
   EXPECT_NEAR(reset.time - fell_at, 2.0, 1e-9);
   EXPECT_EQ(reset.robot, (RobotKey{Team::kBlue, 3}));
-  const RobotPose pose = m.last.robot_placements.at({Team::kBlue, 3});
+  const Pose2 pose = m.last.robot_placements.at({Team::kBlue, 3});
   EXPECT_DOUBLE_EQ(pose.x, 0.5);
   EXPECT_DOUBLE_EQ(pose.y, 0.3);
   EXPECT_DOUBLE_EQ(pose.theta, 1.0);

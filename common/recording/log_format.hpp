@@ -1,0 +1,51 @@
+// The recording's SQLite schema (docs/recording.md), shared by the monitor that writes it
+// and the replay tool that reads it.
+//
+//   match(key, value)      what was recorded: config, seed, start_time, version, idl,
+//                          schema_version, ... (keys below)
+//   streams(id, topic, type_name, partition, writer, robot_team, robot_number)
+//                          one row per (topic, partition, writing participant)
+//   sample_data(stream, source_ns, reception_ns, cdr)
+//                          one row per recorded sample, in the order the monitor took
+//                          them (rowid); cdr is the serialized sample with its 4-byte
+//                          encapsulation header
+//   samples                view joining both: one row per sample with every column
+//   losses(topic, partition, writer, cause, first, last, count)   (schema 2)
+//                          what the recording lacks, by stream and cause (losses.hpp):
+//                          first..last the missing ticks, frames or event seqs when known
+#pragma once
+
+#include <string>
+
+namespace qs::recording::log_format {
+
+// Bumped on any change a reader of old logs must know about. 2: the losses table and the
+// complete, first_tick, last_tick, error keys (a schema 1 log has none of them).
+inline constexpr int kSchemaVersion = 2;
+
+// The statements that create an empty recording.
+const std::string& schema_sql();
+
+// Keys of the match table.
+inline constexpr const char* kKeySchemaVersion = "schema_version";
+inline constexpr const char* kKeyVersion = "version";          // quadsoccer version
+inline constexpr const char* kKeyIdl = "idl";                  // IDL text of every topic type
+inline constexpr const char* kKeyConfig = "config";            // --match-info text, "" if none
+inline constexpr const char* kKeySeed = "seed";                // from the config or the game state
+inline constexpr const char* kKeyStartTime = "start_time";     // UTC, ISO 8601
+inline constexpr const char* kKeyStartNs = "start_ns";         // ns since the epoch
+inline constexpr const char* kKeyEndTime = "end_time";         // written at a clean stop
+inline constexpr const char* kKeyEndNs = "end_ns";
+inline constexpr const char* kKeyDomain = "domain";            // DDS domain id recorded
+inline constexpr const char* kKeyCameraEvery = "camera_every"; // camera decimation N
+inline constexpr const char* kKeySamples = "samples";          // rows written, at a clean stop
+inline constexpr const char* kKeyDropped = "dropped";          // samples lost, every cause (schema 1: queue only)
+inline constexpr const char* kKeyComplete = "complete";        // "1" after a clean end, "0" while recording
+inline constexpr const char* kKeyFirstTick = "first_tick";     // tick range of the recorded samples,
+inline constexpr const char* kKeyLastTick = "last_tick";       //   updated with every commit
+inline constexpr const char* kKeyError = "error";              // the write error that stopped the recording
+
+// ns since the epoch as "2026-12-13T06:21:08.123Z".
+std::string iso_time(int64_t ns);
+
+}  // namespace qs::recording::log_format

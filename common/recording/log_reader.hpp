@@ -1,0 +1,63 @@
+// Reading a recording (schema in log_format.hpp) for replay and summaries.
+// Opens the file read-only; never changes it.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/recording/log_writer.hpp"
+#include "common/recording/losses.hpp"
+#include "common/recording/sqlite.hpp"
+
+namespace qs::recording {
+
+// What the log holds for one topic in one partition (all writers together).
+struct PartitionSummary {
+  std::string topic;
+  std::string partition;
+  std::string writers;     // participant names, comma separated
+  uint64_t samples = 0;
+  uint64_t bytes = 0;      // CDR bytes
+  int64_t first_ns = 0;    // source timestamps, ns since the epoch
+  int64_t last_ns = 0;
+};
+
+// One recorded sample; `cdr` points into the reader, valid during the visit only.
+struct LoggedSample {
+  int64_t rowid = 0;  // the row of sample_data: fetch it again with LogReader::cdr_of
+  int64_t stream = 0;
+  int64_t source_ns = 0;
+  int64_t reception_ns = 0;
+  const uint8_t* cdr = nullptr;
+  size_t size = 0;
+};
+
+class LogReader {
+ public:
+  // Throws LogError naming the path: missing file, not a recording, newer schema.
+  explicit LogReader(const std::string& path);
+  const std::string& path() const { return path_; }
+  std::map<std::string, std::string> match() const;
+  // Every row of `streams`, by id (Stream::robot is not filled in).
+  std::vector<Stream> streams() const;
+  // The rows of `losses`, by topic, partition, writer, cause, first; none in a schema 1 log.
+  std::vector<LossRow> losses() const;
+  // Per topic and partition, sorted by both.
+  std::vector<PartitionSummary> summary() const;
+  // Visits every sample in the order the monitor took them; fn returns false to stop.
+  void for_each(const std::function<bool(const LoggedSample&)>& fn) const;
+  // The same, for the samples of the named topics only (the others are not read at all).
+  void for_each_of(const std::vector<std::string>& topics,
+                   const std::function<bool(const LoggedSample&)>& fn) const;
+  // The serialized sample of one row of sample_data; false if there is no such row.
+  bool cdr_of(int64_t rowid, std::vector<uint8_t>& cdr) const;
+
+ private:
+  std::string path_;
+  sql::Db db_;
+};
+
+}  // namespace qs::recording

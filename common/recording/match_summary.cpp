@@ -1,0 +1,82 @@
+#include "common/recording/match_summary.hpp"
+
+#include <cstdio>
+#include <map>
+
+#include "common/dds/convert.hpp"
+#include "common/dds/cdr.hpp"
+
+namespace qs::recording {
+
+const char* role_label(size_t role) {
+  static const char* names[] = {"none",   "go-to-ball", "kicker",      "defender", "intercept",
+                                "search", "withdraw",   "interceptor", "goalie"};
+  return role < std::size(names) ? names[role] : "?";
+}
+
+MatchSummary match_summary(const LogReader& log) {
+  MatchSummary out;
+  std::map<int64_t, std::string> topic_of;
+  for (const auto& s : log.streams()) topic_of[s.id] = s.topic;
+  std::map<RobotKey, RobotResult> robots;
+  std::map<RobotKey, uint32_t> last_tick;
+  uint32_t game_tick = 0;
+  dds::Decoded<qs_msg_RobotStatus> st;
+  dds::Decoded<qs_msg_GameState> game;
+  log.for_each_of({topics::kRobotStatus, topics::kGameState}, [&](const LoggedSample& s) {
+    if (topic_of[s.stream] == topics::kGameState) {
+      if (!game.decode(s.cdr, s.size) || (out.has_game && game->tick < game_tick)) return true;
+      out.has_game = true;
+      game_tick = game->tick;
+      out.score_red = game->score_red;
+      out.score_blue = game->score_blue;
+      out.match_time = game->match_time;
+      out.finished = game->phase == qs_msg_PHASE_FINISHED;
+      return true;
+    }
+    if (!st.decode(s.cdr, s.size)) return true;
+    const RobotKey key = dds::from_msg(st->robot);
+    // the newest status by tick (a transient-local copy may arrive late)
+    if (auto t = last_tick.find(key); t != last_tick.end() && st->tick < t->second) return true;
+    last_tick[key] = st->tick;
+    RobotResult& r = robots[key];
+    r.robot = key;
+    r.touches = st->touches;
+    r.goals = st->goals;
+    r.falls = st->falls;
+    r.role_seconds.assign(st->role_seconds._buffer, st->role_seconds._buffer + st->role_seconds._length);
+    r.weights.assign(st->rule_weights._buffer, st->rule_weights._buffer + st->rule_weights._length);
+    return true;
+  });
+  for (auto& [key, r] : robots) out.robots.push_back(std::move(r));
+  return out;
+}
+
+std::string format_robot_result(const RobotResult& r) {
+  char buf[64];
+  std::string out = r.robot.name() + ": touches " + std::to_string(r.touches) + ", goals " + std::to_string(r.goals) +
+                    ", falls " + std::to_string(r.falls) + "; roles";
+  double total = 0;
+  for (float t : r.role_seconds) total += t;
+  for (size_t i = 0; i < r.role_seconds.size(); ++i)
+    if (r.role_seconds[i] > 0) {
+      std::snprintf(buf, sizeof buf, " %s %.0f%%", role_label(i), 100.0 * r.role_seconds[i] / std::max(total, 1e-9));
+      out += buf;
+    }
+  if (!r.weights.empty()) {
+    out += "; weights";
+    for (float w : r.weights) {
+      std::snprintf(buf, sizeof buf, " %.0f", w);
+      out += buf;
+    }
+  }
+  return out;
+}
+
+std::string format_robot_results(const MatchSummary& s, const std::string& indent) {
+  std::string out;
+  for (const auto& r : s.robots) out += indent + format_robot_result(r) + "\n";
+  return out;
+}
+
+}  // namespace qs::recording

@@ -1,0 +1,4 @@
+# tools/: programs and tool libraries that may use any layer (the renderer, recordings,
+# the robots' libraries); nothing in common/, sim/ or services/ depends on them.
+add_subdirectory(vision_eval)
+add_subdirectory(localisation_replay)

@@ -1,0 +1,453 @@
+// Offline replay and diagnosis of a match's self-localisation (docs/localisation.md).
+//
+// A match run with QS_LOCALISER_TRACE=DIR leaves one trace per robot (the localiser's
+// inputs: seed, resets, odometry, sightings; and its estimates). This tool matches each
+// trace with the recording's vision reports of one robot (by the reported distances),
+// so that every corrected frame gets its capture time, and with it the ground truth. Then:
+//  - diagnosis: the sightings' bearing and range errors against the truth (beacons whole /
+//    cut by the image edge, goals), the head pan the strategy used against the pan at
+//    capture, the odometry against the true motion between frames (blocked robots), how
+//    long robots go without a landmark;
+//  - replay: runs the SelfLocaliser of this build on the same inputs (params overridable)
+//    and gives the error at every corrected frame; `--check` first verifies that
+//    replaying with the trace's own filter reproduces its estimates.
+// It is a tool: it reads ground truth, which no robot may do.
+//
+// Usage: localisation_replay LOG TRACE_DIR [name=value ...] (LocalisationParams fields)
+//        [--dump CSV] [--diagnose]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/dds/convert.hpp"
+#include "common/dds/cdr.hpp"
+#include "common/model/field_model.hpp"
+#include "common/recording/log_reader.hpp"
+#include "services/robot/strategy/self_localiser.hpp"
+
+namespace qs::strategy {
+namespace {
+
+struct Truth {
+  double t = 0;  // s, the tick's simulated time (tick * period), as capture times count
+  std::map<RobotKey, Pose2> robots;
+};
+
+struct Object {
+  int label = 0, beacon = 0;
+  float azimuth = 0, distance = 0;
+  int x0 = 0, x1 = 0;
+};
+
+struct Report {
+  double capture = 0;  // s
+  std::vector<Object> objects;
+  std::vector<float> key;  // sorted distances of beacons and goals
+};
+
+struct Event {
+  char kind = 0;
+  std::vector<double> v;
+  std::vector<LandmarkSighting> sightings;
+};
+
+struct Trace {
+  uint64_t seed = 0;
+  std::vector<Event> events;
+};
+
+double quant(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+}
+
+Trace read_trace(const std::string& path) {
+  Trace t;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    Event e;
+    s >> e.kind;
+    if (e.kind == 'S') {
+      s >> t.seed;
+      continue;
+    }
+    if (e.kind == 'C') {
+      size_t n = 0;
+      s >> n;
+      for (size_t i = 0; i < n; ++i) {
+        LandmarkSighting l;
+        double lx, ly, cx, cy;
+        s >> lx >> ly >> cx >> cy >> l.bearing >> l.range >> l.half_width;
+        l.landmark_field = {lx, ly};
+        l.camera_body = {cx, cy};
+        e.sightings.push_back(l);
+      }
+      if (!s) break;  // a line cut short: the process ended while writing
+    } else {
+      double x;
+      while (s >> x) e.v.push_back(x);
+    }
+    t.events.push_back(std::move(e));
+  }
+  return t;
+}
+
+std::vector<float> key_of(const std::vector<LandmarkSighting>& s) {
+  std::vector<float> k;
+  for (const auto& l : s) k.push_back(static_cast<float>(l.range));
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+const Pose2* truth_at(const std::vector<Truth>& truth, double t, const RobotKey& r) {
+  auto it = std::lower_bound(truth.begin(), truth.end(), t,
+                             [](const Truth& a, double b) { return a.t < b; });
+  if (it == truth.end()) return nullptr;
+  if (it != truth.begin() && std::abs(std::prev(it)->t - t) < std::abs(it->t - t)) --it;
+  if (std::abs(it->t - t) > 0.015) return nullptr;
+  auto f = it->robots.find(r);
+  return f == it->robots.end() ? nullptr : &f->second;
+}
+
+void set_param(LocalisationParams& p, const std::string& name, double v) {
+#define QS_P(f) \
+  if (name == #f) { p.f = static_cast<decltype(p.f)>(v); return; }
+  QS_P(particles) QS_P(bearing_sigma) QS_P(log_range_sigma) QS_P(outlier_weight)
+  QS_P(xy_var_per_m) QS_P(theta_var_per_rad) QS_P(theta_var_per_m) QS_P(frame_noise_xy)
+  QS_P(frame_noise_theta) QS_P(jitter_xy) QS_P(jitter_theta) QS_P(reset_below) QS_P(drop_ratio)
+  QS_P(alpha_slow) QS_P(alpha_fast) QS_P(max_reset_fraction) QS_P(cluster_radius)
+  QS_P(blocked_share) QS_P(blocked_max_scale) QS_P(free_scale_sigma) QS_P(free_scale_mean) QS_P(scale_switch_per_m)
+  QS_P(range_outlier_weight) QS_P(log_range_sigma_long) QS_P(goal_log_range_sigma_long) QS_P(long_range_share)
+#ifdef QS_LOCALISER_EXTRA_PARAMS
+  QS_LOCALISER_EXTRA_PARAMS
+#endif
+#undef QS_P
+  std::fprintf(stderr, "unknown parameter %s\n", name.c_str());
+  std::exit(2);
+}
+
+int run(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: localisation_replay LOG TRACE_DIR [name=value ...] [--dump CSV] [--diagnose]\n");
+    return 2;
+  }
+  LocalisationParams params;
+  std::string dump;
+  bool diagnose = false;
+  std::string verbose;  // a robot's name: print its frames
+  for (int i = 3; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--dump" && i + 1 < argc) {
+      dump = argv[++i];
+    } else if (a == "--verbose" && i + 1 < argc) {
+      verbose = argv[++i];
+    } else if (a == "--diagnose") {
+      diagnose = true;
+    } else if (auto eq = a.find('='); eq != std::string::npos) {
+      set_param(params, a.substr(0, eq), std::atof(a.c_str() + eq + 1));
+    }
+  }
+  const model::FieldModel field = model::default_field_model();
+
+  // the recording: truth, vision reports, head pan
+  recording::LogReader log(argv[1]);
+  std::map<int64_t, std::string> topic_of;
+  for (const auto& s : log.streams()) topic_of[s.id] = s.topic;
+  std::vector<Truth> truth;
+  std::map<RobotKey, std::vector<Report>> reports;
+  std::map<RobotKey, std::map<uint32_t, float>> pans;  // by tick
+  std::map<uint32_t, bool> playing;
+  const double tick_s = 0.01;  // s, the default match's control period
+  dds::Decoded<qs_msg_GroundTruth> gt;
+  dds::Decoded<qs_msg_VisionReport> vr;
+  dds::Decoded<qs_msg_BodySensors> bs;
+  dds::Decoded<qs_msg_GameState> gs;
+  log.for_each_of({topics::kGroundTruth, topics::kVisionReport, topics::kBodySensors, topics::kGameState},
+                  [&](const recording::LoggedSample& s) {
+                    const std::string& topic = topic_of[s.stream];
+                    if (topic == topics::kGroundTruth && gt.decode(s.cdr, s.size)) {
+                      Truth t;
+                      t.t = gt->tick * tick_s;
+                      for (uint32_t i = 0; i < gt->robots._length; ++i) {
+                        const auto& r = gt->robots._buffer[i];
+                        const auto& q = r.trunk.orientation;
+                        t.robots[dds::from_msg(r.robot)] =
+                            Pose2{r.trunk.position.x, r.trunk.position.y,
+                                  std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))};
+                      }
+                      truth.push_back(std::move(t));
+                    } else if (topic == topics::kVisionReport && vr.decode(s.cdr, s.size)) {
+                      Report r;
+                      r.capture = static_cast<double>(vr->capture_ns) * 1e-9;
+                      for (uint32_t i = 0; i < vr->objects._length; ++i) {
+                        const auto& o = vr->objects._buffer[i];
+                        r.objects.push_back({static_cast<int>(o.label), o.beacon_id, o.azimuth, o.distance,
+                                             o.bbox.x0, o.bbox.x1});
+                        if (o.label == qs_msg_OBJ_BEACON || o.label == qs_msg_OBJ_GOAL_YELLOW ||
+                            o.label == qs_msg_OBJ_GOAL_BLUE)
+                          r.key.push_back(o.distance);
+                      }
+                      std::sort(r.key.begin(), r.key.end());
+                      reports[dds::from_msg(vr->robot)].push_back(std::move(r));
+                    } else if (topic == topics::kBodySensors && bs.decode(s.cdr, s.size)) {
+                      pans[dds::from_msg(bs->robot)][bs->tick] = bs->head_pan;
+                    } else if (topic == topics::kGameState && gs.decode(s.cdr, s.size)) {
+                      playing[gs->tick] = gs->phase == qs_msg_PHASE_PLAYING;
+                    }
+                    return true;
+                  });
+  std::sort(truth.begin(), truth.end(), [](const Truth& a, const Truth& b) { return a.t < b.t; });
+  for (auto& [k, v] : reports)
+    std::sort(v.begin(), v.end(), [](const Report& a, const Report& b) { return a.capture < b.capture; });
+  const auto is_playing = [&](double t) {
+    auto it = playing.upper_bound(static_cast<uint32_t>(std::lround(t / tick_s)));
+    return it != playing.begin() && std::prev(it)->second;
+  };
+  std::fprintf(stderr, "log: %zu truth samples, tick %.4f s, %zu robots with vision reports\n", truth.size(),
+               tick_s, reports.size());
+
+  std::vector<double> err_all, head_all;
+  size_t within_all = 0, n_all = 0;
+  // diagnosis
+  std::vector<double> b_err_whole, b_err_cut, g_err, r_err_whole, r_err_cut, r_err_goal, pan_diff;
+  std::vector<double> odo_ratio;
+  size_t windows = 0, blocked = 0;
+  std::vector<double> blind_s;
+  std::FILE* csv = dump.empty() ? nullptr : std::fopen(dump.c_str(), "w");
+  if (csv)
+    std::fprintf(csv, "robot,t,err,head_err,sigma,n_sightings,trace_err,odo_travel,true_travel\n");
+
+  for (const auto& entry : std::filesystem::directory_iterator(argv[2])) {
+    const Trace trace = read_trace(entry.path().string());
+    // which robot: the one whose reports hold the most of the first corrected frames'
+    // distances in order (the range tables quantise: one frame alone is ambiguous)
+    const RobotKey* robot = nullptr;
+    size_t best = 0;
+    for (const auto& [key, rs] : reports) {
+      size_t ri = 0, matched = 0, tried = 0;
+      for (const auto& e : trace.events) {
+        if (e.kind != 'C') continue;
+        if (++tried > 200) break;
+        const auto k = key_of(e.sightings);
+        size_t j = ri;
+        while (j < rs.size() && rs[j].key != k) ++j;
+        if (j < rs.size() && j - ri < 400) {
+          ++matched;
+          ri = j + 1;
+        }
+      }
+      if (matched > best) {
+        best = matched;
+        robot = &key;
+      }
+    }
+    if (!robot) {
+      std::fprintf(stderr, "%s: no robot matches\n", entry.path().c_str());
+      continue;
+    }
+    const std::vector<Report>& rs = reports[*robot];
+    // blind stretches: time between frames with a landmark, in play
+    {
+      double last = -1;
+      for (const auto& r : rs) {
+        if (!is_playing(r.capture)) {
+          last = -1;
+          continue;
+        }
+        if (r.key.empty()) continue;
+        if (last >= 0) blind_s.push_back(r.capture - last);
+        last = r.capture;
+      }
+    }
+    SelfLocaliser loc(field, params, trace.seed);
+    bool first_reset = true;
+    size_t ri = 0;
+    std::vector<double> err, head;
+    size_t within = 0, n = 0, same = 0, compared = 0;
+    double odo_travel = 0;
+    const Pose2* prev_truth = nullptr;
+    Pose2 prev_truth_v;
+    double prev_t = -1;
+    const bool traced_blind = std::any_of(trace.events.begin(), trace.events.end(),
+                                          [](const Event& e) { return e.kind == 'B'; });
+    for (const auto& e : trace.events) {
+      if (e.kind == 'B') {
+        loc.correct({});
+      } else if (e.kind == 'U') {
+        if (first_reset) {
+          first_reset = false;
+          continue;
+        }
+        loc.reset_uniform(e.v[0], e.v[1], e.v[2], e.v[3], e.v[4], e.v[5]);
+        prev_truth = nullptr;
+      } else if (e.kind == 'A') {
+        loc.reset_around(Pose2{e.v[0], e.v[1], e.v[2]}, e.v[3], e.v[4]);
+      } else if (e.kind == 'P') {
+        const Odometry o{e.v[0], e.v[1], e.v[2]};
+        loc.predict(o);
+        odo_travel += std::hypot(o.dx, o.dy);
+      } else if (e.kind == 'C') {
+        const auto k = key_of(e.sightings);
+        // the report of this frame: the next one with these distances (within 400 frames)
+        size_t j = ri;
+        while (j < rs.size() && j - ri < 400 && rs[j].key != k) ++j;
+        if (j >= rs.size() || rs[j].key != k) {
+          loc.correct(e.sightings);
+          continue;
+        }
+        // frames between: those without landmarks are blind frames for the localiser
+        if (!traced_blind && ri > 0)
+          for (size_t b = ri; b < j; ++b)
+            if (rs[b].key.empty()) loc.correct({});
+        ri = j;
+        const Report& r = rs[ri++];
+        loc.correct(e.sightings);
+        const Pose2* t = truth_at(truth, r.capture, *robot);
+        if (!t) continue;
+        const Pose2 est = loc.estimate();
+        const double pe = std::hypot(est.x - t->x, est.y - t->y);
+        const double he = std::abs(wrap_angle(est.theta - t->theta));
+        double trace_err = NAN;
+        if (!verbose.empty() && robot->name() == verbose) {
+          std::printf("t %7.2f err %.3f sigma %.3f est (%.2f %.2f %.2f) true (%.2f %.2f %.2f) |", r.capture, pe,
+                      loc.sigma(), est.x, est.y, est.theta, t->x, t->y, t->theta);
+          for (const LandmarkSighting& s : e.sightings) {
+            const Eigen::Vector2d cam = Eigen::Vector2d(t->x, t->y) + rotated(s.camera_body, t->theta);
+            const Eigen::Vector2d v = s.landmark_field - cam;
+            std::printf(" %s(%.1f,%.1f) b %.2f/%.2f r %.2f/%.2f", s.half_width > 0 ? "G" : "B", s.landmark_field.x(),
+                        s.landmark_field.y(), s.bearing,
+                        wrap_angle(std::atan2(v.y(), v.x()) - t->theta), s.range, v.norm());
+          }
+          std::printf("\n");
+        }
+        if (diagnose && e.kind == 'C') {
+          // sightings against the truth (bearing from the used head pan, as the strategy did)
+          const uint32_t tick = static_cast<uint32_t>(std::lround(r.capture / tick_s));
+          const auto& pr = pans[*robot];
+          auto pit = pr.find(tick);
+          for (size_t i = 0; i < e.sightings.size(); ++i) {
+            const LandmarkSighting& s = e.sightings[i];
+            const Object* obj = nullptr;
+            for (const auto& o : r.objects)
+              if (static_cast<float>(s.range) == o.distance) obj = &o;
+            if (!obj) continue;
+            const double used_pan = wrap_angle(s.bearing - obj->azimuth);
+            if (pit != pr.end()) pan_diff.push_back(wrap_angle(used_pan - pit->second));
+            // camera at the truth with the pan at capture if known
+            const double pan = pit != pr.end() ? pit->second : used_pan;
+            const Eigen::Vector2d cam_body = s.camera_body;  // as used
+            const Eigen::Vector2d cam = Eigen::Vector2d(t->x, t->y) + rotated(cam_body, t->theta);
+            const Eigen::Vector2d v = s.landmark_field - cam;
+            const double true_bearing = wrap_angle(std::atan2(v.y(), v.x()) - t->theta);
+            const double be = wrap_angle(wrap_angle(obj->azimuth + pan) - true_bearing);
+            const double re = std::log(s.range / v.norm());
+            const bool cut = obj->x0 <= 0 || obj->x1 >= 159;
+            if (s.half_width > 0) {
+              g_err.push_back(std::abs(be));
+              r_err_goal.push_back(std::abs(re));
+            } else if (cut) {
+              b_err_cut.push_back(std::abs(be));
+              r_err_cut.push_back(std::abs(re));
+            } else {
+              b_err_whole.push_back(std::abs(be));
+              r_err_whole.push_back(std::abs(re));
+            }
+          }
+        }
+        // odometry against truth between corrected frames
+        // (over about a second: the true displacement against the odometry's path)
+        double true_travel = NAN;
+        if (!prev_truth || r.capture - prev_t > 2.0) {
+          prev_truth = t;
+          prev_truth_v = *t;
+          prev_t = r.capture;
+          odo_travel = 0;
+        } else if (r.capture - prev_t >= 1.0) {
+          true_travel = std::hypot(t->x - prev_truth_v.x, t->y - prev_truth_v.y);
+          if (odo_travel > 0.02 && is_playing(r.capture)) {
+            ++windows;
+            odo_ratio.push_back(true_travel / odo_travel);
+            if (true_travel < 0.3 * odo_travel) ++blocked;
+          }
+          prev_truth = t;
+          prev_truth_v = *t;
+          prev_t = r.capture;
+          odo_travel = 0;
+        }
+        if (is_playing(r.capture)) {
+          err.push_back(pe);
+          head.push_back(he);
+          ++n;
+          within += pe <= 2 * loc.sigma();
+        }
+        if (csv)
+          std::fprintf(csv, "%s,%.3f,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.4f\n", robot->name().c_str(), r.capture, pe,
+                       he, loc.sigma(), e.sightings.size(), trace_err, odo_travel, true_travel);
+      } else if (e.kind == 'E') {
+        ++compared;
+        const Pose2 est = loc.estimate();
+        if (std::abs(est.x - e.v[0]) < 1e-6 && std::abs(est.y - e.v[1]) < 1e-6) ++same;
+      }
+    }
+    std::printf("%-8s frames %5zu  err p50 %.3f p90 %.3f p95 %.3f  head p50 %.1f p90 %.1f deg  in 2 sigma %.0f%%  "
+                "(estimates as traced: %zu/%zu)\n",
+                robot->name().c_str(), n, quant(err, 0.5), quant(err, 0.9), quant(err, 0.95),
+                quant(head, 0.5) * 180 / std::numbers::pi, quant(head, 0.9) * 180 / std::numbers::pi,
+                n ? 100.0 * static_cast<double>(within) / static_cast<double>(n) : 0.0, same, compared);
+    err_all.insert(err_all.end(), err.begin(), err.end());
+    head_all.insert(head_all.end(), head.begin(), head.end());
+    within_all += within;
+    n_all += n;
+  }
+  if (csv) std::fclose(csv);
+  std::printf("all      frames %5zu  err p50 %.3f p90 %.3f p95 %.3f  head p50 %.1f p90 %.1f deg  in 2 sigma %.0f%%\n",
+              n_all, quant(err_all, 0.5), quant(err_all, 0.9), quant(err_all, 0.95),
+              quant(head_all, 0.5) * 180 / std::numbers::pi, quant(head_all, 0.9) * 180 / std::numbers::pi,
+              n_all ? 100.0 * static_cast<double>(within_all) / static_cast<double>(n_all) : 0.0);
+  if (diagnose) {
+    const auto row = [](const char* what, const std::vector<double>& v, double scale) {
+      std::printf("  %-34s n %6zu  p50 %.3f  p90 %.3f  p95 %.3f\n", what, v.size(), scale * quant(v, 0.5),
+                  scale * quant(v, 0.9), scale * quant(v, 0.95));
+    };
+    std::printf("diagnosis (sightings against the truth at capture):\n");
+    row("bearing err, whole beacons (deg)", b_err_whole, 180 / std::numbers::pi);
+    row("bearing err, cut beacons (deg)", b_err_cut, 180 / std::numbers::pi);
+    row("bearing err, goals (deg)", g_err, 180 / std::numbers::pi);
+    row("|ln range err|, whole beacons", r_err_whole, 1);
+    row("|ln range err|, cut beacons", r_err_cut, 1);
+    row("|ln range err|, goals", r_err_goal, 1);
+    std::vector<double> pd;
+    for (double d : pan_diff) pd.push_back(std::abs(d));
+    row("|pan used - pan at capture| (deg)", pd, 180 / std::numbers::pi);
+    row("true/odometry travel over 1 s", odo_ratio, 1);
+    std::printf("  1 s windows with odometry > 2 cm: %zu, true travel < 30%% of it: %zu (%.0f%%)\n", windows, blocked,
+                windows ? 100.0 * static_cast<double>(blocked) / static_cast<double>(windows) : 0.0);
+    row("time between landmark frames (s)", blind_s, 1);
+    size_t long_blind = 0;
+    double blind_total = 0;
+    for (double b : blind_s)
+      if (b > 2) {
+        ++long_blind;
+        blind_total += b;
+      }
+    std::printf("  gaps > 2 s without a landmark: %zu, %.0f s in all\n", long_blind, blind_total);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace qs::strategy
+
+int main(int argc, char** argv) { return qs::strategy::run(argc, argv); }
