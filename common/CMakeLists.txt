@@ -18,7 +18,7 @@ qs_add_test(common_test
   SOURCES test/dds_test.cpp test/idl_roundtrip_test.cpp test/config_test.cpp test/cdr_test.cpp
   LIBS qs_dds qs_config qs_testing)
 
-add_library(qs_testing STATIC testing/test_domain.cpp)
+add_library(qs_testing STATIC testing/test_domain.cpp testing/child_process.cpp)
 target_link_libraries(qs_testing PUBLIC qs_dds)
 target_compile_definitions(qs_testing PRIVATE QS_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QS_DEFAULT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 

@@ -18,7 +18,7 @@ using namespace std::chrono_literals;
 namespace {
 
 std::vector<std::string> monitor_args(const std::string& log) {
-  return {tool("quadsoccer-monitor"), "--log", log, "--domain", std::to_string(domain().domain_id),
+  return {bin("quadsoccer-monitor"), "--log", log, "--domain", std::to_string(domain().domain_id),
           "--stats-every", "0"};
 }
 
@@ -50,13 +50,13 @@ TEST(MonitorProcess, StartedLateStillRecordsTheGameStateAndRecentEvents) {
   for (uint64_t i = 1; i <= 3; ++i) events.write(referee_event(i));
 
   // the monitor starts after everything was published
-  Child monitor(monitor_args(path), dir);
-  ASSERT_TRUE(game.wait_for_readers(1, 10s)) << monitor.output_so_far();
+  ChildProcess monitor("monitor", monitor_args(path), ChildOptions::stderr_apart());
+  ASSERT_TRUE(game.wait_for_readers(1, 10s)) << monitor.output();
   ASSERT_TRUE(eventually([&] {
     return rows(path, topics::kRefereeEvent) == 3 && rows(path, topics::kGameState) == 1;
   }, 10s));
   monitor.signal(SIGTERM);
-  const ChildResult r = monitor.wait(10s);
+  const RunResult r = monitor.finish(10s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   LogReader log(path);
@@ -85,7 +85,7 @@ TEST(MonitorProcess, UnwritableLogPathIsAOneLineErrorBeforeStarting) {
   TempDir dir;
   for (const std::string& bad : {std::string("/proc/qs-no-such-dir/log.db"), dir.file("")}) {
     const auto start = std::chrono::steady_clock::now();
-    const ChildResult r = run_tool(monitor_args(bad), dir);
+    const RunResult r = run_tool(monitor_args(bad));
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_EQ(count_lines(r.err), 1u) << r.err;
     EXPECT_NE(r.err.find("'" + bad + "'"), std::string::npos) << r.err;
@@ -100,7 +100,7 @@ TEST(MonitorProcess, StoresTheMatchInfoAndStopsAfterItsDuration) {
   const std::string text = "{name: test, seed: 77}";
   auto args = monitor_args(path);
   args.insert(args.end(), {"--duration", "0.5", "--match-info", text, "--camera-every", "4"});
-  const ChildResult r = run_tool(args, dir, 15s);
+  const RunResult r = run_tool(args, 15s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto m = LogReader(path).match();
   EXPECT_EQ(m.at(log_format::kKeyConfig), text);
@@ -121,20 +121,19 @@ TEST(MonitorProcess, ReadsMatchInfoFromAFileAndStopsCleanlyOnSigint) {
   std::ofstream(match) << text;
   auto args = monitor_args(path);
   args.insert(args.end(), {"--match-info", match});
-  Child monitor(args, dir);
-  ASSERT_TRUE(eventually([&] { return monitor.output_so_far().find("recording") != std::string::npos; }, 10s));
+  ChildProcess monitor("monitor", args, ChildOptions::stderr_apart());
+  ASSERT_TRUE(eventually([&] { return monitor.output().find("recording") != std::string::npos; }, 10s));
   monitor.signal(SIGINT);
-  const ChildResult r = monitor.wait(10s);
+  const RunResult r = monitor.finish(10s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("recorded 0 samples"), std::string::npos) << r.out;
   const auto m = LogReader(path).match();
   EXPECT_EQ(m.at(log_format::kKeyConfig), text);
   EXPECT_EQ(m.at(log_format::kKeySeed), "5");
 
-  const ChildResult bad = run_tool(
-      {tool("quadsoccer-monitor"), "--log", dir.file("x.db"), "--match-info", "{unclosed: [", "--domain",
-       std::to_string(domain().domain_id)},
-      dir);
+  const RunResult bad = run_tool(
+      {bin("quadsoccer-monitor"), "--log", dir.file("x.db"), "--match-info", "{unclosed: [", "--domain",
+       std::to_string(domain().domain_id)});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(count_lines(bad.err), 1u) << bad.err;
   EXPECT_NE(bad.err.find("--match-info"), std::string::npos) << bad.err;

@@ -99,7 +99,7 @@ Content content_of(const std::string& path) {
 }
 
 std::vector<std::string> replay_args(const std::string& log) {
-  return {tool("quadsoccer-replay"), log, "--domain", std::to_string(domain().domain_id)};
+  return {bin("quadsoccer-replay"), log, "--domain", std::to_string(domain().domain_id)};
 }
 
 }  // namespace
@@ -114,7 +114,7 @@ TEST(ReplayProcess, RoundTripRepublishesIdenticalBytesInTheOriginalPartitions) {
   dds::Subscriber red_sub(check, {kRed1.partition()});
   dds::Reader<qs_msg_BodySensors> typed(red_sub, sensors_t, dds::Qos::command(64));
   std::vector<uint32_t> typed_ticks;
-  ChildResult r;
+  RunResult r;
   {
     LogWriter log(again);
     RecorderOptions o;
@@ -124,7 +124,7 @@ TEST(ReplayProcess, RoundTripRepublishesIdenticalBytesInTheOriginalPartitions) {
     Recorder recorder(o, log);
     auto args = replay_args(original);
     args.insert(args.end(), {"--rate", "0", "--wait-readers", "1"});
-    Child replay(args, dir);
+    ChildProcess replay("replay", args, ChildOptions::stderr_apart());
     const auto deadline = std::chrono::steady_clock::now() + 20s;
     while (replay.running() && std::chrono::steady_clock::now() < deadline) {
       recorder.run_until(std::chrono::steady_clock::now() + 20ms);
@@ -134,7 +134,7 @@ TEST(ReplayProcess, RoundTripRepublishesIdenticalBytesInTheOriginalPartitions) {
         typed_ticks.push_back(s.tick);
       });
     }
-    r = replay.wait(1s);
+    r = replay.finish(1s);
     recorder.run_until(std::chrono::steady_clock::now() + 300ms);
     recorder.drain();
     typed.take_each([&](const qs_msg_BodySensors& s, const dds_sample_info_t&) { typed_ticks.push_back(s.tick); });
@@ -158,7 +158,7 @@ TEST(ReplayProcess, InfoPrintsCountsAndTimeSpansPerTopicAndPartition) {
   TempDir dir;
   const std::string log = dir.file("info.db");
   make_recording(log);
-  const ChildResult r = run_tool({tool("quadsoccer-replay"), "--info", log}, dir);
+  const RunResult r = run_tool({bin("quadsoccer-replay"), "--info", log});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("seed 11"), std::string::npos) << r.out;  // from the game state
   const std::string n = "\\s+([0-9.]+)";
@@ -188,10 +188,10 @@ TEST(ReplayProcess, BadFilesAreOneLineErrors) {
   const std::string text = dir.file("notes.txt");
   std::ofstream(text) << "not a recording\n";
   for (const auto& args : std::vector<std::vector<std::string>>{
-           {tool("quadsoccer-replay"), "--info", dir.file("missing.db")},
-           {tool("quadsoccer-replay"), dir.file("missing.db")},
-           {tool("quadsoccer-replay"), "--info", text}}) {
-    const ChildResult r = run_tool(args, dir);
+           {bin("quadsoccer-replay"), "--info", dir.file("missing.db")},
+           {bin("quadsoccer-replay"), dir.file("missing.db")},
+           {bin("quadsoccer-replay"), "--info", text}}) {
+    const RunResult r = run_tool(args);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(count_lines(r.err), 1u) << r.err;
     EXPECT_NE(r.err.find(args.back()), std::string::npos) << r.err;
@@ -210,7 +210,7 @@ TEST(ReplayProcess, CorruptSampleIsRefusedAndTheRestIsReplayed) {
   }
   auto args = replay_args(log);
   args.insert(args.end(), {"--rate", "0", "--wait-readers", "0"});
-  const ChildResult r = run_tool(args, dir);
+  const RunResult r = run_tool(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("published 24 samples"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("refused 1 corrupt"), std::string::npos) << r.out;
@@ -223,7 +223,7 @@ TEST(ReplayProcess, MissingReadersStopTheReplayWithAOneLineError) {
   make_recording(log);
   auto args = replay_args(log);
   args.insert(args.end(), {"--wait-readers", "1", "--wait-timeout", "0.5"});
-  const ChildResult r = run_tool(args, dir);
+  const RunResult r = run_tool(args);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(count_lines(r.err), 1u) << r.err;
   EXPECT_NE(r.err.find("writers lack the 1 reader(s)"), std::string::npos) << r.err;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/testing/child_process.hpp"
 #include "common/testing/test_domain.hpp"
 #include "services/robot/vision/calibration.hpp"
 #include "services/robot/vision/cv_image.hpp"
@@ -30,21 +31,13 @@ std::string tmp(const std::string& name) {
   return "/tmp/qs_vision_cli_test_" + std::to_string(getpid()) + "_" + name;
 }
 
+// One run of a tool through the shell (the arguments are one string, as typed), in the
+// test's working directory, stdout and stderr kept apart.
 Result run_tool(const std::string& exe, const std::string& args) {
-  const std::string err_file = tmp("stderr.txt");
-  const std::string cmd = exe + " " + args + " 2>" + err_file;
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
-  std::remove(err_file.c_str());
-  return r;
+  const auto cwd = std::filesystem::current_path().string();
+  const test_support::RunResult r = test_support::run({"/bin/sh", "-c", exe + " " + args}, std::chrono::seconds(120),
+                                                      {.merge_stderr = false, .workdir = cwd});
+  return Result{r.exit_code, r.out, r.err};
 }
 
 Result run(const std::string& args) { return run_tool(QS_VISION_CLI, args); }
