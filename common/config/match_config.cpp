@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "common/config/yaml_config.hpp"
-#include "common/dds/dds.hpp"
+#include "common/util/domain_id.hpp"
 
 namespace qs::config {
 
@@ -68,7 +68,7 @@ void MatchConfig::validate() const {
   };
   if (!(duration > 0 && duration <= 24 * 3600)) bad("duration", std::to_string(duration) + " must lie in (0, 86400] s");
   if (halves < 1 || halves > 4) bad("halves", std::to_string(halves) + " must lie in [1, 4]");
-  if (domain > dds::kMaxDomainId) bad("domain", "domain id " + std::to_string(domain) + " is out of range (0.." + std::to_string(dds::kMaxDomainId) + ")");
+  if (domain > kMaxDomainId) bad("domain", "domain id " + std::to_string(domain) + " is out of range (0.." + std::to_string(kMaxDomainId) + ")");
   if (red.numbers.size() + blue.numbers.size() == 0) bad("teams", "no robot in the match");
   for (const auto* t : {&red, &blue}) {
     std::set<int> seen;
@@ -126,7 +126,7 @@ MatchConfig load_match_config(const std::string& path) {
   const std::string mode = m.text("mode", clock_mode_name(c.mode));
   if (mode != "lockstep" && mode != "realtime") m.fail("mode", "must be lockstep or realtime");
   c.mode = parse_clock_mode(mode);
-  c.domain = static_cast<uint32_t>(m.integer_in("domain", static_cast<int>(c.domain), 0, static_cast<int>(dds::kMaxDomainId)));
+  c.domain = static_cast<uint32_t>(m.integer_in("domain", static_cast<int>(c.domain), 0, static_cast<int>(kMaxDomainId)));
   c.log = m.text("log", c.log);
   c.field = m.text("field", c.field);
   c.robot_model = m.text("robot_model", c.robot_model);

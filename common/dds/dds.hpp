@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "common/util/domain_id.hpp"
+
 namespace qs::dds {
 
 // A failed DDS call: what was attempted and Cyclone's text for the return code.
@@ -36,8 +38,7 @@ class Error : public std::runtime_error {
 // Returns rc when it is not negative, throws Error(what) otherwise.
 dds_return_t check(dds_return_t rc, const char* what);
 
-// Highest domain id the loopback configuration accepts (ports are 7400 + 250 * id + ...).
-constexpr uint32_t kMaxDomainId = 230;
+using qs::kMaxDomainId;  // common/util/domain_id.hpp
 
 // How a process joins DDS.
 struct DomainConfig {
