@@ -1,6 +1,6 @@
 # The robot process: DDS edge (robot_node), onboard program (vision, locomotion,
-# behaviour), main (lockstep order or real-time threads).
-add_library(qs_robot_app STATIC robot_node.cpp onboard_program.cpp thread_priority.cpp)
+# behaviour), its scheduling (robot_scheduler: lockstep order or real-time threads), main.
+add_library(qs_robot_app STATIC robot_node.cpp onboard_program.cpp robot_scheduler.cpp thread_priority.cpp)
 target_link_libraries(qs_robot_app PUBLIC qs_dds qs_config qs_model qs_vision qs_locomotion qs_strategy)
 target_compile_options(qs_robot_app PRIVATE ${QS_WARNINGS})
 
@@ -10,3 +10,4 @@ target_compile_options(quadsoccer-robot PRIVATE ${QS_WARNINGS})
 set_target_properties(quadsoccer-robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 qs_add_test(robot_node_test SOURCES test/robot_node_test.cpp LIBS qs_robot_app qs_testing)
+qs_add_test(robot_app_test SOURCES test/robot_msg_test.cpp test/robot_scheduler_test.cpp LIBS qs_robot_app)

@@ -8,7 +8,7 @@
 
 #include "common/dds/convert.hpp"
 #include "common/util/clock.hpp"
-#include "services/robot/vision/vision_msg.hpp"
+#include "services/robot/app/robot_msg.hpp"
 
 namespace qs::robot {
 
@@ -52,7 +52,7 @@ strategy::StrategyParams strategy_params(const config::MatchConfig& m) {
 
 strategy::Percept to_percept(const vision::ObjectPercept& o) {
   strategy::Percept p;
-  p.label = static_cast<strategy::PerceptLabel>(static_cast<int>(o.label));
+  p.label = to_percept_label(o.label);
   p.beacon_id = o.beacon_id;
   p.azimuth = o.azimuth;
   p.elevation = o.elevation;
@@ -143,8 +143,8 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   r.percepts.capture_time = static_cast<double>(image.capture_ns) * 1e-9;
   for (const auto& o : p.objects) r.percepts.objects.push_back(to_percept(o));
   report_objects_.clear();
-  for (const auto& o : p.objects) report_objects_.push_back(vision::to_msg(o));
-  push(std::move(r));
+  for (const auto& o : p.objects) report_objects_.push_back(to_msg(o));
+  mailbox_.put(std::move(r));
 
   qs_msg_VisionReport v;
   std::memset(&v, 0, sizeof v);
@@ -161,25 +161,13 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   return v;
 }
 
-void OnboardProgram::push(FrameResult r) {
-  std::lock_guard lock(mailbox_mutex_);
-  mailbox_ = std::move(r);
-}
-
-std::optional<FrameResult> OnboardProgram::take_pushed() {
-  std::lock_guard lock(mailbox_mutex_);
-  std::optional<FrameResult> r;
-  r.swap(mailbox_);
-  return r;
-}
-
 TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_GameState& game) {
   const uint64_t t0 = steady_ns();
   ++ticks_;
   head_pan_ = sensors.head_pan;
   head_tilt_ = sensors.head_tilt;
   if (sensors.ball_touch) ++touches_;
-  const std::optional<FrameResult> pushed = take_pushed();
+  const std::optional<FrameResult> pushed = mailbox_.take();
   const double now = sensors.tick * tick_;
 
   // strategy: decides every 200 ms of sensor time (inside), steers every tick; only in play
@@ -227,7 +215,7 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     std::memset(&s, 0, sizeof s);
     s.robot = dds::to_msg(key_);
     s.tick = sensors.tick;
-    s.role = static_cast<qs_msg_Role>(strategy_.role());
+    s.role = to_msg(strategy_.role());
     s.selected_rule = static_cast<int16_t>(strategy_.selected_rule());
     weights_out_.assign(strategy_.rule_weights().begin(), strategy_.rule_weights().end());
     if (weights_out_.size() > 64) weights_out_.resize(64);
@@ -256,6 +244,10 @@ void OnboardProgram::on_event(const qs_msg_RefereeEvent& e) {
   if (e.kind == qs_msg_EVENT_KICKOFF) strategy_.on_kickoff();
   if (e.kind == qs_msg_EVENT_GOAL && e.has_robot && dds::names(e.robot, key_) && e.team == dds::to_msg(key_.team))
     scored_ = true;
+}
+
+ProgramCounts OnboardProgram::counts() const {
+  return {static_cast<uint64_t>(strategy_.touches()), touches_, static_cast<uint64_t>(strategy_.goals())};
 }
 
 std::string OnboardProgram::finish() {

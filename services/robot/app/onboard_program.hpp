@@ -6,7 +6,7 @@
 //          pre-empts the gait and plays the stand-up), the behaviour every 200 ms of
 //          sensor time, and the gait; returns the joint command and, every 200 ms, the status.
 // In lockstep the robot calls see() then act() in that fixed order within the tick, so a
-// match is reproducible; in real time they run on their own threads (robot_scheduler).
+// match is reproducible; in real time they run on their own threads (robot_scheduler.hpp).
 //
 // Reads: body sensors, camera images, game state and referee events of this robot only.
 // Writes: JointCommand every tick, a VisionReport per image, a RobotStatus every 200 ms.
@@ -15,13 +15,13 @@
 #include <atomic>
 #include <fstream>
 #include <memory>
-#include <mutex>
 #include <optional>
 
 #include "common/config/match_config.hpp"
 #include "common/dds/types.hpp"
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
+#include "services/robot/app/mailbox.hpp"
 #include "services/robot/app/robot_node.hpp"
 #include "services/robot/locomotion/locomotion.hpp"
 #include "services/robot/strategy/strategy.hpp"
@@ -42,6 +42,13 @@ struct FrameResult {
   strategy::PerceptFrame percepts;
 };
 
+// What the program counted, for the end-of-run summary.
+struct ProgramCounts {
+  uint64_t touches = 0;        // ball touches the strategy counted (SPEC 2.5)
+  uint64_t contact_ticks = 0;  // ticks whose sensors said the robot touched the ball
+  uint64_t goals = 0;          // goals this robot scored (referee events naming it)
+};
+
 class OnboardProgram {
  public:
   OnboardProgram(RobotKey key, const config::MatchConfig& match);
@@ -54,13 +61,11 @@ class OnboardProgram {
   void on_event(const qs_msg_RefereeEvent& e);
   // End of match: saves the learned weights; returns a summary line for people and logs.
   std::string finish();
+  ProgramCounts counts() const;
 
   double tick_period() const { return tick_; }
 
  private:
-  void push(FrameResult r);
-  std::optional<FrameResult> take_pushed();
-
   RobotKey key_;
   config::MatchConfig match_;
   model::RobotModel model_;
@@ -71,8 +76,7 @@ class OnboardProgram {
   std::vector<qs_msg_VisionObject> report_objects_;
   std::atomic<double> head_pan_{0.0}, head_tilt_{0.0};  // rad, latest measured, for the camera geometry
   // the mailbox vision pushes into
-  std::mutex mailbox_mutex_;
-  std::optional<FrameResult> mailbox_;
+  Mailbox<FrameResult> mailbox_;
   // locomotion thread
   locomotion::Locomotion locomotion_;
   strategy::Strategy strategy_;

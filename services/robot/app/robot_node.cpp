@@ -33,6 +33,7 @@ CameraImage to_image(const qs_msg_CameraFrame& f) {
 
 RobotNode::RobotNode(const dds::DomainConfig& domain, RobotKey key)
     : key_(key),
+      domain_id_(domain.domain_id),
       participant_(domain, key.partition()),
       game_topic_(participant_, topics::kGameState),
       event_topic_(participant_, topics::kRefereeEvent),

@@ -37,6 +37,7 @@ class RobotNode {
   RobotNode(const dds::DomainConfig& domain, RobotKey key);
   ~RobotNode();
   const RobotKey& key() const { return key_; }
+  int domain_id() const { return domain_id_; }
 
   // Waits for the simulator's game state (it says lockstep or real time); nullopt on shutdown.
   std::optional<qs_msg_GameState> wait_for_game();
@@ -92,6 +93,7 @@ class RobotNode {
   void take_game();
   void deliver_events(uint64_t up_to, const std::function<void(const qs_msg_RefereeEvent&)>& on_event);
   RobotKey key_;
+  int domain_id_;
   dds::Participant participant_;
   dds::Topic<qs_msg_GameState> game_topic_;
   dds::Topic<qs_msg_RefereeEvent> event_topic_;

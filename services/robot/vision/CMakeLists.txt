@@ -1,5 +1,6 @@
 # services/robot/vision: the onboard vision (SPEC 2.1-2.3) as a plain library, its CLI,
-# its benchmark and its tests. No DDS here; vision_msg.hpp converts to the IDL types.
+# its benchmark and its tests. No DDS here; the robot app
+# converts its percepts to the IDL types (services/robot/app/robot_msg.hpp).
 add_library(qs_vision STATIC
   image.cpp
   image_header.cpp
@@ -13,7 +14,7 @@ add_library(qs_vision STATIC
   pipeline.cpp
   cv_image.cpp
   overlay.cpp)
-target_link_libraries(qs_vision PUBLIC qs_config qs_model qs_idl qs_opencv Eigen3::Eigen yaml-cpp)
+target_link_libraries(qs_vision PUBLIC qs_config qs_model qs_opencv Eigen3::Eigen yaml-cpp)
 target_compile_options(qs_vision PRIVATE ${QS_WARNINGS})
 
 # synthetic camera frames for the benchmark and the tests

@@ -90,7 +90,8 @@ BeaconTable default_beacon_table();
 // has no template for.
 BeaconTable beacon_table_from(const model::FieldModel& field);
 
-// Mirrors qs_msg_ObjectLabel (idl/perception.idl), same order.
+// Mirrors qs_msg_ObjectLabel (idl/perception.idl), same order (checked at the robot
+// app's edge, services/robot/app/robot_msg.hpp).
 enum class ObjectLabel : uint8_t {
   kBall,
   kBeacon,

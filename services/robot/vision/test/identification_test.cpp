@@ -7,7 +7,6 @@
 #include <numbers>
 
 #include "common/model/field_model.hpp"
-#include "services/robot/vision/vision_msg.hpp"
 
 namespace qs::vision {
 namespace {
@@ -261,7 +260,7 @@ TEST(VisionIdentification, TheFieldEdgeDistanceComesFromTheLowestWhiteRow) {
   EXPECT_NEAR(out[0].distance, 1.0, 0.02);
 }
 
-TEST(VisionIdentification, OutputOrderAndTheIdlConversion) {
+TEST(VisionIdentification, OutputOrder) {
   Scene s;
   s.add(object(Colour::kWhite, 2000, {0, 40, 175, 55}));
   s.add(object(Colour::kRed, 300, {100, 60, 120, 80}));
@@ -271,14 +270,10 @@ TEST(VisionIdentification, OutputOrderAndTheIdlConversion) {
   EXPECT_EQ(out[0].label, ObjectLabel::kBall);
   EXPECT_EQ(out[1].label, ObjectLabel::kPlayerRed);
   EXPECT_EQ(out[2].label, ObjectLabel::kEdge);
-  const qs_msg_VisionObject m = to_msg(out[0]);
-  EXPECT_EQ(m.label, qs_msg_OBJ_BALL);
-  EXPECT_EQ(m.area, 300u);
-  EXPECT_EQ(m.bbox.x0, 60);
-  EXPECT_EQ(m.bbox.y1, 110);
-  EXPECT_FLOAT_EQ(m.azimuth, out[0].azimuth);
-  EXPECT_FLOAT_EQ(m.distance, out[0].distance);
-  EXPECT_FALSE(m.too_close);
+  EXPECT_EQ(out[0].area, 300u);
+  EXPECT_EQ(out[0].bbox.x0, 60);
+  EXPECT_EQ(out[0].bbox.y1, 110);
+  EXPECT_FALSE(out[0].too_close);
 }
 
 }  // namespace

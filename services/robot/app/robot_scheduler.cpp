@@ -1,0 +1,185 @@
+#include "services/robot/app/robot_scheduler.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "common/util/clock.hpp"
+#include "services/robot/app/thread_priority.hpp"
+
+namespace qs::robot {
+
+using namespace std::chrono_literals;
+
+Watchdog::Warnings Watchdog::check(uint64_t now_ns, uint64_t last_tick_ns, uint64_t last_frame_ns) {
+  const uint64_t body_age = now_ns > last_tick_ns ? now_ns - last_tick_ns : 0;
+  const uint64_t vision_age = now_ns > last_frame_ns ? now_ns - last_frame_ns : 0;
+  Warnings w;
+  if (!warned_body_ && body_age > kBodySilentNs) w.body_silent = warned_body_ = true;
+  if (body_age < kBodyRecoveredNs) warned_body_ = false;
+  if (!warned_vision_ && vision_age > kVisionSilentNs && body_age < kBodyRecoveredNs)
+    w.vision_silent = warned_vision_ = true;
+  if (vision_age < kVisionRecoveredNs) warned_vision_ = false;
+  return w;
+}
+
+RobotScheduler::RobotScheduler(RobotNode& node, OnboardProgram& program, double tick_deadline_s)
+    : node_(node),
+      program_(program),
+      sample_wait_(std::chrono::duration_cast<std::chrono::nanoseconds>(
+          std::chrono::duration<double>(std::max(tick_deadline_s, 2.0)))),
+      last_tick_steady_ns_(steady_ns()),
+      last_frame_steady_ns_(steady_ns()) {}
+
+RobotScheduler::~RobotScheduler() { stop_threads(); }
+
+bool RobotScheduler::join() {
+  std::cout << who() << ": waiting for the simulator on domain " << node_.domain_id() << std::endl;
+  const auto game = node_.wait_for_game();
+  if (!game) return false;
+  lockstep_ = game->clock == qs_msg_CLOCK_LOCKSTEP;
+  node_.open_streams(lockstep_);
+  std::cout << who() << ": joined (" << (lockstep_ ? "lockstep" : "real time") << ")" << std::endl;
+  return true;
+}
+
+RunCounts RobotScheduler::counts() const {
+  RunCounts c = counts_;
+  c.frames_seen = frames_seen_;
+  return c;
+}
+
+void RobotScheduler::start_threads() {
+  schedule_ = "lockstep: vision, locomotion, status in a fixed order per tick";
+  if (lockstep_) return;
+  schedule_ = make_thread_realtime("locomotion", 20);
+  vision_thread_ = std::thread([this] {
+    vision_sched_ = make_thread_background("vision", 10);
+    threads_started_.count_down();
+    vision_loop();
+  });
+  monitoring_thread_ = std::thread([this] {
+    monitoring_sched_ = make_thread_realtime("monitoring", 10);
+    threads_started_.count_down();
+    monitoring_loop();
+  });
+  threads_started_.wait();  // both threads said how they are scheduled
+  schedule_ += ", " + monitoring_sched_ + ", " + vision_sched_;
+}
+
+void RobotScheduler::vision_loop() {
+  CameraImage image;
+  while (!finished_ && !dds::Shutdown::requested())
+    if (node_.wait_new_frame(image, 200ms)) {
+      node_.send(program_.see(image));
+      ++frames_seen_;
+      last_frame_steady_ns_ = steady_ns();
+    }
+}
+
+void RobotScheduler::monitoring_loop() {
+  Watchdog watchdog;
+  while (!finished_ && !dds::Shutdown::requested()) {
+    if (const auto status = status_mailbox_.wait_take(200ms)) node_.send(*status);
+    const Watchdog::Warnings w =
+        watchdog.check(steady_ns(), last_tick_steady_ns_, last_frame_steady_ns_);
+    if (w.body_silent)
+      std::cout << who() << ": warning: no body sensors for 1 s (simulator gone or paused?)"
+                << std::endl;
+    if (w.vision_silent)
+      std::cout << who() << ": warning: vision produced nothing for 2 s while the body runs"
+                << std::endl;
+  }
+}
+
+void RobotScheduler::stop_threads() {
+  finished_ = true;
+  status_mailbox_.close();
+  if (vision_thread_.joinable()) vision_thread_.join();
+  if (monitoring_thread_.joinable()) monitoring_thread_.join();
+}
+
+void RobotScheduler::say_unreproducible(const std::string& what) {
+  if (counts_.deadline_hit) return;
+  counts_.deadline_hit = true;
+  std::cout << who() << ": warning: " << what
+            << " did not arrive in time; acting without it, so this "
+            << "lockstep match no longer follows from its seed alone" << std::endl;
+}
+
+void RobotScheduler::run() {
+  start_threads();
+  std::cout << who() << ": threads: " << schedule_ << std::endl;
+  qs_msg_BodySensors sensors;
+  CameraImage frame;
+  const auto on_event = [&](const qs_msg_RefereeEvent& e) { program_.on_event(e); };
+  while (!dds::Shutdown::requested()) {
+    if (!lockstep_) node_.poll_game(on_event);
+    if (node_.game().phase == qs_msg_PHASE_FINISHED) break;
+    if (!node_.next_sensors(sensors, 500ms)) {
+      if (lockstep_) node_.refresh_game();  // only to notice the end; events wait for their tick
+      continue;
+    }
+    last_tick_steady_ns_ = steady_ns();
+    // lockstep: act on the simulator's game state and events for this very tick, never on
+    // whichever arrived first (sensors and game state travel on different topics)
+    if (lockstep_ && !node_.sync_game(sensors.tick, sample_wait_, on_event) &&
+        !dds::Shutdown::requested())
+      say_unreproducible("the game state of tick " + std::to_string(sensors.tick));
+    if (lockstep_ && sensors.camera_frame != 0) {
+      // lockstep: the frame of this tick is seen before this tick's command, always
+      if (node_.wait_frame(sensors.camera_frame, frame, sample_wait_)) {
+        node_.send(program_.see(frame));
+        ++frames_seen_;
+      } else if (!dds::Shutdown::requested()) {
+        ++counts_.missing_frames;
+        say_unreproducible("camera frame " + std::to_string(sensors.camera_frame) + " of tick " +
+                           std::to_string(sensors.tick));
+      }
+    }
+    act_once(sensors);
+  }
+  stop_threads();
+  if (!node_.flush(2000ms))
+    std::cout << who() << ": warning: not every reader acknowledged the last samples within 2 s"
+              << std::endl;
+}
+
+void RobotScheduler::act_once(const qs_msg_BodySensors& sensors) {
+  const uint64_t t0 = steady_ns();
+  const auto out = program_.act(sensors, node_.game());
+  node_.send(out.command);
+  ++counts_.ticks_acted;
+  act_us_.add(static_cast<double>(steady_ns() - t0) / 1e3);
+  const int64_t source = node_.last_sensors_source_ns();
+  if (source > 0)
+    sensor_to_command_us_.add(static_cast<double>(static_cast<int64_t>(wall_ns()) - source) / 1e3);
+  if (!out.status) return;
+  if (lockstep_)
+    node_.send(*out.status);
+  else
+    status_mailbox_.put(*out.status);
+}
+
+void RobotScheduler::print_report() const {
+  char timing[256];
+  std::snprintf(timing, sizeof timing,
+                "locomotion tick p50 %.0f us, p99 %.0f us, max %.0f us; sensors to command p50 "
+                "%.0f us, p99 %.0f us, "
+                "max %.0f us over %zu ticks",
+                act_us_.quantile(0.5), act_us_.quantile(0.99), act_us_.max(),
+                sensor_to_command_us_.quantile(0.5), sensor_to_command_us_.quantile(0.99),
+                sensor_to_command_us_.max(), act_us_.size());
+  std::cout << who() << ": " << timing << std::endl;
+
+  // audit for the isolation tests: who this robot's readers were matched with
+  std::string peers;
+  for (const auto& p : node_.matched_writer_participants()) peers += (peers.empty() ? "" : ",") + p;
+  std::cout << who() << ": sensor samples " << node_.sensor_samples() << ", foreign samples "
+            << node_.foreign_samples() << ", missing frames " << counts_.missing_frames
+            << ", late game states " << node_.late_game_states() << ", ticks received twice "
+            << node_.repeated_sensors() << ", frames refused " << node_.refused_frames()
+            << ", matched writers [" << peers << "]" << std::endl;
+}
+
+}  // namespace qs::robot
