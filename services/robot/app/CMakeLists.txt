@@ -10,4 +10,5 @@ target_compile_options(quadsoccer-robot PRIVATE ${QS_WARNINGS})
 set_target_properties(quadsoccer-robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 qs_add_test(robot_node_test SOURCES test/robot_node_test.cpp LIBS qs_robot_app qs_testing)
-qs_add_test(robot_app_test SOURCES test/robot_msg_test.cpp test/robot_scheduler_test.cpp LIBS qs_robot_app)
+qs_add_test(robot_app_test SOURCES test/robot_msg_test.cpp test/robot_scheduler_test.cpp test/onboard_program_test.cpp
+  LIBS qs_robot_app qs_testing)

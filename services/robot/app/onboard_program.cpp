@@ -128,12 +128,15 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   view.layout = image.layout == qs_msg_PIXEL_YUV444 ? vision::PixelLayout::kYuv444 : vision::PixelLayout::kYuyv;
   view.data = image.data.data();
   view.size = image.data.size();
-  // the camera's height and tilt from the head angles and the gait's body height
-  const double pan = head_pan_.load(), tilt = head_tilt_.load();
+  // the camera's height and tilt from the head angles of the frame's own tick and the gait's
+  // body height (the newest angles act() saw when the announcing sensors are not known)
+  const double pan = image.head_known ? image.head_pan : head_pan_.load();
+  const double tilt = image.head_known ? image.head_tilt : head_tilt_.load();
   const Eigen::Isometry3d X_TrunkCamera = model_.camera_in_trunk(pan, tilt);
   vision::CameraGeometry camera;
   camera.height = locomotion_.parameters().gait.body_height + X_TrunkCamera.translation().z();
   camera.tilt = std::asin(std::clamp((X_TrunkCamera.linear() * Eigen::Vector3d::UnitX()).z(), -1.0, 1.0));
+  last_camera_ = camera;
   const vision::VisionPercept& p = vision_.process(view, camera);
 
   FrameResult r;

@@ -64,6 +64,8 @@ class OnboardProgram {
   ProgramCounts counts() const;
 
   double tick_period() const { return tick_; }
+  // The camera geometry the last see() interpreted its frame with. Thread: vision.
+  const vision::CameraGeometry& last_camera() const { return last_camera_; }
 
  private:
   RobotKey key_;
@@ -74,7 +76,8 @@ class OnboardProgram {
   // vision (vision thread)
   vision::VisionPipeline vision_;
   std::vector<qs_msg_VisionObject> report_objects_;
-  std::atomic<double> head_pan_{0.0}, head_tilt_{0.0};  // rad, latest measured, for the camera geometry
+  vision::CameraGeometry last_camera_;
+  std::atomic<double> head_pan_{0.0}, head_tilt_{0.0};  // rad, latest act() saw: the fallback camera geometry
   // the mailbox vision pushes into
   Mailbox<FrameResult> mailbox_;
   // locomotion thread

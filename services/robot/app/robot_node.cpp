@@ -14,6 +14,7 @@ namespace {
 enum Tag : intptr_t { kShutdown = 0, kSensors = 1, kCamera = 2 };
 constexpr size_t kPendingFrames = 4;     // lockstep: frames held for the tick that names them
 constexpr uint32_t kFramesInFlight = 2;
+constexpr size_t kAnnouncedHeads = 8;   // head angles kept for the newest announced frames
 constexpr uint32_t kRepeatWindow = 64;   // ticks: sensors this close below the newest are repeats  // real time: a frame may arrive before the sensors naming it
 
 CameraImage to_image(const qs_msg_CameraFrame& f) {
@@ -125,6 +126,11 @@ bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds t
       }
       pending_sensors_.emplace_back(s, info.source_timestamp);
       if (s.camera_frame > announced_frame_) announced_frame_ = s.camera_frame;
+      if (s.camera_frame != 0) {
+        std::lock_guard lock(heads_mutex_);
+        announced_heads_[s.camera_frame] = {s.head_pan, s.head_tilt};
+        if (announced_heads_.size() > kAnnouncedHeads) announced_heads_.erase(announced_heads_.begin());
+      }
     });
     if (!pending_sensors_.empty()) {
       out = pending_sensors_.front().first;
@@ -182,6 +188,7 @@ bool RobotNode::wait_frame(uint32_t number, CameraImage& out, std::chrono::nanos
       out = std::move(it->second);
       pending_frames_.erase(it);
       latest_frame_.frame = number;
+      attach_head(out);
       return true;
     }
     const auto now = std::chrono::steady_clock::now();
@@ -203,12 +210,20 @@ bool RobotNode::wait_new_frame(CameraImage& out, std::chrono::nanoseconds timeou
     if (frame_fresh_) {
       out = latest_frame_;
       frame_fresh_ = false;
+      attach_head(out);
       return true;
     }
     const auto now = std::chrono::steady_clock::now();
     if (dds::Shutdown::requested() || now >= deadline) return false;
     camera_waitset_.wait(deadline - now);
   }
+}
+
+void RobotNode::attach_head(CameraImage& image) const {
+  std::lock_guard lock(heads_mutex_);
+  const auto it = announced_heads_.find(image.frame);
+  image.head_known = it != announced_heads_.end();
+  if (image.head_known) std::tie(image.head_pan, image.head_tilt) = it->second;
 }
 
 bool RobotNode::flush(std::chrono::milliseconds timeout) const {

@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct CameraImage {
   qs_msg_PixelLayout layout = qs_msg_PIXEL_YUYV;
   int width = 0, height = 0;        // px
   std::vector<uint8_t> data;
+  // The head angles (rad) of the body sensors that announced this frame: the head's pose at
+  // the tick the image was taken. Unknown for a frame that arrived before those sensors.
+  bool head_known = false;
+  double head_pan = 0, head_tilt = 0;
 };
 
 class RobotNode {
@@ -90,6 +95,7 @@ class RobotNode {
 
  private:
   void drain_frames();
+  void attach_head(CameraImage& image) const;
   void take_game();
   void deliver_events(uint64_t up_to, const std::function<void(const qs_msg_RefereeEvent&)>& on_event);
   RobotKey key_;
@@ -135,6 +141,9 @@ class RobotNode {
   std::map<uint32_t, CameraImage> pending_frames_;  // lockstep: by number, at most kPendingFrames
   std::atomic<uint32_t> announced_frame_{0};        // newest frame number the sensors named
   std::atomic<uint64_t> refused_frames_{0};
+  // head angles of the newest announced frames, by number (sensors thread writes, vision reads)
+  mutable std::mutex heads_mutex_;
+  std::map<uint32_t, std::pair<float, float>> announced_heads_;
   uint64_t sensor_samples_ = 0;
   uint64_t foreign_samples_ = 0;
 };

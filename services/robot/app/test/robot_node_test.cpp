@@ -173,3 +173,36 @@ TEST(RobotNodeLockstep, ARobotJoiningMidMatchDoesNotReplayEarlierEvents) {
   EXPECT_TRUE(node.sync_game(s.tick, 2s, on_event));
   EXPECT_EQ(delivered, (std::vector<uint64_t>{3}));
 }
+
+// A camera frame is handed out with the head angles of the sensors that announced it (the
+// tick it was taken at), so see() reads it with the head's pose of that tick.
+TEST(RobotNodeLockstep, AFrameCarriesTheHeadAnglesOfTheSensorsThatAnnouncedIt) {
+  const RobotKey key{Team::kRed, 4};
+  FakeSim sim(key);
+  dds::Topic<qs_msg_CameraFrame> camera_topic(sim.p, topics::kCameraFrame);
+  dds::Writer<qs_msg_CameraFrame> camera(sim.robot_pub, camera_topic, dds::Qos::sensor_stream(2, true));
+  robot::RobotNode node(cfg(), key);
+  ASSERT_NO_FATAL_FAILURE(join(sim, node));
+  ASSERT_TRUE(camera.wait_for_readers(1, 5s));
+  qs_msg_CameraFrame f;
+  std::memset(&f, 0, sizeof f);
+  f.robot = dds::to_msg(key);
+  f.frame = 1;
+  f.tick = 7;
+  camera.write(f);
+  qs_msg_BodySensors s;
+  std::memset(&s, 0, sizeof s);
+  s.robot = dds::to_msg(key);
+  s.tick = 7;
+  s.head_pan = 0.25f;
+  s.head_tilt = -0.5f;
+  s.camera_frame = 1;
+  sim.sensors.write(s);
+  qs_msg_BodySensors got;
+  ASSERT_TRUE(node.next_sensors(got, 2s));
+  robot::CameraImage image;
+  ASSERT_TRUE(node.wait_frame(got.camera_frame, image, 2s));
+  EXPECT_TRUE(image.head_known);
+  EXPECT_FLOAT_EQ(static_cast<float>(image.head_pan), 0.25f);
+  EXPECT_FLOAT_EQ(static_cast<float>(image.head_tilt), -0.5f);
+}
