@@ -1,16 +1,16 @@
-// The referee-simulator process: owns the physics world, the referee and the clock, and
-// talks to the robots through the SimBridge.
+// The referee-simulator process: the loop joining the DDS-free core (sim/core/sim_world.hpp:
+// physics, referee, cameras) to its DDS edge (sim/bridge/sim_bridge.hpp) and the wall clock.
 //
 // Per tick k (control period `tick`, a whole number of physics steps):
-//   1. sensors of tick k (and a camera frame when due) to every live robot;
+//   1. the core's sensors of tick k (and camera frames when due) to every live robot;
 //   2. lockstep: wait for every live robot's command for tick k (deadline per tick; a
 //      miss is counted for that robot); real time: take the newest commands;
-//   3. apply the validated targets, step the physics tick/physics_step times;
-//   4. the referee judges the new world; its placements and limp/revive orders are applied;
-//   5. game state, referee events and ground truth are published;
-//   6. real time: sleep until the wall clock catches up.
-// Same seed and inputs in lockstep give the same world: the final hash is printed and
-// published in the last game state.
+//   3. the core steps with the validated targets: physics, referee, placements, limp/revive;
+//   4. referee events (then the commands rejected this tick), game state and ground truth
+//      are published;
+//   5. real time: sleep until the wall clock catches up.
+// Same seed and inputs in lockstep give the same world: the final hash and the hash trail
+// digest are printed, the final hash is published in the last game state.
 #pragma once
 
 #include <memory>
@@ -18,8 +18,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "common/config/match_config.hpp"
 #include "common/dds/dds.hpp"
+#include "sim/bridge/command_validator.hpp"
 
 namespace qs::sim {
 
@@ -40,13 +43,32 @@ class StartTimeout : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct RobotRunSummary {
+  RobotKey robot;
+  uint64_t missed_ticks = 0;  // lockstep: waited for and not answered
+  CommandCounters commands;
+  double walked_m = 0;
+  bool lost = false;  // at the end
+};
+
 struct SimulationSummary {
   uint64_t ticks = 0;
   double simulated_s = 0;
   double wall_s = 0;
+  double real_time_factor = 0;  // simulated_s / wall_s
   uint64_t final_hash = 0;
+  uint64_t trail_digest = 0;
   int score_red = 0, score_blue = 0;
+  uint64_t deadline_misses = 0;  // lockstep: ticks a live robot did not answer in time
+  std::vector<RobotRunSummary> robots;
 };
+
+// The end-of-run summary of quadsoccer-sim (common/util/run_summary.hpp): program,
+// exit_code, ticks, simulated_s, wall_s, real_time_factor, hash_trail_digest and
+// final_world_hash ("0x" and 16 hex digits), score {red, blue}, lockstep_deadline_misses,
+// robots_lost (names), robots (per robot: name, missed_ticks, accepted, clamped, rejected
+// {stale, future, non_finite, foreign}, walked_m, lost).
+nlohmann::json summary_json(const SimulationSummary& s, int exit_code);
 
 class Simulation {
  public:

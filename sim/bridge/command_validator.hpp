@@ -5,21 +5,15 @@
 // Never lets a non-finite value through; every rejection and clamp is counted.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <string>
 
 #include "commands.h"
 #include "common/model/robot_model.hpp"
 #include "common/util/robot_id.hpp"
+#include "sim/core/servo_targets.hpp"
 
 namespace qs::sim {
-
-struct ServoTargets {
-  std::array<float, model::kLegJoints> leg{};  // rad
-  float head_pan = 0;                          // rad
-  float head_tilt = 0;                         // rad
-};
 
 struct CommandCounters {
   uint64_t accepted = 0;

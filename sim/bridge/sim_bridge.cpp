@@ -1,6 +1,54 @@
 #include "sim/bridge/sim_bridge.hpp"
 
+#include <cstring>
+
+#include "common/dds/convert.hpp"
+#include "common/util/clock.hpp"
+
 namespace qs::sim {
+
+namespace {
+
+qs_msg_Vector3 v3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+qs_msg_Quaternion q4(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+
+qs_msg_BodySensors body_sensors(const RobotKey& key, const Sensing& sensing, const RobotSensing& r) {
+  qs_msg_BodySensors s;
+  std::memset(&s, 0, sizeof s);
+  s.robot = dds::to_msg(key);
+  s.tick = sensing.tick;
+  s.sim_ns = sensing.sim_ns;
+  const physics::RobotSensorData& d = r.body;
+  for (int j = 0; j < model::kLegJoints; ++j) {
+    s.joint_angle[j] = static_cast<float>(d.joint_angle[j]);
+    s.joint_velocity[j] = static_cast<float>(d.joint_velocity[j]);
+  }
+  s.head_pan = static_cast<float>(d.head_pan);
+  s.head_tilt = static_cast<float>(d.head_tilt);
+  for (int a = 0; a < 3; ++a) s.accelerometer[a] = static_cast<float>(d.accelerometer[a]);
+  for (int l = 0; l < model::kLegs; ++l) s.paw_contact[l] = d.paw_contact[l];
+  s.ball_touch = r.ball_touch;
+  s.camera_frame = r.camera_frame;
+  return s;
+}
+
+// Borrows `pixels` (no copy): valid while they are.
+qs_msg_CameraFrame camera_frame(const RobotKey& key, const Sensing& sensing, const RobotSensing& r,
+                                const std::vector<uint8_t>& pixels) {
+  qs_msg_CameraFrame f;
+  std::memset(&f, 0, sizeof f);
+  f.robot = dds::to_msg(key);
+  f.frame = r.camera_frame;
+  f.tick = sensing.tick;
+  f.capture_ns = sensing.sim_ns;
+  f.layout = qs_msg_PIXEL_YUYV;
+  f.width = static_cast<uint16_t>(sensing.camera_width);
+  f.height = static_cast<uint16_t>(sensing.camera_height);
+  qs_borrow(f.data, const_cast<uint8_t*>(pixels.data()), static_cast<uint32_t>(pixels.size()));
+  return f;
+}
+
+}  // namespace
 
 struct SimBridge::RobotLink {
   RobotLink(const dds::Participant& p, const model::RobotModel& model, RobotKey k,
@@ -37,6 +85,7 @@ struct SimBridge::RobotLink {
   std::vector<uint8_t> last_pixels;
   bool frame_this_tick = false;
   size_t readers_at_publish = 0;
+  uint64_t missed_ticks = 0;
 };
 
 SimBridge::SimBridge(const dds::DomainConfig& domain, const model::RobotModel& model,
@@ -75,24 +124,29 @@ const ServoTargets& SimBridge::targets(size_t i) const { return robots_[i]->targ
 int64_t SimBridge::last_command_tick(size_t i) const { return robots_[i]->last_tick; }
 std::chrono::steady_clock::time_point SimBridge::last_command_time(size_t i) const { return robots_[i]->last_time; }
 const CommandCounters& SimBridge::command_counters(size_t i) const { return robots_[i]->validator.counters(); }
+uint64_t SimBridge::missed_ticks(size_t i) const { return robots_[i]->missed_ticks; }
 void SimBridge::reset_command_tick(size_t i, uint32_t tick) { robots_[i]->validator.reset_tick(tick); }
 
-void SimBridge::publish_sensors(size_t i, const qs_msg_BodySensors& s) {
+void SimBridge::publish_sensors(size_t i, const Sensing& sensing, const std::vector<uint8_t>& pixels) {
   RobotLink& r = *robots_[i];
+  const RobotSensing& in = sensing.robots[i];
+  if (in.camera_frame != 0) {
+    qs_msg_CameraFrame f = camera_frame(r.key, sensing, in, pixels);
+    f.wall_ns = wall_ns();
+    r.camera.write(f);
+    if (lockstep_) {
+      r.last_frame = f;
+      r.last_pixels = pixels;
+      qs_borrow(r.last_frame.data, r.last_pixels.data(), static_cast<uint32_t>(r.last_pixels.size()));
+    }
+  }
+  qs_msg_BodySensors s = body_sensors(r.key, sensing, in);
+  s.wall_ns = wall_ns();
   r.sensors.write(s);
   r.last_sensors = s;
   r.have_sensors = true;
   r.frame_this_tick = s.camera_frame != 0 && r.last_frame.frame == s.camera_frame;
   r.readers_at_publish = r.sensors.matched_readers();
-}
-
-void SimBridge::publish_frame(size_t i, const qs_msg_CameraFrame& f) {
-  RobotLink& r = *robots_[i];
-  r.camera.write(f);
-  if (!lockstep_) return;
-  r.last_frame = f;
-  r.last_pixels.assign(f.data._buffer, f.data._buffer + f.data._length);
-  qs_borrow(r.last_frame.data, r.last_pixels.data(), static_cast<uint32_t>(r.last_pixels.size()));
 }
 
 void SimBridge::republish_to_new_readers(size_t i) {
@@ -107,9 +161,67 @@ void SimBridge::republish_to_new_readers(size_t i) {
   r.sensors.write(r.last_sensors);
   ++republished_;
 }
-void SimBridge::publish_game_state(const qs_msg_GameState& g) const { game_writer_->write(g); }
-void SimBridge::publish_event(const qs_msg_RefereeEvent& e) const { event_writer_->write(e); }
-void SimBridge::publish_truth(const qs_msg_GroundTruth& t) const { truth_writer_->write(t); }
+
+void SimBridge::publish_game_state(const GameView& v, GamePhase phase, double real_time_factor) {
+  qs_msg_GameState g;
+  std::memset(&g, 0, sizeof g);
+  g.phase = dds::to_msg(phase);
+  g.clock = lockstep_ ? qs_msg_CLOCK_LOCKSTEP : qs_msg_CLOCK_REALTIME;
+  g.tick = v.tick;
+  g.match_time = v.match_time;
+  g.duration = v.duration;
+  g.half = static_cast<uint8_t>(v.half);
+  g.score_red = static_cast<uint16_t>(v.score_red);
+  g.score_blue = static_cast<uint16_t>(v.score_blue);
+  g.kickoff = dds::to_msg(v.kickoff);
+  g.robots_alive = static_cast<uint16_t>(v.robots_alive);
+  g.robots_total = static_cast<uint16_t>(v.robots_total);
+  g.real_time_factor = real_time_factor;
+  g.world_hash = v.world_hash;
+  g.seed = v.seed;
+  g.event_seq = event_seq_;
+  game_writer_->write(g);
+}
+
+void SimBridge::publish_event(const referee::RefereeEvent& e) {
+  qs_msg_RefereeEvent m;
+  std::memset(&m, 0, sizeof m);
+  m.seq = ++event_seq_;
+  m.kind = dds::to_msg(e.kind);
+  m.tick = e.tick;
+  m.match_time = e.match_time;
+  m.team = dds::to_msg(e.team);
+  m.has_robot = e.robot.has_value();
+  if (e.robot) m.robot = dds::to_msg(*e.robot);
+  std::strncpy(m.detail, e.detail.c_str(), sizeof m.detail - 1);
+  event_writer_->write(m);
+}
+
+void SimBridge::publish_truth(const WorldTruth& w) {
+  qs_msg_GroundTruth t;
+  std::memset(&t, 0, sizeof t);
+  t.tick = w.tick;
+  t.match_time = w.match_time;
+  t.world_hash = w.world_hash;
+  t.ball.position = v3(w.ball.position);
+  t.ball.orientation = {1, 0, 0, 0};
+  t.ball.linear_velocity = v3(w.ball.velocity);
+  t.ball.angular_velocity = v3(w.ball.angular_velocity);
+  truth_robots_.resize(w.robots.size());
+  for (size_t i = 0; i < w.robots.size(); ++i) {
+    const RobotTruth& s = w.robots[i];
+    qs_msg_RobotTruth& r = truth_robots_[i];
+    r.robot = dds::to_msg(s.key);
+    r.trunk.position = v3(s.trunk.X_FieldTrunk.position);
+    r.trunk.orientation = q4(s.trunk.X_FieldTrunk.orientation);
+    r.trunk.linear_velocity = v3(s.trunk.velocity);
+    r.trunk.angular_velocity = v3(s.trunk.angular_velocity);
+    r.fallen = s.fallen;
+    r.lost = s.lost;
+  }
+  qs_borrow(t.robots, truth_robots_.data(), static_cast<uint32_t>(truth_robots_.size()));
+  truth_writer_->write(t);
+}
 
 size_t SimBridge::poll_commands(uint32_t current, uint32_t window) {
   size_t rejected = 0;
@@ -136,6 +248,10 @@ size_t SimBridge::poll_commands(uint32_t current, uint32_t window) {
 std::vector<bool> SimBridge::wait_commands(uint32_t tick, const std::vector<bool>& need,
                                            std::chrono::steady_clock::time_point deadline) {
   std::vector<bool> answered(robots_.size(), false);
+  const auto count_missed = [&] {
+    for (size_t i = 0; i < robots_.size(); ++i) robots_[i]->missed_ticks += need[i] && !answered[i];
+    return answered;
+  };
   for (;;) {
     poll_commands(tick, 0);
     bool all = true;
@@ -148,9 +264,9 @@ std::vector<bool> SimBridge::wait_commands(uint32_t tick, const std::vector<bool
       if (waiting && !answered[i]) republish_to_new_readers(i);
       all = all && (answered[i] || !waiting);
     }
-    if (all || dds::Shutdown::requested()) return answered;
+    if (all || dds::Shutdown::requested()) return count_missed();
     const auto now = std::chrono::steady_clock::now();
-    if (now >= deadline) return answered;
+    if (now >= deadline) return count_missed();
     // wake at least every 50 ms to see a writer vanish
     waitset_.wait(std::min<std::chrono::nanoseconds>(deadline - now, std::chrono::milliseconds(50)));
   }

@@ -1,5 +1,6 @@
-// The simulator's DDS edge: turns the world's outputs into samples and robots' commands
-// into validated servo targets. No physics or referee logic here.
+// The simulator's DDS edge: turns the core's plain outputs (sim/core/sim_world.hpp) into
+// samples and robots' commands into validated servo targets. No physics or referee logic
+// here; enums and robot ids convert through common/dds/convert.hpp.
 //
 // Writes, per robot partition robot/<team>/<n>: qs_camera_frame, qs_body_sensors
 //   (sensor stream; reliable in lockstep so no tick is lost).
@@ -17,6 +18,8 @@
 #include "common/dds/types.hpp"
 #include "common/model/robot_model.hpp"
 #include "sim/bridge/command_validator.hpp"
+#include "sim/core/sim_world.hpp"
+#include "sim/referee/referee_actions.hpp"
 
 namespace qs::sim {
 
@@ -29,14 +32,17 @@ class SimBridge {
   size_t robot_count() const { return robots_.size(); }
   const RobotKey& robot(size_t i) const;
 
-  // Lockstep keeps the tick's sensors and frame of robot i to write them again, while the
-  // tick waits, to a sensor reader that matched after they were sent (a restarted robot).
-  void publish_sensors(size_t i, const qs_msg_BodySensors& s);
-  void publish_frame(size_t i, const qs_msg_CameraFrame& f);  // before publish_sensors of the tick
+  // Robot i's camera frame of the tick (if it has one; `pixels` holds it), then its body
+  // sensors. Lockstep keeps both to write them again, while the tick waits, to a sensor
+  // reader that matched after they were sent (a restarted robot).
+  void publish_sensors(size_t i, const Sensing& s, const std::vector<uint8_t>& pixels);
   uint64_t republished() const { return republished_; }
-  void publish_game_state(const qs_msg_GameState& g) const;
-  void publish_event(const qs_msg_RefereeEvent& e) const;
-  void publish_truth(const qs_msg_GroundTruth& t) const;
+  // The game state in `phase` (the view's own phase, or INITIAL while waiting, FINISHED at
+  // the end); carries the clock mode and the seq of the last event published.
+  void publish_game_state(const GameView& g, GamePhase phase, double real_time_factor);
+  // Numbers the event (seq 1, 2, ... over the match; the referee's own seq is not used).
+  void publish_event(const referee::RefereeEvent& e);
+  void publish_truth(const WorldTruth& t);
 
   // Takes every command that arrived; the valid ones update the robot's targets.
   // Returns how many were rejected (each also reported through take_rejections).
@@ -45,7 +51,8 @@ class SimBridge {
   size_t poll_commands(uint32_t current, uint32_t window);
   // Lockstep: waits until every robot i with need[i] has answered `tick` (or a later
   // tick) or the wall deadline passes; a robot with no matched command writer (process
-  // gone, lease expired) is not waited for. Returns which robots answered.
+  // gone, lease expired) is not waited for. Returns which robots answered; one with need[i]
+  // that did not counts a missed tick.
   std::vector<bool> wait_commands(uint32_t tick, const std::vector<bool>& need,
                                   std::chrono::steady_clock::time_point deadline);
 
@@ -56,6 +63,8 @@ class SimBridge {
   // Wall time of the last accepted command of robot i.
   std::chrono::steady_clock::time_point last_command_time(size_t i) const;
   const CommandCounters& command_counters(size_t i) const;
+  // Lockstep: ticks robot i was waited for (its process alive or not) and did not answer.
+  uint64_t missed_ticks(size_t i) const;
   // A restarted robot must count ticks from `tick` on.
   void reset_command_tick(size_t i, uint32_t tick);
   // (robot index, verdict) of every rejected or clamped command since the last call.
@@ -97,6 +106,8 @@ class SimBridge {
   dds::WaitSet sleep_waitset_;  // only the shutdown guard
   std::vector<std::pair<size_t, Verdict>> rejections_;
   uint64_t republished_ = 0;
+  uint64_t event_seq_ = 0;
+  std::vector<qs_msg_RobotTruth> truth_robots_;
 };
 
 }  // namespace qs::sim

@@ -1,5 +1,5 @@
 // The simulator converts PhysicsWorld::link_poses() into SceneRobot field by field
-// (sim/app/simulation.cpp); this checks that the physics' link frames are the frames
+// (sim/core/sim_world.cpp); this checks that the physics' link frames are the frames
 // robot_in_pose() builds from the model, so that tools rendering scenes from joint angles
 // show what the simulator shows.
 #include <gtest/gtest.h>

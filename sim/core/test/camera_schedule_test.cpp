@@ -1,5 +1,5 @@
 // Camera frames at the configured rate per robot, the robots' cameras taking turns.
-#include "sim/app/camera_schedule.hpp"
+#include "sim/core/camera_schedule.hpp"
 
 #include <gtest/gtest.h>
 
