@@ -1,14 +1,39 @@
 // quadsoccer-sim: the referee-simulator process.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <iostream>
 
 #include "common/config/match_config.hpp"
+#include "common/util/run_summary.hpp"
 #include "sim/app/simulation.hpp"
 
 using namespace qs;
 
 namespace {
+
+// The summary file's folder must exist and be writable before the match is played.
+void check_summary_path(const std::string& path) {
+  if (path.empty()) return;
+  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
+    throw std::invalid_argument("--summary " + path + ": folder " + dir.string() + " does not exist or is not writable");
+}
+
+// Plays the match; the exit code (0 played, 2 start timeout).
+int play(const sim::SimulationOptions& opt, sim::SimulationSummary& summary) {
+  sim::Simulation simulation(opt);
+  try {
+    summary = simulation.run();
+  } catch (const sim::StartTimeout& e) {
+    std::cout << std::flush;
+    std::cerr << "quadsoccer-sim: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
 
 int do_main(int argc, char** argv) {
   CLI::App app{"quadsoccer referee-simulator: ODE world, referee, clock; one process"};
@@ -19,6 +44,7 @@ int do_main(int argc, char** argv) {
   std::optional<std::string> mode;
   std::optional<int> red, blue;
   bool no_wait = false;
+  std::string summary_file;
   app.add_option("--match", match_file, "match description (deploy/matches/NAME.yaml)");
   app.add_option("--domain", opt.domain.domain_id, "DDS domain id (0..230)");
   app.add_option("--dds-config", opt.domain.config_file, "Cyclone XML for multi-host use (default: loopback only)");
@@ -34,6 +60,7 @@ int do_main(int argc, char** argv) {
          "exit 2 naming who is missing if not every robot (and the monitor) is matched within S s, "
          "instead of starting anyway after the match's join timeout (0 = that)")
       ->check(CLI::Range(0.0, 3600.0));
+  app.add_option("--summary", summary_file, "write the end-of-run summary (JSON) to FILE");
   CLI11_PARSE(app, argc, argv);
   try {
     opt.match = config::load_match_config(match_file);
@@ -45,20 +72,20 @@ int do_main(int argc, char** argv) {
     if (!app.get_option("--domain")->count()) opt.domain.domain_id = opt.match.domain;
     opt.match.validate();
     opt.domain.validate();
+    check_summary_path(summary_file);
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer-sim: " << e.what() << "\n";
     return 2;
   }
   if (no_wait) opt.wait_monitor = false;
-  sim::Simulation simulation(opt);
-  try {
-    simulation.run();
-  } catch (const sim::StartTimeout& e) {
-    std::cout << std::flush;
-    std::cerr << "quadsoccer-sim: " << e.what() << "\n";
-    return 2;
+  sim::SimulationSummary summary;
+  const int code = play(opt, summary);
+  std::string error;
+  if (!util::write_run_summary(summary_file, sim::summary_json(summary, code), &error)) {
+    std::cerr << "quadsoccer-sim: " << error << "\n";
+    return code == 0 ? 1 : code;
   }
-  return 0;
+  return code;
 }
 
 }  // namespace

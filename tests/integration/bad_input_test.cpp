@@ -76,3 +76,9 @@ TEST(BadInput, DomainOutOfRange) {
   expect_one_line_error(run({bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--domain", "500"}),
                         "domain id 500 is out of range");
 }
+
+TEST(BadInput, SimSummaryInAMissingFolder) {
+  const Result r = run({bin("quadsoccer-sim"), "--summary", "/nonexistent-qs-folder/sim.json"});
+  expect_one_line_error(r, "--summary /nonexistent-qs-folder/sim.json: folder /nonexistent-qs-folder does not exist");
+  EXPECT_EQ(r.code, 2);
+}
