@@ -22,17 +22,23 @@ void check_summary_path(const std::string& path) {
     throw std::invalid_argument("--summary " + path + ": folder " + dir.string() + " does not exist or is not writable");
 }
 
-// Plays the match; the exit code (0 played, 2 start timeout).
-int play(const sim::SimulationOptions& opt, sim::SimulationSummary& summary) {
+// Plays the match and writes its summary to `summary_file` (if given); the exit code
+// (0 played, 2 start timeout, 1 the summary could not be written).
+int play(const sim::SimulationOptions& opt, const std::string& summary_file) {
   sim::Simulation simulation(opt);
+  sim::SimulationSummary summary;
+  int code = 0;
   try {
     summary = simulation.run();
   } catch (const sim::StartTimeout& e) {
     std::cout << std::flush;
     std::cerr << "quadsoccer-sim: " << e.what() << "\n";
-    return 2;
+    code = 2;
   }
-  return 0;
+  std::string error;
+  if (util::write_run_summary(summary_file, sim::summary_json(summary, code), &error)) return code;
+  std::cerr << "quadsoccer-sim: " << error << "\n";
+  return code == 0 ? 1 : code;
 }
 
 int do_main(int argc, char** argv) {
@@ -78,14 +84,7 @@ int do_main(int argc, char** argv) {
     return 2;
   }
   if (no_wait) opt.wait_monitor = false;
-  sim::SimulationSummary summary;
-  const int code = play(opt, summary);
-  std::string error;
-  if (!util::write_run_summary(summary_file, sim::summary_json(summary, code), &error)) {
-    std::cerr << "quadsoccer-sim: " << error << "\n";
-    return code == 0 ? 1 : code;
-  }
-  return code;
+  return play(opt, summary_file);
 }
 
 }  // namespace
