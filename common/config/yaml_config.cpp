@@ -87,13 +87,17 @@ void MapReader::fail(const std::string& key, const std::string& what) const {
 }
 
 void MapReader::allow_only(std::initializer_list<const char*> known) const {
+  allow_only(std::vector<std::string>(known.begin(), known.end()));
+}
+
+void MapReader::allow_only(const std::vector<std::string>& known) const {
   for (const auto& kv : node_) {
     const std::string k = kv.first.as<std::string>();
     bool ok = false;
-    for (const char* kn : known) ok = ok || k == kn;
+    for (const auto& kn : known) ok = ok || k == kn;
     if (!ok) {
       std::string list;
-      for (const char* kn : known) list += std::string(list.empty() ? "" : ", ") + kn;
+      for (const auto& kn : known) list += (list.empty() ? "" : ", ") + kn;
       std::ostringstream m;
       m << file_ << ":" << kv.first.Mark().line + 1 << ": unknown key '" << key_path(k)
         << "' (known: " << list << ")";

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace qs::config {
 
@@ -28,6 +29,7 @@ class MapReader {
   MapReader(const YAML::Node& node, std::string file, std::string path = "");
   // Throws ConfigError if the map holds a key not in `known`.
   void allow_only(std::initializer_list<const char*> known) const;
+  void allow_only(const std::vector<std::string>& known) const;
   bool has(const std::string& key) const;
 
   double number(const std::string& key, double fallback) const;

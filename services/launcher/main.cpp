@@ -45,47 +45,8 @@ std::string exe_dir() {
 
 // The effective match description every child reads, so all agree on one configuration.
 std::string write_effective_match(const config::MatchConfig& m, const std::string& dir) {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "name" << YAML::Value << m.name;
-  out << YAML::Key << "duration" << YAML::Value << m.duration;
-  out << YAML::Key << "halves" << YAML::Value << m.halves;
-  out << YAML::Key << "seed" << YAML::Value << m.seed;
-  out << YAML::Key << "mode" << YAML::Value << config::clock_mode_name(m.mode);
-  out << YAML::Key << "domain" << YAML::Value << m.domain;
-  out << YAML::Key << "log" << YAML::Value << m.log;
-  out << YAML::Key << "field" << YAML::Value << m.field;
-  out << YAML::Key << "robot_model" << YAML::Value << m.robot_model;
-  out << YAML::Key << "calibration" << YAML::Value << m.calibration;
-  out << YAML::Key << "teams" << YAML::Value << YAML::BeginMap;
-  for (const auto* t : {&m.red, &m.blue}) {
-    out << YAML::Key << (t == &m.red ? "red" : "blue") << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "numbers" << YAML::Value << YAML::Flow << t->numbers;
-    out << YAML::Key << "program" << YAML::Value << t->program;
-    if (!t->rules.empty()) out << YAML::Key << "rules" << YAML::Value << t->rules;
-    out << YAML::EndMap;
-  }
-  out << YAML::EndMap;
-  out << YAML::Key << "timing" << YAML::Value << YAML::BeginMap << YAML::Key << "tick"
-      << YAML::Value << m.tick << YAML::Key << "physics_step" << YAML::Value << m.physics_step
-      << YAML::Key << "tick_deadline" << YAML::Value << m.tick_deadline << YAML::Key
-      << "join_timeout" << YAML::Value << m.join_timeout << YAML::Key << "start_timeout_s"
-      << YAML::Value << m.start_timeout << YAML::EndMap;
-  out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap << YAML::Key << "rate" << YAML::Value
-      << m.camera_rate << YAML::Key << "width" << YAML::Value << m.camera_width << YAML::Key << "height"
-      << YAML::Value << m.camera_height << YAML::EndMap;
-  out << YAML::Key << "referee" << YAML::Value << YAML::BeginMap << YAML::Key << "ball_stuck_s" << YAML::Value
-      << m.ball_stuck_s << YAML::Key << "fallen_reset_s" << YAML::Value << m.fallen_reset_s << YAML::Key
-      << "lost_after_s" << YAML::Value << m.lost_after_s << YAML::EndMap;
-  out << YAML::Key << "monitor" << YAML::Value << YAML::BeginMap << YAML::Key << "camera_every" << YAML::Value
-      << m.camera_every << YAML::EndMap;
-  out << YAML::Key << "learning" << YAML::Value << YAML::BeginMap << YAML::Key << "C" << YAML::Value
-      << m.learning.C << YAML::Key << "B" << YAML::Value << m.learning.B << YAML::Key << "epsilon"
-      << YAML::Value << m.learning.epsilon << YAML::Key << "weights_dir" << YAML::Value
-      << m.learning.weights_dir << YAML::EndMap;
-  out << YAML::EndMap;
   const std::string path = dir + "/match.yaml";
-  std::ofstream(path) << "# effective match description written by quadsoccer-launch\n" << out.c_str() << "\n";
+  std::ofstream(path) << "# effective match description written by quadsoccer-launch\n" << config::match_config_yaml(m) << "\n";
   return path;
 }
 

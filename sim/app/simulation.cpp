@@ -70,7 +70,7 @@ struct Simulation::Impl {
         robot_model(model::load_robot_model(o.match.robot_model)),
         keys(o.match.robots()),
         physics(field, robot_model, physics_options(o.match)),
-        referee(referee_config(o.match), field),
+        referee(o.match.referee_rules(), field),
         bridge(o.domain, robot_model, keys, o.match.mode == config::ClockMode::kLockstep),
         steps_per_tick(static_cast<int>(std::lround(o.match.tick / o.match.physics_step))),
         renderer(field, robot_model, render_options(o.match)) {
@@ -94,18 +94,6 @@ struct Simulation::Impl {
     physics::PhysicsOptions p;
     p.step = m.physics_step;
     return p;
-  }
-
-  static referee::RefereeConfig referee_config(const config::MatchConfig& m) {
-    referee::RefereeConfig r;
-    r.duration = m.duration;
-    r.halves = m.halves;
-    r.halftime_s = 2.0;
-    r.ball_stuck_s = m.ball_stuck_s;
-    r.fallen_reset_s = m.fallen_reset_s;
-    r.lost_after_s = m.lost_after_s;
-    r.validate();
-    return r;
   }
 
   bool lockstep() const { return opt.match.mode == config::ClockMode::kLockstep; }

@@ -2,7 +2,6 @@
 # small class per rule. The bridge feeds it world snapshots and applies its actions.
 add_library(qs_referee STATIC
   referee.cpp
-  referee_config.cpp
   kickoff_formation.cpp
   goal_rule.cpp
   ball_touch_rule.cpp
@@ -15,7 +14,6 @@ target_compile_options(qs_referee PRIVATE ${QS_WARNINGS})
 
 qs_add_test(referee_test
   SOURCES
-    test/referee_config_test.cpp
     test/kickoff_formation_test.cpp
     test/goal_rule_test.cpp
     test/ball_touch_rule_test.cpp

@@ -49,11 +49,13 @@
 #include "sim/referee/kickoff_formation.hpp"
 #include "sim/referee/lost_robot_rule.hpp"
 #include "sim/referee/match_clock.hpp"
+#include "common/config/referee_config.hpp"
 #include "sim/referee/referee_actions.hpp"
-#include "sim/referee/referee_config.hpp"
 #include "sim/referee/world_snapshot.hpp"
 
 namespace qs::referee {
+
+using config::RefereeConfig;  // the referee's parameters are part of the match's schema
 
 // The referee's part of qs_msg_GameState (clock mode, real-time factor, world hash and
 // seed are the bridge's).

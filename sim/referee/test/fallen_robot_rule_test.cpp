@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/referee/referee_config.hpp"
+#include "common/config/referee_config.hpp"
 
 namespace qs::referee {
 namespace {
@@ -11,7 +11,7 @@ const RobotKey kRed1{Team::kRed, 1};
 const RobotKey kBlue3{Team::kBlue, 3};
 
 TEST(FallenRobotRule, OffByDefaultRobotsMustGetUpThemselves) {
-  FallenRobotRule rule(RefereeConfig{}.fallen_reset_s);
+  FallenRobotRule rule(config::RefereeConfig{}.fallen_reset_s);
   auto first = rule.update(1.0, {{kRed1, true}});
   EXPECT_EQ(first.fell, std::vector{kRed1});
   for (int i = 1; i <= 10000; ++i) {

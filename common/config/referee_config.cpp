@@ -1,4 +1,4 @@
-#include "sim/referee/referee_config.hpp"
+#include "common/config/referee_config.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -6,7 +6,7 @@
 
 #include "common/util/robot_id.hpp"
 
-namespace qs::referee {
+namespace qs::config {
 
 namespace {
 
@@ -43,31 +43,31 @@ void RefereeConfig::validate() const {
     broken("first_kickoff", static_cast<int>(first_kickoff), "must be red or blue");
 }
 
-RefereeConfig load_referee_config(const config::MapReader& map) {
-  map.allow_only({"duration", "halves", "halftime_s", "kickoff_pause_s", "goal_reset_pause_s",
-                  "ball_stuck_s", "fallen_reset_s", "lost_after_s", "touch_debounce_s",
-                  "first_kickoff"});
-  RefereeConfig c;
-  // positive durations: the smallest representable step above zero is accepted
-  const double tiny = 1e-9;
-  c.duration = map.number_in("duration", c.duration, tiny, kMaxSeconds);
-  c.halves = map.integer_in("halves", c.halves, 1, kMaxHalves);
-  c.halftime_s = map.number_in("halftime_s", c.halftime_s, 0.0, kMaxSeconds);
-  c.kickoff_pause_s = map.number_in("kickoff_pause_s", c.kickoff_pause_s, 0.0, kMaxSeconds);
-  c.goal_reset_pause_s =
-      map.number_in("goal_reset_pause_s", c.goal_reset_pause_s, 0.0, kMaxSeconds);
-  c.ball_stuck_s = map.number_in("ball_stuck_s", c.ball_stuck_s, 0.0, kMaxSeconds);
-  c.fallen_reset_s = map.number_in("fallen_reset_s", c.fallen_reset_s, 0.0, kMaxSeconds);
-  c.lost_after_s = map.number_in("lost_after_s", c.lost_after_s, tiny, kMaxSeconds);
-  c.touch_debounce_s = map.number_in("touch_debounce_s", c.touch_debounce_s, 0.0, kMaxSeconds);
-  const std::string team = map.text("first_kickoff", team_name(c.first_kickoff));
-  try {
-    c.first_kickoff = parse_team(team);
-  } catch (const std::invalid_argument&) {
-    map.fail("first_kickoff", "must be red or blue");
-  }
-  c.validate();
-  return c;
+const Schema<RefereeConfig>& referee_schema() {
+  using R = RefereeConfig;
+  static const Schema<R> schema = [] {
+    constexpr double kHour = 3600;
+    Schema<R> s("the referee's pauses and rule thresholds, simulated s");
+    s.number("halftime_s", &R::halftime_s, "s", 0, kHour, "pause between two halves")
+        .number("kickoff_pause_s", &R::kickoff_pause_s, "s", 0, kHour,
+                "robots stand in formation before play starts")
+        .number("goal_reset_pause_s", &R::goal_reset_pause_s, "s", 0, kHour,
+                "after a goal, before the kick-off reset")
+        .number("ball_stuck_s", &R::ball_stuck_s, "s", 0, kHour,
+                "an untouched ball is dropped at the centre after this; 0 = off")
+        .number("fallen_reset_s", &R::fallen_reset_s, "s", 0, kHour,
+                "a fallen robot is put back standing after this; 0 = off (robots get up)")
+        .number("lost_after_s", &R::lost_after_s, "s", 0.1, kHour,
+                "without commands a robot is lost after this: simulated s (ticks) in lockstep, "
+                "wall s in real time")
+        .number("touch_debounce_s", &R::touch_debounce_s, "s", 0, 60,
+                "without contact before a robot's touch counts anew")
+        .choice("first_kickoff", &R::first_kickoff,
+                {{Team::kRed, team_name(Team::kRed)}, {Team::kBlue, team_name(Team::kBlue)}},
+                "the team that kicks off the first half");
+    return s;
+  }();
+  return schema;
 }
 
-}  // namespace qs::referee
+}  // namespace qs::config

@@ -1,13 +1,15 @@
-// The referee's parameters (deploy/rules/*.yaml): match length, pauses and rule thresholds.
-// All times are simulated seconds. A threshold of 0 switches its rule off where noted.
+// The referee's parameters: match length, pauses and rule thresholds. A match file's
+// `referee:` section holds them (referee_schema(); the length is the match's own `duration`
+// and `halves`). All times are simulated seconds. A threshold of 0 switches its rule off
+// where noted.
 #pragma once
 
 #include <string>
 
+#include "common/config/schema.hpp"
 #include "common/util/robot_id.hpp"
-#include "common/config/yaml_config.hpp"
 
-namespace qs::referee {
+namespace qs::config {
 
 struct RefereeConfig {
   double duration = 1200.0;         // s, whole match of playing time (all halves together)
@@ -24,12 +26,11 @@ struct RefereeConfig {
   // Throws std::invalid_argument naming the field, its value and the broken constraint,
   // e.g. "RefereeConfig.halves = 0: must lie in [1, 9]".
   void validate() const;
+  bool operator==(const RefereeConfig&) const = default;
 };
 
-// Reads the keys duration, halves, halftime_s, kickoff_pause_s, goal_reset_pause_s,
-// ball_stuck_s, fallen_reset_s, lost_after_s, touch_debounce_s, first_kickoff (red|blue)
-// of one YAML map; missing keys keep their defaults. Throws config::ConfigError naming
-// the file, line, key and value for an unknown key or a value out of range.
-RefereeConfig load_referee_config(const config::MapReader& map);
+// The keys of a match file's `referee:` section: every field but duration and halves (the
+// match's own), ranges as a match allows them.
+const Schema<RefereeConfig>& referee_schema();
 
-}  // namespace qs::referee
+}  // namespace qs::config

@@ -1,0 +1,15 @@
+// quadsoccer-config-doc: prints docs/config.md, the reference page of every configuration
+// key, made from the schemas in common/config. Reads nothing; writes the page to stdout.
+//   build/bin/quadsoccer-config-doc > docs/config.md
+#include <iostream>
+
+#include "common/config/match_config.hpp"
+
+int main(int argc, char**) {
+  if (argc > 1) {
+    std::cerr << "quadsoccer-config-doc: takes no arguments (prints docs/config.md)\n";
+    return 2;
+  }
+  std::cout << qs::config::config_reference_page();
+  return 0;
+}
