@@ -186,10 +186,14 @@ RefereeConfig MatchConfig::referee_rules() const {
 
 void MatchConfig::validate() const {
   const std::string where = file.empty() ? std::string("match") : file;
-  match_schema().check(*this, where);
   auto bad = [&](const std::string& field, const std::string& what) {
     throw ConfigError(where + ": " + field + ": " + what);
   };
+  // the words every program uses for a domain id out of range (--domain)
+  if (domain > dds::kMaxDomainId)
+    bad("domain", "domain id " + std::to_string(domain) + " is out of range (0.." +
+                      std::to_string(dds::kMaxDomainId) + ")");
+  match_schema().check(*this, where);
   if (red.numbers.size() + blue.numbers.size() == 0) bad("teams", "no robot in the match");
   for (const auto* t : {&red, &blue}) {
     std::set<int> seen;
