@@ -44,6 +44,7 @@ class ProcessGroup {
   // SIGTERM to every child at once, then as stop() for each: at most about `grace` in all.
   void stop_all(std::chrono::milliseconds grace);
   std::deque<Child>& children() { return children_; }
+  const std::deque<Child>& children() const { return children_; }
   // Where forwarded lines go; a progress line is erased first and redrawn by the caller.
   void set_progress_line(const std::string& line);
 

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <cstdio>
+
+#include "common/util/run_summary.hpp"
 #include "tests/integration/harness.hpp"
 
 using namespace qs::itest;
@@ -47,4 +50,47 @@ TEST(Launcher, WithoutRespawnADeadRobotFailsTheMatchButItStillEnds) {
           "the match finished degraded: red/1 failed (killed by signal Killed); red/1 lost at t "),
       std::string::npos)
       << out;
+}
+
+// --summary: the end-of-run JSON holds what the printed table says, read by a program.
+TEST(Launcher, SummaryHoldsTheMatchResult) {
+  const std::string dir = "/tmp/qs-itest-" + std::to_string(getpid());
+  const std::string log = dir + "-summary.db", summary = dir + "-summary.json";
+  std::remove(log.c_str());
+  std::remove(summary.c_str());
+  const std::string match = write_match("summary", 1, 1, 3, 7);
+  ChildProcess launch("launch", {bin("quadsoccer-launch"), "--config", match, "--log", log,
+                                 "--summary", summary});
+  ASSERT_EQ(launch.wait(120s), 0) << launch.output();
+  const nlohmann::json s = qs::util::read_run_summary(summary);
+  EXPECT_EQ(s["program"], "quadsoccer-launch") << s.dump();
+  EXPECT_EQ(s["exit_code"], 0) << s.dump();
+  EXPECT_EQ(s["seed"], 7) << s.dump();
+  EXPECT_EQ(s["started"], true) << s.dump();
+  EXPECT_EQ(s["score"]["red"], 0) << s.dump();
+  EXPECT_EQ(s["score"]["blue"], 0) << s.dump();
+  EXPECT_NEAR(s["match_time_s"].get<double>(), 3.0, 0.05) << s.dump();
+  EXPECT_TRUE(s["failed_processes"].empty()) << s.dump();
+  EXPECT_EQ(s["recording"]["path"], log) << s.dump();
+  EXPECT_EQ(s["recording"]["complete"], true) << s.dump();
+  ASSERT_TRUE(s["robots"].is_array()) << s.dump();
+  ASSERT_EQ(s["robots"].size(), 2u) << s.dump();
+  EXPECT_EQ(s["robots"][0]["robot"], "red/1") << s.dump();
+  EXPECT_EQ(s["robots"][1]["robot"], "blue/1") << s.dump();
+  // the digest the simulator printed, as printed
+  const std::string digest = s["hash_trail_digest"].get<std::string>();
+  EXPECT_NE(launch.output().find("hash trail digest " + digest + " over " +
+                                 std::to_string(s["hash_trail_ticks"].get<long long>()) + " ticks"),
+            std::string::npos)
+      << s.dump() << launch.output();
+  EXPECT_EQ(digest.size(), 18u) << digest;
+  // bad input: nothing starts, the summary says why
+  ChildProcess bad("bad", {bin("quadsoccer-launch"), "--config", "/nonexistent/m.yaml",
+                           "--summary", summary});
+  ASSERT_EQ(bad.wait(30s), 2) << bad.output();
+  const nlohmann::json b = qs::util::read_run_summary(summary);
+  EXPECT_EQ(b["exit_code"], 2) << b.dump();
+  EXPECT_EQ(b["error"], "/nonexistent/m.yaml: cannot be read") << b.dump();
+  std::remove(log.c_str());
+  std::remove(summary.c_str());
 }

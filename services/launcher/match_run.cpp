@@ -1,0 +1,444 @@
+#include "services/launcher/match_run.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "common/dds/convert.hpp"
+#include "common/dds/dds.hpp"
+#include "common/recording/localisation_error.hpp"
+#include "common/util/run_summary.hpp"
+
+namespace qs::launcher {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::pair<int, const char*> kExitCodes[] = {
+    {kClean,
+     "the match was played to its end, every robot in it throughout, recorded (unless --no-log)"},
+    {kDegraded,
+     "the match finished degraded: a process failed during play or a robot was lost (the output "
+     "says which)"},
+    {kBadStart,
+     "bad input (flags, match or referenced files; nothing started) or a failed start (a process "
+     "died or "
+     "was not ready within the start timeout; everything stopped)"},
+    {kMonitorLost, "the monitor was lost during the match: the recording is incomplete"},
+    {kInterrupted, "interrupted (Ctrl-C, SIGTERM)"},
+};
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", s);
+  return buf;
+}
+
+// A child's last lines, indented, on stderr (after the one line saying what happened).
+void print_tail(const Child& c) {
+  for (const auto& l : c.tail) std::cerr << "  [" << c.name << "] " << l << "\n";
+  if (c.tail.empty()) std::cerr << "  [" << c.name << "] (no output)\n";
+}
+
+std::string progress_text(const qs_msg_GameState& g, size_t robots_running) {
+  static const char* phases[] = {"initial", "kick-off", "playing", "half-time", "finished"};
+  char buf[256];
+  std::snprintf(
+      buf, sizeof buf,
+      "t %6.1f / %.0f s  half %d  red %d : %d blue  robots alive %d/%d (%zu processes)  %s  %.1fx",
+      g.match_time, g.duration, g.half, g.score_red, g.score_blue, g.robots_alive, g.robots_total,
+      robots_running, phases[std::min<int>(g.phase, 4)], g.real_time_factor);
+  return buf;
+}
+
+// The robots' self-localisation error over the match, from the recording (empty if there is
+// none or it cannot be read: the table then goes without it).
+std::map<std::string, recording::PoseErrorStats> localisation_from(const std::string& log) {
+  std::map<std::string, recording::PoseErrorStats> out;
+  if (log.empty() || !fs::exists(log)) return out;
+  try {
+    const recording::LogReader reader(log);
+    const auto report = recording::localisation_error(reader);
+    for (const auto& r : report.robots) out[r.robot] = r;
+  } catch (const std::exception& e) {
+    std::cerr << "quadsoccer match: no localisation error from " << log << ": " << e.what() << "\n";
+  }
+  return out;
+}
+
+// `truncated`: "" for a complete recording, else what the figures are from (they then say so).
+void print_summaries(const std::map<RobotKey, recording::RobotResult>& all,
+                     const std::map<std::string, recording::PoseErrorStats>& localisation,
+                     const std::string& truncated) {
+  for (const auto& [key, r] : all) {
+    std::cout << "  " << recording::format_robot_result(r);
+    if (const auto l = localisation.find(key.name());
+        l != localisation.end() && l->second.samples) {
+      std::printf("; localisation error p50 %.2f m, p90 %.2f m", l->second.median_m,
+                  l->second.p90_m);
+      if (!truncated.empty()) std::cout << " (" << truncated << ")";
+    }
+    std::cout << std::endl;
+  }
+}
+
+// "sim: hash trail digest 0x... over N ticks" among the simulator's last lines: the digest
+// and the tick count, or empty.
+std::pair<std::string, long long> hash_trail(const Child& sim) {
+  for (auto l = sim.tail.rbegin(); l != sim.tail.rend(); ++l) {
+    char digest[32] = {};
+    long long ticks = 0;
+    const auto at = l->find("hash trail digest ");
+    if (at != std::string::npos &&
+        std::sscanf(l->c_str() + at, "hash trail digest %31s over %lld ticks", digest, &ticks) == 2)
+      return {digest, ticks};
+  }
+  return {"", 0};
+}
+
+}  // namespace
+
+std::string exit_code_help() {
+  std::string text = "Exit codes (the first that applies):\n";
+  for (const auto& [code, what] : kExitCodes)
+    text += "  " + std::to_string(code) + "  " + what + "\n";
+  return text;
+}
+
+int finish_with_summary(const std::string& path, nlohmann::json s, int code) {
+  nlohmann::json out = {{"program", "quadsoccer-launch"}, {"exit_code", code}};
+  out.update(s);
+  std::string error;
+  if (!util::write_run_summary(path, out, &error)) {
+    std::cerr << "quadsoccer match: " << error << "\n";
+    return kBadStart;
+  }
+  return code;
+}
+
+struct MatchRun::Dds {
+  explicit Dds(uint32_t domain)
+      : participant(domain_config(domain), "launcher"),
+        game_topic(participant, topics::kGameState),
+        event_topic(participant, topics::kRefereeEvent),
+        game_sub(participant, {topics::kGamePartition}),
+        game_reader(game_sub, game_topic, dds::Qos::state(1)),
+        event_reader(game_sub, event_topic, dds::Qos::events(64)),
+        status_topic(participant, topics::kRobotStatus),
+        status_sub(participant, {"robot/*"}),
+        status_reader(status_sub, status_topic, dds::Qos::state(1).history_depth(64)) {}
+  static dds::DomainConfig domain_config(uint32_t domain) {
+    dds::DomainConfig dc;
+    dc.domain_id = domain;
+    return dc;
+  }
+  // the launcher watches the game state and the referee's events like any participant in "game"
+  dds::Participant participant;
+  dds::Topic<qs_msg_GameState> game_topic;
+  dds::Topic<qs_msg_RefereeEvent> event_topic;
+  dds::Subscriber game_sub;
+  dds::Reader<qs_msg_GameState> game_reader;
+  dds::Reader<qs_msg_RefereeEvent> event_reader;
+  // the robots' status for the end-of-match table (the launcher is no robot: it may read them)
+  dds::Topic<qs_msg_RobotStatus> status_topic;
+  dds::Subscriber status_sub;
+  dds::Reader<qs_msg_RobotStatus> status_reader;
+};
+
+MatchRun::MatchRun(const config::MatchConfig& m, const RunOptions& options, std::string bin)
+    : m_(m), options_(options), bin_(std::move(bin)) {
+  // the effective match description every child reads, so all agree on one configuration
+  run_dir_ = (fs::temp_directory_path() / ("quadsoccer-" + std::to_string(getpid()))).string();
+  fs::create_directories(run_dir_);
+  match_file_ = run_dir_ + "/match.yaml";
+  std::ofstream(match_file_) << "# effective match description written by quadsoccer-launch\n"
+                             << config::match_config_yaml(m_) << "\n";
+  dds_ = std::make_unique<Dds>(m_.domain);
+}
+
+MatchRun::~MatchRun() { remove_run_dir(); }
+
+void MatchRun::remove_run_dir() {
+  std::error_code ec;
+  fs::remove_all(run_dir_, ec);
+}
+
+int MatchRun::play() {
+  start();
+  if (!supervise()) return finish_with_summary(options_.summary, summary(), kBadStart);
+  stop_in_order();
+  return finish_with_summary(options_.summary, summary(), results());
+}
+
+void MatchRun::start() {
+  const std::string dom = std::to_string(m_.domain);
+  std::cout << "quadsoccer match '" << m_.name << "': " << m_.red.numbers.size() << " red v "
+            << m_.blue.numbers.size() << " blue, " << m_.duration << " s simulated, "
+            << config::clock_mode_name(m_.mode) << ", seed " << m_.seed << ", domain " << m_.domain
+            << (m_.log.empty() ? "" : ", log " + m_.log) << std::endl;
+  if (!m_.log.empty())
+    monitor_ = &group_.start("monitor", {bin_ + "/quadsoccer-monitor", "--log", m_.log, "--domain",
+                                         dom, "--camera-every", std::to_string(m_.camera_every),
+                                         "--match-info", match_file_});
+  // the simulator leaves PHASE_INITIAL only once every robot and the monitor are matched;
+  // not by the start timeout, it exits 2 naming who is missing (never "starts anyway")
+  sim_ = &group_.start("sim", {bin_ + "/quadsoccer-sim", "--match", match_file_, "--domain", dom,
+                               m_.log.empty() ? "--no-wait-monitor" : "--wait-monitor",
+                               "--start-timeout", std::to_string(m_.start_timeout)});
+  for (const auto& k : m_.robots())
+    group_.start(k.name(), {bin_ + "/quadsoccer-robot", "--team", team_name(k.team), "--number",
+                            std::to_string(k.number), "--domain", dom, "--match", match_file_});
+  started_at_ = std::chrono::steady_clock::now();
+  // the launcher's own bound, for a simulator that hangs before its start timeout can fire
+  start_deadline_ = started_at_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(m_.start_timeout + 5.0));
+  last_progress_ = started_at_ - 1h;
+}
+
+bool MatchRun::supervise() {
+  while (sim_->running && !stop_match_) {
+    const std::vector<Child*> exited = group_.pump(100ms);
+    take_game();
+    for (Child* c : exited) {
+      on_exit(*c);
+      if (!start_failure_.empty()) break;
+    }
+    if (!started_ && start_failure_.empty() && std::chrono::steady_clock::now() > start_deadline_) {
+      start_failure_ = "the simulator did not start the match within " +
+                       seconds_text(m_.start_timeout) + " s (start timeout) and did not say why";
+      culprits_ = {sim_};
+    }
+    if (dds::Shutdown::requested()) {
+      interrupted_ = true;
+      break;
+    }
+    if (!start_failure_.empty()) {
+      std::cerr << "quadsoccer match: " << start_failure_ << "; stopping everything" << std::endl;
+      group_.stop_all(3s);  // first, so that the culprits' last lines include their final words
+      for (const auto* c : culprits_) print_tail(*c);
+      remove_run_dir();
+      return false;
+    }
+    take_events();
+    take_status();
+    show_progress(false);
+  }
+  return true;
+}
+
+void MatchRun::take_game() {
+  dds_->game_reader.take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) {
+    game_ = g;
+    have_game_ = true;
+  });
+  if (!started_ && have_game_ && game_.phase != qs_msg_PHASE_INITIAL) {
+    started_ = true;
+    std::cout << "quadsoccer match: every process ready after "
+              << seconds_text(
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_)
+                         .count())
+              << " s; kick-off" << std::endl;
+  }
+}
+
+void MatchRun::on_exit(Child& c) {
+  if (!started_) return on_failed_start(c);  // before kick-off any exit is a failed start
+  if (&c == monitor_) return on_monitor_lost(c);
+  // a robot that died while the match runs: start it again (the referee revives its body
+  // when its commands come back; docs/match.md)
+  if (&c == sim_ || !c.failed() || respawned_[c.name] >= options_.respawn) return;
+  respawn(c);
+}
+
+void MatchRun::on_failed_start(Child& c) {
+  start_failure_ = c.name + " " + (c.failed() ? "failed" : "exited") + " before kick-off (" +
+                   c.describe_exit() + ")";
+  culprits_ = {&c};
+  if (&c != sim_ || !WIFEXITED(c.status) || WEXITSTATUS(c.status) != 2) return;
+  // the simulator's start timeout names who was not ready
+  for (const auto& l : c.tail)
+    if (const auto at = l.find("start timeout: "); at != std::string::npos) {
+      start_failure_ = l.substr(at + 15);
+      for (const auto& other : group_.children())
+        if (l.find(other.name + " (") != std::string::npos) culprits_.push_back(&other);
+    }
+}
+
+void MatchRun::on_monitor_lost(Child& c) {
+  // loud at once: stderr and the progress line, with the match time it happened
+  char at[64];
+  std::snprintf(at, sizeof at, "at t %.1f s (tick %u)", game_.match_time, game_.tick);
+  monitor_lost_ = at;
+  std::cerr << (isatty(STDERR_FILENO) ? "\n" : "") << "quadsoccer match: monitor lost "
+            << monitor_lost_ << " (" << c.describe_exit() << "): the recording " << m_.log
+            << " ends there; "
+            << (options_.stop_on_monitor_loss
+                    ? "stopping the match (--on-monitor-loss stop)"
+                    : "playing on unrecorded (--on-monitor-loss continue)")
+            << std::endl;
+  print_tail(c);
+  show_progress(true);
+  stop_match_ = options_.stop_on_monitor_loss;
+}
+
+void MatchRun::respawn(Child& c) {
+  const int n = ++respawned_[c.name];
+  c.replaced = true;
+  std::cerr << "quadsoccer match: " << c.name << " died (" << c.describe_exit()
+            << "); starting it again (" << n << " of " << options_.respawn << ")" << std::endl;
+  const std::string name = c.name;
+  const std::vector<std::string> argv = c.argv;
+  group_.start(name, argv);  // may move nothing: children live in a deque
+}
+
+void MatchRun::take_events() {
+  dds_->event_reader.take_each([&](const qs_msg_RefereeEvent& e, const dds_sample_info_t&) {
+    if (!e.has_robot) return;
+    const std::string name = dds::from_msg(e.robot).name();
+    if (e.kind == qs_msg_EVENT_ROBOT_LOST)
+      lost_robots_[name] += std::string(lost_robots_[name].empty() ? "" : ", ") + "lost at t " +
+                            seconds_text(e.match_time) + " s";
+    if (e.kind == qs_msg_EVENT_ROBOT_JOINED && lost_robots_.count(name))
+      lost_robots_[name] += ", rejoined at t " + seconds_text(e.match_time) + " s";
+  });
+}
+
+void MatchRun::take_status() {
+  dds_->status_reader.take_each([&](const qs_msg_RobotStatus& st, const dds_sample_info_t&) {
+    recording::RobotResult& r = results_[dds::from_msg(st.robot)];
+    r.robot = dds::from_msg(st.robot);
+    r.role_seconds.assign(st.role_seconds._buffer,
+                          st.role_seconds._buffer + st.role_seconds._length);
+    r.weights.assign(st.rule_weights._buffer, st.rule_weights._buffer + st.rule_weights._length);
+    r.touches = st.touches;
+    r.goals = st.goals;
+    r.falls = st.falls;
+  });
+}
+
+size_t MatchRun::robots_running() const {
+  size_t n = 0;
+  for (const auto& c : group_.children()) n += c.running && &c != sim_ && &c != monitor_;
+  return n;
+}
+
+// `now`: redraw at once (the monitor's loss); else at most every 200 ms on a terminal,
+// every 10 s into a file.
+void MatchRun::show_progress(bool now) {
+  const std::string suffix =
+      monitor_lost_.empty() ? std::string() : "  MONITOR LOST " + monitor_lost_ + ": unrecorded";
+  if (now) {
+    group_.set_progress_line(progress_text(game_, robots_running()) + suffix);
+    return;
+  }
+  const auto t = std::chrono::steady_clock::now();
+  const auto every = isatty(STDERR_FILENO) ? 200ms : 10000ms;
+  if (have_game_ && t - last_progress_ >= every) {
+    group_.set_progress_line(progress_text(game_, robots_running()) + suffix);
+    last_progress_ = t;
+  }
+}
+
+void MatchRun::stop_in_order() {
+  if (isatty(STDERR_FILENO)) std::cerr << "\n";
+  group_.stop(*sim_, 5s);
+  for (auto& c : group_.children())
+    if (&c != monitor_ && &c != sim_) group_.stop(c, 5s);
+  if (monitor_) group_.stop(*monitor_, 10s);
+  for (auto& c : group_.children()) {
+    if (&c == monitor_ && !monitor_lost_.empty()) continue;  // reported as the monitor loss
+    if (c.replaced) {
+      std::cerr << "quadsoccer match: " << c.name << " was restarted after it died ("
+                << c.describe_exit() << ")\n";
+      degraded_.push_back(c.name + " died and was restarted");
+      continue;
+    }
+    if (c.failed()) {
+      std::cerr << "quadsoccer match: " << c.name << " failed (" << c.describe_exit() << ")\n";
+      degraded_.push_back(c.name + " failed (" + c.describe_exit() + ")");
+    }
+  }
+  remove_run_dir();
+}
+
+int MatchRun::results() {
+  if (interrupted_) {
+    std::cerr << "quadsoccer match: interrupted\n";
+    return kInterrupted;
+  }
+  take_events();
+  take_status();
+  for (const auto& [name, what] : lost_robots_) degraded_.push_back(name + " " + what);
+  if (have_game_)
+    std::cout << "final: red " << game_.score_red << " : " << game_.score_blue << " blue after "
+              << game_.match_time << " s of play"
+              << (stop_match_ ? " (stopped: the monitor was lost)" : "") << std::endl;
+  print_summaries(results_, localisation_from(m_.log),
+                  monitor_lost_.empty()
+                      ? ""
+                      : "from a truncated recording, up to the monitor's loss " + monitor_lost_);
+  if (!monitor_lost_.empty()) {
+    std::cerr << "quadsoccer match: the recording is incomplete: the monitor was lost "
+              << monitor_lost_ << "; " << m_.log << " holds the match up to there\n";
+    return kMonitorLost;
+  }
+  if (!degraded_.empty()) {
+    std::string list;
+    for (const auto& d : degraded_) list += (list.empty() ? "" : "; ") + d;
+    std::cerr << "quadsoccer match: the match finished degraded: " << list << "\n";
+    return kDegraded;
+  }
+  return kClean;
+}
+
+nlohmann::json MatchRun::summary() const {
+  nlohmann::json s = {{"match", m_.name},
+                      {"seed", m_.seed},
+                      {"started", started_},
+                      {"interrupted", interrupted_},
+                      {"start_failure", start_failure_},
+                      {"degraded", degraded_}};
+  if (have_game_) {
+    s["score"] = {{"red", game_.score_red}, {"blue", game_.score_blue}};
+    s["match_time_s"] = game_.match_time;
+  }
+  nlohmann::json robots = nlohmann::json::array();
+  for (const auto& [key, r] : results_) {
+    const auto lost = lost_robots_.find(key.name());
+    robots.push_back({{"robot", key.name()},
+                      {"touches", r.touches},
+                      {"goals", r.goals},
+                      {"falls", r.falls},
+                      {"lost", lost == lost_robots_.end() ? "" : lost->second}});
+  }
+  s["robots"] = robots;
+  nlohmann::json failed = nlohmann::json::array();
+  for (const auto& c : group_.children())
+    if (c.failed() || c.replaced)
+      failed.push_back(
+          {{"process", c.name}, {"exit", c.describe_exit()}, {"restarted", c.replaced}});
+  s["failed_processes"] = failed;
+  if (m_.log.empty()) {
+    s["recording"] = nullptr;
+  } else {
+    s["recording"] = {{"path", m_.log},
+                      {"complete", started_ && !interrupted_ && monitor_lost_.empty() && monitor_ &&
+                                       !monitor_->failed()}};
+  }
+  if (sim_) {
+    const auto [digest, ticks] = hash_trail(*sim_);
+    if (!digest.empty()) {
+      s["hash_trail_digest"] = digest;
+      s["hash_trail_ticks"] = ticks;
+    }
+  }
+  return s;
+}
+
+}  // namespace qs::launcher

@@ -1,0 +1,108 @@
+// One match as the launcher plays it, after its preflight: writes the effective match file
+// for the children, starts the simulator, one process per robot and the monitor, supervises
+// the start (every process ready within the start timeout, or everything stops), shows the
+// progress line, announces a lost monitor at once, restarts dead robots (--respawn), stops
+// everything in order at the end and prints the results. Reads the game state and referee
+// events (the launcher is a participant in "game") and the robots' status; costs one DDS
+// participant and a poll every 100 ms. Writes the end-of-run summary (--summary).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/config/match_config.hpp"
+#include "common/dds/types.hpp"
+#include "common/recording/match_summary.hpp"
+#include "services/launcher/process_group.hpp"
+
+namespace qs::launcher {
+
+// The exit codes of ./quadsoccer match, the first that applies (also in --help and README).
+enum ExitCode : int {
+  kClean = 0,
+  kDegraded = 1,
+  kBadStart = 2,
+  kMonitorLost = 3,
+  kInterrupted = 130
+};
+// Each code with what it means, for --help.
+std::string exit_code_help();
+
+struct RunOptions {
+  int respawn = 0;                   // restarts per robot process that dies during play
+  bool stop_on_monitor_loss = true;  // --on-monitor-loss stop (else continue)
+  std::string summary;               // --summary FILE; "" = none
+};
+
+// Writes the end-of-run summary `s` (with program and exit_code) to `path` ("" = none);
+// returns `code`, or kBadStart when the file cannot be written (after saying why).
+int finish_with_summary(const std::string& path, nlohmann::json s, int code);
+
+class MatchRun {
+ public:
+  // `m` passed its preflight; `bin` is the folder of the project's programs.
+  MatchRun(const config::MatchConfig& m, const RunOptions& options, std::string bin);
+  ~MatchRun();
+  MatchRun(const MatchRun&) = delete;
+  MatchRun& operator=(const MatchRun&) = delete;
+
+  // Plays the match to its end; returns the exit code (and writes the summary).
+  int play();
+
+ private:
+  struct Dds;  // the launcher's participant and readers
+
+  void start();
+  // Until the simulator ends, the monitor is lost (with stop) or Ctrl-C; false after a
+  // failed start (everything stopped, the culprits' last lines printed).
+  bool supervise();
+  // One exited child: a failed start, the monitor's loss or a robot to restart.
+  void on_exit(Child& c);
+  void on_failed_start(Child& c);
+  void on_monitor_lost(Child& c);
+  void respawn(Child& c);
+  void take_game();
+  void take_events();
+  void take_status();
+  void show_progress(bool now);
+  size_t robots_running() const;
+  // Simulator, robots, then the monitor (so that it records to the end).
+  void stop_in_order();
+  // Prints what made the match degraded, the final score and the robots' table; returns the
+  // exit code.
+  int results();
+  nlohmann::json summary() const;
+  void remove_run_dir();
+
+  config::MatchConfig m_;
+  RunOptions options_;
+  std::string bin_;
+  std::string run_dir_;
+  std::string match_file_;
+  std::unique_ptr<Dds> dds_;
+  ProcessGroup group_;
+  Child* sim_ = nullptr;
+  Child* monitor_ = nullptr;
+  std::chrono::steady_clock::time_point started_at_, start_deadline_, last_progress_;
+
+  qs_msg_GameState game_{};
+  bool have_game_ = false;
+  bool started_ = false;  // the simulator left PHASE_INITIAL: every process was ready
+  bool interrupted_ = false;
+  bool stop_match_ = false;
+  std::string start_failure_;             // one line: who and why
+  std::vector<const Child*> culprits_;    // whose last lines follow it
+  std::string monitor_lost_;              // "" or "at t 12.3 s (tick 1230)"
+  std::map<std::string, int> respawned_;  // per robot name
+  std::map<RobotKey, recording::RobotResult> results_;
+  // robots the referee declared lost during play, and when they came back:
+  // name -> "lost at t 3.1 s[, rejoined at t 5.0 s]"
+  std::map<std::string, std::string> lost_robots_;
+  std::vector<std::string> degraded_;  // what made the match less than whole
+};
+
+}  // namespace qs::launcher
