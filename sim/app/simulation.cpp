@@ -44,20 +44,8 @@ struct Simulation::Impl {
         field(model::load_field_model(o.match.field)),
         robot_model(model::load_robot_model(o.match.robot_model)),
         keys(o.match.robots()),
-        world(o.match, referee_config(o.match), field, robot_model),
+        world(o.match, o.match.referee_rules(), field, robot_model),
         bridge(o.domain, robot_model, keys, o.match.mode == config::ClockMode::kLockstep) {}
-
-  static referee::RefereeConfig referee_config(const config::MatchConfig& m) {
-    referee::RefereeConfig r;
-    r.duration = m.duration;
-    r.halves = m.halves;
-    r.halftime_s = 2.0;
-    r.ball_stuck_s = m.ball_stuck_s;
-    r.fallen_reset_s = m.fallen_reset_s;
-    r.lost_after_s = m.lost_after_s;
-    r.validate();
-    return r;
-  }
 
   bool lockstep() const { return opt.match.mode == config::ClockMode::kLockstep; }
 
