@@ -53,8 +53,8 @@ class Schema {
   Schema& number(std::string key, double T::*m, std::string unit, double lo, double hi,
                  std::string doc) {
     Entry e = leaf(
-        key, "number", unit, [=](const T& t) { return number_text(t.*m); },
-        range_text(lo, hi), doc);
+        key, "number", unit, [=](const T& t) { return number_text(t.*m); }, range_text(lo, hi),
+        doc);
     e.load = [=](const MapReader& r, T& t) { t.*m = r.number_in(key, t.*m, lo, hi); };
     e.emit_value = [=](YAML::Emitter& out, const T& t) { out << t.*m; };
     e.check = [=](const T& t, const std::string& where, const std::string& path) {

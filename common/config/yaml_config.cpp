@@ -66,8 +66,8 @@ MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   if (!node_.IsMap()) {
     std::ostringstream m;
-    m << file_ << ":" << node_.Mark().line + 1 << ": " << (path_.empty() ? "document" : "'" + path_ + "'")
-      << " must be a map";
+    m << file_ << ":" << node_.Mark().line + 1 << ": "
+      << (path_.empty() ? "document" : "'" + path_ + "'") << " must be a map";
     throw ConfigError(m.str());
   }
 }
@@ -148,7 +148,8 @@ int MapReader::integer_in(const std::string& key, int fallback, int lo, int hi) 
       fail(key, "must be an integer");
     }
   }
-  if (v < lo || v > hi) fail(key, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  if (v < lo || v > hi)
+    fail(key, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
 }
 

@@ -15,9 +15,7 @@ namespace {
 constexpr uint32_t kXcdr1 = 1, kXcdr2 = 2;  // dds_istream_t::m_xcdr_version
 constexpr uint16_t kCdrBe = 0x0000, kCdrLe = 0x0001, kCdr2Be = 0x0006, kCdr2Le = 0x0007;
 
-constexpr bool host_is_little_endian() {
-  return std::endian::native == std::endian::little;
-}
+constexpr bool host_is_little_endian() { return std::endian::native == std::endian::little; }
 
 }  // namespace
 
@@ -33,10 +31,20 @@ bool cdr_decode(const dds_topic_descriptor_t* desc, const uint8_t* cdr, size_t s
   uint32_t xcdr = 0;
   bool little = false;
   switch (id) {
-    case kCdrBe: xcdr = kXcdr1; break;
-    case kCdrLe: xcdr = kXcdr1; little = true; break;
-    case kCdr2Be: xcdr = kXcdr2; break;
-    case kCdr2Le: xcdr = kXcdr2; little = true; break;
+    case kCdrBe:
+      xcdr = kXcdr1;
+      break;
+    case kCdrLe:
+      xcdr = kXcdr1;
+      little = true;
+      break;
+    case kCdr2Be:
+      xcdr = kXcdr2;
+      break;
+    case kCdr2Le:
+      xcdr = kXcdr2;
+      little = true;
+      break;
     default: {
       char b[64];
       std::snprintf(b, sizeof b, "unknown encapsulation 0x%04x", id);
@@ -52,8 +60,10 @@ bool cdr_decode(const dds_topic_descriptor_t* desc, const uint8_t* cdr, size_t s
   std::memcpy(buf.get(), cdr + 4, payload);
   uint32_t off = 0;
   const bool bswap = little != host_is_little_endian();
-  if (!dds_stream_normalize_data(reinterpret_cast<char*>(buf.get()), &off, payload, bswap, xcdr, desc->m_ops))
-    return fail("bytes are not a valid " + std::string(desc->m_typename) + " (truncated or corrupt)");
+  if (!dds_stream_normalize_data(reinterpret_cast<char*>(buf.get()), &off, payload, bswap, xcdr,
+                                 desc->m_ops))
+    return fail("bytes are not a valid " + std::string(desc->m_typename) +
+                " (truncated or corrupt)");
   dds_istream_t is{reinterpret_cast<const unsigned char*>(buf.get()), payload, 0, xcdr};
   dds_stream_read(&is, static_cast<char*>(sample), desc->m_ops);
   return true;

@@ -30,9 +30,13 @@ static_assert(static_cast<int>(EventKind::kMatchEnd) == qs_msg_EVENT_MATCH_END);
 static_assert(static_cast<int>(EventKind::kCommandRejected) == qs_msg_EVENT_COMMAND_REJECTED);
 
 inline qs_msg_GamePhase to_msg(GamePhase p) { return static_cast<qs_msg_GamePhase>(p); }
-inline qs_msg_RefereeEventKind to_msg(EventKind k) { return static_cast<qs_msg_RefereeEventKind>(k); }
+inline qs_msg_RefereeEventKind to_msg(EventKind k) {
+  return static_cast<qs_msg_RefereeEventKind>(k);
+}
 // Wire values outside the enumerations (a rogue sample) must be refused before converting.
-inline bool valid_phase(qs_msg_GamePhase p) { return p >= qs_msg_PHASE_INITIAL && p <= qs_msg_PHASE_FINISHED; }
+inline bool valid_phase(qs_msg_GamePhase p) {
+  return p >= qs_msg_PHASE_INITIAL && p <= qs_msg_PHASE_FINISHED;
+}
 inline bool valid_kind(qs_msg_RefereeEventKind k) {
   return k >= qs_msg_EVENT_GOAL && k <= qs_msg_EVENT_COMMAND_REJECTED;
 }
@@ -42,8 +46,12 @@ inline EventKind from_msg(qs_msg_RefereeEventKind k) { return static_cast<EventK
 inline qs_msg_Team to_msg(Team team) { return static_cast<qs_msg_Team>(team); }
 // A team from the wire; an out-of-range value (a rogue sample) reads as blue, which callers
 // that must refuse such samples check with valid_team first.
-inline Team from_msg(qs_msg_Team team) { return team == qs_msg_TEAM_RED ? Team::kRed : Team::kBlue; }
-inline bool valid_team(qs_msg_Team team) { return team == qs_msg_TEAM_RED || team == qs_msg_TEAM_BLUE; }
+inline Team from_msg(qs_msg_Team team) {
+  return team == qs_msg_TEAM_RED ? Team::kRed : Team::kBlue;
+}
+inline bool valid_team(qs_msg_Team team) {
+  return team == qs_msg_TEAM_RED || team == qs_msg_TEAM_BLUE;
+}
 
 inline qs_msg_RobotId to_msg(const RobotKey& key) {
   qs_msg_RobotId id;
@@ -51,7 +59,9 @@ inline qs_msg_RobotId to_msg(const RobotKey& key) {
   id.number = static_cast<uint8_t>(key.number);
   return id;
 }
-inline RobotKey from_msg(const qs_msg_RobotId& id) { return RobotKey{from_msg(id.team), id.number}; }
+inline RobotKey from_msg(const qs_msg_RobotId& id) {
+  return RobotKey{from_msg(id.team), id.number};
+}
 // True when a sample's robot id names exactly this robot (a rogue team value names none).
 inline bool names(const qs_msg_RobotId& id, const RobotKey& key) {
   return id.team == to_msg(key.team) && id.number == key.number;

@@ -24,14 +24,15 @@ dds_return_t check(dds_return_t rc, const char* what) {
 
 void DomainConfig::validate() const {
   if (domain_id > kMaxDomainId)
-    throw std::invalid_argument("domain id " + std::to_string(domain_id) +
-                                " is out of range (0.." + std::to_string(kMaxDomainId) + ")");
+    throw std::invalid_argument("domain id " + std::to_string(domain_id) + " is out of range (0.." +
+                                std::to_string(kMaxDomainId) + ")");
   if (lease.count() < 100 || lease.count() > 600000)
     throw std::invalid_argument("lease " + std::to_string(lease.count()) +
                                 " ms is out of range (100..600000 ms)");
   if (!config_file.empty()) {
     std::ifstream in(config_file);
-    if (!in) throw std::invalid_argument("DDS configuration file '" + config_file + "' cannot be read");
+    if (!in)
+      throw std::invalid_argument("DDS configuration file '" + config_file + "' cannot be read");
   }
 }
 
@@ -184,8 +185,8 @@ Participant::Participant(const DomainConfig& config, const std::string& name)
     : domain_(domain_for(config)), name_(name), domain_id_(config.domain_id) {
   Qos q;
   q.entity_name(name);
-  Entity created(check(dds_create_participant(config.domain_id, q.get(), nullptr),
-                       "dds_create_participant"));
+  Entity created(
+      check(dds_create_participant(config.domain_id, q.get(), nullptr), "dds_create_participant"));
   static_cast<Entity&>(*this) = std::move(created);
 }
 
@@ -195,9 +196,9 @@ Participant::~Participant() {
 }
 
 Publisher::Publisher(const Participant& participant, const std::vector<std::string>& partitions)
-    : Entity(check(dds_create_publisher(participant.handle(),
-                                        Qos().partitions(partitions).get(), nullptr),
-                   "dds_create_publisher")) {}
+    : Entity(check(
+          dds_create_publisher(participant.handle(), Qos().partitions(partitions).get(), nullptr),
+          "dds_create_publisher")) {}
 
 bool writer_wait_for_acks(dds_entity_t writer, std::chrono::milliseconds timeout) {
   const dds_return_t rc = dds_wait_for_acks(writer, DDS_MSECS(timeout.count()));
@@ -207,9 +208,9 @@ bool writer_wait_for_acks(dds_entity_t writer, std::chrono::milliseconds timeout
 }
 
 Subscriber::Subscriber(const Participant& participant, const std::vector<std::string>& partitions)
-    : Entity(check(dds_create_subscriber(participant.handle(),
-                                         Qos().partitions(partitions).get(), nullptr),
-                   "dds_create_subscriber")) {}
+    : Entity(check(
+          dds_create_subscriber(participant.handle(), Qos().partitions(partitions).get(), nullptr),
+          "dds_create_subscriber")) {}
 
 bool wait_until(const std::function<size_t()>& count, size_t expected,
                 std::chrono::milliseconds timeout) {

@@ -169,7 +169,9 @@ class Writer : public Entity {
   }
   // Waits until every matched reliable reader acknowledged every sample written (a
   // process about to exit); false on timeout. (Cyclone 0.10.2 supports it per writer only.)
-  bool wait_for_acks(std::chrono::milliseconds timeout) const { return writer_wait_for_acks(handle(), timeout); }
+  bool wait_for_acks(std::chrono::milliseconds timeout) const {
+    return writer_wait_for_acks(handle(), timeout);
+  }
 };
 
 template <class T>

@@ -9,8 +9,8 @@ struct TypeTraits;
 
 template <class T>
 Topic<T>::Topic(const Participant& participant, const std::string& name)
-    : Entity(check(dds_create_topic(participant.handle(), TypeTraits<T>::descriptor(),
-                                    name.c_str(), nullptr, nullptr),
+    : Entity(check(dds_create_topic(participant.handle(), TypeTraits<T>::descriptor(), name.c_str(),
+                                    nullptr, nullptr),
                    "dds_create_topic")),
       name_(name) {}
 
@@ -44,8 +44,7 @@ Reader<T>::Reader(const Subscriber& subscriber, const Topic<T>& topic, const Qos
 template <class T>
 size_t Reader<T>::matched_writers() const {
   dds_subscription_matched_status_t st;
-  check(dds_get_subscription_matched_status(handle(), &st),
-        "dds_get_subscription_matched_status");
+  check(dds_get_subscription_matched_status(handle(), &st), "dds_get_subscription_matched_status");
   return st.current_count;
 }
 

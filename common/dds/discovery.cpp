@@ -8,7 +8,9 @@ namespace qs::dds {
 
 namespace {
 
-bool same_guid(const dds_guid_t& a, const dds_guid_t& b) { return std::memcmp(a.v, b.v, sizeof a.v) == 0; }
+bool same_guid(const dds_guid_t& a, const dds_guid_t& b) {
+  return std::memcmp(a.v, b.v, sizeof a.v) == 0;
+}
 
 std::vector<std::string> partitions_of(const dds_qos_t* qos) {
   std::vector<std::string> out;
@@ -42,26 +44,30 @@ void read_all(dds_entity_t reader, F&& fn) {
   dds_sample_info_t infos[kMax];
   const dds_return_t n = check(dds_read(reader, samples, infos, kMax, kMax), "dds_read(builtin)");
   for (dds_return_t i = 0; i < n; ++i)
-    if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE) fn(*static_cast<const S*>(samples[i]));
+    if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE)
+      fn(*static_cast<const S*>(samples[i]));
   if (n > 0) dds_return_loan(reader, samples, n);
 }
 
 }  // namespace
 
 Discovery::Discovery(const Participant& participant)
-    : participants_(check(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
+    : participants_(check(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT,
+                                            nullptr, nullptr),
                           "dds_create_reader(DCPSParticipant)")),
-      publications_(check(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+      publications_(check(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION,
+                                            nullptr, nullptr),
                           "dds_create_reader(DCPSPublication)")),
-      subscriptions_(check(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
+      subscriptions_(check(dds_create_reader(participant.handle(),
+                                             DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
                            "dds_create_reader(DCPSSubscription)")) {}
 
 void Discovery::refresh() {
   names_.clear();
   endpoints_.clear();
-  read_all<dds_builtintopic_participant_t>(participants_.handle(), [&](const dds_builtintopic_participant_t& p) {
-    names_.emplace_back(p.key, name_of(p.qos));
-  });
+  read_all<dds_builtintopic_participant_t>(
+      participants_.handle(),
+      [&](const dds_builtintopic_participant_t& p) { names_.emplace_back(p.key, name_of(p.qos)); });
   auto add = [&](bool is_reader) {
     return [&, is_reader](const dds_builtintopic_endpoint_t& e) {
       EndpointRecord r;
@@ -104,7 +110,8 @@ bool partitions_match(const std::vector<std::string>& a, const std::vector<std::
   const std::vector<std::string> db = b.empty() ? std::vector<std::string>{""} : b;
   for (const auto& x : da)
     for (const auto& y : db)
-      if (x == y || fnmatch(x.c_str(), y.c_str(), 0) == 0 || fnmatch(y.c_str(), x.c_str(), 0) == 0) return true;
+      if (x == y || fnmatch(x.c_str(), y.c_str(), 0) == 0 || fnmatch(y.c_str(), x.c_str(), 0) == 0)
+        return true;
   return false;
 }
 

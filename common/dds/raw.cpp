@@ -13,9 +13,9 @@ namespace qs::dds {
 
 RawTopic::RawTopic(const Participant& participant, const std::string& name,
                    const dds_topic_descriptor_t* descriptor)
-    : Entity(check(dds_create_topic(participant.handle(), descriptor, name.c_str(), nullptr,
-                                    nullptr),
-                   "dds_create_topic")),
+    : Entity(
+          check(dds_create_topic(participant.handle(), descriptor, name.c_str(), nullptr, nullptr),
+                "dds_create_topic")),
       name_(name),
       type_name_(descriptor->m_typename) {}
 
@@ -60,11 +60,12 @@ const WriterInfo& WriterDirectory::lookup(dds_entity_t reader, dds_instance_hand
 }
 
 void WriterDirectory::note_matched(dds_entity_t reader) {
-  const dds_return_t n = check(dds_get_matched_publications(reader, nullptr, 0),
-                               "dds_get_matched_publications");
+  const dds_return_t n =
+      check(dds_get_matched_publications(reader, nullptr, 0), "dds_get_matched_publications");
   std::vector<dds_instance_handle_t> handles(static_cast<size_t>(n));
-  const dds_return_t got = check(dds_get_matched_publications(reader, handles.data(), handles.size()),
-                                 "dds_get_matched_publications");
+  const dds_return_t got =
+      check(dds_get_matched_publications(reader, handles.data(), handles.size()),
+            "dds_get_matched_publications");
   handles.resize(std::min(handles.size(), static_cast<size_t>(got)));
   for (dds_instance_handle_t h : handles) lookup(reader, h);
 }
@@ -101,8 +102,8 @@ size_t RawReader::take(const std::function<void(RawSample&&)>& fn, uint32_t max)
   size_t valid = 0;
   while (max > 0) {
     const uint32_t want = std::min(max, kBatch);
-    const dds_return_t n = check(dds_takecdr(handle(), data, want, infos, DDS_ANY_STATE),
-                                 "dds_takecdr");
+    const dds_return_t n =
+        check(dds_takecdr(handle(), data, want, infos, DDS_ANY_STATE), "dds_takecdr");
     const dds_time_t now = dds_time();
     // copy the whole batch out and release it before fn runs, so that fn may throw
     std::vector<RawSample> batch;
@@ -296,6 +297,8 @@ size_t RawWriter::matched_readers() const {
   return st.current_count;
 }
 
-bool RawWriter::wait_for_acks(std::chrono::milliseconds timeout) const { return writer_wait_for_acks(handle(), timeout); }
+bool RawWriter::wait_for_acks(std::chrono::milliseconds timeout) const {
+  return writer_wait_for_acks(handle(), timeout);
+}
 
 }  // namespace qs::dds

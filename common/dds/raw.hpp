@@ -10,7 +10,8 @@
 // them again before sending, so bytes that are not a valid sample of the topic's type
 // are refused with an Error (nothing is sent, nothing crashes).
 //
-// Threads: a RawReader may be used from one thread at a time; RawWriter::write may be called from any thread.
+// Threads: a RawReader may be used from one thread at a time; RawWriter::write may be called from
+// any thread.
 #pragma once
 
 #include <cstdint>
@@ -75,9 +76,9 @@ class WriterDirectory {
 
 // One sample as taken by a RawReader.
 struct RawSample {
-  std::vector<uint8_t> cdr;           // serialized sample, encapsulation header first
-  dds_time_t source_time = 0;         // ns since the epoch, stamped by the writer
-  dds_time_t reception_time = 0;      // ns since the epoch, when this process took it
+  std::vector<uint8_t> cdr;               // serialized sample, encapsulation header first
+  dds_time_t source_time = 0;             // ns since the epoch, stamped by the writer
+  dds_time_t reception_time = 0;          // ns since the epoch, when this process took it
   dds_instance_handle_t publication = 0;  // the writer's handle in this process
   dds_instance_handle_t instance = 0;     // the sample's instance (its key) in this process
   const WriterInfo* writer = nullptr;     // never null; owned by the WriterDirectory

@@ -16,10 +16,10 @@
 #include "perception.h"
 #include "sensors.h"
 
-#define QS_DDS_TYPE(T)                                                        \
-  template <>                                                                 \
-  struct qs::dds::TypeTraits<T> {                                             \
-    static const dds_topic_descriptor_t* descriptor() { return &T##_desc; }   \
+#define QS_DDS_TYPE(T)                                                      \
+  template <>                                                               \
+  struct qs::dds::TypeTraits<T> {                                           \
+    static const dds_topic_descriptor_t* descriptor() { return &T##_desc; } \
   };
 
 QS_DDS_TYPE(qs_msg_CameraFrame)

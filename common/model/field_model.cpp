@@ -14,8 +14,8 @@ namespace {
 using config::ConfigError;
 using config::MapReader;
 
-[[noreturn]] void invalid(const std::string& file, const std::string& field, const std::string& value,
-                          const std::string& what) {
+[[noreturn]] void invalid(const std::string& file, const std::string& field,
+                          const std::string& value, const std::string& what) {
   throw ConfigError(file + ": " + field + " = " + value + ": " + what);
 }
 
@@ -26,7 +26,8 @@ std::string num(double v) {
 }
 
 // A list of `n` numbers in [lo, hi].
-std::vector<double> numbers(const MapReader& r, const std::string& key, size_t n, double lo, double hi) {
+std::vector<double> numbers(const MapReader& r, const std::string& key, size_t n, double lo,
+                            double hi) {
   const YAML::Node node = r.node(key);
   const std::string shape = "must be a list of " + std::to_string(n) + " numbers";
   if (!node.IsSequence() || node.size() != n) r.fail(key, shape);
@@ -38,13 +39,15 @@ std::vector<double> numbers(const MapReader& r, const std::string& key, size_t n
       r.fail(key, shape);
     }
     if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi)
-      r.fail(key, "element " + std::to_string(i) + " = " + node[i].Scalar() + " must lie in [" + num(lo) +
-                      ", " + num(hi) + "]");
+      r.fail(key, "element " + std::to_string(i) + " = " + node[i].Scalar() + " must lie in [" +
+                      num(lo) + ", " + num(hi) + "]");
   }
   return v;
 }
 
-bool is_band_colour(const std::string& c) { return c == "pink" || c == "yellow" || c == "blue" || c == "green"; }
+bool is_band_colour(const std::string& c) {
+  return c == "pink" || c == "yellow" || c == "blue" || c == "green";
+}
 
 // The six beacons of SPEC section 3: corners and both ends of the halfway line, just
 // outside the walls; pink above on the left (+y) side, below on the right side.
@@ -81,9 +84,9 @@ Rgb read_rgb(const MapReader& r, const std::string& key) {
 
 std::map<std::string, Rgb> default_colours() {
   return {
-      {"carpet", {40, 140, 60}},   {"wall", {235, 235, 235}}, {"pink", {240, 110, 170}},
-      {"yellow", {235, 215, 40}},  {"blue", {40, 110, 220}},  {"green", {30, 170, 90}},
-      {"orange", {250, 120, 20}},  {"red", {210, 30, 30}},    {"dark-blue", {20, 30, 110}},
+      {"carpet", {40, 140, 60}},  {"wall", {235, 235, 235}}, {"pink", {240, 110, 170}},
+      {"yellow", {235, 215, 40}}, {"blue", {40, 110, 220}},  {"green", {30, 170, 90}},
+      {"orange", {250, 120, 20}}, {"red", {210, 30, 30}},    {"dark-blue", {20, 30, 110}},
   };
 }
 
@@ -108,14 +111,18 @@ void FieldModel::validate(const std::string& f) const {
   positive("beacons.band_height", beacon_band_height);
   positive("ball.radius", ball.radius);
   positive("ball.mass", ball.mass);
-  if (length < width) invalid(f, "carpet.length", num(length), "must not be shorter than carpet.width");
-  if (goal_width >= width) invalid(f, "goals.width", num(goal_width), "must be narrower than carpet.width");
-  if (2 * ball.radius >= goal_width) invalid(f, "ball.radius", num(ball.radius), "ball does not fit the goal mouth");
+  if (length < width)
+    invalid(f, "carpet.length", num(length), "must not be shorter than carpet.width");
+  if (goal_width >= width)
+    invalid(f, "goals.width", num(goal_width), "must be narrower than carpet.width");
+  if (2 * ball.radius >= goal_width)
+    invalid(f, "ball.radius", num(ball.radius), "ball does not fit the goal mouth");
   if (2 * ball.radius >= goal_height)
     invalid(f, "ball.radius", num(ball.radius), "ball does not fit under goals.height");
   if (ball.restitution < 0 || ball.restitution > 1)
     invalid(f, "ball.restitution", num(ball.restitution), "must lie in [0, 1]");
-  if (ball.rolling_friction < 0) invalid(f, "ball.rolling_friction", num(ball.rolling_friction), "must be >= 0");
+  if (ball.rolling_friction < 0)
+    invalid(f, "ball.rolling_friction", num(ball.rolling_friction), "must be >= 0");
   if (carpet_friction < 0) invalid(f, "carpet.friction", num(carpet_friction), "must be >= 0");
   // beacons: ids 1..6 unique, a pink band and a yellow, blue or green one, unique pairs
   std::set<int> ids;
@@ -125,10 +132,13 @@ void FieldModel::validate(const std::string& f) const {
     const std::string at = "beacons.list[" + std::to_string(i) + "]";
     if (b.id < 1 || b.id > 6 || !ids.insert(b.id).second)
       invalid(f, at + ".id", std::to_string(b.id), "ids must be 1..6, each once");
-    if (!is_band_colour(b.top)) invalid(f, at + ".top", b.top, "must be pink, yellow, blue or green");
-    if (!is_band_colour(b.bottom)) invalid(f, at + ".bottom", b.bottom, "must be pink, yellow, blue or green");
+    if (!is_band_colour(b.top))
+      invalid(f, at + ".top", b.top, "must be pink, yellow, blue or green");
+    if (!is_band_colour(b.bottom))
+      invalid(f, at + ".bottom", b.bottom, "must be pink, yellow, blue or green");
     if ((b.top == "pink") == (b.bottom == "pink"))
-      invalid(f, at + ".top", b.top, "exactly one band must be pink (bottom is '" + b.bottom + "')");
+      invalid(f, at + ".top", b.top,
+              "exactly one band must be pink (bottom is '" + b.bottom + "')");
     if (!pairs.insert(b.top + "/" + b.bottom).second)
       invalid(f, at + ".top", b.top, "band pair " + b.top + "/" + b.bottom + " is not unique");
     if (!names.insert(b.name).second) invalid(f, at + ".name", b.name, "names must be unique");
@@ -144,16 +154,19 @@ void FieldModel::validate(const std::string& f) const {
   for (size_t i = 0; i < lighting.lights.size(); ++i) {
     const Light& l = lighting.lights[i];
     const std::string at = "lighting.lights[" + std::to_string(i) + "]";
-    if (!(l.position.z() > wall_height)) invalid(f, at + ".position[2]", num(l.position.z()), "light must hang above the walls");
+    if (!(l.position.z() > wall_height))
+      invalid(f, at + ".position[2]", num(l.position.z()), "light must hang above the walls");
     if (!(l.intensity > 0)) invalid(f, at + ".intensity", num(l.intensity), "must be positive");
   }
   if (lighting.ambient < 0 || lighting.ambient > 1)
     invalid(f, "lighting.ambient", num(lighting.ambient), "must lie in [0, 1]");
   if (lighting.specular < 0 || lighting.specular > 1)
     invalid(f, "lighting.specular", num(lighting.specular), "must lie in [0, 1]");
-  if (lighting.noise_sigma < 0) invalid(f, "lighting.noise_sigma", num(lighting.noise_sigma), "must be >= 0");
+  if (lighting.noise_sigma < 0)
+    invalid(f, "lighting.noise_sigma", num(lighting.noise_sigma), "must be >= 0");
   for (const auto& [name, rgb] : default_colours())
-    if (!colours.count(name)) invalid(f, "colours." + name, "missing", "every named colour is needed");
+    if (!colours.count(name))
+      invalid(f, "colours." + name, "missing", "every named colour is needed");
 }
 
 FieldModel default_field_model() {
@@ -204,7 +217,8 @@ FieldModel load_field_model(const std::string& path) {
     f.beacon_base_height = b.number_in("base_height", f.beacon_base_height, 0.0, 2.0);
     if (b.has("list")) {
       const YAML::Node list = b.node("list");
-      if (!list.IsSequence() || list.size() != f.beacons.size()) b.fail("list", "must be a list of 6 beacons");
+      if (!list.IsSequence() || list.size() != f.beacons.size())
+        b.fail("list", "must be a list of 6 beacons");
       for (size_t i = 0; i < list.size(); ++i) {
         const MapReader e(list[i], path, "beacons.list[" + std::to_string(i) + "]");
         e.allow_only({"id", "name", "x", "y", "top", "bottom"});
@@ -246,7 +260,8 @@ FieldModel load_field_model(const std::string& path) {
     f.lighting.noise_sigma = l.number_in("noise_sigma", f.lighting.noise_sigma, 0.0, 50.0);
     if (l.has("lights")) {
       const YAML::Node list = l.node("lights");
-      if (!list.IsSequence() || list.size() == 0) l.fail("lights", "must be a non-empty list of lights");
+      if (!list.IsSequence() || list.size() == 0)
+        l.fail("lights", "must be a non-empty list of lights");
       f.lighting.lights.clear();
       for (size_t i = 0; i < list.size(); ++i) {
         const MapReader e(list[i], path, "lighting.lights[" + std::to_string(i) + "]");
@@ -262,7 +277,8 @@ FieldModel load_field_model(const std::string& path) {
   }
   if (top.has("colours")) {
     const MapReader c = top.map("colours");
-    c.allow_only({"carpet", "wall", "pink", "yellow", "blue", "green", "orange", "red", "dark-blue"});
+    c.allow_only(
+        {"carpet", "wall", "pink", "yellow", "blue", "green", "orange", "red", "dark-blue"});
     for (auto& [name, rgb] : f.colours)
       if (c.has(name)) rgb = read_rgb(c, name);
   }

@@ -22,57 +22,57 @@ struct Rgb {
 std::map<std::string, Rgb> default_colours();
 
 struct Beacon {
-  int id = 1;                  // 1..6, unique
-  std::string name;            // e.g. "pink-yellow"
-  Eigen::Vector2d position;    // m, field frame (outside the carpet edge, on the wall)
-  std::string top;             // band colour name: pink, yellow, blue or green
+  int id = 1;                // 1..6, unique
+  std::string name;          // e.g. "pink-yellow"
+  Eigen::Vector2d position;  // m, field frame (outside the carpet edge, on the wall)
+  std::string top;           // band colour name: pink, yellow, blue or green
   std::string bottom;
 };
 
 struct Goal {
-  std::string colour;          // "yellow" or "blue"
-  double x = 0;                // m, the goal line (field frame)
+  std::string colour;  // "yellow" or "blue"
+  double x = 0;        // m, the goal line (field frame)
 };
 
 struct Light {
-  Eigen::Vector3d position;    // m, field frame
-  double intensity = 1.0;      // relative
+  Eigen::Vector3d position;  // m, field frame
+  double intensity = 1.0;    // relative
 };
 
 struct Lighting {
   enum Kind { kOverhead, kSpotlights } kind = kOverhead;
   std::vector<Light> lights;
-  double ambient = 0.35;       // fraction of full brightness with no direct light
-  double specular = 0.0;       // 0..1, strength of highlights (spotlights saturate)
-  double noise_sigma = 2.0;    // camera noise, standard deviation in 8-bit levels
+  double ambient = 0.35;     // fraction of full brightness with no direct light
+  double specular = 0.0;     // 0..1, strength of highlights (spotlights saturate)
+  double noise_sigma = 2.0;  // camera noise, standard deviation in 8-bit levels
 };
 
 struct Ball {
-  double radius = 0.04;        // m
-  double mass = 0.05;          // kg
+  double radius = 0.04;            // m
+  double mass = 0.05;              // kg
   double rolling_friction = 0.02;  // rolling-resistance coefficient (deceleration / g)
-  double restitution = 0.6;    // coefficient of restitution off walls
+  double restitution = 0.6;        // coefficient of restitution off walls
 };
 
 struct FieldModel {
   std::string name = "legged-1998";
-  double length = 2.8;         // m, carpet along x (goal line to goal line)
-  double width = 1.8;          // m, carpet along y
-  double wall_height = 0.10;   // m
-  double wall_thickness = 0.02;// m
-  double goal_width = 0.6;     // m, mouth along y
-  double goal_depth = 0.2;     // m, behind the goal line
-  double goal_height = 0.12;   // m
-  double beacon_radius = 0.05; // m
+  double length = 2.8;              // m, carpet along x (goal line to goal line)
+  double width = 1.8;               // m, carpet along y
+  double wall_height = 0.10;        // m
+  double wall_thickness = 0.02;     // m
+  double goal_width = 0.6;          // m, mouth along y
+  double goal_depth = 0.2;          // m, behind the goal line
+  double goal_height = 0.12;        // m
+  double beacon_radius = 0.05;      // m
   double beacon_band_height = 0.1;  // m, each of the two bands
   double beacon_base_height = 0.1;  // m, bottom band starts here
   double carpet_friction = 0.8;
   std::array<Beacon, 6> beacons;
-  std::array<Goal, 2> goals;   // [0] yellow at -length/2, [1] blue at +length/2
+  std::array<Goal, 2> goals;  // [0] yellow at -length/2, [1] blue at +length/2
   Lighting lighting;
   Ball ball;
   std::map<std::string, Rgb> colours = default_colours();  // by name, see colour()
-  std::string file;            // where it was loaded from
+  std::string file;                                        // where it was loaded from
 
   // Named colours of the world: carpet, wall, pink, yellow, blue, green, orange, red,
   // dark-blue (team uniforms). Throws std::invalid_argument for another name.

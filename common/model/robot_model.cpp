@@ -15,7 +15,9 @@ using config::MapReader;
 
 // Rotation about the trunk's y axis such that a positive angle swings a hanging paw
 // toward +x (so about -y in the right-handed sense).
-Eigen::Matrix3d pitch(double q) { return Eigen::AngleAxisd(-q, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
+Eigen::Matrix3d pitch(double q) {
+  return Eigen::AngleAxisd(-q, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
 
 // Rotation about x such that a positive angle swings a hanging paw away from the midline.
 Eigen::Matrix3d roll(int leg, double q) {
@@ -148,12 +150,17 @@ void RobotModel::validate(const std::string& file) const {
   positive("legs.hip_x", hip_x);
   positive("legs.hip_y", hip_y);
   positive("servo.gain", servo.gain);
-  if (hip_x > 0.5 * trunk_length) invalid(file, "legs.hip_x", hip_x, "must not exceed trunk.length / 2");
-  if (hip_y > 0.5 * trunk_width) invalid(file, "legs.hip_y", hip_y, "must not exceed trunk.width / 2");
+  if (hip_x > 0.5 * trunk_length)
+    invalid(file, "legs.hip_x", hip_x, "must not exceed trunk.length / 2");
+  if (hip_y > 0.5 * trunk_width)
+    invalid(file, "legs.hip_y", hip_y, "must not exceed trunk.width / 2");
   if (std::abs(hip_z) > 0.5 * trunk_height)
-    invalid(file, "legs.hip_z", hip_z, "must lie within the trunk height (|hip_z| <= trunk.height / 2)");
-  if (limb_radius * 2 >= thigh_length) invalid(file, "legs.limb_radius", limb_radius, "too thick for the thigh");
-  if (paw_radius < limb_radius) invalid(file, "legs.paw_radius", paw_radius, "must be at least legs.limb_radius");
+    invalid(file, "legs.hip_z", hip_z,
+            "must lie within the trunk height (|hip_z| <= trunk.height / 2)");
+  if (limb_radius * 2 >= thigh_length)
+    invalid(file, "legs.limb_radius", limb_radius, "too thick for the thigh");
+  if (paw_radius < limb_radius)
+    invalid(file, "legs.paw_radius", paw_radius, "must be at least legs.limb_radius");
   check_limits(file, "head.pan", head_pan);
   check_limits(file, "head.tilt", head_tilt);
   static const char* names[kJointsPerLeg] = {"legs.rotator", "legs.elevator", "legs.knee"};
@@ -164,7 +171,8 @@ void RobotModel::validate(const std::string& file) const {
       invalid(file, "legs.stand_pose[" + std::to_string(j) + "]", q,
               std::string("outside the limits of ") + names[j]);
   }
-  if (head_pan.lower > 0 || head_pan.upper < 0) invalid(file, "head.pan.lower", head_pan.lower, "range must contain 0");
+  if (head_pan.lower > 0 || head_pan.upper < 0)
+    invalid(file, "head.pan.lower", head_pan.lower, "range must contain 0");
   if (head_tilt.lower > 0 || head_tilt.upper < 0)
     invalid(file, "head.tilt.lower", head_tilt.lower, "range must contain 0");
   // the stand pose must put the paws below the trunk
@@ -189,7 +197,8 @@ RobotModel load_robot_model(const std::string& path) {
   }
   if (top.has("head")) {
     const MapReader h = top.map("head");
-    h.allow_only({"neck_position", "length", "width", "height", "mass", "camera_offset", "pan", "tilt"});
+    h.allow_only(
+        {"neck_position", "length", "width", "height", "mass", "camera_offset", "pan", "tilt"});
     m.neck_position = vec3(h, "neck_position", m.neck_position, -1.0, 1.0);
     m.head_length = h.number_in("length", m.head_length, 0.005, 0.5);
     m.head_width = h.number_in("width", m.head_width, 0.005, 0.5);
@@ -201,8 +210,9 @@ RobotModel load_robot_model(const std::string& path) {
   }
   if (top.has("legs")) {
     const MapReader l = top.map("legs");
-    l.allow_only({"hip_x", "hip_y", "hip_z", "thigh_length", "shin_length", "limb_radius", "paw_radius",
-                  "thigh_mass", "shin_mass", "rotator", "elevator", "knee", "stand_pose"});
+    l.allow_only({"hip_x", "hip_y", "hip_z", "thigh_length", "shin_length", "limb_radius",
+                  "paw_radius", "thigh_mass", "shin_mass", "rotator", "elevator", "knee",
+                  "stand_pose"});
     m.hip_x = l.number_in("hip_x", m.hip_x, 0.0, 0.5);
     m.hip_y = l.number_in("hip_y", m.hip_y, 0.0, 0.5);
     m.hip_z = l.number_in("hip_z", m.hip_z, -0.5, 0.5);
@@ -220,8 +230,8 @@ RobotModel load_robot_model(const std::string& path) {
     for (int j = 0; j < kJointsPerLeg; ++j) {
       if (s[j] < m.leg_limits[j].lower || s[j] > m.leg_limits[j].upper) {
         std::ostringstream w;
-        w << "element " << j << " = " << s[j] << " lies outside the joint limits [" << m.leg_limits[j].lower
-          << ", " << m.leg_limits[j].upper << "]";
+        w << "element " << j << " = " << s[j] << " lies outside the joint limits ["
+          << m.leg_limits[j].lower << ", " << m.leg_limits[j].upper << "]";
         l.fail("stand_pose", w.str());
       }
       m.stand_pose[j] = s[j];

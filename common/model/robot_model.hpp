@@ -35,10 +35,10 @@ inline bool is_left(int leg) { return leg == kFrontLeft || leg == kHindLeft; }
 inline bool is_front(int leg) { return leg == kFrontLeft || leg == kFrontRight; }
 
 struct JointLimits {
-  double lower = -1.0;     // rad
-  double upper = 1.0;      // rad
-  double max_torque = 1.0; // N m
-  double max_speed = 6.0;  // rad/s
+  double lower = -1.0;      // rad
+  double upper = 1.0;       // rad
+  double max_torque = 1.0;  // N m
+  double max_speed = 6.0;   // rad/s
 };
 
 struct Servo {
@@ -54,27 +54,27 @@ struct RobotModel {
   double trunk_mass = 0.75;    // kg
   // head: a box ahead of and above the trunk centre, camera at its front
   Eigen::Vector3d neck_position{0.075, 0.0, 0.035};  // m, trunk frame, pan/tilt axes meet here
-  double head_length = 0.06;   // m
-  double head_width = 0.05;    // m
-  double head_height = 0.05;   // m
-  double head_mass = 0.15;     // kg
-  Eigen::Vector3d camera_offset{0.035, 0.0, 0.01};   // m, camera in the head frame (after pan, tilt)
+  double head_length = 0.06;                         // m
+  double head_width = 0.05;                          // m
+  double head_height = 0.05;                         // m
+  double head_mass = 0.15;                           // kg
+  Eigen::Vector3d camera_offset{0.035, 0.0, 0.01};  // m, camera in the head frame (after pan, tilt)
   JointLimits head_pan{-1.6, 1.6, 0.5, 6.0};
   JointLimits head_tilt{-1.2, 0.5, 0.5, 6.0};
   // legs
-  double hip_x = 0.055;        // m, |x| of the hips in the trunk frame
-  double hip_y = 0.05;         // m, |y| of the hips
-  double hip_z = -0.02;        // m, z of the hips
-  double thigh_length = 0.065; // m
-  double shin_length = 0.07;   // m, knee to paw centre
-  double limb_radius = 0.008;  // m, capsule radius of thigh and shin
-  double paw_radius = 0.01;    // m
-  double thigh_mass = 0.06;    // kg
-  double shin_mass = 0.04;     // kg
+  double hip_x = 0.055;         // m, |x| of the hips in the trunk frame
+  double hip_y = 0.05;          // m, |y| of the hips
+  double hip_z = -0.02;         // m, z of the hips
+  double thigh_length = 0.065;  // m
+  double shin_length = 0.07;    // m, knee to paw centre
+  double limb_radius = 0.008;   // m, capsule radius of thigh and shin
+  double paw_radius = 0.01;     // m
+  double thigh_mass = 0.06;     // kg
+  double shin_mass = 0.04;      // kg
   std::array<JointLimits, kJointsPerLeg> leg_limits{{
-      {-2.1, 2.1, 1.2, 6.0},   // rotator
-      {-0.4, 1.6, 1.2, 6.0},   // elevator
-      {-2.3, 1.0, 1.2, 6.0},   // knee
+      {-2.1, 2.1, 1.2, 6.0},  // rotator
+      {-0.4, 1.6, 1.2, 6.0},  // elevator
+      {-2.3, 1.0, 1.2, 6.0},  // knee
   }};
   Servo servo;
   // the stand pose (per leg q0, q1, q2; the same for every leg)

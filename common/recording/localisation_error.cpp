@@ -6,8 +6,8 @@
 #include <map>
 #include <numbers>
 
-#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
+#include "common/dds/convert.hpp"
 #include "common/util/stats.hpp"
 
 namespace qs::recording {
@@ -38,7 +38,8 @@ struct Status {
 
 }  // namespace
 
-PoseErrorStats pose_error_stats(const std::string& name, const std::vector<PoseErrorSample>& pairs) {
+PoseErrorStats pose_error_stats(const std::string& name,
+                                const std::vector<PoseErrorSample>& pairs) {
   PoseErrorStats s;
   s.robot = name;
   s.samples = pairs.size();
@@ -82,37 +83,39 @@ LocalisationReport localisation_error(const LogReader& log, double skip_after_ki
   dds::Decoded<qs_msg_RobotStatus> status;
   dds::Decoded<qs_msg_GroundTruth> gt;
   dds::Decoded<qs_msg_GameState> game;
-  log.for_each_of({topics::kRobotStatus, topics::kGroundTruth, topics::kGameState}, [&](const LoggedSample& s) {
-    const std::string& topic = topic_of[s.stream];
-    if (topic == topics::kRobotStatus) {
-      if (!status.decode(s.cdr, s.size)) {
-        ++report.undecodable;
-        return true;
-      }
-      statuses.push_back({dds::from_msg(status->robot), status->tick, status->pose_estimate.x,
-                          status->pose_estimate.y, status->pose_estimate.theta, status->pose_sigma});
-    } else if (topic == topics::kGroundTruth) {
-      if (!gt.decode(s.cdr, s.size)) {
-        ++report.undecodable;
-        return true;
-      }
-      auto& poses = truth[gt->tick];
-      poses.clear();
-      truth_time[gt->tick] = gt->match_time;
-      for (uint32_t i = 0; i < gt->robots._length; ++i) {
-        const auto& r = gt->robots._buffer[i];
-        poses.push_back({dds::from_msg(r.robot), r.trunk.position.x, r.trunk.position.y,
-                         yaw_of(r.trunk.orientation)});
-      }
-    } else if (topic == topics::kGameState) {
-      if (!game.decode(s.cdr, s.size)) {
-        ++report.undecodable;
-        return true;
-      }
-      phases[game->tick] = game->phase;
-    }
-    return true;
-  });
+  log.for_each_of({topics::kRobotStatus, topics::kGroundTruth, topics::kGameState},
+                  [&](const LoggedSample& s) {
+                    const std::string& topic = topic_of[s.stream];
+                    if (topic == topics::kRobotStatus) {
+                      if (!status.decode(s.cdr, s.size)) {
+                        ++report.undecodable;
+                        return true;
+                      }
+                      statuses.push_back({dds::from_msg(status->robot), status->tick,
+                                          status->pose_estimate.x, status->pose_estimate.y,
+                                          status->pose_estimate.theta, status->pose_sigma});
+                    } else if (topic == topics::kGroundTruth) {
+                      if (!gt.decode(s.cdr, s.size)) {
+                        ++report.undecodable;
+                        return true;
+                      }
+                      auto& poses = truth[gt->tick];
+                      poses.clear();
+                      truth_time[gt->tick] = gt->match_time;
+                      for (uint32_t i = 0; i < gt->robots._length; ++i) {
+                        const auto& r = gt->robots._buffer[i];
+                        poses.push_back({dds::from_msg(r.robot), r.trunk.position.x,
+                                         r.trunk.position.y, yaw_of(r.trunk.orientation)});
+                      }
+                    } else if (topic == topics::kGameState) {
+                      if (!game.decode(s.cdr, s.size)) {
+                        ++report.undecodable;
+                        return true;
+                      }
+                      phases[game->tick] = game->phase;
+                    }
+                    return true;
+                  });
 
   // tick period: the common step of match time between consecutive truth ticks
   std::vector<double> steps;
@@ -167,7 +170,8 @@ LocalisationReport localisation_error(const LogReader& log, double skip_after_ki
     per_robot[st.robot].push_back(e);
     all.push_back(e);
   }
-  for (const auto& [key, pairs] : per_robot) report.robots.push_back(pose_error_stats(key.name(), pairs));
+  for (const auto& [key, pairs] : per_robot)
+    report.robots.push_back(pose_error_stats(key.name(), pairs));
   report.all = pose_error_stats("all", all);
   if (pairs_out) *pairs_out = std::move(all);
   return report;
@@ -176,24 +180,28 @@ LocalisationReport localisation_error(const LogReader& log, double skip_after_ki
 std::string format_localisation_report(const LocalisationReport& r) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-8s %8s %10s %9s %9s %9s %9s %11s %11s %10s %10s\n", "robot", "samples",
-                "localised", "err p50", "err p90", "err p95", "err max", "head p50", "head p90",
-                "in 2 sigma", "mean sigma");
+  std::snprintf(line, sizeof line, "%-8s %8s %10s %9s %9s %9s %9s %11s %11s %10s %10s\n", "robot",
+                "samples", "localised", "err p50", "err p90", "err p95", "err max", "head p50",
+                "head p90", "in 2 sigma", "mean sigma");
   out += line;
   auto row = [&](const PoseErrorStats& s) {
-    const double loc = s.samples ? 100.0 * static_cast<double>(s.localised) / static_cast<double>(s.samples) : 0;
-    std::snprintf(line, sizeof line, "%-8s %8zu %9.0f%% %8.3fm %8.3fm %8.3fm %8.3fm %8.1fdeg %8.1fdeg %9.0f%% %9.3fm\n",
-                  s.robot.c_str(), s.samples, loc, s.median_m, s.p90_m, s.p95_m, s.max_m,
-                  s.heading_median_rad * 180 / std::numbers::pi, s.heading_p90_rad * 180 / std::numbers::pi,
-                  100 * s.within_2sigma, s.mean_sigma_m);
+    const double loc =
+        s.samples ? 100.0 * static_cast<double>(s.localised) / static_cast<double>(s.samples) : 0;
+    std::snprintf(
+        line, sizeof line,
+        "%-8s %8zu %9.0f%% %8.3fm %8.3fm %8.3fm %8.3fm %8.1fdeg %8.1fdeg %9.0f%% %9.3fm\n",
+        s.robot.c_str(), s.samples, loc, s.median_m, s.p90_m, s.p95_m, s.max_m,
+        s.heading_median_rad * 180 / std::numbers::pi, s.heading_p90_rad * 180 / std::numbers::pi,
+        100 * s.within_2sigma, s.mean_sigma_m);
     out += line;
   };
   for (const auto& s : r.robots) row(s);
   row(r.all);
-  std::snprintf(line, sizeof line,
-                "(statuses in play matched with ground truth of their tick; %zu outside play or just after a "
-                "kick-off, %zu without truth, %zu undecodable)\n",
-                r.not_playing, r.unmatched, r.undecodable);
+  std::snprintf(
+      line, sizeof line,
+      "(statuses in play matched with ground truth of their tick; %zu outside play or just after a "
+      "kick-off, %zu without truth, %zu undecodable)\n",
+      r.not_playing, r.unmatched, r.undecodable);
   out += line;
   return out;
 }

@@ -18,19 +18,19 @@
 #include <string>
 #include <vector>
 
-#include "common/util/robot_id.hpp"
 #include "common/recording/log_reader.hpp"
+#include "common/util/robot_id.hpp"
 
 namespace qs::recording {
 
 struct PoseErrorStats {
-  std::string robot;          // "red/2", or "all"
-  size_t samples = 0;         // statuses in play matched with ground truth of their tick
-  size_t localised = 0;       // of them with pose_sigma >= 0
+  std::string robot;     // "red/2", or "all"
+  size_t samples = 0;    // statuses in play matched with ground truth of their tick
+  size_t localised = 0;  // of them with pose_sigma >= 0
   double median_m = 0, p90_m = 0, p95_m = 0, max_m = 0;  // position error
   double heading_median_rad = 0, heading_p90_rad = 0;
-  double within_2sigma = 0;   // 0..1 of the localised ones
-  double mean_sigma_m = 0;    // mean claimed pose_sigma of the localised ones
+  double within_2sigma = 0;  // 0..1 of the localised ones
+  double mean_sigma_m = 0;   // mean claimed pose_sigma of the localised ones
 };
 
 struct LocalisationReport {

@@ -10,8 +10,8 @@
 #include <ostream>
 #include <tuple>
 
-#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
+#include "common/dds/convert.hpp"
 #include "common/util/hash.hpp"
 #include "common/util/robot_id.hpp"
 
@@ -167,8 +167,9 @@ Index read_index(const LogReader& log, bool everything) {
           if (!p || n < L.command_tick + 4) break;
           e.tick = static_cast<uint32_t>(le_at(p + L.command_tick, 4));
           e.print = fnv_bytes(p, n);
-          ix.commands[RobotKey{dds::from_msg(static_cast<qs_msg_Team>(le_at(p + L.command_team, 4))),
-                               p[L.command_number]}]
+          ix.commands[RobotKey{
+                          dds::from_msg(static_cast<qs_msg_Team>(le_at(p + L.command_team, 4))),
+                          p[L.command_number]}]
               .push_back(e);
           return true;
         case 1:

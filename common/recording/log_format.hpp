@@ -28,22 +28,24 @@ const std::string& schema_sql();
 
 // Keys of the match table.
 inline constexpr const char* kKeySchemaVersion = "schema_version";
-inline constexpr const char* kKeyVersion = "version";          // quadsoccer version
-inline constexpr const char* kKeyIdl = "idl";                  // IDL text of every topic type
-inline constexpr const char* kKeyConfig = "config";            // --match-info text, "" if none
-inline constexpr const char* kKeySeed = "seed";                // from the config or the game state
-inline constexpr const char* kKeyStartTime = "start_time";     // UTC, ISO 8601
-inline constexpr const char* kKeyStartNs = "start_ns";         // ns since the epoch
-inline constexpr const char* kKeyEndTime = "end_time";         // written at a clean stop
+inline constexpr const char* kKeyVersion = "version";       // quadsoccer version
+inline constexpr const char* kKeyIdl = "idl";               // IDL text of every topic type
+inline constexpr const char* kKeyConfig = "config";         // --match-info text, "" if none
+inline constexpr const char* kKeySeed = "seed";             // from the config or the game state
+inline constexpr const char* kKeyStartTime = "start_time";  // UTC, ISO 8601
+inline constexpr const char* kKeyStartNs = "start_ns";      // ns since the epoch
+inline constexpr const char* kKeyEndTime = "end_time";      // written at a clean stop
 inline constexpr const char* kKeyEndNs = "end_ns";
-inline constexpr const char* kKeyDomain = "domain";            // DDS domain id recorded
-inline constexpr const char* kKeyCameraEvery = "camera_every"; // camera decimation N
-inline constexpr const char* kKeySamples = "samples";          // rows written, at a clean stop
-inline constexpr const char* kKeyDropped = "dropped";          // samples lost, every cause (schema 1: queue only)
-inline constexpr const char* kKeyComplete = "complete";        // "1" after a clean end, "0" while recording
-inline constexpr const char* kKeyFirstTick = "first_tick";     // tick range of the recorded samples,
-inline constexpr const char* kKeyLastTick = "last_tick";       //   updated with every commit
-inline constexpr const char* kKeyError = "error";              // the write error that stopped the recording
+inline constexpr const char* kKeyDomain = "domain";             // DDS domain id recorded
+inline constexpr const char* kKeyCameraEvery = "camera_every";  // camera decimation N
+inline constexpr const char* kKeySamples = "samples";           // rows written, at a clean stop
+inline constexpr const char* kKeyDropped =
+    "dropped";  // samples lost, every cause (schema 1: queue only)
+inline constexpr const char* kKeyComplete =
+    "complete";  // "1" after a clean end, "0" while recording
+inline constexpr const char* kKeyFirstTick = "first_tick";  // tick range of the recorded samples,
+inline constexpr const char* kKeyLastTick = "last_tick";    //   updated with every commit
+inline constexpr const char* kKeyError = "error";  // the write error that stopped the recording
 
 // ns since the epoch as "2026-12-13T06:21:08.123Z".
 std::string iso_time(int64_t ns);

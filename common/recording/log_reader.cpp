@@ -26,7 +26,8 @@ LogReader::LogReader(const std::string& path) : path_(path), db_(open_existing(p
     sql::Stmt q(db_, "SELECT value FROM match WHERE key = ?");
     q.bind(1, std::string(log_format::kKeySchemaVersion));
     if (q.step()) version = q.text_at(0);
-    sql::Stmt tables(db_, "SELECT COUNT(*) FROM sqlite_master WHERE name IN ('streams', 'sample_data')");
+    sql::Stmt tables(db_,
+                     "SELECT COUNT(*) FROM sqlite_master WHERE name IN ('streams', 'sample_data')");
     tables.step();
     if (tables.int_at(0) != 2) version.clear();
   } catch (const sql::Error& e) {
@@ -70,8 +71,8 @@ std::vector<LossRow> LogReader::losses() const {
               "SELECT topic, partition, writer, cause, first, last, count FROM losses "
               "ORDER BY topic, partition, writer, cause, first");
   while (q.step()) {
-    LossRow r{q.text_at(0), q.text_at(1), q.text_at(2), q.text_at(3), std::nullopt,
-              static_cast<uint64_t>(q.int_at(6))};
+    LossRow r{q.text_at(0), q.text_at(1), q.text_at(2),
+              q.text_at(3), std::nullopt, static_cast<uint64_t>(q.int_at(6))};
     if (!q.is_null(4))
       r.range = Range{static_cast<uint64_t>(q.int_at(4)), static_cast<uint64_t>(q.int_at(5))};
     out.push_back(std::move(r));
@@ -117,7 +118,8 @@ void visit(sql::Stmt& q, const std::function<bool(const LoggedSample&)>& fn) {
 }  // namespace
 
 void LogReader::for_each(const std::function<bool(const LoggedSample&)>& fn) const {
-  sql::Stmt q(db_, "SELECT rowid, stream, source_ns, reception_ns, cdr FROM sample_data ORDER BY rowid");
+  sql::Stmt q(db_,
+              "SELECT rowid, stream, source_ns, reception_ns, cdr FROM sample_data ORDER BY rowid");
   visit(q, fn);
 }
 
@@ -130,8 +132,9 @@ void LogReader::for_each_of(const std::vector<std::string>& topics,
       ids += std::to_string(s.id);
     }
   if (ids.empty()) return;
-  sql::Stmt q(db_, "SELECT rowid, stream, source_ns, reception_ns, cdr FROM sample_data WHERE stream IN (" + ids +
-                       ") ORDER BY rowid");
+  sql::Stmt q(
+      db_, "SELECT rowid, stream, source_ns, reception_ns, cdr FROM sample_data WHERE stream IN (" +
+               ids + ") ORDER BY rowid");
   visit(q, fn);
 }
 

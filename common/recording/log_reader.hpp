@@ -18,10 +18,10 @@ namespace qs::recording {
 struct PartitionSummary {
   std::string topic;
   std::string partition;
-  std::string writers;     // participant names, comma separated
+  std::string writers;  // participant names, comma separated
   uint64_t samples = 0;
-  uint64_t bytes = 0;      // CDR bytes
-  int64_t first_ns = 0;    // source timestamps, ns since the epoch
+  uint64_t bytes = 0;    // CDR bytes
+  int64_t first_ns = 0;  // source timestamps, ns since the epoch
   int64_t last_ns = 0;
 };
 

@@ -99,8 +99,9 @@ void LogWriter::count_lost(const Record& r, const char* cause) {
   TopicCount& t = stats_.topics[s.topic];
   ++(disk ? t.disk : t.dropped);
   ++(disk ? stats_.disk : stats_.dropped);
-  losses_.add_count(s.topic, s.partition, s.writer, cause, 1,
-                    r.seq >= 0 ? std::optional<uint64_t>(static_cast<uint64_t>(r.seq)) : std::nullopt);
+  losses_.add_count(
+      s.topic, s.partition, s.writer, cause, 1,
+      r.seq >= 0 ? std::optional<uint64_t>(static_cast<uint64_t>(r.seq)) : std::nullopt);
 }
 
 bool LogWriter::push(Record&& record) {
@@ -198,16 +199,20 @@ void LogWriter::write_state(bool complete, int64_t first, int64_t last) {
     for (const LossRow& r : losses_.snapshot()) {
       add.bind(1, r.topic).bind(2, r.partition).bind(3, r.writer).bind(4, r.cause);
       if (r.range) {
-        add.bind(5, static_cast<int64_t>(r.range->first)).bind(6, static_cast<int64_t>(r.range->last));
+        add.bind(5, static_cast<int64_t>(r.range->first))
+            .bind(6, static_cast<int64_t>(r.range->last));
       } else {
         add.bind_null(5).bind_null(6);
       }
       add.bind(7, static_cast<int64_t>(r.count)).run();
     }
-    put_match.bind(1, std::string(log_format::kKeyDropped)).bind(2, std::to_string(losses_.total())).run();
+    put_match.bind(1, std::string(log_format::kKeyDropped))
+        .bind(2, std::to_string(losses_.total()))
+        .run();
     losses_written_ = version;
   }
-  if (complete) put_match.bind(1, std::string(log_format::kKeyComplete)).bind(2, std::string("1")).run();
+  if (complete)
+    put_match.bind(1, std::string(log_format::kKeyComplete)).bind(2, std::string("1")).run();
 }
 
 void LogWriter::fail(const std::string& error, const std::deque<Item>& batch) {
@@ -277,16 +282,24 @@ void LogWriter::write_batch(std::deque<Item>& batch, std::vector<int64_t>& strea
       const Stream& s = *r.stream;
       if (!std::binary_search(streams_written.begin(), streams_written.end(), s.id) &&
           std::find(added.begin(), added.end(), s.id) == added.end()) {
-        add_stream.bind(1, s.id).bind(2, s.topic).bind(3, s.type_name).bind(4, s.partition).bind(5, s.writer);
+        add_stream.bind(1, s.id)
+            .bind(2, s.topic)
+            .bind(3, s.type_name)
+            .bind(4, s.partition)
+            .bind(5, s.writer);
         if (s.robot) {
-          add_stream.bind(6, std::string(team_name(s.robot->team))).bind(7, int64_t{s.robot->number});
+          add_stream.bind(6, std::string(team_name(s.robot->team)))
+              .bind(7, int64_t{s.robot->number});
         } else {
           add_stream.bind_null(6).bind_null(7);
         }
         add_stream.run();
         added.push_back(s.id);
       }
-      add_sample.bind(1, s.id).bind(2, r.source_ns).bind(3, r.reception_ns).bind_blob(4, r.cdr.data(), r.cdr.size());
+      add_sample.bind(1, s.id)
+          .bind(2, r.source_ns)
+          .bind(3, r.reception_ns)
+          .bind_blob(4, r.cdr.data(), r.cdr.size());
       add_sample.run();
       TopicCount& c = counts[s.topic];
       ++c.written;

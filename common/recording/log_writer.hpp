@@ -31,9 +31,9 @@
 #include <variant>
 #include <vector>
 
-#include "common/util/robot_id.hpp"
 #include "common/recording/losses.hpp"
 #include "common/recording/sqlite.hpp"
+#include "common/util/robot_id.hpp"
 
 namespace qs::recording {
 
@@ -45,11 +45,11 @@ class LogError : public std::runtime_error {
 
 // One (topic, partition, writing participant) of a recording: a row of `streams`.
 struct Stream {
-  int64_t id = 0;               // > 0, unique in the recording
-  std::string topic;            // "qs_camera_frame"
-  std::string type_name;        // "qs::msg::CameraFrame"
-  std::string partition;        // the writer's partitions, comma separated; "" = default
-  std::string writer;           // the writing participant's entity name
+  int64_t id = 0;                 // > 0, unique in the recording
+  std::string topic;              // "qs_camera_frame"
+  std::string type_name;          // "qs::msg::CameraFrame"
+  std::string partition;          // the writer's partitions, comma separated; "" = default
+  std::string writer;             // the writing participant's entity name
   std::optional<RobotKey> robot;  // from a robot/<team>/<n> partition
 };
 

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <map>
 
-#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
+#include "common/dds/convert.hpp"
 
 namespace qs::recording {
 
@@ -44,7 +44,8 @@ MatchSummary match_summary(const LogReader& log) {
     r.touches = st->touches;
     r.goals = st->goals;
     r.falls = st->falls;
-    r.role_seconds.assign(st->role_seconds._buffer, st->role_seconds._buffer + st->role_seconds._length);
+    r.role_seconds.assign(st->role_seconds._buffer,
+                          st->role_seconds._buffer + st->role_seconds._length);
     r.weights.assign(st->rule_weights._buffer, st->rule_weights._buffer + st->rule_weights._length);
     return true;
   });
@@ -54,13 +55,14 @@ MatchSummary match_summary(const LogReader& log) {
 
 std::string format_robot_result(const RobotResult& r) {
   char buf[64];
-  std::string out = r.robot.name() + ": touches " + std::to_string(r.touches) + ", goals " + std::to_string(r.goals) +
-                    ", falls " + std::to_string(r.falls) + "; roles";
+  std::string out = r.robot.name() + ": touches " + std::to_string(r.touches) + ", goals " +
+                    std::to_string(r.goals) + ", falls " + std::to_string(r.falls) + "; roles";
   double total = 0;
   for (float t : r.role_seconds) total += t;
   for (size_t i = 0; i < r.role_seconds.size(); ++i)
     if (r.role_seconds[i] > 0) {
-      std::snprintf(buf, sizeof buf, " %s %.0f%%", role_label(i), 100.0 * r.role_seconds[i] / std::max(total, 1e-9));
+      std::snprintf(buf, sizeof buf, " %s %.0f%%", role_label(i),
+                    100.0 * r.role_seconds[i] / std::max(total, 1e-9));
       out += buf;
     }
   if (!r.weights.empty()) {

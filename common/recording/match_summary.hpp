@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "common/util/robot_id.hpp"
 #include "common/recording/log_reader.hpp"
+#include "common/util/robot_id.hpp"
 
 namespace qs::recording {
 
@@ -23,8 +23,8 @@ struct RobotResult {
 struct MatchSummary {
   bool has_game = false;  // a game state was recorded
   int score_red = 0, score_blue = 0;
-  double match_time = 0;  // s of play in the last game state
-  bool finished = false;  // the last game state says the match ended
+  double match_time = 0;            // s of play in the last game state
+  bool finished = false;            // the last game state says the match ended
   std::vector<RobotResult> robots;  // by team, then number
 };
 

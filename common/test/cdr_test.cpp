@@ -1,11 +1,12 @@
 // Typed decoding of recorded bytes (common/dds/cdr.hpp): what encoding and a real DDS
 // reader produce decodes to the sample written; bad bytes are refused, never read wild.
+#include "common/dds/cdr.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <thread>
 
-#include "common/dds/cdr.hpp"
 #include "common/dds/raw.hpp"
 #include "common/testing/test_domain.hpp"
 
@@ -108,7 +109,8 @@ TEST(Cdr, RefusesTruncatedAndForeignBytesWithAReason) {
   // every truncation of the payload is refused
   for (size_t n = 4; n < bytes.size(); ++n) {
     why.clear();
-    EXPECT_FALSE(out.decode(bytes.data(), n, &why)) << "accepted " << n << " of " << bytes.size() << " bytes";
+    EXPECT_FALSE(out.decode(bytes.data(), n, &why))
+        << "accepted " << n << " of " << bytes.size() << " bytes";
     EXPECT_FALSE(why.empty());
   }
   auto foreign = bytes;
@@ -117,7 +119,8 @@ TEST(Cdr, RefusesTruncatedAndForeignBytesWithAReason) {
   EXPECT_NE(why.find("unknown encapsulation 0x0003"), std::string::npos) << why;
   // a sequence length far beyond the bytes
   auto huge = bytes;
-  const size_t seq_len_at = 4 + 4 + 4 + 8 + 8 + 13 * 8;  // tick, pad, match_time, world_hash, BodyTruth
+  const size_t seq_len_at =
+      4 + 4 + 4 + 8 + 8 + 13 * 8;  // tick, pad, match_time, world_hash, BodyTruth
   ASSERT_LT(seq_len_at + 4, huge.size());
   huge[seq_len_at + 3] = 0x7f;
   EXPECT_FALSE(out.decode(huge.data(), huge.size(), &why));

@@ -51,7 +51,8 @@ TEST(DdsLayer, ErrorsCarryCycloneText) {
     dds::check(DDS_RETCODE_BAD_PARAMETER, "dds_frobnicate");
     FAIL();
   } catch (const dds::Error& e) {
-    EXPECT_EQ(std::string(e.what()), std::string("dds_frobnicate: ") + dds_strretcode(DDS_RETCODE_BAD_PARAMETER));
+    EXPECT_EQ(std::string(e.what()),
+              std::string("dds_frobnicate: ") + dds_strretcode(DDS_RETCODE_BAD_PARAMETER));
   }
 }
 
@@ -101,7 +102,8 @@ TEST(DdsLayer, StateReachesLateJoiner) {
   dds::Reader<qs_msg_GameState> r(sub, topic2, dds::Qos::state());
   std::vector<uint32_t> ticks;
   for (int i = 0; i < 300 && ticks.empty(); ++i) {
-    r.take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) { ticks.push_back(g.tick); });
+    r.take_each(
+        [&](const qs_msg_GameState& g, const dds_sample_info_t&) { ticks.push_back(g.tick); });
     std::this_thread::sleep_for(10ms);
   }
   ASSERT_EQ(ticks.size(), 1u);

@@ -1,4 +1,3 @@
-#include "common/dds/convert.hpp"
 #include "common/dds/raw.hpp"
 
 #include <gtest/gtest.h>
@@ -6,6 +5,7 @@
 #include <cstring>
 #include <thread>
 
+#include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
 #include "common/util/robot_id.hpp"
@@ -46,7 +46,8 @@ qs_msg_JointCommand command(RobotKey key, uint32_t tick) {
   std::memset(&c, 0, sizeof c);
   c.robot = dds::to_msg(key);
   c.tick = tick;
-  for (int j = 0; j < 12; ++j) c.leg_target[j] = 0.1f * static_cast<float>(j) + static_cast<float>(tick);
+  for (int j = 0; j < 12; ++j)
+    c.leg_target[j] = 0.1f * static_cast<float>(j) + static_cast<float>(tick);
   c.head_pan = 0.25f;
   return c;
 }

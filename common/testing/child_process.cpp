@@ -21,13 +21,16 @@ namespace {
 
 std::string output_path(const std::string& name, const char* stream) {
   static std::atomic<int> serial{0};
-  return "/tmp/qs-test-" + std::to_string(getpid()) + "-" + std::to_string(serial++) + "-" + name + "." + stream;
+  return "/tmp/qs-test-" + std::to_string(getpid()) + "-" + std::to_string(serial++) + "-" + name +
+         "." + stream;
 }
 
 }  // namespace
 
-ChildProcess::ChildProcess(const std::string& name, const std::vector<std::string>& argv, ChildOptions options)
-    : out_path_(output_path(name, "out")), err_path_(options.merge_stderr ? "" : output_path(name, "err")) {
+ChildProcess::ChildProcess(const std::string& name, const std::vector<std::string>& argv,
+                           ChildOptions options)
+    : out_path_(output_path(name, "out")),
+      err_path_(options.merge_stderr ? "" : output_path(name, "err")) {
   if (argv.empty()) throw std::invalid_argument("ChildProcess " + name + ": no program");
   const std::string workdir = options.workdir.empty() ? source_dir() : options.workdir;
   std::vector<char*> args;
@@ -47,7 +50,8 @@ ChildProcess::ChildProcess(const std::string& name, const std::vector<std::strin
     ::signal(SIGTERM, SIG_DFL);
     ::signal(SIGPIPE, SIG_DFL);
     const int out = open(out_path_.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
-    const int err = err_path_.empty() ? out : open(err_path_.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
+    const int err =
+        err_path_.empty() ? out : open(err_path_.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
     if (out < 0 || err < 0) _exit(126);
     dup2(out, STDOUT_FILENO);
     dup2(err, STDERR_FILENO);
@@ -77,7 +81,8 @@ bool ChildProcess::running() {
 
 int ChildProcess::wait(std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
-  while (running() && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  while (running() && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   if (!reaped_) return -1;
   return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1;
 }
@@ -111,8 +116,10 @@ int ChildProcess::terminate(std::chrono::milliseconds timeout) {
 std::string ChildProcess::output() const { return read_file(out_path_); }
 std::string ChildProcess::errors() const { return err_path_.empty() ? "" : read_file(err_path_); }
 
-RunResult run(const std::vector<std::string>& argv, std::chrono::milliseconds timeout, ChildOptions options) {
-  ChildProcess child(argv.empty() ? "none" : std::filesystem::path(argv[0]).filename().string(), argv, options);
+RunResult run(const std::vector<std::string>& argv, std::chrono::milliseconds timeout,
+              ChildOptions options) {
+  ChildProcess child(argv.empty() ? "none" : std::filesystem::path(argv[0]).filename().string(),
+                     argv, options);
   return child.finish(timeout);
 }
 
@@ -137,7 +144,8 @@ std::string read_file(const std::string& path) {
 std::string bin(const std::string& tool) { return binary_dir() + "/bin/" + tool; }
 std::string source_path(const std::string& rel) { return source_dir() + "/" + rel; }
 
-bool eventually(const std::function<bool()>& cond, std::chrono::milliseconds timeout, std::chrono::milliseconds poll) {
+bool eventually(const std::function<bool()>& cond, std::chrono::milliseconds timeout,
+                std::chrono::milliseconds poll) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
     if (cond()) return true;
@@ -149,7 +157,8 @@ bool eventually(const std::function<bool()>& cond, std::chrono::milliseconds tim
 std::vector<pid_t> children_of(pid_t parent) {
   std::vector<pid_t> out;
   std::error_code ec;
-  for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(parent) + "/task", ec)) {
+  for (const auto& task :
+       std::filesystem::directory_iterator("/proc/" + std::to_string(parent) + "/task", ec)) {
     std::ifstream children(task.path() / "children");
     pid_t pid;
     while (children >> pid) out.push_back(pid);
@@ -171,7 +180,8 @@ bool process_running(pid_t pid) {
   std::string line;
   if (!std::getline(stat, line)) return false;
   const size_t paren = line.rfind(')');
-  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] != 'Z' && line[paren + 2] != 'X';
+  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] != 'Z' &&
+         line[paren + 2] != 'X';
 }
 
 }  // namespace qs::test_support

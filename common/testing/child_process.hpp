@@ -38,7 +38,8 @@ struct ChildOptions {
 
 class ChildProcess {
  public:
-  ChildProcess(const std::string& name, const std::vector<std::string>& argv, ChildOptions options = {});
+  ChildProcess(const std::string& name, const std::vector<std::string>& argv,
+               ChildOptions options = {});
   ~ChildProcess();  // SIGTERM, then SIGKILL after 3 s; removes the output files
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -66,7 +67,8 @@ class ChildProcess {
 
 // Runs a program to its end (killed after `timeout`).
 RunResult run(const std::vector<std::string>& argv,
-              std::chrono::milliseconds timeout = std::chrono::seconds(20), ChildOptions options = {});
+              std::chrono::milliseconds timeout = std::chrono::seconds(20),
+              ChildOptions options = {});
 
 // A fresh directory under /tmp, removed with everything in it.
 class TempDir {
@@ -82,12 +84,13 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-std::string read_file(const std::string& path);  // "" if it cannot be read
-std::string bin(const std::string& tool);          // path of a built executable
-std::string source_path(const std::string& rel);   // path of a file in the source tree
+std::string read_file(const std::string& path);   // "" if it cannot be read
+std::string bin(const std::string& tool);         // path of a built executable
+std::string source_path(const std::string& rel);  // path of a file in the source tree
 
 // Polls `cond` every `poll` until it holds (true) or `timeout` passes (false).
-bool eventually(const std::function<bool()>& cond, std::chrono::milliseconds timeout = std::chrono::seconds(5),
+bool eventually(const std::function<bool()>& cond,
+                std::chrono::milliseconds timeout = std::chrono::seconds(5),
                 std::chrono::milliseconds poll = std::chrono::milliseconds(10));
 
 // The children of process `parent` (of every thread of it), from /proc.

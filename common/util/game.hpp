@@ -9,21 +9,21 @@
 namespace qs {
 
 enum class GamePhase : uint8_t {
-  kInitial,   // waiting for the robots
-  kKickoff,   // formation in place, play starts at the next tick
+  kInitial,  // waiting for the robots
+  kKickoff,  // formation in place, play starts at the next tick
   kPlaying,
   kHalftime,
   kFinished,
 };
 
 enum class EventKind : uint8_t {
-  kGoal,             // team scored; robot is the last toucher if known
-  kBallTouched,      // robot touched the ball
+  kGoal,         // team scored; robot is the last toucher if known
+  kBallTouched,  // robot touched the ball
   kRobotFallen,
-  kRobotReset,       // robot put back on its feet by the referee
-  kRobotLost,        // robot process silent; its body went limp
+  kRobotReset,  // robot put back on its feet by the referee
+  kRobotLost,   // robot process silent; its body went limp
   kRobotJoined,
-  kBallReset,        // ball stuck, dropped back at the centre
+  kBallReset,  // ball stuck, dropped back at the centre
   kKickoff,
   kHalftime,
   kMatchEnd,

@@ -4,7 +4,9 @@
 
 namespace qs {
 
-std::string RobotKey::name() const { return std::string(team_name(team)) + "/" + std::to_string(number); }
+std::string RobotKey::name() const {
+  return std::string(team_name(team)) + "/" + std::to_string(number);
+}
 
 std::string RobotKey::partition() const { return "robot/" + name(); }
 

@@ -19,7 +19,8 @@ bool write_run_summary(const std::string& path, const nlohmann::json& summary, s
   if (f != nullptr && std::fclose(f) != 0) ok = false;
   if (ok) ok = std::rename(tmp.c_str(), path.c_str()) == 0;
   if (!ok) {
-    if (error != nullptr) *error = "cannot write the run summary " + path + ": " + std::strerror(errno);
+    if (error != nullptr)
+      *error = "cannot write the run summary " + path + ": " + std::strerror(errno);
     std::remove(tmp.c_str());
   }
   return ok;

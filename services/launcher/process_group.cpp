@@ -19,7 +19,8 @@ namespace qs::launcher {
 bool Child::failed() const {
   if (running) return false;
   if (WIFEXITED(status)) return WEXITSTATUS(status) != 0;
-  if (WIFSIGNALED(status)) return !(stop_requested && (WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGINT));
+  if (WIFSIGNALED(status))
+    return !(stop_requested && (WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGINT));
   return true;
 }
 
@@ -112,8 +113,10 @@ std::vector<Child*> ProcessGroup::pump(std::chrono::milliseconds wait) {
   std::vector<pollfd> pfds;
   for (auto& c : children_)
     if (c.out_fd >= 0) pfds.push_back({c.out_fd, POLLIN, 0});
-  if (!pfds.empty()) poll(pfds.data(), pfds.size(), static_cast<int>(wait.count()));
-  else std::this_thread::sleep_for(wait);
+  if (!pfds.empty())
+    poll(pfds.data(), pfds.size(), static_cast<int>(wait.count()));
+  else
+    std::this_thread::sleep_for(wait);
   std::vector<Child*> exited;
   for (auto& c : children_) {
     if (c.out_fd >= 0) forward(c, false);
@@ -139,7 +142,8 @@ void ProcessGroup::stop(Child& c, std::chrono::milliseconds grace) {
   kill(c.pid, SIGTERM);
   kill(c.pid, SIGCONT);
   const auto deadline = std::chrono::steady_clock::now() + grace;
-  while (c.running && std::chrono::steady_clock::now() < deadline) pump(std::chrono::milliseconds(20));
+  while (c.running && std::chrono::steady_clock::now() < deadline)
+    pump(std::chrono::milliseconds(20));
   if (c.running) {
     kill(c.pid, SIGKILL);
     while (c.running) pump(std::chrono::milliseconds(20));

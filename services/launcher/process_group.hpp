@@ -6,8 +6,8 @@
 #include <sys/types.h>
 
 #include <chrono>
-#include <string>
 #include <deque>
+#include <string>
 #include <vector>
 
 namespace qs::launcher {
@@ -15,17 +15,17 @@ namespace qs::launcher {
 inline constexpr size_t kTailLines = 10;
 
 struct Child {
-  std::string name;               // "sim", "red/2", "monitor"
+  std::string name;  // "sim", "red/2", "monitor"
   std::vector<std::string> argv;
   pid_t pid = -1;
-  int out_fd = -1;                // stdout and stderr, merged
-  std::string partial;            // an unfinished output line
-  std::deque<std::string> tail;   // its last kTailLines complete lines (for a failure report)
+  int out_fd = -1;               // stdout and stderr, merged
+  std::string partial;           // an unfinished output line
+  std::deque<std::string> tail;  // its last kTailLines complete lines (for a failure report)
   bool running = false;
-  bool stop_requested = false;    // we asked it to stop: SIGTERM is then not a failure
-  bool replaced = false;          // it crashed and was started again (--respawn): its exit is
-                                  // reported, not counted as a failure
-  int status = 0;                 // waitpid status once exited
+  bool stop_requested = false;  // we asked it to stop: SIGTERM is then not a failure
+  bool replaced = false;        // it crashed and was started again (--respawn): its exit is
+                                // reported, not counted as a failure
+  int status = 0;               // waitpid status once exited
   bool failed() const;
   std::string describe_exit() const;
 };

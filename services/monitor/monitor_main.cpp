@@ -1,22 +1,22 @@
 // quadsoccer-monitor: records every topic of every partition of a domain into SQLite.
 // Exit codes: 0 clean stop; 2 bad input (flags, an unwritable log path), before joining DDS;
 // 3 the log failed while recording (disk full, I/O error), announced at once on stderr.
-#include <CLI/CLI.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
-#include <iomanip>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
-#include "common/util/clock.hpp"
-#include "qs_idl_text.hpp"
 #include "common/recording/log_format.hpp"
 #include "common/recording/log_writer.hpp"
 #include "common/recording/losses.hpp"
+#include "common/util/clock.hpp"
+#include "qs_idl_text.hpp"
 #include "services/monitor/recorder.hpp"
 
 using namespace qs;
@@ -44,7 +44,8 @@ std::pair<std::string, std::string> read_match_info(const std::string& arg) {
     } catch (const YAML::Exception& e) {
       throw std::invalid_argument("--match-info is neither a file nor YAML/JSON text: " + e.msg);
     }
-    if (node.IsMap() && node["seed"] && node["seed"].IsScalar()) seed = node["seed"].as<std::string>();
+    if (node.IsMap() && node["seed"] && node["seed"].IsScalar())
+      seed = node["seed"].as<std::string>();
   }
   return {text, seed};
 }
@@ -73,15 +74,20 @@ int do_main(int argc, char** argv) {
   double duration = 0;
   std::string match_info_arg;
   double stats_every = 10;
-  app.add_option("--log", log_path, "recording to write (SQLite; replaces an earlier recording)")->required();
+  app.add_option("--log", log_path, "recording to write (SQLite; replaces an earlier recording)")
+      ->required();
   app.add_option("--domain", domain.domain_id, "DDS domain id (0..230)");
-  app.add_option("--dds-config", domain.config_file, "Cyclone XML for multi-host use (default: loopback only)");
-  app.add_option("--camera-every", camera_every, "record every Nth camera frame per robot (1 = all)")
+  app.add_option("--dds-config", domain.config_file,
+                 "Cyclone XML for multi-host use (default: loopback only)");
+  app.add_option("--camera-every", camera_every,
+                 "record every Nth camera frame per robot (1 = all)")
       ->check(CLI::Range(1, 1000000));
   app.add_option("--duration", duration, "stop after S seconds (0 = until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--match-info", match_info_arg, "match description stored in the log: YAML/JSON text or a file");
-  app.add_option("--stats-every", stats_every, "one stats line on stderr every S seconds (0 = none)")
+  app.add_option("--match-info", match_info_arg,
+                 "match description stored in the log: YAML/JSON text or a file");
+  app.add_option("--stats-every", stats_every,
+                 "one stats line on stderr every S seconds (0 = none)")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
 
@@ -110,7 +116,8 @@ int do_main(int argc, char** argv) {
     Recorder recorder(options, *log);
     log->on_failure([&recorder] { recorder.interrupt(); });
     std::cout << "monitor: recording " << log_path << std::endl;
-    std::cerr << "monitor: domain " << domain.domain_id << ", camera frames: 1 in " << camera_every << std::endl;
+    std::cerr << "monitor: domain " << domain.domain_id << ", camera frames: 1 in " << camera_every
+              << std::endl;
 
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
@@ -126,8 +133,8 @@ int do_main(int argc, char** argv) {
       if (stop || clock::now() >= end || log->failed()) break;
       const auto s = log->stats();
       std::cerr << "monitor: " << s.written << " samples (+" << s.written - last_written << "), "
-                << megabytes(file_bytes(log_path)) << ", queued " << megabytes(s.queued_bytes) << ", "
-                << format_losses(log->losses().by_cause()) << std::endl;
+                << megabytes(file_bytes(log_path)) << ", queued " << megabytes(s.queued_bytes)
+                << ", " << format_losses(log->losses().by_cause()) << std::endl;
       last_written = s.written;
       next_stats += period;
     }
@@ -137,7 +144,8 @@ int do_main(int argc, char** argv) {
       const auto s = log->stats();
       std::cerr << "quadsoccer-monitor: writing log '" << log_path << "' failed: " << s.error
                 << "; recording stopped, last tick safely recorded: "
-                << (s.last_tick >= 0 ? std::to_string(s.last_tick) : std::string("none")) << std::endl;
+                << (s.last_tick >= 0 ? std::to_string(s.last_tick) : std::string("none"))
+                << std::endl;
       log->close();
       std::cerr << "quadsoccer-monitor: " << log_path << " keeps " << s.written << " samples; "
                 << format_losses(log->losses().by_cause()) << std::endl;
@@ -162,7 +170,8 @@ int do_main(int argc, char** argv) {
       const LogWriter::TopicCount c = it == s.topics.end() ? LogWriter::TopicCount{} : it->second;
       std::cout << "  " << std::left << std::setw(18) << topic << std::right << std::setw(9)
                 << c.written;
-      if (rs.skipped) std::cout << "  (" << rs.skipped << " frames skipped: 1 in " << camera_every << " kept)";
+      if (rs.skipped)
+        std::cout << "  (" << rs.skipped << " frames skipped: 1 in " << camera_every << " kept)";
       if (c.dropped) std::cout << "  (" << c.dropped << " dropped: queue full)";
       if (c.disk) std::cout << "  (" << c.disk << " lost: log failed)";
       std::cout << "\n";

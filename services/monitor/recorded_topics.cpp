@@ -6,7 +6,6 @@
 
 namespace qs::monitor {
 
-
 namespace {
 constexpr int32_t kEventsDepth = 64;  // as the referee keeps them (dds::Qos::events)
 }  // namespace
@@ -53,13 +52,17 @@ SampleNumbers sample_numbers(const RecordedTopic& topic, const uint8_t* cdr, siz
       n.tick = s.tick;
     });
   if (is(topics::kBodySensors))
-    return numbers_of<qs_msg_BodySensors>(cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = n.tick = s.tick; });
+    return numbers_of<qs_msg_BodySensors>(
+        cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = n.tick = s.tick; });
   if (is(topics::kJointCommand))
-    return numbers_of<qs_msg_JointCommand>(cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = n.tick = s.tick; });
+    return numbers_of<qs_msg_JointCommand>(
+        cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = n.tick = s.tick; });
   if (is(topics::kVisionReport))
-    return numbers_of<qs_msg_VisionReport>(cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = s.frame; });
+    return numbers_of<qs_msg_VisionReport>(
+        cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = s.frame; });
   if (is(topics::kRobotStatus))
-    return numbers_of<qs_msg_RobotStatus>(cdr, size, [](const auto& s, SampleNumbers& n) { n.tick = s.tick; });
+    return numbers_of<qs_msg_RobotStatus>(cdr, size,
+                                          [](const auto& s, SampleNumbers& n) { n.tick = s.tick; });
   if (is(topics::kGameState))
     return numbers_of<qs_msg_GameState>(cdr, size, [](const auto& s, SampleNumbers& n) {
       n.seq = s.tick;  // the tick played next, not one played: no `tick`
@@ -71,7 +74,8 @@ SampleNumbers sample_numbers(const RecordedTopic& topic, const uint8_t* cdr, siz
       n.tick = s.tick;
     });
   if (is(topics::kGroundTruth))
-    return numbers_of<qs_msg_GroundTruth>(cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = n.tick = s.tick; });
+    return numbers_of<qs_msg_GroundTruth>(
+        cdr, size, [](const auto& s, SampleNumbers& n) { n.seq = n.tick = s.tick; });
   return {};
 }
 

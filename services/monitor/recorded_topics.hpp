@@ -30,7 +30,7 @@ enum class TopicKind {
 };
 
 struct RecordedTopic {
-  const char* name;                        // "qs_camera_frame"
+  const char* name;  // "qs_camera_frame"
   const dds_topic_descriptor_t* descriptor;
   TopicKind kind;
   // keep-last depth per instance of the recording reader: what may pile up should the
@@ -49,8 +49,9 @@ struct SampleNumbers {
   // tick (body sensors, joint commands, ground truth, game state), frame (camera frames,
   // vision reports), seq (referee events). Robot statuses have none (every 200 ms).
   std::optional<uint64_t> seq;
-  std::optional<uint64_t> tick;  // the simulator tick played that the sample belongs to, when it says
-  bool lockstep = false;         // game state only: its clock mode
+  std::optional<uint64_t>
+      tick;               // the simulator tick played that the sample belongs to, when it says
+  bool lockstep = false;  // game state only: its clock mode
 };
 SampleNumbers sample_numbers(const RecordedTopic& topic, const uint8_t* cdr, size_t size);
 

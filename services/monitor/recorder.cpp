@@ -56,7 +56,8 @@ Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
     raw_topics_.push_back(std::make_unique<dds::RawTopic>(participant_, t.name, t.descriptor));
     for (bool best_effort : {false, true}) {
       if (best_effort && t.kind != TopicKind::kStream) continue;
-      readers_.push_back(std::make_unique<TopicReader>(*this, t, *raw_topics_.back(), best_effort, directory_));
+      readers_.push_back(
+          std::make_unique<TopicReader>(*this, t, *raw_topics_.back(), best_effort, directory_));
       readers_.back()->reader.attach(waitset_, static_cast<intptr_t>(readers_.size() - 1));
     }
   }
@@ -86,7 +87,8 @@ bool Recorder::run_until(std::chrono::steady_clock::time_point deadline) {
     }
     if (now >= deadline) return false;
     // bounded wait: a far deadline would overflow the nanosecond count
-    const auto wait = std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::seconds(1));
+    const auto wait =
+        std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::seconds(1));
     for (intptr_t tag : waitset_.wait(wait)) {
       if (tag == kShutdownTag) return true;
       if (tag == kSeedTag) {
@@ -116,7 +118,8 @@ void Recorder::drain() {
 void Recorder::poll_loss_status() {
   for (auto& t : readers_) {
     const dds::RawReader::LossStatus now = t->reader.loss_status();
-    log_.losses().add_count(t->topic->name, "", "", loss_cause::kSampleLost, now.lost - t->reported.lost);
+    log_.losses().add_count(t->topic->name, "", "", loss_cause::kSampleLost,
+                            now.lost - t->reported.lost);
     log_.losses().add_count(t->topic->name, "", "", loss_cause::kSampleRejected,
                             now.rejected - t->reported.rejected);
     t->reported = now;
@@ -143,7 +146,8 @@ void Recorder::take(TopicReader& t) {
       return;
     }
     log_.push(Record{std::move(stream), s.source_time, s.reception_time, std::move(s.cdr),
-                     n.tick ? static_cast<int64_t>(*n.tick) : -1, n.seq ? static_cast<int64_t>(*n.seq) : -1});
+                     n.tick ? static_cast<int64_t>(*n.tick) : -1,
+                     n.seq ? static_cast<int64_t>(*n.seq) : -1});
   });
 }
 

@@ -47,7 +47,7 @@ class Decimator {
 
 struct RecorderOptions {
   dds::DomainConfig domain;
-  int camera_every = 15;          // record every Nth camera frame per robot; 1 = all
+  int camera_every = 15;              // record every Nth camera frame per robot; 1 = all
   bool seed_from_game_state = false;  // put the first game state's seed into the match table
   std::string participant_name = "monitor";
 };
@@ -95,8 +95,10 @@ class Recorder {
   dds::WaitSet waitset_;
   Decimator camera_;
   int64_t next_stream_id_ = 1;
-  std::map<std::pair<const TopicReader*, dds_instance_handle_t>, std::shared_ptr<const Stream>> by_writer_;
-  std::map<std::tuple<std::string, std::string, std::string>, std::shared_ptr<const Stream>> by_name_;
+  std::map<std::pair<const TopicReader*, dds_instance_handle_t>, std::shared_ptr<const Stream>>
+      by_writer_;
+  std::map<std::tuple<std::string, std::string, std::string>, std::shared_ptr<const Stream>>
+      by_name_;
   // per (writer, instance): the numbers seen
   std::map<std::pair<dds_instance_handle_t, dds_instance_handle_t>, SequenceGaps> sequences_;
   bool lockstep_ = false;  // the clock mode of the newest game state

@@ -1,14 +1,13 @@
 // quadsoccer-replay: republishes a recording, or summarises it (--info).
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 
-#include "common/recording/log_format.hpp"
 #include "common/recording/localisation_error.hpp"
 #include "common/recording/log_diff.hpp"
+#include "common/recording/log_format.hpp"
 #include "common/recording/log_reader.hpp"
 #include "common/recording/losses.hpp"
 #include "common/recording/match_summary.hpp"
@@ -26,18 +25,21 @@ std::string seconds(double s) {
   return buf;
 }
 
-std::string value_or(const std::map<std::string, std::string>& m, const char* key, const char* fallback) {
+std::string value_or(const std::map<std::string, std::string>& m, const char* key,
+                     const char* fallback) {
   const auto it = m.find(key);
   return it == m.end() || it->second.empty() ? fallback : it->second;
 }
 
 // Whether the recording ended cleanly, its tick range, and what it lost.
-void print_state(const LogReader& log, const std::map<std::string, std::string>& match, std::ostream& out) {
+void print_state(const LogReader& log, const std::map<std::string, std::string>& match,
+                 std::ostream& out) {
   const std::string first = value_or(match, log_format::kKeyFirstTick, "");
   const std::string last = value_or(match, log_format::kKeyLastTick, "");
   const std::string ticks = first.empty() ? "no ticks" : "ticks " + first + ".." + last;
   const auto complete = match.find(log_format::kKeyComplete);
-  const bool clean = complete == match.end() ? match.count(log_format::kKeyEndTime) > 0 : complete->second == "1";
+  const bool clean =
+      complete == match.end() ? match.count(log_format::kKeyEndTime) > 0 : complete->second == "1";
   if (clean) {
     out << "  complete: clean end, " << ticks << "\n";
   } else if (complete == match.end()) {
@@ -57,14 +59,18 @@ void print_state(const LogReader& log, const std::map<std::string, std::string>&
   size_t shown = 0;
   for (const LossRow& r : rows) {
     if (shown++ == kMaxRows) {
-      out << "    ... " << rows.size() - kMaxRows << " more rows (sqlite3 FILE \"SELECT * FROM losses\")\n";
+      out << "    ... " << rows.size() - kMaxRows
+          << " more rows (sqlite3 FILE \"SELECT * FROM losses\")\n";
       break;
     }
     out << "    " << std::left << std::setw(18) << r.topic << std::setw(14)
-        << (r.partition.empty() && r.writer.empty() ? "(reader)" : r.partition) << std::setw(14) << r.writer
-        << std::setw(16) << r.cause << std::right << std::setw(8) << r.count;
-    if (r.range) out << "  " << (r.cause == loss_cause::kDisk || r.cause == loss_cause::kQueueFull ? "numbers " : "missing ")
-                     << r.range->first << ".." << r.range->last;
+        << (r.partition.empty() && r.writer.empty() ? "(reader)" : r.partition) << std::setw(14)
+        << r.writer << std::setw(16) << r.cause << std::right << std::setw(8) << r.count;
+    if (r.range)
+      out << "  "
+          << (r.cause == loss_cause::kDisk || r.cause == loss_cause::kQueueFull ? "numbers "
+                                                                                : "missing ")
+          << r.range->first << ".." << r.range->last;
     out << "\n";
   }
 }
@@ -81,7 +87,8 @@ void print_info(const LogReader& log, std::ostream& out) {
     t1 = std::max(t1, p.last_ns);
   }
   const std::string config = value_or(match, log_format::kKeyConfig, "");
-  const size_t config_lines = config.empty() ? 0 : static_cast<size_t>(std::count(config.begin(), config.end(), '\n')) + 1;
+  const size_t config_lines =
+      config.empty() ? 0 : static_cast<size_t>(std::count(config.begin(), config.end(), '\n')) + 1;
   out << "recording " << log.path() << "\n"
       << "  schema " << value_or(match, log_format::kKeySchemaVersion, "?") << ", quadsoccer "
       << value_or(match, log_format::kKeyVersion, "?") << ", domain "
@@ -90,7 +97,8 @@ void print_info(const LogReader& log, std::ostream& out) {
       << value_or(match, log_format::kKeyCameraEvery, "?") << "\n"
       << "  started " << value_or(match, log_format::kKeyStartTime, "?") << ", ended "
       << value_or(match, log_format::kKeyEndTime, "unknown (monitor did not stop cleanly)") << "\n"
-      << "  config: " << (config.empty() ? std::string("none") : std::to_string(config_lines) + " lines")
+      << "  config: "
+      << (config.empty() ? std::string("none") : std::to_string(config_lines) + " lines")
       << ", idl: " << value_or(match, log_format::kKeyIdl, "").size() << " bytes\n";
   print_state(log, match, out);
   if (parts.empty()) {
@@ -102,12 +110,14 @@ void print_info(const LogReader& log, std::ostream& out) {
                 static_cast<unsigned long long>(samples), static_cast<double>(bytes) / 1e6,
                 log_format::iso_time(t0).c_str(), static_cast<double>(t1 - t0) / 1e9);
   out << total << "\n";
-  out << std::left << std::setw(18) << "topic" << std::setw(14) << "partition" << std::setw(14) << "writers"
-      << std::right << std::setw(9) << "samples" << std::setw(12) << "first (s)" << std::setw(12)
-      << "last (s)" << std::setw(12) << "span (s)" << "\n";
+  out << std::left << std::setw(18) << "topic" << std::setw(14) << "partition" << std::setw(14)
+      << "writers" << std::right << std::setw(9) << "samples" << std::setw(12) << "first (s)"
+      << std::setw(12) << "last (s)" << std::setw(12) << "span (s)"
+      << "\n";
   for (const auto& p : parts) {
-    out << std::left << std::setw(18) << p.topic << std::setw(14) << (p.partition.empty() ? "\"\"" : p.partition)
-        << std::setw(14) << p.writers << std::right << std::setw(9) << p.samples << std::setw(12)
+    out << std::left << std::setw(18) << p.topic << std::setw(14)
+        << (p.partition.empty() ? "\"\"" : p.partition) << std::setw(14) << p.writers << std::right
+        << std::setw(9) << p.samples << std::setw(12)
         << seconds(static_cast<double>(p.first_ns - t0) / 1e9) << std::setw(12)
         << seconds(static_cast<double>(p.last_ns - t0) / 1e9) << std::setw(12)
         << seconds(static_cast<double>(p.last_ns - p.first_ns) / 1e9) << "\n";
@@ -116,14 +126,17 @@ void print_info(const LogReader& log, std::ostream& out) {
   const MatchSummary result = match_summary(log);
   if (result.has_game) {
     char line[160];
-    std::snprintf(line, sizeof line, "\nresult: red %d : %d blue after %.1f s of play%s\n", result.score_red,
-                  result.score_blue, result.match_time, result.finished ? "" : " (the match had not finished)");
+    std::snprintf(line, sizeof line, "\nresult: red %d : %d blue after %.1f s of play%s\n",
+                  result.score_red, result.score_blue, result.match_time,
+                  result.finished ? "" : " (the match had not finished)");
     out << line << format_robot_results(result);
   }
 }
 
 int do_main(int argc, char** argv) {
-  CLI::App app{"quadsoccer replay: republishes a recording with its partitions and timing, or summarises it"};
+  CLI::App app{
+      "quadsoccer replay: republishes a recording with its partitions and timing, or summarises "
+      "it"};
   std::string file;
   bool info = false;
   bool localisation = false;
@@ -134,10 +147,13 @@ int do_main(int argc, char** argv) {
   std::vector<std::string> diff;
   bool json = false, trail = false, digest = false;
   app.add_option("file", file, "recording (SQLite) written by quadsoccer-monitor");
-  app.add_option("--diff", diff, "compare two recordings tick by tick (A.db B.db): exit 0 identical, 1 different, "
-                 "3 no difference but gaps or unequal lengths")->expected(2);
+  app.add_option("--diff", diff,
+                 "compare two recordings tick by tick (A.db B.db): exit 0 identical, 1 different, "
+                 "3 no difference but gaps or unequal lengths")
+      ->expected(2);
   app.add_flag("--json", json, "with --diff: one JSON object instead of a line per finding");
-  app.add_flag("--trail", trail, "print the recording's hash trail, a line 'tick world_hash' per tick, and exit");
+  app.add_flag("--trail", trail,
+               "print the recording's hash trail, a line 'tick world_hash' per tick, and exit");
   app.add_flag("--digest", digest, "with --trail: one digest of the whole trail instead");
   app.add_flag("--info", info, "print what the recording holds and exit");
   app.add_flag("--localisation", localisation,
@@ -145,13 +161,17 @@ int do_main(int argc, char** argv) {
   app.add_option("--skip-after-kickoff", skip_s,
                  "with --localisation: leave out the first seconds after each kick-off")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--csv", csv, "with --localisation: also write every matched status as CSV to this file");
-  app.add_option("--rate", options.rate, "speed factor (0 = as fast as possible)")->check(CLI::NonNegativeNumber);
+  app.add_option("--csv", csv,
+                 "with --localisation: also write every matched status as CSV to this file");
+  app.add_option("--rate", options.rate, "speed factor (0 = as fast as possible)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--domain", options.domain.domain_id, "DDS domain id (0..230)");
-  app.add_option("--dds-config", options.domain.config_file, "Cyclone XML for multi-host use (default: loopback only)");
+  app.add_option("--dds-config", options.domain.config_file,
+                 "Cyclone XML for multi-host use (default: loopback only)");
   app.add_option("--wait-readers", options.wait_readers,
                  "readers every writer must have matched before the start (0 = do not wait)");
-  app.add_option("--wait-timeout", wait_timeout, "seconds to wait for those readers")->check(CLI::NonNegativeNumber);
+  app.add_option("--wait-timeout", wait_timeout, "seconds to wait for those readers")
+      ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -179,7 +199,8 @@ int do_main(int argc, char** argv) {
       const LocalisationReport r = localisation_error(log, skip_s, &pairs);
       if (r.all.samples == 0) {
         std::cerr << "quadsoccer-replay: " << file
-                  << " holds no robot status in play with ground truth of its tick (record with the truth "
+                  << " holds no robot status in play with ground truth of its tick (record with "
+                     "the truth "
                      "partition, e.g. ./quadsoccer match --log FILE)\n";
         return 2;
       }
@@ -188,7 +209,8 @@ int do_main(int argc, char** argv) {
         std::ofstream f(csv);
         f << "robot,tick,error_m,heading_error_rad,sigma_m\n";
         for (const auto& p : pairs)
-          f << p.robot.name() << ',' << p.tick << ',' << p.error_m << ',' << p.heading_error_rad << ',' << p.sigma_m << '\n';
+          f << p.robot.name() << ',' << p.tick << ',' << p.error_m << ',' << p.heading_error_rad
+            << ',' << p.sigma_m << '\n';
         if (!f) {
           std::cerr << "quadsoccer-replay: cannot write " << csv << "\n";
           return 2;
@@ -206,7 +228,8 @@ int do_main(int argc, char** argv) {
               << replayer.writer_count() << " writers, rate " << rate << std::endl;
     replayer.wait_for_readers();
     const ReplayStats s = replayer.run(std::cerr);
-    std::cout << "replay: published " << s.published << " samples in " << seconds(s.seconds) << " s";
+    std::cout << "replay: published " << s.published << " samples in " << seconds(s.seconds)
+              << " s";
     if (s.refused) std::cout << ", refused " << s.refused << " corrupt";
     if (s.skipped) std::cout << ", skipped " << s.skipped << " of unknown topics";
     if (s.interrupted) std::cout << " (interrupted)";
@@ -216,7 +239,8 @@ int do_main(int argc, char** argv) {
     if (s.undelivered || !s.unacknowledged.empty()) {
       std::string writers;
       for (const auto& w : s.unacknowledged) writers += (writers.empty() ? "" : ", ") + w;
-      std::cerr << "quadsoccer-replay: " << s.undelivered << " samples not delivered (no acknowledgement for "
+      std::cerr << "quadsoccer-replay: " << s.undelivered
+                << " samples not delivered (no acknowledgement for "
                 << kReplayMaxBlocking.count() / 1000 << " s)";
       if (!writers.empty()) std::cerr << "; not acknowledged at the end: " << writers;
       std::cerr << "\n";

@@ -42,7 +42,8 @@ Replayer::Replayer(const LogReader& log, const ReplayOptions& options)
   for (const Stream& s : log.streams()) {
     const RecordedTopic* t = find_recorded_topic(s.topic);
     if (!t) {
-      if (std::find(unknown_.begin(), unknown_.end(), s.topic) == unknown_.end()) unknown_.push_back(s.topic);
+      if (std::find(unknown_.begin(), unknown_.end(), s.topic) == unknown_.end())
+        unknown_.push_back(s.topic);
       by_stream_[s.id] = nullptr;
       continue;
     }
@@ -52,7 +53,8 @@ Replayer::Replayer(const LogReader& log, const ReplayOptions& options)
       if (!topic) topic = std::make_unique<dds::RawTopic>(participant_, t->name, t->descriptor);
       auto& pub = publishers_[s.partition];
       if (!pub) pub = std::make_unique<dds::Publisher>(participant_, split_partitions(s.partition));
-      writers_.push_back({s.topic, s.partition, std::make_unique<dds::RawWriter>(*pub, *topic, replay_qos(*t))});
+      writers_.push_back(
+          {s.topic, s.partition, std::make_unique<dds::RawWriter>(*pub, *topic, replay_qos(*t))});
       w = writers_.back().writer.get();
     }
     by_stream_[s.id] = w;
@@ -76,16 +78,18 @@ void Replayer::wait_for_readers() const {
     const size_t n = o.writer->matched_readers();
     if (n >= options_.wait_readers) continue;
     if (++short_of <= 3)
-      missing += (missing.empty() ? "" : ", ") + o.topic + " [" + o.partition + "] has " + std::to_string(n);
+      missing += (missing.empty() ? "" : ", ") + o.topic + " [" + o.partition + "] has " +
+                 std::to_string(n);
   }
   if (short_of > 0) {
     if (short_of > 3) missing += " and " + std::to_string(short_of - 3) + " more";
     char waited[32];
-    std::snprintf(waited, sizeof waited, "%.1f", static_cast<double>(options_.wait_timeout.count()) / 1000.0);
+    std::snprintf(waited, sizeof waited, "%.1f",
+                  static_cast<double>(options_.wait_timeout.count()) / 1000.0);
     throw ReplayError("after " + std::string(waited) + " s, " + std::to_string(short_of) + " of " +
                       std::to_string(writers_.size()) + " writers lack the " +
-                      std::to_string(options_.wait_readers) + " reader(s) asked for (--wait-readers): " +
-                      missing);
+                      std::to_string(options_.wait_readers) +
+                      " reader(s) asked for (--wait-readers): " + missing);
   }
   // a process may have several readers per topic (a monitor reads a stream with a reliable
   // and a best-effort reader), matched one after the other: start once the matches have
@@ -156,7 +160,8 @@ ReplayStats Replayer::run(std::ostream& warnings) {
   // reliable readers get everything before the writers go
   const auto ack_deadline = clock::now() + kAckTimeout;
   for (const Output& o : writers_) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(ack_deadline - clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(ack_deadline - clock::now());
     if (!o.writer->wait_for_acks(std::max(left, std::chrono::milliseconds(0))))
       stats.unacknowledged.push_back(o.topic + " [" + o.partition + "]");
   }

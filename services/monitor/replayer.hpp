@@ -7,8 +7,9 @@
 // them, divided by `rate`; rate 0 publishes as fast as possible. Writers are reliable
 // keep-all (recorded_topics.hpp): at any rate a write waits while the reliable readers lag,
 // and the end waits for their acknowledgements, so every sample reaches every reliable
-// reader or is counted as undelivered (best-effort readers get no such promise). Samples the topic's type
-// refuses (a corrupt blob) are counted and skipped, as are topics the project no longer has.
+// reader or is counted as undelivered (best-effort readers get no such promise). Samples the
+// topic's type refuses (a corrupt blob) are counted and skipped, as are topics the project no
+// longer has.
 #pragma once
 
 #include <chrono>
@@ -33,8 +34,8 @@ class ReplayError : public std::runtime_error {
 
 struct ReplayOptions {
   dds::DomainConfig domain;
-  double rate = 1.0;          // speed factor; 0 = as fast as possible
-  size_t wait_readers = 1;    // readers every writer must have before the start
+  double rate = 1.0;        // speed factor; 0 = as fast as possible
+  size_t wait_readers = 1;  // readers every writer must have before the start
   std::chrono::milliseconds wait_timeout{10000};
   std::string participant_name = "replay";
 };
@@ -44,10 +45,10 @@ struct ReplayStats {
   uint64_t undelivered = 0;  // a write waited kReplayMaxBlocking for acknowledgements in vain
   // writers whose reliable readers had not acknowledged everything at the end (kAckTimeout)
   std::vector<std::string> unacknowledged;
-  uint64_t refused = 0;   // not a valid sample of its topic's type
-  uint64_t skipped = 0;   // topic unknown to this build
+  uint64_t refused = 0;  // not a valid sample of its topic's type
+  uint64_t skipped = 0;  // topic unknown to this build
   bool interrupted = false;
-  double seconds = 0;     // wall time of the run
+  double seconds = 0;  // wall time of the run
 };
 
 class Replayer {

@@ -1,8 +1,7 @@
 // quadsoccer-sim: the referee-simulator process.
-#include <CLI/CLI.hpp>
-
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 
@@ -19,7 +18,8 @@ void check_summary_path(const std::string& path) {
   if (path.empty()) return;
   const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
   if (!std::filesystem::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
-    throw std::invalid_argument("--summary " + path + ": folder " + dir.string() + " does not exist or is not writable");
+    throw std::invalid_argument("--summary " + path + ": folder " + dir.string() +
+                                " does not exist or is not writable");
 }
 
 // Plays the match and writes its summary to `summary_file` (if given); the exit code
@@ -53,7 +53,8 @@ int do_main(int argc, char** argv) {
   std::string summary_file;
   app.add_option("--match", match_file, "match description (deploy/matches/NAME.yaml)");
   app.add_option("--domain", opt.domain.domain_id, "DDS domain id (0..230)");
-  app.add_option("--dds-config", opt.domain.config_file, "Cyclone XML for multi-host use (default: loopback only)");
+  app.add_option("--dds-config", opt.domain.config_file,
+                 "Cyclone XML for multi-host use (default: loopback only)");
   app.add_option("--duration", duration, "match length, simulated s");
   app.add_option("--seed", seed, "random seed");
   app.add_option("--mode", mode, "lockstep or realtime");

@@ -14,11 +14,10 @@
 #pragma once
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "common/config/match_config.hpp"
 #include "common/dds/dds.hpp"
@@ -29,7 +28,7 @@ namespace qs::sim {
 struct SimulationOptions {
   config::MatchConfig match;
   dds::DomainConfig domain;
-  bool wait_monitor = false;   // start only once a monitor reads ground truth
+  bool wait_monitor = false;  // start only once a monitor reads ground truth
   // > 0: s of wall time for every robot (and the monitor if waited for) to be matched;
   // after it run() throws StartTimeout naming who is missing instead of starting with
   // fewer (the launcher's supervision). 0: match.join_timeout, then start anyway.

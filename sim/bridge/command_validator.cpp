@@ -1,20 +1,26 @@
 #include "sim/bridge/command_validator.hpp"
 
-#include "common/dds/convert.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "common/dds/convert.hpp"
 
 namespace qs::sim {
 
 const char* verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::kAccepted: return "accepted";
-    case Verdict::kClamped: return "clamped to joint limits";
-    case Verdict::kNonFinite: return "rejected: non-finite target";
-    case Verdict::kStale: return "rejected: tick from the past";
-    case Verdict::kWrongRobot: return "rejected: robot id not of this partition";
-    case Verdict::kFuture: return "rejected: tick not sent yet";
+    case Verdict::kAccepted:
+      return "accepted";
+    case Verdict::kClamped:
+      return "clamped to joint limits";
+    case Verdict::kNonFinite:
+      return "rejected: non-finite target";
+    case Verdict::kStale:
+      return "rejected: tick from the past";
+    case Verdict::kWrongRobot:
+      return "rejected: robot id not of this partition";
+    case Verdict::kFuture:
+      return "rejected: tick not sent yet";
   }
   return "?";
 }

@@ -17,11 +17,11 @@ namespace qs::sim {
 
 struct CommandCounters {
   uint64_t accepted = 0;
-  uint64_t clamped = 0;        // accepted with at least one target clamped to its limit
-  uint64_t non_finite = 0;     // rejected: NaN or infinity
-  uint64_t stale = 0;          // rejected: tick older than the latest accepted, or than the window
-  uint64_t future = 0;         // rejected: a tick the simulator has not sent sensors for yet
-  uint64_t wrong_robot = 0;    // rejected: robot id is not the partition's robot
+  uint64_t clamped = 0;      // accepted with at least one target clamped to its limit
+  uint64_t non_finite = 0;   // rejected: NaN or infinity
+  uint64_t stale = 0;        // rejected: tick older than the latest accepted, or than the window
+  uint64_t future = 0;       // rejected: a tick the simulator has not sent sensors for yet
+  uint64_t wrong_robot = 0;  // rejected: robot id is not the partition's robot
 };
 
 enum class Verdict { kAccepted, kClamped, kNonFinite, kStale, kWrongRobot, kFuture };

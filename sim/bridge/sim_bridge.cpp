@@ -12,7 +12,8 @@ namespace {
 qs_msg_Vector3 v3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 qs_msg_Quaternion q4(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
-qs_msg_BodySensors body_sensors(const RobotKey& key, const Sensing& sensing, const RobotSensing& r) {
+qs_msg_BodySensors body_sensors(const RobotKey& key, const Sensing& sensing,
+                                const RobotSensing& r) {
   qs_msg_BodySensors s;
   std::memset(&s, 0, sizeof s);
   s.robot = dds::to_msg(key);
@@ -103,13 +104,15 @@ SimBridge::SimBridge(const dds::DomainConfig& domain, const model::RobotModel& m
       shutdown_guard_(participant_),
       waitset_(participant_),
       sleep_waitset_(participant_) {
-  game_writer_ = std::make_unique<dds::Writer<qs_msg_GameState>>(game_pub_, game_topic_, dds::Qos::state(1));
-  event_writer_ = std::make_unique<dds::Writer<qs_msg_RefereeEvent>>(game_pub_, event_topic_, dds::Qos::events(64));
-  truth_writer_ = std::make_unique<dds::Writer<qs_msg_GroundTruth>>(truth_pub_, truth_topic_,
-                                                                   dds::Qos::sensor_stream(4, true));
+  game_writer_ =
+      std::make_unique<dds::Writer<qs_msg_GameState>>(game_pub_, game_topic_, dds::Qos::state(1));
+  event_writer_ = std::make_unique<dds::Writer<qs_msg_RefereeEvent>>(game_pub_, event_topic_,
+                                                                     dds::Qos::events(64));
+  truth_writer_ = std::make_unique<dds::Writer<qs_msg_GroundTruth>>(
+      truth_pub_, truth_topic_, dds::Qos::sensor_stream(4, true));
   for (const auto& k : robots) {
-    robots_.push_back(std::make_unique<RobotLink>(participant_, model, k, camera_topic_, sensors_topic_,
-                                                  command_topic_, lockstep));
+    robots_.push_back(std::make_unique<RobotLink>(participant_, model, k, camera_topic_,
+                                                  sensors_topic_, command_topic_, lockstep));
     waitset_.attach(robots_.back()->ready, static_cast<intptr_t>(robots_.size()));
   }
   dds::Shutdown::watch(shutdown_guard_);
@@ -122,12 +125,19 @@ SimBridge::~SimBridge() { dds::Shutdown::unwatch(shutdown_guard_); }
 const RobotKey& SimBridge::robot(size_t i) const { return robots_[i]->key; }
 const ServoTargets& SimBridge::targets(size_t i) const { return robots_[i]->targets; }
 int64_t SimBridge::last_command_tick(size_t i) const { return robots_[i]->last_tick; }
-std::chrono::steady_clock::time_point SimBridge::last_command_time(size_t i) const { return robots_[i]->last_time; }
-const CommandCounters& SimBridge::command_counters(size_t i) const { return robots_[i]->validator.counters(); }
+std::chrono::steady_clock::time_point SimBridge::last_command_time(size_t i) const {
+  return robots_[i]->last_time;
+}
+const CommandCounters& SimBridge::command_counters(size_t i) const {
+  return robots_[i]->validator.counters();
+}
 uint64_t SimBridge::missed_ticks(size_t i) const { return robots_[i]->missed_ticks; }
-void SimBridge::reset_command_tick(size_t i, uint32_t tick) { robots_[i]->validator.reset_tick(tick); }
+void SimBridge::reset_command_tick(size_t i, uint32_t tick) {
+  robots_[i]->validator.reset_tick(tick);
+}
 
-void SimBridge::publish_sensors(size_t i, const Sensing& sensing, const std::vector<uint8_t>& pixels) {
+void SimBridge::publish_sensors(size_t i, const Sensing& sensing,
+                                const std::vector<uint8_t>& pixels) {
   RobotLink& r = *robots_[i];
   const RobotSensing& in = sensing.robots[i];
   if (in.camera_frame != 0) {
@@ -137,7 +147,8 @@ void SimBridge::publish_sensors(size_t i, const Sensing& sensing, const std::vec
     if (lockstep_) {
       r.last_frame = f;
       r.last_pixels = pixels;
-      qs_borrow(r.last_frame.data, r.last_pixels.data(), static_cast<uint32_t>(r.last_pixels.size()));
+      qs_borrow(r.last_frame.data, r.last_pixels.data(),
+                static_cast<uint32_t>(r.last_pixels.size()));
     }
   }
   qs_msg_BodySensors s = body_sensors(r.key, sensing, in);
@@ -268,7 +279,8 @@ std::vector<bool> SimBridge::wait_commands(uint32_t tick, const std::vector<bool
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) return count_missed();
     // wake at least every 50 ms to see a writer vanish
-    waitset_.wait(std::min<std::chrono::nanoseconds>(deadline - now, std::chrono::milliseconds(50)));
+    waitset_.wait(
+        std::min<std::chrono::nanoseconds>(deadline - now, std::chrono::milliseconds(50)));
   }
 }
 
@@ -282,7 +294,9 @@ bool SimBridge::robot_connected(size_t i) const {
   return robots_[i]->commands.matched_writers() > 0 && robots_[i]->sensors.matched_readers() > 0;
 }
 
-bool SimBridge::command_writer_alive(size_t i) const { return robots_[i]->commands.matched_writers() > 0; }
+bool SimBridge::command_writer_alive(size_t i) const {
+  return robots_[i]->commands.matched_writers() > 0;
+}
 
 std::string SimBridge::robot_missing(size_t i) const {
   std::string out;
@@ -295,7 +309,8 @@ std::string SimBridge::robot_missing(size_t i) const {
 bool SimBridge::flush(std::chrono::milliseconds timeout) const {
   const auto end = std::chrono::steady_clock::now() + timeout;
   auto left = [&] {
-    return std::max(std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now()),
+    return std::max(std::chrono::duration_cast<std::chrono::milliseconds>(
+                        end - std::chrono::steady_clock::now()),
                     std::chrono::milliseconds(0));
   };
   bool all = game_writer_->wait_for_acks(left());

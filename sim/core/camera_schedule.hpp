@@ -11,7 +11,8 @@ namespace qs::sim {
 
 class CameraSchedule {
  public:
-  CameraSchedule(double rate, double tick, double phase = 0) : period_(1.0 / rate), tick_(tick), next_(phase) {}
+  CameraSchedule(double rate, double tick, double phase = 0)
+      : period_(1.0 / rate), tick_(tick), next_(phase) {}
   // The phase of camera `index` of `count` so that their frames spread over the period.
   static double staggered_phase(double rate, int index, int count) {
     return count > 0 ? static_cast<double>(index) / (count * rate) : 0.0;

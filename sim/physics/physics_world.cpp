@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <cmath>
 #include <cstring>
 #include <mutex>
 #include <sstream>
@@ -15,7 +15,8 @@
 
 #include "common/util/check.hpp"
 
-static_assert(sizeof(dReal) == sizeof(double), "quadsoccer expects ODE built with double precision");
+static_assert(sizeof(dReal) == sizeof(double),
+              "quadsoccer expects ODE built with double precision");
 
 namespace qs::physics {
 
@@ -24,7 +25,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 std::uint64_t ns_between(Clock::time_point a, Clock::time_point b) {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count());
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count());
 }
 
 // What a geom belongs to, packed into its user-data word (an integer, never a pointer, so
@@ -40,8 +42,9 @@ struct Tag {
 };
 
 void* encode(const Tag& t) {
-  const std::uintptr_t v = static_cast<std::uintptr_t>(t.kind) | static_cast<std::uintptr_t>(t.part) << 4 |
-                           static_cast<std::uintptr_t>(t.leg) << 8 | static_cast<std::uintptr_t>(t.robot + 1) << 12;
+  const std::uintptr_t v =
+      static_cast<std::uintptr_t>(t.kind) | static_cast<std::uintptr_t>(t.part) << 4 |
+      static_cast<std::uintptr_t>(t.leg) << 8 | static_cast<std::uintptr_t>(t.robot + 1) << 12;
   return reinterpret_cast<void*>(v);
 }
 
@@ -171,14 +174,17 @@ void PhysicsOptions::validate() const {
   need(cfm >= 0 && cfm < 1, "cfm", cfm, "must lie in [0, 1)");
   need(contact_erp > 0 && contact_erp <= 1, "contact_erp", contact_erp, "must lie in (0, 1]");
   need(contact_cfm >= 0 && contact_cfm < 1, "contact_cfm", contact_cfm, "must lie in [0, 1)");
-  need(surface_layer >= 0 && surface_layer < 0.01, "surface_layer", surface_layer, "must lie in [0, 0.01) m");
+  need(surface_layer >= 0 && surface_layer < 0.01, "surface_layer", surface_layer,
+       "must lie in [0, 0.01) m");
   need(max_correcting_speed > 0, "max_correcting_speed", max_correcting_speed, "must be positive");
   need(robot_friction >= 0, "robot_friction", robot_friction, "must be >= 0");
   need(ball_robot_friction >= 0, "ball_robot_friction", ball_robot_friction, "must be >= 0");
   need(ball_wall_friction >= 0, "ball_wall_friction", ball_wall_friction, "must be >= 0");
   need(bounce_min_speed >= 0, "bounce_min_speed", bounce_min_speed, "must be >= 0");
-  need(max_contacts >= 1 && max_contacts <= 16, "max_contacts", max_contacts, "must lie in [1, 16]");
-  need(fallen_tilt > 0 && fallen_tilt < M_PI, "fallen_tilt", fallen_tilt, "must lie in (0, pi) rad");
+  need(max_contacts >= 1 && max_contacts <= 16, "max_contacts", max_contacts,
+       "must lie in [1, 16]");
+  need(fallen_tilt > 0 && fallen_tilt < M_PI, "fallen_tilt", fallen_tilt,
+       "must lie in (0, pi) rad");
 }
 
 Eigen::Isometry3d Pose3::isometry() const {
@@ -322,7 +328,8 @@ struct PhysicsWorld::Impl {
   }
 
   // Sets every body of robot i to the configuration (X_FieldTrunk, q), at rest.
-  void set_configuration(Robot& r, const Eigen::Isometry3d& X_FT, const std::array<double, kLegJoints>& q) {
+  void set_configuration(Robot& r, const Eigen::Isometry3d& X_FT,
+                         const std::array<double, kLegJoints>& q) {
     Eigen::Isometry3d trunk = X_FT;
     trunk.translate(com_in_trunk);
     set_pose(r.trunk, trunk);
@@ -372,8 +379,10 @@ struct PhysicsWorld::Impl {
 
     // trunk: box plus the head box, one body whose origin is the joint centre of mass
     dMass mt, mh;
-    dMassSetBoxTotal(&mt, rmodel.trunk_mass, rmodel.trunk_length, rmodel.trunk_width, rmodel.trunk_height);
-    dMassSetBoxTotal(&mh, rmodel.head_mass, rmodel.head_length, rmodel.head_width, rmodel.head_height);
+    dMassSetBoxTotal(&mt, rmodel.trunk_mass, rmodel.trunk_length, rmodel.trunk_width,
+                     rmodel.trunk_height);
+    dMassSetBoxTotal(&mh, rmodel.head_mass, rmodel.head_length, rmodel.head_width,
+                     rmodel.head_height);
     const Eigen::Vector3d head_centre = rmodel.head_in_trunk(0, 0) * rmodel.head_box_centre();
     dMassTranslate(&mh, head_centre.x(), head_centre.y(), head_centre.z());
     dMassAdd(&mt, &mh);
@@ -381,11 +390,13 @@ struct PhysicsWorld::Impl {
     dMassTranslate(&mt, -mt.c[0], -mt.c[1], -mt.c[2]);
     r.trunk = dBodyCreate(world);
     dBodySetMass(r.trunk, &mt);
-    dGeomID tg = robot_geom(dCreateBox(r.space, rmodel.trunk_length, rmodel.trunk_width, rmodel.trunk_height),
-                            r.trunk, index, Part::kTrunk, 0);
+    dGeomID tg = robot_geom(
+        dCreateBox(r.space, rmodel.trunk_length, rmodel.trunk_width, rmodel.trunk_height), r.trunk,
+        index, Part::kTrunk, 0);
     dGeomSetOffsetPosition(tg, -com_in_trunk.x(), -com_in_trunk.y(), -com_in_trunk.z());
-    r.head_geom = robot_geom(dCreateBox(r.space, rmodel.head_length, rmodel.head_width, rmodel.head_height),
-                             r.trunk, index, Part::kHead, 0);
+    r.head_geom =
+        robot_geom(dCreateBox(r.space, rmodel.head_length, rmodel.head_width, rmodel.head_height),
+                   r.trunk, index, Part::kHead, 0);
 
     // legs: capsules spanning hip-knee and knee-paw; the shin carries the paw sphere
     const double rad = rmodel.limb_radius;
@@ -401,7 +412,8 @@ struct PhysicsWorld::Impl {
       dMassSetCapsuleTotal(&m, rmodel.shin_mass, 3, rad, shin_cyl);
       dBodySetMass(r.shin[leg], &m);
       robot_geom(dCreateCapsule(r.space, rad, shin_cyl), r.shin[leg], index, Part::kShin, leg);
-      dGeomID paw = robot_geom(dCreateSphere(r.space, rmodel.paw_radius), r.shin[leg], index, Part::kPaw, leg);
+      dGeomID paw = robot_geom(dCreateSphere(r.space, rmodel.paw_radius), r.shin[leg], index,
+                               Part::kPaw, leg);
       dGeomSetOffsetPosition(paw, 0, 0, -0.5 * rmodel.shin_length);
     }
 
@@ -415,7 +427,8 @@ struct PhysicsWorld::Impl {
       // ODE reads a joint angle as body1's rotation relative to body2, so the axes point the
       // opposite way of the model's positive rotations (paw forward, paw outward)
       const Eigen::Vector3d pitch_axis = R * Eigen::Vector3d::UnitY();
-      const Eigen::Vector3d roll_axis = R * (model::is_left(leg) ? -1.0 : 1.0) * Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d roll_axis =
+          R * (model::is_left(leg) ? -1.0 : 1.0) * Eigen::Vector3d::UnitX();
       dJointID u = dJointCreateUniversal(world, nullptr);
       dJointAttach(u, r.trunk, r.thigh[leg]);
       dJointSetUniversalAnchor(u, hip.x(), hip.y(), hip.z());
@@ -444,8 +457,8 @@ struct PhysicsWorld::Impl {
     return index;
   }
 
-  void place(int i, const Eigen::Isometry3d& X_FT, const std::array<double, kLegJoints>& q, double pan,
-             double tilt) {
+  void place(int i, const Eigen::Isometry3d& X_FT, const std::array<double, kLegJoints>& q,
+             double pan, double tilt) {
     Robot& r = at(i);
     const auto qc = clamp_to_limits(q);
     set_configuration(r, X_FT, qc);
@@ -459,7 +472,8 @@ struct PhysicsWorld::Impl {
     set_enabled(i, true);
     update_head_geom(r);
     const Eigen::Vector3d fwd = X_FT.linear().col(0);
-    r.last_good = Pose2{X_FT.translation().x(), X_FT.translation().y(), std::atan2(fwd.y(), fwd.x())};
+    r.last_good =
+        Pose2{X_FT.translation().x(), X_FT.translation().y(), std::atan2(fwd.y(), fwd.x())};
   }
 
   void reset_robot(int i, const Pose2& p) { place(i, trunk_frame(p), stand_pose(), 0, 0); }
@@ -549,7 +563,8 @@ struct PhysicsWorld::Impl {
       const Tag& other = t == &a ? b : a;
       if (t->kind == Kind::kRobot && t->part == Part::kPaw && other.kind == Kind::kGround)
         robots[static_cast<std::size_t>(t->robot)].paw_contact[t->leg] = true;
-      if (t->kind == Kind::kRobot && other.kind == Kind::kBall) touched[static_cast<std::size_t>(t->robot)] = 1;
+      if (t->kind == Kind::kRobot && other.kind == Kind::kBall)
+        touched[static_cast<std::size_t>(t->robot)] = 1;
       if (t->kind == Kind::kBall && other.kind == Kind::kGround) ball_on_ground = true;
     }
   }
@@ -559,7 +574,8 @@ struct PhysicsWorld::Impl {
     for (int leg = 0; leg < kLegs; ++leg) {
       const auto speed = [&](int j, double angle) {
         const auto& l = rmodel.leg_limits[j];
-        return clamp(rmodel.servo.gain * (r.target[3 * leg + j] - angle), -l.max_speed, l.max_speed);
+        return clamp(rmodel.servo.gain * (r.target[3 * leg + j] - angle), -l.max_speed,
+                     l.max_speed);
       };
       const auto fmax = [&](int j) { return r.limp ? 0.0 : rmodel.leg_limits[j].max_torque; };
       dReal a1 = 0, a2 = 0;
@@ -573,7 +589,8 @@ struct PhysicsWorld::Impl {
     }
     // head: a kinematic servo of the same law (limp heads stay where they are)
     if (!r.limp) {
-      const auto move = [&](double& angle, double& rate, double target, const model::JointLimits& l) {
+      const auto move = [&](double& angle, double& rate, double target,
+                            const model::JointLimits& l) {
         rate = clamp(rmodel.servo.gain * (target - angle), -l.max_speed, l.max_speed);
         angle = clamp(angle + rate * dt, l.lower, l.upper);
       };
@@ -606,7 +623,8 @@ struct PhysicsWorld::Impl {
     // spin about the vertical is braked at the same rate
     const double wz = dBodyGetAngularVel(ball)[2];
     if (wz != 0) {
-      const double brake = std::min(field.ball.rolling_friction * opt.gravity / r, std::abs(wz) / opt.step);
+      const double brake =
+          std::min(field.ball.rolling_friction * opt.gravity / r, std::abs(wz) / opt.step);
       dBodyAddTorque(ball, 0, 0, -std::copysign(inertia * brake, wz));
     }
   }
@@ -680,7 +698,8 @@ struct PhysicsWorld::Impl {
     dBodyEnable(ball);
     dBodySetPosition(ball, s.position.x(), s.position.y(), s.position.z());
     dBodySetLinearVel(ball, s.velocity.x(), s.velocity.y(), s.velocity.z());
-    dBodySetAngularVel(ball, s.angular_velocity.x(), s.angular_velocity.y(), s.angular_velocity.z());
+    dBodySetAngularVel(ball, s.angular_velocity.x(), s.angular_velocity.y(),
+                       s.angular_velocity.z());
     dBodySetForce(ball, 0, 0, 0);
     dBodySetTorque(ball, 0, 0, 0);
     dMatrix3 id;
@@ -703,7 +722,9 @@ PhysicsWorld::PhysicsWorld(const model::FieldModel& field, const model::RobotMod
 
 PhysicsWorld::~PhysicsWorld() = default;
 
-int PhysicsWorld::add_robot(const RobotKey& key, const Pose2& start) { return impl_->add_robot(key, start); }
+int PhysicsWorld::add_robot(const RobotKey& key, const Pose2& start) {
+  return impl_->add_robot(key, start);
+}
 
 int PhysicsWorld::robot_count() const { return static_cast<int>(impl_->robots.size()); }
 
@@ -715,14 +736,15 @@ int PhysicsWorld::find_robot(const RobotKey& key) const {
   return -1;
 }
 
-void PhysicsWorld::set_joint_targets(int robot, const float leg[kLegJoints], float head_pan, float head_tilt) {
+void PhysicsWorld::set_joint_targets(int robot, const float leg[kLegJoints], float head_pan,
+                                     float head_tilt) {
   std::array<double, kLegJoints> q{};
   for (int i = 0; i < kLegJoints; ++i) q[i] = leg[i];
   set_joint_targets(robot, q, head_pan, head_tilt);
 }
 
-void PhysicsWorld::set_joint_targets(int robot, const std::array<double, kLegJoints>& leg, double head_pan,
-                                     double head_tilt) {
+void PhysicsWorld::set_joint_targets(int robot, const std::array<double, kLegJoints>& leg,
+                                     double head_pan, double head_tilt) {
   Impl::Robot& r = impl_->at(robot);
   const model::RobotModel& m = impl_->rmodel;
   for (int i = 0; i < kLegJoints; ++i) {
@@ -833,12 +855,15 @@ void PhysicsWorld::set_ball(const Eigen::Vector3d& position, const Eigen::Vector
   s.velocity = velocity;
   const double r = impl_->field.ball.radius;
   s.on_ground = std::abs(position.z() - r) <= 0.001;
-  if (s.on_ground) s.angular_velocity = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(velocity.x(), velocity.y(), 0)) / r;
+  if (s.on_ground)
+    s.angular_velocity =
+        Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(velocity.x(), velocity.y(), 0)) / r;
   set_ball(s);
 }
 
 void PhysicsWorld::set_ball(const BallState& state) {
-  if (!state.position.allFinite() || !state.velocity.allFinite() || !state.angular_velocity.allFinite()) {
+  if (!state.position.allFinite() || !state.velocity.allFinite() ||
+      !state.angular_velocity.allFinite()) {
     ++impl_->anomalies.nonfinite_inputs;
     return;
   }
@@ -853,10 +878,12 @@ void PhysicsWorld::reset_robot(int robot, const Pose2& pose) {
   impl_->reset_robot(robot, pose);
 }
 
-void PhysicsWorld::place_robot(int robot, const Pose3& X_FieldTrunk, const std::array<double, kLegJoints>& q,
-                               double head_pan, double head_tilt) {
-  bool finite = X_FieldTrunk.position.allFinite() && X_FieldTrunk.orientation.coeffs().allFinite() &&
-                X_FieldTrunk.orientation.norm() > 0.5 && std::isfinite(head_pan) && std::isfinite(head_tilt);
+void PhysicsWorld::place_robot(int robot, const Pose3& X_FieldTrunk,
+                               const std::array<double, kLegJoints>& q, double head_pan,
+                               double head_tilt) {
+  bool finite =
+      X_FieldTrunk.position.allFinite() && X_FieldTrunk.orientation.coeffs().allFinite() &&
+      X_FieldTrunk.orientation.norm() > 0.5 && std::isfinite(head_pan) && std::isfinite(head_tilt);
   for (double v : q) finite = finite && std::isfinite(v);
   if (!finite) {
     ++impl_->anomalies.nonfinite_inputs;
@@ -899,7 +926,8 @@ std::uint64_t PhysicsWorld::state_hash() const {
       body(r.shin[leg]);
     }
     for (double t : r.target) h.real(t);
-    for (double v : {r.pan, r.tilt, r.pan_rate, r.tilt_rate, r.pan_target, r.tilt_target}) h.real(v);
+    for (double v : {r.pan, r.tilt, r.pan_rate, r.tilt_rate, r.pan_target, r.tilt_target})
+      h.real(v);
     h.u64(static_cast<std::uint64_t>(r.limp) | static_cast<std::uint64_t>(r.enabled) << 1);
     h.reals(r.pending_impulse.data(), 3);
   }

@@ -44,15 +44,15 @@ using model::kLegJoints;
 using model::kLegs;
 
 struct PhysicsOptions {
-  double step = 0.002;             // s, fixed time step
-  double gravity = 9.81;           // m/s^2
-  double erp = 0.2;                // world error reduction (joints), 0..1
-  double cfm = 1e-5;               // world constraint force mixing (joints), >= 0
-  double contact_erp = 0.2;        // soft ERP of contacts, 0..1
-  double contact_cfm = 1e-4;       // soft CFM of contacts, >= 0
-  double surface_layer = 0.0005;   // m, penetration allowed before correction
+  double step = 0.002;                // s, fixed time step
+  double gravity = 9.81;              // m/s^2
+  double erp = 0.2;                   // world error reduction (joints), 0..1
+  double cfm = 1e-5;                  // world constraint force mixing (joints), >= 0
+  double contact_erp = 0.2;           // soft ERP of contacts, 0..1
+  double contact_cfm = 1e-4;          // soft CFM of contacts, >= 0
+  double surface_layer = 0.0005;      // m, penetration allowed before correction
   double max_correcting_speed = 1.0;  // m/s, cap on the penetration-correction speed
-  double robot_friction = 0.5;     // robot-robot and robot-wall contacts (paws use the carpet's)
+  double robot_friction = 0.5;        // robot-robot and robot-wall contacts (paws use the carpet's)
   double ball_robot_friction = 0.5;
   double ball_wall_friction = 0.1;
   double bounce_min_speed = 0.05;  // m/s, slower impacts do not bounce
@@ -65,8 +65,8 @@ struct PhysicsOptions {
 
 // A rigid pose in the field frame: X_Field<Frame>.
 struct Pose3 {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();                // m
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();   // frame to field
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               // m
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // frame to field
   Eigen::Isometry3d isometry() const;
 };
 
@@ -78,27 +78,27 @@ struct BallState {
 };
 
 struct TrunkState {
-  Pose3 X_FieldTrunk;                                          // trunk frame (box centre)
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          // m/s, of the trunk origin, field frame
+  Pose3 X_FieldTrunk;                                  // trunk frame (box centre)
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s, of the trunk origin, field frame
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s, field frame
 };
 
 // The robot's own sensors after the last step (what BodySensors carries).
 struct RobotSensorData {
-  std::array<double, kLegJoints> joint_angle{};     // rad, index 3 * leg + joint
-  std::array<double, kLegJoints> joint_velocity{};  // rad/s
-  double head_pan = 0;                              // rad, positive to the left
-  double head_tilt = 0;                             // rad, positive up
+  std::array<double, kLegJoints> joint_angle{};             // rad, index 3 * leg + joint
+  std::array<double, kLegJoints> joint_velocity{};          // rad/s
+  double head_pan = 0;                                      // rad, positive to the left
+  double head_tilt = 0;                                     // rad, positive up
   Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();  // m/s^2, trunk frame, gravity included
-  std::array<bool, kLegs> paw_contact{};            // paw touched the carpet in the last step
+  std::array<bool, kLegs> paw_contact{};  // paw touched the carpet in the last step
 };
 
 // Field-frame poses of every link, for the renderer and the monitor.
 struct RobotLinkPoses {
-  Pose3 trunk;                  // trunk frame (centre of the trunk box)
-  Pose3 head;                   // head frame (at the neck, after pan and tilt)
-  std::array<Pose3, kLegs> thigh;  // capsule centre, capsule axis along the frame's z
-  std::array<Pose3, kLegs> shin;   // capsule centre, capsule axis along the frame's z
+  Pose3 trunk;                             // trunk frame (centre of the trunk box)
+  Pose3 head;                              // head frame (at the neck, after pan and tilt)
+  std::array<Pose3, kLegs> thigh;          // capsule centre, capsule axis along the frame's z
+  std::array<Pose3, kLegs> shin;           // capsule centre, capsule axis along the frame's z
   std::array<Eigen::Vector3d, kLegs> paw;  // m, paw sphere centres
 };
 

@@ -21,8 +21,8 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "common/util/robot_id.hpp"
 #include "common/model/field_model.hpp"
+#include "common/util/robot_id.hpp"
 
 namespace qs::referee {
 

@@ -30,8 +30,7 @@ KickoffFormation::KickoffFormation(double length, double width, FormationParams 
 KickoffFormation::KickoffFormation(const model::FieldModel& field, FormationParams params)
     : KickoffFormation(field.length, field.width, params) {}
 
-std::vector<Pose2> KickoffFormation::team_poses(Team team, int count,
-                                                    bool kicking) const {
+std::vector<Pose2> KickoffFormation::team_poses(Team team, int count, bool kicking) const {
   if (count < 1 || count > kMaxRobotNumber)
     throw std::invalid_argument("KickoffFormation: team size " + std::to_string(count) +
                                 " must lie in [1, " + std::to_string(kMaxRobotNumber) + "]");
@@ -108,7 +107,7 @@ std::vector<Pose2> KickoffFormation::team_poses(Team team, int count,
 }
 
 std::map<RobotKey, Pose2> KickoffFormation::place(const std::vector<RobotKey>& robots,
-                                                      Team kicking) const {
+                                                  Team kicking) const {
   std::map<RobotKey, Pose2> out;
   for (const Team team : {Team::kRed, Team::kBlue}) {
     std::vector<RobotKey> members;

@@ -23,7 +23,6 @@
 #include <map>
 #include <vector>
 
-#include "common/util/robot_id.hpp"
 #include "common/model/field_model.hpp"
 #include "common/util/robot_id.hpp"
 #include "sim/referee/referee_actions.hpp"
@@ -48,8 +47,7 @@ class KickoffFormation {
   // 1 <= count <= kMaxRobotNumber and the team fits with min_spacing.
   std::vector<Pose2> team_poses(Team team, int count, bool kicking) const;
   // Every robot's pose: within each team, robots by ascending number take slots 0, 1, ...
-  std::map<RobotKey, Pose2> place(const std::vector<RobotKey>& robots,
-                                      Team kicking) const;
+  std::map<RobotKey, Pose2> place(const std::vector<RobotKey>& robots, Team kicking) const;
 
   const FormationParams& params() const { return params_; }
 

@@ -268,8 +268,8 @@ Eigen::Vector2d Referee::place_ball_free(const WorldSnapshot& world, RefereeActi
   return spot;
 }
 
-void Referee::emit(RefereeActions& out, EventKind kind, Team team,
-                   std::optional<RobotKey> robot, std::string detail) {
+void Referee::emit(RefereeActions& out, EventKind kind, Team team, std::optional<RobotKey> robot,
+                   std::string detail) {
   RefereeEvent e;
   e.seq = ++seq_;
   e.kind = kind;

@@ -41,6 +41,7 @@
 
 #include <optional>
 
+#include "common/config/referee_config.hpp"
 #include "common/model/field_model.hpp"
 #include "sim/referee/ball_stuck_rule.hpp"
 #include "sim/referee/ball_touch_rule.hpp"
@@ -49,7 +50,6 @@
 #include "sim/referee/kickoff_formation.hpp"
 #include "sim/referee/lost_robot_rule.hpp"
 #include "sim/referee/match_clock.hpp"
-#include "common/config/referee_config.hpp"
 #include "sim/referee/referee_actions.hpp"
 #include "sim/referee/world_snapshot.hpp"
 
@@ -100,8 +100,8 @@ class Referee {
                      RefereeActions& out);
   // Drops the ball at free_ball_spot() and restarts the stuck rule; returns the spot.
   Eigen::Vector2d place_ball_free(const WorldSnapshot& world, RefereeActions& out);
-  void emit(RefereeActions& out, EventKind kind, Team team,
-            std::optional<RobotKey> robot, std::string detail);
+  void emit(RefereeActions& out, EventKind kind, Team team, std::optional<RobotKey> robot,
+            std::string detail);
   Team kickoff_of_half(int half) const;
   std::string score_text() const;
 

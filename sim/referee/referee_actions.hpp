@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "common/util/game.hpp"
 #include "common/util/pose2.hpp"
 #include "common/util/robot_id.hpp"
-#include "common/util/game.hpp"
 
 namespace qs::referee {
 
@@ -39,11 +39,11 @@ struct BallPlacement {
 };
 
 struct RefereeActions {
-  std::vector<RefereeEvent> events;                // in the order they happened
-  std::optional<BallPlacement> ball;               // move the ball before the next step
+  std::vector<RefereeEvent> events;            // in the order they happened
+  std::optional<BallPlacement> ball;           // move the ball before the next step
   std::map<RobotKey, Pose2> robot_placements;  // X_FieldRobot: move these robots, standing
-  std::vector<RobotKey> make_limp;                 // lost: servos off until revived
-  std::vector<RobotKey> revive;                    // joined (again): servos on
+  std::vector<RobotKey> make_limp;             // lost: servos off until revived
+  std::vector<RobotKey> revive;                // joined (again): servos on
 
   bool empty() const {
     return events.empty() && !ball && robot_placements.empty() && make_limp.empty() &&

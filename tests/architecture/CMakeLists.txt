@@ -1,3 +1,4 @@
 # tests/architecture: checks on the source tree itself (the include rule of
 # docs/architecture.md, the code format).
 qs_add_test(include_rule_test SOURCES include_rule_test.cpp LIBS qs_testing)
+qs_add_test(format_test SOURCES format_test.cpp LIBS qs_testing TIMEOUT 180)

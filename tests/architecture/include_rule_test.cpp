@@ -42,7 +42,8 @@ Table read_table(const std::string& doc) {
     if (!std::regex_search(head, m, quoted)) continue;
     auto& allowed = table[m[1]];
     const std::string tail = line.substr(last + 1, cells_end - last - 1);
-    for (std::sregex_iterator it(tail.begin(), tail.end(), quoted), e; it != e; ++it) allowed.insert((*it)[1]);
+    for (std::sregex_iterator it(tail.begin(), tail.end(), quoted), e; it != e; ++it)
+      allowed.insert((*it)[1]);
   }
   return table;
 }
@@ -59,18 +60,20 @@ bool free_path(const std::string& rel) {
 std::string module_of(const Table& table, const std::string& rel) {
   std::string best;
   for (const auto& [module, _] : table)
-    if ((rel == module || rel.rfind(module + "/", 0) == 0) && module.size() > best.size()) best = module;
+    if ((rel == module || rel.rfind(module + "/", 0) == 0) && module.size() > best.size())
+      best = module;
   return best;
 }
 
-const std::set<std::string> kIdlHeaders = {"common.h", "game.h", "sensors.h", "commands.h", "perception.h",
-                                           "qs_idl_text.hpp"};
+const std::set<std::string> kIdlHeaders = {"common.h",   "game.h",       "sensors.h",
+                                           "commands.h", "perception.h", "qs_idl_text.hpp"};
 
 struct ThirdParty {
   std::string prefix;  // of a <...> include
   std::string module;  // the only module that may use it
 };
-const std::vector<ThirdParty> kWrapped = {{"dds/", "common/dds"}, {"ode/", "sim/physics"}, {"sqlite3.h", "common/recording"}};
+const std::vector<ThirdParty> kWrapped = {
+    {"dds/", "common/dds"}, {"ode/", "sim/physics"}, {"sqlite3.h", "common/recording"}};
 
 struct Include {
   std::string file;  // relative to the source tree
@@ -105,7 +108,8 @@ class IncludeRule : public ::testing::Test {
   void SetUp() override {
     root_ = qs::test_support::source_dir();
     table_ = read_table(root_ + "/docs/architecture.md");
-    ASSERT_GE(table_.size(), 10u) << "no include-rule table in docs/architecture.md (markers missing?)";
+    ASSERT_GE(table_.size(), 10u)
+        << "no include-rule table in docs/architecture.md (markers missing?)";
     includes_ = includes_of_tree(root_);
     ASSERT_GT(includes_.size(), 500u);
   }
@@ -122,19 +126,24 @@ class IncludeRule : public ::testing::Test {
       if (i.angled) {
         for (const auto& w : kWrapped)
           if (i.target.rfind(w.prefix, 0) == 0 && from != w.module)
-            bad.push_back(i.file + ":" + std::to_string(i.line) + ": <" + i.target + "> is for " + w.module + " only");
+            bad.push_back(i.file + ":" + std::to_string(i.line) + ": <" + i.target + "> is for " +
+                          w.module + " only");
         continue;
       }
       const std::string to = kIdlHeaders.count(i.target) ? "idl" : module_of(table_, i.target);
       if (to.empty()) {
-        if (!fs::exists(fs::path(root_) / i.target) && !fs::exists(fs::path(root_) / fs::path(i.file).parent_path() / i.target))
-          bad.push_back(i.file + ":" + std::to_string(i.line) + ": \"" + i.target + "\" is no file of the tree");
+        if (!fs::exists(fs::path(root_) / i.target) &&
+            !fs::exists(fs::path(root_) / fs::path(i.file).parent_path() / i.target))
+          bad.push_back(i.file + ":" + std::to_string(i.line) + ": \"" + i.target +
+                        "\" is no file of the tree");
         else if (!free_path(i.target))
-          bad.push_back(i.file + ":" + std::to_string(i.line) + ": \"" + i.target + "\" is in no module");
+          bad.push_back(i.file + ":" + std::to_string(i.line) + ": \"" + i.target +
+                        "\" is in no module");
         continue;
       }
       if (to == from || table_.at(from).count(to)) continue;
-      bad.push_back(i.file + ":" + std::to_string(i.line) + ": " + from + " may not include " + to + " (\"" + i.target + "\")");
+      bad.push_back(i.file + ":" + std::to_string(i.line) + ": " + from + " may not include " + to +
+                    " (\"" + i.target + "\")");
     }
     return bad;
   }
@@ -147,13 +156,16 @@ TEST_F(IncludeRule, EveryIncludeOfTheTreeIsAnEdgeTheTableAllows) {
   const auto bad = violations();
   std::string text;
   for (const auto& b : bad) text += "  " + b + "\n";
-  EXPECT_TRUE(bad.empty()) << bad.size() << " include(s) break the rule of docs/architecture.md:\n" << text;
+  EXPECT_TRUE(bad.empty()) << bad.size() << " include(s) break the rule of docs/architecture.md:\n"
+                           << text;
 }
 
 TEST_F(IncludeRule, EveryAllowedModuleIsAModuleOfTheTable) {
   for (const auto& [module, allowed] : table_) {
-    EXPECT_TRUE(fs::is_directory(fs::path(root_) / module) || module == "sim/core") << module << " is no folder";
-    for (const auto& a : allowed) EXPECT_TRUE(a == "idl" || table_.count(a)) << module << " names " << a;
+    EXPECT_TRUE(fs::is_directory(fs::path(root_) / module) || module == "sim/core")
+        << module << " is no folder";
+    for (const auto& a : allowed)
+      EXPECT_TRUE(a == "idl" || table_.count(a)) << module << " names " << a;
   }
 }
 
@@ -173,7 +185,9 @@ TEST_F(IncludeRule, TheCheckerCatchesWhatItShould) {
   EXPECT_NE(bad[0].find("sim/physics may not include sim/bridge"), std::string::npos) << bad[0];
   EXPECT_NE(bad[1].find("sim/physics may not include idl"), std::string::npos) << bad[1];
   EXPECT_NE(bad[2].find("<dds/dds.h> is for common/dds only"), std::string::npos) << bad[2];
-  EXPECT_NE(bad[3].find("services/robot/strategy may not include services/monitor"), std::string::npos) << bad[3];
+  EXPECT_NE(bad[3].find("services/robot/strategy may not include services/monitor"),
+            std::string::npos)
+      << bad[3];
   EXPECT_NE(bad[4].find("in no module"), std::string::npos) << bad[4];
 }
 

@@ -5,10 +5,10 @@
 //
 //   dds_latency_bench [--robots 6] [--rate 15] [--seconds 20] [--width 176 --height 144]
 //                     [--reliable] [--domain N]
-#include <CLI/CLI.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstring>
 #include <fstream>
@@ -76,9 +76,10 @@ int run_publisher(const Options& o) {
   std::vector<std::unique_ptr<dds::Publisher>> pubs;
   std::vector<std::unique_ptr<dds::Writer<qs_msg_CameraFrame>>> writers;
   for (int i = 0; i < o.robots; ++i) {
-    pubs.push_back(std::make_unique<dds::Publisher>(p, std::vector<std::string>{robot_key(i).partition()}));
-    writers.push_back(std::make_unique<dds::Writer<qs_msg_CameraFrame>>(*pubs.back(), topic,
-                                                                        dds::Qos::sensor_stream(2, o.reliable)));
+    pubs.push_back(
+        std::make_unique<dds::Publisher>(p, std::vector<std::string>{robot_key(i).partition()}));
+    writers.push_back(std::make_unique<dds::Writer<qs_msg_CameraFrame>>(
+        *pubs.back(), topic, dds::Qos::sensor_stream(2, o.reliable)));
   }
   for (auto& w : writers)
     if (!w->wait_for_readers(1, 20s)) {
@@ -162,12 +163,19 @@ int main(int argc, char** argv) {
   }
   std::sort(all.begin(), all.end());
   auto pct = [&](double q) {
-    return all.empty() ? 0.0 : static_cast<double>(all[std::min(all.size() - 1, static_cast<size_t>(q * all.size()))]) / 1000.0;
+    return all.empty() ? 0.0
+                       : static_cast<double>(
+                             all[std::min(all.size() - 1, static_cast<size_t>(q * all.size()))]) /
+                             1000.0;
   };
-  std::printf("camera topic, %d robots x %.0f frames/s, %d x %d YUYV (%d B), %s, %.0f s, loopback\n", o.robots, o.rate,
-              o.width, o.height, o.width * o.height * 2, o.reliable ? "reliable" : "best effort", o.seconds);
-  std::printf("  samples sent %llu, received %llu, lost %llu\n", static_cast<unsigned long long>(expected),
-              static_cast<unsigned long long>(received), static_cast<unsigned long long>(expected - std::min(expected, received)));
-  std::printf("  latency us: median %.1f  p90 %.1f  p99 %.1f  max %.1f\n", pct(0.5), pct(0.9), pct(0.99), pct(1.0));
+  std::printf(
+      "camera topic, %d robots x %.0f frames/s, %d x %d YUYV (%d B), %s, %.0f s, loopback\n",
+      o.robots, o.rate, o.width, o.height, o.width * o.height * 2,
+      o.reliable ? "reliable" : "best effort", o.seconds);
+  std::printf("  samples sent %llu, received %llu, lost %llu\n",
+              static_cast<unsigned long long>(expected), static_cast<unsigned long long>(received),
+              static_cast<unsigned long long>(expected - std::min(expected, received)));
+  std::printf("  latency us: median %.1f  p90 %.1f  p99 %.1f  max %.1f\n", pct(0.5), pct(0.9),
+              pct(0.99), pct(1.0));
   return rc;
 }

@@ -45,18 +45,21 @@ class Match {
     const std::string d = std::to_string(domain);
     if (setting.load)
       for (int i = 0; i < 2; ++i)
-        hogs_.push_back(std::make_unique<ChildProcess>("hog" + std::to_string(i) + "-" + d,
-                                                       std::vector<std::string>{"/bin/sh", "-c", "while :; do :; done"}));
+        hogs_.push_back(std::make_unique<ChildProcess>(
+            "hog" + std::to_string(i) + "-" + d,
+            std::vector<std::string>{"/bin/sh", "-c", "while :; do :; done"}));
     if (setting.extra_reader)
       reader_ = std::make_unique<ChildProcess>(
-          "reader-" + d, std::vector<std::string>{bin("quadsoccer-monitor"), "--log",
-                                                  "/tmp/qs-det-" + std::to_string(getpid()) + "-" + d + ".db",
-                                                  "--domain", d, "--camera-every", "1"});
+          "reader-" + d,
+          std::vector<std::string>{bin("quadsoccer-monitor"), "--log",
+                                   "/tmp/qs-det-" + std::to_string(getpid()) + "-" + d + ".db",
+                                   "--domain", d, "--camera-every", "1"});
     launch_ = std::make_unique<ChildProcess>(
-        "launch-" + d, std::vector<std::string>{bin("quadsoccer-launch"), "--config",
-                                                source_path("deploy/matches/default.yaml"), "--seed",
-                                                std::to_string(seed), "--duration", std::to_string(duration),
-                                                "--domain", d, "--no-log", "--weights-dir", ""});
+        "launch-" + d,
+        std::vector<std::string>{bin("quadsoccer-launch"), "--config",
+                                 source_path("deploy/matches/default.yaml"), "--seed",
+                                 std::to_string(seed), "--duration", std::to_string(duration),
+                                 "--domain", d, "--no-log", "--weights-dir", ""});
   }
   Outcome finish() {
     Outcome o;
@@ -96,9 +99,12 @@ size_t count(const std::string& text, const std::string& needle) {
 void expect_clean(const Outcome& o, const std::string& what) {
   EXPECT_EQ(o.rc, 0) << what << "\n" << o.output;
   ASSERT_NE(o.digest, "") << what << "\n" << o.output;
-  EXPECT_NE(o.output.find("lockstep deadline misses 0 "), std::string::npos) << what << "\n" << o.output;
-  EXPECT_EQ(count(o.output, "missing frames 0, late game states 0,"), 6u) << what << "\n" << o.output;
-  EXPECT_EQ(o.output.find("no longer follows from its seed"), std::string::npos) << what << "\n" << o.output;
+  EXPECT_NE(o.output.find("lockstep deadline misses 0 "), std::string::npos) << what << "\n"
+                                                                             << o.output;
+  EXPECT_EQ(count(o.output, "missing frames 0, late game states 0,"), 6u) << what << "\n"
+                                                                          << o.output;
+  EXPECT_EQ(o.output.find("no longer follows from its seed"), std::string::npos) << what << "\n"
+                                                                                 << o.output;
 }
 
 }  // namespace
@@ -150,6 +156,7 @@ TEST(OneSeedOneMatchLong, TwentyRunsOfOneSeedGiveOneHashTrail) {
   if (digests.size() > 1)
     for (size_t i = 0; i < runs.size(); ++i)
       if (runs[i].digest != runs[0].digest)
-        std::cout << "run " << i + 1 << " differs from run 1; its output:\n" << runs[i].output << "\n";
+        std::cout << "run " << i + 1 << " differs from run 1; its output:\n"
+                  << runs[i].output << "\n";
 }
 #endif

@@ -10,10 +10,10 @@
 #include <regex>
 #include <thread>
 
-#include "common/testing/test_domain.hpp"
 #include "common/recording/log_reader.hpp"
-#include "services/monitor/recorded_topics.hpp"
 #include "common/recording/sqlite.hpp"
+#include "common/testing/test_domain.hpp"
+#include "services/monitor/recorded_topics.hpp"
 #include "tests/faults/synthetic_match.hpp"
 #include "tests/integration/harness.hpp"
 

@@ -28,9 +28,22 @@ std::string find(const std::string& text, const std::string& pattern) {
 }
 
 std::vector<std::string> launch_args() {
-  return {bin("quadsoccer-launch"), "--config", source_path("deploy/matches/default.yaml"), "--red", "2",
-          "--blue", "1", "--duration", "6", "--seed", "3", "--domain",
-          std::to_string(test_support::test_domain()), "--no-log", "--weights-dir", ""};
+  return {bin("quadsoccer-launch"),
+          "--config",
+          source_path("deploy/matches/default.yaml"),
+          "--red",
+          "2",
+          "--blue",
+          "1",
+          "--duration",
+          "6",
+          "--seed",
+          "3",
+          "--domain",
+          std::to_string(test_support::test_domain()),
+          "--no-log",
+          "--weights-dir",
+          ""};
 }
 
 struct Played {
@@ -87,7 +100,8 @@ Played play(bool rogue) {
   const auto t0 = std::chrono::steady_clock::now();
   ChildProcess launch("launch" + std::string(rogue ? "-rogue" : ""), launch_args());
   if (rogue) {
-    EXPECT_TRUE(eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
+    EXPECT_TRUE(
+        eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
         << launch.output();
     std::this_thread::sleep_for(500ms);
     publish_rogue_samples();
@@ -110,13 +124,21 @@ TEST(RogueSamples, AFarFutureFrameAndCommandAreRefusedCountedAndChangeNothing) {
   // every robot's play unchanged: the world took the same course, tick by tick
   EXPECT_EQ(find(attacked.output, digest), find(clean.output, digest)) << attacked.output;
   // refused and counted where they arrived
-  EXPECT_EQ(find(attacked.output, "red/1: missed ticks [0-9]+, commands accepted [0-9]+, clamped [0-9]+, rejected [0-9]+ "
-                                  "\\(stale [0-9]+, future ([0-9]+)"),
+  EXPECT_EQ(
+      find(attacked.output,
+           "red/1: missed ticks [0-9]+, commands accepted [0-9]+, clamped [0-9]+, rejected [0-9]+ "
+           "\\(stale [0-9]+, future ([0-9]+)"),
+      "1")
+      << attacked.output;
+  EXPECT_EQ(find(attacked.output, "robot/red/2: sensor samples [^\\n]*frames refused ([0-9]+)"),
             "1")
       << attacked.output;
-  EXPECT_EQ(find(attacked.output, "robot/red/2: sensor samples [^\\n]*frames refused ([0-9]+)"), "1") << attacked.output;
-  EXPECT_EQ(find(attacked.output, "robot/red/2: sensor samples [^\\n]*missing frames ([0-9]+)"), "0") << attacked.output;
+  EXPECT_EQ(find(attacked.output, "robot/red/2: sensor samples [^\\n]*missing frames ([0-9]+)"),
+            "0")
+      << attacked.output;
   // the pace holds (before the bound, one such frame cut the match to 3.6 ticks/s)
-  EXPECT_LT(attacked.wall_s, 2 * clean.wall_s + 3) << "clean " << clean.wall_s << " s, attacked " << attacked.wall_s << " s";
-  std::cout << "clean match " << clean.wall_s << " s wall, with the rogue samples " << attacked.wall_s << " s\n";
+  EXPECT_LT(attacked.wall_s, 2 * clean.wall_s + 3)
+      << "clean " << clean.wall_s << " s, attacked " << attacked.wall_s << " s";
+  std::cout << "clean match " << clean.wall_s << " s wall, with the rogue samples "
+            << attacked.wall_s << " s\n";
 }

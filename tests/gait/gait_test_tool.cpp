@@ -11,7 +11,6 @@
 //       [--push N_S] [--no-sway] [--transitions]
 //   quadsoccer-gait-test --standup left|right [--runs N]
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -54,21 +53,28 @@ int main(int argc, char** argv) {
   app.add_option("--speed", o.speed, "m/s (default: the gait's default speed)");
   app.add_option("--radius", o.radius, "m, turning radius (turns)");
   app.add_option("--rate", o.rate, "rad/s, rotation rate (rotations)");
-  app.add_option("--seconds", o.seconds, "simulated seconds per run")->check(CLI::Range(4.0, 3600.0));
+  app.add_option("--seconds", o.seconds, "simulated seconds per run")
+      ->check(CLI::Range(4.0, 3600.0));
   app.add_option("--runs", o.runs, "runs, each with its own seed")->check(CLI::Range(1, 1000));
   app.add_option("--seed", o.seed, "first seed");
-  app.add_option("--push", o.push, "N s, sideways pushes about every 2.4 s (random sign)")->check(CLI::Range(0.0, 2.0));
+  app.add_option("--push", o.push, "N s, sideways pushes about every 2.4 s (random sign)")
+      ->check(CLI::Range(0.0, 2.0));
   app.add_flag("--no-sway", o.no_sway, "the plain crawl, without the sideways sway");
-  app.add_option("--cycle", o.cycle, "s, gait cycle period T (default 1)")->check(CLI::Range(0.3, 3.0));
-  app.add_option("--joint-speed-fraction", o.joint_speed_fraction, "share of the servo speed limit a gait may use (default 1)")->check(CLI::Range(0.1, 2.0));
-  app.add_flag("--transitions", o.transitions, "switch to and from the gait at random instants; report delays");
+  app.add_option("--cycle", o.cycle, "s, gait cycle period T (default 1)")
+      ->check(CLI::Range(0.3, 3.0));
+  app.add_option("--joint-speed-fraction", o.joint_speed_fraction,
+                 "share of the servo speed limit a gait may use (default 1)")
+      ->check(CLI::Range(0.1, 2.0));
+  app.add_flag("--transitions", o.transitions,
+               "switch to and from the gait at random instants; report delays");
   app.add_option("--standup", o.standup, "left|right: stand-up trials from lying on that side");
   app.add_option("--robot", o.robot_file, "robot model file");
   CLI11_PARSE(app, argc, argv);
   try {
     const model::RobotModel robot = model::load_robot_model(o.robot_file);
     if (!o.standup.empty()) {
-      if (o.standup != "left" && o.standup != "right") throw std::invalid_argument("--standup must be left or right");
+      if (o.standup != "left" && o.standup != "right")
+        throw std::invalid_argument("--standup must be left or right");
       int ok = 0;
       std::vector<double> times;
       for (int r = 0; r < o.runs; ++r) {
@@ -78,10 +84,11 @@ int main(int argc, char** argv) {
           times.push_back(res.stand_time);
         }
       }
-      std::printf("{\"standup\": \"%s\", \"runs\": %d, \"stood_up\": %d, \"success_rate\": %.3f, "
-                  "\"time_to_stand_s\": {\"median\": %.2f, \"max\": %.2f}}\n",
-                  o.standup.c_str(), o.runs, ok, static_cast<double>(ok) / o.runs, median(times),
-                  times.empty() ? 0.0 : *std::max_element(times.begin(), times.end()));
+      std::printf(
+          "{\"standup\": \"%s\", \"runs\": %d, \"stood_up\": %d, \"success_rate\": %.3f, "
+          "\"time_to_stand_s\": {\"median\": %.2f, \"max\": %.2f}}\n",
+          o.standup.c_str(), o.runs, ok, static_cast<double>(ok) / o.runs, median(times),
+          times.empty() ? 0.0 : *std::max_element(times.begin(), times.end()));
       return 0;
     }
     const MotionRequest target = request_for(o);
@@ -98,22 +105,34 @@ int main(int argc, char** argv) {
       missed_det += res.missed_detections;
       delays.insert(delays.end(), res.switch_delays.begin(), res.switch_delays.end());
     }
-    const bool turning = target.motion == MotionRequest::Motion::kTurnLeft || target.motion == MotionRequest::Motion::kTurnRight;
-    std::printf("{\"gait\": \"%s\", \"runs\": %d, \"seconds\": %.0f, \"sway\": %s, \"push_Ns\": %.3f,\n", o.gait.c_str(),
-                o.runs, o.seconds, o.no_sway ? "false" : "true", o.push);
-    std::printf(" \"commanded\": {\"speed_mps\": %.4f, \"radius_m\": %s, \"rotation_rate_dps\": %s},\n",
-                target.speed, turning ? std::to_string(target.turn_radius).c_str() : "null",
-                target.motion == MotionRequest::Motion::kRotateCw || target.motion == MotionRequest::Motion::kRotateCcw
-                    ? std::to_string(target.rotation_rate * 180 / M_PI * (target.motion == MotionRequest::Motion::kRotateCw ? -1 : 1)).c_str()
-                    : "null");
-    std::printf(" \"speed_mps\": {\"median\": %.4f, \"min\": %.4f, \"max\": %.4f},\n", median(speeds),
-                *std::min_element(speeds.begin(), speeds.end()), *std::max_element(speeds.begin(), speeds.end()));
-    if (turning) std::printf(" \"turning_radius_m\": {\"median\": %.3f, \"runs\": %s},\n", median(radii), list(radii, 3).c_str());
+    const bool turning = target.motion == MotionRequest::Motion::kTurnLeft ||
+                         target.motion == MotionRequest::Motion::kTurnRight;
+    std::printf(
+        "{\"gait\": \"%s\", \"runs\": %d, \"seconds\": %.0f, \"sway\": %s, \"push_Ns\": %.3f,\n",
+        o.gait.c_str(), o.runs, o.seconds, o.no_sway ? "false" : "true", o.push);
+    std::printf(
+        " \"commanded\": {\"speed_mps\": %.4f, \"radius_m\": %s, \"rotation_rate_dps\": %s},\n",
+        target.speed, turning ? std::to_string(target.turn_radius).c_str() : "null",
+        target.motion == MotionRequest::Motion::kRotateCw ||
+                target.motion == MotionRequest::Motion::kRotateCcw
+            ? std::to_string(target.rotation_rate * 180 / M_PI *
+                             (target.motion == MotionRequest::Motion::kRotateCw ? -1 : 1))
+                  .c_str()
+            : "null");
+    std::printf(" \"speed_mps\": {\"median\": %.4f, \"min\": %.4f, \"max\": %.4f},\n",
+                median(speeds), *std::min_element(speeds.begin(), speeds.end()),
+                *std::max_element(speeds.begin(), speeds.end()));
+    if (turning)
+      std::printf(" \"turning_radius_m\": {\"median\": %.3f, \"runs\": %s},\n", median(radii),
+                  list(radii, 3).c_str());
     std::printf(" \"rotation_rate_dps\": {\"median\": %.2f},\n", median(rates));
-    std::printf(" \"falls\": %d, \"runs_with_a_fall\": %d, \"fall_detector\": {\"false_detections\": %d, \"missed\": %d},\n",
-                falls, runs_with_fall, false_det, missed_det);
-    std::printf(" \"transition_delays_s\": {\"count\": %zu, \"median\": %.3f, \"max\": %.3f}}\n", delays.size(),
-                median(delays), delays.empty() ? 0.0 : *std::max_element(delays.begin(), delays.end()));
+    std::printf(
+        " \"falls\": %d, \"runs_with_a_fall\": %d, \"fall_detector\": {\"false_detections\": %d, "
+        "\"missed\": %d},\n",
+        falls, runs_with_fall, false_det, missed_det);
+    std::printf(" \"transition_delays_s\": {\"count\": %zu, \"median\": %.3f, \"max\": %.3f}}\n",
+                delays.size(), median(delays),
+                delays.empty() ? 0.0 : *std::max_element(delays.begin(), delays.end()));
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer-gait-test: " << e.what() << "\n";

@@ -15,8 +15,6 @@ using locomotion::MotionRequest;
 
 namespace {
 
-
-
 double yaw_of(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
@@ -59,13 +57,23 @@ MotionRequest request_for(const Options& o) {
   r.speed = std::abs(v);
   if (o.radius) r.turn_radius = *o.radius;
   if (o.rate) r.rotation_rate = *o.rate;
-  if (o.gait == "forward") r.motion = MotionRequest::Motion::kWalk;
-  else if (o.gait == "backward") { r.motion = MotionRequest::Motion::kWalk; r.speed = -std::abs(v); }
-  else if (o.gait == "turn-left") r.motion = MotionRequest::Motion::kTurnLeft;
-  else if (o.gait == "turn-right") r.motion = MotionRequest::Motion::kTurnRight;
-  else if (o.gait == "rotate-cw") r.motion = MotionRequest::Motion::kRotateCw;
-  else if (o.gait == "rotate-ccw") r.motion = MotionRequest::Motion::kRotateCcw;
-  else throw std::invalid_argument("unknown gait '" + o.gait + "' (forward, backward, turn-left, turn-right, rotate-cw, rotate-ccw)");
+  if (o.gait == "forward")
+    r.motion = MotionRequest::Motion::kWalk;
+  else if (o.gait == "backward") {
+    r.motion = MotionRequest::Motion::kWalk;
+    r.speed = -std::abs(v);
+  } else if (o.gait == "turn-left")
+    r.motion = MotionRequest::Motion::kTurnLeft;
+  else if (o.gait == "turn-right")
+    r.motion = MotionRequest::Motion::kTurnRight;
+  else if (o.gait == "rotate-cw")
+    r.motion = MotionRequest::Motion::kRotateCw;
+  else if (o.gait == "rotate-ccw")
+    r.motion = MotionRequest::Motion::kRotateCcw;
+  else
+    throw std::invalid_argument(
+        "unknown gait '" + o.gait +
+        "' (forward, backward, turn-left, turn-right, rotate-cw, rotate-ccw)");
   return r;
 }
 
@@ -113,7 +121,8 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
       const physics::TrunkState ts = world.trunk_state(0);
       const Eigen::Vector3d lateral = ts.X_FieldTrunk.orientation * Eigen::Vector3d::UnitY();
       const double sign = (rng() & 1) ? 1.0 : -1.0;
-      world.apply_impulse(0, sign * o.push * Eigen::Vector3d(lateral.x(), lateral.y(), 0).normalized());
+      world.apply_impulse(
+          0, sign * o.push * Eigen::Vector3d(lateral.x(), lateral.y(), 0).normalized());
       next_push = t + push_gap(rng);
     }
     if (o.transitions && t >= next_toggle) {
@@ -140,8 +149,10 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
     const bool det = info.fallen_side != locomotion::FallSide::kNone;
     if (det && !detector_fallen) {
       ++detector_falls_seen;
-      if (tilt_of(ts.X_FieldTrunk.orientation) < 0.5 && !fallen) ++res.false_detections;
-      else if (physics_falls_unreported > 0) --physics_falls_unreported;
+      if (tilt_of(ts.X_FieldTrunk.orientation) < 0.5 && !fallen)
+        ++res.false_detections;
+      else if (physics_falls_unreported > 0)
+        --physics_falls_unreported;
     }
     detector_fallen = det;
 
@@ -172,7 +183,8 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
     res.speed = arc / span;
   }
   res.rotation_rate = yaw_acc / span;
-  if (target.motion == MotionRequest::Motion::kTurnLeft || target.motion == MotionRequest::Motion::kTurnRight)
+  if (target.motion == MotionRequest::Motion::kTurnLeft ||
+      target.motion == MotionRequest::Motion::kTurnRight)
     res.radius = fit_circle(path);
   return res;
 }
@@ -205,7 +217,8 @@ RunResult run_standup(const Options& o, const model::RobotModel& robot, int run)
     world.set_joint_targets(0, cmd.legs, cmd.head_pan, cmd.head_tilt);
     for (int i = 0; i < steps; ++i) world.step();
     const physics::TrunkState ts = world.trunk_state(0);
-    const bool upright = tilt_of(ts.X_FieldTrunk.orientation) < 0.35 && ts.X_FieldTrunk.position.z() > 0.6 * robot.stand_height() &&
+    const bool upright = tilt_of(ts.X_FieldTrunk.orientation) < 0.35 &&
+                         ts.X_FieldTrunk.position.z() > 0.6 * robot.stand_height() &&
                          loco.info().activity == locomotion::Activity::kGait;
     if (upright) {
       if (upright_since < 0) upright_since = t;
@@ -220,7 +233,6 @@ RunResult run_standup(const Options& o, const model::RobotModel& robot, int run)
   }
   return res;
 }
-
 
 PushOverResult run_push_over(const model::RobotModel& robot, double impulse) {
   physics::PhysicsWorld world(open_carpet(), robot);
@@ -241,7 +253,8 @@ PushOverResult run_push_over(const model::RobotModel& robot, double impulse) {
     const auto& cmd = loco.tick(kTick, world.robot_sensors(0).accelerometer);
     world.set_joint_targets(0, cmd.legs, cmd.head_pan, cmd.head_tilt);
     if (std::abs(t - push_at) < kTick / 2) {
-      const Eigen::Vector3d lateral = world.trunk_state(0).X_FieldTrunk.orientation * Eigen::Vector3d::UnitY();
+      const Eigen::Vector3d lateral =
+          world.trunk_state(0).X_FieldTrunk.orientation * Eigen::Vector3d::UnitY();
       world.apply_impulse(0, impulse * Eigen::Vector3d(lateral.x(), lateral.y(), 0).normalized());
     }
     for (int i = 0; i < steps; ++i) world.step();

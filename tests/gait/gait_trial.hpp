@@ -20,7 +20,7 @@ struct Options {
   double seconds = 60;
   int runs = 1;
   uint64_t seed = 1;
-  double push = 0;           // N s, sideways pushes on the trunk, about every 2.4 s
+  double push = 0;  // N s, sideways pushes on the trunk, about every 2.4 s
   bool no_sway = false;
   std::optional<double> cycle;                 // s, gait cycle period T (default 1 s)
   std::optional<double> joint_speed_fraction;  // of the servo speed limit a request may use
@@ -39,7 +39,7 @@ struct RunResult {
   int missed_detections = 0;  // physics falls the detector never reported
   std::vector<double> switch_delays;  // s, request to gait switch
   bool stood_up = false;
-  double stand_time = 0;      // s
+  double stand_time = 0;  // s
 };
 
 constexpr double kTick = 0.01;   // s, control period as in a match

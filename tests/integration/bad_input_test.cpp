@@ -38,7 +38,8 @@ std::string write(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST(BadInput, UnknownTeam) {
-  expect_one_line_error(run({bin("quadsoccer-robot"), "--team", "green", "--number", "1"}), "unknown team 'green'");
+  expect_one_line_error(run({bin("quadsoccer-robot"), "--team", "green", "--number", "1"}),
+                        "unknown team 'green'");
 }
 
 TEST(BadInput, RobotNumberOutOfRange) {
@@ -68,17 +69,21 @@ TEST(BadInput, UnreadableMatchFile) {
 }
 
 TEST(BadInput, LogPathThatCannotBeWritten) {
-  expect_one_line_error(run({bin("quadsoccer-launch"), "--log", "/proc/quadsoccer/m.db"}), "cannot be written");
+  expect_one_line_error(run({bin("quadsoccer-launch"), "--log", "/proc/quadsoccer/m.db"}),
+                        "cannot be written");
 }
 
 TEST(BadInput, DomainOutOfRange) {
-  expect_one_line_error(run({bin("quadsoccer-launch"), "--domain", "500"}), "domain id 500 is out of range");
-  expect_one_line_error(run({bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--domain", "500"}),
+  expect_one_line_error(run({bin("quadsoccer-launch"), "--domain", "500"}),
                         "domain id 500 is out of range");
+  expect_one_line_error(
+      run({bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--domain", "500"}),
+      "domain id 500 is out of range");
 }
 
 TEST(BadInput, SimSummaryInAMissingFolder) {
   const Result r = run({bin("quadsoccer-sim"), "--summary", "/nonexistent-qs-folder/sim.json"});
-  expect_one_line_error(r, "--summary /nonexistent-qs-folder/sim.json: folder /nonexistent-qs-folder does not exist");
+  expect_one_line_error(
+      r, "--summary /nonexistent-qs-folder/sim.json: folder /nonexistent-qs-folder does not exist");
   EXPECT_EQ(r.code, 2);
 }

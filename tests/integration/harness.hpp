@@ -16,8 +16,8 @@ namespace qs::itest {
 // The child processes and polling of common/testing, under the names these tests use.
 using test_support::bin;
 using test_support::child_with;
-using test_support::children_of;
 using test_support::ChildProcess;
+using test_support::children_of;
 using test_support::eventually;
 using test_support::process_running;
 using test_support::source_path;

@@ -32,8 +32,10 @@ std::vector<Robot> start_robots(const std::string& match, int red, int blue) {
   std::vector<Robot> robots;
   auto add = [&](const std::string& team, int n) {
     Robot r{team, n, nullptr};
-    r.process = std::make_unique<ChildProcess>(team + std::to_string(n),
-        std::vector<std::string>{bin("quadsoccer-robot"), "--team", team, "--number", std::to_string(n), "--match", match});
+    r.process = std::make_unique<ChildProcess>(
+        team + std::to_string(n),
+        std::vector<std::string>{bin("quadsoccer-robot"), "--team", team, "--number",
+                                 std::to_string(n), "--match", match});
     robots.push_back(std::move(r));
   };
   for (int i = 1; i <= red; ++i) add("red", i);
@@ -73,12 +75,14 @@ std::string db_path(const std::string& name) {
 TEST(Isolation, RobotsSeeOnlyTheirOwnPartitionAndTheMonitorRecordsAll) {
   const std::string match = write_match("isolation", 2, 2, 4, 1);
   const std::string db = db_path("isolation");
-  ChildProcess monitor("monitor", {bin("quadsoccer-monitor"), "--log", db, "--domain",
-                                   std::to_string(test_support::test_domain()), "--camera-every", "1"});
+  ChildProcess monitor("monitor",
+                       {bin("quadsoccer-monitor"), "--log", db, "--domain",
+                        std::to_string(test_support::test_domain()), "--camera-every", "1"});
   ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match, "--wait-monitor"});
   auto robots = start_robots(match, 2, 2);
   for (auto& r : robots)
-    ASSERT_TRUE(eventually([&] { return r.process->output().find("joined") != std::string::npos; }, 30s))
+    ASSERT_TRUE(
+        eventually([&] { return r.process->output().find("joined") != std::string::npos; }, 30s))
         << r.process->output();
 
   // audit what discovery shows while the match runs
@@ -87,25 +91,30 @@ TEST(Isolation, RobotsSeeOnlyTheirOwnPartitionAndTheMonitorRecordsAll) {
   dds::Participant auditor(dc, "test/audit");
   dds::Discovery discovery(auditor);
   std::set<std::string> robots_seen;
-  ASSERT_TRUE(eventually([&] {
-    discovery.refresh();
-    robots_seen.clear();
-    for (const auto& e : discovery.endpoints())
-      if (e.participant.rfind("robot/", 0) == 0 && e.is_reader) robots_seen.insert(e.participant);
-    return robots_seen.size() == robots.size();
-  }, 10s));
+  ASSERT_TRUE(eventually(
+      [&] {
+        discovery.refresh();
+        robots_seen.clear();
+        for (const auto& e : discovery.endpoints())
+          if (e.participant.rfind("robot/", 0) == 0 && e.is_reader)
+            robots_seen.insert(e.participant);
+        return robots_seen.size() == robots.size();
+      },
+      10s));
   size_t robot_readers = 0;
   for (const auto& r : discovery.endpoints()) {
     if (!r.is_reader || r.participant.rfind("robot/", 0) != 0) continue;
     ++robot_readers;
     for (const auto& p : r.partitions)
-      EXPECT_TRUE(p == r.participant || p == "game") << r.participant << " reads " << r.topic << " in '" << p << "'";
+      EXPECT_TRUE(p == r.participant || p == "game")
+          << r.participant << " reads " << r.topic << " in '" << p << "'";
     EXPECT_FALSE(r.partitions.empty()) << r.participant << " reads the default partition";
     for (const auto& w : discovery.endpoints()) {
       if (w.is_reader || w.topic != r.topic || w.participant == r.participant) continue;
       if (w.participant.rfind("robot/", 0) != 0) continue;
       EXPECT_FALSE(dds::partitions_match(r.partitions, w.partitions))
-          << r.participant << "'s reader of " << r.topic << " can match " << w.participant << "'s writer";
+          << r.participant << "'s reader of " << r.topic << " can match " << w.participant
+          << "'s writer";
     }
   }
   EXPECT_GE(robot_readers, robots.size() * 4);
@@ -127,17 +136,23 @@ TEST(Isolation, RobotsSeeOnlyTheirOwnPartitionAndTheMonitorRecordsAll) {
   ASSERT_EQ(monitor.terminate(20s), 0) << monitor.output();
   for (const auto& r : robots) {
     const std::string where = "partition = '" + r.partition() + "'";
-    for (const char* topic : {"qs_body_sensors", "qs_camera_frame", "qs_joint_command", "qs_robot_status"}) {
-      const auto n = query(db, "SELECT COUNT(*) FROM samples WHERE " + where + " AND topic = '" + topic + "'");
+    for (const char* topic :
+         {"qs_body_sensors", "qs_camera_frame", "qs_joint_command", "qs_robot_status"}) {
+      const auto n =
+          query(db, "SELECT COUNT(*) FROM samples WHERE " + where + " AND topic = '" + topic + "'");
       ASSERT_EQ(n.size(), 1u);
       EXPECT_GT(std::stoi(n[0]), 0) << r.partition() << " has no " << topic << " in the recording";
     }
     // every body-sensor sample in a robot's partition is that robot's
-    const auto teams = query(db, "SELECT DISTINCT robot_team || '/' || robot_number FROM samples WHERE " + where);
+    const auto teams =
+        query(db, "SELECT DISTINCT robot_team || '/' || robot_number FROM samples WHERE " + where);
     ASSERT_EQ(teams.size(), 1u);
     EXPECT_EQ("robot/" + teams[0], r.partition());
   }
-  EXPECT_FALSE(query(db, "SELECT 1 FROM samples WHERE topic = 'qs_ground_truth' AND partition = 'truth' LIMIT 1").empty());
+  EXPECT_FALSE(
+      query(db,
+            "SELECT 1 FROM samples WHERE topic = 'qs_ground_truth' AND partition = 'truth' LIMIT 1")
+          .empty());
   std::remove(db.c_str());
 }
 
@@ -146,7 +161,8 @@ TEST(Isolation, LateMonitorReceivesTheCurrentGameState) {
   const std::string db = db_path("late");
   ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
   auto robots = start_robots(match, 1, 0);
-  ASSERT_TRUE(eventually([&] { return sim.output().find("kick-off") != std::string::npos; }, 30s)) << sim.output();
+  ASSERT_TRUE(eventually([&] { return sim.output().find("kick-off") != std::string::npos; }, 30s))
+      << sim.output();
   std::this_thread::sleep_for(500ms);
   // a reader of game state only, started while the match runs: it must get the state at once
   ChildProcess monitor("monitor", {bin("quadsoccer-monitor"), "--log", db, "--domain",
@@ -154,7 +170,8 @@ TEST(Isolation, LateMonitorReceivesTheCurrentGameState) {
   std::this_thread::sleep_for(1500ms);
   ASSERT_TRUE(sim.running()) << "the match ended before the late monitor was stopped";
   ASSERT_EQ(monitor.terminate(20s), 0) << monitor.output();
-  const auto states = query(db, "SELECT COUNT(*) FROM samples WHERE topic = 'qs_game_state' AND partition = 'game'");
+  const auto states = query(
+      db, "SELECT COUNT(*) FROM samples WHERE topic = 'qs_game_state' AND partition = 'game'");
   ASSERT_EQ(states.size(), 1u);
   EXPECT_GT(std::stoi(states[0]), 0);
   const auto status = query(db, "SELECT COUNT(*) FROM samples WHERE topic = 'qs_robot_status'");

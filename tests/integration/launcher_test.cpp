@@ -15,17 +15,22 @@ using namespace std::chrono_literals;
 // The match is played to its end, but a robot was out for a while: exit 1, saying which.
 TEST(Launcher, RespawnStartsADeadRobotAgainAndTheMatchEndsDegraded) {
   const std::string match = write_match("respawn", 1, 1, 10, 1, "referee:\n  lost_after_s: 1\n");
-  ChildProcess launch("launch", {bin("quadsoccer-launch"), "--config", match, "--no-log", "--respawn", "1"});
-  ASSERT_TRUE(eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
+  ChildProcess launch("launch",
+                      {bin("quadsoccer-launch"), "--config", match, "--no-log", "--respawn", "1"});
+  ASSERT_TRUE(
+      eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
       << launch.output();
   const pid_t red = child_with(launch.pid(), "--team red --number 1");
   ASSERT_GT(red, 0) << launch.output();
   ASSERT_EQ(kill(red, SIGKILL), 0);
-  ASSERT_TRUE(eventually([&] { return launch.output().find("robot joined red/1") != std::string::npos; }, 60s))
+  ASSERT_TRUE(eventually(
+      [&] { return launch.output().find("robot joined red/1") != std::string::npos; }, 60s))
       << launch.output();
   EXPECT_EQ(launch.wait(120s), 1) << launch.output();
   const std::string out = launch.output();
-  EXPECT_NE(out.find("red/1 died (killed by signal Killed); starting it again (1 of 1)"), std::string::npos) << out;
+  EXPECT_NE(out.find("red/1 died (killed by signal Killed); starting it again (1 of 1)"),
+            std::string::npos)
+      << out;
   EXPECT_NE(out.find("red/1 was restarted after it died"), std::string::npos) << out;
   EXPECT_NE(out.find("final: red 0 : 0 blue"), std::string::npos) << out;
   EXPECT_NE(out.find("the match finished degraded: red/1 died and was restarted"),
@@ -36,7 +41,8 @@ TEST(Launcher, RespawnStartsADeadRobotAgainAndTheMatchEndsDegraded) {
 TEST(Launcher, WithoutRespawnADeadRobotFailsTheMatchButItStillEnds) {
   const std::string match = write_match("norespawn", 1, 1, 6, 1, "referee:\n  lost_after_s: 1\n");
   ChildProcess launch("launch", {bin("quadsoccer-launch"), "--config", match, "--no-log"});
-  ASSERT_TRUE(eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
+  ASSERT_TRUE(
+      eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
       << launch.output();
   const pid_t red = child_with(launch.pid(), "--team red --number 1");
   ASSERT_GT(red, 0);
@@ -59,8 +65,8 @@ TEST(Launcher, SummaryHoldsTheMatchResult) {
   std::remove(log.c_str());
   std::remove(summary.c_str());
   const std::string match = write_match("summary", 1, 1, 3, 7);
-  ChildProcess launch("launch", {bin("quadsoccer-launch"), "--config", match, "--log", log,
-                                 "--summary", summary});
+  ChildProcess launch(
+      "launch", {bin("quadsoccer-launch"), "--config", match, "--log", log, "--summary", summary});
   ASSERT_EQ(launch.wait(120s), 0) << launch.output();
   const nlohmann::json s = qs::util::read_run_summary(summary);
   EXPECT_EQ(s["program"], "quadsoccer-launch") << s.dump();
@@ -85,8 +91,8 @@ TEST(Launcher, SummaryHoldsTheMatchResult) {
       << s.dump() << launch.output();
   EXPECT_EQ(digest.size(), 18u) << digest;
   // bad input: nothing starts, the summary says why
-  ChildProcess bad("bad", {bin("quadsoccer-launch"), "--config", "/nonexistent/m.yaml",
-                           "--summary", summary});
+  ChildProcess bad(
+      "bad", {bin("quadsoccer-launch"), "--config", "/nonexistent/m.yaml", "--summary", summary});
   ASSERT_EQ(bad.wait(30s), 2) << bad.output();
   const nlohmann::json b = qs::util::read_run_summary(summary);
   EXPECT_EQ(b["exit_code"], 2) << b.dump();

@@ -4,10 +4,9 @@
 
 #include <algorithm>
 #include <fstream>
-#include <sstream>
-
 #include <memory>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "tests/integration/harness.hpp"
@@ -28,11 +27,15 @@ std::string play(const std::string& match, int red, int blue) {
   ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
   std::vector<std::unique_ptr<ChildProcess>> robots;
   for (int i = 1; i <= red; ++i)
-    robots.push_back(std::make_unique<ChildProcess>("red" + std::to_string(i),
-        std::vector<std::string>{bin("quadsoccer-robot"), "--team", "red", "--number", std::to_string(i), "--match", match}));
+    robots.push_back(std::make_unique<ChildProcess>(
+        "red" + std::to_string(i),
+        std::vector<std::string>{bin("quadsoccer-robot"), "--team", "red", "--number",
+                                 std::to_string(i), "--match", match}));
   for (int i = 1; i <= blue; ++i)
-    robots.push_back(std::make_unique<ChildProcess>("blue" + std::to_string(i),
-        std::vector<std::string>{bin("quadsoccer-robot"), "--team", "blue", "--number", std::to_string(i), "--match", match}));
+    robots.push_back(std::make_unique<ChildProcess>(
+        "blue" + std::to_string(i),
+        std::vector<std::string>{bin("quadsoccer-robot"), "--team", "blue", "--number",
+                                 std::to_string(i), "--match", match}));
   EXPECT_EQ(sim.wait(120s), 0) << sim.output();
   for (auto& r : robots) EXPECT_EQ(r->wait(10s), 0) << r->output();
   return sim.output();
@@ -53,11 +56,15 @@ TEST(LockstepMatch, SameSeedSameHashOtherSeedOtherHash) {
 }
 
 TEST(LockstepMatch, KilledRobotIsReportedLostAndTheMatchFinishes) {
-  const std::string match = write_match("kill", 2, 1, 6, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
+  const std::string match = write_match(
+      "kill", 2, 1, 6, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
   ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
-  ChildProcess red1("red1", {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match", match});
-  ChildProcess red2("red2", {bin("quadsoccer-robot"), "--team", "red", "--number", "2", "--match", match});
-  ChildProcess blue1("blue1", {bin("quadsoccer-robot"), "--team", "blue", "--number", "1", "--match", match});
+  ChildProcess red1("red1",
+                    {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match", match});
+  ChildProcess red2("red2",
+                    {bin("quadsoccer-robot"), "--team", "red", "--number", "2", "--match", match});
+  ChildProcess blue1(
+      "blue1", {bin("quadsoccer-robot"), "--team", "blue", "--number", "1", "--match", match});
   ASSERT_TRUE(eventually([&] { return red2.output().find("joined") != std::string::npos; }, 30s));
   ASSERT_TRUE(eventually([&] { return sim.output().find("kick-off") != std::string::npos; }, 30s));
   std::this_thread::sleep_for(500ms);
@@ -73,19 +80,27 @@ TEST(LockstepMatch, KilledRobotIsReportedLostAndTheMatchFinishes) {
 
 // Every process restartable: a crashed robot process started again takes its body back.
 TEST(LockstepMatch, RestartedRobotRejoinsAndPlaysOn) {
-  const std::string match = write_match("restart", 2, 1, 12, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
+  const std::string match = write_match(
+      "restart", 2, 1, 12, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
   ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
-  ChildProcess red1("red1", {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match", match});
+  ChildProcess red1("red1",
+                    {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match", match});
   auto red2 = std::make_unique<ChildProcess>(
-      "red2", std::vector<std::string>{bin("quadsoccer-robot"), "--team", "red", "--number", "2", "--match", match});
-  ChildProcess blue1("blue1", {bin("quadsoccer-robot"), "--team", "blue", "--number", "1", "--match", match});
-  ASSERT_TRUE(eventually([&] { return sim.output().find("kick-off") != std::string::npos; }, 30s)) << sim.output();
+      "red2", std::vector<std::string>{bin("quadsoccer-robot"), "--team", "red", "--number", "2",
+                                       "--match", match});
+  ChildProcess blue1(
+      "blue1", {bin("quadsoccer-robot"), "--team", "blue", "--number", "1", "--match", match});
+  ASSERT_TRUE(eventually([&] { return sim.output().find("kick-off") != std::string::npos; }, 30s))
+      << sim.output();
   red2->kill_hard();
-  ASSERT_TRUE(eventually([&] { return sim.output().find("robot lost red/2") != std::string::npos; }, 30s))
+  ASSERT_TRUE(
+      eventually([&] { return sim.output().find("robot lost red/2") != std::string::npos; }, 30s))
       << sim.output();
   red2 = std::make_unique<ChildProcess>(
-      "red2b", std::vector<std::string>{bin("quadsoccer-robot"), "--team", "red", "--number", "2", "--match", match});
-  ASSERT_TRUE(eventually([&] { return sim.output().find("robot joined red/2") != std::string::npos; }, 30s))
+      "red2b", std::vector<std::string>{bin("quadsoccer-robot"), "--team", "red", "--number", "2",
+                                        "--match", match});
+  ASSERT_TRUE(
+      eventually([&] { return sim.output().find("robot joined red/2") != std::string::npos; }, 30s))
       << sim.output();
   EXPECT_EQ(sim.wait(120s), 0) << sim.output();
   const std::string out = sim.output();
@@ -104,10 +119,11 @@ TEST(LockstepMatch, RestartedRobotRejoinsAndPlaysOn) {
 // SPEC 2 end to end: six robot processes that see (rendered cameras), walk and choose
 // roles by themselves for 60 s of play in lockstep; red's weights change as SPEC 2.5 says.
 TEST(LockstepMatch, SixAutonomousRobotsMoveTouchTheBallChangeRolesAndLearn) {
-  const std::string match = write_match("full", 3, 3, 60, 1,
-      // a generous tick deadline: on a loaded machine a late robot would otherwise be
-      // treated as silent for that tick and the seeded match would take another course
-      "learning:\n  C: 120\n  weights_dir: \"\"\ntiming:\n  tick_deadline: 10\n");
+  const std::string match =
+      write_match("full", 3, 3, 60, 1,
+                  // a generous tick deadline: on a loaded machine a late robot would otherwise be
+                  // treated as silent for that tick and the seeded match would take another course
+                  "learning:\n  C: 120\n  weights_dir: \"\"\ntiming:\n  tick_deadline: 10\n");
   // the robots play their real programs: red learning, blue the fixed model
   std::string text;
   {
@@ -126,15 +142,19 @@ TEST(LockstepMatch, SixAutonomousRobotsMoveTouchTheBallChangeRolesAndLearn) {
   std::vector<std::unique_ptr<ChildProcess>> robots;
   for (const char* team : {"red", "blue"})
     for (int i = 1; i <= 3; ++i)
-      robots.push_back(std::make_unique<ChildProcess>(std::string(team) + std::to_string(i),
-          std::vector<std::string>{bin("quadsoccer-robot"), "--team", team, "--number", std::to_string(i), "--match", match}));
+      robots.push_back(std::make_unique<ChildProcess>(
+          std::string(team) + std::to_string(i),
+          std::vector<std::string>{bin("quadsoccer-robot"), "--team", team, "--number",
+                                   std::to_string(i), "--match", match}));
   ASSERT_EQ(sim.wait(200s), 0) << sim.output();
   const std::string out = sim.output();
   // every robot moved (on its own legs: referee placements are not counted)
   static const std::regex walked_re("sim: (red|blue)/([0-9]): .*walked ([0-9.]+) m");
   int moved = 0;
-  for (auto it = std::sregex_iterator(out.begin(), out.end(), walked_re); it != std::sregex_iterator(); ++it) {
-    EXPECT_GT(std::stod((*it)[3]), 0.1) << (*it)[0];  // a blue wing may mostly wait (SPEC 2.5 case 4)
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), walked_re);
+       it != std::sregex_iterator(); ++it) {
+    EXPECT_GT(std::stod((*it)[3]), 0.1)
+        << (*it)[0];  // a blue wing may mostly wait (SPEC 2.5 case 4)
     ++moved;
   }
   EXPECT_EQ(moved, 6) << out;

@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
+#include "common/dds/convert.hpp"
 #include "common/model/field_model.hpp"
 #include "common/recording/log_reader.hpp"
 #include "services/robot/strategy/self_localiser.hpp"
@@ -122,14 +122,37 @@ const Pose2* truth_at(const std::vector<Truth>& truth, double t, const RobotKey&
 }
 
 void set_param(LocalisationParams& p, const std::string& name, double v) {
-#define QS_P(f) \
-  if (name == #f) { p.f = static_cast<decltype(p.f)>(v); return; }
-  QS_P(particles) QS_P(bearing_sigma) QS_P(log_range_sigma) QS_P(outlier_weight)
-  QS_P(xy_var_per_m) QS_P(theta_var_per_rad) QS_P(theta_var_per_m) QS_P(frame_noise_xy)
-  QS_P(frame_noise_theta) QS_P(jitter_xy) QS_P(jitter_theta) QS_P(reset_below) QS_P(drop_ratio)
-  QS_P(alpha_slow) QS_P(alpha_fast) QS_P(max_reset_fraction) QS_P(cluster_radius)
-  QS_P(blocked_share) QS_P(blocked_max_scale) QS_P(free_scale_sigma) QS_P(free_scale_mean) QS_P(scale_switch_per_m)
-  QS_P(range_outlier_weight) QS_P(log_range_sigma_long) QS_P(goal_log_range_sigma_long) QS_P(long_range_share)
+#define QS_P(f)                          \
+  if (name == #f) {                      \
+    p.f = static_cast<decltype(p.f)>(v); \
+    return;                              \
+  }
+  QS_P(particles);
+  QS_P(bearing_sigma);
+  QS_P(log_range_sigma);
+  QS_P(outlier_weight);
+  QS_P(xy_var_per_m);
+  QS_P(theta_var_per_rad);
+  QS_P(theta_var_per_m);
+  QS_P(frame_noise_xy);
+  QS_P(frame_noise_theta);
+  QS_P(jitter_xy);
+  QS_P(jitter_theta);
+  QS_P(reset_below);
+  QS_P(drop_ratio);
+  QS_P(alpha_slow);
+  QS_P(alpha_fast);
+  QS_P(max_reset_fraction);
+  QS_P(cluster_radius);
+  QS_P(blocked_share);
+  QS_P(blocked_max_scale);
+  QS_P(free_scale_sigma);
+  QS_P(free_scale_mean);
+  QS_P(scale_switch_per_m);
+  QS_P(range_outlier_weight);
+  QS_P(log_range_sigma_long);
+  QS_P(goal_log_range_sigma_long);
+  QS_P(long_range_share);
 #ifdef QS_LOCALISER_EXTRA_PARAMS
   QS_LOCALISER_EXTRA_PARAMS
 #endif
@@ -140,7 +163,9 @@ void set_param(LocalisationParams& p, const std::string& name, double v) {
 
 int run(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: localisation_replay LOG TRACE_DIR [name=value ...] [--dump CSV] [--diagnose]\n");
+    std::fprintf(
+        stderr,
+        "usage: localisation_replay LOG TRACE_DIR [name=value ...] [--dump CSV] [--diagnose]\n");
     return 2;
   }
   LocalisationParams params;
@@ -174,49 +199,51 @@ int run(int argc, char** argv) {
   dds::Decoded<qs_msg_VisionReport> vr;
   dds::Decoded<qs_msg_BodySensors> bs;
   dds::Decoded<qs_msg_GameState> gs;
-  log.for_each_of({topics::kGroundTruth, topics::kVisionReport, topics::kBodySensors, topics::kGameState},
-                  [&](const recording::LoggedSample& s) {
-                    const std::string& topic = topic_of[s.stream];
-                    if (topic == topics::kGroundTruth && gt.decode(s.cdr, s.size)) {
-                      Truth t;
-                      t.t = gt->tick * tick_s;
-                      for (uint32_t i = 0; i < gt->robots._length; ++i) {
-                        const auto& r = gt->robots._buffer[i];
-                        const auto& q = r.trunk.orientation;
-                        t.robots[dds::from_msg(r.robot)] =
-                            Pose2{r.trunk.position.x, r.trunk.position.y,
-                                  std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))};
-                      }
-                      truth.push_back(std::move(t));
-                    } else if (topic == topics::kVisionReport && vr.decode(s.cdr, s.size)) {
-                      Report r;
-                      r.capture = static_cast<double>(vr->capture_ns) * 1e-9;
-                      for (uint32_t i = 0; i < vr->objects._length; ++i) {
-                        const auto& o = vr->objects._buffer[i];
-                        r.objects.push_back({static_cast<int>(o.label), o.beacon_id, o.azimuth, o.distance,
-                                             o.bbox.x0, o.bbox.x1});
-                        if (o.label == qs_msg_OBJ_BEACON || o.label == qs_msg_OBJ_GOAL_YELLOW ||
-                            o.label == qs_msg_OBJ_GOAL_BLUE)
-                          r.key.push_back(o.distance);
-                      }
-                      std::sort(r.key.begin(), r.key.end());
-                      reports[dds::from_msg(vr->robot)].push_back(std::move(r));
-                    } else if (topic == topics::kBodySensors && bs.decode(s.cdr, s.size)) {
-                      pans[dds::from_msg(bs->robot)][bs->tick] = bs->head_pan;
-                    } else if (topic == topics::kGameState && gs.decode(s.cdr, s.size)) {
-                      playing[gs->tick] = gs->phase == qs_msg_PHASE_PLAYING;
-                    }
-                    return true;
-                  });
+  log.for_each_of(
+      {topics::kGroundTruth, topics::kVisionReport, topics::kBodySensors, topics::kGameState},
+      [&](const recording::LoggedSample& s) {
+        const std::string& topic = topic_of[s.stream];
+        if (topic == topics::kGroundTruth && gt.decode(s.cdr, s.size)) {
+          Truth t;
+          t.t = gt->tick * tick_s;
+          for (uint32_t i = 0; i < gt->robots._length; ++i) {
+            const auto& r = gt->robots._buffer[i];
+            const auto& q = r.trunk.orientation;
+            t.robots[dds::from_msg(r.robot)] =
+                Pose2{r.trunk.position.x, r.trunk.position.y,
+                      std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))};
+          }
+          truth.push_back(std::move(t));
+        } else if (topic == topics::kVisionReport && vr.decode(s.cdr, s.size)) {
+          Report r;
+          r.capture = static_cast<double>(vr->capture_ns) * 1e-9;
+          for (uint32_t i = 0; i < vr->objects._length; ++i) {
+            const auto& o = vr->objects._buffer[i];
+            r.objects.push_back({static_cast<int>(o.label), o.beacon_id, o.azimuth, o.distance,
+                                 o.bbox.x0, o.bbox.x1});
+            if (o.label == qs_msg_OBJ_BEACON || o.label == qs_msg_OBJ_GOAL_YELLOW ||
+                o.label == qs_msg_OBJ_GOAL_BLUE)
+              r.key.push_back(o.distance);
+          }
+          std::sort(r.key.begin(), r.key.end());
+          reports[dds::from_msg(vr->robot)].push_back(std::move(r));
+        } else if (topic == topics::kBodySensors && bs.decode(s.cdr, s.size)) {
+          pans[dds::from_msg(bs->robot)][bs->tick] = bs->head_pan;
+        } else if (topic == topics::kGameState && gs.decode(s.cdr, s.size)) {
+          playing[gs->tick] = gs->phase == qs_msg_PHASE_PLAYING;
+        }
+        return true;
+      });
   std::sort(truth.begin(), truth.end(), [](const Truth& a, const Truth& b) { return a.t < b.t; });
   for (auto& [k, v] : reports)
-    std::sort(v.begin(), v.end(), [](const Report& a, const Report& b) { return a.capture < b.capture; });
+    std::sort(v.begin(), v.end(),
+              [](const Report& a, const Report& b) { return a.capture < b.capture; });
   const auto is_playing = [&](double t) {
     auto it = playing.upper_bound(static_cast<uint32_t>(std::lround(t / tick_s)));
     return it != playing.begin() && std::prev(it)->second;
   };
-  std::fprintf(stderr, "log: %zu truth samples, tick %.4f s, %zu robots with vision reports\n", truth.size(),
-               tick_s, reports.size());
+  std::fprintf(stderr, "log: %zu truth samples, tick %.4f s, %zu robots with vision reports\n",
+               truth.size(), tick_s, reports.size());
 
   std::vector<double> err_all, head_all;
   size_t within_all = 0, n_all = 0;
@@ -321,13 +348,14 @@ int run(int argc, char** argv) {
         const double he = std::abs(wrap_angle(est.theta - t->theta));
         double trace_err = NAN;
         if (!verbose.empty() && robot->name() == verbose) {
-          std::printf("t %7.2f err %.3f sigma %.3f est (%.2f %.2f %.2f) true (%.2f %.2f %.2f) |", r.capture, pe,
-                      loc.sigma(), est.x, est.y, est.theta, t->x, t->y, t->theta);
+          std::printf("t %7.2f err %.3f sigma %.3f est (%.2f %.2f %.2f) true (%.2f %.2f %.2f) |",
+                      r.capture, pe, loc.sigma(), est.x, est.y, est.theta, t->x, t->y, t->theta);
           for (const LandmarkSighting& s : e.sightings) {
-            const Eigen::Vector2d cam = Eigen::Vector2d(t->x, t->y) + rotated(s.camera_body, t->theta);
+            const Eigen::Vector2d cam =
+                Eigen::Vector2d(t->x, t->y) + rotated(s.camera_body, t->theta);
             const Eigen::Vector2d v = s.landmark_field - cam;
-            std::printf(" %s(%.1f,%.1f) b %.2f/%.2f r %.2f/%.2f", s.half_width > 0 ? "G" : "B", s.landmark_field.x(),
-                        s.landmark_field.y(), s.bearing,
+            std::printf(" %s(%.1f,%.1f) b %.2f/%.2f r %.2f/%.2f", s.half_width > 0 ? "G" : "B",
+                        s.landmark_field.x(), s.landmark_field.y(), s.bearing,
                         wrap_angle(std::atan2(v.y(), v.x()) - t->theta), s.range, v.norm());
           }
           std::printf("\n");
@@ -393,33 +421,38 @@ int run(int argc, char** argv) {
           within += pe <= 2 * loc.sigma();
         }
         if (csv)
-          std::fprintf(csv, "%s,%.3f,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.4f\n", robot->name().c_str(), r.capture, pe,
-                       he, loc.sigma(), e.sightings.size(), trace_err, odo_travel, true_travel);
+          std::fprintf(csv, "%s,%.3f,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.4f\n", robot->name().c_str(),
+                       r.capture, pe, he, loc.sigma(), e.sightings.size(), trace_err, odo_travel,
+                       true_travel);
       } else if (e.kind == 'E') {
         ++compared;
         const Pose2 est = loc.estimate();
         if (std::abs(est.x - e.v[0]) < 1e-6 && std::abs(est.y - e.v[1]) < 1e-6) ++same;
       }
     }
-    std::printf("%-8s frames %5zu  err p50 %.3f p90 %.3f p95 %.3f  head p50 %.1f p90 %.1f deg  in 2 sigma %.0f%%  "
-                "(estimates as traced: %zu/%zu)\n",
-                robot->name().c_str(), n, quant(err, 0.5), quant(err, 0.9), quant(err, 0.95),
-                quant(head, 0.5) * 180 / std::numbers::pi, quant(head, 0.9) * 180 / std::numbers::pi,
-                n ? 100.0 * static_cast<double>(within) / static_cast<double>(n) : 0.0, same, compared);
+    std::printf(
+        "%-8s frames %5zu  err p50 %.3f p90 %.3f p95 %.3f  head p50 %.1f p90 %.1f deg  in 2 sigma "
+        "%.0f%%  "
+        "(estimates as traced: %zu/%zu)\n",
+        robot->name().c_str(), n, quant(err, 0.5), quant(err, 0.9), quant(err, 0.95),
+        quant(head, 0.5) * 180 / std::numbers::pi, quant(head, 0.9) * 180 / std::numbers::pi,
+        n ? 100.0 * static_cast<double>(within) / static_cast<double>(n) : 0.0, same, compared);
     err_all.insert(err_all.end(), err.begin(), err.end());
     head_all.insert(head_all.end(), head.begin(), head.end());
     within_all += within;
     n_all += n;
   }
   if (csv) std::fclose(csv);
-  std::printf("all      frames %5zu  err p50 %.3f p90 %.3f p95 %.3f  head p50 %.1f p90 %.1f deg  in 2 sigma %.0f%%\n",
-              n_all, quant(err_all, 0.5), quant(err_all, 0.9), quant(err_all, 0.95),
-              quant(head_all, 0.5) * 180 / std::numbers::pi, quant(head_all, 0.9) * 180 / std::numbers::pi,
-              n_all ? 100.0 * static_cast<double>(within_all) / static_cast<double>(n_all) : 0.0);
+  std::printf(
+      "all      frames %5zu  err p50 %.3f p90 %.3f p95 %.3f  head p50 %.1f p90 %.1f deg  in 2 "
+      "sigma %.0f%%\n",
+      n_all, quant(err_all, 0.5), quant(err_all, 0.9), quant(err_all, 0.95),
+      quant(head_all, 0.5) * 180 / std::numbers::pi, quant(head_all, 0.9) * 180 / std::numbers::pi,
+      n_all ? 100.0 * static_cast<double>(within_all) / static_cast<double>(n_all) : 0.0);
   if (diagnose) {
     const auto row = [](const char* what, const std::vector<double>& v, double scale) {
-      std::printf("  %-34s n %6zu  p50 %.3f  p90 %.3f  p95 %.3f\n", what, v.size(), scale * quant(v, 0.5),
-                  scale * quant(v, 0.9), scale * quant(v, 0.95));
+      std::printf("  %-34s n %6zu  p50 %.3f  p90 %.3f  p95 %.3f\n", what, v.size(),
+                  scale * quant(v, 0.5), scale * quant(v, 0.9), scale * quant(v, 0.95));
     };
     std::printf("diagnosis (sightings against the truth at capture):\n");
     row("bearing err, whole beacons (deg)", b_err_whole, 180 / std::numbers::pi);
@@ -432,8 +465,10 @@ int run(int argc, char** argv) {
     for (double d : pan_diff) pd.push_back(std::abs(d));
     row("|pan used - pan at capture| (deg)", pd, 180 / std::numbers::pi);
     row("true/odometry travel over 1 s", odo_ratio, 1);
-    std::printf("  1 s windows with odometry > 2 cm: %zu, true travel < 30%% of it: %zu (%.0f%%)\n", windows, blocked,
-                windows ? 100.0 * static_cast<double>(blocked) / static_cast<double>(windows) : 0.0);
+    std::printf(
+        "  1 s windows with odometry > 2 cm: %zu, true travel < 30%% of it: %zu (%.0f%%)\n",
+        windows, blocked,
+        windows ? 100.0 * static_cast<double>(blocked) / static_cast<double>(windows) : 0.0);
     row("time between landmark frames (s)", blind_s, 1);
     size_t long_blind = 0;
     double blind_total = 0;

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "tools/vision_eval/dataset.hpp"
 #include "services/robot/vision/pipeline.hpp"
+#include "tools/vision_eval/dataset.hpp"
 
 namespace qs::vision::eval {
 

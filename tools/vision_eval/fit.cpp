@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "common/util/check.hpp"
-#include "tools/vision_eval/evaluate.hpp"
 #include "services/robot/vision/pipeline.hpp"
+#include "tools/vision_eval/evaluate.hpp"
 
 namespace qs::vision::eval {
 

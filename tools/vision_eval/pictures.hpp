@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "services/robot/vision/pipeline.hpp"
 #include "tools/vision_eval/dataset.hpp"
 #include "tools/vision_eval/fit.hpp"
-#include "services/robot/vision/pipeline.hpp"
 
 namespace qs::vision::eval {
 

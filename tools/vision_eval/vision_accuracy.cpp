@@ -22,11 +22,11 @@
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
+#include "services/robot/vision/pipeline.hpp"
 #include "tools/vision_eval/dataset.hpp"
 #include "tools/vision_eval/evaluate.hpp"
 #include "tools/vision_eval/fit.hpp"
 #include "tools/vision_eval/pictures.hpp"
-#include "services/robot/vision/pipeline.hpp"
 
 namespace {
 

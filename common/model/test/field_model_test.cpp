@@ -1,3 +1,5 @@
+#include "common/model/field_model.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -7,7 +9,6 @@
 #include <set>
 
 #include "common/config/yaml_config.hpp"
-#include "common/model/field_model.hpp"
 
 using qs::config::ConfigError;
 using qs::model::FieldModel;
@@ -107,9 +108,12 @@ TEST(FieldModel, UnknownKeysAreRejected) {
   auto path = write_tmp("unknown.yaml", "carpet:\n  length: 2.8\n  colour: green\n");
   auto msg = error_of([&] { qs::model::load_field_model(path); });
   EXPECT_NE(msg.find(path + ":3: unknown key 'carpet.colour'"), std::string::npos) << msg;
-  path = write_tmp("unknown_light.yaml", "lighting:\n  kind: overhead\n  lights:\n    - {position: [0, 0, 2], power: 3}\n");
+  path =
+      write_tmp("unknown_light.yaml",
+                "lighting:\n  kind: overhead\n  lights:\n    - {position: [0, 0, 2], power: 3}\n");
   msg = error_of([&] { qs::model::load_field_model(path); });
-  EXPECT_NE(msg.find(path + ":4: unknown key 'lighting.lights[0].power'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(path + ":4: unknown key 'lighting.lights[0].power'"), std::string::npos)
+      << msg;
 }
 
 TEST(FieldModel, InconsistentValuesAreNamed) {
@@ -130,7 +134,8 @@ TEST(FieldModel, InconsistentValuesAreNamed) {
   msg = error_of([&] { qs::model::load_field_model(path); });
   EXPECT_NE(msg.find("beacons.list[1]"), std::string::npos) << msg;
   path = write_tmp("overhead.yaml",
-                   "lighting:\n  kind: overhead\n  lights:\n    - {position: [0, 0, 2]}\n    - {position: [1, 0, 2]}\n");
+                   "lighting:\n  kind: overhead\n  lights:\n    - {position: [0, 0, 2]}\n    - "
+                   "{position: [1, 0, 2]}\n");
   msg = error_of([&] { qs::model::load_field_model(path); });
   EXPECT_NE(msg.find("kind 'overhead' takes exactly one light"), std::string::npos) << msg;
 }

@@ -1,3 +1,5 @@
+#include "common/model/robot_model.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -6,7 +8,6 @@
 #include <functional>
 
 #include "common/config/yaml_config.hpp"
-#include "common/model/robot_model.hpp"
 
 using qs::config::ConfigError;
 using qs::model::RobotModel;
@@ -56,7 +57,8 @@ TEST(RobotModel, ZeroAnglesHangThePawStraightDown) {
   const RobotModel m;
   for (int leg = 0; leg < qs::model::kLegs; ++leg) {
     const Eigen::Vector3d p = m.paw_position(leg, Eigen::Vector3d::Zero());
-    const Eigen::Vector3d expected = m.hip(leg) - Eigen::Vector3d(0, 0, m.thigh_length + m.shin_length);
+    const Eigen::Vector3d expected =
+        m.hip(leg) - Eigen::Vector3d(0, 0, m.thigh_length + m.shin_length);
     EXPECT_TRUE(p.isApprox(expected, 1e-12)) << "leg " << leg << ": " << p.transpose();
   }
   EXPECT_GT(m.hip(qs::model::kFrontLeft).x(), 0);
@@ -109,8 +111,10 @@ TEST(RobotModel, StandPoseIsSymmetricAndBelowTheTrunk) {
   EXPECT_NEAR(fl.z(), hl.z(), 1e-12);
   EXPECT_NEAR(fl.x() - hl.x(), 2 * m.hip_x, 1e-12);
   // thigh and shin 0.7 rad each side of vertical: hip height (l1 + l2) cos 0.7
-  EXPECT_NEAR(m.stand_height(), -m.hip_z + (m.thigh_length + m.shin_length) * std::cos(0.7) + m.paw_radius, 1e-12);
-  EXPECT_TRUE(m.knee_position(0, q).isApprox(m.hip(0) + m.thigh_length * Eigen::Vector3d(std::sin(0.7), 0, -std::cos(0.7))));
+  EXPECT_NEAR(m.stand_height(),
+              -m.hip_z + (m.thigh_length + m.shin_length) * std::cos(0.7) + m.paw_radius, 1e-12);
+  EXPECT_TRUE(m.knee_position(0, q).isApprox(
+      m.hip(0) + m.thigh_length * Eigen::Vector3d(std::sin(0.7), 0, -std::cos(0.7))));
 }
 
 TEST(RobotModel, CameraPanLeftAndTiltUp) {
@@ -141,7 +145,9 @@ TEST(RobotModel, UnknownKeysAreRejected) {
 TEST(RobotModel, InconsistentValuesAreNamed) {
   auto path = write_tmp("limits.yaml", "legs:\n  knee:\n    lower: 0.5\n    upper: 0.2\n");
   auto msg = error_of([&] { qs::model::load_robot_model(path); });
-  EXPECT_NE(msg.find("key 'legs.knee.upper' = '0.2': must be greater than lower"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("key 'legs.knee.upper' = '0.2': must be greater than lower"),
+            std::string::npos)
+      << msg;
   path = write_tmp("stand.yaml", "legs:\n  stand_pose: [0.7, 0.0, 1.4]\n");
   msg = error_of([&] { qs::model::load_robot_model(path); });
   EXPECT_NE(msg.find(path + ":2: key 'legs.stand_pose'"), std::string::npos) << msg;

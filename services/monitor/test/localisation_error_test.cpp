@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
+#include "common/dds/convert.hpp"
 #include "common/recording/log_writer.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
@@ -83,7 +83,7 @@ std::string write_log(const TempDir& dir) {
   const auto blue = test::log_stream(4, topics::kRobotStatus, kBlue2.partition());
   int n = 0;
   for (uint32_t t = 0; t < 1000; ++t) {
-    const auto phase = t == 0 || t == 510 ? qs_msg_PHASE_KICKOFF
+    const auto phase = t == 0 || t == 510    ? qs_msg_PHASE_KICKOFF
                        : t >= 500 && t < 510 ? qs_msg_PHASE_HALFTIME
                                              : qs_msg_PHASE_PLAYING;
     log.push({game, t, t, game_sample(t, phase)});

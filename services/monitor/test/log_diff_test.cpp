@@ -8,10 +8,10 @@
 #include <functional>
 #include <sstream>
 
-#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
-#include "common/util/hash.hpp"
+#include "common/dds/convert.hpp"
 #include "common/recording/log_writer.hpp"
+#include "common/util/hash.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
 

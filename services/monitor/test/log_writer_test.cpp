@@ -173,13 +173,15 @@ TEST(LogReader, RefusesWhatIsNotARecording) {
   EXPECT_EQ(message(dir.file("missing.db")), "'" + dir.file("missing.db") + "': no such file");
   const std::string text = dir.file("text.db");
   std::ofstream(text) << "hello, this is not SQLite\n";
-  EXPECT_NE(message(text).find("is not a quadsoccer recording"), std::string::npos) << message(text);
+  EXPECT_NE(message(text).find("is not a quadsoccer recording"), std::string::npos)
+      << message(text);
   const std::string other = dir.file("other.db");
   {
     sql::Db db(other, sql::Db::Mode::kCreate);
     db.exec("CREATE TABLE t (x);");
   }
-  EXPECT_NE(message(other).find("is not a quadsoccer recording"), std::string::npos) << message(other);
+  EXPECT_NE(message(other).find("is not a quadsoccer recording"), std::string::npos)
+      << message(other);
 }
 
 TEST(Decimator, KeepsTheFirstOfEveryNPerStream) {

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "common/dds/convert.hpp"
 #include "common/dds/cdr.hpp"
+#include "common/dds/convert.hpp"
 #include "common/recording/log_writer.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
@@ -69,8 +69,12 @@ TEST(MatchSummary, TakesTheNewestGameStateAndEachRobotsNewestStatus) {
   EXPECT_EQ(s.robots[0].weights, (std::vector<float>{500, 620}));
   EXPECT_EQ(s.robots[1].robot, blue);
   const std::string text = format_robot_results(s);
-  EXPECT_NE(text.find("red/2: touches 4, goals 0, falls 1; roles go-to-ball 25% kicker 75%; weights 500 620"),
+  EXPECT_NE(
+      text.find(
+          "red/2: touches 4, goals 0, falls 1; roles go-to-ball 25% kicker 75%; weights 500 620"),
+      std::string::npos)
+      << text;
+  EXPECT_NE(text.find("blue/1: touches 1, goals 0, falls 1; roles none 25% search 75%\n"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("blue/1: touches 1, goals 0, falls 1; roles none 25% search 75%\n"), std::string::npos) << text;
 }

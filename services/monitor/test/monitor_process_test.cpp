@@ -3,9 +3,9 @@
 
 #include <regex>
 
-#include "qs_idl_text.hpp"
 #include "common/recording/log_format.hpp"
 #include "common/recording/log_reader.hpp"
+#include "qs_idl_text.hpp"
 #include "services/monitor/test/samples.hpp"
 #include "services/monitor/test/test_util.hpp"
 
@@ -18,8 +18,8 @@ using namespace std::chrono_literals;
 namespace {
 
 std::vector<std::string> monitor_args(const std::string& log) {
-  return {bin("quadsoccer-monitor"), "--log", log, "--domain", std::to_string(domain().domain_id),
-          "--stats-every", "0"};
+  return {bin("quadsoccer-monitor"),          "--log",         log, "--domain",
+          std::to_string(domain().domain_id), "--stats-every", "0"};
 }
 
 size_t rows(const std::string& path, const std::string& topic) {
@@ -52,9 +52,9 @@ TEST(MonitorProcess, StartedLateStillRecordsTheGameStateAndRecentEvents) {
   // the monitor starts after everything was published
   ChildProcess monitor("monitor", monitor_args(path), ChildOptions::stderr_apart());
   ASSERT_TRUE(game.wait_for_readers(1, 10s)) << monitor.output();
-  ASSERT_TRUE(eventually([&] {
-    return rows(path, topics::kRefereeEvent) == 3 && rows(path, topics::kGameState) == 1;
-  }, 10s));
+  ASSERT_TRUE(eventually(
+      [&] { return rows(path, topics::kRefereeEvent) == 3 && rows(path, topics::kGameState) == 1; },
+      10s));
   monitor.signal(SIGTERM);
   const RunResult r = monitor.finish(10s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -122,7 +122,8 @@ TEST(MonitorProcess, ReadsMatchInfoFromAFileAndStopsCleanlyOnSigint) {
   auto args = monitor_args(path);
   args.insert(args.end(), {"--match-info", match});
   ChildProcess monitor("monitor", args, ChildOptions::stderr_apart());
-  ASSERT_TRUE(eventually([&] { return monitor.output().find("recording") != std::string::npos; }, 10s));
+  ASSERT_TRUE(
+      eventually([&] { return monitor.output().find("recording") != std::string::npos; }, 10s));
   monitor.signal(SIGINT);
   const RunResult r = monitor.finish(10s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -131,9 +132,9 @@ TEST(MonitorProcess, ReadsMatchInfoFromAFileAndStopsCleanlyOnSigint) {
   EXPECT_EQ(m.at(log_format::kKeyConfig), text);
   EXPECT_EQ(m.at(log_format::kKeySeed), "5");
 
-  const RunResult bad = run_tool(
-      {bin("quadsoccer-monitor"), "--log", dir.file("x.db"), "--match-info", "{unclosed: [", "--domain",
-       std::to_string(domain().domain_id)});
+  const RunResult bad =
+      run_tool({bin("quadsoccer-monitor"), "--log", dir.file("x.db"), "--match-info",
+                "{unclosed: [", "--domain", std::to_string(domain().domain_id)});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(count_lines(bad.err), 1u) << bad.err;
   EXPECT_NE(bad.err.find("--match-info"), std::string::npos) << bad.err;

@@ -38,7 +38,8 @@ std::map<Row, int64_t> rows_of(const std::string& path) {
               "SELECT topic, partition, writer, IFNULL(robot_team, '-'), IFNULL(robot_number, 0), "
               "COUNT(*) FROM samples GROUP BY 1, 2, 3, 4, 5");
   std::map<Row, int64_t> out;
-  while (q.step()) out[{q.text_at(0), q.text_at(1), q.text_at(2), q.text_at(3), q.int_at(4)}] = q.int_at(5);
+  while (q.step())
+    out[{q.text_at(0), q.text_at(1), q.text_at(2), q.text_at(3), q.int_at(4)}] = q.int_at(5);
   return out;
 }
 

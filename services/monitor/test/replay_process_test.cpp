@@ -48,8 +48,8 @@ void make_recording(const std::string& path) {
   o.camera_every = 1;
   o.seed_from_game_state = true;
   Recorder recorder(o, log);
-  for (const dds::Entity* w : std::initializer_list<const dds::Entity*>{&red_sensors, &blue_sensors, &red_camera,
-                                                                        &game_w, &event_w, &truth_w, &commands}) {
+  for (const dds::Entity* w : std::initializer_list<const dds::Entity*>{
+           &red_sensors, &blue_sensors, &red_camera, &game_w, &event_w, &truth_w, &commands}) {
     dds_publication_matched_status_t st{};
     ASSERT_TRUE(eventually([&] {
       dds_get_publication_matched_status(w->handle(), &st);
@@ -80,7 +80,9 @@ void make_recording(const std::string& path) {
 
 // topic and partition -> (source_ns, cdr) in recording order; writers seen
 struct Content {
-  std::map<std::pair<std::string, std::string>, std::vector<std::pair<int64_t, std::vector<uint8_t>>>> samples;
+  std::map<std::pair<std::string, std::string>,
+           std::vector<std::pair<int64_t, std::vector<uint8_t>>>>
+      samples;
   std::set<std::string> writers;
 };
 
@@ -91,7 +93,8 @@ Content content_of(const std::string& path) {
   Content c;
   log.for_each([&](const LoggedSample& s) {
     const Stream& st = streams.at(s.stream);
-    c.samples[{st.topic, st.partition}].emplace_back(s.source_ns, std::vector<uint8_t>(s.cdr, s.cdr + s.size));
+    c.samples[{st.topic, st.partition}].emplace_back(s.source_ns,
+                                                     std::vector<uint8_t>(s.cdr, s.cdr + s.size));
     c.writers.insert(st.writer);
     return true;
   });
@@ -137,7 +140,9 @@ TEST(ReplayProcess, RoundTripRepublishesIdenticalBytesInTheOriginalPartitions) {
     r = replay.finish(1s);
     recorder.run_until(std::chrono::steady_clock::now() + 300ms);
     recorder.drain();
-    typed.take_each([&](const qs_msg_BodySensors& s, const dds_sample_info_t&) { typed_ticks.push_back(s.tick); });
+    typed.take_each([&](const qs_msg_BodySensors& s, const dds_sample_info_t&) {
+      typed_ticks.push_back(s.tick);
+    });
   }
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("published 25 samples"), std::string::npos) << r.out;
@@ -172,7 +177,8 @@ TEST(ReplayProcess, InfoPrintsCountsAndTimeSpansPerTopicAndPartition) {
            {"qs_referee_event", "game", "sim", 1},
            {"qs_ground_truth", "truth", "sim", 5}}) {
     std::smatch m;
-    const std::regex row(topic + "\\s+" + partition + "\\s+" + writer + "\\s+" + std::to_string(count) + n + n + n + "\n");
+    const std::regex row(topic + "\\s+" + partition + "\\s+" + writer + "\\s+" +
+                         std::to_string(count) + n + n + n + "\n");
     ASSERT_TRUE(std::regex_search(r.out, m, row)) << topic << " " << partition << "\n" << r.out;
     const double first = std::stod(m[1]), last = std::stod(m[2]), span = std::stod(m[3]);
     EXPECT_NEAR(last - first, span, 0.002);

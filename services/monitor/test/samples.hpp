@@ -6,9 +6,9 @@
 
 #include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
+#include "common/recording/log_writer.hpp"
 #include "common/testing/test_domain.hpp"
 #include "common/util/robot_id.hpp"
-#include "common/recording/log_writer.hpp"
 
 namespace qs::monitor::test {
 
@@ -26,7 +26,8 @@ T zeroed() {
 }
 
 // A stream of `topic` in `partition` written by participant "test", for hand-built logs.
-inline std::shared_ptr<recording::Stream> log_stream(int64_t id, const char* topic, const std::string& partition) {
+inline std::shared_ptr<recording::Stream> log_stream(int64_t id, const char* topic,
+                                                     const std::string& partition) {
   auto s = std::make_shared<recording::Stream>();
   s->id = id;
   s->topic = topic;

@@ -17,22 +17,31 @@ constexpr double kDecisionPeriod = 0.2;  // s, SPEC 2: the strategy timer
 constexpr double kStatusPeriod = 0.2;    // s
 
 vision::VisionCalibration calibration_for(const config::MatchConfig& m) {
-  return m.calibration.empty() ? vision::default_calibration() : vision::load_calibration(m.calibration);
+  return m.calibration.empty() ? vision::default_calibration()
+                               : vision::load_calibration(m.calibration);
 }
 
 qs_msg_GaitMode gait_mode(const locomotion::MotionInfo& i) {
   using locomotion::Activity;
   using locomotion::GaitKind;
-  if (i.activity == Activity::kFallen || i.activity == Activity::kStandUp) return qs_msg_GAIT_RECOVERY;
+  if (i.activity == Activity::kFallen || i.activity == Activity::kStandUp)
+    return qs_msg_GAIT_RECOVERY;
   if (i.activity == Activity::kKick) return qs_msg_GAIT_KICK;
   switch (i.gait) {
-    case GaitKind::kStand: return qs_msg_GAIT_STAND;
-    case GaitKind::kForward: return qs_msg_GAIT_FORWARD;
-    case GaitKind::kBackward: return qs_msg_GAIT_BACKWARD;
-    case GaitKind::kTurnLeft: return qs_msg_GAIT_TURN_LEFT;
-    case GaitKind::kTurnRight: return qs_msg_GAIT_TURN_RIGHT;
-    case GaitKind::kRotateCcw: return qs_msg_GAIT_ROTATE_CCW;
-    case GaitKind::kRotateCw: return qs_msg_GAIT_ROTATE_CW;
+    case GaitKind::kStand:
+      return qs_msg_GAIT_STAND;
+    case GaitKind::kForward:
+      return qs_msg_GAIT_FORWARD;
+    case GaitKind::kBackward:
+      return qs_msg_GAIT_BACKWARD;
+    case GaitKind::kTurnLeft:
+      return qs_msg_GAIT_TURN_LEFT;
+    case GaitKind::kTurnRight:
+      return qs_msg_GAIT_TURN_RIGHT;
+    case GaitKind::kRotateCcw:
+      return qs_msg_GAIT_ROTATE_CCW;
+    case GaitKind::kRotateCw:
+      return qs_msg_GAIT_ROTATE_CW;
   }
   return qs_msg_GAIT_STAND;
 }
@@ -79,15 +88,21 @@ locomotion::MotionRequest to_request(const strategy::StrategyOutput& o) {
     return r;
   }
   switch (o.motion.kind) {
-    case K::kStop: r.motion = M::kStand; break;
-    case K::kWalk: r.motion = M::kWalk; r.speed = o.motion.speed; break;
+    case K::kStop:
+      r.motion = M::kStand;
+      break;
+    case K::kWalk:
+      r.motion = M::kWalk;
+      r.speed = o.motion.speed;
+      break;
     case K::kTurn:
       r.motion = o.motion.turn_radius > 0 ? M::kTurnLeft : M::kTurnRight;
       r.turn_radius = std::abs(o.motion.turn_radius);
       r.speed = o.motion.speed;
       break;
     case K::kRotate:
-      r.motion = o.motion.rotation == strategy::MotionIntent::Rotation::kCcw ? M::kRotateCcw : M::kRotateCw;
+      r.motion = o.motion.rotation == strategy::MotionIntent::Rotation::kCcw ? M::kRotateCcw
+                                                                             : M::kRotateCw;
       r.rotation_rate = o.motion.rotation_rate;
       break;
   }
@@ -97,10 +112,12 @@ locomotion::MotionRequest to_request(const strategy::StrategyOutput& o) {
 // A new request only when it differs enough to matter (each change may wait for a
 // shared-foothold instant).
 bool differs(const locomotion::MotionRequest& a, const locomotion::MotionRequest& b) {
-  auto rel = [](double x, double y) { return std::abs(x - y) > 0.1 * std::max(std::abs(x), std::abs(y)) + 1e-3; };
-  return a.motion != b.motion || a.kick_leg != b.kick_leg || rel(a.speed, b.speed) || rel(a.turn_radius, b.turn_radius) ||
-         rel(a.rotation_rate, b.rotation_rate) || std::abs(a.head_pan - b.head_pan) > 0.02 ||
-         std::abs(a.head_tilt - b.head_tilt) > 0.02;
+  auto rel = [](double x, double y) {
+    return std::abs(x - y) > 0.1 * std::max(std::abs(x), std::abs(y)) + 1e-3;
+  };
+  return a.motion != b.motion || a.kick_leg != b.kick_leg || rel(a.speed, b.speed) ||
+         rel(a.turn_radius, b.turn_radius) || rel(a.rotation_rate, b.rotation_rate) ||
+         std::abs(a.head_pan - b.head_pan) > 0.02 || std::abs(a.head_tilt - b.head_tilt) > 0.02;
 }
 
 }  // namespace
@@ -113,7 +130,8 @@ OnboardProgram::OnboardProgram(RobotKey key, const config::MatchConfig& match)
       tick_(match.tick),
       vision_(calibration_for(match), vision::beacon_table_from(field_)),
       locomotion_(model_),
-      strategy_(key, field_, program_for(key, match), team_of(key, match).rules, match.learning, strategy_params(match)) {
+      strategy_(key, field_, program_for(key, match), team_of(key, match).rules, match.learning,
+                strategy_params(match)) {
   weights_loaded_ = strategy_.load_weights();
   if (const char* dir = std::getenv("QS_STRATEGY_TRACE"); dir && *dir)
     trace_ = std::make_unique<std::ofstream>(std::string(dir) + "/" + team_name(key.team) + "_" +
@@ -125,7 +143,8 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   vision::ImageView view;
   view.width = image.width;
   view.height = image.height;
-  view.layout = image.layout == qs_msg_PIXEL_YUV444 ? vision::PixelLayout::kYuv444 : vision::PixelLayout::kYuyv;
+  view.layout = image.layout == qs_msg_PIXEL_YUV444 ? vision::PixelLayout::kYuv444
+                                                    : vision::PixelLayout::kYuyv;
   view.data = image.data.data();
   view.size = image.data.size();
   // the camera's height and tilt from the head angles of the frame's own tick and the gait's
@@ -135,7 +154,8 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   const Eigen::Isometry3d X_TrunkCamera = model_.camera_in_trunk(pan, tilt);
   vision::CameraGeometry camera;
   camera.height = locomotion_.parameters().gait.body_height + X_TrunkCamera.translation().z();
-  camera.tilt = std::asin(std::clamp((X_TrunkCamera.linear() * Eigen::Vector3d::UnitX()).z(), -1.0, 1.0));
+  camera.tilt =
+      std::asin(std::clamp((X_TrunkCamera.linear() * Eigen::Vector3d::UnitX()).z(), -1.0, 1.0));
   last_camera_ = camera;
   const vision::VisionPercept& p = vision_.process(view, camera);
 
@@ -198,13 +218,15 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
   strategy_us_ = static_cast<uint32_t>((steady_ns() - s0) / 1000);
 
   // monitoring and recovery pre-empt the gait inside the locomotion tick
-  const Eigen::Vector3d accel(sensors.accelerometer[0], sensors.accelerometer[1], sensors.accelerometer[2]);
+  const Eigen::Vector3d accel(sensors.accelerometer[0], sensors.accelerometer[1],
+                              sensors.accelerometer[2]);
   const locomotion::JointCommand& jc = locomotion_.tick(tick_, accel);
   TickOutput out;
   std::memset(&out.command, 0, sizeof out.command);
   out.command.robot = dds::to_msg(key_);
   out.command.tick = sensors.tick;
-  for (int i = 0; i < model::kLegJoints; ++i) out.command.leg_target[i] = static_cast<float>(jc.legs[i]);
+  for (int i = 0; i < model::kLegJoints; ++i)
+    out.command.leg_target[i] = static_cast<float>(jc.legs[i]);
   out.command.head_pan = static_cast<float>(jc.head_pan);
   out.command.head_tilt = static_cast<float>(jc.head_tilt);
   const uint64_t loco_us = (steady_ns() - t0) / 1000;
@@ -245,34 +267,40 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
 
 void OnboardProgram::on_event(const qs_msg_RefereeEvent& e) {
   if (e.kind == qs_msg_EVENT_KICKOFF) strategy_.on_kickoff();
-  if (e.kind == qs_msg_EVENT_GOAL && e.has_robot && dds::names(e.robot, key_) && e.team == dds::to_msg(key_.team))
+  if (e.kind == qs_msg_EVENT_GOAL && e.has_robot && dds::names(e.robot, key_) &&
+      e.team == dds::to_msg(key_.team))
     scored_ = true;
 }
 
 ProgramCounts OnboardProgram::counts() const {
-  return {static_cast<uint64_t>(strategy_.touches()), touches_, static_cast<uint64_t>(strategy_.goals())};
+  return {static_cast<uint64_t>(strategy_.touches()), touches_,
+          static_cast<uint64_t>(strategy_.goals())};
 }
 
 std::string OnboardProgram::finish() {
   strategy_.save_weights();
   const locomotion::MotionInfo info = locomotion_.info();
   std::ostringstream s;
-  s << strategy::program_kind_name(strategy_.program()) << ": touches " << strategy_.touches() << " (contact ticks "
-    << touches_ << "), goals " << strategy_.goals()
-    << ", falls " << info.falls << ", stand-ups " << info.stand_up_attempts << ", kicks " << info.kicks;
+  s << strategy::program_kind_name(strategy_.program()) << ": touches " << strategy_.touches()
+    << " (contact ticks " << touches_ << "), goals " << strategy_.goals() << ", falls "
+    << info.falls << ", stand-ups " << info.stand_up_attempts << ", kicks " << info.kicks;
   const double played = std::max(strategy_.played_time(), 1e-9);
   char ball[96];
-  std::snprintf(ball, sizeof ball, "; ball seen %.0f%%, seen or certain %.0f%%", 100 * strategy_.ball_seen_time() / played,
+  std::snprintf(ball, sizeof ball, "; ball seen %.0f%%, seen or certain %.0f%%",
+                100 * strategy_.ball_seen_time() / played,
                 100 * strategy_.ball_usable_time() / played);
   s << ball << "; roles";
   for (int r = 1; r < strategy::kRoleCount; ++r) {
     const double t = strategy_.role_time(static_cast<strategy::Role>(r));
-    if (t > 0) s << " " << strategy::role_name(static_cast<strategy::Role>(r)) << " " << static_cast<int>(100 * t / played + 0.5) << "%";
+    if (t > 0)
+      s << " " << strategy::role_name(static_cast<strategy::Role>(r)) << " "
+        << static_cast<int>(100 * t / played + 0.5) << "%";
   }
   if (!strategy_.rule_weights().empty()) {
     s << "; weights";
     for (double w : strategy_.rule_weights()) s << " " << static_cast<int>(w + 0.5);
-    s << (weights_loaded_ ? " (continued from " : " (new, saved to ") << strategy_.weights_path() << ")";
+    s << (weights_loaded_ ? " (continued from " : " (new, saved to ") << strategy_.weights_path()
+      << ")";
   }
   s << "; locomotion max " << locomotion_max_us_ << " us";
   return s.str();

@@ -38,7 +38,7 @@ struct TickOutput {
 struct FrameResult {
   uint32_t frame = 0;
   uint64_t capture_ns = 0;
-  double head_pan = 0;   // rad, at capture
+  double head_pan = 0;  // rad, at capture
   strategy::PerceptFrame percepts;
 };
 
@@ -77,7 +77,8 @@ class OnboardProgram {
   vision::VisionPipeline vision_;
   std::vector<qs_msg_VisionObject> report_objects_;
   vision::CameraGeometry last_camera_;
-  std::atomic<double> head_pan_{0.0}, head_tilt_{0.0};  // rad, latest act() saw: the fallback camera geometry
+  std::atomic<double> head_pan_{0.0},
+      head_tilt_{0.0};  // rad, latest act() saw: the fallback camera geometry
   // the mailbox vision pushes into
   Mailbox<FrameResult> mailbox_;
   // locomotion thread

@@ -12,10 +12,12 @@ using namespace std::chrono_literals;
 
 namespace {
 enum Tag : intptr_t { kShutdown = 0, kSensors = 1, kCamera = 2 };
-constexpr size_t kPendingFrames = 4;     // lockstep: frames held for the tick that names them
+constexpr size_t kPendingFrames = 4;  // lockstep: frames held for the tick that names them
 constexpr uint32_t kFramesInFlight = 2;
-constexpr size_t kAnnouncedHeads = 8;   // head angles kept for the newest announced frames
-constexpr uint32_t kRepeatWindow = 64;   // ticks: sensors this close below the newest are repeats  // real time: a frame may arrive before the sensors naming it
+constexpr size_t kAnnouncedHeads = 8;  // head angles kept for the newest announced frames
+constexpr uint32_t kRepeatWindow =
+    64;  // ticks: sensors this close below the newest are repeats  // real time: a frame may arrive
+         // before the sensors naming it
 
 CameraImage to_image(const qs_msg_CameraFrame& f) {
   CameraImage im;
@@ -30,7 +32,7 @@ CameraImage to_image(const qs_msg_CameraFrame& f) {
   im.data.assign(f.data._buffer, f.data._buffer + f.data._length);
   return im;
 }
-}
+}  // namespace
 
 RobotNode::RobotNode(const dds::DomainConfig& domain, RobotKey key)
     : key_(key),
@@ -61,9 +63,10 @@ RobotNode::RobotNode(const dds::DomainConfig& domain, RobotKey key)
   game_waitset_.attach(*game_ready_, 1);
   game_waitset_.attach(*event_ready_, 2);
   // status is state: a monitor joining late sees every robot's latest
-  status_writer_ = std::make_unique<dds::Writer<qs_msg_RobotStatus>>(own_pub_, status_topic_, dds::Qos::state(1));
-  vision_writer_ = std::make_unique<dds::Writer<qs_msg_VisionReport>>(own_pub_, vision_topic_,
-                                                                     dds::Qos::sensor_stream(4, true));
+  status_writer_ = std::make_unique<dds::Writer<qs_msg_RobotStatus>>(own_pub_, status_topic_,
+                                                                     dds::Qos::state(1));
+  vision_writer_ = std::make_unique<dds::Writer<qs_msg_VisionReport>>(
+      own_pub_, vision_topic_, dds::Qos::sensor_stream(4, true));
 }
 
 RobotNode::~RobotNode() { dds::Shutdown::unwatch(shutdown_guard_); }
@@ -102,8 +105,10 @@ void RobotNode::open_streams(bool lockstep) {
   camera_ready_ = std::make_unique<dds::ReadCondition>(camera_reader_->handle());
   waitset_.attach(*sensors_ready_, kSensors);
   // in lockstep one thread waits for both; in real time the vision thread waits for frames
-  if (lockstep) waitset_.attach(*camera_ready_, kCamera);
-  else camera_waitset_.attach(*camera_ready_, kCamera);
+  if (lockstep)
+    waitset_.attach(*camera_ready_, kCamera);
+  else
+    camera_waitset_.attach(*camera_ready_, kCamera);
 }
 
 bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds timeout) {
@@ -118,7 +123,9 @@ bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds t
       // reader matches while it waits (a restarted robot), and this robot may be matched
       // (a repeat is a tick just answered: a sample far from the stream is not taken for
       // the stream's new position, so one rogue tick number cannot make it drop the rest)
-      auto repeats = [&](uint32_t newest) { return s.tick <= newest && newest - s.tick < kRepeatWindow; };
+      auto repeats = [&](uint32_t newest) {
+        return s.tick <= newest && newest - s.tick < kRepeatWindow;
+      };
       if ((have_sensors_tick_ && repeats(last_sensors_tick_)) ||
           (!pending_sensors_.empty() && repeats(pending_sensors_.back().first.tick))) {
         ++repeated_sensors_;
@@ -129,7 +136,8 @@ bool RobotNode::next_sensors(qs_msg_BodySensors& out, std::chrono::nanoseconds t
       if (s.camera_frame != 0) {
         std::lock_guard lock(heads_mutex_);
         announced_heads_[s.camera_frame] = {s.head_pan, s.head_tilt};
-        if (announced_heads_.size() > kAnnouncedHeads) announced_heads_.erase(announced_heads_.begin());
+        if (announced_heads_.size() > kAnnouncedHeads)
+          announced_heads_.erase(announced_heads_.begin());
       }
     });
     if (!pending_sensors_.empty()) {
@@ -229,11 +237,13 @@ void RobotNode::attach_head(CameraImage& image) const {
 bool RobotNode::flush(std::chrono::milliseconds timeout) const {
   const auto end = std::chrono::steady_clock::now() + timeout;
   bool all = true;
-  for (const dds::Entity* w : std::initializer_list<const dds::Entity*>{command_writer_.get(), vision_writer_.get(),
-                                                                        status_writer_.get()}) {
+  for (const dds::Entity* w : std::initializer_list<const dds::Entity*>{
+           command_writer_.get(), vision_writer_.get(), status_writer_.get()}) {
     if (!w) continue;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
-    all = dds::writer_wait_for_acks(w->handle(), std::max(left, std::chrono::milliseconds(0))) && all;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        end - std::chrono::steady_clock::now());
+    all =
+        dds::writer_wait_for_acks(w->handle(), std::max(left, std::chrono::milliseconds(0))) && all;
   }
   return all;
 }
@@ -251,7 +261,8 @@ void RobotNode::take_game() {
   });
 }
 
-void RobotNode::deliver_events(uint64_t up_to, const std::function<void(const qs_msg_RefereeEvent&)>& on_event) {
+void RobotNode::deliver_events(uint64_t up_to,
+                               const std::function<void(const qs_msg_RefereeEvent&)>& on_event) {
   while (!events_.empty() && events_.begin()->first <= up_to) {
     const qs_msg_RefereeEvent e = events_.begin()->second;
     events_.erase(events_.begin());

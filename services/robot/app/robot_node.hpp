@@ -6,9 +6,9 @@
 // Writes: qs_joint_command, qs_vision_report, qs_robot_status (own).
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
-#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -25,11 +25,11 @@ namespace qs::robot {
 struct CameraImage {
   uint32_t frame = 0;
   uint32_t tick = 0;
-  uint64_t capture_ns = 0;          // simulated capture time
-  uint64_t captured_wall_ns = 0;    // CLOCK_REALTIME when the simulator published it (0 if unknown)
-  uint64_t received_wall_ns = 0;    // CLOCK_REALTIME when taken from DDS
+  uint64_t capture_ns = 0;        // simulated capture time
+  uint64_t captured_wall_ns = 0;  // CLOCK_REALTIME when the simulator published it (0 if unknown)
+  uint64_t received_wall_ns = 0;  // CLOCK_REALTIME when taken from DDS
   qs_msg_PixelLayout layout = qs_msg_PIXEL_YUYV;
-  int width = 0, height = 0;        // px
+  int width = 0, height = 0;  // px
   std::vector<uint8_t> data;
   // The head angles (rad) of the body sensors that announced this frame: the head's pose at
   // the tick the image was taken. Unknown for a frame that arrived before those sensors.
@@ -97,7 +97,8 @@ class RobotNode {
   void drain_frames();
   void attach_head(CameraImage& image) const;
   void take_game();
-  void deliver_events(uint64_t up_to, const std::function<void(const qs_msg_RefereeEvent&)>& on_event);
+  void deliver_events(uint64_t up_to,
+                      const std::function<void(const qs_msg_RefereeEvent&)>& on_event);
   RobotKey key_;
   int domain_id_;
   dds::Participant participant_;
@@ -126,9 +127,9 @@ class RobotNode {
   qs_msg_GameState game_{};
   std::unique_ptr<dds::ReadCondition> game_ready_;
   std::unique_ptr<dds::ReadCondition> event_ready_;
-  dds::WaitSet game_waitset_;               // game state, events, shutdown
+  dds::WaitSet game_waitset_;                       // game state, events, shutdown
   std::map<uint64_t, qs_msg_RefereeEvent> events_;  // received, not yet delivered, by seq
-  uint64_t delivered_seq_ = 0;              // every event up to this seq is delivered (or predates joining)
+  uint64_t delivered_seq_ = 0;  // every event up to this seq is delivered (or predates joining)
   uint64_t late_game_states_ = 0;
   std::vector<std::pair<qs_msg_BodySensors, int64_t>> pending_sensors_;  // with source time
   int64_t last_sensors_source_ns_ = 0;

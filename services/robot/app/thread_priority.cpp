@@ -17,7 +17,8 @@ constexpr rlim_t kRtTimeUs = 500000;  // us of CPU without blocking before SIGXC
 std::string make_thread_realtime(const char* name, int priority) {
   // the limit is per process and must be set before the policy (it applies at once)
   rlimit rt{};
-  if (getrlimit(RLIMIT_RTTIME, &rt) == 0 && (rt.rlim_cur == RLIM_INFINITY || rt.rlim_cur > kRtTimeUs)) {
+  if (getrlimit(RLIMIT_RTTIME, &rt) == 0 &&
+      (rt.rlim_cur == RLIM_INFINITY || rt.rlim_cur > kRtTimeUs)) {
     rt.rlim_cur = kRtTimeUs;
     if (rt.rlim_max != RLIM_INFINITY && rt.rlim_max < rt.rlim_cur) rt.rlim_cur = rt.rlim_max;
     setrlimit(RLIMIT_RTTIME, &rt);

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "common/util/check.hpp"
 #include "services/robot/strategy/param_check.hpp"
@@ -152,8 +152,9 @@ void SelfLocaliser::update_predicted_sigma() {
   // the frames without landmarks
   const double pending_d2 = pending_.x * pending_.x + pending_.y * pending_.y;
   const double blind = static_cast<double>(pending_blind_frames_);
-  sigma_ = std::sqrt(settled_sigma_ * settled_sigma_ + params_.xy_var_per_m * pending_travelled_ +
-                     scale_var_ * pending_d2 + blind * params_.frame_noise_xy * params_.frame_noise_xy);
+  sigma_ =
+      std::sqrt(settled_sigma_ * settled_sigma_ + params_.xy_var_per_m * pending_travelled_ +
+                scale_var_ * pending_d2 + blind * params_.frame_noise_xy * params_.frame_noise_xy);
   heading_sigma_ = std::sqrt(settled_heading_sigma_ * settled_heading_sigma_ +
                              params_.theta_var_per_rad * pending_turned_ +
                              params_.theta_var_per_m * pending_travelled_ +
@@ -198,7 +199,8 @@ double SelfLocaliser::likelihood(const Particle& p, const LandmarkSighting& s) c
   const double half_angle =
       s.half_width > 0 ? std::atan(s.half_width * std::abs(v.x()) / (dist * dist)) : 0.0;
   const double excess = std::max(0.0, std::abs(db) - half_angle) / params_.bearing_sigma;
-  double l = params_.outlier_weight + (1.0 - params_.outlier_weight) * std::exp(-0.5 * excess * excess);
+  double l =
+      params_.outlier_weight + (1.0 - params_.outlier_weight) * std::exp(-0.5 * excess * excess);
   if (s.range > 0) l *= range_likelihood(std::log(s.range / dist), s);
   return l;
 }
@@ -284,12 +286,12 @@ bool SelfLocaliser::draw_from_sighting(const LandmarkSighting& s, Particle& out)
   // heading that puts the landmark at the seen bearing
   for (int attempt = 0; attempt < 8; ++attempt) {
     // a range from the range likelihood: the core, or (a share) shorter than seen
-    const double e = rng_.uniform() < params_.long_range_share
-                         ? std::abs((s.half_width > 0 ? params_.goal_log_range_sigma_long
-                                                      : params_.log_range_sigma_long) *
-                                    rng_.normal())
-                         : (s.log_range_sigma > 0 ? s.log_range_sigma : params_.log_range_sigma) *
-                               rng_.normal();
+    const double e =
+        rng_.uniform() < params_.long_range_share
+            ? std::abs((s.half_width > 0 ? params_.goal_log_range_sigma_long
+                                         : params_.log_range_sigma_long) *
+                       rng_.normal())
+            : (s.log_range_sigma > 0 ? s.log_range_sigma : params_.log_range_sigma) * rng_.normal();
     const double r = s.range * std::exp(-e);
     const double phi = rng_.uniform(-std::numbers::pi, std::numbers::pi);
     const Eigen::Vector2d camera_field =

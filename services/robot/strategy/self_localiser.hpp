@@ -38,7 +38,7 @@ struct LandmarkSighting {
 
 struct LocalisationParams {
   int particles = 1000;
-  double bearing_sigma = 0.05;    // rad, bearing noise of a point landmark
+  double bearing_sigma = 0.05;  // rad, bearing noise of a point landmark
   // range: ln(seen / true range) has a narrow core on both sides and, for a share of the
   // sightings (blobs cut by the image edge or hidden in part), a long tail toward too long
   // a range, longer for goals (a blob's height)
@@ -46,7 +46,7 @@ struct LocalisationParams {
   double log_range_sigma_long = 0.6;       // 1, beacons' tail (too long only)
   double goal_log_range_sigma_long = 1.2;  // 1, goals' tail
   double long_range_share = 0.5;           // 0..1
-  double outlier_weight = 0.05;   // 0..1, likelihood floor of one sighting (misidentifications)
+  double outlier_weight = 0.05;  // 0..1, likelihood floor of one sighting (misidentifications)
   // odometry noise: variances growing with the motion, so that splitting a motion into
   // many small calls adds the same noise as one large call
   double xy_var_per_m = 0.004;      // m^2 of translation noise per m travelled
@@ -96,7 +96,7 @@ struct LocalisationParams {
 struct Particle {
   double x = 0, y = 0, theta = 0;  // m, m, rad: body pose in the field frame
   double weight = 1;               // normalised to sum 1
-  double scale = 1;                // share of the odometry's translation made (1: free, ~0: blocked)
+  double scale = 1;  // share of the odometry's translation made (1: free, ~0: blocked)
 };
 
 class SelfLocaliser {

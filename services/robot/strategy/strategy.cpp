@@ -23,7 +23,8 @@ bool finite(const Percept& p) {
 }
 
 uint64_t mix_seed(uint64_t seed, const RobotKey& robot) {
-  Rng r(seed ^ (0x9e3779b97f4a7c15ULL * static_cast<uint64_t>(static_cast<int>(robot.team) * 16 + robot.number + 1)));
+  Rng r(seed ^ (0x9e3779b97f4a7c15ULL *
+                static_cast<uint64_t>(static_cast<int>(robot.team) * 16 + robot.number + 1)));
   return r.next();
 }
 
@@ -33,8 +34,7 @@ ProgramKind parse_program_kind(const std::string& text, Team team) {
   if (text == "learning") return ProgramKind::kLearning;
   if (text == "fixed") return ProgramKind::kFixed;
   if (text == "stand") return ProgramKind::kStand;
-  if (text == "default")
-    return team == Team::kBlue ? ProgramKind::kFixed : ProgramKind::kLearning;
+  if (text == "default") return team == Team::kBlue ? ProgramKind::kFixed : ProgramKind::kLearning;
   throw std::invalid_argument("unknown program '" + text +
                               "' (expected learning, fixed, stand or default)");
 }

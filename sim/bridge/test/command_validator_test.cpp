@@ -1,12 +1,12 @@
 #include "sim/bridge/command_validator.hpp"
 
-#include "common/dds/convert.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
+
+#include "common/dds/convert.hpp"
 
 using namespace qs;
 using namespace qs::sim;
@@ -57,7 +57,7 @@ TEST(CommandValidator, ClampsBeyondLimits) {
   CommandValidator v(m, kRed2);
   ServoTargets t;
   auto c = stand_command(1);
-  c.leg_target[2] = 100.f;   // knee
+  c.leg_target[2] = 100.f;  // knee
   c.head_pan = -100.f;
   EXPECT_EQ(v.check(c, t), Verdict::kClamped);
   EXPECT_FLOAT_EQ(t.leg[2], static_cast<float>(m.leg_limits[2].upper));

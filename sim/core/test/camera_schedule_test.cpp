@@ -10,7 +10,8 @@ using qs::sim::CameraSchedule;
 TEST(CameraSchedule, SixCamerasAtFifteenPerSecondTakeTurnsOnAHundredHertzTick) {
   const int n = 6;
   std::vector<CameraSchedule> cams;
-  for (int i = 0; i < n; ++i) cams.emplace_back(15.0, 0.01, CameraSchedule::staggered_phase(15.0, i, n));
+  for (int i = 0; i < n; ++i)
+    cams.emplace_back(15.0, 0.01, CameraSchedule::staggered_phase(15.0, i, n));
   std::vector<std::vector<uint32_t>> frames(n);
   for (uint32_t k = 0; k < 1000; ++k) {
     int due = 0;

@@ -2,10 +2,9 @@
 // articulated robots standing in their stand pose (servo targets sent every step) plus a
 // rolling ball, with the cost split into collision and solver. Pin it to one core:
 //   taskset -c 1 build/sim/physics/physics_bench
-#include <CLI/CLI.hpp>
-
 #include <time.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -38,7 +37,8 @@ Row run(int robots, double seconds, const PhysicsOptions& options) {
   // a 6 x 4 grid, 40 cm apart: no two robots touch
   for (int i = 0; i < robots; ++i) {
     const double x = -1.0 + 0.4 * (i % 6), y = -0.6 + 0.4 * (i / 6);
-    w.add_robot(qs::RobotKey{i % 2 ? qs::Team::kBlue : qs::Team::kRed, i / 2 + 1}, {x, y, i % 2 ? 3.14159 : 0.0});
+    w.add_robot(qs::RobotKey{i % 2 ? qs::Team::kBlue : qs::Team::kRed, i / 2 + 1},
+                {x, y, i % 2 ? 3.14159 : 0.0});
   }
   w.set_ball({0.0, 0.8, w.field().ball.radius}, {0.3, 0.0, 0.0});
   std::array<double, qs::physics::kLegJoints> stand{};
@@ -80,18 +80,23 @@ int do_main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   options.validate();
 
-  std::printf("dWorldStep, step %.1f ms, ERP %.2g, CFM %.0e, contact soft ERP %.2g / CFM %.0e, %.0f s simulated per row\n",
-              options.step * 1e3, options.erp, options.cfm, options.contact_erp, options.contact_cfm, seconds);
+  std::printf(
+      "dWorldStep, step %.1f ms, ERP %.2g, CFM %.0e, contact soft ERP %.2g / CFM %.0e, %.0f s "
+      "simulated per row\n",
+      options.step * 1e3, options.erp, options.cfm, options.contact_erp, options.contact_cfm,
+      seconds);
   // the split comes from the world's wall-clock timers, scaled to the CPU time
-  std::printf("| robots | x real time (CPU) | x real time (wall) | CPU us/step | collision us | solver us | other us | solver us/robot | fallen |\n");
+  std::printf(
+      "| robots | x real time (CPU) | x real time (wall) | CPU us/step | collision us | solver us "
+      "| other us | solver us/robot | fallen |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int n : counts) {
     const Row r = run(n, seconds, options);
     const double per_step = r.cpu_s / (r.sim_s / options.step) * 1e6;
     const double scale = per_step / (r.collision_us + r.solver_us + r.other_us);
-    std::printf("| %d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %d |\n", r.robots, r.sim_s / r.cpu_s,
-                r.sim_s / r.wall_s, per_step, r.collision_us * scale, r.solver_us * scale, r.other_us * scale,
-                r.solver_us * scale / n, r.fallen);
+    std::printf("| %d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %d |\n", r.robots,
+                r.sim_s / r.cpu_s, r.sim_s / r.wall_s, per_step, r.collision_us * scale,
+                r.solver_us * scale, r.other_us * scale, r.solver_us * scale / n, r.fallen);
     std::fflush(stdout);
   }
   return 0;

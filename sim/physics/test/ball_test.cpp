@@ -21,7 +21,8 @@ struct Impact {
 Impact roll_into_long_wall(PhysicsWorld& w, double angle_from_normal, double speed) {
   const double r = w.field().ball.radius;
   const double y_wall = 0.5 * w.field().width;
-  w.set_ball({0, y_wall - r - 0.05, r}, speed * Eigen::Vector3d(std::sin(angle_from_normal), std::cos(angle_from_normal), 0));
+  w.set_ball({0, y_wall - r - 0.05, r},
+             speed * Eigen::Vector3d(std::sin(angle_from_normal), std::cos(angle_from_normal), 0));
   Impact im;
   for (int i = 0; i < 500; ++i) {
     im.before = w.ball_state().velocity;
@@ -133,8 +134,8 @@ TEST(PhysicsBall, GoalMouthLetsTheBallInAndTheGoalHoldsIt) {
     w.step();
     max_x = std::max(max_x, w.ball_state().position.x());
   }
-  EXPECT_GT(max_x, 0.5 * f.length + r);                             // crossed the goal line
-  EXPECT_LT(max_x, 0.5 * f.length + f.goal_depth - r + 0.003);      // stopped by the back wall
+  EXPECT_GT(max_x, 0.5 * f.length + r);                         // crossed the goal line
+  EXPECT_LT(max_x, 0.5 * f.length + f.goal_depth - r + 0.003);  // stopped by the back wall
   EXPECT_LT(std::abs(w.ball_state().position.y()), 0.5 * f.goal_width);
 }
 

@@ -16,7 +16,8 @@ struct Scenario {
   explicit Scenario(const PhysicsOptions& o = {}) : w(test_field(), test_robot(), o) {
     for (int i = 0; i < 6; ++i) {
       const bool red_team = i < 3;
-      w.add_robot(red_team ? red(i + 1) : blue(i - 2), {red_team ? -0.5 : 0.5, 0.4 * (i % 3) - 0.4, red_team ? 0.0 : M_PI});
+      w.add_robot(red_team ? red(i + 1) : blue(i - 2),
+                  {red_team ? -0.5 : 0.5, 0.4 * (i % 3) - 0.4, red_team ? 0.0 : M_PI});
     }
     w.set_ball({-0.2, 0.05, w.field().ball.radius}, {0.8, 0.0, 0});
   }
@@ -30,7 +31,9 @@ struct Scenario {
     return q;
   }
   void step() {
-    for (int r = 0; r < w.robot_count(); ++r) w.set_joint_targets(r, targets(r, w.step_count()), 0.3 * std::sin(0.01 * w.step_count()), -0.2);
+    for (int r = 0; r < w.robot_count(); ++r)
+      w.set_joint_targets(r, targets(r, w.step_count()), 0.3 * std::sin(0.01 * w.step_count()),
+                          -0.2);
     w.step();
     touches += static_cast<int>(w.ball_touches().size());
   }
@@ -108,9 +111,11 @@ TEST(PhysicsDeterminism, NonFiniteTargetsAreIgnoredAndNeverReachTheBodies) {
         // and the real targets again, as a was given
         b.w.set_joint_targets(r, q, 0.3 * std::sin(0.01 * (b.w.step_count() - 1)), -0.2);
       }
-      const float fbad[kLegJoints] = {NAN, INFINITY, -INFINITY, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+      const float fbad[kLegJoints] = {NAN, INFINITY, -INFINITY, NAN, NAN, NAN,
+                                      NAN, NAN,      NAN,       NAN, NAN, NAN};
       b.w.set_joint_targets(0, fbad, NAN, NAN);
-      b.w.set_joint_targets(0, b.targets(0, b.w.step_count() - 1), 0.3 * std::sin(0.01 * (b.w.step_count() - 1)), -0.2);
+      b.w.set_joint_targets(0, b.targets(0, b.w.step_count() - 1),
+                            0.3 * std::sin(0.01 * (b.w.step_count() - 1)), -0.2);
       b.w.apply_impulse(1, {nan, 0, 0});
       b.w.reset_robot(2, {inf, 0, 0});
       b.w.set_ball({nan, 0, 0}, {0, 0, 0});

@@ -18,20 +18,23 @@ TEST(PhysicsRobot, JointAnglesAndPawsFollowTheModelKinematics) {
   PhysicsWorld w(test_field(), test_robot(), o);
   const int r = w.add_robot(red(1), {0, 0, 0});
   const model::RobotModel& m = w.robot_model();
-  const std::array<std::array<double, 3>, 4> poses{{{0.3, 0.2, -0.5}, {-0.8, 0.9, -1.8}, {1.5, -0.3, 0.6}, {-1.9, 1.4, -2.2}}};
+  const std::array<std::array<double, 3>, 4> poses{
+      {{0.3, 0.2, -0.5}, {-0.8, 0.9, -1.8}, {1.5, -0.3, 0.6}, {-1.9, 1.4, -2.2}}};
   for (const auto& p : poses) {
     std::array<double, kLegJoints> q{};
     for (int leg = 0; leg < kLegs; ++leg)
       for (int j = 0; j < 3; ++j) q[3 * leg + j] = p[j] * (leg % 2 ? 0.9 : 1.0);
     Pose3 X;
     X.position = {0.2, -0.1, 0.5};
-    X.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, 0.3, 1).normalized()));
+    X.orientation =
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, 0.3, 1).normalized()));
     w.place_robot(r, X, q);
     const RobotSensorData s = w.robot_sensors(r);
     const RobotLinkPoses links = w.link_poses(r);
     for (int i = 0; i < kLegJoints; ++i) EXPECT_NEAR(s.joint_angle[i], q[i], 1e-9) << "joint " << i;
     for (int leg = 0; leg < kLegs; ++leg) {
-      const Eigen::Vector3d expected = X.isometry() * m.paw_position(leg, {q[3 * leg], q[3 * leg + 1], q[3 * leg + 2]});
+      const Eigen::Vector3d expected =
+          X.isometry() * m.paw_position(leg, {q[3 * leg], q[3 * leg + 1], q[3 * leg + 2]});
       EXPECT_LT((links.paw[leg] - expected).norm(), 1e-9) << "leg " << leg;
     }
     EXPECT_LT((w.trunk_state(r).X_FieldTrunk.position - X.position).norm(), 1e-12);
@@ -102,11 +105,15 @@ TEST(PhysicsRobot, ServoStepResponseReachesTheTargetInTimeWithoutOvershoot) {
       max_overshoot = std::max(max_overshoot, q[3 * leg + 2] - s.joint_angle[3 * leg + 2]);
       if (i * 0.002 >= settle)
         for (int j = 0; j < 3; ++j)
-          max_error_after = std::max(max_error_after, std::abs(s.joint_angle[3 * leg + j] - q[3 * leg + j]));
-      if (i == 25) max_knee_error_at_half = std::max(max_knee_error_at_half, std::abs(s.joint_angle[3 * leg + 2] - q[3 * leg + 2]));
+          max_error_after =
+              std::max(max_error_after, std::abs(s.joint_angle[3 * leg + j] - q[3 * leg + j]));
+      if (i == 25)
+        max_knee_error_at_half =
+            std::max(max_knee_error_at_half, std::abs(s.joint_angle[3 * leg + 2] - q[3 * leg + 2]));
     }
     max_overshoot = std::max(max_overshoot, s.head_pan - 0.5);
-    if (i * 0.002 >= settle) max_error_after = std::max(max_error_after, std::abs(s.head_pan - 0.5));
+    if (i * 0.002 >= settle)
+      max_error_after = std::max(max_error_after, std::abs(s.head_pan - 0.5));
   }
   EXPECT_LT(max_error_after, 0.01);
   EXPECT_LT(max_overshoot, 0.005);
@@ -128,9 +135,11 @@ TEST(PhysicsRobot, ElevatorStepResponseInZeroGravity) {
   w.set_joint_targets(r, q, 0, 0);
   // (0.3 - 0.1) / 6 + ln(10) / 60 = 0.072 s
   run(w, 0.08);
-  for (int leg = 0; leg < kLegs; ++leg) EXPECT_NEAR(w.robot_sensors(r).joint_angle[3 * leg + 1], 0.3, 0.01);
+  for (int leg = 0; leg < kLegs; ++leg)
+    EXPECT_NEAR(w.robot_sensors(r).joint_angle[3 * leg + 1], 0.3, 0.01);
   run(w, 0.2);
-  for (int leg = 0; leg < kLegs; ++leg) EXPECT_NEAR(w.robot_sensors(r).joint_angle[3 * leg + 1], 0.3, 1e-3);
+  for (int leg = 0; leg < kLegs; ++leg)
+    EXPECT_NEAR(w.robot_sensors(r).joint_angle[3 * leg + 1], 0.3, 1e-3);
 }
 
 TEST(PhysicsRobot, TargetsAreClampedToTheJointLimits) {
@@ -145,7 +154,8 @@ TEST(PhysicsRobot, TargetsAreClampedToTheJointLimits) {
   run(w, 1.0);
   const RobotSensorData s = w.robot_sensors(r);
   const model::RobotModel& m = w.robot_model();
-  for (int i = 0; i < kLegJoints; ++i) EXPECT_LE(s.joint_angle[i], m.leg_limits[i % 3].upper + 0.01) << i;
+  for (int i = 0; i < kLegJoints; ++i)
+    EXPECT_LE(s.joint_angle[i], m.leg_limits[i % 3].upper + 0.01) << i;
   EXPECT_DOUBLE_EQ(s.head_pan, m.head_pan.upper);
   EXPECT_DOUBLE_EQ(s.head_tilt, m.head_tilt.upper);
 }
@@ -228,7 +238,9 @@ TEST(PhysicsRobot, RobotsCollideWithEachOtherAndTheWalls) {
   double min_distance = 1, max_y = 0;
   for (int i = 0; i < 500; ++i) {
     w.step();
-    min_distance = std::min(min_distance, (w.trunk_state(b).X_FieldTrunk.position - w.trunk_state(a).X_FieldTrunk.position).norm());
+    min_distance = std::min(
+        min_distance,
+        (w.trunk_state(b).X_FieldTrunk.position - w.trunk_state(a).X_FieldTrunk.position).norm());
     // (the head is above the 10 cm wall and may look over it: only the paws must stay in)
     for (const Eigen::Vector3d& p : w.link_poses(c).paw) max_y = std::max(max_y, p.y());
   }
@@ -263,7 +275,8 @@ TEST(PhysicsRobot, CameraPoseFollowsTrunkPanAndTilt) {
   const int r = w.add_robot(red(1), {0.1, 0.2, heading});
   const model::RobotModel& m = w.robot_model();
   const Pose3 c = w.camera_pose(r);
-  const Eigen::Vector3d expected = w.trunk_state(r).X_FieldTrunk.isometry() * (m.neck_position + m.camera_offset);
+  const Eigen::Vector3d expected =
+      w.trunk_state(r).X_FieldTrunk.isometry() * (m.neck_position + m.camera_offset);
   EXPECT_LT((c.position - expected).norm(), 1e-12);
   Eigen::Vector3d look = c.orientation * Eigen::Vector3d::UnitX();
   EXPECT_NEAR(std::atan2(look.y(), look.x()), heading, 1e-9);
@@ -277,7 +290,8 @@ TEST(PhysicsRobot, CameraPoseFollowsTrunkPanAndTilt) {
 }
 
 // Numerical inverse kinematics against the model's forward kinematics (Gauss-Newton).
-Eigen::Vector3d solve_leg(const model::RobotModel& m, int leg, const Eigen::Vector3d& paw, Eigen::Vector3d q) {
+Eigen::Vector3d solve_leg(const model::RobotModel& m, int leg, const Eigen::Vector3d& paw,
+                          Eigen::Vector3d q) {
   for (int it = 0; it < 20; ++it) {
     const Eigen::Vector3d f = m.paw_position(leg, q) - paw;
     if (f.norm() < 1e-8) break;

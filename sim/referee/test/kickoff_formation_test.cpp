@@ -134,9 +134,8 @@ TEST(KickoffFormation, BlueIsRedTurnedHalfATurn) {
 TEST(KickoffFormation, DeterministicAndAssignedByAscendingNumber) {
   const KickoffFormation formation(model::default_field_model());
   // robots listed in any order get the slots of their number
-  const std::vector<RobotKey> shuffled = {{Team::kBlue, 3}, {Team::kRed, 2},
-                                          {Team::kBlue, 1}, {Team::kRed, 7},
-                                          {Team::kBlue, 2}, {Team::kRed, 1}};
+  const std::vector<RobotKey> shuffled = {{Team::kBlue, 3}, {Team::kRed, 2},  {Team::kBlue, 1},
+                                          {Team::kRed, 7},  {Team::kBlue, 2}, {Team::kRed, 1}};
   const auto a = formation.place(shuffled, Team::kBlue);
   const auto b = formation.place(shuffled, Team::kBlue);
   const auto red = formation.team_poses(Team::kRed, 3, false);

@@ -158,9 +158,9 @@ TEST(Referee, StateMachineRunsAWholeMatch) {
   EXPECT_TRUE(m.step().empty());
 
   const std::vector<EventKind> expected = {
-      EventKind::kKickoff,    EventKind::kGoal,     EventKind::kKickoff,  // first half
-      EventKind::kBallReset,                                               // 5 s untouched
-      EventKind::kHalftime,   EventKind::kKickoff,                         // second half
+      EventKind::kKickoff,   EventKind::kGoal,    EventKind::kKickoff,  // first half
+      EventKind::kBallReset,                                            // 5 s untouched
+      EventKind::kHalftime,  EventKind::kKickoff,                       // second half
       EventKind::kBallReset, EventKind::kMatchEnd};
   EXPECT_EQ(m.game_events(), expected);
   // events numbered from 1 without gaps

@@ -1,6 +1,8 @@
 // The robot's DDS edge in lockstep: act() for tick k must see exactly the simulator's game
 // state and referee events for tick k, however the samples of the different topics race.
 // A real Cyclone participant plays the simulator on this test's own domain.
+#include "services/robot/app/robot_node.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -10,7 +12,6 @@
 #include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
-#include "services/robot/app/robot_node.hpp"
 
 using namespace qs;
 using namespace std::chrono_literals;
@@ -115,7 +116,8 @@ TEST(RobotNodeLockstep, ActsOnTheStateOfItsTickAndEveryEventItCountsInSeqOrder) 
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_TRUE(node.sync_game(s.tick, 5s, on_event));
   late.join();
-  EXPECT_GE(std::chrono::steady_clock::now() - t0, 350ms) << "acted before the last event of the tick arrived";
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, 350ms)
+      << "acted before the last event of the tick arrived";
   EXPECT_EQ(node.game().phase, qs_msg_PHASE_PLAYING);
   EXPECT_EQ(node.game().tick, 1u);
   EXPECT_EQ(delivered, (std::vector<uint64_t>{1, 2, 3}));
@@ -180,7 +182,8 @@ TEST(RobotNodeLockstep, AFrameCarriesTheHeadAnglesOfTheSensorsThatAnnouncedIt) {
   const RobotKey key{Team::kRed, 4};
   FakeSim sim(key);
   dds::Topic<qs_msg_CameraFrame> camera_topic(sim.p, topics::kCameraFrame);
-  dds::Writer<qs_msg_CameraFrame> camera(sim.robot_pub, camera_topic, dds::Qos::sensor_stream(2, true));
+  dds::Writer<qs_msg_CameraFrame> camera(sim.robot_pub, camera_topic,
+                                         dds::Qos::sensor_stream(2, true));
   robot::RobotNode node(cfg(), key);
   ASSERT_NO_FATAL_FAILURE(join(sim, node));
   ASSERT_TRUE(camera.wait_for_readers(1, 5s));

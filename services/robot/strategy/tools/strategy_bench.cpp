@@ -69,8 +69,7 @@ void closed_loop(const char* role, int trials, Rng& rng) {
   for (int k = 0; k < trials; ++k) {
     StrategyParams params;
     params.seed = rng.next();
-    Strategy s(RobotKey{Team::kRed, 2}, field, ProgramKind::kLearning, rules, learning,
-               params);
+    Strategy s(RobotKey{Team::kRed, 2}, field, ProgramKind::kLearning, rules, learning, params);
     testing::KinematicRobot robot{Pose2{rng.uniform(-1.2, 1.2), rng.uniform(-0.7, 0.7),
                                         rng.uniform(-std::numbers::pi, std::numbers::pi)}};
     Eigen::Vector2d ball;

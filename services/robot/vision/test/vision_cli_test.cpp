@@ -35,8 +35,9 @@ std::string tmp(const std::string& name) {
 // test's working directory, stdout and stderr kept apart.
 Result run_tool(const std::string& exe, const std::string& args) {
   const auto cwd = std::filesystem::current_path().string();
-  const test_support::RunResult r = test_support::run({"/bin/sh", "-c", exe + " " + args}, std::chrono::seconds(120),
-                                                      {.merge_stderr = false, .workdir = cwd});
+  const test_support::RunResult r =
+      test_support::run({"/bin/sh", "-c", exe + " " + args}, std::chrono::seconds(120),
+                        {.merge_stderr = false, .workdir = cwd});
   return Result{r.exit_code, r.out, r.err};
 }
 
