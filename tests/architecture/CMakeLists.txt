@@ -2,3 +2,5 @@
 # docs/architecture.md, the code format).
 qs_add_test(include_rule_test SOURCES include_rule_test.cpp LIBS qs_testing)
 qs_add_test(format_test SOURCES format_test.cpp LIBS qs_testing TIMEOUT 180)
+add_dependencies(include_rule_test physics_ball_test referee_test render_test sim_core_test strategy_test
+  vision_test locomotion_test model_test common_test)

@@ -191,4 +191,29 @@ TEST_F(IncludeRule, TheCheckerCatchesWhatItShould) {
   EXPECT_NE(bad[4].find("in no module"), std::string::npos) << bad[4];
 }
 
+// The plain modules' libraries link no DDS: their test programs, which link the library and
+// everything it needs, do not load Cyclone DDS.
+TEST(LinkRule, PlainLibrariesLinkNoDds) {
+  const std::string build = qs::test_support::binary_dir();
+  for (const char* test :
+       {"sim/physics/physics_ball_test", "sim/referee/referee_test", "sim/render/render_test",
+        "sim/core/sim_core_test", "services/robot/strategy/strategy_test",
+        "services/robot/vision/vision_test", "services/robot/locomotion/locomotion_test",
+        "common/model/model_test"}) {
+    const std::string path = build + "/" + test;
+    if (!fs::exists(path)) {
+      ADD_FAILURE() << path << " is not built";
+      continue;
+    }
+    const auto r = qs::test_support::run({"/usr/bin/ldd", path}, std::chrono::seconds(30));
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    EXPECT_NE(r.out.find("libc.so"), std::string::npos) << r.out;  // ldd did list the libraries
+    EXPECT_EQ(r.out.find("libddsc"), std::string::npos) << test << " links Cyclone DDS:\n" << r.out;
+  }
+  // and the check sees DDS where it is linked
+  const auto dds = qs::test_support::run({"/usr/bin/ldd", build + "/common/common_test"},
+                                         std::chrono::seconds(30));
+  EXPECT_NE(dds.out.find("libddsc"), std::string::npos) << dds.out;
+}
+
 }  // namespace
