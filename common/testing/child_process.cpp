@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "common/testing/test_domain.hpp"
+#include "common/util/run_summary.hpp"
 
 namespace qs::test_support {
 
@@ -132,6 +133,22 @@ TempDir::TempDir() {
 TempDir::~TempDir() {
   std::error_code ec;
   std::filesystem::remove_all(path_, ec);
+}
+
+std::vector<std::string> SummaryFile::with(std::vector<std::string> argv) const {
+  argv.insert(argv.end(), {"--summary", path_});
+  return argv;
+}
+
+nlohmann::json SummaryFile::read() const { return util::read_run_summary(path_); }
+
+SummaryRun run_with_summary(const std::vector<std::string>& argv, std::chrono::milliseconds timeout,
+                            ChildOptions options) {
+  const SummaryFile file;
+  SummaryRun r;
+  r.result = run(file.with(argv), timeout, options);
+  if (std::filesystem::exists(file.path())) r.summary = file.read();
+  return r;
 }
 
 std::string read_file(const std::string& path) {

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,31 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// A program's `--summary FILE` (common/util/run_summary.hpp) in a temporary directory of
+// its own, so that a test reads the program's results instead of matching printed text.
+class SummaryFile {
+ public:
+  const std::string& path() const { return path_; }
+  // `argv` with "--summary FILE" appended.
+  std::vector<std::string> with(std::vector<std::string> argv) const;
+  // What the program wrote; throws std::runtime_error naming the file if it wrote none.
+  nlohmann::json read() const;
+
+ private:
+  TempDir dir_;
+  std::string path_ = dir_.file("summary.json");
+};
+
+// A program run to its end with --summary: what it did, and its summary (null when it
+// wrote none).
+struct SummaryRun {
+  RunResult result;
+  nlohmann::json summary;
+};
+SummaryRun run_with_summary(const std::vector<std::string>& argv,
+                            std::chrono::milliseconds timeout = std::chrono::seconds(20),
+                            ChildOptions options = {});
 
 std::string read_file(const std::string& path);   // "" if it cannot be read
 std::string bin(const std::string& tool);         // path of a built executable

@@ -16,6 +16,7 @@
 #include "common/recording/log_writer.hpp"
 #include "common/recording/losses.hpp"
 #include "common/util/clock.hpp"
+#include "common/util/run_summary.hpp"
 #include "qs_idl_text.hpp"
 #include "services/monitor/recorder.hpp"
 
@@ -66,130 +67,221 @@ uint64_t file_bytes(const std::string& path) {
   return total;
 }
 
-int do_main(int argc, char** argv) {
-  CLI::App app{"quadsoccer monitor: records every topic of every partition into a SQLite log"};
+struct Flags {
   std::string log_path;
   dds::DomainConfig domain;
   int camera_every = 15;
   double duration = 0;
-  std::string match_info_arg;
+  std::string match_info;
   double stats_every = 10;
-  app.add_option("--log", log_path, "recording to write (SQLite; replaces an earlier recording)")
+  std::string summary_file;
+};
+
+void add_flags(CLI::App& app, Flags& f) {
+  app.add_option("--log", f.log_path, "recording to write (SQLite; replaces an earlier recording)")
       ->required();
-  app.add_option("--domain", domain.domain_id, "DDS domain id (0..230)");
-  app.add_option("--dds-config", domain.config_file,
+  app.add_option("--domain", f.domain.domain_id, "DDS domain id (0..230)");
+  app.add_option("--dds-config", f.domain.config_file,
                  "Cyclone XML for multi-host use (default: loopback only)");
-  app.add_option("--camera-every", camera_every,
+  app.add_option("--camera-every", f.camera_every,
                  "record every Nth camera frame per robot (1 = all)")
       ->check(CLI::Range(1, 1000000));
-  app.add_option("--duration", duration, "stop after S seconds (0 = until SIGINT/SIGTERM)")
+  app.add_option("--duration", f.duration, "stop after S seconds (0 = until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--match-info", match_info_arg,
+  app.add_option("--match-info", f.match_info,
                  "match description stored in the log: YAML/JSON text or a file");
-  app.add_option("--stats-every", stats_every,
+  app.add_option("--stats-every", f.stats_every,
                  "one stats line on stderr every S seconds (0 = none)")
       ->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--summary", f.summary_file, "write the end-of-run summary (JSON) to FILE");
+}
 
-  // everything a user can get wrong is refused before recording starts
-  std::optional<LogWriter> log;
-  try {
-    domain.validate();
-    const auto [match_text, seed] = read_match_info(match_info_arg);
-    const int64_t start_ns = static_cast<int64_t>(wall_ns());
-    log.emplace(log_path, std::vector<std::pair<std::string, std::string>>{
+// Creates the recording with the match's description; returns the seed of --match-info
+// ("" if none). Throws LogError or std::invalid_argument on bad input.
+std::string open_log(const Flags& f, std::optional<LogWriter>& log) {
+  const auto [match_text, seed] = read_match_info(f.match_info);
+  const int64_t start_ns = static_cast<int64_t>(wall_ns());
+  log.emplace(f.log_path, std::vector<std::pair<std::string, std::string>>{
                               {log_format::kKeyVersion, QS_VERSION},
                               {log_format::kKeyIdl, QS_IDL_TEXT},
                               {log_format::kKeyConfig, match_text},
                               {log_format::kKeySeed, seed},
                               {log_format::kKeyStartTime, log_format::iso_time(start_ns)},
                               {log_format::kKeyStartNs, std::to_string(start_ns)},
-                              {log_format::kKeyDomain, std::to_string(domain.domain_id)},
-                              {log_format::kKeyCameraEvery, std::to_string(camera_every)},
+                              {log_format::kKeyDomain, std::to_string(f.domain.domain_id)},
+                              {log_format::kKeyCameraEvery, std::to_string(f.camera_every)},
                           });
-    RecorderOptions options;
-    options.domain = domain;
-    options.camera_every = camera_every;
-    options.seed_from_game_state = seed.empty();
-    // the log is open and writable: only now the readers appear (the simulator's check that a
-    // monitor reads ground truth then means a recording)
-    Recorder recorder(options, *log);
-    log->on_failure([&recorder] { recorder.interrupt(); });
-    std::cout << "monitor: recording " << log_path << std::endl;
-    std::cerr << "monitor: domain " << domain.domain_id << ", camera frames: 1 in " << camera_every
-              << std::endl;
+  return seed;
+}
 
-    using clock = std::chrono::steady_clock;
-    const auto start = clock::now();
-    const auto end = duration > 0 ? start + std::chrono::duration_cast<clock::duration>(
-                                                std::chrono::duration<double>(duration))
-                                  : clock::time_point::max();
-    const auto period = std::chrono::duration_cast<clock::duration>(
-        std::chrono::duration<double>(stats_every > 0 ? stats_every : 1e9));
-    auto next_stats = start + period;
-    uint64_t last_written = 0;
-    for (;;) {
-      const bool stop = recorder.run_until(std::min(end, next_stats));
-      if (stop || clock::now() >= end || log->failed()) break;
-      const auto s = log->stats();
-      std::cerr << "monitor: " << s.written << " samples (+" << s.written - last_written << "), "
-                << megabytes(file_bytes(log_path)) << ", queued " << megabytes(s.queued_bytes)
-                << ", " << format_losses(log->losses().by_cause()) << std::endl;
-      last_written = s.written;
-      next_stats += period;
-    }
+using Clock = std::chrono::steady_clock;
 
-    if (log->failed()) {
-      // loud at once: the file, the error, what is safe; then stop without draining
-      const auto s = log->stats();
-      std::cerr << "quadsoccer-monitor: writing log '" << log_path << "' failed: " << s.error
-                << "; recording stopped, last tick safely recorded: "
-                << (s.last_tick >= 0 ? std::to_string(s.last_tick) : std::string("none"))
-                << std::endl;
-      log->close();
-      std::cerr << "quadsoccer-monitor: " << log_path << " keeps " << s.written << " samples; "
-                << format_losses(log->losses().by_cause()) << std::endl;
-      return 3;
-    }
+Clock::duration seconds_of(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
 
-    // flush: what the readers still hold, then everything queued
-    recorder.drain();
-    const double seconds = std::chrono::duration<double>(clock::now() - start).count();
-    const int64_t end_ns = static_cast<int64_t>(wall_ns());
-    log->set_match(log_format::kKeyEndTime, log_format::iso_time(end_ns));
-    log->set_match(log_format::kKeyEndNs, std::to_string(end_ns));
-    log->close();
-    const auto s = log->stats();
+// Records until a signal, the end of --duration or a failed log; one stats line on stderr
+// every --stats-every seconds.
+void record(const Flags& f, Recorder& recorder, LogWriter& log, Clock::time_point start) {
+  const auto end = f.duration > 0 ? start + seconds_of(f.duration) : Clock::time_point::max();
+  const auto period = seconds_of(f.stats_every > 0 ? f.stats_every : 1e9);
+  auto next_stats = start + period;
+  uint64_t last_written = 0;
+  for (;;) {
+    const bool stop = recorder.run_until(std::min(end, next_stats));
+    if (stop || Clock::now() >= end || log.failed()) break;
+    const auto s = log.stats();
+    std::cerr << "monitor: " << s.written << " samples (+" << s.written - last_written << "), "
+              << megabytes(file_bytes(f.log_path)) << ", queued " << megabytes(s.queued_bytes)
+              << ", " << format_losses(log.losses().by_cause()) << std::endl;
+    last_written = s.written;
+    next_stats += period;
+  }
+}
 
-    std::cout << "monitor: recorded " << s.written << " samples in " << std::fixed
-              << std::setprecision(1) << seconds << " s into " << log_path << " ("
-              << megabytes(file_bytes(log_path)) << "), " << format_losses(log->losses().by_cause())
-              << std::endl;
-    for (const auto& [topic, rs] : recorder.stats()) {
-      const auto it = s.topics.find(topic);
-      const LogWriter::TopicCount c = it == s.topics.end() ? LogWriter::TopicCount{} : it->second;
-      std::cout << "  " << std::left << std::setw(18) << topic << std::right << std::setw(9)
-                << c.written;
-      if (rs.skipped)
-        std::cout << "  (" << rs.skipped << " frames skipped: 1 in " << camera_every << " kept)";
-      if (c.dropped) std::cout << "  (" << c.dropped << " dropped: queue full)";
-      if (c.disk) std::cout << "  (" << c.disk << " lost: log failed)";
-      std::cout << "\n";
-    }
-    std::cout << std::flush;
-    if (!s.error.empty()) {
-      std::cerr << "quadsoccer-monitor: writing log '" << log_path << "' failed: " << s.error
-                << "; last tick safely recorded: "
-                << (s.last_tick >= 0 ? std::to_string(s.last_tick) : std::string("none")) << "\n";
-      return 3;
-    }
-    return 0;
+std::string last_tick_text(const LogWriter::Stats& s) {
+  return s.last_tick >= 0 ? std::to_string(s.last_tick) : std::string("none");
+}
+
+LogWriter::TopicCount count_of(const LogWriter::Stats& s, const std::string& topic) {
+  const auto it = s.topics.find(topic);
+  return it == s.topics.end() ? LogWriter::TopicCount{} : it->second;
+}
+
+// The log failed while recording: loud at once (the file, the error, what is safe), then
+// closed without draining.
+void stop_failed_log(const Flags& f, LogWriter& log) {
+  const auto s = log.stats();
+  std::cerr << "quadsoccer-monitor: writing log '" << f.log_path << "' failed: " << s.error
+            << "; recording stopped, last tick safely recorded: " << last_tick_text(s) << std::endl;
+  log.close();
+  std::cerr << "quadsoccer-monitor: " << f.log_path << " keeps " << s.written << " samples; "
+            << format_losses(log.losses().by_cause()) << std::endl;
+}
+
+// A clean stop after the drain: the end time, then everything queued.
+void close_log(LogWriter& log) {
+  const int64_t end_ns = static_cast<int64_t>(wall_ns());
+  log.set_match(log_format::kKeyEndTime, log_format::iso_time(end_ns));
+  log.set_match(log_format::kKeyEndNs, std::to_string(end_ns));
+  log.close();
+}
+
+// The end-of-run report on stdout: the totals, then one line per topic.
+void print_report(const Flags& f, const Recorder& recorder, LogWriter& log, double seconds) {
+  const auto s = log.stats();
+  std::cout << "monitor: recorded " << s.written << " samples in " << std::fixed
+            << std::setprecision(1) << seconds << " s into " << f.log_path << " ("
+            << megabytes(file_bytes(f.log_path)) << "), " << format_losses(log.losses().by_cause())
+            << std::endl;
+  for (const auto& [topic, rs] : recorder.stats()) {
+    const LogWriter::TopicCount c = count_of(s, topic);
+    std::cout << "  " << std::left << std::setw(18) << topic << std::right << std::setw(9)
+              << c.written;
+    if (rs.skipped)
+      std::cout << "  (" << rs.skipped << " frames skipped: 1 in " << f.camera_every << " kept)";
+    if (c.dropped) std::cout << "  (" << c.dropped << " dropped: queue full)";
+    if (c.disk) std::cout << "  (" << c.disk << " lost: log failed)";
+    std::cout << "\n";
+  }
+  std::cout << std::flush;
+}
+
+// The end-of-run summary (common/util/run_summary.hpp) of a recording that started: what
+// print_report() prints, per topic and in total.
+nlohmann::json summary_of(const Flags& f, const Recorder& recorder, LogWriter& log, int exit_code,
+                          double wall_s) {
+  const auto s = log.stats();
+  nlohmann::json topics = nlohmann::json::object();
+  for (const auto& [topic, rs] : recorder.stats()) {
+    const LogWriter::TopicCount c = count_of(s, topic);
+    topics[topic] = {{"written", c.written},
+                     {"skipped", rs.skipped},
+                     {"dropped", c.dropped},
+                     {"disk", c.disk},
+                     {"bytes", c.bytes}};
+  }
+  const auto& losses = log.losses();
+  return {{"program", "quadsoccer-monitor"},
+          {"exit_code", exit_code},
+          {"recording", f.log_path},
+          {"complete", exit_code == 0},
+          {"samples", s.written},
+          {"topics", topics},
+          {"losses", {{"total", losses.total()}, {"by_cause", losses.by_cause()}}},
+          {"last_tick", s.last_tick},
+          {"error", s.error},
+          {"file_bytes", file_bytes(f.log_path)},
+          {"wall_s", wall_s}};
+}
+
+// Writes the summary (if --summary); a summary that cannot be written turns a clean exit
+// into 1.
+int with_summary(const Flags& f, const nlohmann::json& summary, int exit_code) {
+  std::string error;
+  if (util::write_run_summary(f.summary_file, summary, &error)) return exit_code;
+  std::cerr << "quadsoccer-monitor: " << error << "\n";
+  return exit_code == 0 ? 1 : exit_code;
+}
+
+// Records with an open log until the end; the exit code (0 clean, 3 the log failed).
+int run_recording(const Flags& f, LogWriter& log, bool seed_from_game_state) {
+  RecorderOptions options;
+  options.domain = f.domain;
+  options.camera_every = f.camera_every;
+  options.seed_from_game_state = seed_from_game_state;
+  // the log is open and writable: only now the readers appear (the simulator's check that a
+  // monitor reads ground truth then means a recording)
+  Recorder recorder(options, log);
+  log.on_failure([&recorder] { recorder.interrupt(); });
+  std::cout << "monitor: recording " << f.log_path << std::endl;
+  std::cerr << "monitor: domain " << f.domain.domain_id << ", camera frames: 1 in "
+            << f.camera_every << std::endl;
+  const auto start = Clock::now();
+  record(f, recorder, log, start);
+  const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  if (log.failed()) {
+    stop_failed_log(f, log);
+    return with_summary(f, summary_of(f, recorder, log, 3, wall_s()), 3);
+  }
+  // flush: what the readers still hold, then everything queued
+  recorder.drain();
+  const double seconds = wall_s();
+  close_log(log);
+  print_report(f, recorder, log, seconds);
+  const auto s = log.stats();
+  int code = 0;
+  if (!s.error.empty()) {
+    std::cerr << "quadsoccer-monitor: writing log '" << f.log_path << "' failed: " << s.error
+              << "; last tick safely recorded: " << last_tick_text(s) << "\n";
+    code = 3;
+  }
+  return with_summary(f, summary_of(f, recorder, log, code, seconds), code);
+}
+
+// Bad input (a flag, an unwritable log path): one line, exit 2.
+int refused(const Flags& f, const std::exception& e) {
+  std::cerr << "quadsoccer-monitor: " << e.what() << "\n";
+  return with_summary(f, {{"program", "quadsoccer-monitor"}, {"exit_code", 2}, {"error", e.what()}},
+                      2);
+}
+
+int do_main(int argc, char** argv) {
+  CLI::App app{"quadsoccer monitor: records every topic of every partition into a SQLite log"};
+  Flags f;
+  add_flags(app, f);
+  CLI11_PARSE(app, argc, argv);
+
+  // everything a user can get wrong is refused before recording starts
+  std::optional<LogWriter> log;
+  try {
+    f.domain.validate();
+    const std::string seed = open_log(f, log);
+    return run_recording(f, *log, seed.empty());
   } catch (const LogError& e) {
-    std::cerr << "quadsoccer-monitor: " << e.what() << "\n";
-    return 2;
+    return refused(f, e);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "quadsoccer-monitor: " << e.what() << "\n";
-    return 2;
+    return refused(f, e);
   }
 }
 

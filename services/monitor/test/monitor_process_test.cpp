@@ -50,7 +50,8 @@ TEST(MonitorProcess, StartedLateStillRecordsTheGameStateAndRecentEvents) {
   for (uint64_t i = 1; i <= 3; ++i) events.write(referee_event(i));
 
   // the monitor starts after everything was published
-  ChildProcess monitor("monitor", monitor_args(path), ChildOptions::stderr_apart());
+  const SummaryFile summary;
+  ChildProcess monitor("monitor", summary.with(monitor_args(path)), ChildOptions::stderr_apart());
   ASSERT_TRUE(game.wait_for_readers(1, 10s)) << monitor.output();
   ASSERT_TRUE(eventually(
       [&] { return rows(path, topics::kRefereeEvent) == 3 && rows(path, topics::kGameState) == 1; },
@@ -75,18 +76,35 @@ TEST(MonitorProcess, StartedLateStillRecordsTheGameStateAndRecentEvents) {
   EXPECT_EQ(ticks, std::vector<uint32_t>{42});  // the latest state, as a late joiner gets it
   // no --match-info: the seed comes from the game state
   EXPECT_EQ(log.match().at(log_format::kKeySeed), "99");
-  // the exit summary lists every topic
+  // the end-of-run summary counts every topic, as the report printed
+  const nlohmann::json sum = summary.read();
+  EXPECT_EQ(sum.at("program"), "quadsoccer-monitor");
+  EXPECT_EQ(sum.at("exit_code"), 0);
+  EXPECT_EQ(sum.at("recording"), path);
+  EXPECT_EQ(sum.at("complete"), true);
+  EXPECT_EQ(sum.at("error"), "");
+  const auto& topics = sum.at("topics");
+  EXPECT_EQ(topics.at(topics::kGameState).at("written"), 1) << sum.dump();
+  EXPECT_EQ(topics.at(topics::kRefereeEvent).at("written"), 3) << sum.dump();
+  EXPECT_EQ(topics.at(topics::kCameraFrame).at("written"), 0) << sum.dump();
+  EXPECT_EQ(sum.at("samples"), 4) << sum.dump();
+  EXPECT_EQ(sum.at("losses").at("total"), 0) << sum.dump();
+  EXPECT_GT(sum.at("wall_s").get<double>(), 0);
+  // and the printed report says the same
   EXPECT_TRUE(std::regex_search(r.out, std::regex("\n  qs_game_state +1\n"))) << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex("\n  qs_referee_event +3\n"))) << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\n  qs_camera_frame +0\n"))) << r.out;
 }
 
 TEST(MonitorProcess, UnwritableLogPathIsAOneLineErrorBeforeStarting) {
   TempDir dir;
   for (const std::string& bad : {std::string("/proc/qs-no-such-dir/log.db"), dir.file("")}) {
     const auto start = std::chrono::steady_clock::now();
-    const RunResult r = run_tool(monitor_args(bad));
+    const SummaryRun run = run_with_summary(monitor_args(bad), 20s, ChildOptions::stderr_apart());
+    const RunResult& r = run.result;
     EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_EQ(run.summary.value("exit_code", -1), 2) << run.summary.dump();
+    EXPECT_NE(run.summary.value("error", "").find("'" + bad + "'"), std::string::npos)
+        << run.summary.dump();
     EXPECT_EQ(count_lines(r.err), 1u) << r.err;
     EXPECT_NE(r.err.find("'" + bad + "'"), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "");  // nothing started
@@ -121,13 +139,17 @@ TEST(MonitorProcess, ReadsMatchInfoFromAFileAndStopsCleanlyOnSigint) {
   std::ofstream(match) << text;
   auto args = monitor_args(path);
   args.insert(args.end(), {"--match-info", match});
-  ChildProcess monitor("monitor", args, ChildOptions::stderr_apart());
+  const SummaryFile summary;
+  ChildProcess monitor("monitor", summary.with(args), ChildOptions::stderr_apart());
   ASSERT_TRUE(
       eventually([&] { return monitor.output().find("recording") != std::string::npos; }, 10s));
   monitor.signal(SIGINT);
   const RunResult r = monitor.finish(10s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("recorded 0 samples"), std::string::npos) << r.out;
+  const nlohmann::json sum = summary.read();
+  EXPECT_EQ(sum.at("exit_code"), 0) << sum.dump();
+  EXPECT_EQ(sum.at("complete"), true) << sum.dump();
+  EXPECT_EQ(sum.at("samples"), 0) << sum.dump();
   const auto m = LogReader(path).match();
   EXPECT_EQ(m.at(log_format::kKeyConfig), text);
   EXPECT_EQ(m.at(log_format::kKeySeed), "5");

@@ -1,5 +1,5 @@
 // Test helpers for the monitor's tests: the child processes, temporary directories and
-// polling of common/testing, and a line count.
+// polling of common/testing (with the --summary helpers), and a line count.
 #pragma once
 
 #include <chrono>
@@ -17,7 +17,10 @@ using test_support::ChildOptions;
 using test_support::ChildProcess;
 using test_support::eventually;
 using test_support::read_file;
+using test_support::run_with_summary;
 using test_support::RunResult;
+using test_support::SummaryFile;
+using test_support::SummaryRun;
 using test_support::TempDir;
 
 // A tool run to its end with stdout and stderr kept apart (killed after `timeout`).
