@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <memory>
-#include <regex>
 #include <set>
 #include <string>
 #include <thread>
@@ -27,11 +26,6 @@ struct Outcome {
   std::string digest;  // "0x... over N ticks"
   std::string output;
 };
-
-std::string find(const std::string& text, const std::string& pattern) {
-  std::smatch m;
-  return std::regex_search(text, m, std::regex(pattern)) ? m[1].str() : "";
-}
 
 // Which disturbances a run gets.
 struct Setting {
@@ -55,21 +49,21 @@ class Match {
                                    "/tmp/qs-det-" + std::to_string(getpid()) + "-" + d + ".db",
                                    "--domain", d, "--camera-every", "1"});
     launch_ = std::make_unique<ChildProcess>(
-        "launch-" + d,
-        std::vector<std::string>{bin("quadsoccer-launch"), "--config",
-                                 source_path("deploy/matches/default.yaml"), "--seed",
-                                 std::to_string(seed), "--duration", std::to_string(duration),
-                                 "--domain", d, "--no-log", "--weights-dir", ""});
+        "launch-" + d, summary_.with({bin("quadsoccer-launch"), "--config",
+                                      source_path("deploy/matches/default.yaml"), "--seed",
+                                      std::to_string(seed), "--duration", std::to_string(duration),
+                                      "--domain", d, "--no-log", "--weights-dir", ""}));
   }
   Outcome finish() {
     Outcome o;
     o.rc = launch_->wait(300s);
     o.output = launch_->output();
-    o.digest = find(o.output, "hash trail digest (0x[0-9a-f]+ over [0-9]+ ticks)");
+    o.digest = hash_trail(summary_.read());
     return o;
   }
 
  private:
+  SummaryFile summary_;
   std::vector<std::unique_ptr<ChildProcess>> hogs_;
   std::unique_ptr<ChildProcess> reader_;
   std::unique_ptr<ChildProcess> launch_;

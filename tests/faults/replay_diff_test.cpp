@@ -29,7 +29,7 @@ std::string hex_after(const std::string& text, const std::string& marker) {
 
 struct Played {
   std::string db;
-  std::string sim_digest;  // what the simulator printed
+  std::string sim_digest;  // the simulator's, from the launcher's summary
   std::string log_digest;  // replay --trail --digest of the recording
 };
 
@@ -38,14 +38,16 @@ struct Played {
 Played play(const std::string& name, uint64_t seed) {
   Played r;
   r.db = db_path(name);
+  const SummaryFile summary;
   ChildProcess launch(
-      name, {bin("quadsoccer-launch"), "--config", "deploy/matches/default.yaml", "--red", "1",
-             "--blue", "1", "--duration", "3", "--seed", std::to_string(seed), "--domain",
-             std::to_string(test_support::test_domain()), "--log", r.db, "--weights-dir", ""});
+      name, summary.with(
+                {bin("quadsoccer-launch"), "--config", "deploy/matches/default.yaml", "--red", "1",
+                 "--blue", "1", "--duration", "3", "--seed", std::to_string(seed), "--domain",
+                 std::to_string(test_support::test_domain()), "--log", r.db, "--weights-dir", ""}));
   const int rc = launch.wait(90s);
   const std::string out = launch.output();
   EXPECT_EQ(rc, 0) << out;
-  r.sim_digest = hex_after(out, "hash trail digest ");
+  r.sim_digest = summary.read().value("hash_trail_digest", "");
   EXPECT_FALSE(r.sim_digest.empty()) << out;
   ChildProcess trail(name + "-trail", {bin("quadsoccer-replay"), "--trail", "--digest", r.db});
   EXPECT_EQ(trail.wait(30s), 0) << trail.output();

@@ -48,6 +48,7 @@ std::vector<std::string> launch_args() {
 
 struct Played {
   std::string output;
+  std::string digest;  // the launcher's summary: the simulator's hash trail, "0x... over N ticks"
   int rc = -1;
   double wall_s = 0;
 };
@@ -98,7 +99,8 @@ void publish_rogue_samples() {
 Played play(bool rogue) {
   Played out;
   const auto t0 = std::chrono::steady_clock::now();
-  ChildProcess launch("launch" + std::string(rogue ? "-rogue" : ""), launch_args());
+  const SummaryFile summary;
+  ChildProcess launch("launch" + std::string(rogue ? "-rogue" : ""), summary.with(launch_args()));
   if (rogue) {
     EXPECT_TRUE(
         eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
@@ -109,6 +111,7 @@ Played play(bool rogue) {
   out.rc = launch.wait(120s);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.output = launch.output();
+  out.digest = hash_trail(summary.read());
   return out;
 }
 
@@ -119,10 +122,9 @@ TEST(RogueSamples, AFarFutureFrameAndCommandAreRefusedCountedAndChangeNothing) {
   ASSERT_EQ(clean.rc, 0) << clean.output;
   const Played attacked = play(true);
   ASSERT_EQ(attacked.rc, 0) << attacked.output;
-  const std::string digest = "hash trail digest (0x[0-9a-f]+ over [0-9]+ ticks)";
-  ASSERT_NE(find(clean.output, digest), "") << clean.output;
+  ASSERT_NE(clean.digest, "") << clean.output;
   // every robot's play unchanged: the world took the same course, tick by tick
-  EXPECT_EQ(find(attacked.output, digest), find(clean.output, digest)) << attacked.output;
+  EXPECT_EQ(attacked.digest, clean.digest) << attacked.output;
   // refused and counted where they arrived
   EXPECT_EQ(
       find(attacked.output,

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <fstream>
 #include <memory>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -16,15 +15,10 @@ using namespace std::chrono_literals;
 
 namespace {
 
-std::string final_hash(const std::string& sim_output) {
-  std::smatch m;
-  static const std::regex re("final world hash (0x[0-9a-f]+)");
-  return std::regex_search(sim_output, m, re) ? m[1].str() : "";
-}
-
-// Runs sim + robots for one match; returns the simulator's output.
-std::string play(const std::string& match, int red, int blue) {
-  ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
+// Runs sim + robots for one match; returns the simulator's summary.
+nlohmann::json play(const std::string& match, int red, int blue) {
+  const SummaryFile summary;
+  ChildProcess sim("sim", summary.with({bin("quadsoccer-sim"), "--match", match}));
   std::vector<std::unique_ptr<ChildProcess>> robots;
   for (int i = 1; i <= red; ++i)
     robots.push_back(std::make_unique<ChildProcess>(
@@ -38,7 +32,14 @@ std::string play(const std::string& match, int red, int blue) {
                                  std::to_string(i), "--match", match}));
   EXPECT_EQ(sim.wait(120s), 0) << sim.output();
   for (auto& r : robots) EXPECT_EQ(r->wait(10s), 0) << r->output();
-  return sim.output();
+  return summary.read();
+}
+
+// The simulator's summary of one robot ("red/2"); null if it has none.
+nlohmann::json robot_in(const nlohmann::json& sim_summary, const std::string& robot) {
+  for (const auto& r : sim_summary.at("robots"))
+    if (r.at("robot") == robot) return r;
+  return nullptr;
 }
 
 }  // namespace
@@ -46,19 +47,20 @@ std::string play(const std::string& match, int red, int blue) {
 TEST(LockstepMatch, SameSeedSameHashOtherSeedOtherHash) {
   // a generous deadline, so that a loaded machine cannot make a robot miss a tick
   const std::string slow_ok = "timing:\n  tick_deadline: 10\n";
-  const std::string a = play(write_match("seed1a", 1, 1, 3, 1, slow_ok), 1, 1);
-  const std::string b = play(write_match("seed1b", 1, 1, 3, 1, slow_ok), 1, 1);
-  const std::string c = play(write_match("seed2", 1, 1, 3, 2, slow_ok), 1, 1);
-  ASSERT_NE(final_hash(a), "") << a;
-  EXPECT_EQ(final_hash(a), final_hash(b));
-  EXPECT_NE(final_hash(a), final_hash(c));
-  EXPECT_NE(a.find("missed ticks 0"), std::string::npos) << a;
+  const nlohmann::json a = play(write_match("seed1a", 1, 1, 3, 1, slow_ok), 1, 1);
+  const nlohmann::json b = play(write_match("seed1b", 1, 1, 3, 1, slow_ok), 1, 1);
+  const nlohmann::json c = play(write_match("seed2", 1, 1, 3, 2, slow_ok), 1, 1);
+  ASSERT_EQ(a.at("final_world_hash").get<std::string>().size(), 18u) << a.dump();
+  EXPECT_EQ(a.at("final_world_hash"), b.at("final_world_hash"));
+  EXPECT_NE(a.at("final_world_hash"), c.at("final_world_hash"));
+  for (const auto& r : a.at("robots")) EXPECT_EQ(r.at("missed_ticks"), 0) << a.dump();
 }
 
 TEST(LockstepMatch, KilledRobotIsReportedLostAndTheMatchFinishes) {
   const std::string match = write_match(
       "kill", 2, 1, 6, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
-  ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
+  const SummaryFile summary;
+  ChildProcess sim("sim", summary.with({bin("quadsoccer-sim"), "--match", match}));
   ChildProcess red1("red1",
                     {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match", match});
   ChildProcess red2("red2",
@@ -70,10 +72,12 @@ TEST(LockstepMatch, KilledRobotIsReportedLostAndTheMatchFinishes) {
   std::this_thread::sleep_for(500ms);
   red2.kill_hard();
   EXPECT_EQ(sim.wait(120s), 0) << sim.output();
-  const std::string out = sim.output();
-  EXPECT_NE(out.find("robot lost red/2"), std::string::npos) << out;
-  EXPECT_NE(out.find("match end"), std::string::npos) << out;
-  EXPECT_NE(out.find("red/2: missed ticks"), std::string::npos);
+  const nlohmann::json s = summary.read();
+  EXPECT_EQ(s.at("exit_code"), 0) << s.dump();
+  EXPECT_EQ(s.at("robots_lost"), nlohmann::json::array({"red/2"})) << s.dump();
+  ASSERT_FALSE(robot_in(s, "red/2").is_null()) << s.dump();
+  EXPECT_EQ(robot_in(s, "red/2").at("lost"), true) << s.dump();
+  EXPECT_EQ(robot_in(s, "red/1").at("lost"), false) << s.dump();
   EXPECT_EQ(red1.wait(10s), 0);
   EXPECT_EQ(blue1.wait(10s), 0);
 }
@@ -82,7 +86,8 @@ TEST(LockstepMatch, KilledRobotIsReportedLostAndTheMatchFinishes) {
 TEST(LockstepMatch, RestartedRobotRejoinsAndPlaysOn) {
   const std::string match = write_match(
       "restart", 2, 1, 12, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
-  ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
+  const SummaryFile summary;
+  ChildProcess sim("sim", summary.with({bin("quadsoccer-sim"), "--match", match}));
   ChildProcess red1("red1",
                     {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match", match});
   auto red2 = std::make_unique<ChildProcess>(
@@ -103,13 +108,12 @@ TEST(LockstepMatch, RestartedRobotRejoinsAndPlaysOn) {
       eventually([&] { return sim.output().find("robot joined red/2") != std::string::npos; }, 30s))
       << sim.output();
   EXPECT_EQ(sim.wait(120s), 0) << sim.output();
-  const std::string out = sim.output();
-  EXPECT_NE(out.find("match end"), std::string::npos) << out;
-  // alive again at the end: the final report does not call it lost
-  std::smatch m;
-  static const std::regex red2_re("sim: red/2: missed ticks[^\n]*");
-  ASSERT_TRUE(std::regex_search(out, m, red2_re)) << out;
-  EXPECT_EQ(m[0].str().find(", lost"), std::string::npos) << m[0];
+  // alive again at the end: the summary does not call it lost
+  const nlohmann::json s = summary.read();
+  EXPECT_EQ(s.at("exit_code"), 0) << s.dump();
+  EXPECT_TRUE(s.at("robots_lost").empty()) << s.dump();
+  ASSERT_FALSE(robot_in(s, "red/2").is_null()) << s.dump();
+  EXPECT_EQ(robot_in(s, "red/2").at("lost"), false) << s.dump();
   EXPECT_EQ(red2->wait(10s), 0) << red2->output();
   EXPECT_NE(red2->output().find("foreign samples 0"), std::string::npos) << red2->output();
   EXPECT_EQ(red1.wait(10s), 0);
@@ -138,35 +142,35 @@ TEST(LockstepMatch, SixAutonomousRobotsMoveTouchTheBallChangeRolesAndLearn) {
   text.insert(text.find('\n', red_at) + 1, "    rules: deploy/rules/red.yaml\n");
   std::ofstream(match) << text << "calibration: deploy/calibration/overhead.yaml\n";
 
-  ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
+  const SummaryFile summary;
+  ChildProcess sim("sim", summary.with({bin("quadsoccer-sim"), "--match", match}));
   std::vector<std::unique_ptr<ChildProcess>> robots;
+  std::vector<std::unique_ptr<SummaryFile>> robot_summaries;
   for (const char* team : {"red", "blue"})
-    for (int i = 1; i <= 3; ++i)
+    for (int i = 1; i <= 3; ++i) {
+      robot_summaries.push_back(std::make_unique<SummaryFile>());
       robots.push_back(std::make_unique<ChildProcess>(
           std::string(team) + std::to_string(i),
-          std::vector<std::string>{bin("quadsoccer-robot"), "--team", team, "--number",
-                                   std::to_string(i), "--match", match}));
+          robot_summaries.back()->with({bin("quadsoccer-robot"), "--team", team, "--number",
+                                        std::to_string(i), "--match", match})));
+    }
   ASSERT_EQ(sim.wait(200s), 0) << sim.output();
-  const std::string out = sim.output();
+  const nlohmann::json s = summary.read();
   // every robot moved (on its own legs: referee placements are not counted)
-  static const std::regex walked_re("sim: (red|blue)/([0-9]): .*walked ([0-9.]+) m");
-  int moved = 0;
-  for (auto it = std::sregex_iterator(out.begin(), out.end(), walked_re);
-       it != std::sregex_iterator(); ++it) {
-    EXPECT_GT(std::stod((*it)[3]), 0.1)
-        << (*it)[0];  // a blue wing may mostly wait (SPEC 2.5 case 4)
-    ++moved;
+  ASSERT_EQ(s.at("robots").size(), 6u) << s.dump();
+  for (const auto& r : s.at("robots")) {
+    EXPECT_GT(r.at("walked_m").get<double>(), 0.1)
+        << r.dump();  // a blue wing may mostly wait (SPEC 2.5 case 4)
+    EXPECT_EQ(r.at("missed_ticks"), 0) << r.dump();
   }
-  EXPECT_EQ(moved, 6) << out;
-  EXPECT_NE(out.find("missed ticks 0"), std::string::npos);
   int touches = 0;
   bool red_roles_changed = false, weights_changed = false;
-  static const std::regex touches_re("touches ([0-9]+)");
-  for (auto& r : robots) {
+  for (size_t i = 0; i < robots.size(); ++i) {
+    auto& r = robots[i];
     ASSERT_EQ(r->wait(20s), 0) << r->output();
+    touches += robot_summaries[i]->read().at("ball_touches").get<int>();
+    // the roles and weights are in the printed learning report only
     const std::string ro = r->output();
-    std::smatch m;
-    if (std::regex_search(ro, m, touches_re)) touches += std::stoi(m[1]);
     if (ro.find("learning:") != std::string::npos) {
       // at least two roles were played
       const auto roles_at = ro.find("; roles");

@@ -5,7 +5,6 @@
 
 #include <fstream>
 #include <memory>
-#include <regex>
 
 #include "common/testing/test_domain.hpp"
 #include "tests/integration/harness.hpp"
@@ -20,16 +19,18 @@ TEST(RealTimeMatch, RobotsRunThreeThreadsAndPlayInPaceWithTheClock) {
       << qs::test_support::test_domain()
       << "\nteams:\n  red:\n    numbers: [1]\n    program: fixed\n"
          "  blue:\n    numbers: [1]\n    program: fixed\n";
-  ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
-  ChildProcess red("red1",
-                   {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match", match});
-  ChildProcess blue("blue1",
-                    {bin("quadsoccer-robot"), "--team", "blue", "--number", "1", "--match", match});
+  const SummaryFile sim_summary, red_summary, blue_summary;
+  ChildProcess sim("sim", sim_summary.with({bin("quadsoccer-sim"), "--match", match}));
+  ChildProcess red("red1", red_summary.with({bin("quadsoccer-robot"), "--team", "red", "--number",
+                                             "1", "--match", match}));
+  ChildProcess blue("blue1", blue_summary.with({bin("quadsoccer-robot"), "--team", "blue",
+                                                "--number", "1", "--match", match}));
   ASSERT_EQ(sim.wait(90s), 0) << sim.output();
   ASSERT_EQ(red.wait(10s), 0) << red.output();
   ASSERT_EQ(blue.wait(10s), 0) << blue.output();
 
-  for (const ChildProcess* r : {&red, &blue}) {
+  for (const auto& [r, summary] :
+       {std::pair{&red, &red_summary}, std::pair{&blue, &blue_summary}}) {
     const std::string out = r->output();
     EXPECT_NE(out.find("joined (real time)"), std::string::npos) << out;
     // locomotion first, then monitoring, vision last; real-time policies where allowed
@@ -42,22 +43,18 @@ TEST(RealTimeMatch, RobotsRunThreeThreadsAndPlayInPaceWithTheClock) {
       EXPECT_NE(out.find("threads: locomotion nice 0 (SCHED_FIFO refused"), std::string::npos)
           << out;
     // the locomotion loop answered (nearly) every tick of the match and reported its timing
-    std::smatch m;
-    static const std::regex ticks_re("over ([0-9]+) ticks");
-    ASSERT_TRUE(std::regex_search(out, m, ticks_re)) << out;
-    EXPECT_GT(std::stoi(m[1]), 500) << out;  // 6 s of play plus the kick-off pause at 100 Hz
+    const nlohmann::json rs = summary->read();
+    EXPECT_EQ(rs.at("lockstep"), false) << rs.dump();
+    // 6 s of play plus the kick-off pause at 100 Hz
+    EXPECT_GT(rs.at("ticks_acted").get<int>(), 500) << rs.dump();
     EXPECT_NE(out.find("foreign samples 0"), std::string::npos) << out;
   }
   const std::string s = sim.output();
   EXPECT_NE(s.find("match end"), std::string::npos) << s;
   EXPECT_NE(s.find("ticks more than a tick behind the wall clock"), std::string::npos) << s;
   // both robots walked on their own legs
-  static const std::regex walked_re("sim: (red|blue)/1: .*walked ([0-9.]+) m");
-  int walked = 0;
-  for (auto it = std::sregex_iterator(s.begin(), s.end(), walked_re); it != std::sregex_iterator();
-       ++it) {
-    EXPECT_GT(std::stod((*it)[2]), 0.05) << (*it)[0];
-    ++walked;
-  }
-  EXPECT_EQ(walked, 2) << s;
+  const nlohmann::json sum = sim_summary.read();
+  ASSERT_EQ(sum.at("robots").size(), 2u) << sum.dump();
+  for (const auto& r : sum.at("robots"))
+    EXPECT_GT(r.at("walked_m").get<double>(), 0.05) << r.dump();
 }
