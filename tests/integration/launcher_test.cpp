@@ -15,8 +15,9 @@ using namespace std::chrono_literals;
 // The match is played to its end, but a robot was out for a while: exit 1, saying which.
 TEST(Launcher, RespawnStartsADeadRobotAgainAndTheMatchEndsDegraded) {
   const std::string match = write_match("respawn", 1, 1, 10, 1, "referee:\n  lost_after_s: 1\n");
-  ChildProcess launch("launch",
-                      {bin("quadsoccer-launch"), "--config", match, "--no-log", "--respawn", "1"});
+  const SummaryFile summary;
+  ChildProcess launch("launch", summary.with({bin("quadsoccer-launch"), "--config", match,
+                                              "--no-log", "--respawn", "1"}));
   ASSERT_TRUE(
       eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
       << launch.output();
@@ -32,15 +33,21 @@ TEST(Launcher, RespawnStartsADeadRobotAgainAndTheMatchEndsDegraded) {
             std::string::npos)
       << out;
   EXPECT_NE(out.find("red/1 was restarted after it died"), std::string::npos) << out;
-  EXPECT_NE(out.find("final: red 0 : 0 blue"), std::string::npos) << out;
-  EXPECT_NE(out.find("the match finished degraded: red/1 died and was restarted"),
-            std::string::npos)
-      << out;
+  // the result and why the match ended degraded: the summary
+  const nlohmann::json s = summary.read();
+  EXPECT_EQ(s.at("exit_code"), 1) << s.dump();
+  EXPECT_EQ(s.at("score"), nlohmann::json({{"red", 0}, {"blue", 0}})) << s.dump();
+  EXPECT_EQ(s.at("degraded"), nlohmann::json::array({"red/1 died and was restarted"})) << s.dump();
+  ASSERT_EQ(s.at("failed_processes").size(), 1u) << s.dump();
+  EXPECT_EQ(s.at("failed_processes")[0].at("process"), "red/1") << s.dump();
+  EXPECT_EQ(s.at("failed_processes")[0].at("restarted"), true) << s.dump();
 }
 
 TEST(Launcher, WithoutRespawnADeadRobotFailsTheMatchButItStillEnds) {
   const std::string match = write_match("norespawn", 1, 1, 6, 1, "referee:\n  lost_after_s: 1\n");
-  ChildProcess launch("launch", {bin("quadsoccer-launch"), "--config", match, "--no-log"});
+  const SummaryFile summary;
+  ChildProcess launch("launch",
+                      summary.with({bin("quadsoccer-launch"), "--config", match, "--no-log"}));
   ASSERT_TRUE(
       eventually([&] { return launch.output().find("kick-off") != std::string::npos; }, 60s))
       << launch.output();
@@ -51,11 +58,13 @@ TEST(Launcher, WithoutRespawnADeadRobotFailsTheMatchButItStillEnds) {
   const std::string out = launch.output();
   EXPECT_NE(out.find("robot lost red/1"), std::string::npos) << out;
   EXPECT_NE(out.find("red/1 failed (killed by signal Killed)"), std::string::npos) << out;
-  EXPECT_NE(
-      out.find(
-          "the match finished degraded: red/1 failed (killed by signal Killed); red/1 lost at t "),
-      std::string::npos)
-      << out;
+  const nlohmann::json s = summary.read();
+  EXPECT_EQ(s.at("exit_code"), 1) << s.dump();
+  ASSERT_EQ(s.at("degraded").size(), 2u) << s.dump();
+  EXPECT_EQ(s.at("degraded")[0], "red/1 failed (killed by signal Killed)") << s.dump();
+  EXPECT_EQ(s.at("degraded")[1].get<std::string>().rfind("red/1 lost at t ", 0), 0u) << s.dump();
+  EXPECT_EQ(s.at("robots")[0].at("robot"), "red/1") << s.dump();
+  EXPECT_NE(s.at("robots")[0].at("lost"), "") << s.dump();
 }
 
 // --summary: the end-of-run JSON holds what the printed table says, read by a program.
