@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "common/util/run_summary.hpp"
@@ -60,9 +61,13 @@ TEST(Launcher, WithoutRespawnADeadRobotFailsTheMatchButItStillEnds) {
   EXPECT_NE(out.find("red/1 failed (killed by signal Killed)"), std::string::npos) << out;
   const nlohmann::json s = summary.read();
   EXPECT_EQ(s.at("exit_code"), 1) << s.dump();
+  // both reasons, in the order the launcher learnt them (the process's death or the
+  // referee's lost event may come first)
   ASSERT_EQ(s.at("degraded").size(), 2u) << s.dump();
-  EXPECT_EQ(s.at("degraded")[0], "red/1 failed (killed by signal Killed)") << s.dump();
-  EXPECT_EQ(s.at("degraded")[1].get<std::string>().rfind("red/1 lost at t ", 0), 0u) << s.dump();
+  std::vector<std::string> reasons = s.at("degraded").get<std::vector<std::string>>();
+  std::sort(reasons.begin(), reasons.end());
+  EXPECT_EQ(reasons[0], "red/1 failed (killed by signal Killed)") << s.dump();
+  EXPECT_EQ(reasons[1].rfind("red/1 lost at t ", 0), 0u) << s.dump();
   EXPECT_EQ(s.at("robots")[0].at("robot"), "red/1") << s.dump();
   EXPECT_NE(s.at("robots")[0].at("lost"), "") << s.dump();
 }
