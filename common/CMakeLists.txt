@@ -1,7 +1,7 @@
 # common/: the vocabulary and small utilities (qs_util), configuration loading (qs_config)
 # and the DDS layer (qs_dds). Knows nothing of sim/ or services/. Only qs_dds links
 # Cyclone DDS and the IDL types: plain libraries link qs_util and qs_config alone.
-add_library(qs_util STATIC util/robot_id.cpp util/run_summary.cpp)
+add_library(qs_util STATIC util/game.cpp util/robot_id.cpp util/run_summary.cpp)
 target_include_directories(qs_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(qs_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(qs_util PRIVATE ${QS_WARNINGS})

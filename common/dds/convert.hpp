@@ -1,11 +1,13 @@
-// Conversions between the plain vocabulary the modules use (common/util/robot_id.hpp) and
-// the IDL types on the wire. Only process edges (bridges, nodes, the monitor) include this.
+// Conversions between the plain vocabulary the modules use (common/util/robot_id.hpp,
+// game.hpp) and the IDL types on the wire. Only process edges (bridges, nodes, the
+// monitor) include this.
 #pragma once
 
 #include "common.h"
 #include "common/util/game.hpp"
 #include "common/util/robot_id.hpp"
 #include "game.h"
+#include "perception.h"
 
 namespace qs::dds {
 
@@ -29,10 +31,24 @@ static_assert(static_cast<int>(EventKind::kHalftime) == qs_msg_EVENT_HALFTIME);
 static_assert(static_cast<int>(EventKind::kMatchEnd) == qs_msg_EVENT_MATCH_END);
 static_assert(static_cast<int>(EventKind::kCommandRejected) == qs_msg_EVENT_COMMAND_REJECTED);
 
+static_assert(static_cast<int>(Role::kNone) == qs_msg_ROLE_NONE);
+static_assert(static_cast<int>(Role::kGoToBall) == qs_msg_ROLE_GO_TO_BALL);
+static_assert(static_cast<int>(Role::kKicker) == qs_msg_ROLE_KICKER);
+static_assert(static_cast<int>(Role::kDefender) == qs_msg_ROLE_DEFENDER);
+static_assert(static_cast<int>(Role::kIntercept) == qs_msg_ROLE_INTERCEPT);
+static_assert(static_cast<int>(Role::kSearch) == qs_msg_ROLE_SEARCH);
+static_assert(static_cast<int>(Role::kWithdraw) == qs_msg_ROLE_WITHDRAW);
+static_assert(static_cast<int>(Role::kInterceptor) == qs_msg_ROLE_INTERCEPTOR);
+static_assert(static_cast<int>(Role::kGoalie) == qs_msg_ROLE_GOALIE);
+static_assert(kRoleCount == qs_msg_ROLE_GOALIE + 1);
+
 inline qs_msg_GamePhase to_msg(GamePhase p) { return static_cast<qs_msg_GamePhase>(p); }
 inline qs_msg_RefereeEventKind to_msg(EventKind k) {
   return static_cast<qs_msg_RefereeEventKind>(k);
 }
+inline qs_msg_Role to_msg(Role r) { return static_cast<qs_msg_Role>(r); }
+inline bool valid_role(qs_msg_Role r) { return r >= qs_msg_ROLE_NONE && r <= qs_msg_ROLE_GOALIE; }
+inline Role from_msg(qs_msg_Role r) { return static_cast<Role>(r); }
 // Wire values outside the enumerations (a rogue sample) must be refused before converting.
 inline bool valid_phase(qs_msg_GamePhase p) {
   return p >= qs_msg_PHASE_INITIAL && p <= qs_msg_PHASE_FINISHED;

@@ -8,12 +8,6 @@
 
 namespace qs::recording {
 
-const char* role_label(size_t role) {
-  static const char* names[] = {"none",   "go-to-ball", "kicker",      "defender", "intercept",
-                                "search", "withdraw",   "interceptor", "goalie"};
-  return role < std::size(names) ? names[role] : "?";
-}
-
 MatchSummary match_summary(const LogReader& log) {
   MatchSummary out;
   std::map<int64_t, std::string> topic_of;
@@ -61,7 +55,7 @@ std::string format_robot_result(const RobotResult& r) {
   for (float t : r.role_seconds) total += t;
   for (size_t i = 0; i < r.role_seconds.size(); ++i)
     if (r.role_seconds[i] > 0) {
-      std::snprintf(buf, sizeof buf, " %s %.0f%%", role_label(i),
+      std::snprintf(buf, sizeof buf, " %s %.0f%%", role_name(i),
                     100.0 * r.role_seconds[i] / std::max(total, 1e-9));
       out += buf;
     }

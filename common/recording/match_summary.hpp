@@ -16,7 +16,7 @@ namespace qs::recording {
 struct RobotResult {
   RobotKey robot;
   uint32_t touches = 0, goals = 0, falls = 0;
-  std::vector<float> role_seconds;  // s per Role (index = qs_msg_Role)
+  std::vector<float> role_seconds;  // s per Role (index = Role; names: role_name in game.hpp)
   std::vector<float> weights;       // learned rule weights (empty for non-learning programs)
 };
 
@@ -30,8 +30,6 @@ struct MatchSummary {
 
 MatchSummary match_summary(const LogReader& log);
 
-// "go-to-ball", "kicker", ... for a qs_msg_Role value; "?" out of range.
-const char* role_label(size_t role);
 // "red/2: touches 3, goals 0, falls 0; roles kicker 40% search 60%; weights ..." (no newline).
 std::string format_robot_result(const RobotResult& r);
 // One such line per robot.

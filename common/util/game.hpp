@@ -1,10 +1,14 @@
-// The game's plain vocabulary: phases and referee event kinds, as the referee and the
-// robots' programs use them. The wire forms (qs_msg_GamePhase, qs_msg_RefereeEventKind in
-// idl/game.idl) are converted at the process edges (common/dds/convert.hpp), which checks
-// that both enumerations list the same values in the same order.
+// The game's plain vocabulary: phases, referee event kinds and the soccer roles, as the
+// referee, the robots' programs and the recording tools use them. The wire forms
+// (qs_msg_GamePhase, qs_msg_RefereeEventKind in idl/game.idl, qs_msg_Role in
+// idl/perception.idl) are converted at the process edges (common/dds/convert.hpp), which
+// checks that both enumerations list the same values in the same order.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 
 namespace qs {
 
@@ -29,5 +33,28 @@ enum class EventKind : uint8_t {
   kMatchEnd,
   kCommandRejected,  // a command was clamped or rejected; detail says why
 };
+
+// The eight soccer roles of SPEC 2.5 (and kNone), in the order of qs_msg_Role.
+enum class Role : uint8_t {
+  kNone,         // no decision yet, or the fixed model's "wait"
+  kGoToBall,     // go to the ball and kick it, whichever way the robot faces
+  kKicker,       // bring the ball toward the opponent goal and kick it there
+  kDefender,     // clear the ball out of our half; otherwise hold a defensive spot
+  kIntercept,    // go at the ball carrier: get between it and the ball
+  kSearch,       // look for the ball when its position is stale
+  kWithdraw,     // walk back to the robot's initial (kick-off) position
+  kInterceptor,  // follow the ball carrier at a distance, on the line of a pass
+  kGoalie,       // keep the own goal line, clear a close ball
+};
+constexpr int kRoleCount = 9;
+
+// The one spelling of the roles, in rule files, logs and summaries: "go_to_ball",
+// "kicker", ... ("none" for kNone).
+const char* role_name(Role role);
+// The name of a role index (a qs_msg_Role value, an index into role_seconds); "?" out of
+// range.
+const char* role_name(size_t role);
+// The role of a rule-file name; nullopt for another text ("none" is not a role to pick).
+std::optional<Role> parse_role(const std::string& name);
 
 }  // namespace qs

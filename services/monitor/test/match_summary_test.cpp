@@ -71,7 +71,7 @@ TEST(MatchSummary, TakesTheNewestGameStateAndEachRobotsNewestStatus) {
   const std::string text = format_robot_results(s);
   EXPECT_NE(
       text.find(
-          "red/2: touches 4, goals 0, falls 1; roles go-to-ball 25% kicker 75%; weights 500 620"),
+          "red/2: touches 4, goals 0, falls 1; roles go_to_ball 25% kicker 75%; weights 500 620"),
       std::string::npos)
       << text;
   EXPECT_NE(text.find("blue/1: touches 1, goals 0, falls 1; roles none 25% search 75%\n"),

@@ -240,7 +240,7 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     std::memset(&s, 0, sizeof s);
     s.robot = dds::to_msg(key_);
     s.tick = sensors.tick;
-    s.role = to_msg(strategy_.role());
+    s.role = dds::to_msg(strategy_.role());
     s.selected_rule = static_cast<int16_t>(strategy_.selected_rule());
     weights_out_.assign(strategy_.rule_weights().begin(), strategy_.rule_weights().end());
     if (weights_out_.size() > 64) weights_out_.resize(64);
@@ -290,11 +290,11 @@ std::string OnboardProgram::finish() {
                 100 * strategy_.ball_seen_time() / played,
                 100 * strategy_.ball_usable_time() / played);
   s << ball << "; roles";
-  for (int r = 1; r < strategy::kRoleCount; ++r) {
-    const double t = strategy_.role_time(static_cast<strategy::Role>(r));
+  for (int r = 1; r < kRoleCount; ++r) {
+    const double t = strategy_.role_time(static_cast<Role>(r));
     if (t > 0)
-      s << " " << strategy::role_name(static_cast<strategy::Role>(r)) << " "
-        << static_cast<int>(100 * t / played + 0.5) << "%";
+      s << " " << role_name(static_cast<Role>(r)) << " " << static_cast<int>(100 * t / played + 0.5)
+        << "%";
   }
   if (!strategy_.rule_weights().empty()) {
     s << "; weights";

@@ -1,13 +1,13 @@
 // The robot process's conversions from its plain modules to the IDL types of
 // idl/perception.idl (the process edge: vision, strategy and locomotion know nothing of
-// DDS). Every enum correspondence the casts rely on is checked here at compile time.
+// DDS). Every enum correspondence the casts rely on is checked here at compile time (the
+// vocabulary's, Role among them, in common/dds/convert.hpp).
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
 
 #include "perception.h"
-#include "services/robot/strategy/roles.hpp"
 #include "services/robot/strategy/strategy_io.hpp"
 #include "services/robot/vision/identification.hpp"
 
@@ -36,23 +36,10 @@ static_assert(static_cast<int>(ObjectLabel::kPlayerBlue) ==
               static_cast<int>(PerceptLabel::kPlayerBlue));
 static_assert(static_cast<int>(ObjectLabel::kEdge) == static_cast<int>(PerceptLabel::kEdge));
 
-using strategy::Role;
-static_assert(static_cast<int>(Role::kNone) == qs_msg_ROLE_NONE);
-static_assert(static_cast<int>(Role::kGoToBall) == qs_msg_ROLE_GO_TO_BALL);
-static_assert(static_cast<int>(Role::kKicker) == qs_msg_ROLE_KICKER);
-static_assert(static_cast<int>(Role::kDefender) == qs_msg_ROLE_DEFENDER);
-static_assert(static_cast<int>(Role::kIntercept) == qs_msg_ROLE_INTERCEPT);
-static_assert(static_cast<int>(Role::kSearch) == qs_msg_ROLE_SEARCH);
-static_assert(static_cast<int>(Role::kWithdraw) == qs_msg_ROLE_WITHDRAW);
-static_assert(static_cast<int>(Role::kInterceptor) == qs_msg_ROLE_INTERCEPTOR);
-static_assert(static_cast<int>(Role::kGoalie) == qs_msg_ROLE_GOALIE);
-static_assert(strategy::kRoleCount == qs_msg_ROLE_GOALIE + 1);
-
 inline qs_msg_ObjectLabel to_msg(ObjectLabel l) { return static_cast<qs_msg_ObjectLabel>(l); }
 inline PerceptLabel to_percept_label(ObjectLabel l) {
   return static_cast<PerceptLabel>(static_cast<int>(l));
 }
-inline qs_msg_Role to_msg(Role r) { return static_cast<qs_msg_Role>(r); }
 
 inline qs_msg_VisionObject to_msg(const vision::ObjectPercept& p) {
   auto u16 = [](int v) { return static_cast<uint16_t>(std::clamp(v, 0, 0xFFFF)); };

@@ -3,7 +3,6 @@
 # DDS; the robot program adapts its inputs and outputs.
 add_library(qs_strategy STATIC
   geometry.cpp
-  roles.cpp
   self_localiser.cpp
   world_model.cpp
   predicates.cpp

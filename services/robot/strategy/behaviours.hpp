@@ -12,8 +12,8 @@
 #include <optional>
 
 #include "common/model/field_model.hpp"
+#include "common/util/game.hpp"
 #include "services/robot/strategy/geometry.hpp"
-#include "services/robot/strategy/roles.hpp"
 #include "services/robot/strategy/strategy_io.hpp"
 #include "services/robot/strategy/world_model.hpp"
 

@@ -15,7 +15,7 @@
 // Provides: the case; Behaviours turns it into motion.
 #pragma once
 
-#include "services/robot/strategy/roles.hpp"
+#include "common/util/game.hpp"
 #include "services/robot/strategy/world_model.hpp"
 
 namespace qs::strategy {

@@ -10,7 +10,7 @@
 //   rules:                   # 1..64 rules, in priority order for ties
 //     - name: kick_to_goal   # unique, [a-z0-9_]+, the key of the rule's learned weight
 //       if: {all: [see_ball, {ball_distance: [0, 0.35]}, see_opponent_goal]}
-//       then: kicker         # a role name (roles.hpp)
+//       then: kicker         # a role name (role_name in common/util/game.hpp)
 // A condition is one of:
 //   a predicate name         see_ball, in_own_half, closest_to_ball, ... (predicates.hpp)
 //   {ball_distance: [lo, hi]}, {partner_distance: [lo, hi]}, {opponent_distance: [lo, hi]}
@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "common/util/game.hpp"
 #include "services/robot/strategy/predicates.hpp"
-#include "services/robot/strategy/roles.hpp"
 
 namespace qs::strategy {
 

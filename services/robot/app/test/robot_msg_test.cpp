@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/dds/convert.hpp"
+
 namespace qs::robot {
 namespace {
 
@@ -44,8 +46,14 @@ TEST(RobotMsg, OutOfRangeValuesAreClampedToTheWireTypes) {
 TEST(RobotMsg, LabelsAndRolesKeepTheirMeaning) {
   EXPECT_EQ(to_msg(ObjectLabel::kEdge), qs_msg_OBJ_EDGE);
   EXPECT_EQ(to_percept_label(ObjectLabel::kGoalBlue), PerceptLabel::kGoalBlue);
-  EXPECT_EQ(to_msg(Role::kGoalie), qs_msg_ROLE_GOALIE);
-  EXPECT_EQ(to_msg(Role::kGoToBall), qs_msg_ROLE_GO_TO_BALL);
+  EXPECT_EQ(dds::to_msg(Role::kGoalie), qs_msg_ROLE_GOALIE);
+  EXPECT_EQ(dds::to_msg(Role::kGoToBall), qs_msg_ROLE_GO_TO_BALL);
+  for (int r = 0; r < kRoleCount; ++r) {
+    const auto m = dds::to_msg(static_cast<Role>(r));
+    EXPECT_TRUE(dds::valid_role(m)) << r;
+    EXPECT_EQ(dds::from_msg(m), static_cast<Role>(r));
+  }
+  EXPECT_FALSE(dds::valid_role(static_cast<qs_msg_Role>(kRoleCount)));
 }
 
 }  // namespace
