@@ -90,8 +90,8 @@ Trace read_trace(const std::string& path) {
         LandmarkSighting l;
         double lx, ly, cx, cy;
         s >> lx >> ly >> cx >> cy >> l.bearing >> l.range >> l.half_width;
-        l.landmark_field = {lx, ly};
-        l.camera_body = {cx, cy};
+        l.p_FieldLandmark = {lx, ly};
+        l.p_BodyCamera = {cx, cy};
         e.sightings.push_back(l);
       }
       if (!s) break;  // a line cut short: the process ended while writing
@@ -352,10 +352,10 @@ int run(int argc, char** argv) {
                       r.capture, pe, loc.sigma(), est.x, est.y, est.theta, t->x, t->y, t->theta);
           for (const LandmarkSighting& s : e.sightings) {
             const Eigen::Vector2d cam =
-                Eigen::Vector2d(t->x, t->y) + rotated(s.camera_body, t->theta);
-            const Eigen::Vector2d v = s.landmark_field - cam;
+                Eigen::Vector2d(t->x, t->y) + rotated(s.p_BodyCamera, t->theta);
+            const Eigen::Vector2d v = s.p_FieldLandmark - cam;
             std::printf(" %s(%.1f,%.1f) b %.2f/%.2f r %.2f/%.2f", s.half_width > 0 ? "G" : "B",
-                        s.landmark_field.x(), s.landmark_field.y(), s.bearing,
+                        s.p_FieldLandmark.x(), s.p_FieldLandmark.y(), s.bearing,
                         wrap_angle(std::atan2(v.y(), v.x()) - t->theta), s.range, v.norm());
           }
           std::printf("\n");
@@ -375,9 +375,9 @@ int run(int argc, char** argv) {
             if (pit != pr.end()) pan_diff.push_back(wrap_angle(used_pan - pit->second));
             // camera at the truth with the pan at capture if known
             const double pan = pit != pr.end() ? pit->second : used_pan;
-            const Eigen::Vector2d cam_body = s.camera_body;  // as used
+            const Eigen::Vector2d cam_body = s.p_BodyCamera;  // as used
             const Eigen::Vector2d cam = Eigen::Vector2d(t->x, t->y) + rotated(cam_body, t->theta);
-            const Eigen::Vector2d v = s.landmark_field - cam;
+            const Eigen::Vector2d v = s.p_FieldLandmark - cam;
             const double true_bearing = wrap_angle(std::atan2(v.y(), v.x()) - t->theta);
             const double be = wrap_angle(wrap_angle(obj->azimuth + pan) - true_bearing);
             const double re = std::log(s.range / v.norm());

@@ -70,14 +70,14 @@ void BehaviourParams::validate() const {
   require(pan_limit > 0, "pan_limit", pan_limit, "must be > 0");
 }
 
-Behaviours::Behaviours(Team team, const model::FieldModel& field, const Pose2& home_field,
+Behaviours::Behaviours(Team team, const model::FieldModel& field, const Pose2& X_FieldHome,
                        const BehaviourParams& params)
     : team_(team),
       half_length_(0.5 * field.length),
       half_width_(0.5 * field.width),
       goal_width_(field.goal_width),
       ball_radius_(field.ball.radius),
-      home_field_(home_field),
+      X_FieldHome_(X_FieldHome),
       params_(params) {
   params_.validate();
 }
@@ -110,10 +110,10 @@ StrategyOutput Behaviours::run(Role role, const WorldModel& world) {
   return out;
 }
 
-MotionIntent Behaviours::walk_to(const Eigen::Vector2d& target_body, double arrive) const {
-  const double d = target_body.norm();
+MotionIntent Behaviours::walk_to(const Eigen::Vector2d& p_BodyTarget, double arrive) const {
+  const double d = p_BodyTarget.norm();
   if (d < (arrive < 0 ? params_.arrive_distance : arrive)) return stop();
-  const double b = bearing_of(target_body);
+  const double b = bearing_of(p_BodyTarget);
   if (std::abs(b) > params_.rotate_above) return rotate(b, params_.rotation_rate);
   MotionIntent m;
   m.speed = d < params_.slow_within ? params_.approach_speed : params_.walk_speed;
@@ -134,18 +134,18 @@ MotionIntent Behaviours::face(double bearing, double tolerance) const {
   return rotate(bearing, params_.rotation_rate);
 }
 
-bool Behaviours::kickable(const Eigen::Vector2d& ball_body) const {
-  return ball_body.x() >= params_.kick_min_x && ball_body.x() <= params_.kick_max_x &&
-         std::abs(std::abs(ball_body.y()) - params_.kick_paw_y) <= params_.kick_max_dy;
+bool Behaviours::kickable(const Eigen::Vector2d& p_BodyBall) const {
+  return p_BodyBall.x() >= params_.kick_min_x && p_BodyBall.x() <= params_.kick_max_x &&
+         std::abs(std::abs(p_BodyBall.y()) - params_.kick_paw_y) <= params_.kick_max_dy;
 }
 
-bool Behaviours::too_close(const Eigen::Vector2d& ball_body) const {
-  return ball_body.x() > 0 && ball_body.x() < params_.too_close_x &&
-         std::abs(ball_body.y()) < params_.kick_paw_y - params_.kick_max_dy;
+bool Behaviours::too_close(const Eigen::Vector2d& p_BodyBall) const {
+  return p_BodyBall.x() > 0 && p_BodyBall.x() < params_.too_close_x &&
+         std::abs(p_BodyBall.y()) < params_.kick_paw_y - params_.kick_max_dy;
 }
 
-HeadRequest Behaviours::look_at(const Eigen::Vector2d& p_body) const {
-  const Eigen::Vector2d from_neck = p_body - Eigen::Vector2d(params_.neck_x, 0);
+HeadRequest Behaviours::look_at(const Eigen::Vector2d& p_Body) const {
+  const Eigen::Vector2d from_neck = p_Body - Eigen::Vector2d(params_.neck_x, 0);
   const double horizontal = std::max(from_neck.norm(), 0.05);
   HeadRequest h;
   h.pan = std::clamp(bearing_of(from_neck), -params_.pan_limit, params_.pan_limit);
@@ -169,12 +169,12 @@ bool Behaviours::ball_usable(const WorldModel& world) const {
 }
 
 HeadRequest Behaviours::default_head(const WorldModel& world) const {
-  if (ball_usable(world)) return look_at(world.ball.position_body);
+  if (ball_usable(world)) return look_at(world.ball.p_Body);
   return sweep((world.time - role_start_) / params_.sweep_period);
 }
 
-Eigen::Vector2d Behaviours::on_field(const WorldModel& world, const Eigen::Vector2d& p_body) const {
-  const Eigen::Vector2d p = world.to_field(p_body);
+Eigen::Vector2d Behaviours::on_field(const WorldModel& world, const Eigen::Vector2d& p_Body) const {
+  const Eigen::Vector2d p = world.to_field(p_Body);
   const double xm = half_length_ - params_.wall_clearance,
                ym = half_width_ - params_.wall_clearance;
   return world.to_body({std::clamp(p.x(), -xm, xm), std::clamp(p.y(), -ym, ym)});
@@ -188,7 +188,7 @@ Eigen::Vector2d Behaviours::field_point_body(const WorldModel& world, double x_t
 Eigen::Vector2d Behaviours::goal_body(const WorldModel& world, bool own) const {
   // a goal seen lately beats the pose estimate
   const ObjectModel& g = own ? world.own_goal : world.opponent_goal;
-  if (g.known && g.certainty >= 0.5) return g.position_body;
+  if (g.known && g.certainty >= 0.5) return g.p_Body;
   return field_point_body(world, own ? -half_length_ : half_length_, 0);
 }
 
@@ -197,7 +197,7 @@ const PlayerModel* Behaviours::carrier(const WorldModel& world) const {
   double best_d = params_.carrier_distance;
   for (const PlayerModel& p : world.opponents) {
     if (p.certainty < params_.ball_min_certainty) continue;
-    const double d = (p.position_body - world.ball.position_body).norm();
+    const double d = (p.p_Body - world.ball.p_Body).norm();
     if (d <= best_d) {
       best = &p;
       best_d = d;
@@ -206,11 +206,11 @@ const PlayerModel* Behaviours::carrier(const WorldModel& world) const {
   return best;
 }
 
-StrategyOutput Behaviours::go_to(const WorldModel& world, const Eigen::Vector2d& target_body,
+StrategyOutput Behaviours::go_to(const WorldModel& world, const Eigen::Vector2d& p_BodyTarget,
                                  std::optional<double> facing_body) const {
   StrategyOutput out;
   out.head = default_head(world);
-  const Eigen::Vector2d t = on_field(world, target_body);
+  const Eigen::Vector2d t = on_field(world, p_BodyTarget);
   if (t.norm() >= params_.arrive_distance)
     out.motion = walk_to(t);
   else if (facing_body)
@@ -219,13 +219,13 @@ StrategyOutput Behaviours::go_to(const WorldModel& world, const Eigen::Vector2d&
 }
 
 StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
-                                             const Eigen::Vector2d& aim_body,
+                                             const Eigen::Vector2d& p_BodyAim,
                                              double tolerance) const {
-  const Eigen::Vector2d ball = world.ball.position_body;
+  const Eigen::Vector2d ball = world.ball.p_Body;
   StrategyOutput out;
   out.head = look_at(ball);
   // u: from the ball toward the aim; n: its left normal
-  const Eigen::Vector2d u = unit_or(aim_body - ball, unit_or(ball, {1, 0}));
+  const Eigen::Vector2d u = unit_or(p_BodyAim - ball, unit_or(ball, {1, 0}));
   const Eigen::Vector2d n{-u.y(), u.x()};
   const double misaim = bearing_of(u);  // the aim direction against the body axis
   const double tol = tolerance < 0 ? params_.aim_tolerance : tolerance;
@@ -285,7 +285,7 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
 
 std::optional<StrategyOutput> Behaviours::free_trapped_ball(const WorldModel& world) const {
   const ObjectModel& ball = world.ball;
-  const Eigen::Vector2d& p = ball.position_body;
+  const Eigen::Vector2d& p = ball.p_Body;
   // a ball believed just in front but not seen (the camera cannot look that low) lies
   // closer: between the front legs or under the trunk
   const double front = ball.seen ? params_.under_front : params_.unseen_front;
@@ -309,7 +309,7 @@ StrategyOutput Behaviours::kicker(const WorldModel& world) {
   if (!ball_usable(world)) return search(world);
   // near the goal a wider miss still goes in: the mouth less a ball's width either side
   const Eigen::Vector2d goal = goal_body(world, false);
-  const double to_goal = (goal - world.ball.position_body).norm();
+  const double to_goal = (goal - world.ball.p_Body).norm();
   const double tolerance =
       std::max(params_.aim_tolerance,
                std::atan2(0.5 * goal_width_ - 2 * ball_radius_, std::max(to_goal, 0.1)));
@@ -331,13 +331,13 @@ StrategyOutput Behaviours::defender(const WorldModel& world) {
   const Eigen::Vector2d opponent_goal = goal_body(world, false);
   if (!ball_usable(world))
     return go_to(world, field_point_body(world, params_.defender_x, 0), bearing_of(opponent_goal));
-  const Eigen::Vector2d ball = world.ball.position_body;
-  const Eigen::Vector2d ball_team = team_.to_team(world.to_field(ball));
-  if (ball_team.x() < 0) {  // in our half: clear it, away from our goal
+  const Eigen::Vector2d ball = world.ball.p_Body;
+  const Eigen::Vector2d p_TeamBall = team_.to_team(world.to_field(ball));
+  if (p_TeamBall.x() < 0) {  // in our half: clear it, away from our goal
     const Eigen::Vector2d own_goal = goal_body(world, true);
     return approach_and_kick(world, ball + (ball - own_goal));
   }
-  return go_to(world, field_point_body(world, params_.defender_x, 0.5 * ball_team.y()),
+  return go_to(world, field_point_body(world, params_.defender_x, 0.5 * p_TeamBall.y()),
                bearing_of(ball));
 }
 
@@ -345,7 +345,7 @@ StrategyOutput Behaviours::intercept(const WorldModel& world) {
   if (!ball_usable(world)) return search(world);
   const PlayerModel* c = carrier(world);
   if (!c) return go_to_ball(world);
-  const Eigen::Vector2d ball = world.ball.position_body;
+  const Eigen::Vector2d ball = world.ball.p_Body;
   StrategyOutput out;
   out.head = look_at(ball);
   if (kickable(ball)) {
@@ -354,7 +354,7 @@ StrategyOutput Behaviours::intercept(const WorldModel& world) {
     return out;
   }
   // between the ball and its carrier
-  out.motion = walk_to(ball + params_.block_offset * unit_or(c->position_body - ball, {1, 0}));
+  out.motion = walk_to(ball + params_.block_offset * unit_or(c->p_Body - ball, {1, 0}));
   return out;
 }
 
@@ -363,7 +363,7 @@ StrategyOutput Behaviours::search(const WorldModel& world) {
   StrategyOutput out;
   out.head = search_sweep(elapsed / params_.sweep_period);
   if (ball_usable(world)) {  // found: face it
-    out.head = look_at(world.ball.position_body);
+    out.head = look_at(world.ball.p_Body);
     out.motion = face(world.ball.bearing());
     return out;
   }
@@ -380,8 +380,8 @@ StrategyOutput Behaviours::search(const WorldModel& world) {
   }
   if (ball.known && ball.distance() >= params_.near_ball) {
     // stale: go where it was, looking there
-    out.head = look_at(ball.position_body);
-    out.motion = walk_to(ball.position_body);
+    out.head = look_at(ball.p_Body);
+    out.motion = walk_to(ball.p_Body);
     return out;
   }
   // lost: turn about once, then walk toward the centre spot, and again
@@ -399,24 +399,23 @@ StrategyOutput Behaviours::search(const WorldModel& world) {
 StrategyOutput Behaviours::withdraw(const WorldModel& world) {
   const double facing =
       ball_usable(world) ? world.ball.bearing() : bearing_of(goal_body(world, false));
-  return go_to(world, world.to_body(home_field_.position()), facing);
+  return go_to(world, world.to_body(X_FieldHome_.position()), facing);
 }
 
 StrategyOutput Behaviours::interceptor(const WorldModel& world) {
   if (!ball_usable(world)) return search(world);
-  const Eigen::Vector2d ball = world.ball.position_body;
+  const Eigen::Vector2d ball = world.ball.p_Body;
   const Eigen::Vector2d own_goal = goal_body(world, true);
   // a likely receiver: another opponent, the one nearest our goal
   const PlayerModel* c = carrier(world);
   const PlayerModel* receiver = nullptr;
   for (const PlayerModel& p : world.opponents) {
     if (&p == c || p.certainty < params_.ball_min_certainty) continue;
-    if (!receiver ||
-        (p.position_body - own_goal).norm() < (receiver->position_body - own_goal).norm())
+    if (!receiver || (p.p_Body - own_goal).norm() < (receiver->p_Body - own_goal).norm())
       receiver = &p;
   }
   const Eigen::Vector2d target =
-      receiver ? Eigen::Vector2d(0.5 * (ball + receiver->position_body))
+      receiver ? Eigen::Vector2d(0.5 * (ball + receiver->p_Body))
                : Eigen::Vector2d(ball +
                                  params_.interceptor_distance * unit_or(own_goal - ball, {-1, 0}));
   StrategyOutput out = go_to(world, target, bearing_of(ball));
@@ -429,12 +428,12 @@ StrategyOutput Behaviours::goalie(const WorldModel& world) {
   const double y_max = 0.5 * goal_width_ - 0.05;
   if (!ball_usable(world))
     return go_to(world, field_point_body(world, line_x, 0), bearing_of(goal_body(world, false)));
-  const Eigen::Vector2d ball = world.ball.position_body;
-  const Eigen::Vector2d ball_team = team_.to_team(world.to_field(ball));
-  if (ball_team.x() < 0 && ball.norm() < params_.goalie_clear)
+  const Eigen::Vector2d ball = world.ball.p_Body;
+  const Eigen::Vector2d p_TeamBall = team_.to_team(world.to_field(ball));
+  if (p_TeamBall.x() < 0 && ball.norm() < params_.goalie_clear)
     return approach_and_kick(world, ball + (ball - goal_body(world, true)));
   StrategyOutput out =
-      go_to(world, field_point_body(world, line_x, std::clamp(ball_team.y(), -y_max, y_max)),
+      go_to(world, field_point_body(world, line_x, std::clamp(p_TeamBall.y(), -y_max, y_max)),
             bearing_of(ball));
   out.head = look_at(ball);
   return out;
@@ -442,7 +441,7 @@ StrategyOutput Behaviours::goalie(const WorldModel& world) {
 
 StrategyOutput Behaviours::guard(const WorldModel& world) {
   if (!ball_usable(world)) return search(world);
-  const Eigen::Vector2d ball = world.ball.position_body;
+  const Eigen::Vector2d ball = world.ball.p_Body;
   const Eigen::Vector2d own_goal = goal_body(world, true);
   StrategyOutput out = go_to(
       world, ball + params_.guard_distance * unit_or(own_goal - ball, {-1, 0}), bearing_of(ball));

@@ -100,7 +100,7 @@ struct BehaviourParams {
 
 class Behaviours {
  public:
-  Behaviours(Team team, const model::FieldModel& field, const Pose2& home_field,
+  Behaviours(Team team, const model::FieldModel& field, const Pose2& X_FieldHome,
              const BehaviourParams& params);
 
   // A new role begins (restarts the search's clock).
@@ -123,23 +123,23 @@ class Behaviours {
 
   // primitives, public for tests and for the facade's head policy
   // Stops within `arrive` of the target (arrive_distance if < 0).
-  MotionIntent walk_to(const Eigen::Vector2d& target_body, double arrive = -1) const;
+  MotionIntent walk_to(const Eigen::Vector2d& p_BodyTarget, double arrive = -1) const;
   // Rotates toward a body-frame bearing; stops within `tolerance` (rad, face_tolerance if < 0).
   MotionIntent face(double bearing, double tolerance = -1) const;
   // Goes round the ball to the approach point behind it on the line from the aim through the
   // ball, offset so that one front paw meets the ball, turns along the line, walks into the
   // ball and kicks once the kick goes within `tolerance` of the aim (aim_tolerance if < 0).
-  StrategyOutput approach_and_kick(const WorldModel& world, const Eigen::Vector2d& aim_body,
+  StrategyOutput approach_and_kick(const WorldModel& world, const Eigen::Vector2d& p_BodyAim,
                                    double tolerance = -1) const;
   // The ball lies in front of a front paw, in reach of its kick.
-  bool kickable(const Eigen::Vector2d& ball_body) const;
+  bool kickable(const Eigen::Vector2d& p_BodyBall) const;
   // The ball lies between the front legs, too close to kick: walk back.
-  bool too_close(const Eigen::Vector2d& ball_body) const;
+  bool too_close(const Eigen::Vector2d& p_BodyBall) const;
   // The ball (seen lately, certain or not) lies under the trunk: walk straight out (back
   // if it lies under the front half, forward otherwise), looking down. Every role yields
   // to this (Strategy).
   std::optional<StrategyOutput> free_trapped_ball(const WorldModel& world) const;
-  HeadRequest look_at(const Eigen::Vector2d& p_body) const;
+  HeadRequest look_at(const Eigen::Vector2d& p_Body) const;
   HeadRequest sweep(double phase) const;  // phase in cycles: 0 ahead, 0.25 full left
   // the search's sweep: far (scan_tilt) and near (near_tilt) in alternate cycles
   HeadRequest search_sweep(double phase) const;
@@ -148,9 +148,9 @@ class Behaviours {
 
  private:
   // Walks to a body-frame target (kept on the field), then faces a bearing if one is given.
-  StrategyOutput go_to(const WorldModel& world, const Eigen::Vector2d& target_body,
+  StrategyOutput go_to(const WorldModel& world, const Eigen::Vector2d& p_BodyTarget,
                        std::optional<double> facing_body) const;
-  Eigen::Vector2d on_field(const WorldModel& world, const Eigen::Vector2d& p_body) const;
+  Eigen::Vector2d on_field(const WorldModel& world, const Eigen::Vector2d& p_Body) const;
   Eigen::Vector2d field_point_body(const WorldModel& world, double x_team, double y_team) const;
   Eigen::Vector2d goal_body(const WorldModel& world, bool own) const;
   HeadRequest default_head(const WorldModel& world) const;
@@ -158,7 +158,7 @@ class Behaviours {
 
   TeamFrame team_;
   double half_length_, half_width_, goal_width_, ball_radius_;
-  Pose2 home_field_;
+  Pose2 X_FieldHome_;
   BehaviourParams params_;
   double role_start_ = 0;
 };

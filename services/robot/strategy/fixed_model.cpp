@@ -35,11 +35,11 @@ const char* wing_name(Wing w) {
 
 FixedCase choose_fixed_case(const WorldModel& world, Wing wing, const FixedModelParams& params) {
   if (!world.ball.known || world.ball.certainty < params.min_certainty) return FixedCase::kSearch;
-  const Eigen::Vector2d ball_team =
-      TeamFrame(world.team).to_team(world.to_field(world.ball.position_body));
-  if (wing == Wing::kLeft && ball_team.y() < -params.wing_dead_band) return FixedCase::kWait;
-  if (wing == Wing::kRight && ball_team.y() > params.wing_dead_band) return FixedCase::kWait;
-  return ball_team.x() < 0 ? FixedCase::kDefend : FixedCase::kAttack;
+  const Eigen::Vector2d p_TeamBall =
+      TeamFrame(world.team).to_team(world.to_field(world.ball.p_Body));
+  if (wing == Wing::kLeft && p_TeamBall.y() < -params.wing_dead_band) return FixedCase::kWait;
+  if (wing == Wing::kRight && p_TeamBall.y() > params.wing_dead_band) return FixedCase::kWait;
+  return p_TeamBall.x() < 0 ? FixedCase::kDefend : FixedCase::kAttack;
 }
 
 Role role_of(FixedCase c) {

@@ -5,9 +5,9 @@
 
 namespace qs::strategy {
 
-Pose2 TeamFrame::to_team(const Pose2& pose_field) const {
-  if (sign_ > 0) return pose_field;
-  return Pose2{-pose_field.x, -pose_field.y, wrap_angle(pose_field.theta + std::numbers::pi)};
+Pose2 TeamFrame::to_team(const Pose2& X_FieldB) const {
+  if (sign_ > 0) return X_FieldB;
+  return Pose2{-X_FieldB.x, -X_FieldB.y, wrap_angle(X_FieldB.theta + std::numbers::pi)};
 }
 
 uint64_t Rng::next() {

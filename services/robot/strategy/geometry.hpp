@@ -21,10 +21,10 @@ namespace qs::strategy {
 class TeamFrame {
  public:
   explicit TeamFrame(Team team) : sign_(team == Team::kBlue ? -1.0 : 1.0) {}
-  Eigen::Vector2d to_team(const Eigen::Vector2d& p_field) const { return sign_ * p_field; }
-  Eigen::Vector2d to_field(const Eigen::Vector2d& p_team) const { return sign_ * p_team; }
-  Pose2 to_team(const Pose2& pose_field) const;
-  Pose2 to_field(const Pose2& pose_team) const { return to_team(pose_team); }  // an involution
+  Eigen::Vector2d to_team(const Eigen::Vector2d& p_Field) const { return sign_ * p_Field; }
+  Eigen::Vector2d to_field(const Eigen::Vector2d& p_Team) const { return sign_ * p_Team; }
+  Pose2 to_team(const Pose2& X_FieldB) const;
+  Pose2 to_field(const Pose2& X_TeamB) const { return to_team(X_TeamB); }  // an involution
 
  private:
   double sign_;

@@ -79,7 +79,7 @@ Situation assess(const WorldModel& world, const PredicateParams& params) {
 
   // halves: from the pose estimate, while it is good enough
   if (world.self.sigma <= params.max_pose_sigma) {
-    const double x_team = TeamFrame(world.team).to_team(world.self.pose_field.position()).x();
+    const double x_team = TeamFrame(world.team).to_team(world.self.X_FieldBody.position()).x();
     s.set(Predicate::kInOwnHalf, x_team < 0);
     s.set(Predicate::kInOpponentHalf, x_team >= 0);
   }
@@ -96,11 +96,11 @@ Situation assess(const WorldModel& world, const PredicateParams& params) {
 
   // who is the closest to the ball
   if (s.ball_distance) {
-    const Eigen::Vector2d ball = world.ball.position_body;
+    const Eigen::Vector2d ball = world.ball.p_Body;
     const auto nearest = [&](const std::vector<PlayerModel>& players) {
       double d = std::numeric_limits<double>::infinity();
       for (const PlayerModel& p : players)
-        if (certain(p)) d = std::min(d, (p.position_body - ball).norm());
+        if (certain(p)) d = std::min(d, (p.p_Body - ball).norm());
       return d;
     };
     const double me = *s.ball_distance;

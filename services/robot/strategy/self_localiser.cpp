@@ -95,14 +95,14 @@ void SelfLocaliser::reset_uniform(double x_min, double x_max, double y_min, doub
   });
 }
 
-void SelfLocaliser::reset_around(const Pose2& pose_field, double sigma_xy, double sigma_theta) {
+void SelfLocaliser::reset_around(const Pose2& X_FieldBody, double sigma_xy, double sigma_theta) {
   if (trace_)
-    std::fprintf(trace_.get(), "A %.17g %.17g %.17g %.17g %.17g\n", pose_field.x, pose_field.y,
-                 pose_field.theta, sigma_xy, sigma_theta);
+    std::fprintf(trace_.get(), "A %.17g %.17g %.17g %.17g %.17g\n", X_FieldBody.x, X_FieldBody.y,
+                 X_FieldBody.theta, sigma_xy, sigma_theta);
   reset([&](Particle& p) {
-    p.x = pose_field.x + sigma_xy * rng_.normal();
-    p.y = pose_field.y + sigma_xy * rng_.normal();
-    p.theta = wrap_angle(pose_field.theta + sigma_theta * rng_.normal());
+    p.x = X_FieldBody.x + sigma_xy * rng_.normal();
+    p.y = X_FieldBody.y + sigma_xy * rng_.normal();
+    p.theta = wrap_angle(X_FieldBody.theta + sigma_theta * rng_.normal());
   });
 }
 
@@ -188,8 +188,9 @@ void SelfLocaliser::apply_pending_motion() {
 }
 
 double SelfLocaliser::likelihood(const Particle& p, const LandmarkSighting& s) const {
-  const Eigen::Vector2d camera_field = Eigen::Vector2d(p.x, p.y) + rotated(s.camera_body, p.theta);
-  const Eigen::Vector2d v = s.landmark_field - camera_field;
+  const Eigen::Vector2d p_FieldCamera =
+      Eigen::Vector2d(p.x, p.y) + rotated(s.p_BodyCamera, p.theta);
+  const Eigen::Vector2d v = s.p_FieldLandmark - p_FieldCamera;
   const double dist = std::max(v.norm(), 1e-3);
   const double db = wrap_angle(s.bearing - (std::atan2(v.y(), v.x()) - p.theta));
   // a wide landmark (a goal mouth, seldom seen whole): its blob's centre may lie anywhere
@@ -230,9 +231,9 @@ void SelfLocaliser::correct(std::span<const LandmarkSighting> sightings) {
   if (trace_) {
     std::fprintf(trace_.get(), "C %zu", sightings.size());
     for (const LandmarkSighting& s : sightings)
-      std::fprintf(trace_.get(), " %.17g %.17g %.17g %.17g %.17g %.17g %.17g", s.landmark_field.x(),
-                   s.landmark_field.y(), s.camera_body.x(), s.camera_body.y(), s.bearing, s.range,
-                   s.half_width);
+      std::fprintf(trace_.get(), " %.17g %.17g %.17g %.17g %.17g %.17g %.17g",
+                   s.p_FieldLandmark.x(), s.p_FieldLandmark.y(), s.p_BodyCamera.x(),
+                   s.p_BodyCamera.y(), s.bearing, s.range, s.half_width);
     std::fprintf(trace_.get(), "\n");
   }
   apply_pending_motion();
@@ -294,12 +295,12 @@ bool SelfLocaliser::draw_from_sighting(const LandmarkSighting& s, Particle& out)
             : (s.log_range_sigma > 0 ? s.log_range_sigma : params_.log_range_sigma) * rng_.normal();
     const double r = s.range * std::exp(-e);
     const double phi = rng_.uniform(-std::numbers::pi, std::numbers::pi);
-    const Eigen::Vector2d camera_field =
-        s.landmark_field + r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
-    const Eigen::Vector2d v = s.landmark_field - camera_field;
+    const Eigen::Vector2d p_FieldCamera =
+        s.p_FieldLandmark + r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    const Eigen::Vector2d v = s.p_FieldLandmark - p_FieldCamera;
     const double theta =
         wrap_angle(std::atan2(v.y(), v.x()) - s.bearing + params_.bearing_sigma * rng_.normal());
-    const Eigen::Vector2d body = camera_field - rotated(s.camera_body, theta);
+    const Eigen::Vector2d body = p_FieldCamera - rotated(s.p_BodyCamera, theta);
     if (std::abs(body.x()) > half_length_ - kWallClearance ||
         std::abs(body.y()) > half_width_ - kWallClearance)
       continue;

@@ -24,16 +24,16 @@ namespace qs::strategy {
 
 // One landmark as the camera saw it.
 struct LandmarkSighting {
-  Eigen::Vector2d landmark_field;  // m, the landmark's known position (a beacon's axis, a
-                                   // goal's mouth centre), field frame
-  Eigen::Vector2d camera_body;     // m, where the camera was, body frame
-  double bearing = 0;              // rad, body-frame direction from the camera to it
-  double range = -1;               // m, rough, from the camera; < 0 if not estimated
-  double half_width = 0;           // m, half the landmark's width across the line of sight
-                                   // (a goal's mouth: its blob's centre may lie anywhere on it)
-  double log_range_sigma = 0;      // 1, core noise of ln(range) of this sighting; 0: the
-                                   // params' (a caller may give a beacon cut by the image
-                                   // edge or a partly hidden one more)
+  Eigen::Vector2d p_FieldLandmark;  // m, the landmark's known position (a beacon's axis, a
+                                    // goal's mouth centre), field frame
+  Eigen::Vector2d p_BodyCamera;     // m, where the camera was, body frame
+  double bearing = 0;               // rad, body-frame direction from the camera to it
+  double range = -1;                // m, rough, from the camera; < 0 if not estimated
+  double half_width = 0;            // m, half the landmark's width across the line of sight
+                                    // (a goal's mouth: its blob's centre may lie anywhere on it)
+  double log_range_sigma = 0;       // 1, core noise of ln(range) of this sighting; 0: the
+                                    // params' (a caller may give a beacon cut by the image
+                                    // edge or a partly hidden one more)
 };
 
 struct LocalisationParams {
@@ -108,7 +108,7 @@ class SelfLocaliser {
   void reset_uniform(double x_min, double x_max, double y_min, double y_max,
                      double theta_centre = 0, double theta_spread = 3.141592653589793);
   // Particles spread normally about a pose.
-  void reset_around(const Pose2& pose_field, double sigma_xy, double sigma_theta);
+  void reset_around(const Pose2& X_FieldBody, double sigma_xy, double sigma_theta);
 
   // Moves the estimate by the odometry at once; the particles follow, with noise for the
   // whole path, at the next correct() (so that 100 calls a second cost one particle move

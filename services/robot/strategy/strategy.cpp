@@ -83,9 +83,9 @@ Strategy::Strategy(const RobotKey& robot, const model::FieldModel& field, Progra
       params_(params),
       field_length_(field.length),
       field_width_(field.width),
-      home_field_(params.home_field ? *params.home_field : default_home(robot, field)),
+      X_FieldHome_(params.X_FieldHome ? *params.X_FieldHome : default_home(robot, field)),
       modeller_(robot.team, field, params.world, params.localisation, mix_seed(params.seed, robot)),
-      behaviours_(robot.team, field, home_field_, params.behaviour),
+      behaviours_(robot.team, field, X_FieldHome_, params.behaviour),
       wing_(wing_of(robot.number)) {
   if (!(params_.decision_period > 0))
     throw std::invalid_argument("StrategyParams.decision_period = " +
@@ -111,7 +111,7 @@ void Strategy::on_kickoff() {
 }
 
 const WorldModel& Strategy::world() const { return modeller_.model(); }
-Pose2 Strategy::pose_estimate() const { return modeller_.model().self.pose_field; }
+Pose2 Strategy::pose_estimate() const { return modeller_.model().self.X_FieldBody; }
 double Strategy::pose_sigma() const { return modeller_.model().self.sigma; }
 int Strategy::selected_rule() const { return learner_ ? learner_->selected() : -1; }
 const std::vector<double>& Strategy::rule_weights() const {
@@ -224,8 +224,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
     out = StrategyOutput{};
     out.kick = true;
     out.kick_left = kick_left_;
-    out.head =
-        behaviours_.ball_usable(w) ? behaviours_.look_at(w.ball.position_body) : last_output_.head;
+    out.head = behaviours_.ball_usable(w) ? behaviours_.look_at(w.ball.p_Body) : last_output_.head;
   } else if (out.kick) {
     kick_until_ = in.time + params_.kick_hold;
     kick_left_ = out.kick_left;
@@ -250,8 +249,8 @@ std::string Strategy::trace_line() const {
       buf, sizeof buf,
       "%.2f %s %d %d %d %.2f %.3f %.3f %.3f %.3f %.3f %.3f %s %.3f %.3f %d %.2f %.2f", w.time,
       role_name(role_), selected_rule(), w.ball.known ? 1 : 0, w.ball.seen ? 1 : 0,
-      w.ball.certainty, w.ball.position_body.x(), w.ball.position_body.y(), w.self.pose_field.x,
-      w.self.pose_field.y, w.self.pose_field.theta, w.self.sigma,
+      w.ball.certainty, w.ball.p_Body.x(), w.ball.p_Body.y(), w.self.X_FieldBody.x,
+      w.self.X_FieldBody.y, w.self.X_FieldBody.theta, w.self.sigma,
       last_output_.kick ? "kick" : kinds[static_cast<int>(m.kind)],
       m.kind == MotionIntent::Kind::kRotate
           ? (m.rotation == MotionIntent::Rotation::kCcw ? m.rotation_rate : -m.rotation_rate)

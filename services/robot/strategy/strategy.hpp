@@ -53,9 +53,9 @@ struct StrategyParams {
   PredicateParams predicates;
   BehaviourParams behaviour;
   FixedModelParams fixed;
-  double decision_period = 0.2;     // s, simulated (SPEC 2.5: every 200 ms)
-  std::optional<Pose2> home_field;  // kick-off pose (withdraw goes there); default_home() if unset
-  uint64_t seed = 1;                // mixed with the robot's identity
+  double decision_period = 0.2;      // s, simulated (SPEC 2.5: every 200 ms)
+  std::optional<Pose2> X_FieldHome;  // kick-off pose (withdraw goes there); default_home() if unset
+  uint64_t seed = 1;                 // mixed with the robot's identity
   // the head's glance for localisation: when the pose sigma exceeds glance_sigma or no goal
   // or beacon was seen for glance_blind, and the ball is not close, the head sweeps for
   // glance_duration every glance_interval
@@ -154,7 +154,7 @@ class Strategy {
   config::LearningConfig learning_config_;
   StrategyParams params_;
   double field_length_, field_width_;  // m
-  Pose2 home_field_;
+  Pose2 X_FieldHome_;
   WorldModeller modeller_;
   std::optional<RuleSet> rules_;
   std::optional<RuleLearner> learner_;

@@ -10,16 +10,16 @@ namespace qs::strategy {
 
 namespace {
 
-void mark_seen(ObjectModel& o, const Eigen::Vector2d& position_body, double capture_time) {
+void mark_seen(ObjectModel& o, const Eigen::Vector2d& p_Body, double capture_time) {
   o.known = true;
   o.seen = true;
-  o.position_body = position_body;
+  o.p_Body = p_Body;
   o.last_seen = capture_time;
 }
 
 }  // namespace
 
-double ObjectModel::bearing() const { return std::atan2(position_body.y(), position_body.x()); }
+double ObjectModel::bearing() const { return std::atan2(p_Body.y(), p_Body.x()); }
 
 void WorldModelParams::validate() const {
   const ParamCheck require("WorldModelParams");
@@ -63,9 +63,9 @@ Eigen::Vector2d WorldModeller::camera_body(double head_pan) const {
           params_.camera_forward * std::sin(head_pan)};
 }
 
-bool WorldModeller::in_view(const Eigen::Vector2d& p_body, double head_pan,
+bool WorldModeller::in_view(const Eigen::Vector2d& p_Body, double head_pan,
                             double head_tilt) const {
-  const Eigen::Vector2d rel = p_body - camera_body(head_pan);
+  const Eigen::Vector2d rel = p_Body - camera_body(head_pan);
   const double horizontal = rel.norm();
   if (horizontal > params_.view_max_distance || horizontal < 0.02) return false;
   const double azimuth = wrap_angle(std::atan2(rel.y(), rel.x()) - head_pan);
@@ -101,9 +101,7 @@ void WorldModeller::dead_reckon(const Odometry& odometry) {
   localiser_.predict(odometry);
   // a point that stood still, seen from the moved body
   const Eigen::Vector2d d{odometry.dx, odometry.dy};
-  const auto move = [&](ObjectModel& o) {
-    o.position_body = rotated(o.position_body - d, -odometry.dtheta);
-  };
+  const auto move = [&](ObjectModel& o) { o.p_Body = rotated(o.p_Body - d, -odometry.dtheta); };
   move(model_.ball);
   move(model_.own_goal);
   move(model_.opponent_goal);
@@ -256,7 +254,7 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan, doub
         frame.capture_time);
     model_.ball.misses = 0;
   } else if (model_.ball.known && std::isfinite(head_tilt) &&
-             in_view(model_.ball.position_body, head_pan, head_tilt)) {
+             in_view(model_.ball.p_Body, head_pan, head_tilt)) {
     // it should be in this picture and is not
     if (++model_.ball.misses >= params_.miss_frames) {
       if (model_.ball.certainty <= params_.missed_certainty) {
@@ -308,7 +306,7 @@ void WorldModeller::track_players(PerceptLabel colour, const std::vector<Eigen::
     PlayerModel* best = nullptr;
     double best_d = params_.player_gate;
     for (PlayerModel& t : tracks) {
-      const double d = (t.position_body - players[i]).norm();
+      const double d = (t.p_Body - players[i]).norm();
       if (!t.seen && d <= best_d) {
         best = &t;
         best_d = d;

@@ -25,15 +25,16 @@ namespace qs::strategy {
 
 // One object of the world as this robot knows it.
 struct ObjectModel {
-  bool known = false;                   // seen at some time and not forgotten since
-  bool seen = false;                    // in the newest frame, and that frame is fresh
-  Eigen::Vector2d position_body{0, 0};  // m, body frame now (dead-reckoned since last_seen)
+  bool known = false;  // seen at some time and not forgotten since
+  bool seen = false;   // in the newest frame, and that frame is fresh
+  // m, the object in the body frame now (p_BodyObject; dead-reckoned since last_seen)
+  Eigen::Vector2d p_Body{0, 0};
   double last_seen = -std::numeric_limits<double>::infinity();  // s
   double certainty = 0;  // 0..1: 1 when seen now, exp(-age / memory) after
   int misses = 0;        // ball: frames in a row that should have shown it and did not
 
-  double distance() const { return position_body.norm(); }  // m, from the body centre
-  double bearing() const;                                   // rad, body frame
+  double distance() const { return p_Body.norm(); }  // m, from the body centre
+  double bearing() const;                            // rad, body frame
 };
 
 struct PlayerModel : ObjectModel {
@@ -41,7 +42,7 @@ struct PlayerModel : ObjectModel {
 };
 
 struct SelfModel {
-  Pose2 pose_field;            // the body's pose estimate, field frame
+  Pose2 X_FieldBody;           // the body's pose estimate, field frame
   double sigma = 1e9;          // m, 1-sigma position uncertainty
   double heading_sigma = 1e9;  // rad
 };
@@ -58,11 +59,11 @@ struct WorldModel {
   std::vector<PlayerModel> opponents;
 
   // Between the body frame and the field frame through the pose estimate.
-  Eigen::Vector2d to_field(const Eigen::Vector2d& p_body) const {
-    return self.pose_field.to_parent(p_body);
+  Eigen::Vector2d to_field(const Eigen::Vector2d& p_Body) const {
+    return self.X_FieldBody.to_parent(p_Body);
   }
-  Eigen::Vector2d to_body(const Eigen::Vector2d& p_field) const {
-    return self.pose_field.to_child(p_field);
+  Eigen::Vector2d to_body(const Eigen::Vector2d& p_Field) const {
+    return self.X_FieldBody.to_child(p_Field);
   }
 };
 
@@ -123,7 +124,7 @@ class WorldModeller {
                            double head_tilt = std::numeric_limits<double>::quiet_NaN());
   // Whether a point on the carpet (body frame, at the ball's centre height) lies well inside
   // the camera's view for these head angles.
-  bool in_view(const Eigen::Vector2d& p_body, double head_pan, double head_tilt) const;
+  bool in_view(const Eigen::Vector2d& p_Body, double head_pan, double head_tilt) const;
 
   // The robot was carried elsewhere: forgets every object and takes the self model from
   // the localiser again (call it after resetting the localiser).

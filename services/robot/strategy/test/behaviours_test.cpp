@@ -10,15 +10,15 @@ namespace {
 
 using Kind = MotionIntent::Kind;
 
-WorldModel red_world(const Pose2& pose, std::optional<Eigen::Vector2d> ball_field) {
+WorldModel red_world(const Pose2& pose, std::optional<Eigen::Vector2d> p_FieldBall) {
   WorldModel w;
   w.team = Team::kRed;
-  w.self.pose_field = pose;
+  w.self.X_FieldBody = pose;
   w.self.sigma = 0.03;
-  if (ball_field) {
+  if (p_FieldBall) {
     w.ball.known = w.ball.seen = true;
     w.ball.certainty = 1;
-    w.ball.position_body = w.to_body(*ball_field);
+    w.ball.p_Body = w.to_body(*p_FieldBall);
   }
   return w;
 }
@@ -27,7 +27,7 @@ PlayerModel opponent_at(const WorldModel& w, const Eigen::Vector2d& field) {
   PlayerModel p;
   p.known = p.seen = true;
   p.certainty = 1;
-  p.position_body = w.to_body(field);
+  p.p_Body = w.to_body(field);
   return p;
 }
 
@@ -128,7 +128,7 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
   WorldModel w = red_world({at.x(), at.y(), std::atan2(u.y(), u.x())}, ball);
   w.opponent_goal.known = true;
   w.opponent_goal.certainty = 1;
-  w.opponent_goal.position_body = {0.0, 1.0};  // vision says: the goal is to my left
+  w.opponent_goal.p_Body = {0.0, 1.0};  // vision says: the goal is to my left
   EXPECT_FALSE(b_.kicker(w).kick);
 }
 
@@ -202,7 +202,7 @@ TEST_F(BehavioursTest, SearchGoesToAStaleBallAndTurnsWhenItIsLost) {
   EXPECT_EQ(b_.search(w).motion.kind, Kind::kRotate);
   w.time = b_.params().search_rotate_time + 1;  // then toward the centre spot, behind the robot
   EXPECT_EQ(b_.search(w).motion.kind, Kind::kRotate);
-  w.self.pose_field = Pose2{1.0, 0, std::numbers::pi};
+  w.self.X_FieldBody = Pose2{1.0, 0, std::numbers::pi};
   EXPECT_EQ(b_.search(w).motion.kind, Kind::kWalk);
 }
 
@@ -215,12 +215,12 @@ TEST_F(BehavioursTest, ATrappedBallIsFreedByWalkingStraightOut) {
   EXPECT_EQ(out->motion.kind, Kind::kWalk);
   EXPECT_LT(out->motion.speed, 0);
   EXPECT_EQ(out->head.tilt, b_.params().tilt_min) << "looks down for it";
-  w.ball.position_body = {-0.08, 0.0};
+  w.ball.p_Body = {-0.08, 0.0};
   out = b_.free_trapped_ball(w);
   ASSERT_TRUE(out);
   EXPECT_GT(out->motion.speed, 0);
   // seen in front of the paws: free, nothing to do
-  w.ball.position_body = {0.13, 0.05};
+  w.ball.p_Body = {0.13, 0.05};
   EXPECT_FALSE(b_.free_trapped_ball(w));
   // believed there but not in the picture (the camera cannot look that low): it is nearer
   w.ball.seen = false;
@@ -228,9 +228,9 @@ TEST_F(BehavioursTest, ATrappedBallIsFreedByWalkingStraightOut) {
   ASSERT_TRUE(out);
   EXPECT_LT(out->motion.speed, 0);
   // beside the body, or seen long ago: not trapped
-  w.ball.position_body = {0.0, 0.2};
+  w.ball.p_Body = {0.0, 0.2};
   EXPECT_FALSE(b_.free_trapped_ball(w));
-  w.ball.position_body = {0.0, 0.0};
+  w.ball.p_Body = {0.0, 0.0};
   w.time = 5 + b_.params().under_memory + 1;
   EXPECT_FALSE(b_.free_trapped_ball(w));
 }
@@ -260,7 +260,7 @@ TEST_F(BehavioursTest, SearchSweepsFarAndNearInTurnAndLooksAtAStaleBall) {
   w.ball.seen = false;
   w.ball.certainty = 0.1;
   const StrategyOutput out = b_.search(w);
-  EXPECT_NEAR(out.head.pan, b_.look_at(w.ball.position_body).pan, 1e-12);
+  EXPECT_NEAR(out.head.pan, b_.look_at(w.ball.p_Body).pan, 1e-12);
   EXPECT_NE(out.motion.kind, Kind::kStop);
 }
 

@@ -9,19 +9,19 @@
 namespace qs::strategy {
 namespace {
 
-// A robot localised at `pose` (field frame) that knows the ball at `ball_field`.
-WorldModel world(Team team, const Pose2& pose, std::optional<Eigen::Vector2d> ball_field,
+// A robot localised at `pose` (field frame) that knows the ball at `p_FieldBall`.
+WorldModel world(Team team, const Pose2& pose, std::optional<Eigen::Vector2d> p_FieldBall,
                  double certainty = 1.0) {
   WorldModel w;
   w.team = team;
   w.time = 10;
-  w.self.pose_field = pose;
+  w.self.X_FieldBody = pose;
   w.self.sigma = 0.03;
-  if (ball_field) {
+  if (p_FieldBall) {
     w.ball.known = true;
     w.ball.seen = certainty >= 1.0;
     w.ball.certainty = certainty;
-    w.ball.position_body = w.to_body(*ball_field);
+    w.ball.p_Body = w.to_body(*p_FieldBall);
   }
   return w;
 }

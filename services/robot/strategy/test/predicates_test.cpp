@@ -11,7 +11,7 @@ ObjectModel object(double x, double y, double certainty, bool seen) {
   ObjectModel o;
   o.known = true;
   o.seen = seen;
-  o.position_body = {x, y};
+  o.p_Body = {x, y};
   o.certainty = certainty;
   return o;
 }
@@ -25,7 +25,7 @@ PlayerModel player(double x, double y, double certainty = 1.0, bool seen = true)
 WorldModel localised_at(double x, double y, Team team = Team::kRed) {
   WorldModel w;
   w.team = team;
-  w.self.pose_field = Pose2{x, y, 0};
+  w.self.X_FieldBody = Pose2{x, y, 0};
   w.self.sigma = 0.05;
   return w;
 }
@@ -139,7 +139,7 @@ TEST(PredicatesTest, FromPerceptsSeeingIsFalseOutsideTheFieldOfView) {
   testing::SyntheticCamera camera(field, cp, 1);
   testing::Scene scene;
   scene.has_ball = true;
-  scene.ball_field = {0.6, 0.0};
+  scene.p_FieldBall = {0.6, 0.0};
   const Pose2 me{0, 0, 0};
   PerceptFrame f = camera.see(me, 0.0, 0.0, scene);
   modeller.update(0.0, &f, {}, 0.0);

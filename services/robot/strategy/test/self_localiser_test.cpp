@@ -35,7 +35,7 @@ class LocalisationTest : public ::testing::Test {
       modeller_.update(t, &f, per_frame, pan);
     }
   }
-  Pose2 estimate() const { return modeller_.model().self.pose_field; }
+  Pose2 estimate() const { return modeller_.model().self.X_FieldBody; }
 
   model::FieldModel field_;
   WorldModeller modeller_;

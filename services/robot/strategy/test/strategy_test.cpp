@@ -178,9 +178,9 @@ TEST_F(StrategyTest, GoToBallDrivesARobotToTheBallAndKicks) {
   KinematicRobot robot{Pose2{-0.8, 0.3, 0.0}};
   const KickReport k = play_until_kick(s, robot, {0.2, -0.3}, 60);
   ASSERT_TRUE(k.kicked) << "robot ended at (" << k.pose.x << ", " << k.pose.y << ")";
-  EXPECT_GT(k.ball_body.x(), 0.05);
-  EXPECT_LT(k.ball_body.x(), 0.3);
-  EXPECT_LT(std::abs(k.ball_body.y()), 0.1);
+  EXPECT_GT(k.p_BodyBall.x(), 0.05);
+  EXPECT_LT(k.p_BodyBall.x(), 0.3);
+  EXPECT_LT(std::abs(k.p_BodyBall.y()), 0.1);
 }
 
 TEST_F(StrategyTest, KickerKicksTowardTheOpponentGoal) {
@@ -194,7 +194,7 @@ TEST_F(StrategyTest, KickerKicksTowardTheOpponentGoal) {
                         << k.pose.theta << ")";
   const double to_goal = std::atan2(0.0 - ball.y(), 1.4 - ball.x());
   EXPECT_LT(std::abs(wrap_angle(k.pose.theta - to_goal)), 0.5) << "heading " << k.pose.theta;
-  EXPECT_LT(std::abs(k.ball_body.y()), 0.1);
+  EXPECT_LT(std::abs(k.p_BodyBall.y()), 0.1);
 }
 
 TEST_F(StrategyTest, NonFiniteInputsAndABackwardClockAreCountedAndSurvived) {

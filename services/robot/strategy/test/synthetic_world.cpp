@@ -7,9 +7,9 @@
 
 namespace qs::strategy::testing {
 
-Pose2 moved(const Pose2& body_field, const Odometry& odometry) {
-  const Eigen::Vector2d p = body_field.to_parent({odometry.dx, odometry.dy});
-  return Pose2{p.x(), p.y(), wrap_angle(body_field.theta + odometry.dtheta)};
+Pose2 moved(const Pose2& X_FieldBody, const Odometry& odometry) {
+  const Eigen::Vector2d p = X_FieldBody.to_parent({odometry.dx, odometry.dy});
+  return Pose2{p.x(), p.y(), wrap_angle(X_FieldBody.theta + odometry.dtheta)};
 }
 
 SyntheticCamera::SyntheticCamera(const model::FieldModel& field,
@@ -17,12 +17,12 @@ SyntheticCamera::SyntheticCamera(const model::FieldModel& field,
     : field_(field), params_(params), rng_(seed) {}
 
 bool SyntheticCamera::add(std::vector<Percept>& out, PerceptLabel label,
-                          const Eigen::Vector2d& target_field, const Pose2& body_field,
+                          const Eigen::Vector2d& p_FieldTarget, const Pose2& X_FieldBody,
                           double head_pan, bool with_distance) {
-  const Eigen::Vector2d camera_body{
+  const Eigen::Vector2d p_BodyCamera{
       params_.camera.neck_x + params_.camera.camera_forward * std::cos(head_pan),
       params_.camera.camera_forward * std::sin(head_pan)};
-  const Eigen::Vector2d v = body_field.to_child(target_field) - camera_body;
+  const Eigen::Vector2d v = X_FieldBody.to_child(p_FieldTarget) - p_BodyCamera;
   const double d = v.norm();
   const double azimuth = wrap_angle(std::atan2(v.y(), v.x()) - head_pan);
   if (std::abs(azimuth) > 0.5 * params_.camera.horizontal_fov || d > params_.max_range)
@@ -39,24 +39,25 @@ bool SyntheticCamera::add(std::vector<Percept>& out, PerceptLabel label,
   return true;
 }
 
-PerceptFrame SyntheticCamera::see(const Pose2& body_field, double head_pan, double time,
+PerceptFrame SyntheticCamera::see(const Pose2& X_FieldBody, double head_pan, double time,
                                   const Scene& scene) {
   PerceptFrame frame;
   frame.capture_time = time;
   for (const model::Beacon& b : field_.beacons)
-    if (add(frame.objects, PerceptLabel::kBeacon, b.position, body_field, head_pan, true))
+    if (add(frame.objects, PerceptLabel::kBeacon, b.position, X_FieldBody, head_pan, true))
       frame.objects.back().beacon_id = b.id;
   if (params_.goals) {
-    add(frame.objects, PerceptLabel::kGoalYellow, {field_.goals[0].x, 0}, body_field, head_pan,
+    add(frame.objects, PerceptLabel::kGoalYellow, {field_.goals[0].x, 0}, X_FieldBody, head_pan,
         true);
-    add(frame.objects, PerceptLabel::kGoalBlue, {field_.goals[1].x, 0}, body_field, head_pan, true);
+    add(frame.objects, PerceptLabel::kGoalBlue, {field_.goals[1].x, 0}, X_FieldBody, head_pan,
+        true);
   }
   if (scene.has_ball)
-    add(frame.objects, PerceptLabel::kBall, scene.ball_field, body_field, head_pan, true);
+    add(frame.objects, PerceptLabel::kBall, scene.p_FieldBall, X_FieldBody, head_pan, true);
   for (const Eigen::Vector2d& r : scene.red_players)
-    add(frame.objects, PerceptLabel::kPlayerRed, r, body_field, head_pan, false);
+    add(frame.objects, PerceptLabel::kPlayerRed, r, X_FieldBody, head_pan, false);
   for (const Eigen::Vector2d& b : scene.blue_players)
-    add(frame.objects, PerceptLabel::kPlayerBlue, b, body_field, head_pan, false);
+    add(frame.objects, PerceptLabel::kPlayerBlue, b, X_FieldBody, head_pan, false);
   return frame;
 }
 
@@ -84,12 +85,12 @@ Odometry KinematicRobot::step(const StrategyOutput& out, double dt) {
 }
 
 KickReport play_until_kick(Strategy& strategy, KinematicRobot& robot,
-                           const Eigen::Vector2d& ball_field, double seconds,
+                           const Eigen::Vector2d& p_FieldBall, double seconds,
                            uint64_t camera_seed) {
   SyntheticCamera camera(model::default_field_model(), {}, camera_seed);
   Scene scene;
   scene.has_ball = true;
-  scene.ball_field = ball_field;
+  scene.p_FieldBall = p_FieldBall;
   Odometry since_last;
   const int ticks = static_cast<int>(seconds * 100);
   for (int tick = 0; tick < ticks; ++tick) {
@@ -105,14 +106,14 @@ KickReport play_until_kick(Strategy& strategy, KinematicRobot& robot,
     }
     const StrategyOutput out = strategy.update(in);
     if (std::getenv("QS_BENCH_TRACE") && tick % 50 == 0) {
-      const Eigen::Vector2d b = robot.pose.to_child(ball_field);
+      const Eigen::Vector2d b = robot.pose.to_child(p_FieldBall);
       std::printf("TRUE (%.2f %.2f %.2f) ball_b (%.3f %.3f) %s\n", robot.pose.x, robot.pose.y,
                   robot.pose.theta, b.x(), b.y(), strategy.trace_line().c_str());
     }
-    if (out.kick) return KickReport{true, t, robot.pose, robot.pose.to_child(ball_field)};
+    if (out.kick) return KickReport{true, t, robot.pose, robot.pose.to_child(p_FieldBall)};
     since_last = robot.step(out, 0.01);
   }
-  return KickReport{false, seconds, robot.pose, robot.pose.to_child(ball_field)};
+  return KickReport{false, seconds, robot.pose, robot.pose.to_child(p_FieldBall)};
 }
 
 }  // namespace qs::strategy::testing

@@ -25,24 +25,24 @@ struct SyntheticCameraParams {
 
 struct Scene {
   bool has_ball = false;
-  Eigen::Vector2d ball_field{0, 0};          // m
+  Eigen::Vector2d p_FieldBall{0, 0};         // m
   std::vector<Eigen::Vector2d> red_players;  // m, field frame
   std::vector<Eigen::Vector2d> blue_players;
 };
 
 // A body pose after an odometry step (the motion given in the body frame before it).
-Pose2 moved(const Pose2& body_field, const Odometry& odometry);
+Pose2 moved(const Pose2& X_FieldBody, const Odometry& odometry);
 
 class SyntheticCamera {
  public:
   SyntheticCamera(const model::FieldModel& field, const SyntheticCameraParams& params,
                   uint64_t seed);
   // What the camera sees from a body pose (field frame) with the head at `head_pan`.
-  PerceptFrame see(const Pose2& body_field, double head_pan, double time, const Scene& scene = {});
+  PerceptFrame see(const Pose2& X_FieldBody, double head_pan, double time, const Scene& scene = {});
 
  private:
-  bool add(std::vector<Percept>& out, PerceptLabel label, const Eigen::Vector2d& target_field,
-           const Pose2& body_field, double head_pan, bool with_distance);
+  bool add(std::vector<Percept>& out, PerceptLabel label, const Eigen::Vector2d& p_FieldTarget,
+           const Pose2& X_FieldBody, double head_pan, bool with_distance);
 
   model::FieldModel field_;
   SyntheticCameraParams params_;
@@ -60,16 +60,16 @@ struct KinematicRobot {
 
 struct KickReport {
   bool kicked = false;
-  double time = 0;                  // s, of the kick (or the end)
-  Pose2 pose;                       // true robot pose then
-  Eigen::Vector2d ball_body{0, 0};  // true ball position in the body frame then, m
+  double time = 0;                   // s, of the kick (or the end)
+  Pose2 pose;                        // true robot pose then
+  Eigen::Vector2d p_BodyBall{0, 0};  // true ball position in the body frame then, m
 };
 
 // Runs the strategy on the robot (100 calls/s, a frame every 7th call: 14.3 frames/s)
 // with a still ball until the first kick or `seconds` of simulated time. With QS_BENCH_TRACE
 // set, prints the true pose, the true ball and Strategy::trace_line() every 0.5 s.
 KickReport play_until_kick(Strategy& strategy, KinematicRobot& robot,
-                           const Eigen::Vector2d& ball_field, double seconds,
+                           const Eigen::Vector2d& p_FieldBall, double seconds,
                            uint64_t camera_seed = 9);
 
 }  // namespace qs::strategy::testing

@@ -46,7 +46,7 @@ TEST_F(WorldModelTest, BallPositionFromAzimuthHeadPanAndDistance) {
   ASSERT_TRUE(w.ball.seen);
   const Eigen::Vector2d camera{0.075 + 0.035 * std::cos(0.5), 0.035 * std::sin(0.5)};
   const Eigen::Vector2d expected = camera + 0.5 * Eigen::Vector2d(std::cos(0.6), std::sin(0.6));
-  EXPECT_NEAR((w.ball.position_body - expected).norm(), 0, 1e-12);
+  EXPECT_NEAR((w.ball.p_Body - expected).norm(), 0, 1e-12);
   EXPECT_NEAR(w.ball.certainty, 1.0, 1e-12);
   EXPECT_TRUE(w.ball.bearing() > 0) << "positive azimuth and pan are to the left";
 }
@@ -64,7 +64,7 @@ TEST_F(WorldModelTest, BallRangeFromTheTiltOnTheCarpetNotFromTheBlobArea) {
   const double h = params_.neck_height + params_.camera_forward * std::sin(tilt) +
                    params_.camera_up * std::cos(tilt);
   const double expected = (h - params_.ball_radius) / std::tan(0.6);
-  EXPECT_NEAR(w.ball.position_body.x(), modeller_.camera_body(0).x() + expected, 1e-9);
+  EXPECT_NEAR(w.ball.p_Body.x(), modeller_.camera_body(0).x() + expected, 1e-9);
   // without a tilt (NaN), vision's range stands
   WorldModeller plain(Team::kRed, field_, {}, {}, 7);
   PerceptFrame g{0, {p}};
@@ -109,7 +109,7 @@ TEST_F(WorldModelTest, ABallMissingWhereTheCameraLooksIsSoonDoubted) {
     other.update(i * 0.07, &e, {}, 1.4, tilt);
   }
   EXPECT_GT(other.model().ball.certainty, 0.8);
-  EXPECT_FALSE(other.in_view(other.model().ball.position_body, 1.4, tilt));
+  EXPECT_FALSE(other.in_view(other.model().ball.p_Body, 1.4, tilt));
 }
 
 TEST_F(WorldModelTest, LargestBallBlobWins) {
@@ -119,13 +119,12 @@ TEST_F(WorldModelTest, LargestBallBlobWins) {
 
 TEST_F(WorldModelTest, DeadReckoningMovesRememberedObjectsOppositeToTheBody) {
   frame(0, {ball_at(0.0, 0.9)});
-  const Eigen::Vector2d start = modeller_.model().ball.position_body;  // about (1, 0)
+  const Eigen::Vector2d start = modeller_.model().ball.p_Body;  // about (1, 0)
   modeller_.update(0.1, nullptr, Odometry{0.3, 0, 0}, 0);
-  EXPECT_NEAR((modeller_.model().ball.position_body - (start - Eigen::Vector2d(0.3, 0))).norm(), 0,
-              1e-12);
+  EXPECT_NEAR((modeller_.model().ball.p_Body - (start - Eigen::Vector2d(0.3, 0))).norm(), 0, 1e-12);
   // a quarter turn to the left puts the ball on the right
   modeller_.update(0.2, nullptr, Odometry{0, 0, std::numbers::pi / 2}, 0);
-  const Eigen::Vector2d p = modeller_.model().ball.position_body;
+  const Eigen::Vector2d p = modeller_.model().ball.p_Body;
   EXPECT_NEAR(p.x(), 0, 1e-9);
   EXPECT_NEAR(p.y(), -(start.x() - 0.3), 1e-9);
 }
@@ -159,7 +158,7 @@ TEST_F(WorldModelTest, PlayersByUniformColourWithRoughDistanceFromArea) {
                                   player_at(PerceptLabel::kPlayerBlue, 0.2, f * f * 0.006 / 4)});
   ASSERT_EQ(w.partners.size(), 1u);
   ASSERT_EQ(w.opponents.size(), 1u);
-  EXPECT_NEAR(w.partners[0].position_body.x(), 0.11 + 1.0, 1e-9);
+  EXPECT_NEAR(w.partners[0].p_Body.x(), 0.11 + 1.0, 1e-9);
   EXPECT_NEAR(w.opponents[0].distance(), 2.1, 0.02);
 
   WorldModeller blue(Team::kBlue, field_, {}, {}, 7);

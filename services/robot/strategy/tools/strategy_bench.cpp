@@ -119,7 +119,7 @@ int do_main(int poses, uint64_t seed) {
     Pose2 truth{rng.uniform(-1.3, 1.3), rng.uniform(-0.8, 0.8),
                 rng.uniform(-std::numbers::pi, std::numbers::pi)};
     const auto record = [&](Errors& e) {
-      const Pose2 est = modeller.model().self.pose_field;
+      const Pose2 est = modeller.model().self.X_FieldBody;
       e.position.push_back(std::hypot(est.x - truth.x, est.y - truth.y));
       e.heading.push_back(std::abs(wrap_angle(est.theta - truth.theta)));
       e.sigma.push_back(modeller.model().self.sigma);
