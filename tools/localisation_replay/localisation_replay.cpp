@@ -161,40 +161,83 @@ void set_param(LocalisationParams& p, const std::string& name, double v) {
   std::exit(2);
 }
 
-int run(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(
-        stderr,
-        "usage: localisation_replay LOG TRACE_DIR [name=value ...] [--dump CSV] [--diagnose]\n");
-    return 2;
-  }
+struct Options {
   LocalisationParams params;
-  std::string dump;
-  bool diagnose = false;
-  std::string verbose;  // a robot's name: print its frames
+  std::string dump;       // CSV of every corrected frame, if given
+  bool diagnose = false;  // print the diagnosis
+  std::string verbose;    // a robot's name: print its frames
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
   for (int i = 3; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--dump" && i + 1 < argc) {
-      dump = argv[++i];
+      o.dump = argv[++i];
     } else if (a == "--verbose" && i + 1 < argc) {
-      verbose = argv[++i];
+      o.verbose = argv[++i];
     } else if (a == "--diagnose") {
-      diagnose = true;
+      o.diagnose = true;
     } else if (auto eq = a.find('='); eq != std::string::npos) {
-      set_param(params, a.substr(0, eq), std::atof(a.c_str() + eq + 1));
+      set_param(o.params, a.substr(0, eq), std::atof(a.c_str() + eq + 1));
     }
   }
-  const model::FieldModel field = model::default_field_model();
+  return o;
+}
 
-  // the recording: truth, vision reports, head pan
-  recording::LogReader log(argv[1]);
+constexpr double kTickS = 0.01;  // s, the default match's control period
+
+// What the tool takes from the recording: truth, vision reports, head pan, game phase.
+struct Recording {
+  std::vector<Truth> truth;                            // by time
+  std::map<RobotKey, std::vector<Report>> reports;     // by capture time
+  std::map<RobotKey, std::map<uint32_t, float>> pans;  // by tick
+  std::map<uint32_t, bool> playing;                    // by tick of each game state
+
+  bool is_playing(double t) const {
+    auto it = playing.upper_bound(static_cast<uint32_t>(std::lround(t / kTickS)));
+    return it != playing.begin() && std::prev(it)->second;
+  }
+  const std::map<uint32_t, float>& pans_of(const RobotKey& robot) const {
+    static const std::map<uint32_t, float> kNone;
+    const auto it = pans.find(robot);
+    return it == pans.end() ? kNone : it->second;
+  }
+};
+
+Truth truth_of(const qs_msg_GroundTruth& gt) {
+  Truth t;
+  t.t = gt.tick * kTickS;
+  for (uint32_t i = 0; i < gt.robots._length; ++i) {
+    const auto& r = gt.robots._buffer[i];
+    const auto& q = r.trunk.orientation;
+    t.robots[dds::from_msg(r.robot)] =
+        Pose2{r.trunk.position.x, r.trunk.position.y,
+              std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))};
+  }
+  return t;
+}
+
+Report report_of(const qs_msg_VisionReport& vr) {
+  Report r;
+  r.capture = static_cast<double>(vr.capture_ns) * 1e-9;
+  for (uint32_t i = 0; i < vr.objects._length; ++i) {
+    const auto& o = vr.objects._buffer[i];
+    r.objects.push_back(
+        {static_cast<int>(o.label), o.beacon_id, o.azimuth, o.distance, o.bbox.x0, o.bbox.x1});
+    if (o.label == qs_msg_OBJ_BEACON || o.label == qs_msg_OBJ_GOAL_YELLOW ||
+        o.label == qs_msg_OBJ_GOAL_BLUE)
+      r.key.push_back(o.distance);
+  }
+  std::sort(r.key.begin(), r.key.end());
+  return r;
+}
+
+Recording read_recording(const std::string& path) {
+  recording::LogReader log(path);
   std::map<int64_t, std::string> topic_of;
   for (const auto& s : log.streams()) topic_of[s.id] = s.topic;
-  std::vector<Truth> truth;
-  std::map<RobotKey, std::vector<Report>> reports;
-  std::map<RobotKey, std::map<uint32_t, float>> pans;  // by tick
-  std::map<uint32_t, bool> playing;
-  const double tick_s = 0.01;  // s, the default match's control period
+  Recording rec;
   dds::Decoded<qs_msg_GroundTruth> gt;
   dds::Decoded<qs_msg_VisionReport> vr;
   dds::Decoded<qs_msg_BodySensors> bs;
@@ -204,252 +247,133 @@ int run(int argc, char** argv) {
       [&](const recording::LoggedSample& s) {
         const std::string& topic = topic_of[s.stream];
         if (topic == topics::kGroundTruth && gt.decode(s.cdr, s.size)) {
-          Truth t;
-          t.t = gt->tick * tick_s;
-          for (uint32_t i = 0; i < gt->robots._length; ++i) {
-            const auto& r = gt->robots._buffer[i];
-            const auto& q = r.trunk.orientation;
-            t.robots[dds::from_msg(r.robot)] =
-                Pose2{r.trunk.position.x, r.trunk.position.y,
-                      std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))};
-          }
-          truth.push_back(std::move(t));
+          rec.truth.push_back(truth_of(*gt));
         } else if (topic == topics::kVisionReport && vr.decode(s.cdr, s.size)) {
-          Report r;
-          r.capture = static_cast<double>(vr->capture_ns) * 1e-9;
-          for (uint32_t i = 0; i < vr->objects._length; ++i) {
-            const auto& o = vr->objects._buffer[i];
-            r.objects.push_back({static_cast<int>(o.label), o.beacon_id, o.azimuth, o.distance,
-                                 o.bbox.x0, o.bbox.x1});
-            if (o.label == qs_msg_OBJ_BEACON || o.label == qs_msg_OBJ_GOAL_YELLOW ||
-                o.label == qs_msg_OBJ_GOAL_BLUE)
-              r.key.push_back(o.distance);
-          }
-          std::sort(r.key.begin(), r.key.end());
-          reports[dds::from_msg(vr->robot)].push_back(std::move(r));
+          rec.reports[dds::from_msg(vr->robot)].push_back(report_of(*vr));
         } else if (topic == topics::kBodySensors && bs.decode(s.cdr, s.size)) {
-          pans[dds::from_msg(bs->robot)][bs->tick] = bs->head_pan;
+          rec.pans[dds::from_msg(bs->robot)][bs->tick] = bs->head_pan;
         } else if (topic == topics::kGameState && gs.decode(s.cdr, s.size)) {
-          playing[gs->tick] = gs->phase == qs_msg_PHASE_PLAYING;
+          rec.playing[gs->tick] = gs->phase == qs_msg_PHASE_PLAYING;
         }
         return true;
       });
-  std::sort(truth.begin(), truth.end(), [](const Truth& a, const Truth& b) { return a.t < b.t; });
-  for (auto& [k, v] : reports)
+  std::sort(rec.truth.begin(), rec.truth.end(),
+            [](const Truth& a, const Truth& b) { return a.t < b.t; });
+  for (auto& [k, v] : rec.reports)
     std::sort(v.begin(), v.end(),
               [](const Report& a, const Report& b) { return a.capture < b.capture; });
-  const auto is_playing = [&](double t) {
-    auto it = playing.upper_bound(static_cast<uint32_t>(std::lround(t / tick_s)));
-    return it != playing.begin() && std::prev(it)->second;
-  };
   std::fprintf(stderr, "log: %zu truth samples, tick %.4f s, %zu robots with vision reports\n",
-               truth.size(), tick_s, reports.size());
+               rec.truth.size(), kTickS, rec.reports.size());
+  return rec;
+}
 
-  std::vector<double> err_all, head_all;
-  size_t within_all = 0, n_all = 0;
-  // diagnosis
+// Which robot a trace is: the one whose reports hold the most of the first corrected
+// frames' distances in order (the range tables quantise: one frame alone is ambiguous).
+const RobotKey* match_robot(const Trace& trace,
+                            const std::map<RobotKey, std::vector<Report>>& reports) {
+  const RobotKey* robot = nullptr;
+  size_t best = 0;
+  for (const auto& [key, rs] : reports) {
+    size_t ri = 0, matched = 0, tried = 0;
+    for (const auto& e : trace.events) {
+      if (e.kind != 'C') continue;
+      if (++tried > 200) break;
+      const auto k = key_of(e.sightings);
+      size_t j = ri;
+      while (j < rs.size() && rs[j].key != k) ++j;
+      if (j < rs.size() && j - ri < 400) {
+        ++matched;
+        ri = j + 1;
+      }
+    }
+    if (matched > best) {
+      best = matched;
+      robot = &key;
+    }
+  }
+  return robot;
+}
+
+// Position and heading errors at the corrected frames in play.
+struct Errors {
+  std::vector<double> err, head;  // m, rad
+  size_t within = 0, n = 0;       // frames within 2 sigma, frames
+
+  void add(const Errors& o) {
+    err.insert(err.end(), o.err.begin(), o.err.end());
+    head.insert(head.end(), o.head.begin(), o.head.end());
+    within += o.within;
+    n += o.n;
+  }
+  // One line without its end: who, frames, quantiles, 2-sigma share.
+  void print(const std::string& who) const {
+    std::printf(
+        "%-8s frames %5zu  err p50 %.3f p90 %.3f p95 %.3f  head p50 %.1f p90 %.1f deg  in 2 sigma "
+        "%.0f%%",
+        who.c_str(), n, quant(err, 0.5), quant(err, 0.9), quant(err, 0.95),
+        quant(head, 0.5) * 180 / std::numbers::pi, quant(head, 0.9) * 180 / std::numbers::pi,
+        n ? 100.0 * static_cast<double>(within) / static_cast<double>(n) : 0.0);
+  }
+};
+
+// The sightings, odometry and blind stretches of all robots against the truth.
+struct Diagnosis {
   std::vector<double> b_err_whole, b_err_cut, g_err, r_err_whole, r_err_cut, r_err_goal, pan_diff;
   std::vector<double> odo_ratio;
   size_t windows = 0, blocked = 0;
   std::vector<double> blind_s;
-  std::FILE* csv = dump.empty() ? nullptr : std::fopen(dump.c_str(), "w");
-  if (csv)
-    std::fprintf(csv, "robot,t,err,head_err,sigma,n_sightings,trace_err,odo_travel,true_travel\n");
 
-  for (const auto& entry : std::filesystem::directory_iterator(argv[2])) {
-    const Trace trace = read_trace(entry.path().string());
-    // which robot: the one whose reports hold the most of the first corrected frames'
-    // distances in order (the range tables quantise: one frame alone is ambiguous)
-    const RobotKey* robot = nullptr;
-    size_t best = 0;
-    for (const auto& [key, rs] : reports) {
-      size_t ri = 0, matched = 0, tried = 0;
-      for (const auto& e : trace.events) {
-        if (e.kind != 'C') continue;
-        if (++tried > 200) break;
-        const auto k = key_of(e.sightings);
-        size_t j = ri;
-        while (j < rs.size() && rs[j].key != k) ++j;
-        if (j < rs.size() && j - ri < 400) {
-          ++matched;
-          ri = j + 1;
-        }
+  // Blind stretches: time between frames with a landmark, in play.
+  void add_blind(const std::vector<Report>& rs, const Recording& rec) {
+    double last = -1;
+    for (const auto& r : rs) {
+      if (!rec.is_playing(r.capture)) {
+        last = -1;
+        continue;
       }
-      if (matched > best) {
-        best = matched;
-        robot = &key;
-      }
+      if (r.key.empty()) continue;
+      if (last >= 0) blind_s.push_back(r.capture - last);
+      last = r.capture;
     }
-    if (!robot) {
-      std::fprintf(stderr, "%s: no robot matches\n", entry.path().c_str());
-      continue;
-    }
-    const std::vector<Report>& rs = reports[*robot];
-    // blind stretches: time between frames with a landmark, in play
-    {
-      double last = -1;
-      for (const auto& r : rs) {
-        if (!is_playing(r.capture)) {
-          last = -1;
-          continue;
-        }
-        if (r.key.empty()) continue;
-        if (last >= 0) blind_s.push_back(r.capture - last);
-        last = r.capture;
-      }
-    }
-    SelfLocaliser loc(field, params, trace.seed);
-    bool first_reset = true;
-    size_t ri = 0;
-    std::vector<double> err, head;
-    size_t within = 0, n = 0, same = 0, compared = 0;
-    double odo_travel = 0;
-    const Pose2* prev_truth = nullptr;
-    Pose2 prev_truth_v;
-    double prev_t = -1;
-    const bool traced_blind = std::any_of(trace.events.begin(), trace.events.end(),
-                                          [](const Event& e) { return e.kind == 'B'; });
-    for (const auto& e : trace.events) {
-      if (e.kind == 'B') {
-        loc.correct({});
-      } else if (e.kind == 'U') {
-        if (first_reset) {
-          first_reset = false;
-          continue;
-        }
-        loc.reset_uniform(e.v[0], e.v[1], e.v[2], e.v[3], e.v[4], e.v[5]);
-        prev_truth = nullptr;
-      } else if (e.kind == 'A') {
-        loc.reset_around(Pose2{e.v[0], e.v[1], e.v[2]}, e.v[3], e.v[4]);
-      } else if (e.kind == 'P') {
-        const Odometry o{e.v[0], e.v[1], e.v[2]};
-        loc.predict(o);
-        odo_travel += std::hypot(o.dx, o.dy);
-      } else if (e.kind == 'C') {
-        const auto k = key_of(e.sightings);
-        // the report of this frame: the next one with these distances (within 400 frames)
-        size_t j = ri;
-        while (j < rs.size() && j - ri < 400 && rs[j].key != k) ++j;
-        if (j >= rs.size() || rs[j].key != k) {
-          loc.correct(e.sightings);
-          continue;
-        }
-        // frames between: those without landmarks are blind frames for the localiser
-        if (!traced_blind && ri > 0)
-          for (size_t b = ri; b < j; ++b)
-            if (rs[b].key.empty()) loc.correct({});
-        ri = j;
-        const Report& r = rs[ri++];
-        loc.correct(e.sightings);
-        const Pose2* t = truth_at(truth, r.capture, *robot);
-        if (!t) continue;
-        const Pose2 est = loc.estimate();
-        const double pe = std::hypot(est.x - t->x, est.y - t->y);
-        const double he = std::abs(wrap_angle(est.theta - t->theta));
-        double trace_err = NAN;
-        if (!verbose.empty() && robot->name() == verbose) {
-          std::printf("t %7.2f err %.3f sigma %.3f est (%.2f %.2f %.2f) true (%.2f %.2f %.2f) |",
-                      r.capture, pe, loc.sigma(), est.x, est.y, est.theta, t->x, t->y, t->theta);
-          for (const LandmarkSighting& s : e.sightings) {
-            const Eigen::Vector2d cam =
-                Eigen::Vector2d(t->x, t->y) + rotated(s.camera_body, t->theta);
-            const Eigen::Vector2d v = s.landmark_field - cam;
-            std::printf(" %s(%.1f,%.1f) b %.2f/%.2f r %.2f/%.2f", s.half_width > 0 ? "G" : "B",
-                        s.landmark_field.x(), s.landmark_field.y(), s.bearing,
-                        wrap_angle(std::atan2(v.y(), v.x()) - t->theta), s.range, v.norm());
-          }
-          std::printf("\n");
-        }
-        if (diagnose && e.kind == 'C') {
-          // sightings against the truth (bearing from the used head pan, as the strategy did)
-          const uint32_t tick = static_cast<uint32_t>(std::lround(r.capture / tick_s));
-          const auto& pr = pans[*robot];
-          auto pit = pr.find(tick);
-          for (size_t i = 0; i < e.sightings.size(); ++i) {
-            const LandmarkSighting& s = e.sightings[i];
-            const Object* obj = nullptr;
-            for (const auto& o : r.objects)
-              if (static_cast<float>(s.range) == o.distance) obj = &o;
-            if (!obj) continue;
-            const double used_pan = wrap_angle(s.bearing - obj->azimuth);
-            if (pit != pr.end()) pan_diff.push_back(wrap_angle(used_pan - pit->second));
-            // camera at the truth with the pan at capture if known
-            const double pan = pit != pr.end() ? pit->second : used_pan;
-            const Eigen::Vector2d cam_body = s.camera_body;  // as used
-            const Eigen::Vector2d cam = Eigen::Vector2d(t->x, t->y) + rotated(cam_body, t->theta);
-            const Eigen::Vector2d v = s.landmark_field - cam;
-            const double true_bearing = wrap_angle(std::atan2(v.y(), v.x()) - t->theta);
-            const double be = wrap_angle(wrap_angle(obj->azimuth + pan) - true_bearing);
-            const double re = std::log(s.range / v.norm());
-            const bool cut = obj->x0 <= 0 || obj->x1 >= 159;
-            if (s.half_width > 0) {
-              g_err.push_back(std::abs(be));
-              r_err_goal.push_back(std::abs(re));
-            } else if (cut) {
-              b_err_cut.push_back(std::abs(be));
-              r_err_cut.push_back(std::abs(re));
-            } else {
-              b_err_whole.push_back(std::abs(be));
-              r_err_whole.push_back(std::abs(re));
-            }
-          }
-        }
-        // odometry against truth between corrected frames
-        // (over about a second: the true displacement against the odometry's path)
-        double true_travel = NAN;
-        if (!prev_truth || r.capture - prev_t > 2.0) {
-          prev_truth = t;
-          prev_truth_v = *t;
-          prev_t = r.capture;
-          odo_travel = 0;
-        } else if (r.capture - prev_t >= 1.0) {
-          true_travel = std::hypot(t->x - prev_truth_v.x, t->y - prev_truth_v.y);
-          if (odo_travel > 0.02 && is_playing(r.capture)) {
-            ++windows;
-            odo_ratio.push_back(true_travel / odo_travel);
-            if (true_travel < 0.3 * odo_travel) ++blocked;
-          }
-          prev_truth = t;
-          prev_truth_v = *t;
-          prev_t = r.capture;
-          odo_travel = 0;
-        }
-        if (is_playing(r.capture)) {
-          err.push_back(pe);
-          head.push_back(he);
-          ++n;
-          within += pe <= 2 * loc.sigma();
-        }
-        if (csv)
-          std::fprintf(csv, "%s,%.3f,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.4f\n", robot->name().c_str(),
-                       r.capture, pe, he, loc.sigma(), e.sightings.size(), trace_err, odo_travel,
-                       true_travel);
-      } else if (e.kind == 'E') {
-        ++compared;
-        const Pose2 est = loc.estimate();
-        if (std::abs(est.x - e.v[0]) < 1e-6 && std::abs(est.y - e.v[1]) < 1e-6) ++same;
-      }
-    }
-    std::printf(
-        "%-8s frames %5zu  err p50 %.3f p90 %.3f p95 %.3f  head p50 %.1f p90 %.1f deg  in 2 sigma "
-        "%.0f%%  "
-        "(estimates as traced: %zu/%zu)\n",
-        robot->name().c_str(), n, quant(err, 0.5), quant(err, 0.9), quant(err, 0.95),
-        quant(head, 0.5) * 180 / std::numbers::pi, quant(head, 0.9) * 180 / std::numbers::pi,
-        n ? 100.0 * static_cast<double>(within) / static_cast<double>(n) : 0.0, same, compared);
-    err_all.insert(err_all.end(), err.begin(), err.end());
-    head_all.insert(head_all.end(), head.begin(), head.end());
-    within_all += within;
-    n_all += n;
   }
-  if (csv) std::fclose(csv);
-  std::printf(
-      "all      frames %5zu  err p50 %.3f p90 %.3f p95 %.3f  head p50 %.1f p90 %.1f deg  in 2 "
-      "sigma %.0f%%\n",
-      n_all, quant(err_all, 0.5), quant(err_all, 0.9), quant(err_all, 0.95),
-      quant(head_all, 0.5) * 180 / std::numbers::pi, quant(head_all, 0.9) * 180 / std::numbers::pi,
-      n_all ? 100.0 * static_cast<double>(within_all) / static_cast<double>(n_all) : 0.0);
-  if (diagnose) {
+
+  // The sightings of one frame against the truth (bearing from the used head pan, as the
+  // strategy did); pans: the robot's head pan by tick.
+  void add_sightings(const Event& e, const Report& r, const Pose2& t,
+                     const std::map<uint32_t, float>& pans) {
+    const uint32_t tick = static_cast<uint32_t>(std::lround(r.capture / kTickS));
+    auto pit = pans.find(tick);
+    for (size_t i = 0; i < e.sightings.size(); ++i) {
+      const LandmarkSighting& s = e.sightings[i];
+      const Object* obj = nullptr;
+      for (const auto& o : r.objects)
+        if (static_cast<float>(s.range) == o.distance) obj = &o;
+      if (!obj) continue;
+      const double used_pan = wrap_angle(s.bearing - obj->azimuth);
+      if (pit != pans.end()) pan_diff.push_back(wrap_angle(used_pan - pit->second));
+      // camera at the truth with the pan at capture if known
+      const double pan = pit != pans.end() ? pit->second : used_pan;
+      const Eigen::Vector2d cam_body = s.camera_body;  // as used
+      const Eigen::Vector2d cam = Eigen::Vector2d(t.x, t.y) + rotated(cam_body, t.theta);
+      const Eigen::Vector2d v = s.landmark_field - cam;
+      const double true_bearing = wrap_angle(std::atan2(v.y(), v.x()) - t.theta);
+      const double be = wrap_angle(wrap_angle(obj->azimuth + pan) - true_bearing);
+      const double re = std::log(s.range / v.norm());
+      const bool cut = obj->x0 <= 0 || obj->x1 >= 159;
+      if (s.half_width > 0) {
+        g_err.push_back(std::abs(be));
+        r_err_goal.push_back(std::abs(re));
+      } else if (cut) {
+        b_err_cut.push_back(std::abs(be));
+        r_err_cut.push_back(std::abs(re));
+      } else {
+        b_err_whole.push_back(std::abs(be));
+        r_err_whole.push_back(std::abs(re));
+      }
+    }
+  }
+
+  void print() const {
     const auto row = [](const char* what, const std::vector<double>& v, double scale) {
       std::printf("  %-34s n %6zu  p50 %.3f  p90 %.3f  p95 %.3f\n", what, v.size(),
                   scale * quant(v, 0.5), scale * quant(v, 0.9), scale * quant(v, 0.95));
@@ -479,6 +403,190 @@ int run(int argc, char** argv) {
       }
     std::printf("  gaps > 2 s without a landmark: %zu, %.0f s in all\n", long_blind, blind_total);
   }
+};
+
+// Replays one robot's trace through the SelfLocaliser of this build: the errors at its
+// corrected frames, the odometry windows and sightings into the diagnosis, a CSV row per
+// matched frame, the frames of the verbose robot on stdout.
+class TraceReplay {
+ public:
+  TraceReplay(const Options& opt, const Recording& rec, const model::FieldModel& field,
+              const Trace& trace, const RobotKey& robot, Diagnosis& diag, std::FILE* csv)
+      : opt_(opt),
+        rec_(rec),
+        trace_(trace),
+        robot_(robot),
+        rs_(rec.reports.at(robot)),
+        diag_(diag),
+        csv_(csv),
+        loc_(field, opt.params, trace.seed),
+        traced_blind_(std::any_of(trace.events.begin(), trace.events.end(),
+                                  [](const Event& e) { return e.kind == 'B'; })) {}
+
+  void run() {
+    for (const auto& e : trace_.events) {
+      if (e.kind == 'B') {
+        loc_.correct({});
+      } else if (e.kind == 'U') {
+        if (first_reset_) {
+          first_reset_ = false;
+          continue;
+        }
+        loc_.reset_uniform(e.v[0], e.v[1], e.v[2], e.v[3], e.v[4], e.v[5]);
+        has_prev_truth_ = false;
+      } else if (e.kind == 'A') {
+        loc_.reset_around(Pose2{e.v[0], e.v[1], e.v[2]}, e.v[3], e.v[4]);
+      } else if (e.kind == 'P') {
+        const Odometry o{e.v[0], e.v[1], e.v[2]};
+        loc_.predict(o);
+        odo_travel_ += std::hypot(o.dx, o.dy);
+      } else if (e.kind == 'C') {
+        correct(e);
+      } else if (e.kind == 'E') {
+        ++compared_;
+        const Pose2 est = loc_.estimate();
+        if (std::abs(est.x - e.v[0]) < 1e-6 && std::abs(est.y - e.v[1]) < 1e-6) ++same_;
+      }
+    }
+  }
+  const Errors& errors() const { return errors_; }
+  size_t same() const { return same_; }          // estimates equal to the traced ones
+  size_t compared() const { return compared_; }  // traced estimates
+
+ private:
+  void correct(const Event& e) {
+    const auto k = key_of(e.sightings);
+    // the report of this frame: the next one with these distances (within 400 frames)
+    size_t j = ri_;
+    while (j < rs_.size() && j - ri_ < 400 && rs_[j].key != k) ++j;
+    if (j >= rs_.size() || rs_[j].key != k) {
+      loc_.correct(e.sightings);
+      return;
+    }
+    // frames between: those without landmarks are blind frames for the localiser
+    if (!traced_blind_ && ri_ > 0)
+      for (size_t b = ri_; b < j; ++b)
+        if (rs_[b].key.empty()) loc_.correct({});
+    ri_ = j;
+    const Report& r = rs_[ri_++];
+    loc_.correct(e.sightings);
+    const Pose2* t = truth_at(rec_.truth, r.capture, robot_);
+    if (!t) return;
+    const Pose2 est = loc_.estimate();
+    const double pe = std::hypot(est.x - t->x, est.y - t->y);
+    const double he = std::abs(wrap_angle(est.theta - t->theta));
+    const double trace_err = NAN;
+    if (!opt_.verbose.empty() && robot_.name() == opt_.verbose) print_frame(e, r, *t, est, pe);
+    if (opt_.diagnose) diag_.add_sightings(e, r, *t, rec_.pans_of(robot_));
+    const double true_travel = odometry_window(r, *t);
+    if (rec_.is_playing(r.capture)) {
+      errors_.err.push_back(pe);
+      errors_.head.push_back(he);
+      ++errors_.n;
+      errors_.within += pe <= 2 * loc_.sigma();
+    }
+    if (csv_)
+      std::fprintf(csv_, "%s,%.3f,%.4f,%.4f,%.4f,%zu,%.4f,%.4f,%.4f\n", robot_.name().c_str(),
+                   r.capture, pe, he, loc_.sigma(), e.sightings.size(), trace_err, odo_travel_,
+                   true_travel);
+  }
+
+  void print_frame(const Event& e, const Report& r, const Pose2& t, const Pose2& est,
+                   double pe) const {
+    std::printf("t %7.2f err %.3f sigma %.3f est (%.2f %.2f %.2f) true (%.2f %.2f %.2f) |",
+                r.capture, pe, loc_.sigma(), est.x, est.y, est.theta, t.x, t.y, t.theta);
+    for (const LandmarkSighting& s : e.sightings) {
+      const Eigen::Vector2d cam = Eigen::Vector2d(t.x, t.y) + rotated(s.camera_body, t.theta);
+      const Eigen::Vector2d v = s.landmark_field - cam;
+      std::printf(" %s(%.1f,%.1f) b %.2f/%.2f r %.2f/%.2f", s.half_width > 0 ? "G" : "B",
+                  s.landmark_field.x(), s.landmark_field.y(), s.bearing,
+                  wrap_angle(std::atan2(v.y(), v.x()) - t.theta), s.range, v.norm());
+    }
+    std::printf("\n");
+  }
+
+  // Odometry against truth between corrected frames (over about a second: the true
+  // displacement against the odometry's path). Returns the true travel of a window that
+  // closes at this frame, else NaN.
+  double odometry_window(const Report& r, const Pose2& t) {
+    double true_travel = NAN;
+    if (!has_prev_truth_ || r.capture - prev_t_ > 2.0) {
+      start_window(r, t);
+    } else if (r.capture - prev_t_ >= 1.0) {
+      true_travel = std::hypot(t.x - prev_truth_.x, t.y - prev_truth_.y);
+      if (odo_travel_ > 0.02 && rec_.is_playing(r.capture)) {
+        ++diag_.windows;
+        diag_.odo_ratio.push_back(true_travel / odo_travel_);
+        if (true_travel < 0.3 * odo_travel_) ++diag_.blocked;
+      }
+      start_window(r, t);
+    }
+    return true_travel;
+  }
+  void start_window(const Report& r, const Pose2& t) {
+    has_prev_truth_ = true;
+    prev_truth_ = t;
+    prev_t_ = r.capture;
+    odo_travel_ = 0;
+  }
+
+  const Options& opt_;
+  const Recording& rec_;
+  const Trace& trace_;
+  const RobotKey& robot_;
+  const std::vector<Report>& rs_;  // the robot's reports
+  Diagnosis& diag_;
+  std::FILE* csv_;
+  SelfLocaliser loc_;
+  const bool traced_blind_;  // the trace holds its blind frames ('B')
+  bool first_reset_ = true;  // the first uniform reset is the localiser's construction
+  size_t ri_ = 0;            // the next report to match
+  Errors errors_;
+  size_t same_ = 0, compared_ = 0;
+  double odo_travel_ = 0;  // m, odometry's path since the window's start
+  bool has_prev_truth_ = false;
+  Pose2 prev_truth_;  // the truth at the window's start
+  double prev_t_ = -1;
+};
+
+// Replays every trace in dir, prints a line per robot; the errors of all robots.
+Errors replay_traces(const Options& opt, const Recording& rec, const char* dir, Diagnosis& diag) {
+  const model::FieldModel field = model::default_field_model();
+  std::FILE* csv = opt.dump.empty() ? nullptr : std::fopen(opt.dump.c_str(), "w");
+  if (csv)
+    std::fprintf(csv, "robot,t,err,head_err,sigma,n_sightings,trace_err,odo_travel,true_travel\n");
+  Errors all;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const Trace trace = read_trace(entry.path().string());
+    const RobotKey* robot = match_robot(trace, rec.reports);
+    if (!robot) {
+      std::fprintf(stderr, "%s: no robot matches\n", entry.path().c_str());
+      continue;
+    }
+    diag.add_blind(rec.reports.at(*robot), rec);
+    TraceReplay replay(opt, rec, field, trace, *robot, diag, csv);
+    replay.run();
+    replay.errors().print(robot->name());
+    std::printf("  (estimates as traced: %zu/%zu)\n", replay.same(), replay.compared());
+    all.add(replay.errors());
+  }
+  if (csv) std::fclose(csv);
+  return all;
+}
+
+int run(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(
+        stderr,
+        "usage: localisation_replay LOG TRACE_DIR [name=value ...] [--dump CSV] [--diagnose]\n");
+    return 2;
+  }
+  const Options opt = parse_options(argc, argv);
+  const Recording rec = read_recording(argv[1]);
+  Diagnosis diag;
+  replay_traces(opt, rec, argv[2], diag).print("all");
+  std::printf("\n");
+  if (opt.diagnose) diag.print();
   return 0;
 }
 
