@@ -133,42 +133,47 @@ void print_info(const LogReader& log, std::ostream& out) {
   }
 }
 
-int do_main(int argc, char** argv) {
-  CLI::App app{
-      "quadsoccer replay: republishes a recording with its partitions and timing, or summarises "
-      "it"};
+// The command line: the recording and which mode.
+struct Args {
   std::string file;
   bool info = false;
   bool localisation = false;
   double skip_s = 0;
   std::string csv;
   ReplayOptions options;
-  double wait_timeout = 10;
   std::vector<std::string> diff;
   bool json = false, trail = false, digest = false;
-  app.add_option("file", file, "recording (SQLite) written by quadsoccer-monitor");
-  app.add_option("--diff", diff,
+};
+
+// Parses the command line into args; returns -1 to go on, else the exit code (help, error).
+int parse_args(int argc, char** argv, Args& a) {
+  CLI::App app{
+      "quadsoccer replay: republishes a recording with its partitions and timing, or summarises "
+      "it"};
+  double wait_timeout = 10;
+  app.add_option("file", a.file, "recording (SQLite) written by quadsoccer-monitor");
+  app.add_option("--diff", a.diff,
                  "compare two recordings tick by tick (A.db B.db): exit 0 identical, 1 different, "
                  "3 no difference but gaps or unequal lengths")
       ->expected(2);
-  app.add_flag("--json", json, "with --diff: one JSON object instead of a line per finding");
-  app.add_flag("--trail", trail,
+  app.add_flag("--json", a.json, "with --diff: one JSON object instead of a line per finding");
+  app.add_flag("--trail", a.trail,
                "print the recording's hash trail, a line 'tick world_hash' per tick, and exit");
-  app.add_flag("--digest", digest, "with --trail: one digest of the whole trail instead");
-  app.add_flag("--info", info, "print what the recording holds and exit");
-  app.add_flag("--localisation", localisation,
+  app.add_flag("--digest", a.digest, "with --trail: one digest of the whole trail instead");
+  app.add_flag("--info", a.info, "print what the recording holds and exit");
+  app.add_flag("--localisation", a.localisation,
                "print the robots' self-localisation error against ground truth and exit");
-  app.add_option("--skip-after-kickoff", skip_s,
+  app.add_option("--skip-after-kickoff", a.skip_s,
                  "with --localisation: leave out the first seconds after each kick-off")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--csv", csv,
+  app.add_option("--csv", a.csv,
                  "with --localisation: also write every matched status as CSV to this file");
-  app.add_option("--rate", options.rate, "speed factor (0 = as fast as possible)")
+  app.add_option("--rate", a.options.rate, "speed factor (0 = as fast as possible)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--domain", options.domain.domain_id, "DDS domain id (0..230)");
-  app.add_option("--dds-config", options.domain.config_file,
+  app.add_option("--domain", a.options.domain.domain_id, "DDS domain id (0..230)");
+  app.add_option("--dds-config", a.options.domain.config_file,
                  "Cyclone XML for multi-host use (default: loopback only)");
-  app.add_option("--wait-readers", options.wait_readers,
+  app.add_option("--wait-readers", a.options.wait_readers,
                  "readers every writer must have matched before the start (0 = do not wait)");
   app.add_option("--wait-timeout", wait_timeout, "seconds to wait for those readers")
       ->check(CLI::NonNegativeNumber);
@@ -180,73 +185,85 @@ int do_main(int argc, char** argv) {
     std::cerr << "quadsoccer-replay: " << e.what() << "\n";
     return 2;
   }
-  options.wait_timeout = std::chrono::milliseconds(static_cast<int64_t>(wait_timeout * 1000));
-  if (file.empty() == diff.empty()) {
+  a.options.wait_timeout = std::chrono::milliseconds(static_cast<int64_t>(wait_timeout * 1000));
+  if (a.file.empty() == a.diff.empty()) {
     std::cerr << "quadsoccer-replay: give one recording, or --diff A B (see --help)\n";
     return 2;
   }
+  return -1;
+}
 
+// --localisation: the robots' self-localisation error against ground truth, the pairs to csv.
+int run_localisation(const LogReader& log, const Args& a) {
+  std::vector<PoseErrorSample> pairs;
+  const LocalisationReport r = localisation_error(log, a.skip_s, &pairs);
+  if (r.all.samples == 0) {
+    std::cerr << "quadsoccer-replay: " << a.file
+              << " holds no robot status in play with ground truth of its tick (record with "
+                 "the truth "
+                 "partition, e.g. ./quadsoccer match --log FILE)\n";
+    return 2;
+  }
+  std::cout << format_localisation_report(r);
+  if (!a.csv.empty()) {
+    std::ofstream f(a.csv);
+    f << "robot,tick,error_m,heading_error_rad,sigma_m\n";
+    for (const auto& p : pairs)
+      f << p.robot.name() << ',' << p.tick << ',' << p.error_m << ',' << p.heading_error_rad << ','
+        << p.sigma_m << '\n';
+    if (!f) {
+      std::cerr << "quadsoccer-replay: cannot write " << a.csv << "\n";
+      return 2;
+    }
+  }
+  return 0;
+}
+
+// Republishes the recording on its domain; 1 if a reliable reader missed samples.
+int run_replay(const LogReader& log, const Args& a) {
+  a.options.domain.validate();
+  Replayer replayer(log, a.options);
+  for (const auto& t : replayer.unknown_topics())
+    std::cerr << "quadsoccer-replay: skipping topic '" << t << "' (unknown to this build)\n";
+  char rate[32] = "max";
+  if (a.options.rate > 0) std::snprintf(rate, sizeof rate, "%gx", a.options.rate);
+  std::cout << "replay: " << a.file << " on domain " << a.options.domain.domain_id << ", "
+            << replayer.writer_count() << " writers, rate " << rate << std::endl;
+  replayer.wait_for_readers();
+  const ReplayStats s = replayer.run(std::cerr);
+  std::cout << "replay: published " << s.published << " samples in " << seconds(s.seconds) << " s";
+  if (s.refused) std::cout << ", refused " << s.refused << " corrupt";
+  if (s.skipped) std::cout << ", skipped " << s.skipped << " of unknown topics";
+  if (s.interrupted) std::cout << " (interrupted)";
+  if (s.undelivered == 0 && s.unacknowledged.empty() && !s.interrupted)
+    std::cout << ", every reliable reader acknowledged every sample";
+  std::cout << std::endl;
+  if (s.undelivered || !s.unacknowledged.empty()) {
+    std::string writers;
+    for (const auto& w : s.unacknowledged) writers += (writers.empty() ? "" : ", ") + w;
+    std::cerr << "quadsoccer-replay: " << s.undelivered
+              << " samples not delivered (no acknowledgement for "
+              << kReplayMaxBlocking.count() / 1000 << " s)";
+    if (!writers.empty()) std::cerr << "; not acknowledged at the end: " << writers;
+    std::cerr << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int do_main(int argc, char** argv) {
+  Args a;
+  if (const int code = parse_args(argc, argv, a); code >= 0) return code;
   try {
-    if (!diff.empty()) return run_diff(diff[0], diff[1], json, std::cout);
-    if (trail) return run_trail(file, digest, std::cout, std::cerr);
-    const LogReader log(file);
-    if (info) {
+    if (!a.diff.empty()) return run_diff(a.diff[0], a.diff[1], a.json, std::cout);
+    if (a.trail) return run_trail(a.file, a.digest, std::cout, std::cerr);
+    const LogReader log(a.file);
+    if (a.info) {
       print_info(log, std::cout);
       return 0;
     }
-    if (localisation) {
-      std::vector<PoseErrorSample> pairs;
-      const LocalisationReport r = localisation_error(log, skip_s, &pairs);
-      if (r.all.samples == 0) {
-        std::cerr << "quadsoccer-replay: " << file
-                  << " holds no robot status in play with ground truth of its tick (record with "
-                     "the truth "
-                     "partition, e.g. ./quadsoccer match --log FILE)\n";
-        return 2;
-      }
-      std::cout << format_localisation_report(r);
-      if (!csv.empty()) {
-        std::ofstream f(csv);
-        f << "robot,tick,error_m,heading_error_rad,sigma_m\n";
-        for (const auto& p : pairs)
-          f << p.robot.name() << ',' << p.tick << ',' << p.error_m << ',' << p.heading_error_rad
-            << ',' << p.sigma_m << '\n';
-        if (!f) {
-          std::cerr << "quadsoccer-replay: cannot write " << csv << "\n";
-          return 2;
-        }
-      }
-      return 0;
-    }
-    options.domain.validate();
-    Replayer replayer(log, options);
-    for (const auto& t : replayer.unknown_topics())
-      std::cerr << "quadsoccer-replay: skipping topic '" << t << "' (unknown to this build)\n";
-    char rate[32] = "max";
-    if (options.rate > 0) std::snprintf(rate, sizeof rate, "%gx", options.rate);
-    std::cout << "replay: " << file << " on domain " << options.domain.domain_id << ", "
-              << replayer.writer_count() << " writers, rate " << rate << std::endl;
-    replayer.wait_for_readers();
-    const ReplayStats s = replayer.run(std::cerr);
-    std::cout << "replay: published " << s.published << " samples in " << seconds(s.seconds)
-              << " s";
-    if (s.refused) std::cout << ", refused " << s.refused << " corrupt";
-    if (s.skipped) std::cout << ", skipped " << s.skipped << " of unknown topics";
-    if (s.interrupted) std::cout << " (interrupted)";
-    if (s.undelivered == 0 && s.unacknowledged.empty() && !s.interrupted)
-      std::cout << ", every reliable reader acknowledged every sample";
-    std::cout << std::endl;
-    if (s.undelivered || !s.unacknowledged.empty()) {
-      std::string writers;
-      for (const auto& w : s.unacknowledged) writers += (writers.empty() ? "" : ", ") + w;
-      std::cerr << "quadsoccer-replay: " << s.undelivered
-                << " samples not delivered (no acknowledgement for "
-                << kReplayMaxBlocking.count() / 1000 << " s)";
-      if (!writers.empty()) std::cerr << "; not acknowledged at the end: " << writers;
-      std::cerr << "\n";
-      return 1;
-    }
-    return 0;
+    if (a.localisation) return run_localisation(log, a);
+    return run_replay(log, a);
   } catch (const LogError& e) {
     std::cerr << "quadsoccer-replay: " << e.what() << "\n";
     return 2;
