@@ -81,21 +81,17 @@ struct OpenCvChain {
   }
 };
 
-int do_main(int argc, char** argv) {
-  int n_frames = 16;
-  int iterations = 20000;
-  int width = 176;
-  int height = 144;
-  CLI::App app{"vision_bench: per-frame time of the vision pipeline against OpenCV"};
-  app.add_option("--frames", n_frames, "distinct synthetic frames")->check(CLI::Range(1, 1000));
-  app.add_option("--iterations", iterations, "timed runs per method")
-      ->check(CLI::Range(10, 10000000));
-  app.add_option("--width", width, "px (even)")->check(CLI::Range(16, 4096));
-  app.add_option("--height", height, "px")->check(CLI::Range(16, 4096));
-  CLI11_PARSE(app, argc, argv);
-  if (width % 2) width += 1;
-  cv::setNumThreads(1);  // one core, as onboard
+// The frames, their size and the timed runs per row.
+struct Bench {
+  std::vector<Frame> frames;
+  int width = 0, height = 0, iterations = 0;
+  size_t nf() const { return frames.size(); }
+  Stat time(const std::function<void(size_t)>& f) const { return time_it(nf(), iterations, f); }
+};
 
+volatile size_t sink = 0;  // keeps the timed results alive
+
+std::vector<Frame> make_frames(int n_frames, int width, int height) {
   std::vector<Frame> frames;
   for (int i = 0; i < n_frames; ++i) {
     Frame f;
@@ -104,34 +100,39 @@ int do_main(int argc, char** argv) {
     f.yuyv = yuv444_to_yuyv(f.yuv444);
     frames.push_back(std::move(f));
   }
-  const size_t nf = frames.size();
-  const VisionCalibration cal = default_calibration();
-  const CameraGeometry camera = example_scene(1).camera;
-  VisionPipeline pipeline(cal);
-  volatile size_t sink = 0;
+  return frames;
+}
 
-  // what the frames hold, for the record
-  double objects = 0, components = 0;
-  for (const Frame& f : frames) {
-    const auto& p = pipeline.process(view_yuyv(f.yuyv, width, height), camera);
-    objects += static_cast<double>(p.objects.size());
-    components += p.components;
-  }
+// The rows of the table, in its order.
+struct Timings {
+  bool avx2 = false;  // AVX2 paths on
+  Stat full_yuyv, full_444, full_portable;
+  Stat classify, open, planes, label;
+  Stat cv_full, cv_inrange, cv_open, cv_lut;
+  Stat memcpy;
+};
 
-  // whole pipeline
-  const Stat full_yuyv = time_it(nf, iterations, [&](size_t i) {
-    sink = sink + pipeline.process(view_yuyv(frames[i].yuyv, width, height), camera).objects.size();
+// Whole pipeline: YUYV in, YUV444 in, YUYV with AVX2 off.
+void time_pipeline(const Bench& b, VisionPipeline& pipeline, const CameraGeometry& camera,
+                   Timings& t) {
+  t.full_yuyv = b.time([&](size_t i) {
+    sink = sink +
+           pipeline.process(view_yuyv(b.frames[i].yuyv, b.width, b.height), camera).objects.size();
   });
-  const Stat full_444 = time_it(nf, iterations, [&](size_t i) {
-    sink = sink + pipeline.process(view_yuv444(frames[i].yuv444), camera).objects.size();
+  t.full_444 = b.time([&](size_t i) {
+    sink = sink + pipeline.process(view_yuv444(b.frames[i].yuv444), camera).objects.size();
   });
-  const bool avx2 = set_avx2_enabled(false);
-  const Stat full_portable = time_it(nf, iterations, [&](size_t i) {
-    sink = sink + pipeline.process(view_yuyv(frames[i].yuyv, width, height), camera).objects.size();
+  t.avx2 = set_avx2_enabled(false);
+  t.full_portable = b.time([&](size_t i) {
+    sink = sink +
+           pipeline.process(view_yuyv(b.frames[i].yuyv, b.width, b.height), camera).objects.size();
   });
-  set_avx2_enabled(avx2);
+  set_avx2_enabled(t.avx2);
+}
 
-  // stage by stage, with the library's stage API
+// Stage by stage, with the library's stage API (each row includes the stages before it).
+void time_stages(const Bench& b, const VisionCalibration& cal, Timings& t) {
+  const int width = b.width, height = b.height;
   const ColourTable table = make_colour_table(cal.templates());
   ClassImage classes(width, height, kErodeBorder), opened(width, height, 0);
   Opening3x3 opening;
@@ -142,20 +143,19 @@ int do_main(int argc, char** argv) {
   std::vector<ImageObject> objs;
   comps.reserve(4096);
   objs.reserve(1024);
-  const Stat t_classify = time_it(nf, iterations, [&](size_t i) {
-    classify(view_yuyv(frames[i].yuyv, width, height), table, classes);
-  });
-  const Stat t_open = time_it(nf, iterations, [&](size_t i) {
-    classify(view_yuyv(frames[i].yuyv, width, height), table, classes);  // subtracted below
+  t.classify = b.time(
+      [&](size_t i) { classify(view_yuyv(b.frames[i].yuyv, width, height), table, classes); });
+  t.open = b.time([&](size_t i) {
+    classify(view_yuyv(b.frames[i].yuyv, width, height), table, classes);  // subtracted below
     opening.apply(classes, opened);
   });
-  const Stat t_planes = time_it(nf, iterations, [&](size_t i) {
-    classify(view_yuyv(frames[i].yuyv, width, height), table, classes);
+  t.planes = b.time([&](size_t i) {
+    classify(view_yuyv(b.frames[i].yuyv, width, height), table, classes);
     opening.apply(classes, opened);
     to_bit_planes(opened, planes);
   });
-  const Stat t_label = time_it(nf, iterations, [&](size_t i) {
-    classify(view_yuyv(frames[i].yuyv, width, height), table, classes);
+  t.label = b.time([&](size_t i) {
+    classify(view_yuyv(b.frames[i].yuyv, width, height), table, classes);
     opening.apply(classes, opened);
     to_bit_planes(opened, planes);
     comps.clear();
@@ -169,68 +169,111 @@ int do_main(int argc, char** argv) {
     }
     sink = sink + objs.size();
   });
+}
 
-  // OpenCV
-  OpenCvChain cv_chain(cal);
-  const Stat cv_full = time_it(nf, iterations, [&](size_t i) {
-    sink = sink + static_cast<size_t>(cv_chain.run(frames[i].yuv444));
-  });
-  const Stat cv_inrange =
-      time_it(nf, iterations, [&](size_t i) { cv_chain.run(frames[i].yuv444, 1); });
-  const Stat cv_open =
-      time_it(nf, iterations, [&](size_t i) { cv_chain.run(frames[i].yuv444, 2); });
+// OpenCV's chain and its stages, one cv::LUT pass, a memcpy (b: non-const for cv::Mat views).
+void time_floors(Bench& b, OpenCvChain& cv_chain, Timings& t) {
+  t.cv_full = b.time(
+      [&](size_t i) { sink = sink + static_cast<size_t>(cv_chain.run(b.frames[i].yuv444)); });
+  t.cv_inrange = b.time([&](size_t i) { cv_chain.run(b.frames[i].yuv444, 1); });
+  t.cv_open = b.time([&](size_t i) { cv_chain.run(b.frames[i].yuv444, 2); });
   cv::Mat lut(1, 256, CV_8U), lut_out;
   for (int i = 0; i < 256; ++i) lut.at<uint8_t>(i) = static_cast<uint8_t>(255 - i);
-  const Stat cv_lut = time_it(nf, iterations, [&](size_t i) {
-    const cv::Mat src(height, width * 2, CV_8UC1, frames[i].yuyv.data());
+  t.cv_lut = b.time([&](size_t i) {
+    const cv::Mat src(b.height, b.width * 2, CV_8UC1, b.frames[i].yuyv.data());
     cv::LUT(src, lut, lut_out);
   });
-
-  std::vector<uint8_t> copy(frames[0].yuyv.size());
-  const Stat t_memcpy = time_it(nf, iterations, [&](size_t i) {
-    std::memcpy(copy.data(), frames[i].yuyv.data(), copy.size());
+  std::vector<uint8_t> copy(b.frames[0].yuyv.size());
+  t.memcpy = b.time([&](size_t i) {
+    std::memcpy(copy.data(), b.frames[i].yuyv.data(), copy.size());
     sink = sink + copy[i];
   });
+}
 
-  // agreement on component counts (our area filter off) with OpenCV's chain on YUV444
+// Frames on which our component count (area filter off) equals OpenCV's chain on YUV444.
+int count_agreement(const Bench& b, const VisionCalibration& cal, const CameraGeometry& camera,
+                    OpenCvChain& cv_chain) {
   VisionCalibration no_filter = cal;
   for (auto& c : no_filter.colours) c.min_area_px = 0;
   VisionPipeline unfiltered(no_filter);
   int agree = 0;
-  for (size_t i = 0; i < nf; ++i) {
-    const uint32_t ours = unfiltered.process(view_yuv444(frames[i].yuv444), camera).components;
-    agree += static_cast<int>(ours) == cv_chain.run(frames[i].yuv444) ? 1 : 0;
+  for (size_t i = 0; i < b.nf(); ++i) {
+    const uint32_t ours = unfiltered.process(view_yuv444(b.frames[i].yuv444), camera).components;
+    agree += static_cast<int>(ours) == cv_chain.run(b.frames[i].yuv444) ? 1 : 0;
   }
+  return agree;
+}
 
+// objects, components: per frame.
+void print_table(const Bench& b, double objects, double components, const Timings& t, int agree) {
+  const size_t nf = b.nf();
   std::printf(
       "frames: %zu synthetic %dx%d (carpet, wall band, ball, beacon, goal, player, noise sigma 2), "
       "%.1f objects and %.1f components per frame; %d timed runs per row; one thread; AVX2 paths "
       "%s\n\n",
-      nf, width, height, objects / static_cast<double>(nf), components / static_cast<double>(nf),
-      iterations, avx2 ? "on" : "off (CPU lacks AVX2)");
+      nf, b.width, b.height, objects, components, b.iterations,
+      t.avx2 ? "on" : "off (CPU lacks AVX2)");
   std::printf("| what | median us | p90 us | vs our pipeline |\n|---|---:|---:|---:|\n");
   auto row = [&](const char* what, const Stat& s) {
     std::printf("| %s | %.2f | %.2f | %.2fx |\n", what, s.median_us, s.p90_us,
-                s.median_us / full_yuyv.median_us);
+                s.median_us / t.full_yuyv.median_us);
   };
-  row("ours: whole pipeline, YUYV in (classify .. spotting)", full_yuyv);
-  row("ours: whole pipeline, YUV444 in (scalar classification)", full_444);
-  row("ours: whole pipeline, YUYV in, AVX2 off (SSE2 only)", full_portable);
-  row(avx2 ? "ours: classify (YUYV, AVX2 nibble tables)" : "ours: classify (YUYV, LUT)",
-      t_classify);
-  row("ours: + 3x3 opening, 8 planes at once", t_open);
-  row("ours: + bit planes", t_planes);
-  row("ours: + run-based CCL, filter, merge (no identification)", t_label);
-  row("OpenCV chain: inRange + MORPH_OPEN + CCL-with-stats x 8 (YUV444 in)", cv_full);
-  row("OpenCV: inRange x 8", cv_inrange);
-  row("OpenCV: inRange + MORPH_OPEN x 8", cv_open);
-  row("OpenCV: one cv::LUT pass over the YUYV frame (floor)", cv_lut);
-  row("memcpy of the YUYV frame (memory floor)", t_memcpy);
+  row("ours: whole pipeline, YUYV in (classify .. spotting)", t.full_yuyv);
+  row("ours: whole pipeline, YUV444 in (scalar classification)", t.full_444);
+  row("ours: whole pipeline, YUYV in, AVX2 off (SSE2 only)", t.full_portable);
+  row(t.avx2 ? "ours: classify (YUYV, AVX2 nibble tables)" : "ours: classify (YUYV, LUT)",
+      t.classify);
+  row("ours: + 3x3 opening, 8 planes at once", t.open);
+  row("ours: + bit planes", t.planes);
+  row("ours: + run-based CCL, filter, merge (no identification)", t.label);
+  row("OpenCV chain: inRange + MORPH_OPEN + CCL-with-stats x 8 (YUV444 in)", t.cv_full);
+  row("OpenCV: inRange x 8", t.cv_inrange);
+  row("OpenCV: inRange + MORPH_OPEN x 8", t.cv_open);
+  row("OpenCV: one cv::LUT pass over the YUYV frame (floor)", t.cv_lut);
+  row("memcpy of the YUYV frame (memory floor)", t.memcpy);
   std::printf("\nOpenCV chain / ours: %.1fx; ours / LUT floor: %.1fx\n",
-              cv_full.median_us / full_yuyv.median_us, full_yuyv.median_us / cv_lut.median_us);
+              t.cv_full.median_us / t.full_yuyv.median_us,
+              t.full_yuyv.median_us / t.cv_lut.median_us);
   std::printf("component counts equal to OpenCV's chain (area filter off): %d of %zu frames\n",
               agree, nf);
-  return agree == static_cast<int>(nf) ? 0 : 1;
+}
+
+int do_main(int argc, char** argv) {
+  int n_frames = 16;
+  Bench b;
+  b.iterations = 20000;
+  b.width = 176;
+  b.height = 144;
+  CLI::App app{"vision_bench: per-frame time of the vision pipeline against OpenCV"};
+  app.add_option("--frames", n_frames, "distinct synthetic frames")->check(CLI::Range(1, 1000));
+  app.add_option("--iterations", b.iterations, "timed runs per method")
+      ->check(CLI::Range(10, 10000000));
+  app.add_option("--width", b.width, "px (even)")->check(CLI::Range(16, 4096));
+  app.add_option("--height", b.height, "px")->check(CLI::Range(16, 4096));
+  CLI11_PARSE(app, argc, argv);
+  if (b.width % 2) b.width += 1;
+  cv::setNumThreads(1);  // one core, as onboard
+
+  b.frames = make_frames(n_frames, b.width, b.height);
+  const VisionCalibration cal = default_calibration();
+  const CameraGeometry camera = example_scene(1).camera;
+  VisionPipeline pipeline(cal);
+  // what the frames hold, for the record
+  double objects = 0, components = 0;
+  for (const Frame& f : b.frames) {
+    const auto& p = pipeline.process(view_yuyv(f.yuyv, b.width, b.height), camera);
+    objects += static_cast<double>(p.objects.size());
+    components += p.components;
+  }
+  Timings t;
+  time_pipeline(b, pipeline, camera, t);
+  time_stages(b, cal, t);
+  OpenCvChain cv_chain(cal);
+  time_floors(b, cv_chain, t);
+  const int agree = count_agreement(b, cal, camera, cv_chain);
+  const double nf = static_cast<double>(b.nf());
+  print_table(b, objects / nf, components / nf, t, agree);
+  return agree == static_cast<int>(b.nf()) ? 0 : 1;
 }
 
 }  // namespace
