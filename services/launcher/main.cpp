@@ -13,6 +13,7 @@
 #include "common/config/match_config.hpp"
 #include "common/config/yaml_config.hpp"
 #include "common/dds/dds.hpp"
+#include "common/dds/process_main.hpp"
 #include "services/launcher/match_run.hpp"
 #include "services/launcher/preflight.hpp"
 
@@ -132,11 +133,5 @@ int do_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  dds::Shutdown::install();
-  try {
-    return do_main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "quadsoccer match: " << e.what() << "\n";
-    return 1;
-  }
+  return dds::run_process("quadsoccer match", argc, argv, do_main);
 }

@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 
+#include "common/dds/process_main.hpp"
 #include "common/recording/log_format.hpp"
 #include "common/recording/log_writer.hpp"
 #include "common/recording/losses.hpp"
@@ -288,11 +289,5 @@ int do_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  dds::Shutdown::install();
-  try {
-    return do_main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "quadsoccer-monitor: " << e.what() << "\n";
-    return 1;
-  }
+  return dds::run_process("quadsoccer-monitor", argc, argv, do_main);
 }

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "common/dds/process_main.hpp"
 #include "common/recording/localisation_error.hpp"
 #include "common/recording/log_diff.hpp"
 #include "common/recording/log_format.hpp"
@@ -279,11 +280,5 @@ int do_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  dds::Shutdown::install();
-  try {
-    return do_main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "quadsoccer-replay: " << e.what() << "\n";
-    return 1;
-  }
+  return dds::run_process("quadsoccer-replay", argc, argv, do_main);
 }

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "common/config/match_config.hpp"
+#include "common/dds/process_main.hpp"
 #include "common/util/run_summary.hpp"
 #include "sim/app/simulation.hpp"
 
@@ -90,12 +91,4 @@ int do_main(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  dds::Shutdown::install();
-  try {
-    return do_main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "quadsoccer-sim: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return dds::run_process("quadsoccer-sim", argc, argv, do_main); }

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "common/config/match_config.hpp"
+#include "common/dds/process_main.hpp"
 #include "common/util/clock.hpp"
 #include "common/util/run_summary.hpp"
 #include "services/robot/app/onboard_program.hpp"
@@ -98,11 +99,5 @@ int do_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  dds::Shutdown::install();
-  try {
-    return do_main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "quadsoccer-robot: " << e.what() << "\n";
-    return 1;
-  }
+  return dds::run_process("quadsoccer-robot", argc, argv, do_main);
 }
