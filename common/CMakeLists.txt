@@ -6,8 +6,7 @@ target_include_directories(qs_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(qs_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(qs_util PRIVATE ${QS_WARNINGS})
 
-add_library(qs_config STATIC config/yaml_config.cpp config/referee_config.cpp config/match_config.cpp
-  config/config_doc.cpp)
+add_library(qs_config STATIC config/yaml_config.cpp config/referee_config.cpp config/match_config.cpp)
 target_link_libraries(qs_config PUBLIC qs_util yaml-cpp)
 target_compile_options(qs_config PRIVATE ${QS_WARNINGS})
 

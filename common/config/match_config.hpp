@@ -94,8 +94,6 @@ MatchConfig load_match_config(const std::string& path);
 // The match as a YAML document of every key (calibration resolved, never "auto"), which
 // load_match_config reads back into an equal MatchConfig (its `file` aside).
 std::string match_config_yaml(const MatchConfig& m);
-// docs/config.md: the reference page of every configuration key, made from the schemas.
-std::string config_reference_page();
 // The calibration fitted for a field's lighting: deploy/calibration/<lighting.kind>.yaml
 // (overhead or spotlights, as the field file's `lighting.kind`; overhead if the file has no
 // such key or cannot be read, which the field's own loader reports). Relative to the working

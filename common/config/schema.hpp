@@ -131,6 +131,91 @@ class Schema {
     return add(std::move(e));
   }
 
+  // A fixed-length list `[a, b, c]` of numbers in [lo, hi], held by the member `m` (an
+  // Eigen vector or a std::array of n doubles).
+  template <class V>
+  Schema& numbers(std::string key, V T::*m, size_t n, std::string unit, double lo, double hi,
+                  std::string doc) {
+    Entry e = leaf(
+        key, "list of " + std::to_string(n) + " numbers", unit,
+        [=](const T& t) { return list_text(t.*m, n); }, range_text(lo, hi) + " each", doc);
+    e.load = [=](const MapReader& r, T& t) {
+      if (!r.has(key)) return;
+      const std::vector<double> v = r.numbers_in(key, n, lo, hi);
+      for (size_t i = 0; i < n; ++i) (t.*m)[static_cast<int>(i)] = v[i];
+    };
+    e.emit_value = [=](YAML::Emitter& out, const T& t) {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (size_t i = 0; i < n; ++i) out << (t.*m)[static_cast<int>(i)];
+      out << YAML::EndSeq;
+    };
+    e.check = [=](const T& t, const std::string& where, const std::string& path) {
+      for (size_t i = 0; i < n; ++i) {
+        const double v = (t.*m)[static_cast<int>(i)];
+        if (!(v >= lo && v <= hi))
+          fail(where, path + "[" + std::to_string(i) + "]",
+               number_text(v) + " must lie in " + e_range(lo, hi, unit));
+      }
+    };
+    return add(std::move(e));
+  }
+
+  // A list of maps `key: [{...}, {...}]`, each read with `element` into one entry of the
+  // container member `m` (a std::vector, resized to the list, or a std::array, whose size
+  // the list must have). `fresh(i)` gives element i's value before its keys are read.
+  template <class U, class C>
+  Schema& list(std::string key, C T::*m, const Schema<U>& element, size_t min_size,
+               std::function<U(size_t)> fresh, std::string doc) {
+    Entry e = leaf(
+        key, "list of maps", "",
+        [=](const T& t) { return std::to_string((t.*m).size()) + " entries"; },
+        "at least " + std::to_string(min_size) + " entries", doc);
+    e.load = [=](const MapReader& r, T& t) {
+      if (!r.has(key)) return;
+      const YAML::Node node = r.node(key);
+      C& c = t.*m;
+      const bool fixed = !resizable(c);
+      if (!node.IsSequence() || node.size() < min_size || (fixed && node.size() != c.size()))
+        r.fail(key, fixed ? "must be a list of " + std::to_string(c.size()) + " maps"
+                          : "must be a list of at least " + std::to_string(min_size) + " maps");
+      resize(c, node.size());
+      for (size_t i = 0; i < node.size(); ++i) {
+        U u = fresh(i);
+        element.load(MapReader(node[i], r.file(), r.key_path(key) + "[" + std::to_string(i) + "]"),
+                     u);
+        c[i] = std::move(u);
+      }
+    };
+    e.emit_value = [=](YAML::Emitter& out, const T& t) {
+      out << YAML::BeginSeq;
+      for (const U& u : t.*m) {
+        out << YAML::Flow << YAML::BeginMap;
+        element.emit(out, u);
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    };
+    e.check = [=](const T& t, const std::string& where, const std::string& path) {
+      const C& c = t.*m;
+      for (size_t i = 0; i < c.size(); ++i)
+        element.check(c[i], where, path + "[" + std::to_string(i) + "]");
+    };
+    e.rows = [=](const std::string& prefix, const T& t, std::vector<KeyDoc>& out) {
+      KeyDoc d = e_doc(prefix, "list of maps", std::to_string((t.*m).size()) + " entries",
+                       "at least " + std::to_string(min_size), doc);
+      out.push_back(std::move(d));
+      element.rows(prefix + "[i]", (t.*m).empty() ? fresh(0) : U((t.*m)[0]), out);
+    };
+    return add(std::move(e));
+  }
+
+  // A check of several keys together (e.g. lower < upper), run after the keys of a map were
+  // read; it reports with r.fail(key, what).
+  Schema& after_load(std::function<void(const MapReader&, T&)> fn) {
+    after_.push_back(std::move(fn));
+    return *this;
+  }
+
   // A key whose loading and writing are the struct's own (lists, derived values): `load`
   // reads it from the map (keeping the value when the key is absent), `emit` writes the value,
   // `show` the value for the reference page.
@@ -151,6 +236,12 @@ class Schema {
     return add(section_entry<U>(
         key, sub, [m](T& t) -> U& { return t.*m; }, [m](const T& t) -> const U& { return t.*m; }));
   }
+  // A nested map `key:` held by the part of T that `get` returns (e.g. an array element).
+  template <class U>
+  Schema& section(std::string key, std::function<U&(T&)> get, const Schema<U>& sub) {
+    return add(section_entry<U>(key, sub, get,
+                                [get](const T& t) -> const U& { return get(const_cast<T&>(t)); }));
+  }
   // A nested map `key:` whose keys are members of T itself (a group such as timing:).
   Schema& section(std::string key, const Schema<T>& sub) {
     return add(section_entry<T>(
@@ -161,6 +252,7 @@ class Schema {
   void load(const MapReader& r, T& t) const {
     r.allow_only(keys());
     for (const auto& e : entries_) e.load(r, t);
+    for (const auto& fn : after_) fn(r, t);
   }
   // Writes every key of `t` as the body of an open YAML map.
   void emit(YAML::Emitter& out, const T& t) const {
@@ -168,6 +260,14 @@ class Schema {
       out << YAML::Key << e.key << YAML::Value;
       e.emit_value(out, t);
     }
+  }
+  // The whole struct as a YAML map, which load() reads back to the same values.
+  std::string yaml(const T& t) const {
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    emit(out, t);
+    out << YAML::EndMap;
+    return std::string(out.c_str()) + "\n";
   }
   // Throws ConfigError "where: path.key: what" for the first value outside its range.
   void check(const T& t, const std::string& where, const std::string& prefix = "") const {
@@ -264,8 +364,32 @@ class Schema {
     throw ConfigError(where + ": " + path + ": " + what);
   }
 
+  template <class V>
+  static std::string list_text(const V& v, size_t n) {
+    std::string s = "[";
+    for (size_t i = 0; i < n; ++i) {
+      if (i) s += ", ";
+      s += number_text(v[static_cast<int>(i)]);
+    }
+    return s + "]";
+  }
+  static KeyDoc e_doc(std::string key, std::string type, std::string shown, std::string range,
+                      std::string doc) {
+    return KeyDoc{std::move(key),   std::move(type),  "",
+                  std::move(shown), std::move(range), std::move(doc)};
+  }
+  template <class C>
+  static constexpr bool resizable(const C&) {
+    return requires(C c) { c.resize(size_t{1}); };
+  }
+  template <class C>
+  static void resize(C& c, size_t n) {
+    if constexpr (requires { c.resize(n); }) c.resize(n);
+  }
+
   std::string doc_;
   std::vector<Entry> entries_;
+  std::vector<std::function<void(const MapReader&, T&)>> after_;
 };
 
 }  // namespace qs::config

@@ -153,6 +153,28 @@ int MapReader::integer_in(const std::string& key, int fallback, int lo, int hi) 
   return v;
 }
 
+std::vector<double> MapReader::numbers_in(const std::string& key, size_t n, double lo,
+                                          double hi) const {
+  const YAML::Node list = node_[key];
+  const std::string shape = "must be a list of " + std::to_string(n) + " numbers";
+  if (!list.IsSequence() || list.size() != n) fail(key, shape);
+  std::vector<double> v(n);
+  for (size_t i = 0; i < n; ++i) {
+    try {
+      v[i] = list[i].as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, shape);
+    }
+    if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi) {
+      std::ostringstream m;
+      m << "element " << i << " = " << list[i].Scalar() << " must lie in [" << lo << ", " << hi
+        << "]";
+      fail(key, m.str());
+    }
+  }
+  return v;
+}
+
 bool MapReader::boolean(const std::string& key, bool fallback) const {
   YAML::Node n = node_[key];
   if (!n.IsDefined()) return fallback;

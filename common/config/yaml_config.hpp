@@ -37,6 +37,8 @@ class MapReader {
   // number in [lo, hi]
   double number_in(const std::string& key, double fallback, double lo, double hi) const;
   int integer_in(const std::string& key, int fallback, int lo, int hi) const;
+  // A list of exactly n numbers, each in [lo, hi] (required when present: check has()).
+  std::vector<double> numbers_in(const std::string& key, size_t n, double lo, double hi) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string text(const std::string& key, const std::string& fallback) const;
   std::string text(const std::string& key) const;  // required

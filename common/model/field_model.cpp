@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/config/yaml_config.hpp"
+#include "common/config/schema.hpp"
 
 namespace qs::model {
 
@@ -13,6 +13,7 @@ namespace {
 
 using config::ConfigError;
 using config::MapReader;
+using config::Schema;
 
 [[noreturn]] void invalid(const std::string& file, const std::string& field,
                           const std::string& value, const std::string& what) {
@@ -23,26 +24,6 @@ std::string num(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
-}
-
-// A list of `n` numbers in [lo, hi].
-std::vector<double> numbers(const MapReader& r, const std::string& key, size_t n, double lo,
-                            double hi) {
-  const YAML::Node node = r.node(key);
-  const std::string shape = "must be a list of " + std::to_string(n) + " numbers";
-  if (!node.IsSequence() || node.size() != n) r.fail(key, shape);
-  std::vector<double> v(n);
-  for (size_t i = 0; i < n; ++i) {
-    try {
-      v[i] = node[i].as<double>();
-    } catch (const YAML::Exception&) {
-      r.fail(key, shape);
-    }
-    if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi)
-      r.fail(key, "element " + std::to_string(i) + " = " + node[i].Scalar() + " must lie in [" +
-                      num(lo) + ", " + num(hi) + "]");
-  }
-  return v;
 }
 
 bool is_band_colour(const std::string& c) {
@@ -75,12 +56,155 @@ void place_goals(FieldModel& f) {
   f.goals[1] = Goal{"blue", 0.5 * f.length};
 }
 
-Rgb read_rgb(const MapReader& r, const std::string& key) {
-  const auto v = numbers(r, key, 3, 0.0, 255.0);
-  return Rgb{v[0], v[1], v[2]};
+const std::vector<std::string> kBandColours = {"pink", "yellow", "blue", "green"};
+
+const Schema<Ball>& ball_schema() {
+  static const Schema<Ball> s = [] {
+    Schema<Ball> b("the ball");
+    b.number("radius", &Ball::radius, "m", 0.005, 0.5, "ball radius")
+        .number("mass", &Ball::mass, "kg", 0.001, 10.0, "ball mass")
+        .number("rolling_friction", &Ball::rolling_friction, "", 0.0, 1.0,
+                "rolling-resistance coefficient (deceleration / g)")
+        .number("restitution", &Ball::restitution, "", 0.0, 1.0,
+                "coefficient of restitution off the walls");
+    return b;
+  }();
+  return s;
+}
+
+// x or y of a beacon's position.
+Schema<Beacon>& coordinate(Schema<Beacon>& s, const char* key, int axis) {
+  return s.custom(
+      key, "number", "m", [axis](const Beacon& b) { return config::number_text(b.position[axis]); },
+      "[-50, 50]", std::string(key) + " of the beacon's centre, field frame",
+      [key, axis](const MapReader& r, Beacon& b) {
+        if (!r.has(key)) r.fail(key, "is required");
+        b.position[axis] = r.number_in(key, 0.0, -50.0, 50.0);
+      },
+      [axis](YAML::Emitter& out, const Beacon& b) { out << b.position[axis]; });
+}
+
+const Schema<Beacon>& beacon_schema() {
+  static const Schema<Beacon> s = [] {
+    Schema<Beacon> b("one beacon: two coloured bands on a post");
+    b.integer("id", &Beacon::id, "", 1, 6, "number, 1..6, each once")
+        .text("name", &Beacon::name, "default: top-bottom")
+        .text("top", &Beacon::top, "upper band colour (one band is pink)", kBandColours)
+        .text("bottom", &Beacon::bottom, "lower band colour", kBandColours);
+    coordinate(b, "x", 0);
+    coordinate(b, "y", 1);
+    b.after_load([](const MapReader& r, Beacon& k) {
+      for (const char* key : {"top", "bottom"})
+        if (!r.has(key)) r.fail(key, "is required");
+      if (!r.has("name")) k.name = k.top + "-" + k.bottom;
+    });
+    return b;
+  }();
+  return s;
+}
+
+const Schema<Light>& light_schema() {
+  static const Schema<Light> s = [] {
+    Schema<Light> l("one light");
+    l.numbers("position", &Light::position, 3, "m", -100.0, 100.0, "field frame")
+        .number("intensity", &Light::intensity, "", 0.0, 100.0, "relative brightness");
+    l.after_load([](const MapReader& r, Light&) {
+      if (!r.has("position")) r.fail("position", "is required");
+    });
+    return l;
+  }();
+  return s;
+}
+
+const Schema<Lighting>& lighting_schema() {
+  static const Schema<Lighting> s = [] {
+    Schema<Lighting> l("the lights and the camera noise");
+    l.choice("kind", &Lighting::kind,
+             {{Lighting::kOverhead, "overhead"}, {Lighting::kSpotlights, "spotlights"}},
+             "one overhead light, or several spotlights")
+        .list<Light>(
+            "lights", &Lighting::lights, light_schema(), 1,
+            [](size_t) {
+              Light l;
+              l.position.setZero();
+              return l;
+            },
+            "the lights (kind overhead: exactly one)")
+        .number("ambient", &Lighting::ambient, "", 0.0, 1.0,
+                "fraction of full brightness with no direct light")
+        .number("specular", &Lighting::specular, "", 0.0, 1.0, "strength of highlights")
+        .number("noise_sigma", &Lighting::noise_sigma, "levels", 0.0, 50.0,
+                "camera noise, standard deviation in 8-bit levels");
+    return l;
+  }();
+  return s;
+}
+
+Schema<FieldModel> colours_schema() {
+  Schema<FieldModel> c("named colours, RGB 0..255");
+  for (const auto& [name, rgb] : default_colours()) {
+    const std::string key = name;
+    c.custom(
+        key, "list of 3 numbers", "RGB",
+        [key](const FieldModel& f) {
+          const Rgb& v = f.colours.at(key);
+          return "[" + config::number_text(v.r) + ", " + config::number_text(v.g) + ", " +
+                 config::number_text(v.b) + "]";
+        },
+        "[0, 255] each", "reflectance of " + key,
+        [key](const MapReader& r, FieldModel& f) {
+          if (!r.has(key)) return;
+          const auto v = r.numbers_in(key, 3, 0.0, 255.0);
+          f.colours[key] = Rgb{v[0], v[1], v[2]};
+        },
+        [key](YAML::Emitter& out, const FieldModel& f) {
+          const Rgb& v = f.colours.at(key);
+          out << YAML::Flow << YAML::BeginSeq << v.r << v.g << v.b << YAML::EndSeq;
+        });
+  }
+  return c;
 }
 
 }  // namespace
+
+const Schema<FieldModel>& field_schema() {
+  using F = FieldModel;
+  static const Schema<F> schema = [] {
+    Schema<F> carpet("the playing surface"), walls("the wall round the carpet"),
+        goals("both goals"), beacons("the six beacons");
+    carpet.number("length", &F::length, "m", 0.5, 50.0, "goal line to goal line (x)")
+        .number("width", &F::width, "m", 0.5, 50.0, "side to side (y)")
+        .number("friction", &F::carpet_friction, "", 0.0, 5.0, "Coulomb friction with the paws");
+    walls.number("height", &F::wall_height, "m", 0.01, 2.0, "")
+        .number("thickness", &F::wall_thickness, "m", 0.001, 1.0, "");
+    goals.number("width", &F::goal_width, "m", 0.05, 10.0, "mouth along y")
+        .number("depth", &F::goal_depth, "m", 0.02, 5.0, "behind the goal line")
+        .number("height", &F::goal_height, "m", 0.02, 2.0, "");
+    beacons.number("radius", &F::beacon_radius, "m", 0.005, 1.0, "")
+        .number("band_height", &F::beacon_band_height, "m", 0.005, 1.0, "each of the two bands")
+        .number("base_height", &F::beacon_base_height, "m", 0.0, 2.0, "the bottom band starts here")
+        .list<Beacon>(
+            "list", &F::beacons, beacon_schema(), 6,
+            [](size_t i) {
+              Beacon b;
+              b.id = static_cast<int>(i) + 1;
+              b.position.setZero();
+              return b;
+            },
+            "the six beacons; default: corners and halfway line, pink above on the +y side");
+    Schema<F> s("a field file");
+    s.text("name", &F::name, "identifier used in logs")
+        .section("carpet", carpet)
+        .section("walls", walls)
+        .section("goals", goals)
+        .section("beacons", beacons)
+        .section("ball", &F::ball, ball_schema())
+        .section("lighting", &F::lighting, lighting_schema())
+        .section("colours", colours_schema());
+    return s;
+  }();
+  return schema;
+}
 
 std::map<std::string, Rgb> default_colours() {
   return {
@@ -181,107 +305,13 @@ FieldModel default_field_model() {
 }
 
 FieldModel load_field_model(const std::string& path) {
-  const YAML::Node root = config::load_file(path);
-  const MapReader top(root, path);
-  top.allow_only({"name", "carpet", "walls", "goals", "beacons", "ball", "lighting", "colours"});
+  const MapReader top(config::load_file(path), path);
   FieldModel f = default_field_model();
+  field_schema().load(top, f);
   f.file = path;
-  f.name = top.text("name", f.name);
-  if (top.has("carpet")) {
-    const MapReader c = top.map("carpet");
-    c.allow_only({"length", "width", "friction"});
-    f.length = c.number_in("length", f.length, 0.5, 50.0);
-    f.width = c.number_in("width", f.width, 0.5, 50.0);
-    f.carpet_friction = c.number_in("friction", f.carpet_friction, 0.0, 5.0);
-  }
-  if (top.has("walls")) {
-    const MapReader w = top.map("walls");
-    w.allow_only({"height", "thickness"});
-    f.wall_height = w.number_in("height", f.wall_height, 0.01, 2.0);
-    f.wall_thickness = w.number_in("thickness", f.wall_thickness, 0.001, 1.0);
-  }
-  if (top.has("goals")) {
-    const MapReader g = top.map("goals");
-    g.allow_only({"width", "depth", "height"});
-    f.goal_width = g.number_in("width", f.goal_width, 0.05, 10.0);
-    f.goal_depth = g.number_in("depth", f.goal_depth, 0.02, 5.0);
-    f.goal_height = g.number_in("height", f.goal_height, 0.02, 2.0);
-  }
   place_goals(f);
-  bool beacons_listed = false;
-  if (top.has("beacons")) {
-    const MapReader b = top.map("beacons");
-    b.allow_only({"radius", "band_height", "base_height", "list"});
-    f.beacon_radius = b.number_in("radius", f.beacon_radius, 0.005, 1.0);
-    f.beacon_band_height = b.number_in("band_height", f.beacon_band_height, 0.005, 1.0);
-    f.beacon_base_height = b.number_in("base_height", f.beacon_base_height, 0.0, 2.0);
-    if (b.has("list")) {
-      const YAML::Node list = b.node("list");
-      if (!list.IsSequence() || list.size() != f.beacons.size())
-        b.fail("list", "must be a list of 6 beacons");
-      for (size_t i = 0; i < list.size(); ++i) {
-        const MapReader e(list[i], path, "beacons.list[" + std::to_string(i) + "]");
-        e.allow_only({"id", "name", "x", "y", "top", "bottom"});
-        Beacon& k = f.beacons[i];
-        k.id = e.integer_in("id", static_cast<int>(i) + 1, 1, 6);
-        k.top = e.text("top");
-        k.bottom = e.text("bottom");
-        if (!is_band_colour(k.top)) e.fail("top", "must be pink, yellow, blue or green");
-        if (!is_band_colour(k.bottom)) e.fail("bottom", "must be pink, yellow, blue or green");
-        k.name = e.text("name", k.top + "-" + k.bottom);
-        k.position = {e.number_in("x", 0.0, -50.0, 50.0), e.number_in("y", 0.0, -50.0, 50.0)};
-        if (!e.has("x") || !e.has("y")) e.fail(e.has("x") ? "y" : "x", "is required");
-      }
-      beacons_listed = true;
-    }
-  }
+  const bool beacons_listed = top.has("beacons") && top.map("beacons").has("list");
   if (!beacons_listed) place_default_beacons(f);
-  if (top.has("ball")) {
-    const MapReader b = top.map("ball");
-    b.allow_only({"radius", "mass", "rolling_friction", "restitution"});
-    f.ball.radius = b.number_in("radius", f.ball.radius, 0.005, 0.5);
-    f.ball.mass = b.number_in("mass", f.ball.mass, 0.001, 10.0);
-    f.ball.rolling_friction = b.number_in("rolling_friction", f.ball.rolling_friction, 0.0, 1.0);
-    f.ball.restitution = b.number_in("restitution", f.ball.restitution, 0.0, 1.0);
-  }
-  if (top.has("lighting")) {
-    const MapReader l = top.map("lighting");
-    l.allow_only({"kind", "lights", "ambient", "specular", "noise_sigma"});
-    const std::string kind = l.text("kind", "overhead");
-    if (kind == "overhead") {
-      f.lighting.kind = Lighting::kOverhead;
-    } else if (kind == "spotlights") {
-      f.lighting.kind = Lighting::kSpotlights;
-    } else {
-      l.fail("kind", "must be 'overhead' or 'spotlights'");
-    }
-    f.lighting.ambient = l.number_in("ambient", f.lighting.ambient, 0.0, 1.0);
-    f.lighting.specular = l.number_in("specular", f.lighting.specular, 0.0, 1.0);
-    f.lighting.noise_sigma = l.number_in("noise_sigma", f.lighting.noise_sigma, 0.0, 50.0);
-    if (l.has("lights")) {
-      const YAML::Node list = l.node("lights");
-      if (!list.IsSequence() || list.size() == 0)
-        l.fail("lights", "must be a non-empty list of lights");
-      f.lighting.lights.clear();
-      for (size_t i = 0; i < list.size(); ++i) {
-        const MapReader e(list[i], path, "lighting.lights[" + std::to_string(i) + "]");
-        e.allow_only({"position", "intensity"});
-        if (!e.has("position")) e.fail("position", "is required");
-        const auto p = numbers(e, "position", 3, -100.0, 100.0);
-        Light light;
-        light.position = {p[0], p[1], p[2]};
-        light.intensity = e.number_in("intensity", 1.0, 0.0, 100.0);
-        f.lighting.lights.push_back(light);
-      }
-    }
-  }
-  if (top.has("colours")) {
-    const MapReader c = top.map("colours");
-    c.allow_only(
-        {"carpet", "wall", "pink", "yellow", "blue", "green", "orange", "red", "dark-blue"});
-    for (auto& [name, rgb] : f.colours)
-      if (c.has(name)) rgb = read_rgb(c, name);
-  }
   f.validate(path);
   return f;
 }

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/config/schema.hpp"
+
 namespace qs::model {
 
 struct Rgb {
@@ -86,6 +88,8 @@ struct FieldModel {
 // Loads deploy/fields/NAME.yaml; strict about unknown keys; messages name the file,
 // line, key and value.
 FieldModel load_field_model(const std::string& path);
+// The keys of a field file (load, docs/config.md).
+const config::Schema<FieldModel>& field_schema();
 // The defaults above with the six beacons of SPEC section 3 placed.
 FieldModel default_field_model();
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "common/config/yaml_config.hpp"
+#include "common/config/schema.hpp"
 
 namespace qs::model {
 
@@ -12,6 +12,7 @@ namespace {
 
 using config::ConfigError;
 using config::MapReader;
+using config::Schema;
 
 // Rotation about the trunk's y axis such that a positive angle swings a hanging paw
 // toward +x (so about -y in the right-handed sense).
@@ -31,38 +32,64 @@ Eigen::Matrix3d roll(int leg, double q) {
   throw ConfigError(m.str());
 }
 
-// A 3-vector written as [x, y, z].
-Eigen::Vector3d vec3(const MapReader& r, const std::string& key, const Eigen::Vector3d& fallback,
-                     double lo, double hi) {
-  const YAML::Node n = r.node(key);
-  if (!n.IsDefined()) return fallback;
-  if (!n.IsSequence() || n.size() != 3) r.fail(key, "must be a list of 3 numbers [x, y, z]");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    try {
-      v[i] = n[i].as<double>();
-    } catch (const YAML::Exception&) {
-      r.fail(key, "must be a list of 3 numbers [x, y, z]");
-    }
-    if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi) {
-      std::ostringstream m;
-      m << "element " << i << " = " << n[i].Scalar() << " must lie in [" << lo << ", " << hi << "]";
-      r.fail(key, m.str());
-    }
-  }
-  return v;
+const Schema<JointLimits>& limits_schema() {
+  static const Schema<JointLimits> s = [] {
+    Schema<JointLimits> l("a joint's range and servo limits");
+    l.number("lower", &JointLimits::lower, "rad", -3.2, 3.2, "lowest angle")
+        .number("upper", &JointLimits::upper, "rad", -3.2, 3.2, "highest angle (> lower)")
+        .number("max_torque", &JointLimits::max_torque, "N m", 0.01, 100.0, "servo torque limit")
+        .number("max_speed", &JointLimits::max_speed, "rad/s", 0.1, 100.0, "servo speed limit");
+    l.after_load([](const MapReader& r, JointLimits& j) {
+      if (j.lower >= j.upper) r.fail("upper", "must be greater than lower");
+    });
+    return l;
+  }();
+  return s;
 }
 
-JointLimits read_limits(const MapReader& parent, const std::string& key, const JointLimits& d) {
-  if (!parent.has(key)) return d;
-  const MapReader r = parent.map(key);
-  r.allow_only({"lower", "upper", "max_torque", "max_speed"});
-  JointLimits l;
-  l.lower = r.number_in("lower", d.lower, -3.2, 3.2);
-  l.upper = r.number_in("upper", d.upper, -3.2, 3.2);
-  l.max_torque = r.number_in("max_torque", d.max_torque, 0.01, 100.0);
-  l.max_speed = r.number_in("max_speed", d.max_speed, 0.1, 100.0);
-  if (l.lower >= l.upper) r.fail("upper", "must be greater than lower");
+const Schema<Servo>& servo_schema() {
+  static const Schema<Servo> s = [] {
+    Schema<Servo> v("the joint servos");
+    v.number("gain", &Servo::gain, "1/s", 0.1, 1000.0,
+             "commanded joint speed = gain * (target - angle), clamped to max_speed");
+    return v;
+  }();
+  return s;
+}
+
+// The stand pose inside the joint limits, read after the limits of the same map.
+void check_stand_pose(const MapReader& l, const RobotModel& m) {
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    const double q = m.stand_pose[static_cast<size_t>(j)];
+    const JointLimits& lim = m.leg_limits[static_cast<size_t>(j)];
+    if (q < lim.lower || q > lim.upper) {
+      std::ostringstream w;
+      w << "element " << j << " = " << q << " lies outside the joint limits [" << lim.lower << ", "
+        << lim.upper << "]";
+      l.fail("stand_pose", w.str());
+    }
+  }
+}
+
+Schema<RobotModel> legs_schema() {
+  using M = RobotModel;
+  Schema<M> l("the four legs (all alike, mirrored)");
+  l.number("hip_x", &M::hip_x, "m", 0.0, 0.5, "|x| of the hips in the trunk frame")
+      .number("hip_y", &M::hip_y, "m", 0.0, 0.5, "|y| of the hips")
+      .number("hip_z", &M::hip_z, "m", -0.5, 0.5, "z of the hips")
+      .number("thigh_length", &M::thigh_length, "m", 0.01, 0.5, "hip to knee")
+      .number("shin_length", &M::shin_length, "m", 0.01, 0.5, "knee to the paw sphere's centre")
+      .number("limb_radius", &M::limb_radius, "m", 0.001, 0.05, "capsule radius of thigh and shin")
+      .number("paw_radius", &M::paw_radius, "m", 0.001, 0.05, "paw sphere")
+      .number("thigh_mass", &M::thigh_mass, "kg", 0.001, 5.0, "")
+      .number("shin_mass", &M::shin_mass, "kg", 0.001, 5.0, "paw included");
+  const char* joints[kJointsPerLeg] = {"rotator", "elevator", "knee"};
+  for (size_t j = 0; j < kJointsPerLeg; ++j)
+    l.section<JointLimits>(
+        joints[j], [j](M& m) -> JointLimits& { return m.leg_limits[j]; }, limits_schema());
+  l.numbers("stand_pose", &M::stand_pose, kJointsPerLeg, "rad", -3.2, 3.2,
+            "rotator, elevator, knee; the same for every leg");
+  l.after_load(check_stand_pose);
   return l;
 }
 
@@ -181,67 +208,39 @@ void RobotModel::validate(const std::string& file) const {
     invalid(file, "legs.stand_pose[2]", stand_pose[2], "stand pose leaves the trunk on the ground");
 }
 
+const Schema<RobotModel>& robot_schema() {
+  using M = RobotModel;
+  static const Schema<M> schema = [] {
+    Schema<M> trunk("the trunk box"), head("the head box, its camera and its two joints");
+    trunk.number("length", &M::trunk_length, "m", 0.02, 1.0, "along x")
+        .number("width", &M::trunk_width, "m", 0.02, 1.0, "along y")
+        .number("height", &M::trunk_height, "m", 0.01, 1.0, "along z")
+        .number("mass", &M::trunk_mass, "kg", 0.01, 50.0, "");
+    head.numbers("neck_position", &M::neck_position, 3, "m", -1.0, 1.0,
+                 "trunk frame; the pan and tilt axes meet here")
+        .number("length", &M::head_length, "m", 0.005, 0.5, "along the head's x")
+        .number("width", &M::head_width, "m", 0.005, 0.5, "along the head's y")
+        .number("height", &M::head_height, "m", 0.005, 0.5, "along the head's z")
+        .number("mass", &M::head_mass, "kg", 0.001, 10.0, "")
+        .numbers("camera_offset", &M::camera_offset, 3, "m", -0.5, 0.5,
+                 "camera position in the head frame")
+        .section("pan", &M::head_pan, limits_schema())
+        .section("tilt", &M::head_tilt, limits_schema());
+    Schema<M> s("a robot file");
+    s.text("name", &M::name, "identifier used in logs")
+        .section("trunk", trunk)
+        .section("head", head)
+        .section("legs", legs_schema())
+        .section("servo", &M::servo, servo_schema());
+    return s;
+  }();
+  return schema;
+}
+
 RobotModel load_robot_model(const std::string& path) {
-  const YAML::Node root = config::load_file(path);
-  const MapReader top(root, path);
-  top.allow_only({"name", "trunk", "head", "legs", "servo"});
+  const MapReader top(config::load_file(path), path);
   RobotModel m;
-  m.name = top.text("name", m.name);
-  if (top.has("trunk")) {
-    const MapReader t = top.map("trunk");
-    t.allow_only({"length", "width", "height", "mass"});
-    m.trunk_length = t.number_in("length", m.trunk_length, 0.02, 1.0);
-    m.trunk_width = t.number_in("width", m.trunk_width, 0.02, 1.0);
-    m.trunk_height = t.number_in("height", m.trunk_height, 0.01, 1.0);
-    m.trunk_mass = t.number_in("mass", m.trunk_mass, 0.01, 50.0);
-  }
-  if (top.has("head")) {
-    const MapReader h = top.map("head");
-    h.allow_only(
-        {"neck_position", "length", "width", "height", "mass", "camera_offset", "pan", "tilt"});
-    m.neck_position = vec3(h, "neck_position", m.neck_position, -1.0, 1.0);
-    m.head_length = h.number_in("length", m.head_length, 0.005, 0.5);
-    m.head_width = h.number_in("width", m.head_width, 0.005, 0.5);
-    m.head_height = h.number_in("height", m.head_height, 0.005, 0.5);
-    m.head_mass = h.number_in("mass", m.head_mass, 0.001, 10.0);
-    m.camera_offset = vec3(h, "camera_offset", m.camera_offset, -0.5, 0.5);
-    m.head_pan = read_limits(h, "pan", m.head_pan);
-    m.head_tilt = read_limits(h, "tilt", m.head_tilt);
-  }
-  if (top.has("legs")) {
-    const MapReader l = top.map("legs");
-    l.allow_only({"hip_x", "hip_y", "hip_z", "thigh_length", "shin_length", "limb_radius",
-                  "paw_radius", "thigh_mass", "shin_mass", "rotator", "elevator", "knee",
-                  "stand_pose"});
-    m.hip_x = l.number_in("hip_x", m.hip_x, 0.0, 0.5);
-    m.hip_y = l.number_in("hip_y", m.hip_y, 0.0, 0.5);
-    m.hip_z = l.number_in("hip_z", m.hip_z, -0.5, 0.5);
-    m.thigh_length = l.number_in("thigh_length", m.thigh_length, 0.01, 0.5);
-    m.shin_length = l.number_in("shin_length", m.shin_length, 0.01, 0.5);
-    m.limb_radius = l.number_in("limb_radius", m.limb_radius, 0.001, 0.05);
-    m.paw_radius = l.number_in("paw_radius", m.paw_radius, 0.001, 0.05);
-    m.thigh_mass = l.number_in("thigh_mass", m.thigh_mass, 0.001, 5.0);
-    m.shin_mass = l.number_in("shin_mass", m.shin_mass, 0.001, 5.0);
-    m.leg_limits[0] = read_limits(l, "rotator", m.leg_limits[0]);
-    m.leg_limits[1] = read_limits(l, "elevator", m.leg_limits[1]);
-    m.leg_limits[2] = read_limits(l, "knee", m.leg_limits[2]);
-    const Eigen::Vector3d d(m.stand_pose[0], m.stand_pose[1], m.stand_pose[2]);
-    const Eigen::Vector3d s = vec3(l, "stand_pose", d, -3.2, 3.2);
-    for (int j = 0; j < kJointsPerLeg; ++j) {
-      if (s[j] < m.leg_limits[j].lower || s[j] > m.leg_limits[j].upper) {
-        std::ostringstream w;
-        w << "element " << j << " = " << s[j] << " lies outside the joint limits ["
-          << m.leg_limits[j].lower << ", " << m.leg_limits[j].upper << "]";
-        l.fail("stand_pose", w.str());
-      }
-      m.stand_pose[j] = s[j];
-    }
-  }
-  if (top.has("servo")) {
-    const MapReader s = top.map("servo");
-    s.allow_only({"gain"});
-    m.servo.gain = s.number_in("gain", m.servo.gain, 0.1, 1000.0);
-  }
+  robot_schema().load(top, m);
   m.validate(path);
   return m;
 }

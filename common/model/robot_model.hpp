@@ -24,6 +24,8 @@
 #include <array>
 #include <string>
 
+#include "common/config/schema.hpp"
+
 namespace qs::model {
 
 constexpr int kLegs = 4;
@@ -109,5 +111,7 @@ struct RobotModel {
 // Loads deploy/robots/NAME.yaml; missing keys keep the defaults above, unknown keys and
 // values out of range are errors naming the file, line, key and value.
 RobotModel load_robot_model(const std::string& path);
+// The keys of a robot file (load, docs/config.md).
+const config::Schema<RobotModel>& robot_schema();
 
 }  // namespace qs::model

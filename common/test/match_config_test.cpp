@@ -161,30 +161,5 @@ TEST(MatchConfig, WrittenMatchLoadsBackEqual) {
   EXPECT_TRUE(d_back == d) << match_config_yaml(d);
 }
 
-TEST(ConfigDoc, CommittedPageIsCurrent) {
-  const std::string path = test_support::source_dir() + "/docs/config.md";
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << path
-                  << " is missing: make it with build/bin/quadsoccer-config-doc > "
-                     "docs/config.md";
-  std::stringstream committed;
-  committed << in.rdbuf();
-  EXPECT_EQ(committed.str(), config_reference_page())
-      << path
-      << " differs from the schemas: regenerate it with "
-         "build/bin/quadsoccer-config-doc > docs/config.md";
-}
-
-TEST(ConfigDoc, PageHasEveryKeyOfTheSchema) {
-  std::vector<KeyDoc> rows;
-  match_schema().rows("", MatchConfig{}, rows);
-  const std::string page = config_reference_page();
-  EXPECT_GE(rows.size(), 30u);
-  for (const auto& r : rows)
-    EXPECT_NE(page.find("| `" + r.key + "` |"), std::string::npos) << r.key;
-  EXPECT_NE(page.find("| `referee.halftime_s` | number | s | 2 | [0, 3600] |"), std::string::npos)
-      << page;
-}
-
 }  // namespace
 }  // namespace qs::config

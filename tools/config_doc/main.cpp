@@ -1,9 +1,9 @@
 // quadsoccer-config-doc: prints docs/config.md, the reference page of every configuration
-// key, made from the schemas in common/config. Reads nothing; writes the page to stdout.
+// key, made from the schemas of every file kind. Reads nothing; writes the page to stdout.
 //   build/bin/quadsoccer-config-doc > docs/config.md
 #include <iostream>
 
-#include "common/config/match_config.hpp"
+#include "tools/config_doc/config_page.hpp"
 
 int main(int argc, char**) {
   if (argc > 1) {

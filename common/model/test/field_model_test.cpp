@@ -119,7 +119,7 @@ TEST(FieldModel, UnknownKeysAreRejected) {
 TEST(FieldModel, InconsistentValuesAreNamed) {
   auto path = write_tmp("kind.yaml", "lighting:\n  kind: candles\n");
   auto msg = error_of([&] { qs::model::load_field_model(path); });
-  EXPECT_EQ(msg, path + ":2: key 'lighting.kind' = 'candles': must be 'overhead' or 'spotlights'");
+  EXPECT_EQ(msg, path + ":2: key 'lighting.kind' = 'candles': must be overhead or spotlights");
   path = write_tmp("goal.yaml", "goals:\n  width: 1.9\n");
   msg = error_of([&] { qs::model::load_field_model(path); });
   EXPECT_EQ(msg, path + ": goals.width = 1.9: must be narrower than carpet.width");
@@ -138,4 +138,37 @@ TEST(FieldModel, InconsistentValuesAreNamed) {
                    "{position: [1, 0, 2]}\n");
   msg = error_of([&] { qs::model::load_field_model(path); });
   EXPECT_NE(msg.find("kind 'overhead' takes exactly one light"), std::string::npos) << msg;
+}
+
+TEST(FieldModel, SchemaWritesBackWhatItReads) {
+  for (const char* name : {"default", "spotlights"}) {
+    const FieldModel f =
+        qs::model::load_field_model(source_dir() + "/deploy/fields/" + name + ".yaml");
+    const std::string text = qs::model::field_schema().yaml(f);
+    const FieldModel g = qs::model::load_field_model(write_tmp(std::string(name) + ".yaml", text));
+    EXPECT_EQ(qs::model::field_schema().yaml(g), text) << name;
+    EXPECT_EQ(g.lighting.lights.size(), f.lighting.lights.size());
+    EXPECT_EQ(g.beacons[3].name, f.beacons[3].name);
+    EXPECT_DOUBLE_EQ(g.beacons[3].position.y(), f.beacons[3].position.y());
+  }
+}
+
+TEST(FieldModel, SchemaDocumentsNestedKeys) {
+  std::vector<qs::config::KeyDoc> rows;
+  qs::model::field_schema().rows("", qs::model::default_field_model(), rows);
+  std::set<std::string> keys;
+  for (const auto& r : rows) keys.insert(r.key);
+  for (const char* k : {"carpet.friction", "beacons.list", "beacons.list[i].top",
+                        "lighting.lights[i].position", "ball.mass", "colours.dark-blue"})
+    EXPECT_TRUE(keys.count(k)) << k;
+}
+
+TEST(FieldModel, BeaconsNeedTheirBandsAndPosition) {
+  std::string text = "beacons:\n  list:\n";
+  for (int i = 0; i < 6; ++i)
+    text += "    - {top: pink, bottom: yellow, x: 2, y: " + std::to_string(i) + "}\n";
+  const std::string no_y = text.substr(0, text.rfind(", y:")) + "}\n";
+  const std::string msg =
+      error_of([&] { qs::model::load_field_model(write_tmp("noy.yaml", no_y)); });
+  EXPECT_NE(msg.find("key 'beacons.list[5].y': is required"), std::string::npos) << msg;
 }

@@ -159,3 +159,14 @@ TEST(RobotModel, InconsistentValuesAreNamed) {
   msg = error_of([&] { qs::model::load_robot_model(path); });
   EXPECT_EQ(msg, path + ": legs.hip_x = 0.09: must not exceed trunk.length / 2");
 }
+
+TEST(RobotModel, SchemaWritesBackWhatItReads) {
+  const RobotModel m = qs::model::load_robot_model(source_dir() + "/deploy/robots/quadruped.yaml");
+  const std::string text = qs::model::robot_schema().yaml(m);
+  const std::string path = write_tmp("roundtrip.yaml", text);
+  const RobotModel n = qs::model::load_robot_model(path);
+  EXPECT_EQ(qs::model::robot_schema().yaml(n), text);
+  EXPECT_DOUBLE_EQ(n.leg_limits[2].lower, m.leg_limits[2].lower);
+  EXPECT_DOUBLE_EQ(n.camera_offset.z(), m.camera_offset.z());
+  EXPECT_NE(text.find("knee:"), std::string::npos) << text;
+}

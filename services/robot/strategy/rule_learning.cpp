@@ -91,22 +91,41 @@ void save_weights(const std::string& path, const RuleSet& rules, std::span<const
   std::filesystem::rename(temporary, target);
 }
 
+config::Schema<LearnedWeights> weights_schema(const RuleSet& rules) {
+  using W = LearnedWeights;
+  config::Schema<W> s("a weights file (written by the robots, read at the next match)");
+  s.text("robot", &W::robot, "the robot that learned them, e.g. red/1")
+      .text("rule_file", &W::rule_file, "the rule file they belong to")
+      .integer("matches", &W::matches, "", 0, 1000000000, "matches learned before");
+  s.custom(
+      "weights", "map", "", [](const W& w) { return std::to_string(w.weights.size()) + " rules"; },
+      "> 0 each", "rule name: weight; absent rules keep the rule file's initial_weight",
+      [&rules](const config::MapReader& top, W& out) {
+        if (!top.has("weights")) return;
+        const config::MapReader w = top.map("weights");
+        for (const auto& kv : top.node("weights")) {
+          const std::string name = kv.first.as<std::string>();
+          const int index = rules.find(name);
+          if (index < 0) w.fail(name, "is not a rule of " + rules.file);
+          const double v = w.number(name);
+          if (!(v > 0)) w.fail(name, "must be a weight > 0");
+          out.weights[static_cast<size_t>(index)] = v;
+        }
+      },
+      [&rules](YAML::Emitter& out, const W& w) {
+        out << YAML::BeginMap;
+        for (size_t i = 0; i < w.weights.size(); ++i)
+          out << YAML::Key << rules.rules[i].name << YAML::Value << w.weights[i];
+        out << YAML::EndMap;
+      });
+  return s;
+}
+
 LearnedWeights load_weights(const std::string& path, const RuleSet& rules) {
   const config::MapReader top(config::load_file(path), path);
-  top.allow_only({"robot", "rule_file", "matches", "weights"});
   LearnedWeights out;
-  out.matches = top.integer_in("matches", 0, 0, 1000000000);
   out.weights.assign(rules.rules.size(), rules.initial_weight);
-  if (!top.has("weights")) return out;
-  const config::MapReader w = top.map("weights");
-  for (const auto& kv : top.node("weights")) {
-    const std::string name = kv.first.as<std::string>();
-    const int index = rules.find(name);
-    if (index < 0) w.fail(name, "is not a rule of " + rules.file);
-    const double v = w.number(name);
-    if (!(v > 0)) w.fail(name, "must be a weight > 0");
-    out.weights[index] = v;
-  }
+  weights_schema(rules).load(top, out);
   return out;
 }
 

@@ -71,7 +71,13 @@ class RuleLearner {
 struct LearnedWeights {
   std::vector<double> weights;  // by rule index
   int matches = 0;              // matches learned before
+  std::string robot;            // who learned them, as the file says
+  std::string rule_file;        // the rule file they were learned with, as the file says
 };
+
+// The keys of a weights file for the rules of `rules` (load, docs/config.md); it refers to
+// `rules`, which must outlive it.
+config::Schema<LearnedWeights> weights_schema(const RuleSet& rules);
 
 // Writes the weights file atomically (temporary file, then rename), creating its folder.
 // Throws std::runtime_error if it cannot be written.

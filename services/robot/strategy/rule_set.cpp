@@ -196,51 +196,93 @@ RuleSet load_rule_set(const std::string& path) {
   return parse_rule_set(config::load_file(path), path);
 }
 
-RuleSet parse_rule_set(const YAML::Node& root, const std::string& file) {
-  const MapReader top(root, file);
-  top.allow_only({"initial_weight", "default_role", "fire", "rules"});
-  RuleSet set;
-  set.file = file;
-  set.initial_weight = top.number_in("initial_weight", 500.0, 1e-9, 1e12);
-  const std::string default_role = top.text("default_role", "search");
-  if (const auto r = parse_role(default_role))
-    set.default_role = *r;
-  else
-    top.fail("default_role", "unknown role (known: " + role_names() + ")");
-  const std::string fire = top.text("fire", "selected");
-  if (fire == "selected")
-    set.fire = FireReading::kSelected;
-  else if (fire == "triggered")
-    set.fire = FireReading::kTriggered;
-  else
-    top.fail("fire", "must be selected or triggered");
+namespace {
 
+// A role key, by name (Role::kNone is not a role a file may name).
+template <class T>
+void role_key(config::Schema<T>& s, const char* key, Role T::*m, const char* doc) {
+  s.custom(
+      key, "role", "", [m](const T& t) { return std::string(role_name(t.*m)); }, role_names(), doc,
+      [key, m](const MapReader& r, T& t) {
+        if (!r.has(key)) return;
+        const auto k = parse_role(r.text(key));
+        if (!k || *k == Role::kNone) r.fail(key, "unknown role (known: " + role_names() + ")");
+        t.*m = *k;
+      },
+      [m](YAML::Emitter& out, const T& t) { out << role_name(t.*m); });
+}
+
+const config::Schema<Rule>& rule_schema() {
+  static const config::Schema<Rule> s = [] {
+    config::Schema<Rule> r("one weighted rule: if the condition holds, the role is a candidate");
+    r.custom(
+        "name", "identifier", "", [](const Rule& x) { return x.name; }, "a-z, 0-9 and _, unique",
+        "the rule's name in weights files, logs and reports",
+        [](const MapReader& m, Rule& x) {
+          x.name = m.text("name");
+          if (!is_identifier(x.name)) m.fail("name", "must be made of a-z, 0-9 and _");
+        },
+        [](YAML::Emitter& out, const Rule& x) { out << x.name; });
+    r.custom(
+        "if", "condition", "", [](const Rule& x) { return x.condition.text(); }, known_names(),
+        "a predicate, a distance interval, or all/any/not of conditions",
+        [](const MapReader& m, Rule& x) {
+          if (!m.has("if")) m.fail("if", "is required");
+          x.condition = parse_condition(m.file(), m.node("if"), m.key_path("if"));
+        },
+        [](YAML::Emitter& out, const Rule& x) { out << YAML::Load(x.condition.text()); });
+    role_key(r, "then", &Rule::role, "the role this rule proposes");
+    r.after_load([](const MapReader& m, Rule&) {
+      if (!m.has("then")) m.fail("then", "is required");
+    });
+    return r;
+  }();
+  return s;
+}
+
+// Rules: at most kMaxRules, names unique, each with its line for messages.
+void check_rules(const MapReader& top, RuleSet& set) {
   const YAML::Node rules = top.node("rules");
   if (!rules.IsDefined()) top.fail("rules", "is required");
-  if (!rules.IsSequence() || rules.size() == 0)
-    top.fail("rules", "must be a non-empty list of rules");
   if (rules.size() > static_cast<size_t>(kMaxRules))
     top.fail("rules", "holds " + std::to_string(rules.size()) + " rules, at most " +
                           std::to_string(kMaxRules));
   std::set<std::string> names;
-  for (size_t i = 0; i < rules.size(); ++i) {
-    const std::string path = "rules[" + std::to_string(i) + "]";
-    const MapReader r(rules[i], file, path);
-    r.allow_only({"name", "if", "then"});
-    Rule rule;
-    rule.line = rules[i].Mark().line + 1;
-    rule.name = r.text("name");
-    if (!is_identifier(rule.name)) r.fail("name", "must be made of a-z, 0-9 and _");
-    if (!names.insert(rule.name).second) r.fail("name", "is the name of an earlier rule");
-    if (!r.has("if")) r.fail("if", "is required");
-    rule.condition = parse_condition(file, r.node("if"), path + ".if");
-    const std::string role = r.text("then");
-    if (const auto k = parse_role(role))
-      rule.role = *k;
-    else
-      r.fail("then", "unknown role (known: " + role_names() + ")");
-    set.rules.push_back(std::move(rule));
+  for (size_t i = 0; i < set.rules.size(); ++i) {
+    set.rules[i].line = rules[i].Mark().line + 1;
+    if (!names.insert(set.rules[i].name).second)
+      MapReader(rules[i], top.file(), "rules[" + std::to_string(i) + "]")
+          .fail("name", "is the name of an earlier rule");
   }
+}
+
+}  // namespace
+
+const config::Schema<RuleSet>& rule_set_schema() {
+  static const config::Schema<RuleSet> schema = [] {
+    config::Schema<RuleSet> s("a rule file (deploy/rules/*.yaml)");
+    s.number("initial_weight", &RuleSet::initial_weight, "", 1e-9, 1e12,
+             "every rule's weight before any learning");
+    role_key(s, "default_role", &RuleSet::default_role, "the role when no rule holds");
+    s.choice("fire", &RuleSet::fire,
+             {{FireReading::kSelected, "selected"}, {FireReading::kTriggered, "triggered"}},
+             "which rule a touch or goal rewards: the one selected, or every one that held")
+        .list<Rule>(
+            "rules", &RuleSet::rules, rule_schema(), 1, [](size_t) { return Rule{}; },
+            "the rules, in order (at most 64)");
+    s.after_load(check_rules);
+    return s;
+  }();
+  return schema;
+}
+
+RuleSet parse_rule_set(const YAML::Node& root, const std::string& file) {
+  const MapReader top(root, file);
+  RuleSet set;
+  if (top.has("rules") && top.node("rules").IsSequence() && top.node("rules").size() == 0)
+    top.fail("rules", "must be a non-empty list of rules");
+  rule_set_schema().load(top, set);
+  set.file = file;
   return set;
 }
 

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "common/config/schema.hpp"
 #include "common/util/game.hpp"
 #include "services/robot/strategy/predicates.hpp"
 
@@ -79,5 +80,7 @@ struct RuleSet {
 RuleSet load_rule_set(const std::string& path);
 // The same from a parsed document; `file` names it in messages.
 RuleSet parse_rule_set(const YAML::Node& root, const std::string& file);
+// The keys of a rule file (load, docs/config.md).
+const config::Schema<RuleSet>& rule_set_schema();
 
 }  // namespace qs::strategy

@@ -5,12 +5,13 @@
 #include <map>
 #include <sstream>
 
-#include "common/config/yaml_config.hpp"
+#include "common/config/schema.hpp"
 
 namespace qs::vision {
 
 using config::ConfigError;
 using config::MapReader;
+using config::Schema;
 
 double DistanceTable::distance(double feature) const {
   const size_t n = points.size();
@@ -211,44 +212,135 @@ void VisionCalibration::validate() const {
   }
 }
 
+namespace {
+
+std::string range_text(const ChannelRange& r);
+std::string table_text(const DistanceTable& t);
+int mode_of(const VisionCalibration& c, int ColourCalibration::*f);
+
+// A channel's [min, max] levels (required).
+Schema<ColourCalibration>& channel(Schema<ColourCalibration>& s, const char* key,
+                                   ChannelRange ColourTemplate::*m) {
+  return s.custom(
+      key, "[min, max]", "levels", [m](const ColourCalibration& k) { return range_text(k.box.*m); },
+      "0 <= min <= max <= 255", std::string(key) + " levels of the template's box",
+      [key, m](const MapReader& r, ColourCalibration& k) { k.box.*m = read_range(r, key); },
+      [m](YAML::Emitter& out, const ColourCalibration& k) {
+        out << YAML::Flow << YAML::BeginSeq << (k.box.*m).min << (k.box.*m).max << YAML::EndSeq;
+      });
+}
+
+const Schema<ColourCalibration>& colour_schema() {
+  static const Schema<ColourCalibration> s = [] {
+    using K = ColourCalibration;
+    Schema<K> k("one colour's template box and filters");
+    channel(k, "y", &ColourTemplate::y);
+    channel(k, "u", &ColourTemplate::u);
+    channel(k, "v", &ColourTemplate::v);
+    k.integer("min_area_px", &K::min_area_px, "px", 0, 1 << 24,
+              "smaller components are dropped; default: the file's min_area_px")
+        .integer("merge_gap_px", &K::merge_gap_px, "px", 0, 1000,
+                 "parts this close are merged; default: the file's merge_gap_px");
+    return k;
+  }();
+  return s;
+}
+
+// A [feature, metres] table (required).
+Schema<VisionCalibration>& distance_table(Schema<VisionCalibration>& s, const char* key,
+                                          DistanceTable VisionCalibration::*m, const char* doc) {
+  return s.custom(
+      key, "list of [feature, m]", "px -> m",
+      [m](const VisionCalibration& c) { return table_text(c.*m); },
+      "features increasing, distances decreasing", doc,
+      [key, m](const MapReader& r, VisionCalibration& c) { c.*m = read_table(r, key); },
+      [m](YAML::Emitter& out, const VisionCalibration& c) {
+        out << YAML::BeginSeq;
+        for (const auto& p : (c.*m).points)
+          out << YAML::Flow << YAML::BeginSeq << p.feature << p.distance << YAML::EndSeq;
+        out << YAML::EndSeq;
+      });
+}
+
+// The file's default area filter or merge gap: sets every template's before they are read.
+Schema<VisionCalibration>& template_default(Schema<VisionCalibration>& s, const char* key,
+                                            int ColourCalibration::*f, int hi, const char* doc) {
+  return s.custom(
+      key, "integer", "px",
+      [f](const VisionCalibration& c) { return std::to_string(mode_of(c, f)); },
+      "[0, " + std::to_string(hi) + "]", doc,
+      [key, f, hi](const MapReader& r, VisionCalibration& c) {
+        const int v = r.integer_in(key, ColourCalibration{}.*f, 0, hi);
+        for (ColourCalibration& k : c.colours) k.*f = v;
+      },
+      [f](YAML::Emitter& out, const VisionCalibration& c) { out << mode_of(c, f); });
+}
+
+Schema<VisionCalibration> templates_schema() {
+  Schema<VisionCalibration> t(
+      "per colour, inclusive YUV levels (OpenCV COLOR_BGR2YUV); all required");
+  for (Colour k : kAllColours) {
+    const size_t i = static_cast<size_t>(colour_index(k));
+    t.section<ColourCalibration>(
+        colour_name(k), [i](VisionCalibration& c) -> ColourCalibration& { return c.colours[i]; },
+        colour_schema());
+  }
+  t.after_load([](const MapReader& r, VisionCalibration&) {
+    for (Colour k : kAllColours)
+      if (!r.has(colour_name(k))) r.fail(colour_name(k), "is required");
+  });
+  return t;
+}
+
+}  // namespace
+
+const Schema<VisionCalibration>& calibration_schema() {
+  using C = VisionCalibration;
+  static const Schema<C> schema = [] {
+    Schema<BeaconPairing> beacon("pairing a beacon's two bands");
+    beacon
+        .integer("max_gap_px", &BeaconPairing::max_gap_px, "px", 0, 1000,
+                 "empty rows allowed between the two bands")
+        .number("min_overlap", &BeaconPairing::min_overlap, "", 0.0, 1.0,
+                "horizontal overlap / narrower band width")
+        .number("max_area_ratio", &BeaconPairing::max_area_ratio, "", 1.0, 1e9,
+                "larger band area / smaller");
+    Schema<C> distance("distance tables: horizontal distance from the camera to the object");
+    distance_table(distance, "ball_area", &C::ball_area, "ball: pixel area -> m");
+    distance_table(distance, "beacon_area", &C::beacon_area,
+                   "beacon: pixel area of both bands -> m");
+    distance_table(distance, "goal_height", &C::goal_height, "goal: height in px -> m");
+    distance.after_load([](const MapReader& r, C&) {
+      for (const char* key : {"ball_area", "beacon_area", "goal_height"})
+        if (!r.has(key)) r.fail(key, "is required");
+    });
+    Schema<C> s("a vision calibration file");
+    s.text("name", &C::name, "identifier used in logs")
+        .integer("reference_width_px", &C::reference_width_px, "px", 1, kMaxImageSide,
+                 "image width the pixel figures refer to");
+    template_default(s, "min_area_px", &ColourCalibration::min_area_px, 1 << 24,
+                     "default area filter of every template");
+    template_default(s, "merge_gap_px", &ColourCalibration::merge_gap_px, 1000,
+                     "default merge gap of every template");
+    s.integer("too_close_area_px", &C::too_close_area_px, "px", 1, 1 << 24,
+              "a player object this large raises the collision alert")
+        .section("templates", templates_schema())
+        .section("beacon", &C::beacon, beacon)
+        .section("distance", distance);
+    s.after_load([](const MapReader& r, C&) {
+      for (const char* key : {"templates", "distance"})
+        if (!r.has(key)) r.fail(key, "is required");
+    });
+    return s;
+  }();
+  return schema;
+}
+
 VisionCalibration load_calibration(const std::string& path) {
   const MapReader top(config::load_file(path), path);
-  top.allow_only({"name", "reference_width_px", "min_area_px", "merge_gap_px", "too_close_area_px",
-                  "templates", "beacon", "distance"});
   VisionCalibration c;
+  calibration_schema().load(top, c);
   c.file = path;
-  c.name = top.text("name", c.name);
-  c.reference_width_px =
-      top.integer_in("reference_width_px", c.reference_width_px, 1, kMaxImageSide);
-  const int min_area = top.integer_in("min_area_px", 12, 0, 1 << 24);
-  const int merge_gap = top.integer_in("merge_gap_px", 3, 0, 1000);
-  c.too_close_area_px = top.integer_in("too_close_area_px", c.too_close_area_px, 1, 1 << 24);
-
-  // every template is required
-  const MapReader templates = top.map("templates");
-  templates.allow_only({"orange", "pink", "yellow", "blue", "green", "dark-blue", "red", "white"});
-  for (Colour k : kAllColours) {
-    const MapReader t = templates.map(colour_name(k));
-    t.allow_only({"y", "u", "v", "min_area_px", "merge_gap_px"});
-    ColourCalibration& cc = c.colours[static_cast<size_t>(colour_index(k))];
-    cc.box = {read_range(t, "y"), read_range(t, "u"), read_range(t, "v")};
-    cc.min_area_px = t.integer_in("min_area_px", min_area, 0, 1 << 24);
-    cc.merge_gap_px = t.integer_in("merge_gap_px", merge_gap, 0, 1000);
-  }
-
-  if (top.has("beacon")) {
-    const MapReader b = top.map("beacon");
-    b.allow_only({"max_gap_px", "min_overlap", "max_area_ratio"});
-    c.beacon.max_gap_px = b.integer_in("max_gap_px", c.beacon.max_gap_px, 0, 1000);
-    c.beacon.min_overlap = b.number_in("min_overlap", c.beacon.min_overlap, 0.0, 1.0);
-    c.beacon.max_area_ratio = b.number_in("max_area_ratio", c.beacon.max_area_ratio, 1.0, 1e9);
-  }
-
-  const MapReader d = top.map("distance");
-  d.allow_only({"ball_area", "beacon_area", "goal_height"});
-  c.ball_area = read_table(d, "ball_area");
-  c.beacon_area = read_table(d, "beacon_area");
-  c.goal_height = read_table(d, "goal_height");
   c.validate();
   return c;
 }

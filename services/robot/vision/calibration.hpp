@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "common/config/schema.hpp"
 #include "services/robot/vision/classify.hpp"
 
 namespace qs::vision {
@@ -95,5 +96,7 @@ std::string calibration_to_yaml(const VisionCalibration& calibration, const std:
 // Loads a calibration file; strict: unknown or missing keys and out-of-range values throw
 // config::ConfigError with file, line, key and value.
 VisionCalibration load_calibration(const std::string& path);
+// The keys of a calibration file (load, docs/config.md).
+const config::Schema<VisionCalibration>& calibration_schema();
 
 }  // namespace qs::vision
