@@ -2,7 +2,7 @@
 //
 // Topic names and the partition scheme (SPEC section 4):
 //   robot/<team>/<number>  a robot's camera frames, body sensors, joint commands,
-//                          vision reports and status
+//                          vision reports, status and belief
 //   game                   game state and referee events (everyone reads)
 //   truth                  ground truth (only the monitor reads)
 #pragma once
@@ -27,6 +27,7 @@ QS_DDS_TYPE(qs_msg_BodySensors)
 QS_DDS_TYPE(qs_msg_JointCommand)
 QS_DDS_TYPE(qs_msg_VisionReport)
 QS_DDS_TYPE(qs_msg_RobotStatus)
+QS_DDS_TYPE(qs_msg_RobotBelief)
 QS_DDS_TYPE(qs_msg_GameState)
 QS_DDS_TYPE(qs_msg_RefereeEvent)
 QS_DDS_TYPE(qs_msg_GroundTruth)
@@ -37,6 +38,7 @@ inline constexpr const char* kBodySensors = "qs_body_sensors";
 inline constexpr const char* kJointCommand = "qs_joint_command";
 inline constexpr const char* kVisionReport = "qs_vision_report";
 inline constexpr const char* kRobotStatus = "qs_robot_status";
+inline constexpr const char* kRobotBelief = "qs_robot_belief";
 inline constexpr const char* kGameState = "qs_game_state";
 inline constexpr const char* kRefereeEvent = "qs_referee_event";
 inline constexpr const char* kGroundTruth = "qs_ground_truth";

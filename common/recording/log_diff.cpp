@@ -502,8 +502,8 @@ void game_findings(const LogReader& la, const LogReader& lb, const Walk& w,
   field("world_hash", hex(a->world_hash), hex(b->world_hash));
   field("seed", std::to_string(a->seed), std::to_string(b->seed));
   field("duration", num(a->duration), num(b->duration));
-  field("clock", a->clock == qs_msg_CLOCK_LOCKSTEP ? "lockstep" : "realtime",
-        b->clock == qs_msg_CLOCK_LOCKSTEP ? "lockstep" : "realtime");
+  field("clock", a->clock == qs_msg_CLOCK_MODE_LOCKSTEP ? "lockstep" : "realtime",
+        b->clock == qs_msg_CLOCK_MODE_LOCKSTEP ? "lockstep" : "realtime");
   field("tick", std::to_string(a->tick), std::to_string(b->tick));
   if (out.size() == before)
     out.push_back(

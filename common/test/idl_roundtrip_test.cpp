@@ -202,10 +202,38 @@ TEST(IdlRoundTrip, RobotStatus) {
   });
 }
 
+TEST(IdlRoundTrip, RobotBelief) {
+  std::vector<qs_msg_PerceivedPlayer> players{
+      {qs_msg_PLAYER_PARTNER, 0.5, -0.25, 0.125f, 0.9f, true, false},
+      {qs_msg_PLAYER_OPPONENT, -1.0, 0.75, 1.5f, 0.4f, false, true}};
+  auto b = zeroed<qs_msg_RobotBelief>();
+  b.robot = blue3();
+  b.tick = 700;
+  b.pose_estimate = {0.5, -0.25, 1.5};
+  b.pose_sigma = 0.1f;
+  b.heading_sigma = 0.05f;
+  b.ball = {true, true, 0.25, -0.5, 0.12f, 0.05f, 1.0f};
+  qs_borrow(b.players, players.data(), 2);
+  roundtrip(topics::kRobotBelief, b, [&](const qs_msg_RobotBelief& o) {
+    expect_blue3(o.robot);
+    EXPECT_EQ(o.tick, 700u);
+    EXPECT_DOUBLE_EQ(o.pose_estimate.theta, 1.5);
+    EXPECT_FLOAT_EQ(o.heading_sigma, 0.05f);
+    EXPECT_TRUE(o.ball.known && o.ball.seen);
+    EXPECT_DOUBLE_EQ(o.ball.y, -0.5);
+    EXPECT_FLOAT_EQ(o.ball.sigma, 0.12f);
+    ASSERT_EQ(o.players._length, 2u);
+    EXPECT_EQ(o.players._buffer[1].side, qs_msg_PLAYER_OPPONENT);
+    EXPECT_DOUBLE_EQ(o.players._buffer[1].y, 0.75);
+    EXPECT_TRUE(o.players._buffer[1].too_close);
+    EXPECT_FLOAT_EQ(o.players._buffer[0].age, 0.125f);
+  });
+}
+
 TEST(IdlRoundTrip, GameState) {
   auto g = zeroed<qs_msg_GameState>();
   g.phase = qs_msg_PHASE_PLAYING;
-  g.clock = qs_msg_CLOCK_LOCKSTEP;
+  g.clock = qs_msg_CLOCK_MODE_LOCKSTEP;
   g.tick = 1000;
   g.match_time = 10.0;
   g.duration = 600.0;
@@ -220,7 +248,7 @@ TEST(IdlRoundTrip, GameState) {
   g.seed = 42;
   roundtrip(topics::kGameState, g, [&](const qs_msg_GameState& o) {
     EXPECT_EQ(o.phase, qs_msg_PHASE_PLAYING);
-    EXPECT_EQ(o.clock, qs_msg_CLOCK_LOCKSTEP);
+    EXPECT_EQ(o.clock, qs_msg_CLOCK_MODE_LOCKSTEP);
     EXPECT_EQ(o.tick, 1000u);
     EXPECT_DOUBLE_EQ(o.match_time, 10.0);
     EXPECT_DOUBLE_EQ(o.duration, 600.0);

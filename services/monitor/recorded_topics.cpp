@@ -20,6 +20,7 @@ const std::vector<RecordedTopic>& recorded_topics() {
       {topics::kVisionReport, &qs_msg_VisionReport_desc, TopicKind::kStream, 128},
       // robot status is state (transient local): a late monitor gets every robot's latest
       {topics::kRobotStatus, &qs_msg_RobotStatus_desc, TopicKind::kState, 64},
+      {topics::kRobotBelief, &qs_msg_RobotBelief_desc, TopicKind::kState, 64},
       {topics::kGameState, &qs_msg_GameState_desc, TopicKind::kState, 512},
       {topics::kRefereeEvent, &qs_msg_RefereeEvent_desc, TopicKind::kEvents, 512},
       {topics::kGroundTruth, &qs_msg_GroundTruth_desc, TopicKind::kStream, 512},
@@ -63,10 +64,13 @@ SampleNumbers sample_numbers(const RecordedTopic& topic, const uint8_t* cdr, siz
   if (is(topics::kRobotStatus))
     return numbers_of<qs_msg_RobotStatus>(cdr, size,
                                           [](const auto& s, SampleNumbers& n) { n.tick = s.tick; });
+  if (is(topics::kRobotBelief))
+    return numbers_of<qs_msg_RobotBelief>(cdr, size,
+                                          [](const auto& s, SampleNumbers& n) { n.tick = s.tick; });
   if (is(topics::kGameState))
     return numbers_of<qs_msg_GameState>(cdr, size, [](const auto& s, SampleNumbers& n) {
       n.seq = s.tick;  // the tick played next, not one played: no `tick`
-      n.lockstep = s.clock == qs_msg_CLOCK_LOCKSTEP;
+      n.lockstep = s.clock == qs_msg_CLOCK_MODE_LOCKSTEP;
     });
   if (is(topics::kRefereeEvent))
     return numbers_of<qs_msg_RefereeEvent>(cdr, size, [](const auto& s, SampleNumbers& n) {

@@ -1,10 +1,10 @@
 // The topics the monitor records and replay republishes: every topic of
 // common/dds/types.hpp, with the QoS intent its writers use.
 //
-// Reading: state topics (qs_game_state, qs_robot_status, qs_referee_event) are read
-// transient local and reliable, so a monitor started late still receives the latest game
-// state, each robot's latest status and the recent events. Every other topic is read by
-// two readers with a deep keep-last history: a reliable one (matches reliable writers
+// Reading: state topics (qs_game_state, qs_robot_status, qs_robot_belief, qs_referee_event)
+// are read transient local and reliable, so a monitor started late still receives the
+// latest game state, each robot's latest status and belief and the recent events. Every other topic
+// is read by two readers with a deep keep-last history: a reliable one (matches reliable writers
 // only; what the network drops is resent) and a best-effort one that keeps only the
 // samples of best-effort writers. A keep-last reader never slows a writer down.
 //
@@ -25,7 +25,7 @@ namespace qs::monitor {
 
 enum class TopicKind {
   kStream,  // volatile; sensors, commands, reports
-  kState,   // transient local, latest value per instance (qs_game_state, qs_robot_status)
+  kState,   // transient local, latest value per instance (game state, robot status, belief)
   kEvents,  // transient local, recent history (qs_referee_event)
 };
 
@@ -47,7 +47,7 @@ const RecordedTopic* find_recorded_topic(const std::string& name);
 struct SampleNumbers {
   // The number that counts up by one per sample of a writer's instance, for gap counting:
   // tick (body sensors, joint commands, ground truth, game state), frame (camera frames,
-  // vision reports), seq (referee events). Robot statuses have none (every 200 ms).
+  // vision reports), seq (referee events). Robot statuses and beliefs have none (every 200 ms).
   std::optional<uint64_t> seq;
   std::optional<uint64_t>
       tick;               // the simulator tick played that the sample belongs to, when it says

@@ -177,7 +177,7 @@ void SimBridge::publish_game_state(const GameView& v, GamePhase phase, double re
   qs_msg_GameState g;
   std::memset(&g, 0, sizeof g);
   g.phase = dds::to_msg(phase);
-  g.clock = lockstep_ ? qs_msg_CLOCK_LOCKSTEP : qs_msg_CLOCK_REALTIME;
+  g.clock = lockstep_ ? qs_msg_CLOCK_MODE_LOCKSTEP : qs_msg_CLOCK_MODE_REALTIME;
   g.tick = v.tick;
   g.match_time = v.match_time;
   g.duration = v.duration;

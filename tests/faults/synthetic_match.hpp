@@ -94,7 +94,7 @@ class SyntheticMatch {
     truth.world_hash = tick * 2654435761u;
     truth_.write(truth);
     auto g = monitor::test::game_state(tick);
-    g.clock = qs_msg_CLOCK_LOCKSTEP;
+    g.clock = qs_msg_CLOCK_MODE_LOCKSTEP;
     game_.write(g);
     written_ += 2;
     if (tick % 50 == 0) {

@@ -261,6 +261,7 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     s.timings.vision_us = vision_us_;
     s.timings.strategy_us = strategy_us_;
     out.status = s;
+    out.belief = to_belief(key_, sensors.tick, now, strategy_.world());
   }
   return out;
 }

@@ -4,12 +4,14 @@
 //   act()  locomotion and supervision: one servo period; takes the newest percept that
 //          vision pushed (it never waits for vision), runs the monitoring (fall detection
 //          pre-empts the gait and plays the stand-up), the behaviour every 200 ms of
-//          sensor time, and the gait; returns the joint command and, every 200 ms, the status.
+//          sensor time, and the gait; returns the joint command and, every 200 ms, the status
+//          and the belief.
 // In lockstep the robot calls see() then act() in that fixed order within the tick, so a
 // match is reproducible; in real time they run on their own threads (robot_scheduler.hpp).
 //
 // Reads: body sensors, camera images, game state and referee events of this robot only.
-// Writes: JointCommand every tick, a VisionReport per image, a RobotStatus every 200 ms.
+// Writes: JointCommand every tick, a VisionReport per image, a RobotStatus and a RobotBelief
+//         every 200 ms.
 #pragma once
 
 #include <atomic>
@@ -22,6 +24,7 @@
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
 #include "services/robot/app/mailbox.hpp"
+#include "services/robot/app/robot_msg.hpp"
 #include "services/robot/app/robot_node.hpp"
 #include "services/robot/locomotion/locomotion.hpp"
 #include "services/robot/strategy/strategy.hpp"
@@ -32,6 +35,7 @@ namespace qs::robot {
 struct TickOutput {
   qs_msg_JointCommand command;
   std::optional<qs_msg_RobotStatus> status;
+  std::optional<BeliefSample> belief;  // with the status: the world model's belief
 };
 
 // What the vision module hands to locomotion: the percepts of one frame.

@@ -1,14 +1,18 @@
 // The robot process's conversions from its plain modules to the IDL types of
-// idl/perception.idl (the process edge: vision, strategy and locomotion know nothing of
-// DDS). Every enum correspondence the casts rely on is checked here at compile time (the
-// vocabulary's, Role among them, in common/dds/convert.hpp).
+// idl/perception.idl, the vision objects and the belief of the world model (the process edge:
+// vision, strategy and locomotion know nothing of DDS). Every enum correspondence the casts rely on
+// is checked here at compile time (the vocabulary's, Role among them, in common/dds/convert.hpp).
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
+#include "common/dds/convert.hpp"
+#include "common/dds/types.hpp"
 #include "perception.h"
 #include "services/robot/strategy/strategy_io.hpp"
+#include "services/robot/strategy/world_model.hpp"
 #include "services/robot/vision/identification.hpp"
 
 namespace qs::robot {
@@ -53,6 +57,52 @@ inline qs_msg_VisionObject to_msg(const vision::ObjectPercept& p) {
   m.bbox = qs_msg_BoundingBox{u16(p.bbox.x0), u16(p.bbox.y0), u16(p.bbox.x1), u16(p.bbox.y1)};
   m.too_close = p.too_close;
   return m;
+}
+
+// A belief sample that owns its players: msg() points the sequence at them (call it after
+// every copy or move).
+struct BeliefSample {
+  qs_msg_RobotBelief belief{};
+  std::vector<qs_msg_PerceivedPlayer> players;
+  const qs_msg_RobotBelief& msg() {
+    qs_borrow(belief.players, players.data(), static_cast<uint32_t>(players.size()));
+    return belief;
+  }
+};
+
+// What the world model believes at sensor time `now` (s), for robot `key` at `tick`. Field
+// positions are the body-frame ones through the pose estimate; ages count from `now`.
+inline BeliefSample to_belief(const RobotKey& key, uint32_t tick, double now,
+                              const strategy::WorldModel& w) {
+  auto age = [&](const strategy::ObjectModel& o) { return static_cast<float>(now - o.last_seen); };
+  BeliefSample b;
+  b.belief.robot = dds::to_msg(key);
+  b.belief.tick = tick;
+  const Pose2& pose = w.self.X_FieldBody;
+  b.belief.pose_estimate = {pose.x, pose.y, pose.theta};
+  b.belief.pose_sigma = static_cast<float>(w.self.sigma);
+  b.belief.heading_sigma = static_cast<float>(w.self.heading_sigma);
+  if (w.ball.known) {
+    const Eigen::Vector2d p = w.to_field(w.ball.p_Body);
+    b.belief.ball = {true,
+                     w.ball.seen,
+                     p.x(),
+                     p.y(),
+                     static_cast<float>(w.field_sigma(w.ball)),
+                     age(w.ball),
+                     static_cast<float>(w.ball.certainty)};
+  }
+  auto add = [&](const std::vector<strategy::PlayerModel>& players, qs_msg_PlayerSide side) {
+    for (const auto& m : players) {
+      if (!m.known || b.players.size() >= 16) continue;
+      const Eigen::Vector2d p = w.to_field(m.p_Body);
+      b.players.push_back(
+          {side, p.x(), p.y(), age(m), static_cast<float>(m.certainty), m.seen, m.too_close});
+    }
+  };
+  add(w.partners, qs_msg_PLAYER_PARTNER);
+  add(w.opponents, qs_msg_PLAYER_OPPONENT);
+  return b;
 }
 
 }  // namespace qs::robot

@@ -45,6 +45,7 @@ RobotNode::RobotNode(const dds::DomainConfig& domain, RobotKey key)
       command_topic_(participant_, topics::kJointCommand),
       vision_topic_(participant_, topics::kVisionReport),
       status_topic_(participant_, topics::kRobotStatus),
+      belief_topic_(participant_, topics::kRobotBelief),
       game_sub_(participant_, {topics::kGamePartition}),
       own_sub_(participant_, {key.partition()}),
       own_pub_(participant_, {key.partition()}),
@@ -62,8 +63,10 @@ RobotNode::RobotNode(const dds::DomainConfig& domain, RobotKey key)
   game_waitset_.attach(shutdown_guard_, kShutdown);
   game_waitset_.attach(*game_ready_, 1);
   game_waitset_.attach(*event_ready_, 2);
-  // status is state: a monitor joining late sees every robot's latest
+  // status and belief are state: a monitor joining late sees every robot's latest
   status_writer_ = std::make_unique<dds::Writer<qs_msg_RobotStatus>>(own_pub_, status_topic_,
+                                                                     dds::Qos::state(1));
+  belief_writer_ = std::make_unique<dds::Writer<qs_msg_RobotBelief>>(own_pub_, belief_topic_,
                                                                      dds::Qos::state(1));
   vision_writer_ = std::make_unique<dds::Writer<qs_msg_VisionReport>>(
       own_pub_, vision_topic_, dds::Qos::sensor_stream(4, true));
@@ -237,8 +240,9 @@ void RobotNode::attach_head(CameraImage& image) const {
 bool RobotNode::flush(std::chrono::milliseconds timeout) const {
   const auto end = std::chrono::steady_clock::now() + timeout;
   bool all = true;
-  for (const dds::Entity* w : std::initializer_list<const dds::Entity*>{
-           command_writer_.get(), vision_writer_.get(), status_writer_.get()}) {
+  for (const dds::Entity* w :
+       std::initializer_list<const dds::Entity*>{command_writer_.get(), vision_writer_.get(),
+                                                 status_writer_.get(), belief_writer_.get()}) {
     if (!w) continue;
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
         end - std::chrono::steady_clock::now());
@@ -251,6 +255,7 @@ bool RobotNode::flush(std::chrono::milliseconds timeout) const {
 void RobotNode::send(const qs_msg_JointCommand& c) const { command_writer_->write(c); }
 void RobotNode::send(const qs_msg_VisionReport& v) const { vision_writer_->write(v); }
 void RobotNode::send(const qs_msg_RobotStatus& s) const { status_writer_->write(s); }
+void RobotNode::send(const qs_msg_RobotBelief& b) const { belief_writer_->write(b); }
 
 void RobotNode::take_game() {
   game_reader_.take_each([&](const qs_msg_GameState& g, const dds_sample_info_t&) {

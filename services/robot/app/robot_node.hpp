@@ -3,7 +3,7 @@
 //
 // Joins only partition robot/<team>/<n> (its own data) and "game" (read-only).
 // Reads:  qs_game_state, qs_referee_event (game); qs_body_sensors, qs_camera_frame (own).
-// Writes: qs_joint_command, qs_vision_report, qs_robot_status (own).
+// Writes: qs_joint_command, qs_vision_report, qs_robot_status, qs_robot_belief (own).
 #pragma once
 
 #include <atomic>
@@ -70,6 +70,7 @@ class RobotNode {
   void send(const qs_msg_JointCommand& c) const;
   void send(const qs_msg_VisionReport& v) const;
   void send(const qs_msg_RobotStatus& s) const;
+  void send(const qs_msg_RobotBelief& b) const;
 
   // Latest game state seen (updated by poll_game and sync_game).
   const qs_msg_GameState& game() const { return game_; }
@@ -109,6 +110,7 @@ class RobotNode {
   dds::Topic<qs_msg_JointCommand> command_topic_;
   dds::Topic<qs_msg_VisionReport> vision_topic_;
   dds::Topic<qs_msg_RobotStatus> status_topic_;
+  dds::Topic<qs_msg_RobotBelief> belief_topic_;
   dds::Subscriber game_sub_;
   dds::Subscriber own_sub_;
   dds::Publisher own_pub_;
@@ -119,6 +121,7 @@ class RobotNode {
   std::unique_ptr<dds::Writer<qs_msg_JointCommand>> command_writer_;
   std::unique_ptr<dds::Writer<qs_msg_VisionReport>> vision_writer_;
   std::unique_ptr<dds::Writer<qs_msg_RobotStatus>> status_writer_;
+  std::unique_ptr<dds::Writer<qs_msg_RobotBelief>> belief_writer_;
   std::unique_ptr<dds::ReadCondition> sensors_ready_;
   std::unique_ptr<dds::ReadCondition> camera_ready_;
   dds::GuardCondition shutdown_guard_;

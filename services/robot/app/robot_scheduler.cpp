@@ -37,7 +37,7 @@ bool RobotScheduler::join() {
   std::cout << who() << ": waiting for the simulator on domain " << node_.domain_id() << std::endl;
   const auto game = node_.wait_for_game();
   if (!game) return false;
-  lockstep_ = game->clock == qs_msg_CLOCK_LOCKSTEP;
+  lockstep_ = game->clock == qs_msg_CLOCK_MODE_LOCKSTEP;
   node_.open_streams(lockstep_);
   std::cout << who() << ": joined (" << (lockstep_ ? "lockstep" : "real time") << ")" << std::endl;
   return true;
@@ -81,6 +81,7 @@ void RobotScheduler::monitoring_loop() {
   Watchdog watchdog;
   while (!finished_ && !dds::Shutdown::requested()) {
     if (const auto status = status_mailbox_.wait_take(200ms)) node_.send(*status);
+    if (auto belief = belief_mailbox_.take()) node_.send(belief->msg());
     const Watchdog::Warnings w =
         watchdog.check(steady_ns(), last_tick_steady_ns_, last_frame_steady_ns_);
     if (w.body_silent)
@@ -155,10 +156,14 @@ void RobotScheduler::act_once(const qs_msg_BodySensors& sensors) {
   if (source > 0)
     sensor_to_command_us_.add(static_cast<double>(static_cast<int64_t>(wall_ns()) - source) / 1e3);
   if (!out.status) return;
-  if (lockstep_)
+  auto belief = out.belief;
+  if (lockstep_) {
     node_.send(*out.status);
-  else
+    if (belief) node_.send(belief->msg());
+  } else {
+    if (belief) belief_mailbox_.put(std::move(*belief));
     status_mailbox_.put(*out.status);
+  }
 }
 
 void RobotScheduler::print_report() const {

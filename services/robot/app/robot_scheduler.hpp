@@ -1,12 +1,12 @@
 // How one robot's onboard program is scheduled (SPEC 2): which thread calls see(), act() and
 // sends what, in which order, and who watches them.
 //   Lockstep: one thread runs, per tick, the game state and events of that very tick, the
-//     vision of the frame its sensors announce, act(), the command and the status, in that
-//     fixed order, so a match is reproducible. A sample that misses its deadline (the
-//     match's tick_deadline, at least 2 s) is acted without, and said once.
+//     vision of the frame its sensors announce, act(), the command, the status and the belief, in
+//     that fixed order, so a match is reproducible. A sample that misses its deadline (the match's
+//     tick_deadline, at least 2 s) is acted without, and said once.
 //   Real time: the paper's three threads (thread_priority.hpp): locomotion and supervision
 //     (SCHED_FIFO: body sensors -> act() -> joint command every tick; fall detection and
-//     stand-up pre-empt the gait inside act()), monitoring (publishes the status the
+//     stand-up pre-empt the gait inside act()), monitoring (publishes the status and belief the
 //     locomotion thread leaves in a mailbox, and runs the watchdog), vision (nice 10:
 //     frames -> see() -> vision report; its percepts are pushed to locomotion, which never
 //     waits).
@@ -101,6 +101,7 @@ class RobotScheduler {
   std::latch threads_started_{2};
   std::string vision_sched_, monitoring_sched_;  // each written by its thread before the latch
   Mailbox<qs_msg_RobotStatus> status_mailbox_;
+  Mailbox<BeliefSample> belief_mailbox_;  // left with the status, taken after it
   std::atomic<uint64_t> last_tick_steady_ns_, last_frame_steady_ns_;
   std::string schedule_;
   // timings of the locomotion loop: act() itself, and the simulator's sensor sample to the

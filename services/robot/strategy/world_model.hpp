@@ -6,13 +6,15 @@
 // Reads:    PerceptFrame (when one arrived), Odometry, head pan (StrategyInput).
 // Provides: WorldModel: per object a body-frame position, the time it was last seen, a
 //           certainty that decays with the time since, and whether the newest frame shows
-//           it; the pose estimate and its uncertainty.
+//           it; the pose estimate and its uncertainty; an object's field-frame
+//           uncertainty (field_sigma).
 // Between sightings an object's body-frame position is dead-reckoned from the odometry
 // (the object is assumed to stand still); certainty = exp(-age / memory).
 // Parameters: WorldModelParams, LocalisationParams. Deterministic for a seed.
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -64,6 +66,15 @@ struct WorldModel {
   }
   Eigen::Vector2d to_body(const Eigen::Vector2d& p_Field) const {
     return self.X_FieldBody.to_child(p_Field);
+  }
+  // m, 1-sigma uncertainty of an object's field-frame position: the pose's position sigma,
+  // the heading sigma at the object's distance and the range's (range_sigma of the
+  // distance: the ball's tilt ranges are within +-7 % p10-p90, docs/strategy.md), combined
+  // as independent errors.
+  double field_sigma(const ObjectModel& o, double range_sigma = 0.07) const {
+    const double d = o.distance();
+    const double heading = d * self.heading_sigma, range = d * range_sigma;
+    return std::sqrt(self.sigma * self.sigma + heading * heading + range * range);
   }
 };
 

@@ -1,8 +1,11 @@
 // The robot's edge conversions (robot_msg.hpp): a vision percept becomes the IDL object the
-// vision report carries, field by field, with the clamps the wire types need.
+// vision report carries, field by field, with the clamps the wire types need; the world
+// model becomes the belief sample, in the field frame.
 #include "services/robot/app/robot_msg.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "common/dds/convert.hpp"
 
@@ -54,6 +57,49 @@ TEST(RobotMsg, LabelsAndRolesKeepTheirMeaning) {
     EXPECT_EQ(dds::from_msg(m), static_cast<Role>(r));
   }
   EXPECT_FALSE(dds::valid_role(static_cast<qs_msg_Role>(kRoleCount)));
+}
+
+TEST(RobotMsg, TheWorldModelBecomesTheBeliefInTheFieldFrame) {
+  strategy::WorldModel w;
+  w.self.X_FieldBody = {1.0, 0.5, M_PI / 2};  // at (1, 0.5), facing +y
+  w.self.sigma = 0.1;
+  w.self.heading_sigma = 0.05;
+  w.ball.known = w.ball.seen = true;
+  w.ball.p_Body = {2.0, 0.0};  // 2 m straight ahead
+  w.ball.last_seen = 9.9;
+  w.ball.certainty = 1;
+  strategy::PlayerModel partner;
+  partner.known = true;
+  partner.p_Body = {0.0, 1.0};  // 1 m to the left: -x on the field
+  partner.last_seen = 9.0;
+  partner.too_close = true;
+  strategy::PlayerModel forgotten;  // not known: not sent
+  w.partners = {partner, forgotten};
+  BeliefSample b = to_belief(RobotKey{Team::kBlue, 2}, 1000, 10.0, w);
+  const qs_msg_RobotBelief& m = b.msg();
+  EXPECT_EQ(m.robot.team, qs_msg_TEAM_BLUE);
+  EXPECT_EQ(m.robot.number, 2);
+  EXPECT_EQ(m.tick, 1000u);
+  EXPECT_DOUBLE_EQ(m.pose_estimate.y, 0.5);
+  EXPECT_FLOAT_EQ(m.heading_sigma, 0.05f);
+  EXPECT_TRUE(m.ball.known && m.ball.seen);
+  EXPECT_NEAR(m.ball.x, 1.0, 1e-12);
+  EXPECT_NEAR(m.ball.y, 2.5, 1e-12);
+  EXPECT_NEAR(m.ball.age, 0.1, 1e-6);
+  // pose 0.1, heading 0.05 rad at 2 m, range 7 % of 2 m
+  EXPECT_NEAR(m.ball.sigma, std::sqrt(0.01 + 0.01 + 0.14 * 0.14), 1e-6);
+  ASSERT_EQ(m.players._length, 1u);
+  EXPECT_EQ(m.players._buffer[0].side, qs_msg_PLAYER_PARTNER);
+  EXPECT_NEAR(m.players._buffer[0].x, 0.0, 1e-12);
+  EXPECT_NEAR(m.players._buffer[0].y, 0.5, 1e-12);
+  EXPECT_NEAR(m.players._buffer[0].age, 1.0, 1e-6);
+  EXPECT_TRUE(m.players._buffer[0].too_close);
+  // an unknown ball is all zero
+  w.ball.known = false;
+  const qs_msg_BallBelief unknown = to_belief(RobotKey{Team::kBlue, 2}, 1000, 10.0, w).msg().ball;
+  EXPECT_FALSE(unknown.seen);
+  EXPECT_EQ(unknown.x, 0.0);
+  EXPECT_EQ(unknown.sigma, 0.0f);
 }
 
 }  // namespace

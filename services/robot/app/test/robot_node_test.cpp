@@ -43,7 +43,7 @@ struct FakeSim {
     std::memset(&g, 0, sizeof g);
     g.tick = tick;
     g.phase = phase;
-    g.clock = qs_msg_CLOCK_LOCKSTEP;
+    g.clock = qs_msg_CLOCK_MODE_LOCKSTEP;
     g.event_seq = event_seq;
     game.write(g);
   }
