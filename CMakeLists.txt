@@ -46,7 +46,8 @@ include(GoogleTest)
 
 # qs_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary registered with CTest.
 function(qs_add_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  # PROPERTIES: more test properties for every test of the binary (e.g. FIXTURES_REQUIRED x)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_compile_options(${name} PRIVATE ${QS_WARNINGS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
@@ -57,7 +58,8 @@ function(qs_add_test name)
     set(T_LABELS unit)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
-    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}" ENVIRONMENT "QS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}" ENVIRONMENT "QS_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    ${T_PROPERTIES})
   # one variable only: gtest_discover_tests splits a list. The build path reaches tests
   # through qs_testing, where both paths are compiled in as fallbacks.
 endfunction()

@@ -10,6 +10,9 @@ add_library(qs_recording STATIC
   log_reader.cpp
   localisation_error.cpp
   log_diff.cpp
-  match_summary.cpp)
+  match_summary.cpp
+  decoded_tables.cpp
+  mcap_writer.cpp
+  log_export.cpp)
 target_link_libraries(qs_recording PUBLIC qs_dds qs_util SQLite::SQLite3)
 target_compile_options(qs_recording PRIVATE ${QS_WARNINGS})

@@ -13,6 +13,9 @@
 //   losses(topic, partition, writer, cause, first, last, count)   (schema 2)
 //                          what the recording lacks, by stream and cause (losses.hpp):
 //                          first..last the missing ticks, frames or event seqs when known
+//   ground_truth, ball_truth, robot_status, ..., camera_frame   (schema 3)
+//                          the samples decoded, one column per field (decoded_tables.hpp),
+//                          written at a clean end
 #pragma once
 
 #include <string>
@@ -20,8 +23,10 @@
 namespace qs::recording::log_format {
 
 // Bumped on any change a reader of old logs must know about. 2: the losses table and the
-// complete, first_tick, last_tick, error keys (a schema 1 log has none of them).
-inline constexpr int kSchemaVersion = 2;
+// complete, first_tick, last_tick, error keys (a schema 1 log has none of them). 3: the
+// decoded tables (decoded_tables.hpp), written at a clean end, and the decoded key; a
+// schema 2 log gets them from `replay --decode`.
+inline constexpr int kSchemaVersion = 3;
 
 // The statements that create an empty recording.
 const std::string& schema_sql();
@@ -46,6 +51,8 @@ inline constexpr const char* kKeyComplete =
 inline constexpr const char* kKeyFirstTick = "first_tick";  // tick range of the recorded samples,
 inline constexpr const char* kKeyLastTick = "last_tick";    //   updated with every commit
 inline constexpr const char* kKeyError = "error";  // the write error that stopped the recording
+inline constexpr const char* kKeyDecoded =
+    "decoded";  // schema version of the decoded tables the log holds; absent: none
 
 // ns since the epoch as "2026-12-13T06:21:08.123Z".
 std::string iso_time(int64_t ns);

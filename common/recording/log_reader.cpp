@@ -8,19 +8,20 @@
 namespace qs::recording {
 
 namespace {
-sql::Db open_existing(const std::string& path) {
+sql::Db open_existing(const std::string& path, bool writable) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw LogError("'" + path + "': no such file");
   if (std::filesystem::is_directory(path, ec)) throw LogError("'" + path + "' is a directory");
   try {
-    return sql::Db(path, sql::Db::Mode::kReadOnly);
+    return sql::Db(path, writable ? sql::Db::Mode::kReadWrite : sql::Db::Mode::kReadOnly);
   } catch (const sql::Error& e) {
     throw LogError("'" + path + "' cannot be opened: " + e.what());
   }
 }
 }  // namespace
 
-LogReader::LogReader(const std::string& path) : path_(path), db_(open_existing(path)) {
+LogReader::LogReader(const std::string& path, bool writable)
+    : path_(path), db_(open_existing(path, writable)) {
   std::string version;
   try {
     sql::Stmt q(db_, "SELECT value FROM match WHERE key = ?");

@@ -1,5 +1,6 @@
 // Reading a recording (schema in log_format.hpp) for replay and summaries.
-// Opens the file read-only; never changes it.
+// Opens the file read-only and never changes it, unless opened writable for the one writer of
+// derived tables (decoded_tables.hpp), which adds them through db().
 #pragma once
 
 #include <cstdint>
@@ -38,7 +39,7 @@ struct LoggedSample {
 class LogReader {
  public:
   // Throws LogError naming the path: missing file, not a recording, newer schema.
-  explicit LogReader(const std::string& path);
+  explicit LogReader(const std::string& path, bool writable = false);
   const std::string& path() const { return path_; }
   std::map<std::string, std::string> match() const;
   // Every row of `streams`, by id (Stream::robot is not filled in).
@@ -54,6 +55,8 @@ class LogReader {
                    const std::function<bool(const LoggedSample&)>& fn) const;
   // The serialized sample of one row of sample_data; false if there is no such row.
   bool cdr_of(int64_t rowid, std::vector<uint8_t>& cdr) const;
+  // The connection (read-only unless opened writable).
+  const sql::Db& db() const { return db_; }
 
  private:
   std::string path_;

@@ -10,8 +10,9 @@ void check(sqlite3* db, int rc, const char* what) {
 }  // namespace
 
 Db::Db(const std::string& path, Mode mode) {
-  const int flags =
-      mode == Mode::kCreate ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
+  const int flags = mode == Mode::kCreate      ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
+                    : mode == Mode::kReadWrite ? SQLITE_OPEN_READWRITE
+                                               : SQLITE_OPEN_READONLY;
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
@@ -54,6 +55,11 @@ Stmt& Stmt::bind(int i, const std::string& v) {
   return *this;
 }
 
+Stmt& Stmt::bind(int i, double v) {
+  check(db_, sqlite3_bind_double(stmt_, i, v), "bind");
+  return *this;
+}
+
 Stmt& Stmt::bind_blob(int i, const void* data, size_t size) {
   // SQLITE_STATIC: the caller keeps the bytes alive until the statement has run
   check(db_, sqlite3_bind_blob64(stmt_, i, data, size, SQLITE_STATIC), "bind");
@@ -89,6 +95,7 @@ void Stmt::reset() {
 bool Stmt::is_null(int col) const { return sqlite3_column_type(stmt_, col) == SQLITE_NULL; }
 
 int64_t Stmt::int_at(int col) const { return sqlite3_column_int64(stmt_, col); }
+double Stmt::real_at(int col) const { return sqlite3_column_double(stmt_, col); }
 
 std::string Stmt::text_at(int col) const {
   const auto* p = sqlite3_column_text(stmt_, col);

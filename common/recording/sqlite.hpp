@@ -19,8 +19,8 @@ class Error : public std::runtime_error {
 // One connection. Move-only.
 class Db {
  public:
-  enum class Mode { kCreate, kReadOnly };
-  // kCreate creates the file if needed; kReadOnly fails unless it exists.
+  enum class Mode { kCreate, kReadOnly, kReadWrite };
+  // kCreate creates the file if needed; kReadOnly and kReadWrite fail unless it exists.
   Db(const std::string& path, Mode mode);
   Db(Db&& other) noexcept : db_(other.db_) { other.db_ = nullptr; }
   Db& operator=(Db&&) = delete;
@@ -43,6 +43,7 @@ class Stmt {
   ~Stmt();
   Stmt& bind(int i, int64_t v);
   Stmt& bind(int i, const std::string& v);
+  Stmt& bind(int i, double v);
   Stmt& bind_blob(int i, const void* data, size_t size);
   Stmt& bind_null(int i);
   // Steps once: true while a row is available, false when done.
@@ -53,6 +54,7 @@ class Stmt {
 
   bool is_null(int col) const;
   int64_t int_at(int col) const;
+  double real_at(int col) const;
   std::string text_at(int col) const;
   const uint8_t* blob_at(int col, size_t& size) const;
 

@@ -1,10 +1,12 @@
-// quadsoccer-monitor: records every topic of every partition of a domain into SQLite.
+// quadsoccer-monitor: records every topic of every partition of a domain into SQLite, then
+// (at a clean end, unless --no-decode) writes the decoded tables into it in one pass.
 // Exit codes: 0 clean stop; 2 bad input (flags, an unwritable log path), before joining DDS;
 // 3 the log failed while recording (disk full, I/O error), announced at once on stderr.
 #include <yaml-cpp/yaml.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -13,6 +15,7 @@
 #include <sstream>
 
 #include "common/dds/process_main.hpp"
+#include "common/recording/decoded_tables.hpp"
 #include "common/recording/log_format.hpp"
 #include "common/recording/log_writer.hpp"
 #include "common/recording/losses.hpp"
@@ -76,6 +79,7 @@ struct Flags {
   std::string match_info;
   double stats_every = 10;
   std::string summary_file;
+  bool no_decode = false;
 };
 
 void add_flags(CLI::App& app, Flags& f) {
@@ -95,6 +99,8 @@ void add_flags(CLI::App& app, Flags& f) {
                  "one stats line on stderr every S seconds (0 = none)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--summary", f.summary_file, "write the end-of-run summary (JSON) to FILE");
+  app.add_flag("--no-decode", f.no_decode,
+               "leave out the decoded tables at the end (replay --decode LOG adds them later)");
 }
 
 // Creates the recording with the match's description; returns the seed of --match-info
@@ -166,6 +172,50 @@ void close_log(LogWriter& log) {
   log.set_match(log_format::kKeyEndTime, log_format::iso_time(end_ns));
   log.set_match(log_format::kKeyEndNs, std::to_string(end_ns));
   log.close();
+}
+
+// What writing the decoded tables at the clean end took.
+struct DecodeReport {
+  bool done = false;
+  uint64_t rows = 0;
+  double wall_s = 0, cpu_s = 0;
+  uint64_t added_bytes = 0;
+  std::string error;
+};
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+// The decoded tables (decoded_tables.hpp) into the closed recording; a failure leaves the
+// raw recording as it is and is said on stderr.
+DecodeReport decode_log(const Flags& f) {
+  DecodeReport r;
+  if (f.no_decode) return r;
+  const uint64_t before = file_bytes(f.log_path);
+  const auto t0 = Clock::now();
+  const double c0 = cpu_seconds();
+  try {
+    const DecodeCounts counts = write_decoded_tables(f.log_path);
+    for (uint64_t n : counts.rows) r.rows += n;
+    r.done = true;
+  } catch (const LogError& e) {
+    r.error = e.what();
+    std::cerr << "quadsoccer-monitor: warning: " << r.error
+              << " (the raw samples are complete; replay --decode adds the tables)" << std::endl;
+  }
+  r.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.cpu_s = cpu_seconds() - c0;
+  const uint64_t after = file_bytes(f.log_path);
+  r.added_bytes = after > before ? after - before : 0;
+  if (r.done)
+    std::cout << "monitor: decoded tables: " << r.rows << " rows in " << std::fixed
+              << std::setprecision(2) << r.wall_s << " s (cpu " << r.cpu_s
+              << " s; the whole monitor " << cpu_seconds() << " s), +" << megabytes(r.added_bytes)
+              << std::endl;
+  return r;
 }
 
 // The end-of-run report on stdout: the totals, then one line per topic.
@@ -251,13 +301,22 @@ int run_recording(const Flags& f, LogWriter& log, bool seed_from_game_state) {
   close_log(log);
   print_report(f, recorder, log, seconds);
   const auto s = log.stats();
+  const DecodeReport decoded = s.error.empty() ? decode_log(f) : DecodeReport{};
   int code = 0;
   if (!s.error.empty()) {
     std::cerr << "quadsoccer-monitor: writing log '" << f.log_path << "' failed: " << s.error
               << "; last tick safely recorded: " << last_tick_text(s) << "\n";
     code = 3;
   }
-  return with_summary(f, summary_of(f, recorder, log, code, seconds), code);
+  nlohmann::json summary = summary_of(f, recorder, log, code, seconds);
+  summary["decoded"] = {{"done", decoded.done},
+                        {"rows", decoded.rows},
+                        {"wall_s", decoded.wall_s},
+                        {"cpu_s", decoded.cpu_s},
+                        {"added_bytes", decoded.added_bytes},
+                        {"error", decoded.error}};
+  summary["file_bytes"] = file_bytes(f.log_path);
+  return with_summary(f, summary, code);
 }
 
 // Bad input (a flag, an unwritable log path): one line, exit 2.

@@ -1,4 +1,5 @@
-// quadsoccer-replay: republishes a recording, or summarises it (--info).
+// quadsoccer-replay: republishes a recording, or summarises it (--info), or adds its decoded
+// tables (--decode), or exports it for standard tools (--export csv DIR | mcap FILE).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
@@ -6,8 +7,10 @@
 #include <iostream>
 
 #include "common/dds/process_main.hpp"
+#include "common/recording/decoded_tables.hpp"
 #include "common/recording/localisation_error.hpp"
 #include "common/recording/log_diff.hpp"
+#include "common/recording/log_export.hpp"
 #include "common/recording/log_format.hpp"
 #include "common/recording/log_reader.hpp"
 #include "common/recording/losses.hpp"
@@ -144,6 +147,8 @@ struct Args {
   ReplayOptions options;
   std::vector<std::string> diff;
   bool json = false, trail = false, digest = false;
+  bool decode = false;
+  std::vector<std::string> export_to;  // format, destination
 };
 
 // Parses the command line into args; returns -1 to go on, else the exit code (help, error).
@@ -162,6 +167,11 @@ int parse_args(int argc, char** argv, Args& a) {
                "print the recording's hash trail, a line 'tick world_hash' per tick, and exit");
   app.add_flag("--digest", a.digest, "with --trail: one digest of the whole trail instead");
   app.add_flag("--info", a.info, "print what the recording holds and exit");
+  app.add_flag("--decode", a.decode,
+               "write the decoded tables into the recording (for logs recorded without them)");
+  app.add_option("--export", a.export_to,
+                 "export and exit: 'csv DIR' (one CSV per decoded table) or 'mcap FILE'")
+      ->expected(2);
   app.add_flag("--localisation", a.localisation,
                "print the robots' self-localisation error against ground truth and exit");
   app.add_option("--skip-after-kickoff", a.skip_s,
@@ -191,6 +201,11 @@ int parse_args(int argc, char** argv, Args& a) {
     std::cerr << "quadsoccer-replay: give one recording, or --diff A B (see --help)\n";
     return 2;
   }
+  if (!a.export_to.empty() && a.export_to[0] != "csv" && a.export_to[0] != "mcap") {
+    std::cerr << "quadsoccer-replay: unknown export format '" << a.export_to[0]
+              << "' (csv, mcap)\n";
+    return 2;
+  }
   return -1;
 }
 
@@ -217,6 +232,34 @@ int run_localisation(const LogReader& log, const Args& a) {
       return 2;
     }
   }
+  return 0;
+}
+
+// --decode: the decoded tables into the recording.
+int run_decode(const std::string& file) {
+  const DecodeCounts c = write_decoded_tables(file);
+  uint64_t rows = 0;
+  for (uint64_t n : c.rows) rows += n;
+  std::cout << "replay: " << file << ": " << rows << " rows in " << decoded_tables().size()
+            << " decoded tables from " << c.samples << " samples";
+  if (c.undecodable) std::cout << " (" << c.undecodable << " samples did not decode)";
+  std::cout << std::endl;
+  return 0;
+}
+
+// --export csv DIR | mcap FILE
+int run_export(const LogReader& log, const std::string& format, const std::string& to) {
+  if (format == "csv") {
+    const CsvExport e = export_csv(log, to);
+    uint64_t rows = 0;
+    for (const auto& [file, n] : e.rows) rows += n;
+    std::cout << "replay: wrote " << e.rows.size() << " CSV files with " << rows << " rows to "
+              << to << std::endl;
+    return 0;
+  }
+  const McapExport e = export_mcap(log, to);
+  std::cout << "replay: wrote " << to << ": " << e.messages << " messages on " << e.channels
+            << " channels, " << e.schemas << " schemas, " << e.chunks << " chunks" << std::endl;
   return 0;
 }
 
@@ -258,7 +301,9 @@ int do_main(int argc, char** argv) {
   try {
     if (!a.diff.empty()) return run_diff(a.diff[0], a.diff[1], a.json, std::cout);
     if (a.trail) return run_trail(a.file, a.digest, std::cout, std::cerr);
+    if (a.decode) return run_decode(a.file);
     const LogReader log(a.file);
+    if (!a.export_to.empty()) return run_export(log, a.export_to[0], a.export_to[1]);
     if (a.info) {
       print_info(log, std::cout);
       return 0;
@@ -266,6 +311,9 @@ int do_main(int argc, char** argv) {
     if (a.localisation) return run_localisation(log, a);
     return run_replay(log, a);
   } catch (const LogError& e) {
+    std::cerr << "quadsoccer-replay: " << e.what() << "\n";
+    return 2;
+  } catch (const ExportError& e) {
     std::cerr << "quadsoccer-replay: " << e.what() << "\n";
     return 2;
   } catch (const ReplayError& e) {

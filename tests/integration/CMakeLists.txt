@@ -19,7 +19,3 @@ qs_add_test(robot_summary_test SOURCES robot_summary_test.cpp LIBS qs_itest qs_u
 add_dependencies(robot_summary_test quadsoccer-sim quadsoccer-robot)
 qs_add_test(sim_summary_test SOURCES sim_summary_test.cpp LIBS qs_itest qs_util TIMEOUT 180 LABELS integration)
 add_dependencies(sim_summary_test quadsoccer-sim quadsoccer-robot)
-if(TARGET quadsoccer-monitor)
-  qs_add_test(belief_test SOURCES belief_test.cpp LIBS qs_itest qs_recording TIMEOUT 180 LABELS integration)
-  add_dependencies(belief_test quadsoccer-sim quadsoccer-robot quadsoccer-launch quadsoccer-monitor)
-endif()

@@ -1,7 +1,7 @@
-// Beliefs on the wire, end to end: in a short real match (the launcher, the simulator, the
-// robots' own programs and the monitor) every robot publishes its belief with its status,
-// the monitor records it, and what a robot believes about the ball while it sees it agrees
-// with the ball's ground truth.
+// Beliefs on the wire, end to end, on the recording of a real match (the fixture
+// recorded_match: the launcher, the simulator, the robots' own programs and the monitor):
+// every robot published its belief with its status, the monitor recorded it, and what a
+// robot believed about the ball while it saw it agrees with the ball's ground truth.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,12 +13,9 @@
 #include "common/dds/cdr.hpp"
 #include "common/dds/types.hpp"
 #include "common/recording/log_reader.hpp"
-#include "common/testing/test_domain.hpp"
-#include "tests/integration/harness.hpp"
+#include "tests/recording/recorded_match.hpp"
 
 using namespace qs;
-using namespace qs::itest;
-using namespace std::chrono_literals;
 
 namespace {
 
@@ -35,15 +32,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 TEST(RobotBelief, RobotsPublishWhatTheyBelieveAndTheMonitorRecordsIt) {
-  const test_support::TempDir dir;
-  const std::string log = dir.file("belief.db");
-  ChildProcess launch(
-      "launch", {bin("quadsoccer-launch"), "--red", "2", "--blue", "1", "--duration", "8", "--seed",
-                 "7", "--domain", std::to_string(test_support::test_domain()), "--log", log,
-                 "--weights-dir", dir.file("weights")});
-  ASSERT_EQ(launch.wait(150s), 0) << launch.output();
-
-  const recording::LogReader reader(log);
+  const recording::LogReader reader(rectest::recorded_match_path());
   std::map<uint32_t, BallTruth> truth;  // by tick
   std::map<std::string, int> beliefs;   // per partition
   std::vector<double> seen_errors, seen_ages;
