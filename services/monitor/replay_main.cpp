@@ -171,7 +171,8 @@ int parse_args(int argc, char** argv, Args& a) {
                "write the decoded tables into the recording (for logs recorded without them)");
   app.add_option("--export", a.export_to,
                  "export and exit: 'csv DIR' (one CSV per decoded table) or 'mcap FILE'")
-      ->expected(2);
+      ->expected(2)
+      ->allow_extra_args(false);  // the recording after it is the positional FILE
   app.add_flag("--localisation", a.localisation,
                "print the robots' self-localisation error against ground truth and exit");
   app.add_option("--skip-after-kickoff", a.skip_s,
