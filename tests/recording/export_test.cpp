@@ -204,7 +204,7 @@ TEST(DecodedTables, EverySampleIsInItsTableAndEnumsAreNamed) {
 TEST(DecodedTables, TheSqlite3ProgramReadsThemWithAPlainQuery) {
   const std::string log = rectest::recorded_match_path();
   const auto r =
-      run({"sqlite3", "-readonly", "-csv", log,
+      run({"/usr/bin/env", "sqlite3", "-readonly", "-csv", log,
            "SELECT team, number, x_m FROM ground_truth WHERE tick = " + std::to_string(kTick) +
                " ORDER BY team DESC, number"});
   ASSERT_EQ(r.exit_code, 0) << r.out << " (the sqlite3 package: ./quadsoccer installs it)";
@@ -272,9 +272,9 @@ TEST(Export, McapReadsBackWithFoxglovesOwnReader) {
   const std::string log_path = rectest::recorded_match_path();
   const auto r = run({bin("quadsoccer-replay"), "--export", "mcap", out, log_path}, 60s);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  const auto check =
-      run({"node", test_support::source_path("tests/tools/mcap_check/check_mcap.cjs"), out}, 60s,
-          test_support::ChildOptions::stderr_apart());
+  const auto check = run({"/usr/bin/env", "node",
+                          test_support::source_path("tests/tools/mcap_check/check_mcap.cjs"), out},
+                         60s, test_support::ChildOptions::stderr_apart());
   ASSERT_EQ(check.exit_code, 0) << check.err << " (node: ./quadsoccer installs nodejs)";
   const nlohmann::json j = nlohmann::json::parse(check.out);
   const LogReader log(log_path);

@@ -74,7 +74,10 @@ struct BeliefSample {
 // positions are the body-frame ones through the pose estimate; ages count from `now`.
 inline BeliefSample to_belief(const RobotKey& key, uint32_t tick, double now,
                               const strategy::WorldModel& w) {
-  auto age = [&](const strategy::ObjectModel& o) { return static_cast<float>(now - o.last_seen); };
+  auto age = [&](const strategy::ObjectModel& o) {
+    return static_cast<float>(
+        std::max(0.0, now - o.last_seen));  // sensor and frame clocks round apart
+  };
   BeliefSample b;
   b.belief.robot = dds::to_msg(key);
   b.belief.tick = tick;
