@@ -84,6 +84,10 @@ std::optional<int> parse_flags(int argc, char** argv, Flags& f) {
                  "(play on unrecorded, "
                  "exit 3 at the end)")
       ->check(CLI::IsMember({"stop", "continue"}));
+  app.add_flag("--view", f.run.view,
+               "start the live viewer (quadsoccer-view) with the match and print its URL first");
+  app.add_option("--port", f.run.view_port, "with --view: the viewer's port on 127.0.0.1")
+      ->check(CLI::Range(1, 65535));
   app.add_option("--summary", f.run.summary,
                  "write the end-of-run summary (JSON: exit code, seed, score, robots, failed "
                  "processes, recording, hash trail digest) to this file");

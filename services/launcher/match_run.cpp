@@ -170,10 +170,32 @@ void MatchRun::remove_run_dir() {
 }
 
 int MatchRun::play() {
+  if (options_.view && !start_viewer()) {
+    remove_run_dir();
+    return finish_with_summary(options_.summary, {{"error", "the viewer did not start"}},
+                               kBadStart);
+  }
   start();
   if (!supervise()) return finish_with_summary(options_.summary, summary(), kBadStart);
   stop_in_order();
   return finish_with_summary(options_.summary, summary(), results());
+}
+
+bool MatchRun::start_viewer() {
+  viewer_ = &group_.start(
+      "viewer", {bin_ + "/quadsoccer-view", "--domain", std::to_string(m_.domain), "--match",
+                 match_file_, "--port", std::to_string(options_.view_port)});
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (viewer_->running && std::chrono::steady_clock::now() < deadline) {
+    group_.pump(50ms);
+    for (const auto& l : viewer_->tail)
+      if (l.find("quadsoccer-view: http") != std::string::npos) return true;
+  }
+  std::cerr << "quadsoccer match: the viewer did not start ("
+            << (viewer_->running ? "no URL within 10 s" : viewer_->describe_exit())
+            << "); nothing else was started" << std::endl;
+  group_.stop(*viewer_, 3s);
+  return false;
 }
 
 void MatchRun::start() {
@@ -252,7 +274,7 @@ void MatchRun::on_exit(Child& c) {
   if (&c == monitor_) return on_monitor_lost(c);
   // a robot that died while the match runs: start it again (the referee revives its body
   // when its commands come back; docs/match.md)
-  if (&c == sim_ || !c.failed() || respawned_[c.name] >= options_.respawn) return;
+  if (&c == sim_ || &c == viewer_ || !c.failed() || respawned_[c.name] >= options_.respawn) return;
   respawn(c);
 }
 
@@ -324,7 +346,8 @@ void MatchRun::take_status() {
 
 size_t MatchRun::robots_running() const {
   size_t n = 0;
-  for (const auto& c : group_.children()) n += c.running && &c != sim_ && &c != monitor_;
+  for (const auto& c : group_.children())
+    n += c.running && &c != sim_ && &c != monitor_ && &c != viewer_;
   return n;
 }
 

@@ -36,6 +36,8 @@ struct RunOptions {
   int respawn = 0;                   // restarts per robot process that dies during play
   bool stop_on_monitor_loss = true;  // --on-monitor-loss stop (else continue)
   std::string summary;               // --summary FILE; "" = none
+  bool view = false;                 // --view: the live viewer (quadsoccer-view) with the match
+  int view_port = 8080;              // --port: its port (on 127.0.0.1)
 };
 
 // Writes the end-of-run summary `s` (with program and exit_code) to `path` ("" = none);
@@ -56,6 +58,9 @@ class MatchRun {
  private:
   struct Dds;  // the launcher's participant and readers
 
+  // --view: starts quadsoccer-view on the match's domain and waits until it serves (its URL
+  // is then the first thing printed); false when it did not start (it says why).
+  bool start_viewer();
   void start();
   // Until the simulator ends, the monitor is lost (with stop) or Ctrl-C; false after a
   // failed start (everything stopped, the culprits' last lines printed).
@@ -87,6 +92,7 @@ class MatchRun {
   ProcessGroup group_;
   Child* sim_ = nullptr;
   Child* monitor_ = nullptr;
+  Child* viewer_ = nullptr;
   std::chrono::steady_clock::time_point started_at_, start_deadline_, last_progress_;
 
   qs_msg_GameState game_{};

@@ -1,0 +1,79 @@
+// A live match seen through DDS: a read-only participant named "viewer" that joins every
+// partition (the robots', "game" and "truth") and writes nothing.
+//
+// Reads:  qs_ground_truth, qs_game_state, qs_referee_event, qs_robot_status and
+//         qs_vision_report on every partition (best-effort readers for the streams, so a
+//         slow viewer never holds a writer back), and qs_camera_frame only in the partition
+//         of the robot the page selected (one reader, replaced when the selection changes:
+//         the other robots' images never reach this process).
+// Keeps:  the latest of each, the last referee events, 10 s of trails (one point per 0.1 s
+//         of play), the objects of each robot's last vision reports by frame.
+// Cost:   one thread polling the readers every 10 ms; JSON is built when the page asks.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/dds/dds.hpp"
+#include "services/viewer/match_context.hpp"
+#include "services/viewer/view_json.hpp"
+
+namespace qs::viewer {
+
+class LiveSource {
+ public:
+  // Joins `domain`; throws dds::Error when DDS cannot be set up.
+  LiveSource(const dds::DomainConfig& domain, const MatchContext& context);
+  ~LiveSource();
+  LiveSource(const LiveSource&) = delete;
+  LiveSource& operator=(const LiveSource&) = delete;
+
+  // Counts every update taken; the page's stream sends a state when it moved.
+  uint64_t version() const { return version_.load(); }
+  // The latest state, in the shape of RecordingSource::state_at, with 5 s of trail when
+  // `trail_s` > 0 (up to 10 s).
+  json state(double trail_s) const;
+  // Selects `robot` ("red/1") for its camera (subscribing to its frames only) and returns
+  // its latest frame with the vision objects of that frame; null while none arrived.
+  json camera(const std::string& robot);
+  // What this process received so far, per topic (for the summary and the tests).
+  json counts() const;
+
+ private:
+  struct Readers;
+  struct Frame {
+    std::string robot;
+    uint32_t frame = 0, tick = 0;
+    uint16_t width = 0, height = 0;
+    qs_msg_PixelLayout layout = qs_msg_PIXEL_YUYV;
+    std::vector<uint8_t> data;
+  };
+  void poll_loop();
+  void take_all();
+  void add_trail(const qs_msg_GroundTruth& truth);
+
+  MatchContext context_;
+  std::unique_ptr<Readers> dds_;
+  std::atomic<bool> stop_{false};
+  std::atomic<uint64_t> version_{0};
+  mutable std::mutex mutex_;  // guards everything below and the camera reader
+  json truth_ = nullptr, game_ = nullptr;
+  std::map<std::string, json> status_;
+  std::deque<json> events_;
+  std::map<std::string, std::deque<std::pair<uint32_t, json>>>
+      vision_;                                   // robot -> (frame, objects)
+  std::deque<std::pair<uint32_t, json>> trail_;  // (tick, {ball, robots})
+  std::string selected_;
+  Frame frame_;
+  std::map<std::string, uint64_t> counts_;
+  std::thread thread_;
+};
+
+}  // namespace qs::viewer

@@ -1,0 +1,67 @@
+#include "services/viewer/match_context.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "common/config/match_config.hpp"
+#include "services/robot/strategy/rule_set.hpp"
+
+namespace qs::viewer {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> rule_names(const std::string& file) {
+  std::vector<std::string> names;
+  for (const auto& r : strategy::load_rule_set(file).rules) names.push_back(r.name);
+  return names;
+}
+
+// `lenient`: a missing field or rule file is a warning (a recording from elsewhere)
+MatchContext context_of(const config::MatchConfig& m, bool lenient) {
+  MatchContext c;
+  c.tick_s = m.tick;
+  const auto usable = [&](const std::string& file) {
+    if (file.empty()) return false;
+    if (fs::exists(file) || !lenient) return true;
+    std::cerr << "quadsoccer-view: '" << file << "' named by the recording is not here; "
+              << "drawn without it\n";
+    return false;
+  };
+  if (usable(m.field)) c.field = model::load_field_model(m.field);
+  for (const auto* team : {&m.red, &m.blue})
+    if (team->program == "learning" && usable(team->rules))
+      c.rules[team == &m.red ? "red" : "blue"] = rule_names(team->rules);
+  return c;
+}
+
+}  // namespace
+
+MatchContext context_from_match_file(const std::string& path) {
+  return context_of(config::load_match_config(path), false);
+}
+
+MatchContext context_from_match_text(const std::string& text) {
+  if (text.empty()) return {};
+  // the loader reads files: the text goes to a private temporary one
+  char name[] = "/tmp/quadsoccer-view-XXXXXX";
+  const int fd = mkstemp(name);
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file for the match");
+  close(fd);
+  std::ofstream(name) << text;
+  try {
+    MatchContext c = context_of(config::load_match_config(name), true);
+    fs::remove(name);
+    return c;
+  } catch (...) {
+    fs::remove(name);
+    throw;
+  }
+}
+
+}  // namespace qs::viewer

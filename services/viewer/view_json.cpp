@@ -1,0 +1,209 @@
+#include "services/viewer/view_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/dds/convert.hpp"
+#include "common/util/game.hpp"
+
+namespace qs::viewer {
+
+namespace {
+
+std::string css(const model::Rgb& c) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(c.r), static_cast<int>(c.g),
+                static_cast<int>(c.b));
+  return buf;
+}
+
+const char* phase_text(qs_msg_GamePhase p) {
+  static const char* names[] = {"initial", "kickoff", "playing", "halftime", "finished"};
+  return dds::valid_phase(p) ? names[p] : "?";
+}
+
+const char* event_text(qs_msg_RefereeEventKind k) {
+  static const char* names[] = {"goal",       "ball_touched", "robot_fallen",    "robot_reset",
+                                "robot_lost", "robot_joined", "ball_reset",      "kickoff",
+                                "halftime",   "match_end",    "command_rejected"};
+  return dds::valid_kind(k) ? names[k] : "?";
+}
+
+const char* label_text(qs_msg_ObjectLabel l) {
+  static const char* names[] = {"ball",       "beacon",      "goal_yellow", "goal_blue",
+                                "player_red", "player_blue", "edge"};
+  return l >= qs_msg_OBJ_BALL && l <= qs_msg_OBJ_EDGE ? names[l] : "?";
+}
+
+const char* gait_text(qs_msg_GaitMode g) {
+  static const char* names[] = {"stand",     "forward",    "backward", "turn_left", "turn_right",
+                                "rotate_cw", "rotate_ccw", "kick",     "recovery"};
+  return g >= qs_msg_GAIT_STAND && g <= qs_msg_GAIT_RECOVERY ? names[g] : "?";
+}
+
+// A float for JSON: finite values as they are, anything else as null.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+}  // namespace
+
+json field_json(const model::FieldModel& f) {
+  json beacons = json::array();
+  for (const auto& b : f.beacons)
+    beacons.push_back({{"id", b.id},
+                       {"name", b.name},
+                       {"x", b.position.x()},
+                       {"y", b.position.y()},
+                       {"top", css(f.colour(b.top))},
+                       {"bottom", css(f.colour(b.bottom))}});
+  json goals = json::array();
+  for (const auto& g : f.goals) goals.push_back({{"colour", css(f.colour(g.colour))}, {"x", g.x}});
+  return {{"name", f.name},
+          {"length", f.length},
+          {"width", f.width},
+          {"wall_thickness", f.wall_thickness},
+          {"goal_width", f.goal_width},
+          {"goal_depth", f.goal_depth},
+          {"beacon_radius", f.beacon_radius},
+          {"ball_radius", f.ball.radius},
+          {"carpet", css(f.colour("carpet"))},
+          {"wall", css(f.colour("wall"))},
+          {"ball", css(f.colour("orange"))},
+          {"red", css(f.colour("red"))},
+          {"blue", css(f.colour("dark-blue"))},
+          {"beacons", beacons},
+          {"goals", goals}};
+}
+
+std::string robot_name(const qs_msg_RobotId& id) { return dds::from_msg(id).name(); }
+
+double yaw_of(const qs_msg_Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+json truth_json(const qs_msg_GroundTruth& t) {
+  json robots = json::array();
+  for (uint32_t i = 0; i < t.robots._length; ++i) {
+    const qs_msg_RobotTruth& r = t.robots._buffer[i];
+    robots.push_back({{"robot", robot_name(r.robot)},
+                      {"team", team_name(dds::from_msg(r.robot.team))},
+                      {"number", r.robot.number},
+                      {"x", r.trunk.position.x},
+                      {"y", r.trunk.position.y},
+                      {"theta", yaw_of(r.trunk.orientation)},
+                      {"fallen", r.fallen},
+                      {"lost", r.lost}});
+  }
+  return {{"tick", t.tick},
+          {"time", t.match_time},
+          {"ball", {{"x", t.ball.position.x}, {"y", t.ball.position.y}, {"z", t.ball.position.z}}},
+          {"robots", robots}};
+}
+
+json game_json(const qs_msg_GameState& g) {
+  return {{"tick", g.tick},
+          {"time", g.match_time},
+          {"duration", g.duration},
+          {"half", g.half},
+          {"score", {{"red", g.score_red}, {"blue", g.score_blue}}},
+          {"phase", phase_text(g.phase)},
+          {"clock", g.clock == qs_msg_CLOCK_LOCKSTEP ? "lockstep" : "realtime"},
+          {"kickoff", team_name(dds::from_msg(g.kickoff))},
+          {"robots_alive", g.robots_alive},
+          {"robots_total", g.robots_total},
+          {"real_time_factor", number(g.real_time_factor)},
+          {"seed", g.seed}};
+}
+
+json event_json(const qs_msg_RefereeEvent& e) {
+  return {{"seq", e.seq},
+          {"tick", e.tick},
+          {"time", e.match_time},
+          {"kind", event_text(e.kind)},
+          {"team", team_name(dds::from_msg(e.team))},
+          {"robot", e.has_robot ? robot_name(e.robot) : ""},
+          {"detail", std::string(e.detail)}};
+}
+
+json status_json(const qs_msg_RobotStatus& s, const std::vector<std::string>& rule_names) {
+  json rules = json::array();
+  for (uint32_t i = 0; i < s.rule_weights._length; ++i)
+    rules.push_back({{"name", i < rule_names.size() ? rule_names[i] : "rule " + std::to_string(i)},
+                     {"weight", number(s.rule_weights._buffer[i])}});
+  json belief = nullptr;
+  if (s.pose_sigma >= 0)
+    belief = {{"x", s.pose_estimate.x},
+              {"y", s.pose_estimate.y},
+              {"theta", s.pose_estimate.theta},
+              {"sigma", number(s.pose_sigma)}};
+  const bool role_ok = dds::valid_role(s.role);
+  return {{"robot", robot_name(s.robot)},
+          {"tick", s.tick},
+          {"role", role_ok ? role_name(dds::from_msg(s.role)) : "?"},
+          {"belief", belief},
+          {"ball", nullptr},
+          {"players", json::array()},
+          {"rules", rules},
+          {"selected_rule", s.selected_rule},
+          {"falls", s.falls},
+          {"touches", s.touches},
+          {"goals", s.goals},
+          {"fallen", s.fallen},
+          {"gait", gait_text(s.gait)}};
+}
+
+json vision_objects_json(const qs_msg_VisionReport& r) {
+  json out = json::array();
+  for (uint32_t i = 0; i < r.objects._length; ++i) {
+    const qs_msg_VisionObject& o = r.objects._buffer[i];
+    out.push_back({{"label", label_text(o.label)},
+                   {"beacon", o.beacon_id},
+                   {"box", {o.bbox.x0, o.bbox.y0, o.bbox.x1, o.bbox.y1}},
+                   {"distance", o.distance >= 0 ? number(o.distance) : json(nullptr)},
+                   {"azimuth", number(o.azimuth)},
+                   {"too_close", o.too_close}});
+  }
+  return out;
+}
+
+std::vector<uint8_t> camera_png(const qs_msg_CameraFrame& f) {
+  const int w = f.width, h = f.height;
+  const bool yuyv = f.layout == qs_msg_PIXEL_YUYV;
+  const size_t need = static_cast<size_t>(w) * h * (yuyv ? 2 : 3);
+  if (w <= 0 || h <= 0 || (yuyv && w % 2) || f.data._length < need) return {};
+  // YUV444 per pixel, then OpenCV's inverse of the COLOR_BGR2YUV the renderer applied
+  cv::Mat yuv(h, w, CV_8UC3);
+  const uint8_t* d = f.data._buffer;
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      const size_t i = static_cast<size_t>(r) * w + c;
+      const uint8_t* pair = yuyv ? d + 2 * (i & ~size_t{1}) : nullptr;
+      yuv.at<cv::Vec3b>(r, c) = yuyv ? cv::Vec3b{(i & 1) ? pair[2] : pair[0], pair[1], pair[3]}
+                                     : cv::Vec3b{d[3 * i], d[3 * i + 1], d[3 * i + 2]};
+    }
+  cv::Mat bgr;
+  cv::cvtColor(yuv, bgr, cv::COLOR_YUV2BGR);
+  std::vector<uint8_t> png;
+  cv::imencode(".png", bgr, png);
+  return png;
+}
+
+std::string base64(const std::vector<uint8_t>& bytes) {
+  static const char* a = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const uint32_t n = (uint32_t{bytes[i]} << 16) |
+                       (i + 1 < bytes.size() ? uint32_t{bytes[i + 1]} << 8 : 0) |
+                       (i + 2 < bytes.size() ? uint32_t{bytes[i + 2]} : 0);
+    out += a[(n >> 18) & 63];
+    out += a[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? a[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? a[n & 63] : '=';
+  }
+  return out;
+}
+
+}  // namespace qs::viewer
