@@ -14,6 +14,7 @@ namespace qs::viewer {
 namespace {
 
 constexpr auto kStreamPeriod = std::chrono::milliseconds(40);  // 25 states per second at most
+constexpr auto kStreamPoll = std::chrono::milliseconds(5);     // how often it looks for news
 
 int64_t tick_param(const httplib::Request& req) {
   if (!req.has_param("tick")) return INT64_MAX;
@@ -38,8 +39,9 @@ void send_json(httplib::Response& res, const json& body) {
   res.set_content(body.dump(), "application/json");
 }
 
-// Why `address`:`port` cannot be listened on, "" if it can: the same bind the server does.
-std::string probe_bind(const std::string& address, int port) {
+}  // namespace
+
+std::string listen_problem(const std::string& address, int port) {
   sockaddr_in v4{};
   sockaddr_in6 v6{};
   const bool is4 = inet_pton(AF_INET, address.c_str(), &v4.sin_addr) == 1;
@@ -67,8 +69,6 @@ std::string probe_bind(const std::string& address, int port) {
          (err == EADDRINUSE ? std::string("the port is busy") : std::strerror(err));
 }
 
-}  // namespace
-
 ViewerServer::ViewerServer(ViewerApi api)
     : api_(std::move(api)), server_(std::make_unique<httplib::Server>()) {
   routes();
@@ -77,7 +77,7 @@ ViewerServer::ViewerServer(ViewerApi api)
 ViewerServer::~ViewerServer() { stop(); }
 
 std::string ViewerServer::bind(const std::string& address, int port) {
-  if (std::string why = probe_bind(address, port); !why.empty()) return why;
+  if (std::string why = listen_problem(address, port); !why.empty()) return why;
   if (!server_->bind_to_port(address, port))
     return "cannot listen on " + address + ":" + std::to_string(port);
   return "";
@@ -133,13 +133,14 @@ void ViewerServer::routes() {
     res.set_chunked_content_provider(
         "text/event-stream",
         [this, trail, sent = uint64_t{0}](size_t, httplib::DataSink& sink) mutable {
-          // waits for something new, then sends the whole state as one event
-          while (!stopping_ && api_.version() == sent) std::this_thread::sleep_for(kStreamPeriod);
+          // at most one state per period, as soon as something new arrived
+          const auto not_before = std::chrono::steady_clock::now() + kStreamPeriod;
+          while (!stopping_ && api_.version() == sent) std::this_thread::sleep_for(kStreamPoll);
           if (stopping_ || !sink.is_writable()) return false;
           sent = api_.version();
           const std::string msg = "data: " + api_.state(INT64_MAX, trail).dump() + "\n\n";
           if (!sink.write(msg.data(), msg.size())) return false;
-          std::this_thread::sleep_for(kStreamPeriod);
+          std::this_thread::sleep_until(not_before);
           return true;
         });
   });

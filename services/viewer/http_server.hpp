@@ -59,6 +59,10 @@ class ViewerServer {
   std::unique_ptr<std::thread> thread_;
 };
 
+// Why `address`:`port` cannot be listened on (not an IP address, a port out of range, busy,
+// not permitted), "" if it can now: a bind of a socket of its own, released at once.
+std::string listen_problem(const std::string& address, int port);
+
 // The embedded page files: path ("/viewer.js") -> (content type, bytes); nullptr if none.
 struct WebAsset {
   const char* path;

@@ -123,6 +123,11 @@ int serve(const Flags& f, ViewerApi api, json summary) {
 int do_main(int argc, char** argv) {
   Flags f;
   if (const auto code = parse(argc, argv, f)) return *code;
+  // the cheap checks first: a bad address or a busy port before a recording is indexed
+  if (const std::string why = listen_problem(f.bind, f.port); !why.empty()) {
+    std::cerr << "quadsoccer-view: " << why << "\n";
+    return kBadInput;
+  }
   if (!f.log.empty()) {
     std::unique_ptr<RecordingSource> src;
     MatchContext ctx;

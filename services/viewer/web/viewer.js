@@ -9,7 +9,7 @@ const ui = {
   trails: $('trails'), beliefs: $('beliefs'),
 };
 const view = { info: null, state: null, selected: null, camera: null, playing: false,
-  tick: 0, pending: false, wanted: null, robotsDrawn: [] };
+  tick: 0, pending: false, wanted: null, waiters: [], robotsDrawn: [] };
 const qs = window.qsViewerState = { ready: false, mode: null, tick: null, updates: 0,
   robots: [], ball: null, game: null, selected: null, camera: null, view: null };
 
@@ -103,7 +103,7 @@ function drawBelief(g, t, r, st) {
   const b = st && st.belief, s = t.scale;
   if (b) {
     const [bx, by] = px(t, b.x, b.y), [x, y] = px(t, r.x, r.y);
-    g.strokeStyle = r.team === 'red' ? 'rgba(255,140,130,0.9)' : 'rgba(150,185,255,0.9)';
+    g.strokeStyle = r.team === 'red' ? 'rgba(255,140,130,0.75)' : 'rgba(150,185,255,0.75)';
     g.setLineDash([5, 4]); g.lineWidth = 1.5;
     g.beginPath(); g.moveTo(x, y); g.lineTo(bx, by); g.stroke();
     // the uncertainty: 1 sigma of position (the status carries one sigma for both axes)
@@ -169,7 +169,9 @@ function showHeader(st) {
 }
 
 function showTicker(events) {
-  const ol = $('ticker');
+  const ol = $('ticker'), key = events.map((e) => e.seq).join(',');
+  if (key === view.tickerKey) return;  // unchanged: no DOM work
+  view.tickerKey = key;
   ol.innerHTML = '';
   for (const e of events.slice().reverse()) {
     const li = document.createElement('li');
@@ -182,6 +184,9 @@ function showTicker(events) {
 
 function showRobot() {
   const name = view.selected, st = view.state && view.state.status[name];
+  const key = name + JSON.stringify(st || null);
+  if (key === view.robotKey) return;  // unchanged: no DOM work
+  view.robotKey = key;
   $('robot-title').textContent = name ? 'robot ' + name + (st ? ' · ' + st.role : '') : 'select a robot';
   const facts = $('robot-facts'), rules = $('rules');
   facts.innerHTML = ''; rules.innerHTML = '';
@@ -252,11 +257,17 @@ function show(st) {
   if (view.info.mode === 'recording') { ui.seek.value = st.tick; view.tick = Math.max(view.tick, 0); }
 }
 
-// recordings: one request in flight at a time; the newest wanted tick wins
-async function requestTick(tick) {
+// recordings: one request in flight at a time; the newest wanted tick wins. The promise
+// resolves once that tick (or a later wish) was drawn.
+function requestTick(tick) {
   tick = Math.round(Math.min(Math.max(tick, view.info.first_tick), view.info.last_tick));
   view.wanted = tick;
-  if (view.pending) return;
+  const done = new Promise((resolve) => view.waiters.push(resolve));
+  if (!view.pending) pump();
+  return done;
+}
+
+async function pump() {
   view.pending = true;
   while (view.wanted !== null) {
     const t = view.wanted; view.wanted = null;
@@ -266,6 +277,8 @@ async function requestTick(tick) {
   }
   view.pending = false;
   qs.tick = view.state.tick;
+  const waiters = view.waiters; view.waiters = [];
+  waiters.forEach((resolve) => resolve());
 }
 
 function seek(tick) { view.tick = tick; return requestTick(tick); }
