@@ -30,3 +30,8 @@ set_target_properties(quadsoccer-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJ
 
 qs_add_test(viewer_test SOURCES test/viewer_test.cpp LIBS qs_viewer qs_testing)
 add_dependencies(viewer_test quadsoccer-view)
+
+add_executable(viewer_bench bench/viewer_bench.cpp)
+target_link_libraries(viewer_bench PRIVATE qs_viewer CLI11::CLI11)
+target_compile_options(viewer_bench PRIVATE ${QS_WARNINGS})
+set_target_properties(viewer_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

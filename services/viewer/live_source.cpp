@@ -77,6 +77,8 @@ void LiveSource::take_all() {
     ++counts_[topics::kGameState];
   });
   n += dds_->events.take_each([&](const qs_msg_RefereeEvent& e, const dds_sample_info_t&) {
+    for (const json& seen : events_)
+      if (seen["seq"] == e.seq) return;  // history delivered again
     events_.push_back(event_json(e));
     if (events_.size() > kTickerEvents) events_.pop_front();
     ++counts_[topics::kRefereeEvent];

@@ -51,8 +51,12 @@ RecordingSource::RecordingSource(const std::string& path) : log_(path) {
   sort_rows(games_);
   for (auto& [robot, rows] : statuses_) sort_rows(rows);
   for (auto& [robot, rows] : cameras_) sort_rows(rows);
+  // by seq, each once (a state reader may take an event again from the durability history)
   std::stable_sort(events_.begin(), events_.end(),
                    [](const json& a, const json& b) { return a["seq"] < b["seq"]; });
+  events_.erase(std::unique(events_.begin(), events_.end(),
+                            [](const json& a, const json& b) { return a["seq"] == b["seq"]; }),
+                events_.end());
   open_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
