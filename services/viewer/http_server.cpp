@@ -96,6 +96,12 @@ void ViewerServer::stop() {
 }
 
 void ViewerServer::routes() {
+  // SO_REUSEADDR and not httplib's SO_REUSEPORT: a second viewer on a port in use is refused,
+  // and a restarted one binds at once although the last one's connections linger
+  server_->set_socket_options([](int sock) {
+    const int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   server_->set_pre_routing_handler([this](const httplib::Request&, httplib::Response&) {
     ++requests_;
     return httplib::Server::HandlerResponse::Unhandled;
