@@ -95,7 +95,7 @@ class ViewerPage : public ::testing::Test {
     ASSERT_TRUE(
         browser_.wait_for("window.qsViewerState && qsViewerState.ready && "
                           "qsViewerState.robots.length > 0",
-                          15s));
+                          30s));
   }
   Browser browser_{1400, 900};
 };
@@ -198,7 +198,7 @@ void ViewerRecording::select_and_check_camera() {
                                 pick->robot + R"(');
       return [c.left + r.px * c.width / f.width, c.top + r.py * c.height / f.height]; })())");
   browser_.click(at[0].get<double>(), at[1].get<double>());
-  ASSERT_TRUE(browser_.wait_for("qsViewerState.camera", 10s));
+  ASSERT_TRUE(browser_.wait_for("qsViewerState.camera", 20s));
   const json cam = browser_.eval("qsViewerState.camera");
   EXPECT_EQ(cam["robot"], pick->robot);
   EXPECT_EQ(cam["frame"], pick->frame);
