@@ -14,6 +14,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/faults/CMakeLists.txt)
   add_subdirectory(faults)
 endif()
 
+if(TARGET quadsoccer-launch)
+  add_subdirectory(experiment)
+endif()
+
 if(TARGET qs_locomotion AND TARGET qs_physics)
   add_subdirectory(gait)
 endif()

@@ -411,10 +411,14 @@ nlohmann::json MatchRun::summary() const {
   nlohmann::json robots = nlohmann::json::array();
   for (const auto& [key, r] : results_) {
     const auto lost = lost_robots_.find(key.name());
+    nlohmann::json roles = nlohmann::json::object();
+    for (size_t i = 0; i < r.role_seconds.size(); ++i)
+      if (r.role_seconds[i] > 0) roles[role_name(i)] = r.role_seconds[i];
     robots.push_back({{"robot", key.name()},
                       {"touches", r.touches},
                       {"goals", r.goals},
                       {"falls", r.falls},
+                      {"role_seconds", roles},
                       {"lost", lost == lost_robots_.end() ? "" : lost->second}});
   }
   s["robots"] = robots;

@@ -1,0 +1,1 @@
+"""The learning experiment: series of seeded matches whose learned weights carry over."""

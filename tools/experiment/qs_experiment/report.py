@@ -1,0 +1,215 @@
+"""The experiment report (docs/experiments.md) generated from a results file: what was run,
+per C a game-by-game table (score, winner, red's role shares, red's top rules), three plots
+(goal difference per game for every C on one chart, red's role shares per game, the weights
+of red's top rules over the games; matplotlib, PNG), the paper's reported outcomes side by
+side with what was measured, and the experiment file's keys. With several replicates per C
+every figure is the mean over replicates with a 95 % interval (Student t). Reads the
+results file; writes the report and its PNGs. Costs about a second (matplotlib)."""
+
+import datetime
+import math
+import os
+import sqlite3
+from collections import defaultdict
+
+from . import outcomes, schema
+
+# two-sided 95 % Student t quantiles by degrees of freedom (1..30); 1.96 beyond
+T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
+       2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+
+
+def mean_ci(values):
+    """(mean, half width of the 95 % interval or None for one value)."""
+    v = [x for x in values if x is not None and not math.isnan(x)]
+    if not v:
+        return float("nan"), None
+    m = sum(v) / len(v)
+    if len(v) < 2:
+        return m, None
+    sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1))
+    t = T95[len(v) - 2] if len(v) - 1 <= len(T95) else 1.96
+    return m, t * sd / math.sqrt(len(v))
+
+
+def fmt(m, h, digits=1, unit=""):
+    if m != m:
+        return "n/a"
+    text = f"{m:.{digits}f}{unit}"
+    return text if h is None else f"{text} ± {h:.{digits}f}{unit}"
+
+
+class Data:
+    """The results file in memory: games by (C, replicate, game), red's shares and weights."""
+
+    def __init__(self, path):
+        db = sqlite3.connect(path)
+        self.path = path
+        self.description = dict(db.execute("SELECT key, value FROM experiment"))
+        cols = [c[1] for c in db.execute("PRAGMA table_info(games)")]
+        self.games = [dict(zip(cols, r)) for r in db.execute("SELECT * FROM games ORDER BY C DESC, replicate, game")]
+        self.Cs = sorted({g["C"] for g in self.games}, reverse=True)
+        self.replicates = sorted({g["replicate"] for g in self.games})
+        self.by = {(g["C"], g["replicate"], g["game"]): g for g in self.games}
+        key_of = {(g["series"], g["game"]): (g["C"], g["replicate"], g["game"]) for g in self.games}
+        self.shares = defaultdict(lambda: defaultdict(float))  # key -> role -> mean share over red robots
+        self.red_robots = defaultdict(set)
+        for series, game, robot in db.execute("SELECT series, game, robot FROM robots WHERE team = 'red'"):
+            self.red_robots[key_of[(series, game)]].add(robot)
+        for series, game, robot, role, share in db.execute(
+                "SELECT series, game, robot, role, share FROM roles WHERE robot LIKE 'red/%'"):
+            k = key_of[(series, game)]
+            self.shares[k][role] += share / max(1, len(self.red_robots[k]))
+        self.weights = defaultdict(lambda: defaultdict(list))  # key -> rule -> [end weight per red robot]
+        self.start = defaultdict(lambda: defaultdict(list))
+        for series, game, robot, rule, w0, w1 in db.execute(
+                "SELECT series, game, robot, rule, weight_start, weight_end FROM weights WHERE robot LIKE 'red/%'"):
+            self.weights[key_of[(series, game)]][rule].append(w1)
+            self.start[key_of[(series, game)]][rule].append(w0)
+        self.touches = defaultdict(lambda: defaultdict(int))  # key -> team -> touches
+        for series, game, team, touches in db.execute("SELECT series, game, team, touches FROM robots"):
+            self.touches[key_of[(series, game)]][team] += touches
+        db.close()
+
+    def games_of(self, C):
+        return sorted({g for (c, _, g) in self.by if c == C})
+
+    def team_weight(self, key, rule, start=False):
+        w = (self.start if start else self.weights)[key].get(rule, [])
+        return sum(w) / len(w) if w else float("nan")
+
+    def across(self, C, game, f):
+        """f(key) for every replicate that has this game: mean and 95 % half width."""
+        return mean_ci([f((C, r, game)) for r in self.replicates if (C, r, game) in self.by])
+
+    def roles(self):
+        return sorted({role for s in self.shares.values() for role in s})
+
+    def top_rules(self, C, n, game=None):
+        """Red's n rules of highest team-mean weight at the end of `game` (default: the last)."""
+        game = game or max(self.games_of(C))
+        rules = {rule for r in self.replicates for rule in self.weights.get((C, r, game), {})}
+        mean = {rule: self.across(C, game, lambda k: self.team_weight(k, rule))[0] for rule in rules}
+        return sorted(rules, key=lambda rule: -mean[rule])[:n]
+
+
+def goal_diff(data, k):
+    g = data.by[k]
+    return g["score_red"] - g["score_blue"]
+
+
+def _what_was_run(d: Data) -> list:
+    desc = d.description
+    walls = [g["wall_s"] for g in d.games]
+    ends = [datetime.datetime.fromisoformat(g["finished_at"]) for g in d.games]
+    starts = [e - datetime.timedelta(seconds=g["wall_s"]) for e, g in zip(ends, d.games)]
+    span = (max(ends) - min(starts)).total_seconds() if d.games else 0
+    seeds = sorted({g["seed"] for g in d.games})
+    played = [g["match_time_s"] or 0 for g in d.games]
+    per_c = ", ".join(f"{len([g for g in d.games if g['C'] == c])} at C = {c:g}" for c in d.Cs)
+    return [
+        "## What was run", "",
+        f"- Experiment `{desc.get('name', '?')}`: match file `{desc.get('match', '?')}`"
+        f"{'' if desc.get('duration', 'null') == 'null' else ', ' + desc['duration'] + ' s per game'}"
+        f"{_teams(desc)}; B = {desc.get('B')}, epsilon = {desc.get('epsilon')} per 200 ms; "
+        f"{desc.get('games')} games per series planned, {len(d.replicates)} replicate(s) per C.",
+        f"- Games in this file: {len(d.games)} ({per_c}); seeds {_ranges(seeds)}; "
+        f"{sum(played) / max(1, len(played)):.0f} s of play per game on average.",
+        f"- Wall time: {span / 60:.1f} min from the first game's start to the last game's end; "
+        f"{sum(walls) / 60:.1f} min of game wall time in all, median {sorted(walls)[len(walls) // 2]:.0f} s per game "
+        f"(games of different series run side by side).",
+        f"- Games whose launcher reported a degraded run (exit 1): "
+        f"{sum(1 for g in d.games if g['exit_code'] == 1)}.", ""]
+
+
+def _teams(desc):
+    red, blue = desc.get("red", "null"), desc.get("blue", "null")
+    if red == "null" and blue == "null":
+        return ""
+    match = "the match's"
+    return f", {match if red == 'null' else red} red v {match if blue == 'null' else blue} blue"
+
+
+def _ranges(values):
+    out, i = [], 0
+    while i < len(values):
+        j = i
+        while j + 1 < len(values) and values[j + 1] == values[j] + 1:
+            j += 1
+        out.append(f"{values[i]}" if i == j else f"{values[i]}-{values[j]}")
+        i = j + 1
+    return ", ".join(out)
+
+
+def _shares_text(shares, n=4):
+    top = sorted(shares.items(), key=lambda kv: -kv[1])[:n]
+    return ", ".join(f"{role} {100 * s:.0f}%" for role, s in top if s >= 0.005) or "-"
+
+
+def _per_c_table(d: Data, C) -> list:
+    many = len(d.replicates) > 1
+    head = ("| game | seeds | scores red:blue | goal difference | red wins | red role shares | red's top rules (weight) |"
+            if many else "| game | seed | score red:blue | winner | red touches | blue touches | red role shares | "
+                         "red's top rules (weight) |")
+    lines = [f"### C = {C:g}", "", head, "|" + "---|" * (7 if many else 8)]
+    for game in d.games_of(C):
+        keys = [(C, r, game) for r in d.replicates if (C, r, game) in d.by]
+        shares = defaultdict(float)
+        for k in keys:
+            for role, s in d.shares[k].items():
+                shares[role] += s / len(keys)
+        rules = ", ".join(f"{rule} {d.across(C, game, lambda k, r=rule: d.team_weight(k, r))[0]:.0f}"
+                          for rule in d.top_rules(C, 3, game))
+        if many:
+            scores = ", ".join(f"{d.by[k]['score_red']}:{d.by[k]['score_blue']}" for k in keys)
+            gd = fmt(*d.across(C, game, lambda k: goal_diff(d, k)))
+            wins = sum(d.by[k]["winner"] == "red" for k in keys)
+            lines.append(f"| {game} | {', '.join(str(d.by[k]['seed']) for k in keys)} | {scores} | {gd} | "
+                         f"{wins}/{len(keys)} | {_shares_text(shares)} | {rules} |")
+        else:
+            g = d.by[keys[0]]
+            lines.append(f"| {game} | {g['seed']} | {g['score_red']}:{g['score_blue']} | {g['winner']} | "
+                         f"{d.touches[keys[0]]['red']} | {d.touches[keys[0]]['blue']} | {_shares_text(shares)} | "
+                         f"{rules} |")
+    return lines + [""]
+
+
+def write(results: str, out: str, img_dir: str) -> None:
+    try:
+        from . import plots
+    except ImportError as e:
+        raise schema.ExperimentError(f"the plots need matplotlib ({e}): apt-get install python3-matplotlib") from None
+    d = Data(results)
+    if not d.games:
+        raise schema.ExperimentError(f"{results}: holds no finished game")
+    os.makedirs(img_dir, exist_ok=True)
+    images = plots.draw(d, img_dir)
+    rel = os.path.relpath(img_dir, os.path.dirname(os.path.abspath(out)))
+    lines = ["# Learning experiments", "",
+             f"Generated from the results file `{os.path.basename(results)}` by `./quadsoccer experiment --report "
+             f"RESULTS.db --out {os.path.basename(out)}`; do not edit by hand (docs/experiments.md is rewritten by "
+             "the same command). Red plays the learning rules, blue the fixed four-point model. With one replicate "
+             "per C every figure is one game; with several, the mean over replicates ± the half width of its 95 % "
+             "interval (Student t).", ""]
+    lines += _what_was_run(d)
+    lines += ["## Game by game", "",
+              "Role shares: the share of red's play time in each role (mean of red's robots). Top rules: red's rules "
+              "of highest weight at the end of the game (mean of red's robots); every weight starts at 500.", ""]
+    for C in d.Cs:
+        lines += _per_c_table(d, C)
+    lines += ["## Plots", ""]
+    for title, name in images:
+        lines += [f"![{title}]({rel}/{name})", ""]
+    lines += outcomes.section(d)
+    lines += ["## Running it", "",
+              "```", "./quadsoccer experiment deploy/experiments/paper.yaml [--jobs J] [--games N] [--replicates R]",
+              "./quadsoccer experiment --report logs/experiments/paper/results.db --out docs/experiments.md",
+              "./quadsoccer experiment deploy/experiments/paper.yaml --emit-jobs jobs.txt   # parallel / sbatch",
+              "./quadsoccer experiment --merge logs/experiments/paper/jobs/* --into DIR --out docs/experiments.md",
+              "```", "",
+              "An interrupted experiment (Ctrl-C, kill) resumes at the first unfinished game of each series when the "
+              "same command is given again. The experiment file's keys:", "",
+              "| key | type | unit | default | range | meaning |", "|---|---|---|---|---|---|"]
+    lines += ["| " + " | ".join(f"`{c}`" if i == 0 else c for i, c in enumerate(row)) + " |" for row in schema.key_rows()]
+    with open(out, "w") as f:
+        f.write("\n".join(lines) + "\n")
