@@ -174,6 +174,50 @@ def _per_c_table(d: Data, C) -> list:
     return lines + [""]
 
 
+RUNNING = """## Running it
+
+```
+./quadsoccer experiment deploy/experiments/paper.yaml [--jobs J] [--games N] [--replicates R] [--results-dir DIR]
+./quadsoccer experiment --report logs/experiments/paper/results.db --out docs/experiments.md
+```
+
+- Each value of C (and each replicate) is a **series**: games played one after another, the
+  red robots' learned weights saved at the end of each game and loaded at the start of the
+  next (fresh weights at game 1). Series are independent: up to `jobs` of them run at once,
+  each as its own match on its own DDS domain (`domain_first` + k), with one progress line
+  (games done, the game each series is playing and for how long, elapsed time, estimate).
+- Replicate r of every C plays the seeds `first_seed + (r-1)*games` onwards, so the replicates
+  of one C have disjoint seeds and the C values are compared on the same seeds.
+- **Resume**: Ctrl-C or a kill stops the running games (exit 130); the same command again
+  starts each series at its first unfinished game, from the weights its last finished game
+  ended with (kept per game in `series/<id>/weights-after-gameN/`). A results folder made by
+  another experiment file (other B, epsilon, games, match, teams or seeds) is refused.
+- **Results**, under `logs/experiments/<name>/` (or `out`, `--results-dir`): `results.db`
+  (SQLite; tables `games`: series, C, B, epsilon, replicate, game, seed, score, winner,
+  match time, wall time, launcher exit code, hash trail digest, recording; `robots`: touches,
+  goals, falls per robot; `roles`: seconds and share of play time per robot and role;
+  `weights`: per robot and rule name the weight at the game's start and end), `results.csv`
+  (one row per game and robot, with role shares and end weights as columns) and per series
+  its match file and per game the recording (`gameN.db`), the launcher's output and its
+  `--summary` JSON, from which the results are read.
+- **More machines**: `./quadsoccer experiment FILE --emit-jobs jobs.txt` writes one command per
+  series to `jobs.txt` (`parallel --jobs 2 < jobs.txt` on one machine, `parallel --sshlogin
+  host1,host2 < jobs.txt` over several, which need the tree and its build at the same path and
+  a shared results folder) and `jobs.txt.slurm` (`sbatch jobs.txt.slurm`: a job array, task i
+  runs line i+1). Each job writes its own folder under `<out>/jobs/`;
+  `./quadsoccer experiment --merge <out>/jobs/* --into DIR [--out REPORT.md]` folds them into
+  one results file (refusing a game found twice) and writes the report.
+- Exit codes: 0 every game played, 1 a game failed twice (its series stops there; the
+  line names the game's output), 2 bad input (one line naming the file and line, the key and
+  what is wrong), 130 interrupted.
+
+The experiment file's keys:
+
+| key | type | unit | default | range | meaning |
+|---|---|---|---|---|---|
+""".splitlines()
+
+
 def write(results: str, out: str, img_dir: str) -> None:
     try:
         from . import plots
@@ -201,15 +245,7 @@ def write(results: str, out: str, img_dir: str) -> None:
     for title, name in images:
         lines += [f"![{title}]({rel}/{name})", ""]
     lines += outcomes.section(d)
-    lines += ["## Running it", "",
-              "```", "./quadsoccer experiment deploy/experiments/paper.yaml [--jobs J] [--games N] [--replicates R]",
-              "./quadsoccer experiment --report logs/experiments/paper/results.db --out docs/experiments.md",
-              "./quadsoccer experiment deploy/experiments/paper.yaml --emit-jobs jobs.txt   # parallel / sbatch",
-              "./quadsoccer experiment --merge logs/experiments/paper/jobs/* --into DIR --out docs/experiments.md",
-              "```", "",
-              "An interrupted experiment (Ctrl-C, kill) resumes at the first unfinished game of each series when the "
-              "same command is given again. The experiment file's keys:", "",
-              "| key | type | unit | default | range | meaning |", "|---|---|---|---|---|---|"]
+    lines += RUNNING
     lines += ["| " + " | ".join(f"`{c}`" if i == 0 else c for i, c in enumerate(row)) + " |" for row in schema.key_rows()]
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
