@@ -157,14 +157,15 @@ class ExperimentResume(Base):
 
 
 class ExperimentJobs(Base):
-    def test_the_job_list_runs_under_gnu_parallel_and_merges_into_one_report(self):
-        exp = tiny(self.dir, games=1)
+    def test_replicates_run_as_jobs_under_gnu_parallel_and_merge_into_one_report(self):
+        exp = tiny(self.dir, C="[120]", games=1, extra="replicates: 2\n")
         jobs = os.path.join(self.dir, "jobs.txt")
         r = run(exp, "--emit-jobs", jobs)
         self.assertEqual(r.returncode, 0, r.stderr)
         lines = open(jobs).read().splitlines()
         self.assertEqual(len(lines), 2)
-        self.assertIn("--series C150-r1", lines[0])
+        self.assertIn("--series C120-r1", lines[0])
+        self.assertIn("--series C120-r2", lines[1])
         slurm = open(jobs + ".slurm").read()
         self.assertIn("#SBATCH --array=0-1", slurm)
         env = dict(os.environ, QS_BUILD_DIR=BUILD)
@@ -172,14 +173,16 @@ class ExperimentJobs(Base):
         p = subprocess.run(["parallel", "--will-cite", "--jobs", "2", "--sshlogin", ":", "--halt", "now,fail=1"],
                            stdin=open(jobs), env=env, capture_output=True, text=True, timeout=120)
         self.assertEqual(p.returncode, 0, p.stderr)
-        dirs = [os.path.join(self.dir, "out", "jobs", s) for s in ("C150-r1", "C90-r1")]
+        dirs = [os.path.join(self.dir, "out", "jobs", s) for s in ("C120-r1", "C120-r2")]
         into = os.path.join(self.dir, "merged")
         md = os.path.join(self.dir, "report", "experiments.md")
         m = run("--merge", *dirs, "--into", into, "--out", md)
         self.assertEqual(m.returncode, 0, m.stderr)
-        merged = rows(os.path.join(into, "results.db"), "SELECT series, game FROM games ORDER BY series")
-        self.assertEqual(merged, [("C150-r1", 1), ("C90-r1", 1)])
-        self.assertIn("### C = 90", open(md).read())
+        merged = rows(os.path.join(into, "results.db"), "SELECT series, replicate, game, seed FROM games ORDER BY series")
+        self.assertEqual(merged, [("C120-r1", 1, 1, 3), ("C120-r2", 2, 1, 4)])  # disjoint seeds
+        text = open(md).read()
+        self.assertIn("2 replicate(s) per C", text)
+        self.assertRegex(text, r"\| 1 \| 3, 4 \| \d+:\d+, \d+:\d+ \| -?\d+\.\d ± \d+\.\d \|")  # mean ± 95 %
         twice = run("--merge", dirs[0], dirs[0], "--into", os.path.join(self.dir, "m2"))
         self.assertEqual(twice.returncode, 2)
         self.assertIn("already merged", twice.stderr)

@@ -62,60 +62,68 @@ def _role_rank(role):
     return f
 
 
-# (C, reported, what is measured, unit, measure, criterion text, criterion)
+# (C, reported, what is measured, unit, measure, criterion text, criterion, kind of cause)
 OUTCOMES = [
     (150, "early games won by blue", "blue's wins in the first third of the games", "%",
-     _win_share("blue", "early"), "> 50 %", lambda v: v > 50),
+     _win_share("blue", "early"), "> 50 %", lambda v: v > 50, "wins"),
     (150, "red picks \"go to the ball and kick\" more than 90 % of the time", "red's play time as go_to_ball", "%",
-     _role_share("go_to_ball"), "> 90 %", lambda v: v > 90),
+     _role_share("go_to_ball"), "> 90 %", lambda v: v > 90, "role"),
     (150, "few goals", "goals per game, both teams", " goals", _goals_per_game, "between 0.1 and 2",
-     lambda v: 0.1 <= v <= 2),
+     lambda v: 0.1 <= v <= 2, "goals"),
     (120, "later games mostly won by red", "red's wins after the first third of the games", "%",
-     _win_share("red", "later"), "> 50 %", lambda v: v > 50),
+     _win_share("red", "later"), "> 50 %", lambda v: v > 50, "wins"),
     (120, "kicker often chosen", "red's play time as kicker", "%", _role_share("kicker"), ">= 20 %",
-     lambda v: v >= 20),
+     lambda v: v >= 20, "role"),
     (120, "combinations such as intercept then go to the ball",
      "red's play time as intercept plus go_to_ball (the order is not measured)", "%",
-     _role_share("intercept", "go_to_ball"), ">= 10 %", lambda v: v >= 10),
+     _role_share("intercept", "go_to_ball"), ">= 10 %", lambda v: v >= 10, "role"),
     (90, "clear red domination", "goal difference red - blue per game", " goals", _goal_diff, ">= 1",
-     lambda v: v >= 1),
+     lambda v: v >= 1, "wins"),
     (90, "interceptor chosen most when the robot and a partner are near the ball",
      "rank of support_partner_near_ball (partner closest and near, ball near -> interceptor) among red's rules "
      "by weight after the last game", "", _rule_rank("support_partner_near_ball"), "rank <= 3",
-     lambda v: v <= 3),
+     lambda v: v <= 3, "rank"),
     (90, "kicker chosen when no opponent is near",
      "rank of closest_free_kicker (closest, no opponent within 0.5 m -> kicker) among red's rules by weight "
-     "after the last game", "", _rule_rank("closest_free_kicker"), "rank <= 3", lambda v: v <= 3),
+     "after the last game", "", _rule_rank("closest_free_kicker"), "rank <= 3", lambda v: v <= 3, "rank"),
 ]
 
 
 def _facts(d, C):
-    """What a series did, for the cause column."""
-    from .report import mean_ci
+    """What the games at this C did, for the cause column."""
     keys = [k for k in d.by if k[0] == C]
-    goals = sum(d.by[k]["score_red"] + d.by[k]["score_blue"] for k in keys)
-    red_t = sum(d.touches[k]["red"] for k in keys) / len(keys)
-    blue_t = sum(d.touches[k]["blue"] for k in keys) / len(keys)
     shares = {}
     for k in keys:
         for role, s in d.shares[k].items():
             shares[role] = shares.get(role, 0.0) + s / len(keys)
     top_role = max(shares, key=shares.get) if shares else "none"
-    top_rules = d.top_rules(C, 2)
-    return {"goals": goals, "games": len(keys), "red_touches": red_t, "blue_touches": blue_t,
-            "top_role": top_role, "top_share": 100 * shares.get(top_role, 0.0), "top_rules": top_rules,
-            "mean_ci": mean_ci}
+    return {"games": len(keys), "draws": sum(d.by[k]["winner"] == "draw" for k in keys),
+            "red_goals": sum(d.by[k]["score_red"] for k in keys), "blue_goals": sum(d.by[k]["score_blue"] for k in keys),
+            "red_touches": sum(d.touches[k]["red"] for k in keys) / len(keys),
+            "blue_touches": sum(d.touches[k]["blue"] for k in keys) / len(keys),
+            "top_role": top_role, "shares": shares, "top_rules": d.top_rules(C, 2)}
 
 
-def _cause(d, C, unit, v, crit_text):
+def _plural(n, word):
+    return f"{n} {word}" + ("" if n == 1 else "s")
+
+
+def _cause(d, C, kind, unit, v, crit_text):
     f = _facts(d, C)
-    gap = f"measured {v:.1f}{unit}, criterion {crit_text}"
-    if f["goals"] == 0:
-        return (f"{gap}. No goal in any of the {f['games']} games at C = {C:g}: every game a draw and the goal "
-                f"reward B never fired; red {f['red_touches']:.0f}, blue {f['blue_touches']:.0f} touches per game, "
-                f"so only C shaped the weights.")
-    return (f"{gap}. {f['goals']} goals in {f['games']} games; red's most played role {f['top_role']} "
-            f"({f['top_share']:.0f} %), top rules {', '.join(f['top_rules'])}.")
+    gap = f"measured {v:.1f}{unit}, criterion {crit_text}. "
+    goals = (f"{f['draws']} of {f['games']} games drawn; {_plural(f['red_goals'], 'goal')} by red, "
+             f"{f['blue_goals']} by blue; red {f['red_touches']:.0f}, blue {f['blue_touches']:.0f} touches per game")
+    if kind == "wins":
+        return gap + goals + (": the play almost never scores, so the goal reward B hardly fires and the weights "
+                              "learn from touches (C) alone.")
+    if kind == "role":
+        both = 100 * (f["shares"].get("go_to_ball", 0) + f["shares"].get("kicker", 0))
+        return (gap + f"Red's most played role is {f['top_role']} ({100 * f['shares'][f['top_role']]:.0f} %); "
+                f"go_to_ball and kicker together {both:.0f} %; top rules {', '.join(f['top_rules'])}.")
+    if kind == "rank":
+        return (gap + f"Red's top rules after the last game: {', '.join(f['top_rules'])}; a rule gains only when "
+                "the robot touches the ball while it is selected and decays otherwise.")
+    return gap + goals + "."
 
 
 def section(d) -> list:
@@ -125,7 +133,7 @@ def section(d) -> list:
              "are several); early games: the first third of a series, later games: the rest.", "",
              "| C | the paper reports | measured | criterion | value | reproduced | by how much, and the measured cause |",
              "|---|---|---|---|---|---|---|"]
-    for C, reported, what, unit, measure, crit_text, crit in OUTCOMES:
+    for C, reported, what, unit, measure, crit_text, crit, kind in OUTCOMES:
         if C not in d.Cs:
             lines.append(f"| {C} | {reported} | {what} | {crit_text} | not run | - | no series at C = {C} |")
             continue
@@ -134,7 +142,7 @@ def section(d) -> list:
             lines.append(f"| {C} | {reported} | {what} | {crit_text} | n/a | no | not measurable in these rules |")
             continue
         ok = crit(m)
-        why = "" if ok else _cause(d, C, unit, m, crit_text)
+        why = "" if ok else _cause(d, C, kind, unit, m, crit_text)
         lines.append(f"| {C} | {reported} | {what} | {crit_text} | {fmt(m, h, 1, unit)} | {'yes' if ok else 'no'} | "
                      f"{why} |")
     return lines + [""]

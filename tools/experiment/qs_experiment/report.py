@@ -218,6 +218,25 @@ The experiment file's keys:
 """.splitlines()
 
 
+def _same_course(d: Data) -> list:
+    """Games on the same seed and replicate whose whole course (hash trail) is the same at two C."""
+    if len(d.Cs) < 2:
+        return []
+    lines = ["## How much C changed the games", "",
+             "Games of two series on the same seed start from the same weights (500) and the same world; they "
+             "part only once a touch has rewarded a rule by a different C enough to change a selection. A game "
+             "with the same hash trail digest at two values of C was the same match tick for tick.", "",
+             "| C | C | games on the same seeds | identical (same hash trail) | first game that differs |",
+             "|---|---|---:|---:|---|"]
+    for i, a in enumerate(d.Cs):
+        for b in d.Cs[i + 1:]:
+            pairs = [(d.by[(a, r, g)], d.by[(b, r, g)]) for (c, r, g) in sorted(d.by) if c == a and (b, r, g) in d.by]
+            same = [x["digest"] is not None and x["digest"] == y["digest"] for x, y in pairs]
+            first = next((x["game"] for (x, _), s in zip(pairs, same) if not s), None)
+            lines.append(f"| {a:g} | {b:g} | {len(pairs)} | {sum(same)} | {first if first else '-'} |")
+    return lines + [""]
+
+
 def write(results: str, out: str, img_dir: str) -> None:
     try:
         from . import plots
@@ -241,6 +260,7 @@ def write(results: str, out: str, img_dir: str) -> None:
               "of highest weight at the end of the game (mean of red's robots); every weight starts at 500.", ""]
     for C in d.Cs:
         lines += _per_c_table(d, C)
+    lines += _same_course(d)
     lines += ["## Plots", ""]
     for title, name in images:
         lines += [f"![{title}]({rel}/{name})", ""]
