@@ -110,7 +110,7 @@ def _plural(n, word):
 
 def _cause(d, C, kind, unit, v, crit_text):
     f = _facts(d, C)
-    gap = f"measured {v:.1f}{unit}, criterion {crit_text}. "
+    gap = f"measured {v:.2f}{unit}, criterion {crit_text}. " if unit == " goals" else f"measured {v:.1f}{unit}, criterion {crit_text}. "
     goals = (f"{f['draws']} of {f['games']} games drawn; {_plural(f['red_goals'], 'goal')} by red, "
              f"{f['blue_goals']} by blue; red {f['red_touches']:.0f}, blue {f['blue_touches']:.0f} touches per game")
     if kind == "wins":
@@ -143,6 +143,7 @@ def section(d) -> list:
             continue
         ok = crit(m)
         why = "" if ok else _cause(d, C, kind, unit, m, crit_text)
-        lines.append(f"| {C} | {reported} | {what} | {crit_text} | {fmt(m, h, 1, unit)} | {'yes' if ok else 'no'} | "
+        digits = 2 if unit == " goals" else 1
+        lines.append(f"| {C} | {reported} | {what} | {crit_text} | {fmt(m, h, digits, unit)} | {'yes' if ok else 'no'} | "
                      f"{why} |")
     return lines + [""]

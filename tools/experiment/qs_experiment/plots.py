@@ -28,8 +28,9 @@ def goal_difference(d, path):
     fig, ax = plt.subplots(figsize=(7, 4))
     for i, C in enumerate(d.Cs):
         games = d.games_of(C)
-        _band(ax, games, [d.across(C, g, lambda k: goal_diff(d, k)) for g in games], COLOURS[i % len(COLOURS)],
-              f"C = {C:g}")
+        shift = 0.08 * (i - (len(d.Cs) - 1) / 2)  # side by side, so that equal values stay visible
+        _band(ax, [g + shift for g in games], [d.across(C, g, lambda k: goal_diff(d, k)) for g in games],
+              COLOURS[i % len(COLOURS)], f"C = {C:g}")
     ax.axhline(0, color="grey", lw=0.8)
     ax.set_xlabel("game in the series")
     ax.set_ylabel("goal difference red − blue (goals)")
