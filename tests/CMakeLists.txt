@@ -20,6 +20,10 @@ if(TARGET quadsoccer-view)
   add_subdirectory(viewer)
 endif()
 
+if(TARGET quadsoccer-launch)
+  add_subdirectory(experiment)
+endif()
+
 if(TARGET qs_locomotion AND TARGET qs_physics)
   add_subdirectory(gait)
 endif()
