@@ -8,6 +8,8 @@
 
 namespace qs::recording {
 
+bool is_own_goal(Team scoring, const RobotKey& named) { return named.team != scoring; }
+
 MatchSummary match_summary(const LogReader& log) {
   MatchSummary out;
   std::map<int64_t, std::string> topic_of;
@@ -17,7 +19,20 @@ MatchSummary match_summary(const LogReader& log) {
   uint32_t game_tick = 0;
   dds::Decoded<qs_msg_RobotStatus> st;
   dds::Decoded<qs_msg_GameState> game;
-  log.for_each_of({topics::kRobotStatus, topics::kGameState}, [&](const LoggedSample& s) {
+  dds::Decoded<qs_msg_RefereeEvent> event;
+  const std::vector<std::string> read = {topics::kRobotStatus, topics::kGameState,
+                                         topics::kRefereeEvent};
+  log.for_each_of(read, [&](const LoggedSample& s) {
+    if (topic_of[s.stream] == topics::kRefereeEvent) {
+      if (!event.decode(s.cdr, s.size) || event->kind != qs_msg_EVENT_GOAL || !event->has_robot)
+        return true;
+      const RobotKey who = dds::from_msg(event->robot);
+      if (!is_own_goal(dds::from_msg(event->team), who)) return true;
+      ++robots[who].own_goals;
+      robots[who].robot = who;
+      ++(who.team == Team::kRed ? out.own_goals_red : out.own_goals_blue);
+      return true;
+    }
     if (topic_of[s.stream] == topics::kGameState) {
       if (!game.decode(s.cdr, s.size) || (out.has_game && game->tick < game_tick)) return true;
       out.has_game = true;
@@ -50,7 +65,9 @@ MatchSummary match_summary(const LogReader& log) {
 std::string format_robot_result(const RobotResult& r) {
   char buf[64];
   std::string out = r.robot.name() + ": touches " + std::to_string(r.touches) + ", goals " +
-                    std::to_string(r.goals) + ", falls " + std::to_string(r.falls) + "; roles";
+                    std::to_string(r.goals);
+  if (r.own_goals > 0) out += ", own goals " + std::to_string(r.own_goals);
+  out += ", falls " + std::to_string(r.falls) + "; roles";
   double total = 0;
   for (float t : r.role_seconds) total += t;
   for (size_t i = 0; i < r.role_seconds.size(); ++i)

@@ -1,5 +1,6 @@
-// What a recording says about how the match went: the last game state (score, time, half)
-// and each robot's last status (touches, goals, falls, role shares, rule weights), read
+// What a recording says about how the match went: the last game state (score, time, half),
+// each robot's last status (touches, goals, falls, role shares, rule weights) and the own
+// goals of the referee's GOAL events (a GOAL naming a robot of the other team), read
 // from the log (typed through common/dds/cdr.hpp). For `quadsoccer-replay --info` and the
 // experiment tools.
 #pragma once
@@ -16,6 +17,7 @@ namespace qs::recording {
 struct RobotResult {
   RobotKey robot;
   uint32_t touches = 0, goals = 0, falls = 0;
+  uint32_t own_goals = 0;           // goals into its own team's goal (not in `goals`)
   std::vector<float> role_seconds;  // s per Role (index = Role; names: role_name in game.hpp)
   std::vector<float> weights;       // learned rule weights (empty for non-learning programs)
 };
@@ -23,14 +25,19 @@ struct RobotResult {
 struct MatchSummary {
   bool has_game = false;  // a game state was recorded
   int score_red = 0, score_blue = 0;
-  double match_time = 0;            // s of play in the last game state
-  bool finished = false;            // the last game state says the match ended
-  std::vector<RobotResult> robots;  // by team, then number
+  int own_goals_red = 0, own_goals_blue = 0;  // own goals by each team's robots (in the score
+                                              // of the other team, never in a robot's goals)
+  double match_time = 0;                      // s of play in the last game state
+  bool finished = false;                      // the last game state says the match ended
+  std::vector<RobotResult> robots;            // by team, then number
 };
 
 MatchSummary match_summary(const LogReader& log);
+bool is_own_goal(Team scoring, const RobotKey& named);
 
-// "red/2: touches 3, goals 0, falls 0; roles kicker 40% search 60%; weights ..." (no newline).
+// "red/2: touches 3, goals 0, falls 0; roles kicker 40% search 60%; weights ..." (no newline);
+// ", own goals N" follows the goals when N > 0.
+// A GOAL event names an own goal when its robot is not of the scoring team.
 std::string format_robot_result(const RobotResult& r);
 // One such line per robot.
 std::string format_robot_results(const MatchSummary& s, const std::string& indent = "  ");

@@ -300,7 +300,13 @@ void MatchRun::respawn(Child& c) {
 void MatchRun::take_events() {
   dds_->event_reader.take_each([&](const qs_msg_RefereeEvent& e, const dds_sample_info_t&) {
     if (!e.has_robot) return;
-    const std::string name = dds::from_msg(e.robot).name();
+    const RobotKey who = dds::from_msg(e.robot);
+    const std::string name = who.name();
+    if (e.kind == qs_msg_EVENT_GOAL && recording::is_own_goal(dds::from_msg(e.team), who)) {
+      recording::RobotResult& r = results_[who];
+      r.robot = who;
+      ++r.own_goals;
+    }
     if (e.kind == qs_msg_EVENT_ROBOT_LOST)
       lost_robots_[name] += std::string(lost_robots_[name].empty() ? "" : ", ") + "lost at t " +
                             seconds_text(e.match_time) + " s";
@@ -320,6 +326,12 @@ void MatchRun::take_status() {
     r.goals = st.goals;
     r.falls = st.falls;
   });
+}
+
+int MatchRun::own_goals(Team team) const {
+  int n = 0;
+  for (const auto& [key, r] : results_) n += key.team == team ? static_cast<int>(r.own_goals) : 0;
+  return n;
 }
 
 size_t MatchRun::robots_running() const {
@@ -378,7 +390,8 @@ int MatchRun::results() {
   if (have_game_)
     std::cout << "final: red " << game_.score_red << " : " << game_.score_blue << " blue after "
               << game_.match_time << " s of play"
-              << (stop_match_ ? " (stopped: the monitor was lost)" : "") << std::endl;
+              << (stop_match_ ? " (stopped: the monitor was lost)" : "") << "; own goals: red "
+              << own_goals(Team::kRed) << ", blue " << own_goals(Team::kBlue) << std::endl;
   print_summaries(results_, localisation_from(m_.log),
                   monitor_lost_.empty()
                       ? ""
@@ -414,10 +427,13 @@ nlohmann::json MatchRun::summary() const {
     robots.push_back({{"robot", key.name()},
                       {"touches", r.touches},
                       {"goals", r.goals},
+                      {"own_goals", r.own_goals},
                       {"falls", r.falls},
                       {"lost", lost == lost_robots_.end() ? "" : lost->second}});
   }
   s["robots"] = robots;
+  // own goals by each team's robots (counted in the other team's score, in nobody's goals)
+  s["own_goals"] = {{"red", own_goals(Team::kRed)}, {"blue", own_goals(Team::kBlue)}};
   nlohmann::json failed = nlohmann::json::array();
   for (const auto& c : group_.children())
     if (c.failed() || c.replaced)

@@ -70,6 +70,7 @@ class MatchRun {
   void take_status();
   void show_progress(bool now);
   size_t robots_running() const;
+  int own_goals(Team team) const;  // by that team's robots, from the GOAL events
   // Simulator, robots, then the monitor (so that it records to the end).
   void stop_in_order();
   // Prints what made the match degraded, the final score and the robots' table; returns the

@@ -10,6 +10,8 @@
 //       [--speed M/S] [--radius M] [--rate RAD/S] [--seconds S] [--runs N] [--seed S]
 //       [--push N_S] [--no-sway] [--transitions]
 //   quadsoccer-gait-test --standup left|right [--runs N]
+//   quadsoccer-gait-test --gait kick [--runs N] [--seed S]: kicks from a standing approach
+//       (ball travel, direction error, falls, time to execute; per run and medians)
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -44,12 +46,49 @@ std::string list(const std::vector<double>& v, int precision) {
   return s.str();
 }
 
+// --gait kick: per run and medians of travel, direction error, time; falls
+int print_kicks(const Options& o, const model::RobotModel& robot) {
+  std::vector<double> travel, error, contact, done, speed;
+  int falls = 0, kicked = 0;
+  std::printf("{\"gait\": \"kick\", \"runs\": %d, \"seed\": %llu,\n \"per_run\": [\n", o.runs,
+              static_cast<unsigned long long>(o.seed));
+  for (int r = 0; r < o.runs; ++r) {
+    const KickResult k = run_kick(o, robot, r);
+    travel.push_back(k.travel);
+    error.push_back(k.direction_error * 180 / M_PI);
+    if (k.time_to_contact >= 0) contact.push_back(k.time_to_contact);
+    if (k.kicked) done.push_back(k.time_to_done);
+    speed.push_back(k.ball_speed);
+    falls += k.fell;
+    kicked += k.kicked;
+    std::printf(
+        "  {\"run\": %d, \"paw\": \"%s\", \"ball_body_xy_m\": [%.4f, %.4f], \"kicked\": %s, "
+        "\"travel_m\": %.3f, \"direction_error_deg\": %.2f, \"ball_speed_mps\": %.3f, "
+        "\"time_to_contact_s\": %.2f, \"time_to_execute_s\": %.2f, \"fell\": %s, "
+        "\"max_tilt_rad\": %.3f}%s\n",
+        r, r % 2 == 0 ? "left" : "right", k.p_BodyBall0.x(), k.p_BodyBall0.y(),
+        k.kicked ? "true" : "false", k.travel, k.direction_error * 180 / M_PI, k.ball_speed,
+        k.time_to_contact, k.time_to_done, k.fell ? "true" : "false", k.max_tilt,
+        r + 1 < o.runs ? "," : "");
+  }
+  std::printf(
+      " ],\n \"kicked\": %d, \"falls\": %d, \"upright_share\": %.3f,\n \"median\": "
+      "{\"travel_m\": %.3f, \"direction_error_deg\": %.2f, \"ball_speed_mps\": %.3f, "
+      "\"time_to_contact_s\": %.2f, \"time_to_execute_s\": %.2f},\n"
+      " \"min_travel_m\": %.3f, \"max_direction_error_deg\": %.2f}\n",
+      kicked, falls, 1.0 - static_cast<double>(falls) / o.runs, median(travel), median(error),
+      median(speed), median(contact), median(done), *std::min_element(travel.begin(), travel.end()),
+      *std::max_element(error.begin(), error.end()));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{"quadsoccer gait test: one robot in ODE on a motion request; figures as JSON"};
-  app.add_option("--gait", o.gait, "forward|backward|turn-left|turn-right|rotate-cw|rotate-ccw");
+  app.add_option("--gait", o.gait,
+                 "forward|backward|turn-left|turn-right|rotate-cw|rotate-ccw|kick");
   app.add_option("--speed", o.speed, "m/s (default: the gait's default speed)");
   app.add_option("--radius", o.radius, "m, turning radius (turns)");
   app.add_option("--rate", o.rate, "rad/s, rotation rate (rotations)");
@@ -91,6 +130,7 @@ int main(int argc, char** argv) {
           times.empty() ? 0.0 : *std::max_element(times.begin(), times.end()));
       return 0;
     }
+    if (o.gait == "kick") return print_kicks(o, robot);
     const MotionRequest target = request_for(o);
     std::vector<double> speeds, radii, rates, delays;
     int falls = 0, false_det = 0, missed_det = 0, runs_with_fall = 0;

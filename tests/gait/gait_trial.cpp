@@ -267,4 +267,71 @@ PushOverResult run_push_over(const model::RobotModel& robot, double impulse) {
   return res;
 }
 
+KickResult run_kick(const Options& o, const model::RobotModel& robot, int run) {
+  std::mt19937_64 rng(o.seed * 15485863 + static_cast<uint64_t>(run));
+  std::uniform_real_distribution<double> along(0.15, 0.18), across(-0.01, 0.01), yaw(-0.05, 0.05);
+  physics::PhysicsWorld world(open_carpet(), robot);
+  world.add_robot(RobotKey{Team::kRed, 1}, {0, 0, yaw(rng)});
+  locomotion::Locomotion loco(robot);
+  const bool left = run % 2 == 0;
+  const double paw_y = loco.geometry().neutral[left ? model::kFrontLeft : model::kFrontRight].y();
+  KickResult res;
+  res.p_BodyBall0 = {along(rng), paw_y + across(rng)};
+  double heading = 0;
+  Eigen::Vector2d p_FieldBall0 = Eigen::Vector2d::Zero();
+  // parked far away while the robot settles, so that it does not touch it
+  world.set_ball(Eigen::Vector3d(12, 12, 0.04), Eigen::Vector3d::Zero());
+  const int steps = static_cast<int>(std::lround(kTick / world.options().step));
+  const double request_at = 1.0;
+  double stopped_for = 0;
+  Eigen::Vector2d last = Eigen::Vector2d::Zero();
+  for (int k = 0; k < static_cast<int>((request_at + 15.0) / kTick); ++k) {
+    const double t = k * kTick;
+    if (std::abs(t - request_at) < kTick / 2) {
+      // the ball in front of the paw where the robot now stands
+      const physics::Pose3 X = world.trunk_state(0).X_FieldTrunk;
+      heading = yaw_of(X.orientation);
+      p_FieldBall0 = X.position.head<2>() + Eigen::Rotation2Dd(heading) * res.p_BodyBall0;
+      last = p_FieldBall0;
+      world.set_ball(Eigen::Vector3d(p_FieldBall0.x(), p_FieldBall0.y(), 0.04),
+                     Eigen::Vector3d::Zero());
+      MotionRequest kick;
+      kick.motion = MotionRequest::Motion::kKick;
+      kick.kick_leg =
+          left ? MotionRequest::KickLeg::kFrontLeft : MotionRequest::KickLeg::kFrontRight;
+      kick.kick_ball_y = res.p_BodyBall0.y();
+      loco.set_request(kick);
+    }
+    const auto& cmd = loco.tick(kTick, world.robot_sensors(0).accelerometer);
+    world.set_joint_targets(0, cmd.legs, cmd.head_pan, cmd.head_tilt);
+    for (int i = 0; i < steps; ++i) {
+      world.step();
+      if (t >= request_at && res.time_to_contact < 0 &&
+          world.ball_state().velocity.head<2>().norm() > 0.05) {
+        res.time_to_contact = world.time() - request_at;
+      }
+    }
+    const physics::TrunkState ts = world.trunk_state(0);
+    res.max_tilt = std::max(res.max_tilt, tilt_of(ts.X_FieldTrunk.orientation));
+    res.fell = res.fell || world.is_fallen(0);
+    if (t < request_at) continue;
+    if (!res.kicked && loco.info().kicks > 0) {
+      res.kicked = true;
+      res.time_to_done = t + kTick - request_at;
+    }
+    const physics::BallState b = world.ball_state();
+    res.ball_speed = std::max(res.ball_speed, b.velocity.head<2>().norm());
+    const Eigen::Vector2d p = b.position.head<2>();
+    stopped_for = (p - last).norm() < 0.0005 ? stopped_for + kTick : 0;
+    last = p;
+    if (res.kicked && stopped_for >= 0.5) break;
+  }
+  const Eigen::Vector2d d = last - p_FieldBall0;
+  res.travel = d.norm();
+  res.direction_error = res.travel > 1e-3
+                            ? std::abs(std::remainder(std::atan2(d.y(), d.x()) - heading, 2 * M_PI))
+                            : M_PI;
+  return res;
+}
+
 }  // namespace qs::gait_trial

@@ -4,6 +4,7 @@
 // world as a match, without DDS, on a 30 m x 30 m carpet so that walls never end a run.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -57,5 +58,22 @@ struct PushOverResult {
   double detection_delay = 0;
 };
 PushOverResult run_push_over(const model::RobotModel& robot, double impulse);
+
+// A kick from a standing approach: the robot stands still (1 s), the ball lies at rest in
+// front of a front paw (run parity picks the paw; seeded placement: 0.11-0.13 m ahead of the
+// trunk centre, within +-1 cm of the paw's line), the kick is asked for with the ball's
+// lateral position, and the ball is followed until it stops (or 15 s).
+struct KickResult {
+  bool kicked = false;          // the kick motion completed
+  double travel = 0;            // m, from the ball's start to where it stopped
+  double direction_error = 0;   // rad, ball travel against the body axis at the request
+  double time_to_contact = -1;  // s, request to the first paw contact (-1: never)
+  double time_to_done = -1;     // s, request to the end of the kick motion
+  double ball_speed = 0;        // m/s, largest ball speed after the strike
+  bool fell = false;            // the trunk tipped over (physics truth)
+  double max_tilt = 0;          // rad, the trunk's largest tilt
+  Eigen::Vector2d p_BodyBall0 = Eigen::Vector2d::Zero();  // m, where the ball lay
+};
+KickResult run_kick(const Options& o, const model::RobotModel& robot, int run);
 
 }  // namespace qs::gait_trial

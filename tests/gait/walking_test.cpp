@@ -1,6 +1,10 @@
 // The locomotion module on the articulated robot in ODE (SPEC 2.4, issue 5 item 6).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "common/model/robot_model.hpp"
 #include "common/testing/test_domain.hpp"
 #include "tests/gait/gait_trial.hpp"
@@ -66,4 +70,24 @@ TEST(WalkingInOde, StandsUpFromEitherSide) {
     EXPECT_TRUE(r.stood_up) << side;
     EXPECT_LT(r.stand_time, 10.0) << side;
   }
+}
+
+// Four kicks from a standing approach (both paws, seeded ball placements in the kick zone):
+// every kick plays, the ball goes along the body axis and the kicker stays upright.
+// The 50-kick figures are in docs/gait.md (quadsoccer gait-test --gait kick --runs 50).
+TEST(KickInOde, KicksTheBallAheadAndStaysUpright) {
+  Options o;
+  o.gait = "kick";
+  std::vector<double> travel;
+  for (int run = 0; run < 4; ++run) {
+    const KickResult k = run_kick(o, robot(), run);
+    EXPECT_TRUE(k.kicked) << "run " << run;
+    EXPECT_FALSE(k.fell) << "run " << run;
+    EXPECT_GT(k.travel, 0.08) << "run " << run;
+    EXPECT_LT(k.direction_error, 10.0 * M_PI / 180) << "run " << run;
+    EXPECT_LT(k.time_to_done, 2.5) << "run " << run;
+    travel.push_back(k.travel);
+  }
+  std::sort(travel.begin(), travel.end());
+  EXPECT_GT(0.5 * (travel[1] + travel[2]), 0.2) << "median travel";
 }

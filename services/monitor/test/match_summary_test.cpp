@@ -55,6 +55,17 @@ TEST(MatchSummary, TakesTheNewestGameStateAndEachRobotsNewestStatus) {
     auto old = test::game_state(150);  // a late copy of an older game state: ignored
     log.push({game, 6, 6, dds::cdr_encode(old)});
     log.push({rs, 7, 7, {0, 1, 0, 0, 3}});  // corrupt: skipped
+    // goals: blue scores by red/2 (an own goal), red scores by red/2 (its own goal count)
+    const auto ev = test::log_stream(4, topics::kRefereeEvent, "game");
+    auto goal = test::referee_event(1);
+    goal.kind = qs_msg_EVENT_GOAL;
+    goal.has_robot = true;
+    goal.robot = dds::to_msg(red);
+    goal.team = qs_msg_TEAM_BLUE;
+    log.push({ev, 8, 8, dds::cdr_encode(goal)});
+    goal.seq = 2;
+    goal.team = qs_msg_TEAM_RED;
+    log.push({ev, 9, 9, dds::cdr_encode(goal)});
     log.close();
   }
   const MatchSummary s = match_summary(LogReader(path));
@@ -67,11 +78,15 @@ TEST(MatchSummary, TakesTheNewestGameStateAndEachRobotsNewestStatus) {
   EXPECT_EQ(s.robots[0].robot, red);
   EXPECT_EQ(s.robots[0].touches, 4u);
   EXPECT_EQ(s.robots[0].weights, (std::vector<float>{500, 620}));
+  EXPECT_EQ(s.robots[0].own_goals, 1u) << "the goal for red is no own goal";
+  EXPECT_EQ(s.own_goals_red, 1);
+  EXPECT_EQ(s.own_goals_blue, 0);
   EXPECT_EQ(s.robots[1].robot, blue);
+  EXPECT_EQ(s.robots[1].own_goals, 0u);
   const std::string text = format_robot_results(s);
   EXPECT_NE(
-      text.find(
-          "red/2: touches 4, goals 0, falls 1; roles go_to_ball 25% kicker 75%; weights 500 620"),
+      text.find("red/2: touches 4, goals 0, own goals 1, falls 1; roles go_to_ball 25% kicker 75%; "
+                "weights 500 620"),
       std::string::npos)
       << text;
   EXPECT_NE(text.find("blue/1: touches 1, goals 0, falls 1; roles none 25% search 75%\n"),

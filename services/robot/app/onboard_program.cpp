@@ -85,6 +85,7 @@ locomotion::MotionRequest to_request(const strategy::StrategyOutput& o) {
     r.motion = M::kKick;
     r.kick_leg = o.kick_left ? locomotion::MotionRequest::KickLeg::kFrontLeft
                              : locomotion::MotionRequest::KickLeg::kFrontRight;
+    r.kick_ball_y = o.kick_ball_y;
     return r;
   }
   switch (o.motion.kind) {
@@ -206,6 +207,9 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     in.head_tilt = sensors.head_tilt;
     in.touched = sensors.ball_touch;
     in.scored = scored_;
+    in.standing = motion.activity == locomotion::Activity::kGait &&
+                  motion.gait == locomotion::GaitKind::kStand && !motion.transition_pending;
+    in.kick_busy = motion.kick_pending || motion.activity == locomotion::Activity::kKick;
     scored_ = false;
     req = to_request(strategy_.update(in));
     if (trace_) *trace_ << sensors.tick << ' ' << strategy_.trace_line() << '\n';

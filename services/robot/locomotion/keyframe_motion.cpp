@@ -52,7 +52,8 @@ LegJoints KeyframeMotion::at(double t) const {
   LegJoints prev = from_;
   for (const Keyframe& f : frames_) {
     if (t < f.duration) {
-      const double w = smoothstep(std::clamp(t / f.duration, 0.0, 1.0));
+      const double s = std::clamp(t / f.duration, 0.0, 1.0);
+      const double w = f.linear ? s : smoothstep(s);
       LegJoints q;
       for (size_t j = 0; j < q.size(); ++j) q[j] = prev[j] + w * (f.q[j] - prev[j]);
       return q;
@@ -68,7 +69,7 @@ double KeyframeMotion::peak_speed() const {
   LegJoints prev = from_;
   for (const Keyframe& f : frames_) {
     for (size_t j = 0; j < prev.size(); ++j)
-      peak = std::max(peak, 1.5 * std::abs(f.q[j] - prev[j]) / f.duration);
+      peak = std::max(peak, (f.linear ? 1.0 : 1.5) * std::abs(f.q[j] - prev[j]) / f.duration);
     prev = f.q;
   }
   return peak;
@@ -142,15 +143,21 @@ void KickParameters::validate() const {
   require(shift_fraction >= 0.0 && shift_fraction <= 1.0, o, "shift_fraction", shift_fraction,
           "must lie in [0, 1]");
   require(lift > 0.0 && lift <= 0.06, o, "lift", lift, "must lie in (0, 0.06] m");
+  require(draw_back >= 0.0 && draw_back <= 0.06, o, "draw_back", draw_back,
+          "must lie in [0, 0.06] m");
   require(reach > 0.0 && reach <= 0.1, o, "reach", reach, "must lie in (0, 0.1] m");
   require(strike_height >= 0.0 && strike_height <= lift, o, "strike_height", strike_height,
           "must lie in [0, lift]");
+  require(max_aim_offset >= 0.0 && max_aim_offset <= 0.04, o, "max_aim_offset", max_aim_offset,
+          "must lie in [0, 0.04] m");
+  require(strike_speed_fraction > 0.0 && strike_speed_fraction <= 1.0, o, "strike_speed_fraction",
+          strike_speed_fraction, "must lie in (0, 1]");
   for (double t : {shift_time, lift_time, strike_time, retract_time, lower_time, unshift_time})
     require(t > 0.0, o, "*_time", t, "must be positive");
 }
 
 KeyframeMotion make_kick(const LegKinematics& kin, const GaitGeometry& g, int leg,
-                         const KickParameters& p) {
+                         const KickParameters& p, double ball_dy) {
   QS_CHECK(leg == model::kFrontLeft || leg == model::kFrontRight);
   p.validate();
   // the body moves over the three support paws: in the trunk frame the paws move back
@@ -170,12 +177,31 @@ KeyframeMotion make_kick(const LegKinematics& kin, const GaitGeometry& g, int le
     return q;
   };
   const Eigen::Vector2d home = g.neutral[leg] - shift;
+  // the strike runs on the ball's line ahead of the stand foothold; the body has shifted
+  // by `shift` since, so in the trunk frame that line (like the paws) moved by -shift
+  const double y =
+      g.neutral[leg].y() - shift.y() +
+      std::clamp(std::isfinite(ball_dy) ? ball_dy : 0.0, -p.max_aim_offset, p.max_aim_offset);
+  const double x0 = g.neutral[leg].x() - shift.x();
   const double z0 = g.ground_z;
+  const double zs = z0 + p.strike_height;
   std::vector<Keyframe> f;
   f.push_back({"shift", p.shift_time, pose(shift, {home.x(), home.y(), z0})});
-  f.push_back({"lift", p.lift_time, pose(shift, {home.x() - p.draw_back, home.y(), z0 + p.lift})});
-  f.push_back(
-      {"strike", p.strike_time, pose(shift, {home.x() + p.reach, home.y(), z0 + p.strike_height})});
+  f.push_back({"lift", p.lift_time, pose(shift, {x0 - p.draw_back, y, zs})});
+  // the strike: straight ahead at the ball's height, in pieces at constant joint speed
+  // (the joint that moves most runs at the speed limit), so the paw keeps its line
+  double vmax = kin.model().leg_limits[0].max_speed;
+  for (const model::JointLimits& l : kin.model().leg_limits) vmax = std::min(vmax, l.max_speed);
+  vmax *= p.strike_speed_fraction;
+  constexpr int kPieces = 4;
+  const double min_piece = p.strike_time / kPieces;
+  for (int i = 1; i <= kPieces; ++i) {
+    const double x = x0 - p.draw_back + (p.reach + p.draw_back) * i / kPieces;
+    const LegJoints q = pose(shift, {x, y, zs});
+    double widest = 0.0;
+    for (size_t j = 0; j < q.size(); ++j) widest = std::max(widest, std::abs(q[j] - f.back().q[j]));
+    f.push_back({"strike", std::max(min_piece, widest / vmax), q, true});
+  }
   f.push_back({"retract", p.retract_time, pose(shift, {home.x(), home.y(), z0 + p.lift})});
   f.push_back({"lower", p.lower_time, pose(shift, {home.x(), home.y(), z0})});
   const Eigen::Vector2d none = Eigen::Vector2d::Zero();

@@ -3,7 +3,8 @@
 //
 // Reads: the joint targets at the start (start()), dt per tick.
 // Provides: joint targets (rad, index 3 * leg + joint) moving from frame to frame with a
-// smoothstep profile (zero joint speed at every keyframe; peak speed 1.5 x the mean).
+// smoothstep profile (zero joint speed at every keyframe; peak speed 1.5 x the mean), or
+// at constant speed for a frame marked linear (the kick's strike).
 //
 // The stand-up (to be validated in ODE, so every angle and time is a parameter): the legs
 // on the ground side lie in the ground plane and their pitch joints sweep them along it.
@@ -35,6 +36,9 @@ struct Keyframe {
   std::string name;
   double duration = 0.0;  // s, time to reach this frame from the previous one
   LegJoints q{};          // rad
+  // false: smoothstep from the previous frame (zero speed at both ends, peak 1.5 x the
+  // mean); true: constant joint speed (the kick's strike meets the ball at full speed)
+  bool linear = false;
 };
 
 class KeyframeMotion {
@@ -87,24 +91,31 @@ KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand,
 KeyframeMotion make_roll_over(const LegJoints& stand, const StandUpParameters& params);
 
 struct KickParameters {
-  double shift_fraction = 0.7;  // body moved this fraction from G toward the support centroid
-  double lift = 0.035;          // m, kicking paw raised above the ground
-  double draw_back = 0.02;      // m, paw drawn back before the strike
-  double reach = 0.06;          // m, paw ahead of its stand foothold at the strike
-  double strike_height = 0.02;  // m, paw height at the strike (about the ball's centre)
-  double shift_time = 0.4;      // s
-  double lift_time = 0.25;      // s
-  double strike_time = 0.32;    // s
-  double retract_time = 0.3;    // s
-  double lower_time = 0.2;      // s
-  double unshift_time = 0.4;    // s
+  double shift_fraction = 0.7;       // body moved this fraction from G toward the support centroid
+  double lift = 0.04;                // m, kicking paw raised above the ground
+  double draw_back = 0.045;          // m, paw drawn back behind its foothold before the strike
+  double reach = 0.085;              // m, paw ahead of its stand foothold at the end of the strike
+  double strike_height = 0.03;       // m, paw centre above its ground height during the strike
+                                     // (the ball's centre is 0.03 m above a paw's centre)
+  double max_aim_offset = 0.025;     // m, the strike moves sideways to the ball by at most this
+  double strike_speed_fraction = 1;  // of the servos' max_speed, the strike's joint speed
+  double shift_time = 0.3;           // s
+  double lift_time = 0.25;           // s, lift and draw back
+  double strike_time = 0.05;         // s, the strike's least duration (it runs at the speed)
+  double retract_time = 0.3;         // s
+  double lower_time = 0.2;           // s
+  double unshift_time = 0.3;         // s
   void validate() const;
 };
 
 // A kick with front leg `leg` (0 FL or 3 FR) from the stand footholds of `geometry`;
-// the body first shifts over the other three paws. Unreachable paw targets are clamped.
+// the body first shifts over the other three paws. The paw strikes straight ahead (+x) at
+// constant joint speed (strike_speed_fraction of the servo limit), on the line y = the
+// paw's stand foothold + `ball_dy` (the ball's lateral offset from that line, clamped to
+// max_aim_offset): a paw meeting the ball's centre sends it along the body axis.
+// Unreachable paw targets are clamped.
 KeyframeMotion make_kick(const LegKinematics& kinematics, const GaitGeometry& geometry, int leg,
-                         const KickParameters& params);
+                         const KickParameters& params, double ball_dy = 0.0);
 
 // A plain move to `target` in `duration` seconds (e.g. back to the stand).
 KeyframeMotion make_move(const std::string& name, const LegJoints& target, double duration);

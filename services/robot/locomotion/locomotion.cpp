@@ -57,10 +57,25 @@ GaitSpec Locomotion::gait_spec(const MotionRequest& r) const {
 }
 
 void Locomotion::set_request(const MotionRequest& request) {
-  if (request.motion == MotionRequest::Motion::kKick && request_.motion != request.motion)
+  const bool kick = request.motion == MotionRequest::Motion::kKick;
+  if (kick && request_.motion != request.motion && !kick_wanted_) {
     kick_wanted_ = true;
-  if (request.motion != MotionRequest::Motion::kKick) kick_wanted_ = false;
+    ++kicks_requested_;
+  }
+  if (kick && kick_wanted_) kick_request_ = request;  // a pending kick follows the ball
   request_ = request;
+}
+
+void Locomotion::start_kick(double dt) {
+  const bool left = kick_request_.kick_leg == MotionRequest::KickLeg::kFrontLeft;
+  const int leg = left ? model::kFrontLeft : model::kFrontRight;
+  const double ball_dy = kick_request_.kick_ball_y - geometry_.neutral[leg].y();
+  motion_ = make_kick(kinematics_, geometry_, leg, params_.kick, ball_dy);
+  script_ = Script::kKick;
+  motion_.start(command_.legs);
+  command_.legs = motion_.step(dt);
+  activity_ = Activity::kKick;
+  kick_wanted_ = false;
 }
 
 void Locomotion::legs_from_gait() {
@@ -73,6 +88,11 @@ void Locomotion::legs_from_gait() {
 
 void Locomotion::enter_fallen() {
   if (!recovering_) ++falls_;
+  if (kick_wanted_ || activity_ == Activity::kKick) {
+    ++kicks_dropped_;
+    last_kick_drop_ = KickDrop::kFallen;
+    kick_wanted_ = false;
+  }
   recovering_ = true;
   activity_ = Activity::kFallen;
   fallen_time_ = 0.0;
@@ -95,17 +115,10 @@ const JointCommand& Locomotion::tick(double dt,
 
   switch (activity_) {
     case Activity::kGait:
-      gait_.request(gait_spec(request_));
+      // a pending kick holds the gait to the stand, whatever was asked for since
+      gait_.request(kick_wanted_ ? GaitSpec{} : gait_spec(request_));
       if (kick_wanted_ && gait_.pattern().kind() == GaitKind::kStand && !gait_.pending()) {
-        const int leg = request_.kick_leg == MotionRequest::KickLeg::kFrontLeft
-                            ? model::kFrontLeft
-                            : model::kFrontRight;
-        motion_ = make_kick(kinematics_, geometry_, leg, params_.kick);
-        script_ = Script::kKick;
-        motion_.start(command_.legs);
-        command_.legs = motion_.step(dt);
-        activity_ = Activity::kKick;
-        kick_wanted_ = false;
+        start_kick(dt);
         break;
       }
       gait_.step(dt);
@@ -193,6 +206,10 @@ MotionInfo Locomotion::info() const {
   m.falls = falls_;
   m.stand_up_attempts = stand_up_attempts_;
   m.kicks = kicks_;
+  m.kick_pending = kick_wanted_;
+  m.kicks_requested = kicks_requested_;
+  m.kicks_dropped = kicks_dropped_;
+  m.last_kick_drop = last_kick_drop_;
   m.unreachable_targets = unreachable_;
   m.rejected_inputs = rejected_;
   return m;

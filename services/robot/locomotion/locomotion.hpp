@@ -16,8 +16,9 @@
 // onto its right side (make_roll_over) and tries again from there. Lying on the front or
 // rear has no procedure: the robot stays down and reports it. After a stand-up the robot
 // stands and follows the request again; if it is still down, it tries again. A kick request stops
-// the gait and kicks once from the stand. Anomalies (non-positive or NaN dt, NaN accelerometer,
-// unreachable paw targets) are counted in MotionInfo and survived.
+// the gait and kicks once from the stand; it is latched (later requests wait until it has
+// played) and only a fall drops it, counted in MotionInfo with the reason. Anomalies (non-positive
+// or NaN dt, NaN accelerometer, unreachable paw targets) are counted in MotionInfo and survived.
 #pragma once
 
 #include <Eigen/Core>
@@ -79,6 +80,7 @@ class Locomotion {
   GaitSpec gait_spec(const MotionRequest& r) const;
   void legs_from_gait();
   void enter_fallen();
+  void start_kick(double dt);
 
   LocomotionParameters params_;
   LegKinematics kinematics_;
@@ -88,7 +90,8 @@ class Locomotion {
   FallDetector fall_;
   LegJoints stand_{};
   MotionRequest request_;
-  bool kick_wanted_ = false;
+  bool kick_wanted_ = false;    // latched until the kick starts (or a fall drops it)
+  MotionRequest kick_request_;  // the kick's leg and the ball's line, the latest asked for
   Activity activity_ = Activity::kGait;
   enum class Script { kKick, kStandUp, kRollOver, kRecover };
   KeyframeMotion motion_;  // the scripted motion playing
@@ -100,6 +103,9 @@ class Locomotion {
   int falls_ = 0;
   int stand_up_attempts_ = 0;
   int kicks_ = 0;
+  int kicks_requested_ = 0;
+  int kicks_dropped_ = 0;
+  KickDrop last_kick_drop_ = KickDrop::kNone;
   int unreachable_ = 0;
   int rejected_ = 0;
 };

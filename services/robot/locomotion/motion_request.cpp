@@ -75,4 +75,14 @@ const char* to_string(MotionRequest::Motion motion) {
   return "?";
 }
 
+const char* to_string(KickDrop drop) {
+  switch (drop) {
+    case KickDrop::kNone:
+      return "none";
+    case KickDrop::kFallen:
+      return "fallen";
+  }
+  return "?";
+}
+
 }  // namespace qs::locomotion

@@ -6,6 +6,7 @@
 // left); head pan is positive to the left, head tilt positive up.
 #pragma once
 
+#include <limits>
 #include <string>
 
 namespace qs::locomotion {
@@ -36,6 +37,13 @@ const char* to_string(Activity activity);
 enum class FallSide { kNone, kLeft, kRight, kFront, kRear, kUpsideDown };
 const char* to_string(FallSide side);
 
+// Why a requested kick did not complete.
+enum class KickDrop {
+  kNone,
+  kFallen,  // the robot fell before or during the kick
+};
+const char* to_string(KickDrop drop);
+
 struct MotionRequest {
   enum class Motion {
     kStand,      // stop (at the next class-1 instant) and stand
@@ -44,7 +52,9 @@ struct MotionRequest {
     kTurnRight,  // ... centre on the right
     kRotateCcw,  // rotate in place to the left at rotation_rate
     kRotateCw,   // rotate in place to the right at rotation_rate
-    kKick,       // stop, then kick once with kick_leg (again only after another request)
+    kKick,       // stop, then kick once with kick_leg (again only after another request).
+                 // The kick is latched: requests that follow before it starts do not cancel
+                 // it; a kick request meanwhile only updates the ball's position
   };
   enum class KickLeg { kFrontLeft, kFrontRight };
 
@@ -53,6 +63,10 @@ struct MotionRequest {
   double turn_radius = 0.5;    // m, > 0, distance from G to the turning centre (turns)
   double rotation_rate = 0.5;  // rad/s, > 0, yaw rate magnitude (rotations)
   KickLeg kick_leg = KickLeg::kFrontRight;
+  // kicks: the ball's centre across the body (m, body frame, + left), as last seen; the paw
+  // strikes on that line (within KickParameters::max_aim_offset of its foothold's). NaN:
+  // unknown, the paw strikes on its own line
+  double kick_ball_y = std::numeric_limits<double>::quiet_NaN();
   // head: the body-frame direction to look at; the pan follows it at a limited rate
   double head_pan = 0.0;   // rad, target azimuth, positive left
   double head_tilt = 0.0;  // rad, target tilt, positive up
@@ -88,6 +102,11 @@ struct MotionInfo {
   int falls = 0;                           // falls detected so far
   int stand_up_attempts = 0;
   int kicks = 0;  // kicks completed
+  // kick requests: every one is played (kicks) or dropped for a reason; none is lost
+  bool kick_pending = false;  // a kick was asked for and waits for the gait to stop
+  int kicks_requested = 0;
+  int kicks_dropped = 0;                      // a fall pre-empted a pending or playing kick
+  KickDrop last_kick_drop = KickDrop::kNone;  // why the last dropped kick was dropped
   // anomalies, counted and survived
   int unreachable_targets = 0;  // paw targets outside reach or joint limits (clamped)
   int rejected_inputs = 0;      // NaN or non-positive dt / NaN accelerometer samples

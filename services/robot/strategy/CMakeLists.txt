@@ -8,6 +8,7 @@ add_library(qs_strategy STATIC
   predicates.cpp
   rule_set.cpp
   rule_learning.cpp
+  play_geometry.cpp
   behaviours.cpp
   fixed_model.cpp
   strategy.cpp)
@@ -23,6 +24,7 @@ qs_add_test(strategy_test
     test/world_model_test.cpp
     test/self_localiser_test.cpp
     test/fixed_model_test.cpp
+    test/play_geometry_test.cpp
     test/behaviours_test.cpp
     test/strategy_test.cpp
   LIBS qs_strategy)

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "services/robot/strategy/param_check.hpp"
+#include "services/robot/strategy/play_geometry.hpp"
 
 namespace qs::strategy {
 
@@ -58,6 +59,11 @@ void BehaviourParams::validate() const {
   require(orbit_radius > 0, "orbit_radius", orbit_radius, "must be > 0");
   require(orbit_step > 0 && orbit_step < std::numbers::pi, "orbit_step", orbit_step,
           "must lie in (0, pi)");
+  require(shot_margin >= 0, "shot_margin", shot_margin, "must be >= 0");
+  require(shot_corridor > 0, "shot_corridor", shot_corridor, "must be > 0");
+  require(dribble_angle >= 0 && dribble_angle < std::numbers::pi / 2, "dribble_angle",
+          dribble_angle, "must lie in [0, pi/2)");
+  require(detour_clearance > 0, "detour_clearance", detour_clearance, "must be > 0");
   require(near_ball >= 0, "near_ball", near_ball, "must be >= 0");
   require(back_off_time >= 0, "back_off_time", back_off_time, "must be >= 0");
   require(under_front >= 0 && under_back >= 0 && under_side >= 0, "under_side", under_side,
@@ -219,8 +225,8 @@ StrategyOutput Behaviours::go_to(const WorldModel& world, const Eigen::Vector2d&
 }
 
 StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
-                                             const Eigen::Vector2d& p_BodyAim,
-                                             double tolerance) const {
+                                             const Eigen::Vector2d& p_BodyAim, double tolerance,
+                                             bool may_kick) const {
   const Eigen::Vector2d ball = world.ball.p_Body;
   StrategyOutput out;
   out.head = look_at(ball);
@@ -230,7 +236,7 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
   const double misaim = bearing_of(u);  // the aim direction against the body axis
   const double tol = tolerance < 0 ? params_.aim_tolerance : tolerance;
   const bool aligned = std::abs(misaim) <= tol;
-  if (kickable(ball) && aligned) {
+  if (kickable(ball) && aligned && may_kick) {
     out.kick = true;
     out.kick_left = ball.y() > 0;
     return out;
@@ -276,8 +282,11 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
   } else {
     // round the ball: the next waypoint on a circle about it, a step further toward behind
     const double next = around + std::clamp(to_go, -params_.orbit_step, params_.orbit_step);
-    out.motion = walk_to(
-        on_field(world, ball + params_.orbit_radius * (std::cos(next) * u + std::sin(next) * n)));
+    const Eigen::Vector2d waypoint =
+        on_field(world, ball + params_.orbit_radius * (std::cos(next) * u + std::sin(next) * n));
+    // round an opponent in the way
+    out.motion = walk_to(detour(Eigen::Vector2d::Zero(), waypoint, opponent_points(world),
+                                params_.detour_clearance));
     if (out.motion.kind != MotionIntent::Kind::kRotate) out.motion.speed = params_.walk_speed;
   }
   return out;
@@ -305,15 +314,40 @@ StrategyOutput Behaviours::go_to_ball(const WorldModel& world) {
   return approach_and_kick(world, goal_body(world, false), params_.loose_aim);
 }
 
+std::vector<Eigen::Vector2d> Behaviours::opponent_points(const WorldModel& world) const {
+  std::vector<Eigen::Vector2d> out;
+  for (const PlayerModel& p : world.opponents)
+    if (p.certainty >= params_.ball_min_certainty) out.push_back(p.p_Body);
+  return out;
+}
+
 StrategyOutput Behaviours::kicker(const WorldModel& world) {
   if (!ball_usable(world)) return search(world);
-  // near the goal a wider miss still goes in: the mouth less a ball's width either side
   const Eigen::Vector2d goal = goal_body(world, false);
-  const double to_goal = (goal - world.ball.p_Body).norm();
-  const double tolerance =
-      std::max(params_.aim_tolerance,
-               std::atan2(0.5 * goal_width_ - 2 * ball_radius_, std::max(to_goal, 0.1)));
-  StrategyOutput out = approach_and_kick(world, goal, tolerance);
+  const Eigen::Vector2d ball = world.ball.p_Body;
+  // the mouth's direction from the pose estimate; the shot at its first open point
+  const Eigen::Vector2d mouth =
+      field_point_body(world, half_length_, 0.5) - field_point_body(world, half_length_, 0);
+  const double usable = 0.5 * goal_width_ - ball_radius_ - params_.shot_margin;
+  const std::vector<Eigen::Vector2d> opponents = opponent_points(world);
+  const std::optional<Eigen::Vector2d> shot =
+      open_shot(ball, goal, mouth, usable, opponents, params_.shot_corridor);
+  StrategyOutput out;
+  if (shot) {
+    // a miss within the mouth still goes in: the tolerance is the angle to the nearer edge
+    const double to_goal = (*shot - ball).norm();
+    const double room = usable - std::abs((*shot - goal).dot(mouth.normalized())) + 0.02;
+    const double tolerance =
+        std::max(params_.aim_tolerance, std::atan2(std::max(room, 0.0), std::max(to_goal, 0.1)));
+    out = approach_and_kick(world, *shot, tolerance);
+  } else {
+    // every line blocked: dribble the ball past the blocker's side
+    const auto blocker = first_blocker(ball, goal, opponents, params_.shot_corridor);
+    out = approach_and_kick(world,
+                            dribble_target(ball, goal, blocker.value_or(goal),
+                                           params_.dribble_lead + 0.2, params_.dribble_angle),
+                            params_.loose_aim, false);
+  }
   // the aim comes from a goal seen lately, else from the pose estimate, whose heading drifts
   // while the head follows the ball: glance at the goal now and then, unless about to kick
   const ObjectModel& g = world.opponent_goal;
@@ -432,9 +466,12 @@ StrategyOutput Behaviours::goalie(const WorldModel& world) {
   const Eigen::Vector2d p_TeamBall = team_.to_team(world.to_field(ball));
   if (p_TeamBall.x() < 0 && ball.norm() < params_.goalie_clear)
     return approach_and_kick(world, ball + (ball - goal_body(world, true)));
+  // between the ball and the goal: on the line from the goal's centre to the ball, in the
+  // team frame (the pose estimate), then back to the body frame
+  const Eigen::Vector2d spot_Team =
+      goalie_spot(p_TeamBall, {-half_length_, 0}, {1, 0}, params_.goalie_margin, y_max);
   StrategyOutput out =
-      go_to(world, field_point_body(world, line_x, std::clamp(p_TeamBall.y(), -y_max, y_max)),
-            bearing_of(ball));
+      go_to(world, field_point_body(world, line_x, spot_Team.y()), bearing_of(ball));
   out.head = look_at(ball);
   return out;
 }

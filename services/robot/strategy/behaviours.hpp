@@ -33,15 +33,14 @@ struct BehaviourParams {
   double face_tolerance = 0.2;    // rad, a heading this close is faced
   // the ball
   double ball_min_certainty = 0.2;  // a remembered ball is used while at least this certain
-  // the kick zone: the kicking paw strikes 6 cm ahead of its foothold (0.055 m, +-0.05 m)
-  // at the ball's centre height (docs/gait.md), so the ball must lie in front of that paw;
-  // a ball straight ahead passes between the front legs and under the trunk (its underside
-  // is 9.5 cm high, the ball 8 cm)
-  // (the paw's front reaches x = 0.125 m: a ball centre beyond 0.165 m is missed; in the
-  // matches the ball lay 2-3 cm farther at the strike than when the kick was asked for, the
-  // gait walking on until it stops)
+  // the kick zone: the kicking paw strikes straight ahead at the ball's centre height, on
+  // the ball's line within 2.5 cm of its foothold's (y = +-0.06 m), reaching 8.5 cm past
+  // the foothold (docs/gait.md), so the ball must lie in front of that paw; a ball straight
+  // ahead passes between the front legs and under the trunk (its underside is 9.5 cm high,
+  // the ball 8 cm). Standing, the knee stops a ball on the paw's line at 0.145 m; the
+  // strike meets balls out to about 0.19 m
   double kick_min_x = 0.095;     // m, kick when the ball lies this far ahead of the body centre ...
-  double kick_max_x = 0.14;      // m, ... and not further ...
+  double kick_max_x = 0.19;      // m, ... and not further ...
   double kick_paw_y = 0.05;      // m, ... and this close ...
   double kick_max_dy = 0.025;    // m, ... to the kicking paw's line, y = +-kick_paw_y
   double too_close_x = 0.095;    // m, a ball nearer than this in front of the legs: back off
@@ -57,6 +56,14 @@ struct BehaviourParams {
   double paw_turn_bearing = 0.6;  // rad: only for a ball this near the body axis
   double orbit_radius = 0.3;      // m, the way round the ball keeps this far from it
   double orbit_step = 0.8;        // rad, how far round the ball each waypoint leads
+  // attacking: shots go at the first open point of the mouth (centre, then outward), the
+  // mouth less a ball and a margin either side; a line an opponent stands within
+  // shot_corridor of is blocked; with every line blocked the ball is dribbled (walked on,
+  // not kicked) dribble_lead ahead, turned dribble_angle away from the blocker
+  double shot_margin = 0.03;       // m
+  double shot_corridor = 0.1;      // m, a robot's half width and a ball's radius
+  double dribble_angle = 0.9;      // rad
+  double detour_clearance = 0.25;  // m, the way to the ball passes an opponent this far off
   // places
   double wall_clearance = 0.08;       // m, targets stay this far inside the carpet
   double goalie_margin = 0.15;        // m, goalie in front of its goal line
@@ -129,8 +136,12 @@ class Behaviours {
   // Goes round the ball to the approach point behind it on the line from the aim through the
   // ball, offset so that one front paw meets the ball, turns along the line, walks into the
   // ball and kicks once the kick goes within `tolerance` of the aim (aim_tolerance if < 0).
+  // With may_kick false the ball is only dribbled toward the aim. The way round the ball
+  // passes known opponents (detour_clearance).
   StrategyOutput approach_and_kick(const WorldModel& world, const Eigen::Vector2d& p_BodyAim,
-                                   double tolerance = -1) const;
+                                   double tolerance = -1, bool may_kick = true) const;
+  // The opponents known with certainty (body frame), the obstacles of play.
+  std::vector<Eigen::Vector2d> opponent_points(const WorldModel& world) const;
   // The ball lies in front of a front paw, in reach of its kick.
   bool kickable(const Eigen::Vector2d& p_BodyBall) const;
   // The ball lies between the front legs, too close to kick: walk back.

@@ -107,7 +107,6 @@ void Strategy::on_kickoff() {
                                       -0.5 * field_width_, 0.5 * field_width_, facing,
                                       params_.kickoff_heading_spread);
   modeller_.forget_objects();
-  kick_until_ = -1e9;
 }
 
 const WorldModel& Strategy::world() const { return modeller_.model(); }
@@ -158,7 +157,6 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   }
   if (!started_ || in.time < last_time_) {
     if (started_) ++clock_restarts_;
-    kick_until_ = -1e9;
     started_ = true;
     last_time_ = next_decision_ = in.time;
   }
@@ -218,16 +216,13 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   } else {
     out = behaviours_.run(role_, w);
   }
-  // a kick, once asked for, is held until the gait has stopped and the kick has begun:
-  // locomotion drops a kick whose request changes before it starts
-  if (in.time < kick_until_) {
-    out = StrategyOutput{};
-    out.kick = true;
-    out.kick_left = kick_left_;
-    out.head = behaviours_.ball_usable(w) ? behaviours_.look_at(w.ball.p_Body) : last_output_.head;
+  // a kick is asked for from the stand only (locomotion latches it and plays it once the
+  // gait has stopped): a walking robot first stops, then kicks the ball where it then lies
+  if (out.kick && (in.kick_busy || !in.standing)) {
+    out.kick = false;
+    out.motion = MotionIntent{};
   } else if (out.kick) {
-    kick_until_ = in.time + params_.kick_hold;
-    kick_left_ = out.kick_left;
+    out.kick_ball_y = w.ball.p_Body.y();
   }
   if (!out.kick)
     if (const std::optional<StrategyOutput> freeing = behaviours_.free_trapped_ball(w)) {

@@ -73,9 +73,6 @@ struct StrategyParams {
   // events do: a contact starts an episode when the previous contact is at least this old
   // (the referee's touch_debounce_s, docs/referee.md); contacts closer together extend it
   double touch_debounce = 0.2;  // s
-  // a kick request is held this long: the gait first stops (at worst one cycle, 1 s), and
-  // locomotion drops a kick whose request changes before it starts
-  double kick_hold = 1.2;  // s
 };
 
 // The kick-off pose this strategy assumes for a robot (field frame), after the referee's
@@ -171,8 +168,6 @@ class Strategy {
   uint64_t rejected_inputs_ = 0, clock_restarts_ = 0;
   double last_contact_ = -1e9;  // s, the latest call with a ball contact
   uint64_t trapped_ball_calls_ = 0;
-  double kick_until_ = -1e9;  // s, the held kick's end
-  bool kick_left_ = false;
   double ball_seen_time_ = 0, ball_usable_time_ = 0;
   StrategyOutput last_output_;
   PerceptFrame clean_frame_;  // the newest frame without its non-finite percepts

@@ -57,6 +57,11 @@ struct StrategyInput {
   // rad, measured tilt of the head, positive up; NaN if unknown (then a ball that should be
   // in view but is not seen does not count as missing)
   double head_tilt = std::numeric_limits<double>::quiet_NaN();
+  // the legs stand still (MotionInfo: the stand, no transition pending, no kick): a kick is
+  // asked for only then, so that the paw meets the ball where it was seen (a robot still
+  // walking is stopped first)
+  bool standing = true;
+  bool kick_busy = false;  // a kick is pending or playing (MotionInfo): no new kick is asked
 };
 
 // What the strategy asks of locomotion (maps onto MotionRequest).
@@ -85,8 +90,10 @@ struct HeadRequest {
 struct StrategyOutput {
   MotionIntent motion;
   HeadRequest head;
-  bool kick = false;       // kick once now (locomotion stops, then kicks; motion is kStop)
+  bool kick = false;       // kick once now (asked only while the legs stand; motion is kStop)
   bool kick_left = false;  // with the front-left leg (the ball lies left of the body axis)
+  // m, body frame: the ball's y when the kick was asked for (the paw strikes on that line)
+  double kick_ball_y = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace qs::strategy

@@ -202,6 +202,44 @@ TEST(Referee, OwnGoalNamesTheRobotInTheDetail) {
   EXPECT_EQ(m.referee.state().score_blue, 1);
 }
 
+// The goal rule's credit: the scorer is the last toucher when of the scoring team; a last
+// touch by the conceding team is an own goal by that robot, counted apart (the event names
+// a robot of the other team; nobody of the scoring team is credited).
+TEST(Referee, GoalCreditsTheLastToucherOfTheScoringTeam) {
+  Match m(short_match());
+  m.step_until(GamePhase::kPlaying);
+  m.robot(Team::kRed, 2).touched_ball = true;
+  m.step();
+  for (int i = 0; i < 30; ++i) m.step();
+  m.robot(Team::kRed, 3).touched_ball = true;  // the pass to red/3, who shoots
+  m.step();
+  m.world.ball_position = {1.5, 0.0, 0.04};
+  m.step();
+  const auto goals = m.of_kind(EventKind::kGoal);
+  ASSERT_EQ(goals.size(), 1u);
+  EXPECT_EQ(goals[0].team, Team::kRed);
+  EXPECT_EQ(goals[0].robot, (RobotKey{Team::kRed, 3}));
+  EXPECT_NE(goals[0].detail.find("; by red/3"), std::string::npos) << goals[0].detail;
+  EXPECT_EQ(goals[0].detail.find("own goal"), std::string::npos) << goals[0].detail;
+}
+
+TEST(Referee, ADefendersLastTouchMakesItAnOwnGoal) {
+  Match m(short_match());
+  m.step_until(GamePhase::kPlaying);
+  m.robot(Team::kRed, 2).touched_ball = true;  // red shoots ...
+  m.step();
+  m.robot(Team::kBlue, 1).touched_ball = true;  // ... and blue/1 deflects it in
+  m.step();
+  m.world.ball_position = {1.5, 0.0, 0.04};
+  m.step();
+  const auto goals = m.of_kind(EventKind::kGoal);
+  ASSERT_EQ(goals.size(), 1u);
+  EXPECT_EQ(goals[0].team, Team::kRed);
+  EXPECT_EQ(goals[0].robot, (RobotKey{Team::kBlue, 1}));
+  EXPECT_NE(goals[0].detail.find("own goal by blue/1"), std::string::npos) << goals[0].detail;
+  EXPECT_EQ(m.referee.state().score_red, 1);
+}
+
 TEST(Referee, GoalWithNoToucherSinceTheKickoffNamesNoRobot) {
   Match m(short_match());
   m.robot(Team::kBlue, 1).touched_ball = true;  // before the kick-off reset

@@ -118,5 +118,33 @@ TEST(Kick, KeepsGInsideTheSupportTriangleWhileThePawIsUp) {
   }
 }
 
+TEST(Kick, StrikesOnTheBallsLineAtConstantSpeedWithinTheServoLimit) {
+  const World w;
+  const KickParameters p;
+  for (int leg : {model::kFrontLeft, model::kFrontRight}) {
+    const KeyframeMotion straight = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p, 0.0);
+    const KeyframeMotion aside = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p, 0.015);
+    const KeyframeMotion far = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p, 0.2);
+    double vmax = 0;
+    for (size_t f = 0; f < straight.frames().size(); ++f) {
+      if (straight.frames()[f].name != "strike") continue;
+      ASSERT_TRUE(straight.frames()[f].linear);
+      const Eigen::Vector3d a = w.model.paw_position(leg, leg_q(straight.frames()[f].q, leg));
+      const Eigen::Vector3d b = w.model.paw_position(leg, leg_q(aside.frames()[f].q, leg));
+      const Eigen::Vector3d c = w.model.paw_position(leg, leg_q(far.frames()[f].q, leg));
+      EXPECT_NEAR(b.y() - a.y(), 0.015, 1e-6) << "the paw moves onto the ball's line";
+      EXPECT_NEAR(c.y() - a.y(), p.max_aim_offset, 1e-6) << "by at most max_aim_offset";
+      EXPECT_NEAR(a.z(), w.loco.geometry().ground_z + p.strike_height, 1e-6);
+      const LegJoints& prev = straight.frames()[f - 1].q;
+      for (size_t j = 0; j < prev.size(); ++j)
+        vmax = std::max(
+            vmax, std::abs(straight.frames()[f].q[j] - prev[j]) / straight.frames()[f].duration);
+    }
+    // the joint that moves most runs at the servo's speed limit during the strike
+    EXPECT_NEAR(vmax, w.model.leg_limits[0].max_speed, 1e-9);
+    EXPECT_LE(straight.peak_speed(), w.model.leg_limits[0].max_speed + 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace qs::locomotion

@@ -81,6 +81,54 @@ TEST(Locomotion, KicksOnceFromTheStand) {
   EXPECT_EQ(l.command().legs, l.stand_joints());
 }
 
+TEST(Locomotion, AKickRequestIsLatchedUntilItHasPlayed) {
+  // asked for while walking and replaced by a walk at once: the gait still stops and kicks
+  const model::RobotModel m;
+  Locomotion l(m);
+  MotionRequest walk;
+  walk.motion = MotionRequest::Motion::kWalk;
+  walk.speed = 0.05;
+  l.set_request(walk);
+  run(l, 1.3);
+  MotionRequest kick;
+  kick.motion = MotionRequest::Motion::kKick;
+  l.set_request(kick);
+  l.set_request(walk);
+  EXPECT_TRUE(l.info().kick_pending);
+  EXPECT_EQ(l.info().kicks_requested, 1);
+  bool kicked = false;
+  for (int i = 0; i < 600; ++i) {
+    l.tick(kDt, kUpright);
+    kicked = kicked || l.info().activity == Activity::kKick;
+  }
+  EXPECT_TRUE(kicked);
+  EXPECT_EQ(l.info().kicks, 1);
+  EXPECT_EQ(l.info().kicks_dropped, 0);
+  EXPECT_FALSE(l.info().kick_pending);
+  EXPECT_EQ(l.info().gait, GaitKind::kForward) << "then the latest request";
+}
+
+TEST(Locomotion, AFallDropsAPendingKickAndSaysWhy) {
+  const model::RobotModel m;
+  Locomotion l(m);
+  MotionRequest walk;
+  walk.motion = MotionRequest::Motion::kWalk;
+  walk.speed = 0.05;
+  l.set_request(walk);
+  run(l, 1.3);
+  MotionRequest kick;
+  kick.motion = MotionRequest::Motion::kKick;
+  l.set_request(kick);
+  run(l, 1.5, kOnLeftSide);
+  const MotionInfo info = l.info();
+  EXPECT_EQ(info.kicks_requested, 1);
+  EXPECT_EQ(info.kicks, 0);
+  EXPECT_EQ(info.kicks_dropped, 1);
+  EXPECT_EQ(info.last_kick_drop, KickDrop::kFallen);
+  EXPECT_FALSE(info.kick_pending);
+  EXPECT_STREQ(to_string(info.last_kick_drop), "fallen");
+}
+
 TEST(Locomotion, StandsUpAfterFallingOnItsSide) {
   const model::RobotModel m;
   Locomotion l(m);

@@ -147,9 +147,9 @@ TEST_F(BehavioursTest, DefenderClearsInOurHalfAndHoldsItsSpotOtherwise) {
 }
 
 TEST_F(BehavioursTest, GoalieKeepsItsLineAndClearsACloseBall) {
-  // ball far: on the goal line at the ball's y (clamped to the mouth), facing the ball
+  // ball far: 0.15 m out on the line from the goal's centre to the ball, facing the ball
   const Eigen::Vector2d ball(0.3, 0.8);
-  const Eigen::Vector2d spot(-1.25, 0.25);
+  const Eigen::Vector2d spot(-1.25, 0.8 * 0.15 / 1.7);
   StrategyOutput out = b_.goalie(
       red_world({spot.x(), spot.y(), std::atan2(ball.y() - spot.y(), ball.x() - spot.x())}, ball));
   EXPECT_EQ(out.motion.kind, Kind::kStop);

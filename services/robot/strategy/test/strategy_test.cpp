@@ -93,9 +93,9 @@ TEST_F(StrategyTest, ATouchEarnsCOncePerTouchEpisode) {
   EXPECT_NEAR(s.rule_weights()[1], before + 300.0, 1e-9) << "the selected rule kept its weight";
 }
 
-TEST_F(StrategyTest, AKickIsHeldUntilLocomotionCanStartIt) {
-  // one frame shows the ball in front of the left paw: the kick is asked for and held for
-  // kick_hold although the ball then lies elsewhere
+TEST_F(StrategyTest, AKickIsAskedForFromTheStandOnlyAndOnceAtATime) {
+  // one frame shows the ball in front of the left paw: a walking robot is stopped first,
+  // a standing one kicks on the ball's line, and no new kick is asked while one is busy
   Strategy s(red2_, field_, ProgramKind::kLearning,
              rules("rules:\n  - {name: play, if: {ball_distance: [0, 1]}, then: go_to_ball}\n"),
              learning_);
@@ -105,17 +105,21 @@ TEST_F(StrategyTest, AKickIsHeldUntilLocomotionCanStartIt) {
   const Eigen::Vector2d d = ball - camera;
   Percept p{PerceptLabel::kBall, 0, std::atan2(d.y(), d.x()), 0, d.norm(), 3000};
   PerceptFrame f{0.0, {p}};
-  StrategyOutput out = s.update(StrategyInput{0.0, &f, {}, 0, false, false});
+  StrategyInput walking{0.0, &f, {}, 0, false, false};
+  walking.standing = false;
+  StrategyOutput out = s.update(walking);
+  EXPECT_FALSE(out.kick);
+  EXPECT_EQ(out.motion.kind, MotionIntent::Kind::kStop) << "stop first";
+  PerceptFrame f2{0.01, {p}};
+  out = s.update(StrategyInput{0.01, &f2, {}, 0, false, false});
   ASSERT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
-  // then the ball is seen 0.6 m ahead (it rolled away): the kick still stands
-  PerceptFrame away{0.1, {Percept{PerceptLabel::kBall, 0, 0.0, 0, 0.6, 300}}};
-  for (int i = 1; i < 110; ++i) {
-    out = s.update(StrategyInput{i * 0.01, i == 10 ? &away : nullptr, {}, 0, false, false});
-    ASSERT_TRUE(out.kick) << "at " << i * 0.01 << " s";
-  }
-  out = s.update(StrategyInput{1.25, nullptr, {}, 0, false, false});
-  EXPECT_FALSE(out.kick) << "held for kick_hold only";
+  EXPECT_NEAR(out.kick_ball_y, 0.05, 0.01);
+  PerceptFrame f3{0.02, {p}};
+  StrategyInput busy{0.02, &f3, {}, 0, false, false};
+  busy.kick_busy = true;
+  out = s.update(busy);
+  EXPECT_FALSE(out.kick) << "one kick at a time";
 }
 
 TEST_F(StrategyTest, GivesUpItsPlanWithinOneDecisionWhenTheBallAppears) {
