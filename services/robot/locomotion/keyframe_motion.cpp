@@ -205,8 +205,16 @@ KeyframeMotion make_kick(const LegKinematics& kin, const GaitGeometry& g, int le
   f.push_back({"retract", p.retract_time, pose(shift, {home.x(), home.y(), z0 + p.lift})});
   f.push_back({"lower", p.lower_time, pose(shift, {home.x(), home.y(), z0})});
   const Eigen::Vector2d none = Eigen::Vector2d::Zero();
-  f.push_back(
-      {"unshift", p.unshift_time, pose(none, {g.neutral[leg].x(), g.neutral[leg].y(), z0})});
+  const LegJoints stand = pose(none, {g.neutral[leg].x(), g.neutral[leg].y(), z0});
+  f.push_back({"unshift", p.unshift_time, stand});
+  // no smoothstep frame asks more than the servo's speed (its peak is 1.5 x the mean)
+  LegJoints prev = stand;
+  for (Keyframe& k : f) {
+    double widest = 0.0;
+    for (size_t j = 0; j < prev.size(); ++j) widest = std::max(widest, std::abs(k.q[j] - prev[j]));
+    if (!k.linear) k.duration = std::max(k.duration, 1.5 * widest / vmax);
+    prev = k.q;
+  }
   return KeyframeMotion(leg == model::kFrontLeft ? "kick-left" : "kick-right", std::move(f));
 }
 

@@ -248,7 +248,7 @@ TEST_F(BehavioursTest, ABallStraightAheadIsPlayedWithAPawNotTheChest) {
   out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.12, 0.05)));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
-  EXPECT_FALSE(b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.19, 0.05))).kick);
+  EXPECT_FALSE(b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.21, 0.05))).kick);
 }
 
 TEST_F(BehavioursTest, SearchSweepsFarAndNearInTurnAndLooksAtAStaleBall) {

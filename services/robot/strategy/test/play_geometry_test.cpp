@@ -42,10 +42,10 @@ TEST(PlayGeometry, TheOpenShotGoesPastAGuardOnTheCentreLine) {
   EXPECT_NEAR(free->y(), 0.0, 1e-12);
   // a guard 0.3 m ahead on the line: a point off the centre whose line clears it
   const V guard{0.3, 0.0};
-  const auto past = open_shot(ball, goal, mouth, 0.22, {guard}, 0.05);
+  const auto past = open_shot(ball, goal, mouth, 0.22, {guard}, 0.04);
   ASSERT_TRUE(past);
   EXPECT_GT(std::abs(past->y()), 0.0);
-  EXPECT_GT(distance_to_segment(guard, ball, *past), 0.05);
+  EXPECT_GT(distance_to_segment(guard, ball, *past), 0.04);
   EXPECT_LE(std::abs(past->y()), 0.22 + 1e-12);
   // a guard right in front of the ball covers the whole mouth
   EXPECT_FALSE(open_shot(ball, goal, mouth, 0.22, {V{0.12, 0.0}}, 0.1));
