@@ -147,9 +147,9 @@ TEST_F(BehavioursTest, DefenderClearsInOurHalfAndHoldsItsSpotOtherwise) {
 }
 
 TEST_F(BehavioursTest, GoalieKeepsItsLineAndClearsACloseBall) {
-  // ball far: on the goal line at the ball's y (clamped to the mouth), facing the ball
+  // ball far: 0.15 m out on the line from the goal's centre to the ball, facing the ball
   const Eigen::Vector2d ball(0.3, 0.8);
-  const Eigen::Vector2d spot(-1.25, 0.25);
+  const Eigen::Vector2d spot(-1.25, 0.8 * 0.15 / 1.7);
   StrategyOutput out = b_.goalie(
       red_world({spot.x(), spot.y(), std::atan2(ball.y() - spot.y(), ball.x() - spot.x())}, ball));
   EXPECT_EQ(out.motion.kind, Kind::kStop);
@@ -248,7 +248,7 @@ TEST_F(BehavioursTest, ABallStraightAheadIsPlayedWithAPawNotTheChest) {
   out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.12, 0.05)));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
-  EXPECT_FALSE(b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.19, 0.05))).kick);
+  EXPECT_FALSE(b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.21, 0.05))).kick);
 }
 
 TEST_F(BehavioursTest, SearchSweepsFarAndNearInTurnAndLooksAtAStaleBall) {
