@@ -109,7 +109,7 @@ json game_json(const qs_msg_GameState& g) {
           {"half", g.half},
           {"score", {{"red", g.score_red}, {"blue", g.score_blue}}},
           {"phase", phase_text(g.phase)},
-          {"clock", g.clock == qs_msg_CLOCK_LOCKSTEP ? "lockstep" : "realtime"},
+          {"clock", g.clock == qs_msg_CLOCK_MODE_LOCKSTEP ? "lockstep" : "realtime"},
           {"kickoff", team_name(dds::from_msg(g.kickoff))},
           {"robots_alive", g.robots_alive},
           {"robots_total", g.robots_total},

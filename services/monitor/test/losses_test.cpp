@@ -126,7 +126,7 @@ TEST(LogWriterLosses, QueueLossesTickRangeAndCleanEndReachTheFile) {
   }
   LogReader r(path);
   const auto m = r.match();
-  EXPECT_EQ(m.at(log_format::kKeySchemaVersion), "2");
+  EXPECT_EQ(m.at(log_format::kKeySchemaVersion), std::to_string(log_format::kSchemaVersion));
   EXPECT_EQ(m.at(log_format::kKeyComplete), "1");
   EXPECT_EQ(m.at(log_format::kKeyFirstTick), "7");
   EXPECT_EQ(m.at(log_format::kKeyLastTick), "9");
