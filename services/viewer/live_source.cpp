@@ -21,6 +21,7 @@ struct LiveSource::Readers {
         game_topic(participant, topics::kGameState),
         event_topic(participant, topics::kRefereeEvent),
         status_topic(participant, topics::kRobotStatus),
+        belief_topic(participant, topics::kRobotBelief),
         vision_topic(participant, topics::kVisionReport),
         camera_topic(participant, topics::kCameraFrame),
         all(participant, {"*"}),
@@ -28,12 +29,14 @@ struct LiveSource::Readers {
         game(all, game_topic, dds::Qos::state(1)),
         events(all, event_topic, dds::Qos::events(64)),
         status(all, status_topic, dds::Qos::state(1)),
+        belief(all, belief_topic, dds::Qos::state(1)),
         vision(all, vision_topic, dds::Qos::sensor_stream(8, false)) {}
   dds::Participant participant;
   dds::Topic<qs_msg_GroundTruth> truth_topic;
   dds::Topic<qs_msg_GameState> game_topic;
   dds::Topic<qs_msg_RefereeEvent> event_topic;
   dds::Topic<qs_msg_RobotStatus> status_topic;
+  dds::Topic<qs_msg_RobotBelief> belief_topic;
   dds::Topic<qs_msg_VisionReport> vision_topic;
   dds::Topic<qs_msg_CameraFrame> camera_topic;
   dds::Subscriber all;  // every partition
@@ -41,6 +44,7 @@ struct LiveSource::Readers {
   dds::Reader<qs_msg_GameState> game;
   dds::Reader<qs_msg_RefereeEvent> events;
   dds::Reader<qs_msg_RobotStatus> status;
+  dds::Reader<qs_msg_RobotBelief> belief;
   dds::Reader<qs_msg_VisionReport> vision;
   // the selected robot's partition only
   std::unique_ptr<dds::Subscriber> camera_sub;
@@ -89,6 +93,12 @@ void LiveSource::take_all() {
         status_json(s, names == context_.rules.end() ? std::vector<std::string>{} : names->second);
     ++counts_[topics::kRobotStatus];
   });
+  n += dds_->belief.take_each([&](const qs_msg_RobotBelief& b, const dds_sample_info_t&) {
+    json patch = json::object();
+    add_belief(patch, b);
+    belief_[robot_name(b.robot)] = std::move(patch);
+    ++counts_[topics::kRobotBelief];
+  });
   n += dds_->vision.take_each([&](const qs_msg_VisionReport& r, const dds_sample_info_t&) {
     auto& kept = vision_[robot_name(r.robot)];
     kept.emplace_back(r.frame, vision_objects_json(r));
@@ -125,7 +135,10 @@ void LiveSource::add_trail(const qs_msg_GroundTruth& t) {
 json LiveSource::state(double trail_s) const {
   std::lock_guard lock(mutex_);
   json status = json::object();
-  for (const auto& [robot, s] : status_) status[robot] = s;
+  for (const auto& [robot, s] : status_) {
+    status[robot] = s;
+    if (auto b = belief_.find(robot); b != belief_.end()) status[robot].update(b->second);
+  }
   json state = {{"tick", truth_.is_null() ? json(nullptr) : truth_["tick"]},
                 {"truth", truth_},
                 {"game", game_},

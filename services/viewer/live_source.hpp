@@ -66,6 +66,7 @@ class LiveSource {
   mutable std::mutex mutex_;  // guards everything below and the camera reader
   json truth_ = nullptr, game_ = nullptr;
   std::map<std::string, json> status_;
+  std::map<std::string, json> belief_;  // per robot the latest belief's "ball" and "players"
   std::deque<json> events_;
   std::map<std::string, std::deque<std::pair<uint32_t, json>>>
       vision_;                                   // robot -> (frame, objects)

@@ -13,9 +13,9 @@ namespace {
 constexpr size_t kTickerEvents = 12;  // the latest referee events a state carries
 
 const std::vector<std::string>& viewed_topics() {
-  static const std::vector<std::string> t = {topics::kGroundTruth,  topics::kGameState,
-                                             topics::kRobotStatus,  topics::kRefereeEvent,
-                                             topics::kVisionReport, topics::kCameraFrame};
+  static const std::vector<std::string> t = {
+      topics::kGroundTruth,  topics::kGameState,   topics::kRobotStatus, topics::kRefereeEvent,
+      topics::kVisionReport, topics::kCameraFrame, topics::kRobotBelief};
   return t;
 }
 
@@ -50,6 +50,7 @@ RecordingSource::RecordingSource(const std::string& path) : log_(path) {
   truth_pending_.clear();
   sort_rows(games_);
   for (auto& [robot, rows] : statuses_) sort_rows(rows);
+  for (auto& [robot, rows] : beliefs_) sort_rows(rows);
   for (auto& [robot, rows] : cameras_) sort_rows(rows);
   // by seq, each once (a state reader may take an event again from the durability history)
   std::stable_sort(events_.begin(), events_.end(),
@@ -77,6 +78,10 @@ void RecordingSource::index_sample(const recording::LoggedSample& s, const std::
     dds::Decoded<qs_msg_RobotStatus> d;
     if (d.decode(s.cdr, s.size))
       statuses_[robot_name(d->robot)].push_back({static_cast<int64_t>(d->tick), s.rowid});
+  } else if (topic == topics::kRobotBelief) {
+    dds::Decoded<qs_msg_RobotBelief> d;
+    if (d.decode(s.cdr, s.size))
+      beliefs_[robot_name(d->robot)].push_back({static_cast<int64_t>(d->tick), s.rowid});
   } else if (topic == topics::kRefereeEvent) {
     dds::Decoded<qs_msg_RefereeEvent> d;
     if (d.decode(s.cdr, s.size)) events_.push_back(event_json(*d));
@@ -131,6 +136,7 @@ json RecordingSource::state_at(int64_t tick, double trail_s) const {
       const auto names = rules_.find(team_name(dds::from_msg(d->robot.team)));
       robots[robot] =
           status_json(*d, names == rules_.end() ? std::vector<std::string>{} : names->second);
+      add_belief_at(robots[robot], robot, tick);
     }
   state["status"] = robots;
   json ticker = json::array();
@@ -141,6 +147,15 @@ json RecordingSource::state_at(int64_t tick, double trail_s) const {
   state["events"] = ticker;
   if (trail_s > 0) state["trail"] = trail(tick, trail_s);
   return state;
+}
+
+void RecordingSource::add_belief_at(json& status, const std::string& robot, int64_t tick) const {
+  const auto rows = beliefs_.find(robot);
+  if (rows == beliefs_.end()) return;  // a log made before robots published beliefs
+  if (const TickRow* r = at_or_before(rows->second, tick)) {
+    dds::Decoded<qs_msg_RobotBelief> d;
+    if (decode_row(r->rowid, d)) add_belief(status, *d);
+  }
 }
 
 json RecordingSource::trail(int64_t tick, double seconds) const {

@@ -65,6 +65,8 @@ class RecordingSource {
   template <class T>
   bool decode_row(int64_t rowid, dds::Decoded<T>& out) const;
   json trail(int64_t tick, double seconds) const;
+  // The robot's latest belief at or before the tick into its status JSON (none: unchanged).
+  void add_belief_at(json& status, const std::string& robot, int64_t tick) const;
 
   recording::LogReader log_;
   std::map<std::string, std::vector<std::string>> rules_;
@@ -75,7 +77,7 @@ class RecordingSource {
   int64_t first_tick_ = 0, last_tick_ = -1;
   std::vector<int64_t> truth_rows_;  // by tick - first_tick_; 0 where none was recorded
   std::vector<TickRow> games_;
-  std::map<std::string, std::vector<TickRow>> statuses_, cameras_;
+  std::map<std::string, std::vector<TickRow>> statuses_, beliefs_, cameras_;
   std::map<std::string, std::map<uint32_t, int64_t>> vision_by_frame_;
   std::vector<json> events_;                                // by seq order
   std::vector<std::pair<int64_t, int64_t>> truth_pending_;  // (tick, rowid) while indexing

@@ -154,6 +154,29 @@ json status_json(const qs_msg_RobotStatus& s, const std::vector<std::string>& ru
           {"gait", gait_text(s.gait)}};
 }
 
+void add_belief(json& status, const qs_msg_RobotBelief& b) {
+  status["ball"] = b.ball.known ? json{{"x", number(b.ball.x)},
+                                       {"y", number(b.ball.y)},
+                                       {"sigma", number(b.ball.sigma)},
+                                       {"age", number(b.ball.age)},
+                                       {"certainty", number(b.ball.certainty)},
+                                       {"seen", static_cast<bool>(b.ball.seen)}}
+                                : json(nullptr);
+  json players = json::array();
+  for (uint32_t i = 0; i < b.players._length; ++i) {
+    const qs_msg_PerceivedPlayer& p = b.players._buffer[i];
+    players.push_back({{"side", p.side == qs_msg_PLAYER_PARTNER ? "partner" : "opponent"},
+                       {"x", number(p.x)},
+                       {"y", number(p.y)},
+                       {"age", number(p.age)},
+                       {"seen", static_cast<bool>(p.seen)},
+                       {"too_close", static_cast<bool>(p.too_close)}});
+  }
+  status["players"] = players;
+  if (status.contains("belief") && status["belief"].is_object())
+    status["belief"]["heading_sigma"] = number(b.heading_sigma);
+}
+
 json vision_objects_json(const qs_msg_VisionReport& r) {
   json out = json::array();
   for (uint32_t i = 0; i < r.objects._length; ++i) {

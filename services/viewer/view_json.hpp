@@ -38,6 +38,10 @@ json event_json(const qs_msg_RefereeEvent& event);
 // players ([]: the perceived players likewise), rules[{name, weight}], selected_rule,
 // falls, touches, goals, fallen, gait}. `rule_names` names rule_weights by index.
 json status_json(const qs_msg_RobotStatus& status, const std::vector<std::string>& rule_names);
+// Puts what a robot believes (its RobotBelief) into its status JSON: "ball" (null when it
+// knows of none) with x, y, sigma, age, certainty, seen; "players" it perceives; the
+// heading sigma beside the believed pose.
+void add_belief(json& status, const qs_msg_RobotBelief& belief);
 // A vision report's objects: [{label, beacon, box[x0, y0, x1, y1], distance (null if not
 // estimated), azimuth, too_close}].
 json vision_objects_json(const qs_msg_VisionReport& report);

@@ -51,6 +51,7 @@ void write_recording(const std::string& path) {
   const auto camera = stream(4, topics::kCameraFrame, kRed1.partition());
   const auto vision = stream(5, topics::kVisionReport, kRed1.partition());
   const auto events = stream(6, topics::kRefereeEvent, topics::kGamePartition);
+  const auto belief = stream(7, topics::kRobotBelief, kRed1.partition());
   int64_t ns = 1;
   const auto push = [&](const std::shared_ptr<Stream>& s, std::vector<uint8_t> cdr) {
     ++ns;
@@ -100,6 +101,18 @@ void write_recording(const std::string& path) {
       s.pose_estimate.x = 0.01 * tick + 0.05;
       s.touches = tick / 20;
       push(status, dds::cdr_encode(s));
+      // its belief: the ball known from tick 40, one opponent perceived
+      auto b = zeroed<qs_msg_RobotBelief>();
+      b.robot = s.robot;
+      b.tick = tick;
+      b.ball.known = tick >= 40;
+      b.ball.x = -0.02 * tick + 0.03;
+      b.ball.sigma = 0.07f;
+      qs_msg_PerceivedPlayer seen[1] = {};
+      seen[0].side = qs_msg_PLAYER_OPPONENT;
+      seen[0].y = -0.45;
+      qs_borrow(b.players, seen, 1);
+      push(belief, dds::cdr_encode(b));
     }
     robots[0].trunk.position.x = 0.01 * tick;
     robots[0].trunk.orientation.w = 1;
@@ -147,6 +160,18 @@ TEST_F(RecordingSourceTest, AnswersTheStateOfTheExactTick) {
   // out of range: clamped
   EXPECT_EQ(src_.state_at(5000, 0)["truth"]["tick"], 99);
   EXPECT_TRUE(src_.state_at(0, 0)["status"]["red/1"]["belief"].is_null());  // not localised
+}
+
+TEST_F(RecordingSourceTest, BeliefsStandBesideTheStatusOfTheirTick) {
+  const json early = src_.state_at(25, 0)["status"]["red/1"];
+  EXPECT_TRUE(early["ball"].is_null()) << early;  // not yet known at tick 20
+  const json s = src_.state_at(45, 0)["status"]["red/1"];
+  ASSERT_TRUE(s["ball"].is_object()) << s;
+  EXPECT_NEAR(s["ball"]["x"].get<double>(), -0.02 * 40 + 0.03, 1e-9);
+  EXPECT_NEAR(s["ball"]["sigma"].get<double>(), 0.07, 1e-6);
+  ASSERT_EQ(s["players"].size(), 1u);
+  EXPECT_EQ(s["players"][0]["side"], "opponent");
+  EXPECT_NEAR(s["players"][0]["y"].get<double>(), -0.45, 1e-9);
 }
 
 TEST_F(RecordingSourceTest, TrailsHoldOnePointPerTenthOfASecond) {

@@ -118,6 +118,11 @@ function drawBelief(g, t, r, st) {
     const [qx, qy] = px(t, st.ball.x, st.ball.y);
     g.strokeStyle = teamColour(r.team); g.lineWidth = 2;
     g.beginPath(); g.arc(qx, qy, 6, 0, 2 * Math.PI); g.stroke();
+    if (st.ball.sigma > 0) {  // its 1-sigma uncertainty
+      g.setLineDash([3, 3]); g.lineWidth = 1;
+      g.beginPath(); g.arc(qx, qy, Math.max(st.ball.sigma * s, 7), 0, 2 * Math.PI); g.stroke();
+      g.setLineDash([]);
+    }
   }
   for (const p of (st && st.players) || []) {  // players it perceives
     const [qx, qy] = px(t, p.x, p.y);
@@ -196,7 +201,8 @@ function showRobot() {
   row(facts, 'touches', st.touches); row(facts, 'falls', st.falls); row(facts, 'goals', st.goals);
   row(facts, 'gait', st.gait);
   if (st.belief) row(facts, 'believed pose', `${st.belief.x.toFixed(2)}, ${st.belief.y.toFixed(2)} m, σ ${st.belief.sigma.toFixed(2)} m`);
-  row(facts, 'believed ball', st.ball ? `${st.ball.x.toFixed(2)}, ${st.ball.y.toFixed(2)} m` : '—');
+  row(facts, 'believed ball', st.ball ? `${st.ball.x.toFixed(2)}, ${st.ball.y.toFixed(2)} m, σ ${(st.ball.sigma || 0).toFixed(2)} m, ${(st.ball.age || 0).toFixed(1)} s old` : '—');
+  row(facts, 'players perceived', String((st.players || []).length));
   const max = Math.max(1, ...st.rules.map((r) => r.weight || 0));
   st.rules.forEach((r, i) => {
     const tr = row(rules, r.name, (r.weight || 0).toFixed(0));
