@@ -70,7 +70,7 @@ class Schema {
                   std::string doc) {
     Entry e = leaf(
         key, "integer", unit, [=](const T& t) { return std::to_string(t.*m); },
-        "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]", doc);
+        int_range_text(lo, hi), doc);
     e.load = [=](const MapReader& r, T& t) {
       t.*m = static_cast<I>(
           r.integer_in(key, static_cast<int>(t.*m), static_cast<int>(lo), static_cast<int>(hi)));
@@ -79,9 +79,7 @@ class Schema {
     e.check = [=](const T& t, const std::string& where, const std::string& path) {
       const long long v = static_cast<long long>(t.*m);
       if (v < lo || v > hi)
-        fail(where, path,
-             std::to_string(v) + " must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                 "]");
+        fail(where, path, std::to_string(v) + " must lie in " + int_range_text(lo, hi));
     };
     return add(std::move(e));
   }
@@ -338,6 +336,14 @@ class Schema {
     r += number_text(lo);
     r += ", ";
     r += number_text(hi);
+    r += "]";
+    return r;
+  }
+  static std::string int_range_text(long long lo, long long hi) {
+    std::string r = "[";
+    r += std::to_string(lo);
+    r += ", ";
+    r += std::to_string(hi);
     r += "]";
     return r;
   }
