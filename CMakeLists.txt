@@ -18,6 +18,11 @@ option(QS_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 set(QS_WARNINGS -Wall -Wextra)
 if(QS_WERROR)
   list(APPEND QS_WARNINGS -Werror)
+  # GCC 12 reports -Wrestrict falsely inside std::string's operator+ at -O3 (GCC bug 105329):
+  # it stays a warning, shown, but does not fail the build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    list(APPEND QS_WARNINGS -Wno-error=restrict)
+  endif()
 endif()
 
 find_package(CycloneDDS REQUIRED)
