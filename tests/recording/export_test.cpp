@@ -34,12 +34,6 @@ namespace {
 
 constexpr uint32_t kTick = 300;  // a tick in play (3 s after kick-off)
 
-std::map<int64_t, Stream> streams_of(const LogReader& log) {
-  std::map<int64_t, Stream> m;
-  for (const auto& s : log.streams()) m[s.id] = s;
-  return m;
-}
-
 // The first sample of `topic` for which `pick` holds, decoded; false if none.
 template <class T, class Pick>
 bool first_sample(const LogReader& log, const char* topic, dds::Decoded<T>& out, Pick pick) {
@@ -338,7 +332,9 @@ TEST(Export, ASchema2LogStillReadsAndGetsItsTablesFromDecode) {
   ASSERT_EQ(decode.exit_code, 0) << decode.out;
   const LogReader fresh(rectest::recorded_match_path()), old(old_log);
   for (const auto& t : decoded_tables()) {
-    if (t.in_log) EXPECT_EQ(count_rows(old, t.name), count_rows(fresh, t.name)) << t.name;
+    if (t.in_log) {
+      EXPECT_EQ(count_rows(old, t.name), count_rows(fresh, t.name)) << t.name;
+    }
   }
   EXPECT_EQ(old.match().at(log_format::kKeyDecoded), "3");
 }
