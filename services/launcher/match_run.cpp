@@ -1,9 +1,13 @@
 #include "services/launcher/match_run.hpp"
 
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -19,6 +23,23 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 namespace {
+
+// "" when a TCP server can listen on 127.0.0.1:port now, else why not (the viewer's own
+// bind decides; this only lets a busy port fail before any process starts)
+std::string port_unavailable(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return std::strerror(errno);
+  const int yes = 1;
+  setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool ok = bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+  const std::string why = ok ? "" : std::strerror(errno);
+  close(fd);
+  return why;
+}
 
 constexpr std::pair<int, const char*> kExitCodes[] = {
     {kClean,
@@ -182,20 +203,20 @@ int MatchRun::play() {
 }
 
 bool MatchRun::start_viewer() {
+  // the viewer takes about half a second to load (OpenCV's codecs); it starts beside the
+  // match's processes rather than before them, and its port is checked here so that a busy
+  // one still stops everything before it starts
+  if (const std::string why = port_unavailable(options_.view_port); !why.empty()) {
+    std::cerr << "quadsoccer match: the viewer cannot listen on 127.0.0.1:" << options_.view_port
+              << " (" << why << "); nothing was started" << std::endl;
+    return false;
+  }
+  std::cout << "quadsoccer match: live viewer at http://127.0.0.1:" << options_.view_port << "/"
+            << std::endl;
   viewer_ = &group_.start(
       "viewer", {bin_ + "/quadsoccer-view", "--domain", std::to_string(m_.domain), "--match",
                  match_file_, "--port", std::to_string(options_.view_port)});
-  const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (viewer_->running && std::chrono::steady_clock::now() < deadline) {
-    group_.pump(50ms);
-    for (const auto& l : viewer_->tail)
-      if (l.find("quadsoccer-view: http") != std::string::npos) return true;
-  }
-  std::cerr << "quadsoccer match: the viewer did not start ("
-            << (viewer_->running ? "no URL within 10 s" : viewer_->describe_exit())
-            << "); nothing else was started" << std::endl;
-  group_.stop(*viewer_, 3s);
-  return false;
+  return true;
 }
 
 void MatchRun::start() {

@@ -14,7 +14,6 @@ namespace qs::viewer {
 namespace {
 
 constexpr auto kStreamPeriod = std::chrono::milliseconds(40);  // 25 states per second at most
-constexpr auto kStreamPoll = std::chrono::milliseconds(5);     // how often it looks for news
 
 int64_t tick_param(const httplib::Request& req) {
   if (!req.has_param("tick")) return INT64_MAX;
@@ -141,9 +140,10 @@ void ViewerServer::routes() {
         [this, trail, sent = uint64_t{0}](size_t, httplib::DataSink& sink) mutable {
           // at most one state per period, as soon as something new arrived
           const auto not_before = std::chrono::steady_clock::now() + kStreamPeriod;
-          while (!stopping_ && api_.version() == sent) std::this_thread::sleep_for(kStreamPoll);
+          uint64_t now = sent;
+          while (!stopping_ && now == sent) now = api_.wait_news(sent);
           if (stopping_ || !sink.is_writable()) return false;
-          sent = api_.version();
+          sent = now;
           const std::string msg = "data: " + api_.state(INT64_MAX, trail).dump() + "\n\n";
           if (!sink.write(msg.data(), msg.size())) return false;
           std::this_thread::sleep_until(not_before);

@@ -36,7 +36,8 @@ struct ViewerApi {
   std::function<json(int64_t tick, double trail_s)> state;
   std::function<json(const std::string& robot, int64_t tick)> camera;
   std::function<std::optional<int64_t>(const std::string& kind, int64_t tick)> next;  // recording
-  std::function<uint64_t()> version;                                                  // live
+  // live: waits a little for the version to differ from `seen`; returns the version
+  std::function<uint64_t(uint64_t seen)> wait_news;
 };
 
 class ViewerServer {

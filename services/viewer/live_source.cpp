@@ -11,7 +11,7 @@ namespace {
 constexpr size_t kTickerEvents = 12;
 constexpr size_t kVisionKept = 32;  // reports per robot: 2 s of frames
 constexpr double kTrailKeptS = 10.0, kTrailStepS = 0.1;
-constexpr auto kPollPeriod = std::chrono::milliseconds(10);
+constexpr auto kPollPeriod = std::chrono::milliseconds(20);  // the page gets 25 states/s
 }  // namespace
 
 struct LiveSource::Readers {
@@ -25,12 +25,12 @@ struct LiveSource::Readers {
         vision_topic(participant, topics::kVisionReport),
         camera_topic(participant, topics::kCameraFrame),
         all(participant, {"*"}),
-        truth(all, truth_topic, dds::Qos::sensor_stream(4, false)),
+        // only the latest ground truth is shown: a depth of 1 converts one sample per poll
+        truth(all, truth_topic, dds::Qos::sensor_stream(1, false)),
         game(all, game_topic, dds::Qos::state(1)),
         events(all, event_topic, dds::Qos::events(64)),
         status(all, status_topic, dds::Qos::state(1)),
-        belief(all, belief_topic, dds::Qos::state(1)),
-        vision(all, vision_topic, dds::Qos::sensor_stream(8, false)) {}
+        belief(all, belief_topic, dds::Qos::state(1)) {}
   dds::Participant participant;
   dds::Topic<qs_msg_GroundTruth> truth_topic;
   dds::Topic<qs_msg_GameState> game_topic;
@@ -45,10 +45,11 @@ struct LiveSource::Readers {
   dds::Reader<qs_msg_RefereeEvent> events;
   dds::Reader<qs_msg_RobotStatus> status;
   dds::Reader<qs_msg_RobotBelief> belief;
-  dds::Reader<qs_msg_VisionReport> vision;
-  // the selected robot's partition only
-  std::unique_ptr<dds::Subscriber> camera_sub;
+  // the selected robot's partition only: its camera frames and the vision reports that go
+  // with them (the other robots' never reach this process)
+  std::unique_ptr<dds::Subscriber> selected_sub;
   std::unique_ptr<dds::Reader<qs_msg_CameraFrame>> camera;
+  std::unique_ptr<dds::Reader<qs_msg_VisionReport>> vision;
 };
 
 LiveSource::LiveSource(const dds::DomainConfig& domain, const MatchContext& context)
@@ -99,12 +100,12 @@ void LiveSource::take_all() {
     belief_[robot_name(b.robot)] = std::move(patch);
     ++counts_[topics::kRobotBelief];
   });
-  n += dds_->vision.take_each([&](const qs_msg_VisionReport& r, const dds_sample_info_t&) {
-    auto& kept = vision_[robot_name(r.robot)];
-    kept.emplace_back(r.frame, vision_objects_json(r));
-    if (kept.size() > kVisionKept) kept.pop_front();
-    ++counts_[topics::kVisionReport];
-  });
+  if (dds_->vision)
+    n += dds_->vision->take_each([&](const qs_msg_VisionReport& r, const dds_sample_info_t&) {
+      vision_.emplace_back(r.frame, vision_objects_json(r));
+      if (vision_.size() > kVisionKept) vision_.pop_front();
+      ++counts_[topics::kVisionReport];
+    });
   if (dds_->camera)
     n += dds_->camera->take_each([&](const qs_msg_CameraFrame& f, const dds_sample_info_t&) {
       frame_ = {robot_name(f.robot),
@@ -116,7 +117,16 @@ void LiveSource::take_all() {
                 std::vector<uint8_t>(f.data._buffer, f.data._buffer + f.data._length)};
       ++counts_[topics::kCameraFrame];
     });
-  if (n) ++version_;
+  if (n) {
+    ++version_;
+    news_.notify_all();
+  }
+}
+
+uint64_t LiveSource::wait_news(uint64_t seen, std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(mutex_);
+  news_.wait_for(lock, timeout, [&] { return version_.load() != seen; });
+  return version_.load();
 }
 
 void LiveSource::add_trail(const qs_msg_GroundTruth& t) {
@@ -162,16 +172,26 @@ json LiveSource::camera(const std::string& robot) {
   RobotKey key;
   if (!parse_robot_partition("robot/" + robot, key)) return nullptr;
   if (robot != selected_) {
-    // a reader in the selected robot's partition only; the old one goes first
+    // readers in the selected robot's partition only; the old ones go first
     dds_->camera.reset();
-    dds_->camera_sub = std::make_unique<dds::Subscriber>(dds_->participant,
-                                                         std::vector<std::string>{key.partition()});
+    dds_->vision.reset();
+    dds_->selected_sub = std::make_unique<dds::Subscriber>(
+        dds_->participant, std::vector<std::string>{key.partition()});
     dds_->camera = std::make_unique<dds::Reader<qs_msg_CameraFrame>>(
-        *dds_->camera_sub, dds_->camera_topic, dds::Qos::sensor_stream(2, false));
+        *dds_->selected_sub, dds_->camera_topic, dds::Qos::sensor_stream(2, false));
+    dds_->vision = std::make_unique<dds::Reader<qs_msg_VisionReport>>(
+        *dds_->selected_sub, dds_->vision_topic, dds::Qos::sensor_stream(8, false));
     selected_ = robot;
     frame_ = {};
+    vision_.clear();
+    answer_ = nullptr;
   }
   if (frame_.robot != robot || frame_.data.empty()) return nullptr;
+  // the page asks more often than frames arrive: encode each frame once
+  if (!answer_.is_null() && answer_["frame"] == frame_.frame) {
+    if (answer_["objects"].is_null()) answer_["objects"] = objects_of(frame_.frame);
+    return answer_;
+  }
   qs_msg_CameraFrame f{};
   f.robot = dds::to_msg(key);
   f.frame = frame_.frame;
@@ -180,12 +200,21 @@ json LiveSource::camera(const std::string& robot) {
   f.height = frame_.height;
   f.layout = frame_.layout;
   qs_borrow(f.data, frame_.data.data(), static_cast<uint32_t>(frame_.data.size()));
-  json out = {{"robot", robot},    {"frame", f.frame},   {"tick", f.tick},
-              {"width", f.width},  {"height", f.height}, {"png", base64(camera_png(f))},
-              {"objects", nullptr}};
-  for (const auto& [frame, objects] : vision_[robot])
-    if (frame == f.frame) out["objects"] = objects;
+  json out = {{"robot", robot},
+              {"frame", f.frame},
+              {"tick", f.tick},
+              {"width", f.width},
+              {"height", f.height},
+              {"png", base64(camera_png(f))},
+              {"objects", objects_of(f.frame)}};
+  answer_ = out;
   return out;
+}
+
+json LiveSource::objects_of(uint32_t frame) const {
+  for (const auto& [f, objects] : vision_)
+    if (f == frame) return objects;
+  return nullptr;
 }
 
 json LiveSource::counts() const {

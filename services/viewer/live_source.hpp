@@ -12,6 +12,8 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -37,6 +39,8 @@ class LiveSource {
 
   // Counts every update taken; the page's stream sends a state when it moved.
   uint64_t version() const { return version_.load(); }
+  // Waits until the version differs from `seen` (or `timeout` passed); returns it.
+  uint64_t wait_news(uint64_t seen, std::chrono::milliseconds timeout) const;
   // The latest state, in the shape of RecordingSource::state_at, with 5 s of trail when
   // `trail_s` > 0 (up to 10 s).
   json state(double trail_s) const;
@@ -58,21 +62,23 @@ class LiveSource {
   void poll_loop();
   void take_all();
   void add_trail(const qs_msg_GroundTruth& truth);
+  json objects_of(uint32_t frame) const;  // the selected robot's vision objects of a frame
 
   MatchContext context_;
   std::unique_ptr<Readers> dds_;
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> version_{0};
-  mutable std::mutex mutex_;  // guards everything below and the camera reader
+  mutable std::mutex mutex_;  // guards everything below and the selected robot's readers
+  mutable std::condition_variable news_;
   json truth_ = nullptr, game_ = nullptr;
   std::map<std::string, json> status_;
   std::map<std::string, json> belief_;  // per robot the latest belief's "ball" and "players"
   std::deque<json> events_;
-  std::map<std::string, std::deque<std::pair<uint32_t, json>>>
-      vision_;                                   // robot -> (frame, objects)
-  std::deque<std::pair<uint32_t, json>> trail_;  // (tick, {ball, robots})
+  std::deque<std::pair<uint32_t, json>> vision_;  // the selected robot's (frame, objects)
+  std::deque<std::pair<uint32_t, json>> trail_;   // (tick, {ball, robots})
   std::string selected_;
   Frame frame_;
+  json answer_ = nullptr;  // the camera answer for frame_
   std::map<std::string, uint64_t> counts_;
   std::thread thread_;
 };

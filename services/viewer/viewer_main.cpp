@@ -4,8 +4,12 @@
 // on stdout once it serves (the launcher's and the tests' ready signal), runs until SIGINT,
 // SIGTERM or --duration. Bad input (flags, an unreadable recording, a bad address, a busy
 // port): one line on stderr, exit 2. Writes --summary FILE (JSON) at the end.
+#include <sys/resource.h>
+
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -32,6 +36,7 @@ struct Flags {
   std::string bind = "127.0.0.1";
   int port = 8080;
   double duration = 0;  // s wall, 0 = until a signal
+  int nice = 10;        // live: the viewer takes only the CPU the match leaves
   std::string summary;
 };
 
@@ -46,6 +51,10 @@ std::optional<int> parse(int argc, char** argv, Flags& f) {
   app.add_option("--port", f.port, "port to listen on (default 8080)");
   app.add_option("--duration", f.duration, "stop after this many wall seconds (0 = never)")
       ->check(CLI::Range(0.0, 1e7));
+  app.add_option("--nice", f.nice,
+                 "live: CPU priority offset of the viewer's threads (default 10: below the "
+                 "match's processes, so watching does not slow the match)")
+      ->check(CLI::Range(0, 19));
   app.add_option("--summary", f.summary, "write the end-of-run summary (JSON) to this file");
   try {
     app.parse(argc, argv);
@@ -86,7 +95,9 @@ ViewerApi live_api(LiveSource& src, const MatchContext& ctx) {
   };
   api.state = [&src](int64_t, double trail) { return src.state(trail); };
   api.camera = [&src](const std::string& robot, int64_t) { return src.camera(robot); };
-  api.version = [&src] { return src.version(); };
+  api.wait_news = [&src](uint64_t seen) {
+    return src.wait_news(seen, std::chrono::milliseconds(100));
+  };
   return api;
 }
 
@@ -151,6 +162,9 @@ int do_main(int argc, char** argv) {
     std::cerr << "quadsoccer-view: " << e.what() << "\n";
     return kBadInput;
   }
+  // before any thread starts: Linux keeps the nice value per thread and new threads inherit it
+  if (f.nice > 0 && setpriority(PRIO_PROCESS, 0, f.nice) != 0)
+    std::cerr << "quadsoccer-view: cannot lower the CPU priority: " << std::strerror(errno) << "\n";
   dds::DomainConfig dc;
   dc.domain_id = *f.domain;
   dc.config_file = f.dds_config;
