@@ -9,7 +9,7 @@
 //   quadsoccer-gait-test --gait forward|backward|turn-left|turn-right|rotate-cw|rotate-ccw
 //       [--speed M/S] [--radius M] [--rate RAD/S] [--seconds S] [--runs N] [--seed S]
 //       [--push N_S] [--no-sway] [--transitions]
-//   quadsoccer-gait-test --standup left|right [--runs N]
+//   quadsoccer-gait-test --standup left|right|front|rear [--runs N]
 //   quadsoccer-gait-test --gait kick [--runs N] [--seed S]: kicks from a standing approach
 //       (ball travel, direction error, falls, time to execute; per run and medians)
 #include <CLI/CLI.hpp>
@@ -106,14 +106,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 2.0));
   app.add_flag("--transitions", o.transitions,
                "switch to and from the gait at random instants; report delays");
-  app.add_option("--standup", o.standup, "left|right: stand-up trials from lying on that side");
+  app.add_option("--standup", o.standup,
+                 "left|right|front|rear: stand-up trials from lying on that side (front, rear: "
+                 "standing on the trunk's front or rear end)");
   app.add_option("--robot", o.robot_file, "robot model file");
   CLI11_PARSE(app, argc, argv);
   try {
     const model::RobotModel robot = model::load_robot_model(o.robot_file);
     if (!o.standup.empty()) {
-      if (o.standup != "left" && o.standup != "right")
-        throw std::invalid_argument("--standup must be left or right");
+      if (o.standup != "left" && o.standup != "right" && o.standup != "front" &&
+          o.standup != "rear")
+        throw std::invalid_argument("--standup must be left, right, front or rear");
       int ok = 0;
       std::vector<double> times;
       for (int r = 0; r < o.runs; ++r) {

@@ -194,14 +194,18 @@ RunResult run_standup(const Options& o, const model::RobotModel& robot, int run)
   physics::PhysicsWorld world(open_carpet(), robot);
   world.add_robot(RobotKey{Team::kRed, 1}, {0, 0, 0});
   world.set_ball(Eigen::Vector3d(12, 12, 0.05), Eigen::Vector3d::Zero());
-  // lying on its side: rolled +-90 degrees about the trunk's x axis, legs relaxed,
-  // with a little seeded variation of the roll and the joint angles
+  // lying on its side (rolled +-90 degrees about the trunk's x axis) or standing on an end
+  // of the trunk (pitched +-90 degrees about its y axis: "front" nose down, "rear" nose up),
+  // legs relaxed, with a little seeded variation of the angles
   std::uniform_real_distribution<double> jitter(-0.08, 0.08);
-  const double roll = (o.standup == "left" ? 1.0 : -1.0) * (M_PI / 2 + jitter(rng));
+  const bool end = o.standup == "front" || o.standup == "rear";
+  const double sign = (o.standup == "left" || o.standup == "front") ? 1.0 : -1.0;
+  const double angle = sign * (M_PI / 2 + jitter(rng));
   physics::Pose3 pose;
-  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(jitter(rng), Eigen::Vector3d::UnitZ()) *
-                                        Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
-  pose.position = Eigen::Vector3d(0, 0, robot.trunk_width / 2 + 0.01);
+  pose.orientation = Eigen::Quaterniond(
+      Eigen::AngleAxisd(jitter(rng), Eigen::Vector3d::UnitZ()) *
+      Eigen::AngleAxisd(angle, end ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX()));
+  pose.position = Eigen::Vector3d(0, 0, (end ? robot.trunk_length : robot.trunk_width) / 2 + 0.01);
   std::array<double, model::kLegJoints> q{};
   for (int i = 0; i < model::kLegJoints; ++i) q[i] = robot.stand_pose[i % 3] + jitter(rng);
   world.place_robot(0, pose, q);

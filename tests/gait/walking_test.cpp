@@ -72,6 +72,18 @@ TEST(WalkingInOde, StandsUpFromEitherSide) {
   }
 }
 
+// Standing on an end of the trunk (after a head-on collision or a rear-up) is stable: without
+// a procedure for it a robot stays there for the rest of the half.
+TEST(WalkingInOde, StandsUpFromEitherEndOfTheTrunk) {
+  for (const char* end : {"front", "rear"}) {
+    Options o;
+    o.standup = end;
+    const RunResult r = run_standup(o, robot(), 0);
+    EXPECT_TRUE(r.stood_up) << end;
+    EXPECT_LT(r.stand_time, 12.0) << end;
+  }
+}
+
 // Four kicks from a standing approach (both paws, seeded ball placements in the kick zone):
 // every kick plays, the ball goes along the body axis and the kicker stays upright.
 // The 50-kick figures are in docs/gait.md (quadsoccer gait-test --gait kick --runs 50).

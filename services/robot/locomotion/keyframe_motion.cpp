@@ -88,7 +88,11 @@ void StandUpParameters::validate(const model::RobotModel& m) const {
   within("sweep_knee", sweep_knee, 2);
   within("sweep_knee", -sweep_knee, 2);
   within("push_elevator", push_elevator, 1);
-  for (double t : {lift_time, sweep_time, push_time, hold_time, recover_time, settle_time})
+  within("tip_rotator", tip_rotator, 0);
+  within("tip_rotator", -tip_rotator, 0);
+  within("tip_elevator", tip_elevator, 1);
+  for (double t :
+       {lift_time, sweep_time, push_time, hold_time, recover_time, settle_time, tip_time})
     require(t > 0.0, o, "*_time", t, "must be positive");
 }
 
@@ -130,6 +134,24 @@ KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand, const StandU
   f.push_back({"recover", p.recover_time, q});
   f.push_back({"settle", p.settle_time, stand});
   return KeyframeMotion(left ? "stand-up-left" : "stand-up-right", std::move(f));
+}
+
+KeyframeMotion make_tip_over(FallSide side, const LegJoints& stand, const StandUpParameters& p) {
+  QS_CHECK(side == FallSide::kFront || side == FallSide::kRear);
+  // nose down: the front legs touch the ground and swing forward (+); nose up: the hind
+  // legs, backward (-). The left one also rolls outward, so the end tips over sideways
+  // rather than balancing on the trunk's end face.
+  const bool front = side == FallSide::kFront;
+  const double sweep = front ? p.tip_rotator : -p.tip_rotator;
+  const int left = front ? model::kFrontLeft : model::kHindLeft;
+  const int right = front ? model::kFrontRight : model::kHindRight;
+  std::vector<Keyframe> f;
+  LegJoints q = stand;
+  set_leg(q, left, sweep, p.tip_elevator, 0.0);
+  set_leg(q, right, sweep, 0.0, 0.0);
+  f.push_back({"tip", p.tip_time, q});
+  f.push_back({"hold", p.hold_time, q});
+  return KeyframeMotion("tip-over", std::move(f));
 }
 
 KeyframeMotion make_roll_over(const LegJoints& stand, const StandUpParameters& p) {

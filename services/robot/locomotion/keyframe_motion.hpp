@@ -73,6 +73,9 @@ struct StandUpParameters {
   double sweep_rotator = 2.0;    // rad, ground-side front leg +, hind leg - (toward the top face)
   double sweep_knee = 1.0;       // rad, ground-side knees folded on: front +, hind -
   double push_elevator = 1.3;    // rad, ground-side legs rolled outward into the ground
+  double tip_rotator = 2.0;      // rad, on an end: the ground-end legs swung toward that end
+  double tip_elevator = 0.8;     // rad, ... and the left one rolled outward, to topple sideways
+  double tip_time = 0.5;         // s
   double lift_time = 0.3;        // s
   double sweep_time = 0.8;       // s
   double push_time = 0.7;        // s
@@ -84,6 +87,12 @@ struct StandUpParameters {
 
 // The stand-up for a robot lying on `side` (kLeft or kRight), ending in `stand`.
 KeyframeMotion make_stand_up(FallSide side, const LegJoints& stand,
+                             const StandUpParameters& params);
+
+// From standing on one end of the trunk (kFront: nose down, kRear: nose up) onto the belly,
+// the back or a side: the legs at the ground end swing hard toward that end, so their paws
+// push the end up and the robot topples; it ends lying, legs pushed, not in the stand.
+KeyframeMotion make_tip_over(FallSide side, const LegJoints& stand,
                              const StandUpParameters& params);
 
 // From lying on the back onto the right side: the left-side stand-up's lift, sweep, push and

@@ -149,7 +149,10 @@ const JointCommand& Locomotion::tick(double dt,
         script_ = Script::kRollOver;
         ++stand_up_attempts_;
       } else {
-        break;  // on the front or rear: no procedure
+        // standing on the trunk's front or rear end: topple it, then what it lies on decides
+        motion_ = make_tip_over(side, stand_, params_.stand_up);
+        script_ = Script::kTipOver;
+        ++stand_up_attempts_;
       }
       motion_.start(command_.legs);
       activity_ = Activity::kStandUp;
@@ -157,8 +160,8 @@ const JointCommand& Locomotion::tick(double dt,
     }
     case Activity::kStandUp:
       command_.legs = motion_.step(dt);
-      if (motion_.done() && script_ == Script::kRollOver) {
-        // now on a side: settle, then the stand-up for that side
+      if (motion_.done() && (script_ == Script::kRollOver || script_ == Script::kTipOver)) {
+        // now on a side, the back or the belly: settle, then what it lies on decides
         activity_ = Activity::kFallen;
         fallen_time_ = 0.0;
       } else if (motion_.done()) {

@@ -93,7 +93,7 @@ class Locomotion {
   bool kick_wanted_ = false;    // latched until the kick starts (or a fall drops it)
   MotionRequest kick_request_;  // the kick's leg and the ball's line, the latest asked for
   Activity activity_ = Activity::kGait;
-  enum class Script { kKick, kStandUp, kRollOver, kRecover };
+  enum class Script { kKick, kStandUp, kRollOver, kTipOver, kRecover };
   KeyframeMotion motion_;  // the scripted motion playing
   Script script_ = Script::kKick;
   double fallen_time_ = 0.0;
