@@ -3,6 +3,10 @@ add_executable(dds_latency_bench bench/dds_latency_bench.cpp)
 target_link_libraries(dds_latency_bench PRIVATE qs_dds CLI11::CLI11)
 target_compile_options(dds_latency_bench PRIVATE ${QS_WARNINGS})
 set_target_properties(dds_latency_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(match_bench bench/match_bench.cpp)
+target_link_libraries(match_bench PRIVATE qs_testing nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_options(match_bench PRIVATE ${QS_WARNINGS})
+set_target_properties(match_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(architecture)
 

@@ -32,6 +32,11 @@ class Samples {
     sort();
     return values_.empty() ? 0 : values_.back();
   }
+  double mean() const {
+    double sum = 0;
+    for (double v : values_) sum += v;
+    return values_.empty() ? 0 : sum / static_cast<double>(values_.size());
+  }
 
  private:
   void sort() const {

@@ -1,10 +1,12 @@
 #include "services/launcher/match_run.hpp"
 
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -199,7 +201,12 @@ int MatchRun::play() {
   start();
   if (!supervise()) return finish_with_summary(options_.summary, summary(), kBadStart);
   stop_in_order();
-  return finish_with_summary(options_.summary, summary(), results());
+  // the results first (they fill what the summary reports), then the summary, which reads
+  // the children's summaries from the run folder, then the folder goes
+  const int code = results();
+  const nlohmann::json s = summary();
+  remove_run_dir();
+  return finish_with_summary(options_.summary, s, code);
 }
 
 bool MatchRun::start_viewer() {
@@ -213,9 +220,10 @@ bool MatchRun::start_viewer() {
   }
   std::cout << "quadsoccer match: live viewer at http://127.0.0.1:" << options_.view_port << "/"
             << std::endl;
-  viewer_ = &group_.start(
-      "viewer", {bin_ + "/quadsoccer-view", "--domain", std::to_string(m_.domain), "--match",
-                 match_file_, "--port", std::to_string(options_.view_port)});
+  viewer_ =
+      &group_.start("viewer", {bin_ + "/quadsoccer-view", "--domain", std::to_string(m_.domain),
+                               "--match", match_file_, "--port", std::to_string(options_.view_port),
+                               "--summary", child_summary_path("viewer")});
   return true;
 }
 
@@ -226,17 +234,20 @@ void MatchRun::start() {
             << config::clock_mode_name(m_.mode) << ", seed " << m_.seed << ", domain " << m_.domain
             << (m_.log.empty() ? "" : ", log " + m_.log) << std::endl;
   if (!m_.log.empty())
-    monitor_ = &group_.start("monitor", {bin_ + "/quadsoccer-monitor", "--log", m_.log, "--domain",
-                                         dom, "--camera-every", std::to_string(m_.camera_every),
-                                         "--match-info", match_file_});
+    monitor_ =
+        &group_.start("monitor", {bin_ + "/quadsoccer-monitor", "--log", m_.log, "--domain", dom,
+                                  "--camera-every", std::to_string(m_.camera_every), "--match-info",
+                                  match_file_, "--summary", child_summary_path("monitor")});
   // the simulator leaves PHASE_INITIAL only once every robot and the monitor are matched;
   // not by the start timeout, it exits 2 naming who is missing (never "starts anyway")
-  sim_ = &group_.start("sim", {bin_ + "/quadsoccer-sim", "--match", match_file_, "--domain", dom,
-                               m_.log.empty() ? "--no-wait-monitor" : "--wait-monitor",
-                               "--start-timeout", std::to_string(m_.start_timeout)});
+  sim_ = &group_.start("sim",
+                       {bin_ + "/quadsoccer-sim", "--match", match_file_, "--domain", dom,
+                        m_.log.empty() ? "--no-wait-monitor" : "--wait-monitor", "--start-timeout",
+                        std::to_string(m_.start_timeout), "--summary", child_summary_path("sim")});
   for (const auto& k : m_.robots())
     group_.start(k.name(), {bin_ + "/quadsoccer-robot", "--team", team_name(k.team), "--number",
-                            std::to_string(k.number), "--domain", dom, "--match", match_file_});
+                            std::to_string(k.number), "--domain", dom, "--match", match_file_,
+                            "--summary", child_summary_path(k.name())});
   started_at_ = std::chrono::steady_clock::now();
   // the launcher's own bound, for a simulator that hangs before its start timeout can fire
   start_deadline_ = started_at_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -420,7 +431,6 @@ void MatchRun::stop_in_order() {
       degraded_.push_back(c.name + " failed (" + c.describe_exit() + ")");
     }
   }
-  remove_run_dir();
 }
 
 int MatchRun::results() {
@@ -452,6 +462,37 @@ int MatchRun::results() {
     return kDegraded;
   }
   return kClean;
+}
+
+std::string MatchRun::child_summary_path(std::string name) const {
+  std::replace(name.begin(), name.end(), '/', '-');
+  return run_dir_ + "/summary-" + name + ".json";
+}
+
+// Every process the match started (a restarted robot once per start): its kind, the CPU it
+// used (from wait4) and its own --summary, so one file holds the whole match's figures.
+nlohmann::json MatchRun::processes_json() const {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& c : group_.children()) {
+    const std::string kind = (&c == sim_ || &c == monitor_ || &c == viewer_) ? c.name : "robot";
+    nlohmann::json child = nullptr;
+    std::ifstream in(child_summary_path(c.name));
+    if (in) child = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (child.is_discarded()) child = nullptr;
+    out.push_back({{"process", c.name},
+                   {"kind", kind},
+                   {"cpu_s", c.cpu_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.cpu_s)},
+                   {"summary", child}});
+  }
+  rusage self{};
+  getrusage(RUSAGE_SELF, &self);
+  out.push_back(
+      {{"process", "launcher"},
+       {"kind", "launcher"},
+       {"cpu_s", static_cast<double>(self.ru_utime.tv_sec + self.ru_stime.tv_sec) +
+                     static_cast<double>(self.ru_utime.tv_usec + self.ru_stime.tv_usec) / 1e6},
+       {"summary", nullptr}});
+  return out;
 }
 
 nlohmann::json MatchRun::summary() const {
@@ -488,6 +529,7 @@ nlohmann::json MatchRun::summary() const {
       failed.push_back(
           {{"process", c.name}, {"exit", c.describe_exit()}, {"restarted", c.replaced}});
   s["failed_processes"] = failed;
+  s["processes"] = processes_json();
   if (m_.log.empty()) {
     s["recording"] = nullptr;
   } else {

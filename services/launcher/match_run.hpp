@@ -61,6 +61,8 @@ class MatchRun {
   // --view: starts quadsoccer-view on the match's domain and waits until it serves (its URL
   // is then the first thing printed); false when it did not start (it says why).
   bool start_viewer();
+  std::string child_summary_path(std::string name) const;  // in the run folder
+  nlohmann::json processes_json() const;
   void start();
   // Until the simulator ends, the monitor is lost (with stop) or Ctrl-C; false after a
   // failed start (everything stopped, the culprits' last lines printed).

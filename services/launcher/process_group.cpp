@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -122,9 +123,12 @@ std::vector<Child*> ProcessGroup::pump(std::chrono::milliseconds wait) {
     if (c.out_fd >= 0) forward(c, false);
     if (!c.running) continue;
     int st = 0;
-    if (waitpid(c.pid, &st, WNOHANG) == c.pid) {
+    rusage ru{};
+    if (wait4(c.pid, &st, WNOHANG, &ru) == c.pid) {
       c.running = false;
       c.status = st;
+      c.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
       if (c.out_fd >= 0) {
         forward(c, true);
         close(c.out_fd);

@@ -26,6 +26,7 @@ struct Child {
   bool replaced = false;        // it crashed and was started again (--respawn): its exit is
                                 // reported, not counted as a failure
   int status = 0;               // waitpid status once exited
+  double cpu_s = -1;            // user + system CPU seconds once exited (-1 before)
   bool failed() const;
   std::string describe_exit() const;
 };

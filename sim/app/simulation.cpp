@@ -99,8 +99,16 @@ struct Simulation::Impl {
   }
 
   void publish_sensors() {
+    const auto t0 = Clock::now();
     const Sensing& s = world.sense();
+    const auto rendered = Clock::now();
     for (size_t i = 0; i < keys.size(); ++i) bridge.publish_sensors(i, s, world.robots()[i].pixels);
+    render_us.add(us_between(t0, rendered));
+    sensor_writes_us.add(us_between(rendered, Clock::now()));
+  }
+
+  static double us_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count() * 1e6;
   }
 
   void collect_commands(uint32_t k) {
@@ -183,15 +191,16 @@ struct Simulation::Impl {
     collect_commands(k);
     const auto commands_done = Clock::now();
     const TickOutputs out = world.step(inputs());
+    const auto stepped = Clock::now();
     publish_outputs(out);
     if (out.finished) return true;
     // the simulator's own work this tick (rendering, physics, referee, publishing), not
     // the wait for the robots' commands
     const auto now = Clock::now();
-    tick_work_us.add(
-        std::chrono::duration<double>((sensors_done - tick_start) + (now - commands_done)).count() *
-        1e6);
-    render_us.add(std::chrono::duration<double>(sensors_done - tick_start).count() * 1e6);
+    wait_us.add(us_between(sensors_done, commands_done));
+    step_us.add(us_between(commands_done, stepped));
+    output_writes_us.add(us_between(stepped, now));
+    tick_work_us.add(us_between(tick_start, sensors_done) + us_between(commands_done, now));
     return false;
   }
 
@@ -250,6 +259,19 @@ struct Simulation::Impl {
     for (size_t i = 0; i < keys.size(); ++i)
       s.robots.push_back({keys[i], bridge.missed_ticks(i), bridge.command_counters(i),
                           world.robots()[i].walked_m, world.robots()[i].lost});
+    const std::pair<const char*, const Samples*> stages[] = {{"render", &render_us},
+                                                             {"sensor_writes", &sensor_writes_us},
+                                                             {"wait_commands", &wait_us},
+                                                             {"step", &step_us},
+                                                             {"output_writes", &output_writes_us}};
+    for (const auto& [name, v] : stages)
+      s.stages.push_back({name, v->quantile(0.5), v->quantile(0.99), v->mean()});
+    const physics::PhysicsTiming& t = world.physics().timing();
+    const double steps = static_cast<double>(std::max<uint64_t>(t.steps, 1));
+    s.physics_collision_us = t.collision_ns / 1e3 / steps;
+    s.physics_solver_us = t.solver_ns / 1e3 / steps;
+    s.physics_other_us = t.other_ns / 1e3 / steps;
+    s.physics_steps_per_tick = world.steps_per_tick();
     return s;
   }
 
@@ -304,8 +326,9 @@ struct Simulation::Impl {
   std::vector<RobotKey> keys;
   SimWorld world;
   SimBridge bridge;
-  Samples tick_work_us, render_us;  // per tick
-  uint64_t late_ticks = 0;          // real time: ticks that ended more than a tick late
+  Samples tick_work_us, render_us, sensor_writes_us, wait_us, step_us,
+      output_writes_us;     // per tick
+  uint64_t late_ticks = 0;  // real time: ticks that ended more than a tick late
   std::vector<referee::RefereeEvent> rejected_events;  // this tick's, published after the referee's
   uint64_t rejections = 0;
   uint64_t deadline_misses = 0;  // lockstep: ticks a live robot did not answer in time
@@ -315,6 +338,9 @@ struct Simulation::Impl {
 
 nlohmann::json summary_json(const SimulationSummary& s, int exit_code) {
   nlohmann::json robots = nlohmann::json::array(), lost = nlohmann::json::array();
+  nlohmann::json stages = nlohmann::json::object();
+  for (const StageCost& c : s.stages)
+    stages[c.name] = {{"p50", c.p50_us}, {"p99", c.p99_us}, {"mean", c.mean_us}};
   for (const RobotRunSummary& r : s.robots) {
     const CommandCounters& c = r.commands;
     robots.push_back({{"robot", r.robot.name()},
@@ -341,7 +367,13 @@ nlohmann::json summary_json(const SimulationSummary& s, int exit_code) {
           {"score", {{"red", s.score_red}, {"blue", s.score_blue}}},
           {"lockstep_deadline_misses", s.deadline_misses},
           {"robots_lost", lost},
-          {"robots", robots}};
+          {"robots", robots},
+          {"stages_us_per_tick", stages},
+          {"physics_us_per_step",
+           {{"collision", s.physics_collision_us},
+            {"solver", s.physics_solver_us},
+            {"other", s.physics_other_us},
+            {"steps_per_tick", s.physics_steps_per_tick}}}};
 }
 
 Simulation::Simulation(const SimulationOptions& options) : impl_(std::make_unique<Impl>(options)) {}

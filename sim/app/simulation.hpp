@@ -50,6 +50,12 @@ struct RobotRunSummary {
   bool lost = false;  // at the end
 };
 
+// One stage of the simulator's tick: its cost per tick in microseconds.
+struct StageCost {
+  std::string name;
+  double p50_us = 0, p99_us = 0, mean_us = 0;
+};
+
 struct SimulationSummary {
   uint64_t ticks = 0;
   double simulated_s = 0;
@@ -60,13 +66,19 @@ struct SimulationSummary {
   int score_red = 0, score_blue = 0;
   uint64_t deadline_misses = 0;  // lockstep: ticks a live robot did not answer in time
   std::vector<RobotRunSummary> robots;
+  // per tick: render (sensors and due cameras), sensor_writes, wait_commands, step (physics
+  // and referee), output_writes (events, game state, ground truth)
+  std::vector<StageCost> stages;
+  double physics_collision_us = 0, physics_solver_us = 0, physics_other_us = 0;  // per step
+  int physics_steps_per_tick = 0;
 };
 
 // The end-of-run summary of quadsoccer-sim (common/util/run_summary.hpp): program,
 // exit_code, ticks, simulated_s, wall_s, real_time_factor, hash_trail_digest and
 // final_world_hash ("0x" and 16 hex digits), score {red, blue}, lockstep_deadline_misses,
 // robots_lost (names), robots (per robot: name, missed_ticks, accepted, clamped, rejected
-// {stale, future, non_finite, foreign}, walked_m, lost).
+// {stale, future, non_finite, foreign}, walked_m, lost), stages_us_per_tick {stage: {p50,
+// p99, mean}} and physics_us_per_step {collision, solver, other, steps_per_tick}.
 nlohmann::json summary_json(const SimulationSummary& s, int exit_code);
 
 class Simulation {

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
+#include <string>
 
 #include "common/util/run_summary.hpp"
 #include "tests/integration/harness.hpp"
@@ -104,6 +106,25 @@ TEST(Launcher, SummaryHoldsTheMatchResult) {
             std::string::npos)
       << s.dump() << launch.output();
   EXPECT_EQ(digest.size(), 18u) << digest;
+  // every process it started, with the CPU it used and its own summary
+  std::map<std::string, nlohmann::json> procs;
+  for (const auto& p : s["processes"]) procs[p["process"].get<std::string>()] = p;
+  for (const char* name : {"sim", "red/1", "blue/1", "monitor", "launcher"}) {
+    ASSERT_TRUE(procs.count(name)) << name << " " << s["processes"].dump();
+    EXPECT_GT(procs[name]["cpu_s"].get<double>(), 0.0) << name;
+  }
+  EXPECT_EQ(procs["red/1"]["kind"], "robot");
+  const nlohmann::json& sim = procs["sim"]["summary"];
+  ASSERT_TRUE(sim.is_object()) << procs["sim"].dump();
+  EXPECT_EQ(sim["hash_trail_digest"], digest);
+  for (const char* stage : {"render", "sensor_writes", "wait_commands", "step", "output_writes"})
+    EXPECT_GT(sim["stages_us_per_tick"][stage]["mean"].get<double>(), 0.0) << stage;
+  EXPECT_GT(sim["physics_us_per_step"]["solver"].get<double>(), 0.0);
+  const nlohmann::json& robot = procs["red/1"]["summary"];
+  ASSERT_TRUE(robot.is_object()) << procs["red/1"].dump();
+  for (const char* stage : {"vision", "strategy", "gait", "dds_writes", "waiting"})
+    EXPECT_GT(robot["stages_s"][stage].get<double>(), 0.0) << stage;
+  EXPECT_TRUE(procs["monitor"]["summary"].is_object()) << procs["monitor"].dump();
   // bad input: nothing starts, the summary says why
   ChildProcess bad(
       "bad", {bin("quadsoccer-launch"), "--config", "/nonexistent/m.yaml", "--summary", summary});

@@ -71,7 +71,14 @@ nlohmann::json summary_of(const Options& o, const robot::RobotScheduler& schedul
           {"ball_contact_ticks", p.contact_ticks},
           {"goals", p.goals},
           {"followed_from_seed", scheduler.lockstep() && !c.deadline_hit},
-          {"wall_s", wall_s}};
+          {"wall_s", wall_s},
+          // summed over the run; the DDS and waiting figures are the lockstep loop's
+          {"stages_s",
+           {{"vision", p.vision_s},
+            {"strategy", p.strategy_s},
+            {"gait", p.gait_s},
+            {"dds_writes", c.dds_write_s},
+            {"waiting", c.wait_s}}}};
 }
 
 int do_main(int argc, char** argv) {

@@ -175,7 +175,9 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   v.robot = dds::to_msg(key_);
   v.frame = image.frame;
   v.capture_ns = image.capture_ns;
-  const uint64_t us = (steady_ns() - t0) / 1000;
+  const uint64_t ns = steady_ns() - t0;
+  vision_ns_total_ += ns;
+  const uint64_t us = ns / 1000;
   v.processing_us = static_cast<uint32_t>(us);
   // capture (the simulator's publication of the frame) to this report, DDS transfer included
   const uint64_t since = image.captured_wall_ns ? image.captured_wall_ns : image.received_wall_ns;
@@ -219,7 +221,9 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     request_ = req;
     request_sent_ = true;
   }
-  strategy_us_ = static_cast<uint32_t>((steady_ns() - s0) / 1000);
+  const uint64_t s1 = steady_ns();
+  strategy_us_ = static_cast<uint32_t>((s1 - s0) / 1000);
+  strategy_ns_total_ += s1 - s0;
 
   // monitoring and recovery pre-empt the gait inside the locomotion tick
   const Eigen::Vector3d accel(sensors.accelerometer[0], sensors.accelerometer[1],
@@ -233,7 +237,9 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
     out.command.leg_target[i] = static_cast<float>(jc.legs[i]);
   out.command.head_pan = static_cast<float>(jc.head_pan);
   out.command.head_tilt = static_cast<float>(jc.head_tilt);
-  const uint64_t loco_us = (steady_ns() - t0) / 1000;
+  const uint64_t done = steady_ns();
+  gait_ns_total_ += done - s1;
+  const uint64_t loco_us = (done - t0) / 1000;
   locomotion_max_us_ = std::max(locomotion_max_us_, loco_us);
 
   if (!status_once_ || (sensors.tick - last_status_tick_) * tick_ >= kStatusPeriod - 1e-9) {
@@ -278,8 +284,12 @@ void OnboardProgram::on_event(const qs_msg_RefereeEvent& e) {
 }
 
 ProgramCounts OnboardProgram::counts() const {
-  return {static_cast<uint64_t>(strategy_.touches()), touches_,
-          static_cast<uint64_t>(strategy_.goals())};
+  return {static_cast<uint64_t>(strategy_.touches()),
+          touches_,
+          static_cast<uint64_t>(strategy_.goals()),
+          vision_ns_total_ / 1e9,
+          strategy_ns_total_ / 1e9,
+          gait_ns_total_ / 1e9};
 }
 
 std::string OnboardProgram::finish() {

@@ -51,6 +51,9 @@ struct ProgramCounts {
   uint64_t touches = 0;        // ball touches the strategy counted (SPEC 2.5)
   uint64_t contact_ticks = 0;  // ticks whose sensors said the robot touched the ball
   uint64_t goals = 0;          // goals this robot scored (referee events naming it)
+  // CPU-bound stage times summed over the run, in seconds: vision (see()), strategy (the
+  // rules and behaviours in act()) and gait (the locomotion tick in act())
+  double vision_s = 0, strategy_s = 0, gait_s = 0;
 };
 
 class OnboardProgram {
@@ -99,6 +102,8 @@ class OnboardProgram {
   uint64_t locomotion_max_us_ = 0;
   std::atomic<uint32_t> vision_us_{0};
   uint32_t strategy_us_ = 0;
+  uint64_t vision_ns_total_ = 0;  // thread: vision (read once the threads are joined)
+  uint64_t strategy_ns_total_ = 0, gait_ns_total_ = 0;
   uint64_t ticks_ = 0;
   // debug: one strategy trace line per tick when QS_STRATEGY_TRACE names a directory
   std::unique_ptr<std::ofstream> trace_;

@@ -117,26 +117,37 @@ void RobotScheduler::run() {
   while (!dds::Shutdown::requested()) {
     if (!lockstep_) node_.poll_game(on_event);
     if (node_.game().phase == qs_msg_PHASE_FINISHED) break;
-    if (!node_.next_sensors(sensors, 500ms)) {
+    uint64_t w0 = steady_ns();
+    const bool got = node_.next_sensors(sensors, 500ms);
+    counts_.wait_s += (steady_ns() - w0) / 1e9;
+    if (!got) {
       if (lockstep_) node_.refresh_game();  // only to notice the end; events wait for their tick
       continue;
     }
     last_tick_steady_ns_ = steady_ns();
     // lockstep: act on the simulator's game state and events for this very tick, never on
     // whichever arrived first (sensors and game state travel on different topics)
+    w0 = steady_ns();
     if (lockstep_ && !node_.sync_game(sensors.tick, sample_wait_, on_event) &&
         !dds::Shutdown::requested())
       say_unreproducible("the game state of tick " + std::to_string(sensors.tick));
     if (lockstep_ && sensors.camera_frame != 0) {
       // lockstep: the frame of this tick is seen before this tick's command, always
-      if (node_.wait_frame(sensors.camera_frame, frame, sample_wait_)) {
-        node_.send(program_.see(frame));
+      const bool have = node_.wait_frame(sensors.camera_frame, frame, sample_wait_);
+      counts_.wait_s += (steady_ns() - w0) / 1e9;
+      if (have) {
+        const auto report = program_.see(frame);
+        w0 = steady_ns();
+        node_.send(report);
+        counts_.dds_write_s += (steady_ns() - w0) / 1e9;
         ++frames_seen_;
       } else if (!dds::Shutdown::requested()) {
         ++counts_.missing_frames;
         say_unreproducible("camera frame " + std::to_string(sensors.camera_frame) + " of tick " +
                            std::to_string(sensors.tick));
       }
+    } else {
+      counts_.wait_s += (steady_ns() - w0) / 1e9;
     }
     act_once(sensors);
   }
@@ -149,17 +160,22 @@ void RobotScheduler::run() {
 void RobotScheduler::act_once(const qs_msg_BodySensors& sensors) {
   const uint64_t t0 = steady_ns();
   const auto out = program_.act(sensors, node_.game());
+  const uint64_t w0 = steady_ns();
   node_.send(out.command);
+  const uint64_t w1 = steady_ns();
+  counts_.dds_write_s += (w1 - w0) / 1e9;
   ++counts_.ticks_acted;
-  act_us_.add(static_cast<double>(steady_ns() - t0) / 1e3);
+  act_us_.add(static_cast<double>(w1 - t0) / 1e3);
   const int64_t source = node_.last_sensors_source_ns();
   if (source > 0)
     sensor_to_command_us_.add(static_cast<double>(static_cast<int64_t>(wall_ns()) - source) / 1e3);
   if (!out.status) return;
   auto belief = out.belief;
   if (lockstep_) {
+    const uint64_t s0 = steady_ns();
     node_.send(*out.status);
     if (belief) node_.send(belief->msg());
+    counts_.dds_write_s += (steady_ns() - s0) / 1e9;
   } else {
     if (belief) belief_mailbox_.put(std::move(*belief));
     status_mailbox_.put(*out.status);

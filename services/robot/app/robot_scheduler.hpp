@@ -58,6 +58,8 @@ struct RunCounts {
   uint64_t frames_seen = 0;     // see() calls
   uint64_t missing_frames = 0;  // lockstep: announced frames that never arrived in time
   bool deadline_hit = false;    // lockstep: a sample came too late, the run left its seed
+  double dds_write_s = 0;       // lockstep: summed time in DDS writes (command, report, status)
+  double wait_s = 0;            // lockstep: summed time waiting for sensors, game state, frames
 };
 
 class RobotScheduler {
