@@ -14,6 +14,7 @@
 #include "common/config/yaml_config.hpp"
 #include "common/dds/dds.hpp"
 #include "common/dds/process_main.hpp"
+#include "common/util/cli.hpp"
 #include "services/launcher/match_run.hpp"
 #include "services/launcher/preflight.hpp"
 
@@ -91,14 +92,7 @@ std::optional<int> parse_flags(int argc, char** argv, Flags& f) {
   app.add_option("--summary", f.run.summary,
                  "write the end-of-run summary (JSON: exit code, seed, score, robots, failed "
                  "processes, recording, hash trail digest) to this file");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "quadsoccer match: " << e.what() << " (see --help)\n";
-    return launcher::kBadStart;
-  }
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer match")) return *rc;
   f.run.stop_on_monitor_loss = f.on_monitor_loss == "stop";
   return std::nullopt;
 }

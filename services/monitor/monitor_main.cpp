@@ -19,6 +19,7 @@
 #include "common/recording/log_format.hpp"
 #include "common/recording/log_writer.hpp"
 #include "common/recording/losses.hpp"
+#include "common/util/cli.hpp"
 #include "common/util/clock.hpp"
 #include "common/util/run_summary.hpp"
 #include "qs_idl_text.hpp"
@@ -330,7 +331,7 @@ int do_main(int argc, char** argv) {
   CLI::App app{"quadsoccer monitor: records every topic of every partition into a SQLite log"};
   Flags f;
   add_flags(app, f);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-monitor")) return *rc;
 
   // everything a user can get wrong is refused before recording starts
   std::optional<LogWriter> log;

@@ -15,6 +15,7 @@
 #include "common/recording/log_reader.hpp"
 #include "common/recording/losses.hpp"
 #include "common/recording/match_summary.hpp"
+#include "common/util/cli.hpp"
 #include "services/monitor/replayer.hpp"
 
 using namespace qs;
@@ -189,14 +190,7 @@ int parse_args(int argc, char** argv, Args& a) {
                  "readers every writer must have matched before the start (0 = do not wait)");
   app.add_option("--wait-timeout", wait_timeout, "seconds to wait for those readers")
       ->check(CLI::NonNegativeNumber);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "quadsoccer-replay: " << e.what() << "\n";
-    return 2;
-  }
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-replay")) return *rc;
   a.options.wait_timeout = std::chrono::milliseconds(static_cast<int64_t>(wait_timeout * 1000));
   if (a.file.empty() == a.diff.empty()) {
     std::cerr << "quadsoccer-replay: give one recording, or --diff A B (see --help)\n";

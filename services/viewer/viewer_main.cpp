@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "common/dds/process_main.hpp"
+#include "common/util/cli.hpp"
 #include "common/util/run_summary.hpp"
 #include "services/viewer/http_server.hpp"
 #include "services/viewer/live_source.hpp"
@@ -56,14 +57,7 @@ std::optional<int> parse(int argc, char** argv, Flags& f) {
                  "match's processes, so watching does not slow the match)")
       ->check(CLI::Range(0, 19));
   app.add_option("--summary", f.summary, "write the end-of-run summary (JSON) to this file");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "quadsoccer-view: " << e.what() << " (see --help)\n";
-    return kBadInput;
-  }
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-view")) return *rc;
   if (f.log.empty() == !f.domain.has_value()) {
     std::cerr << "quadsoccer-view: give either a recording or --domain D (see --help)\n";
     return kBadInput;

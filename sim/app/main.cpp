@@ -7,6 +7,7 @@
 
 #include "common/config/match_config.hpp"
 #include "common/dds/process_main.hpp"
+#include "common/util/cli.hpp"
 #include "common/util/run_summary.hpp"
 #include "sim/app/simulation.hpp"
 
@@ -69,7 +70,7 @@ int do_main(int argc, char** argv) {
          "instead of starting anyway after the match's join timeout (0 = that)")
       ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--summary", summary_file, "write the end-of-run summary (JSON) to FILE");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-sim")) return *rc;
   try {
     opt.match = config::load_match_config(match_file);
     if (duration) opt.match.duration = *duration;

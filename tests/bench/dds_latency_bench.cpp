@@ -18,6 +18,7 @@
 
 #include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
+#include "common/util/cli.hpp"
 #include "common/util/clock.hpp"
 #include "common/util/robot_id.hpp"
 
@@ -130,7 +131,7 @@ int main(int argc, char** argv) {
   app.add_flag("--reliable", o.reliable, "reliable stream (as in lockstep) instead of best effort");
   app.add_option("--domain", o.domain.domain_id, "DDS domain id")->check(CLI::Range(0, 230));
   if (!app.get_option("--domain")->count()) o.domain.domain_id = 200;
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "dds_latency_bench")) return *rc;
 
   const std::string dir = "/tmp/qs-latency-" + std::to_string(getpid());
   std::vector<pid_t> kids;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/testing/child_process.hpp"
+#include "common/util/cli.hpp"
 
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -161,14 +162,7 @@ int main(int argc, char** argv) {
   app.add_option("--match", f.match, "match file")->capture_default_str();
   app.add_flag("--no-log", f.no_log, "no monitor and no recording");
   app.add_option("--json", f.json_out, "also write the figures as JSON to this file");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "match_bench: " << e.what() << " (see --help)\n";
-    return 2;
-  }
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "match_bench")) return *rc;
   const fs::path bin = fs::canonical("/proc/self/exe").parent_path();
   qs::test_support::TempDir tmp;
   const std::string summary = tmp.file("launcher.json"), log = tmp.file("bench.db");

@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "common/model/robot_model.hpp"
+#include "common/util/cli.hpp"
 #include "services/robot/locomotion/locomotion.hpp"
 #include "tests/gait/gait_trial.hpp"
 
@@ -110,7 +111,7 @@ int main(int argc, char** argv) {
                  "left|right|front|rear: stand-up trials from lying on that side (front, rear: "
                  "standing on the trunk's front or rear end)");
   app.add_option("--robot", o.robot_file, "robot model file");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-gait-test")) return *rc;
   try {
     const model::RobotModel robot = model::load_robot_model(o.robot_file);
     if (!o.standup.empty()) {

@@ -6,6 +6,7 @@
 
 #include "common/config/match_config.hpp"
 #include "common/dds/process_main.hpp"
+#include "common/util/cli.hpp"
 #include "common/util/clock.hpp"
 #include "common/util/run_summary.hpp"
 #include "services/robot/app/onboard_program.hpp"
@@ -36,11 +37,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                  "Cyclone XML for multi-host use (default: loopback only)");
   app.add_option("--match", match_file, "match file (program, rules, learning parameters)");
   app.add_option("--summary", o.summary, "write an end-of-run JSON summary to this file");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-robot")) return *rc;
   try {
     o.key = make_robot_key(team, number);
     if (!match_file.empty()) o.match = config::load_match_config(match_file);

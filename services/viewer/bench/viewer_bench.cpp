@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <random>
 
+#include "common/util/cli.hpp"
 #include "services/viewer/recording_source.hpp"
 
 using namespace qs::viewer;
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   int seeks = 200;
   app.add_option("log", log, "recording")->required();
   app.add_option("--seeks", seeks, "random seeks to time")->check(CLI::Range(1, 100000));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "viewer_bench")) return *rc;
   try {
     const auto t0 = std::chrono::steady_clock::now();
     RecordingSource src(log);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/util/cli.hpp"
 #include "sim/physics/physics_world.hpp"
 
 namespace {
@@ -77,7 +78,7 @@ int do_main(int argc, char** argv) {
   app.add_option("--robots", counts, "robot counts to run")->delimiter(',');
   app.add_option("--seconds", seconds, "simulated seconds per row")->check(CLI::PositiveNumber);
   app.add_option("--step", options.step, "time step, s")->check(CLI::Range(1e-4, 0.02));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "physics_bench")) return *rc;
   options.validate();
 
   std::printf(

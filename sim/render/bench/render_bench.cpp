@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "common/util/cli.hpp"
 #include "sim/render/camera_renderer.hpp"
 
 namespace {
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "scene generator seed");
   app.add_flag("--no-shadows", no_shadows, "spotlights without shadows (to see what shadows cost)");
   app.add_option("--source", source, "project folder (deploy/ is read from there)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "render_bench")) return *rc;
   try {
     const model::RobotModel robot =
         model::load_robot_model(source + "/deploy/robots/quadruped.yaml");

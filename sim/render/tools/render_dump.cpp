@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/util/cli.hpp"
 #include "sim/render/camera_renderer.hpp"
 
 namespace {
@@ -166,7 +167,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 8));
   app.add_option("--sheet-scale", sheet_scale, "integer magnification of the sheets")
       ->check(CLI::Range(1, 8));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "render_dump")) return *rc;
   try {
     const model::RobotModel robot =
         model::load_robot_model(source + "/deploy/robots/quadruped.yaml");

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/util/cli.hpp"
 #include "services/robot/locomotion/gait_limits.hpp"
 #include "services/robot/locomotion/gait_pattern.hpp"
 #include "services/robot/locomotion/stability.hpp"
@@ -114,7 +115,7 @@ int do_main(int argc, char** argv) {
   std::string robot, out = "docs/gait_stability.png";
   app.add_option("--robot", robot, "robot file (deploy/robots/*.yaml); default: built-in model");
   app.add_option("--out", out, "PNG to write");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "gait_stability")) return *rc;
 
   const model::RobotModel model =
       robot.empty() ? model::RobotModel{} : model::load_robot_model(robot);

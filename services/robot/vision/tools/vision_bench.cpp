@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "common/util/cli.hpp"
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/pipeline.hpp"
 #include "services/robot/vision/simd.hpp"
@@ -250,7 +251,7 @@ int do_main(int argc, char** argv) {
       ->check(CLI::Range(10, 10000000));
   app.add_option("--width", b.width, "px (even)")->check(CLI::Range(16, 4096));
   app.add_option("--height", b.height, "px")->check(CLI::Range(16, 4096));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "vision_bench")) return *rc;
   if (b.width % 2) b.width += 1;
   cv::setNumThreads(1);  // one core, as onboard
 
