@@ -42,4 +42,6 @@ learning:
   C: 120               # weight added to the selected rule on a ball touch
   B: 3000              # weight added on a goal
   epsilon: 0.003       # decay per 200 ms cycle of rules that did not fire
-  weights_dir: logs/weights
+  weights_dir: ""      # "" = every match starts from the rule file's weights; a folder
+                       # (e.g. --weights-dir logs/weights) loads them at the start and saves
+                       # them at the end, so a series goes on learning

@@ -232,7 +232,7 @@ void MatchRun::start() {
   std::cout << "quadsoccer match '" << m_.name << "': " << m_.red.numbers.size() << " red v "
             << m_.blue.numbers.size() << " blue, " << m_.duration << " s simulated, "
             << config::clock_mode_name(m_.mode) << ", seed " << m_.seed << ", domain " << m_.domain
-            << (m_.log.empty() ? "" : ", log " + m_.log) << std::endl;
+            << (m_.log.empty() ? "" : ", log " + m_.log) << ", " << weights_origin() << std::endl;
   if (!m_.log.empty())
     monitor_ =
         &group_.start("monitor", {bin_ + "/quadsoccer-monitor", "--log", m_.log, "--domain", dom,
@@ -462,6 +462,21 @@ int MatchRun::results() {
     return kDegraded;
   }
   return kClean;
+}
+
+// Which weights the learning robots start from, for the match's first line.
+std::string MatchRun::weights_origin() const {
+  const std::string& dir = m_.learning.weights_dir;
+  if (dir.empty()) return "fresh weights (the rule file's)";
+  size_t carried = 0;
+  std::error_code ec;
+  for (const auto& k : m_.robots())
+    carried += fs::exists(
+        fs::path(dir) / (std::string(team_name(k.team)) + "_" + std::to_string(k.number) + ".yaml"),
+        ec);
+  return carried ? "weights carried from " + dir + " (" + std::to_string(carried) +
+                       " robots' files; saved there at the end)"
+                 : "fresh weights, saved to " + dir + " at the end";
 }
 
 std::string MatchRun::child_summary_path(std::string name) const {

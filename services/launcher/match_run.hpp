@@ -62,6 +62,7 @@ class MatchRun {
   // is then the first thing printed); false when it did not start (it says why).
   bool start_viewer();
   std::string child_summary_path(std::string name) const;  // in the run folder
+  std::string weights_origin() const;
   nlohmann::json processes_json() const;
   void start();
   // Until the simulator ends, the monitor is lost (with stop) or Ctrl-C; false after a
