@@ -10,7 +10,15 @@ add_library(qs_config STATIC config/yaml_config.cpp config/referee_config.cpp co
 target_link_libraries(qs_config PUBLIC qs_util yaml-cpp)
 target_compile_options(qs_config PRIVATE ${QS_WARNINGS})
 
-add_library(qs_dds STATIC dds/dds.cpp dds/discovery.cpp dds/raw.cpp dds/cdr.cpp)
+add_library(qs_dds STATIC dds/dds.cpp dds/discovery.cpp dds/raw.cpp dds/cdr.cpp dds/security.cpp)
+# DDS Security's plugins: Debian keeps them in libddsc's own folder, off the loader's path
+find_path(QS_DDS_SECURITY_PLUGIN_DIR libdds_security_auth.so
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}
+  NO_DEFAULT_PATH)
+if(QS_DDS_SECURITY_PLUGIN_DIR)
+  set_property(SOURCE dds/security.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    QS_DDS_SECURITY_PLUGIN_DIR="${QS_DDS_SECURITY_PLUGIN_DIR}")
+endif()
 target_link_libraries(qs_dds PUBLIC qs_util qs_idl CycloneDDS::ddsc Threads::Threads)
 target_compile_options(qs_dds PRIVATE ${QS_WARNINGS})
 

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <thread>
 
+#include "common/dds/security.hpp"
+
 namespace qs::dds {
 
 Error::Error(const std::string& what, dds_return_t code)
@@ -34,6 +36,7 @@ void DomainConfig::validate() const {
     if (!in)
       throw std::invalid_argument("DDS configuration file '" + config_file + "' cannot be read");
   }
+  if (!secure_dir.empty()) check_security_dir(secure_dir);
 }
 
 std::string loopback_config_xml(const DomainConfig& config) {
@@ -148,7 +151,7 @@ Entity::~Entity() {
 // One Cyclone domain per id per process, shared by the participants in it.
 class Domain {
  public:
-  explicit Domain(const DomainConfig& config) {
+  Domain(const DomainConfig& config, const std::string& participant_name) {
     std::string xml;
     if (config.config_file.empty()) {
       xml = loopback_config_xml(config);
@@ -158,6 +161,8 @@ class Domain {
       buf << in.rdbuf();
       xml = buf.str();
     }
+    if (!config.secure_dir.empty())
+      xml += security_config_document(security_files(config.secure_dir, participant_name));
     handle_ = check(dds_create_domain(config.domain_id, xml.c_str()), "dds_create_domain");
   }
   ~Domain() { dds_delete(handle_); }
@@ -170,19 +175,19 @@ namespace {
 std::mutex g_domains_mutex;
 std::map<uint32_t, std::weak_ptr<Domain>> g_domains;
 
-std::shared_ptr<Domain> domain_for(const DomainConfig& config) {
+std::shared_ptr<Domain> domain_for(const DomainConfig& config, const std::string& name) {
   config.validate();
   std::lock_guard lock(g_domains_mutex);
   auto& slot = g_domains[config.domain_id];
   if (auto d = slot.lock()) return d;
-  auto d = std::make_shared<Domain>(config);
+  auto d = std::make_shared<Domain>(config, name);
   slot = d;
   return d;
 }
 }  // namespace
 
 Participant::Participant(const DomainConfig& config, const std::string& name)
-    : domain_(domain_for(config)), name_(name), domain_id_(config.domain_id) {
+    : domain_(domain_for(config, name)), name_(name), domain_id_(config.domain_id) {
   Qos q;
   q.entity_name(name);
   Entity created(

@@ -46,9 +46,13 @@ struct DomainConfig {
   // Empty: the project's loopback configuration. Otherwise a Cyclone XML file for
   // multi-host use, taken as the user wrote it.
   std::string config_file;
+  // Not empty: DDS Security with the files `./quadsoccer secure init` made in this folder,
+  // each participant with the identity of its name ("robot/red/2": DIR/robot_red_2).
+  std::string secure_dir;
   // Lease after which a silently dead process disappears for its peers.
   std::chrono::milliseconds lease{1000};
-  // Throws std::invalid_argument naming the field when out of range.
+  // Throws std::invalid_argument naming the field when out of range (SecurityConfigError
+  // when secure_dir is not a folder of secure init).
   void validate() const;
 };
 
@@ -114,7 +118,8 @@ class Entity {
 class Domain;
 
 // A participant named after its role ("sim", "robot/red/2", "monitor", ...) through
-// the entity-name QoS, so that discovery shows who is who.
+// the entity-name QoS, so that discovery shows who is who. With a secure_dir the name also
+// picks the identity; the first participant of a domain in a process decides it for all.
 class Participant : public Entity {
  public:
   Participant(const DomainConfig& config, const std::string& name);

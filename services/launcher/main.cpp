@@ -88,6 +88,9 @@ std::optional<int> parse_flags(int argc, char** argv, Flags& f) {
                "start the live viewer (quadsoccer-view) with the match and print its URL first");
   app.add_option("--port", f.run.view_port, "with --view: the viewer's port on 127.0.0.1")
       ->check(CLI::Range(1, 65535));
+  app.add_option("--secure", f.run.secure_dir,
+                 "DDS Security: every process with its own identity in DIR (./quadsoccer secure "
+                 "init DIR)");
   app.add_option("--summary", f.run.summary,
                  "write the end-of-run summary (JSON: exit code, seed, score, robots, failed "
                  "processes, recording, hash trail digest) to this file");
@@ -117,6 +120,8 @@ config::MatchConfig effective_match(const Flags& f, const std::string& bin) {
   if (f.weights_dir) m.learning.weights_dir = *f.weights_dir;
   if (f.learning_c) m.learning.C = *f.learning_c;
   launcher::preflight(m, bin, !m.log.empty());
+  if (!f.run.secure_dir.empty())
+    launcher::check_identities(m, f.run.secure_dir, !m.log.empty(), f.run.view);
   return m;
 }
 

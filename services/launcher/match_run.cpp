@@ -123,8 +123,8 @@ int finish_with_summary(const std::string& path, nlohmann::json s, int code) {
 }
 
 struct MatchRun::Dds {
-  explicit Dds(uint32_t domain)
-      : participant(domain_config(domain), "launcher"),
+  Dds(uint32_t domain, const std::string& secure_dir)
+      : participant(domain_config(domain, secure_dir), "launcher"),
         game_topic(participant, topics::kGameState),
         event_topic(participant, topics::kRefereeEvent),
         game_sub(participant, {topics::kGamePartition}),
@@ -133,9 +133,10 @@ struct MatchRun::Dds {
         status_topic(participant, topics::kRobotStatus),
         status_sub(participant, {"robot/*"}),
         status_reader(status_sub, status_topic, dds::Qos::state(1).history_depth(64)) {}
-  static dds::DomainConfig domain_config(uint32_t domain) {
+  static dds::DomainConfig domain_config(uint32_t domain, const std::string& secure_dir) {
     dds::DomainConfig dc;
     dc.domain_id = domain;
+    dc.secure_dir = secure_dir;
     return dc;
   }
   // the launcher watches the game state and the referee's events like any participant in "game"
@@ -159,7 +160,7 @@ MatchRun::MatchRun(const config::MatchConfig& m, const RunOptions& options, std:
   match_file_ = run_dir_ + "/match.yaml";
   std::ofstream(match_file_) << "# effective match description written by quadsoccer-launch\n"
                              << config::match_config_yaml(m_) << "\n";
-  dds_ = std::make_unique<Dds>(m_.domain);
+  dds_ = std::make_unique<Dds>(m_.domain, options_.secure_dir);
 }
 
 MatchRun::~MatchRun() { remove_run_dir(); }
@@ -183,8 +184,8 @@ int MatchRun::play() {
 
 bool MatchRun::start_viewer() {
   viewer_ = &group_.start(
-      "viewer", {bin_ + "/quadsoccer-view", "--domain", std::to_string(m_.domain), "--match",
-                 match_file_, "--port", std::to_string(options_.view_port)});
+      "viewer", secured({bin_ + "/quadsoccer-view", "--domain", std::to_string(m_.domain),
+                         "--match", match_file_, "--port", std::to_string(options_.view_port)}));
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (viewer_->running && std::chrono::steady_clock::now() < deadline) {
     group_.pump(50ms);
@@ -198,6 +199,14 @@ bool MatchRun::start_viewer() {
   return false;
 }
 
+std::vector<std::string> MatchRun::secured(std::vector<std::string> argv) const {
+  if (!options_.secure_dir.empty()) {
+    argv.push_back("--secure");
+    argv.push_back(options_.secure_dir);
+  }
+  return argv;
+}
+
 void MatchRun::start() {
   const std::string dom = std::to_string(m_.domain);
   std::cout << "quadsoccer match '" << m_.name << "': " << m_.red.numbers.size() << " red v "
@@ -205,17 +214,19 @@ void MatchRun::start() {
             << config::clock_mode_name(m_.mode) << ", seed " << m_.seed << ", domain " << m_.domain
             << (m_.log.empty() ? "" : ", log " + m_.log) << std::endl;
   if (!m_.log.empty())
-    monitor_ = &group_.start("monitor", {bin_ + "/quadsoccer-monitor", "--log", m_.log, "--domain",
-                                         dom, "--camera-every", std::to_string(m_.camera_every),
-                                         "--match-info", match_file_});
+    monitor_ = &group_.start(
+        "monitor",
+        secured({bin_ + "/quadsoccer-monitor", "--log", m_.log, "--domain", dom, "--camera-every",
+                 std::to_string(m_.camera_every), "--match-info", match_file_}));
   // the simulator leaves PHASE_INITIAL only once every robot and the monitor are matched;
   // not by the start timeout, it exits 2 naming who is missing (never "starts anyway")
-  sim_ = &group_.start("sim", {bin_ + "/quadsoccer-sim", "--match", match_file_, "--domain", dom,
-                               m_.log.empty() ? "--no-wait-monitor" : "--wait-monitor",
-                               "--start-timeout", std::to_string(m_.start_timeout)});
+  sim_ = &group_.start("sim", secured({bin_ + "/quadsoccer-sim", "--match", match_file_, "--domain",
+                                       dom, m_.log.empty() ? "--no-wait-monitor" : "--wait-monitor",
+                                       "--start-timeout", std::to_string(m_.start_timeout)}));
   for (const auto& k : m_.robots())
-    group_.start(k.name(), {bin_ + "/quadsoccer-robot", "--team", team_name(k.team), "--number",
-                            std::to_string(k.number), "--domain", dom, "--match", match_file_});
+    group_.start(k.name(),
+                 secured({bin_ + "/quadsoccer-robot", "--team", team_name(k.team), "--number",
+                          std::to_string(k.number), "--domain", dom, "--match", match_file_}));
   started_at_ = std::chrono::steady_clock::now();
   // the launcher's own bound, for a simulator that hangs before its start timeout can fire
   start_deadline_ = started_at_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

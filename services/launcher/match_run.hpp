@@ -38,6 +38,7 @@ struct RunOptions {
   std::string summary;               // --summary FILE; "" = none
   bool view = false;                 // --view: the live viewer (quadsoccer-view) with the match
   int view_port = 8080;              // --port: its port (on 127.0.0.1)
+  std::string secure_dir;            // --secure DIR: DDS Security, each process its identity
 };
 
 // Writes the end-of-run summary `s` (with program and exit_code) to `path` ("" = none);
@@ -61,6 +62,8 @@ class MatchRun {
   // --view: starts quadsoccer-view on the match's domain and waits until it serves (its URL
   // is then the first thing printed); false when it did not start (it says why).
   bool start_viewer();
+  // `argv` with --secure DIR when the match is secure.
+  std::vector<std::string> secured(std::vector<std::string> argv) const;
   void start();
   // Until the simulator ends, the monitor is lost (with stop) or Ctrl-C; false after a
   // failed start (everything stopped, the culprits' last lines printed).

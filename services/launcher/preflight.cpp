@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include "common/config/yaml_config.hpp"
+#include "common/dds/security.hpp"
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
 #include "services/robot/strategy/rule_learning.hpp"
@@ -100,6 +102,15 @@ void preflight(const config::MatchConfig& m, const std::string& bin_dir, bool wi
       check_writable_folder(m.learning.weights_dir, "weights folder");
   }
   if (!m.log.empty()) check_log_path(m.log);
+}
+
+void check_identities(const config::MatchConfig& m, const std::string& dir, bool with_monitor,
+                      bool with_viewer) {
+  std::vector<std::string> names = {"sim", "launcher"};
+  if (with_monitor) names.push_back("monitor");
+  if (with_viewer) names.push_back("viewer");
+  for (const auto& k : m.robots()) names.push_back(k.partition());
+  for (const auto& n : names) dds::security_files(dir, n);
 }
 
 }  // namespace qs::launcher

@@ -16,4 +16,9 @@ namespace qs::launcher {
 // wrong; `bin_dir` holds the programs to start, `with_monitor` whether one is started.
 void preflight(const config::MatchConfig& match, const std::string& bin_dir, bool with_monitor);
 
+// --secure DIR: throws dds::SecurityConfigError unless DIR holds the identity of every
+// process the match starts (sim, launcher, each robot, the monitor and the viewer if started).
+void check_identities(const config::MatchConfig& match, const std::string& dir, bool with_monitor,
+                      bool with_viewer);
+
 }  // namespace qs::launcher

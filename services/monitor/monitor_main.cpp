@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "common/dds/process_main.hpp"
+#include "common/dds/security.hpp"
 #include "common/recording/decoded_tables.hpp"
 #include "common/recording/log_format.hpp"
 #include "common/recording/log_writer.hpp"
@@ -86,6 +87,7 @@ void add_flags(CLI::App& app, Flags& f) {
   app.add_option("--log", f.log_path, "recording to write (SQLite; replaces an earlier recording)")
       ->required();
   app.add_option("--domain", f.domain.domain_id, "DDS domain id (0..230)");
+  app.add_option("--secure", f.domain.secure_dir, dds::kSecureFlagHelp);
   app.add_option("--dds-config", f.domain.config_file,
                  "Cyclone XML for multi-host use (default: loopback only)");
   app.add_option("--camera-every", f.camera_every,
@@ -336,6 +338,7 @@ int do_main(int argc, char** argv) {
   std::optional<LogWriter> log;
   try {
     f.domain.validate();
+    if (!f.domain.secure_dir.empty()) dds::security_files(f.domain.secure_dir, "monitor");
     const std::string seed = open_log(f, log);
     return run_recording(f, *log, seed.empty());
   } catch (const LogError& e) {

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "common/dds/process_main.hpp"
+#include "common/dds/security.hpp"
 #include "common/util/run_summary.hpp"
 #include "services/viewer/http_server.hpp"
 #include "services/viewer/live_source.hpp"
@@ -29,6 +30,7 @@ struct Flags {
   std::optional<uint32_t> domain;
   std::string match = "deploy/matches/default.yaml";
   std::string dds_config;
+  std::string secure_dir;  // live: DDS Security with the viewer's identity there
   std::string bind = "127.0.0.1";
   int port = 8080;
   double duration = 0;  // s wall, 0 = until a signal
@@ -42,6 +44,7 @@ std::optional<int> parse(int argc, char** argv, Flags& f) {
       ->check(CLI::Range(0u, kMaxDomainId));
   app.add_option("--match", f.match, "live: the match file (field, rule names, tick)");
   app.add_option("--dds-config", f.dds_config, "live: Cyclone XML instead of the loopback one");
+  app.add_option("--secure", f.secure_dir, dds::kSecureFlagHelp);
   app.add_option("--bind", f.bind, "address to listen on (default 127.0.0.1)");
   app.add_option("--port", f.port, "port to listen on (default 8080)");
   app.add_option("--duration", f.duration, "stop after this many wall seconds (0 = never)")
@@ -57,6 +60,12 @@ std::optional<int> parse(int argc, char** argv, Flags& f) {
   }
   if (f.log.empty() == !f.domain.has_value()) {
     std::cerr << "quadsoccer-view: give either a recording or --domain D (see --help)\n";
+    return kBadInput;
+  }
+  try {
+    if (!f.secure_dir.empty()) dds::security_files(f.secure_dir, "viewer");
+  } catch (const dds::SecurityConfigError& e) {
+    std::cerr << "quadsoccer-view: " << e.what() << "\n";
     return kBadInput;
   }
   return std::nullopt;
@@ -154,6 +163,7 @@ int do_main(int argc, char** argv) {
   dds::DomainConfig dc;
   dc.domain_id = *f.domain;
   dc.config_file = f.dds_config;
+  dc.secure_dir = f.secure_dir;
   LiveSource src(dc, ctx);
   const int code = serve(f, live_api(src, ctx), {{"mode", "live"}, {"domain", *f.domain}});
   return code;

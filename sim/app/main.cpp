@@ -7,6 +7,7 @@
 
 #include "common/config/match_config.hpp"
 #include "common/dds/process_main.hpp"
+#include "common/dds/security.hpp"
 #include "common/util/run_summary.hpp"
 #include "sim/app/simulation.hpp"
 
@@ -56,6 +57,7 @@ int do_main(int argc, char** argv) {
   app.add_option("--domain", opt.domain.domain_id, "DDS domain id (0..230)");
   app.add_option("--dds-config", opt.domain.config_file,
                  "Cyclone XML for multi-host use (default: loopback only)");
+  app.add_option("--secure", opt.domain.secure_dir, dds::kSecureFlagHelp);
   app.add_option("--duration", duration, "match length, simulated s");
   app.add_option("--seed", seed, "random seed");
   app.add_option("--mode", mode, "lockstep or realtime");
@@ -80,6 +82,7 @@ int do_main(int argc, char** argv) {
     if (!app.get_option("--domain")->count()) opt.domain.domain_id = opt.match.domain;
     opt.match.validate();
     opt.domain.validate();
+    if (!opt.domain.secure_dir.empty()) dds::security_files(opt.domain.secure_dir, "sim");
     check_summary_path(summary_file);
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer-sim: " << e.what() << "\n";

@@ -6,6 +6,7 @@
 
 #include "common/config/match_config.hpp"
 #include "common/dds/process_main.hpp"
+#include "common/dds/security.hpp"
 #include "common/util/clock.hpp"
 #include "common/util/run_summary.hpp"
 #include "services/robot/app/onboard_program.hpp"
@@ -34,6 +35,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option("--domain", o.domain.domain_id, "DDS domain id (0..230)");
   app.add_option("--dds-config", o.domain.config_file,
                  "Cyclone XML for multi-host use (default: loopback only)");
+  app.add_option("--secure", o.domain.secure_dir, dds::kSecureFlagHelp);
   app.add_option("--match", match_file, "match file (program, rules, learning parameters)");
   app.add_option("--summary", o.summary, "write an end-of-run JSON summary to this file");
   try {
@@ -47,6 +49,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
     if (!match_file.empty() && !app.get_option("--domain")->count())
       o.domain.domain_id = o.match.domain;
     o.domain.validate();
+    if (!o.domain.secure_dir.empty()) dds::security_files(o.domain.secure_dir, o.key.partition());
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer-robot: " << e.what() << "\n";
     return 2;
