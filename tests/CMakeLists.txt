@@ -16,6 +16,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/faults/CMakeLists.txt)
   add_subdirectory(faults)
 endif()
 
+if(TARGET qs_itest)
+  add_subdirectory(security)
+endif()
+
 if(TARGET quadsoccer-view)
   add_subdirectory(viewer)
 endif()
