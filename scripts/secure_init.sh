@@ -15,7 +15,7 @@
 #   NAME/permissions.{xml,p7s}   what NAME may publish and subscribe, in which partitions
 # Keys are EC P-256, mode 0600. --participants sim,robot/red/1 remakes only those (their
 # certificates valid from --not-before to --not-after, openssl times YYYYMMDDHHMMSSZ, which
-# is how a test makes an expired certificate). Costs about 20 ms of openssl per participant.
+# is how a test makes an expired certificate). Costs about 0.3 s of CPU per participant.
 set -euo pipefail
 set -f  # partition and topic patterns (robot/*, *) are words, not file globs
 

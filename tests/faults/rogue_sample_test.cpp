@@ -14,6 +14,7 @@
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
 #include "common/util/robot_id.hpp"
+#include "tests/faults/rogue_samples.hpp"
 #include "tests/integration/harness.hpp"
 
 using namespace qs;
@@ -21,11 +22,6 @@ using namespace qs::itest;
 using namespace std::chrono_literals;
 
 namespace {
-
-std::string find(const std::string& text, const std::string& pattern) {
-  std::smatch m;
-  return std::regex_search(text, m, std::regex(pattern)) ? m[1].str() : "";
-}
 
 std::vector<std::string> launch_args() {
   return {bin("quadsoccer-launch"),
@@ -75,22 +71,8 @@ void publish_rogue_samples() {
     pixels[i + 2] = 150;  // Y1
     pixels[i + 3] = 220;  // V
   }
-  qs_msg_CameraFrame f;
-  std::memset(&f, 0, sizeof f);
-  f.robot = dds::to_msg(red2);
-  f.frame = 1000000;
-  f.tick = 1000000;
-  f.layout = qs_msg_PIXEL_YUYV;
-  f.width = 176;
-  f.height = 144;
-  qs_borrow(f.data, pixels.data(), static_cast<uint32_t>(pixels.size()));
-  camera.write(f);
-
-  qs_msg_JointCommand c;
-  std::memset(&c, 0, sizeof c);
-  c.robot = dds::to_msg(red1);
-  c.tick = 1000000;
-  command.write(c);
+  camera.write(far_future_frame(red2, pixels));
+  command.write(far_future_command(red1));
   // stay until both are delivered
   EXPECT_TRUE(camera.wait_for_acks(5000ms));
   EXPECT_TRUE(command.wait_for_acks(5000ms));
@@ -127,15 +109,16 @@ TEST(RogueSamples, AFarFutureFrameAndCommandAreRefusedCountedAndChangeNothing) {
   EXPECT_EQ(attacked.digest, clean.digest) << attacked.output;
   // refused and counted where they arrived
   EXPECT_EQ(
-      find(attacked.output,
-           "red/1: missed ticks [0-9]+, commands accepted [0-9]+, clamped [0-9]+, rejected [0-9]+ "
-           "\\(stale [0-9]+, future ([0-9]+)"),
+      capture(
+          attacked.output,
+          "red/1: missed ticks [0-9]+, commands accepted [0-9]+, clamped [0-9]+, rejected [0-9]+ "
+          "\\(stale [0-9]+, future ([0-9]+)"),
       "1")
       << attacked.output;
-  EXPECT_EQ(find(attacked.output, "robot/red/2: sensor samples [^\\n]*frames refused ([0-9]+)"),
+  EXPECT_EQ(capture(attacked.output, "robot/red/2: sensor samples [^\\n]*frames refused ([0-9]+)"),
             "1")
       << attacked.output;
-  EXPECT_EQ(find(attacked.output, "robot/red/2: sensor samples [^\\n]*missing frames ([0-9]+)"),
+  EXPECT_EQ(capture(attacked.output, "robot/red/2: sensor samples [^\\n]*missing frames ([0-9]+)"),
             "0")
       << attacked.output;
   // the pace holds (before the bound, one such frame cut the match to 3.6 ticks/s)

@@ -10,13 +10,13 @@
 #include <chrono>
 #include <cstring>
 #include <memory>
-#include <regex>
 #include <thread>
 
 #include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
 #include "common/util/robot_id.hpp"
+#include "tests/faults/rogue_samples.hpp"
 #include "tests/integration/harness.hpp"
 
 using namespace qs;
@@ -24,11 +24,6 @@ using namespace qs::itest;
 using namespace std::chrono_literals;
 
 namespace {
-
-std::string find(const std::string& text, const std::string& pattern) {
-  std::smatch m;
-  return std::regex_search(text, m, std::regex(pattern)) ? m[1].str() : "";
-}
 
 // The unauthenticated participant: a reader of every topic on "*" (counting what arrives)
 // and, when told to inject, the rogue samples written every 100 ms.
@@ -96,21 +91,8 @@ class Outsider {
   void inject(const dds::Writer<qs_msg_CameraFrame>& frames,
               const dds::Writer<qs_msg_JointCommand>& commands) {
     std::vector<uint8_t> pixels(176 * 144 * 2, 128);
-    qs_msg_CameraFrame f;
-    std::memset(&f, 0, sizeof f);
-    f.robot = dds::to_msg(RobotKey{Team::kRed, 2});
-    f.frame = 1000000;
-    f.tick = 1000000;
-    f.layout = qs_msg_PIXEL_YUYV;
-    f.width = 176;
-    f.height = 144;
-    qs_borrow(f.data, pixels.data(), static_cast<uint32_t>(pixels.size()));
-    frames.write(f);
-    qs_msg_JointCommand c;
-    std::memset(&c, 0, sizeof c);
-    c.robot = dds::to_msg(RobotKey{Team::kRed, 1});
-    c.tick = 1000000;
-    commands.write(c);
+    frames.write(far_future_frame(RobotKey{Team::kRed, 2}, pixels));
+    commands.write(far_future_command(RobotKey{Team::kRed, 1}));
     written_ += 2;
   }
 
@@ -175,12 +157,13 @@ TEST(SecureMatch, SameHashTrailAsWithoutSecurityAndAnOutsiderGetsNothingIn) {
   EXPECT_EQ(secure.outsider_received, 0);
   EXPECT_GT(secure.outsider_written, 20);
   // what it wrote never reached the simulator or red/2: nothing refused, nothing missing
-  EXPECT_EQ(find(secure.output,
-                 "red/1: missed ticks [0-9]+, commands accepted [0-9]+, clamped "
-                 "[0-9]+, rejected ([0-9]+)"),
+  EXPECT_EQ(capture(secure.output,
+                    "red/1: missed ticks [0-9]+, commands accepted [0-9]+, clamped "
+                    "[0-9]+, rejected ([0-9]+)"),
             "0")
       << secure.output;
-  EXPECT_EQ(find(secure.output, "robot/red/2: sensor samples [^\\n]*frames refused ([0-9]+)"), "0")
+  EXPECT_EQ(capture(secure.output, "robot/red/2: sensor samples [^\\n]*frames refused ([0-9]+)"),
+            "0")
       << secure.output;
   std::cout << "hash trail " << plain.digest << " without security, " << secure.digest
             << " with; the outsider received " << plain.outsider_received << " samples of the "
