@@ -36,6 +36,7 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 # OpenCV: Debian's split -dev packages (core, imgproc, imgcodecs) ship no CMake config.
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)

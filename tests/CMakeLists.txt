@@ -4,6 +4,11 @@ target_link_libraries(dds_latency_bench PRIVATE qs_dds CLI11::CLI11)
 target_compile_options(dds_latency_bench PRIVATE ${QS_WARNINGS})
 set_target_properties(dds_latency_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+add_executable(recording_bench bench/recording_bench.cpp)
+target_link_libraries(recording_bench PRIVATE qs_recording CLI11::CLI11)
+target_compile_options(recording_bench PRIVATE ${QS_WARNINGS})
+set_target_properties(recording_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
 add_subdirectory(architecture)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)

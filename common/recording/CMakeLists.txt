@@ -5,6 +5,7 @@
 add_library(qs_recording STATIC
   sqlite.cpp
   log_format.cpp
+  sample_block.cpp
   losses.cpp
   log_writer.cpp
   log_reader.cpp
@@ -14,5 +15,5 @@ add_library(qs_recording STATIC
   decoded_tables.cpp
   mcap_writer.cpp
   log_export.cpp)
-target_link_libraries(qs_recording PUBLIC qs_dds qs_util SQLite::SQLite3)
+target_link_libraries(qs_recording PUBLIC qs_dds qs_util SQLite::SQLite3 PRIVATE PkgConfig::ZSTD)
 target_compile_options(qs_recording PRIVATE ${QS_WARNINGS})

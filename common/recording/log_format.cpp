@@ -20,17 +20,36 @@ CREATE TABLE streams (
   robot_team TEXT,
   robot_number INTEGER,
   UNIQUE (topic, partition, writer));
-CREATE TABLE sample_data (
+CREATE TABLE sample_blocks (
+  id INTEGER PRIMARY KEY,
+  stream INTEGER NOT NULL REFERENCES streams(id),
+  first_seq INTEGER NOT NULL,
+  last_seq INTEGER NOT NULL,
+  count INTEGER NOT NULL,
+  min_ns INTEGER NOT NULL,
+  max_ns INTEGER NOT NULL,
+  raw_bytes INTEGER NOT NULL,
+  codec INTEGER NOT NULL,
+  seqs BLOB NOT NULL,
+  data BLOB NOT NULL);
+CREATE INDEX sample_blocks_by_seq ON sample_blocks(first_seq);
+CREATE TABLE sample_tail (
+  seq INTEGER PRIMARY KEY,
   stream INTEGER NOT NULL REFERENCES streams(id),
   source_ns INTEGER NOT NULL,
   reception_ns INTEGER NOT NULL,
   cdr BLOB NOT NULL);
-CREATE INDEX sample_data_by_time ON sample_data(source_ns);
-CREATE INDEX sample_data_by_stream ON sample_data(stream, source_ns);
-CREATE VIEW samples AS
-  SELECT d.rowid AS id, s.topic, s.type_name, s.partition, s.writer, s.robot_team,
-         s.robot_number, d.source_ns, d.reception_ns, d.cdr
-  FROM sample_data d JOIN streams s ON s.id = d.stream;
+CREATE VIEW stream_samples AS
+  SELECT s.id AS stream, s.topic, s.type_name, s.partition, s.writer, s.robot_team,
+         s.robot_number, SUM(d.n) AS samples, SUM(d.b) AS cdr_bytes, SUM(d.z) AS stored_bytes,
+         MIN(d.t0) AS first_ns, MAX(d.t1) AS last_ns
+  FROM streams s JOIN (
+    SELECT stream, SUM(count) AS n, SUM(raw_bytes) AS b, SUM(LENGTH(data) + LENGTH(seqs)) AS z,
+           MIN(min_ns) AS t0, MAX(max_ns) AS t1 FROM sample_blocks GROUP BY stream
+    UNION ALL
+    SELECT stream, COUNT(*), SUM(LENGTH(cdr)), SUM(LENGTH(cdr)), MIN(source_ns), MAX(source_ns)
+    FROM sample_tail GROUP BY stream) d ON d.stream = s.id
+  GROUP BY s.id;
 CREATE TABLE losses (
   topic TEXT NOT NULL,
   partition TEXT NOT NULL,

@@ -5,11 +5,17 @@
 //                          schema_version, ... (keys below)
 //   streams(id, topic, type_name, partition, writer, robot_team, robot_number)
 //                          one row per (topic, partition, writing participant)
-//   sample_data(stream, source_ns, reception_ns, cdr)
-//                          one row per recorded sample, in the order the monitor took
-//                          them (rowid); cdr is the serialized sample with its 4-byte
-//                          encapsulation header
-//   samples                view joining both: one row per sample with every column
+//   sample_blocks(id, stream, first_seq, last_seq, count, min_ns, max_ns, raw_bytes,
+//                 codec, seqs, data)   (schema 4)
+//                          up to kBlockSamples consecutive samples of one stream compressed
+//                          together (sample_block.hpp); seq numbers every sample in the
+//                          order the monitor took them, over all streams
+//   sample_tail(seq, stream, source_ns, reception_ns, cdr)   (schema 4)
+//                          the samples of the blocks not yet full, uncompressed: what a
+//                          recording cut by kill -9 holds beyond its blocks; empty after a
+//                          clean end
+//   sample_data(stream, source_ns, reception_ns, cdr), view samples   (schema 1-3)
+//                          one row per sample, cdr uncompressed; read, no longer written
 //   losses(topic, partition, writer, cause, first, last, count)   (schema 2)
 //                          what the recording lacks, by stream and cause (losses.hpp):
 //                          first..last the missing ticks, frames or event seqs when known
@@ -18,6 +24,8 @@
 //                          written at a clean end
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace qs::recording::log_format {
@@ -25,8 +33,14 @@ namespace qs::recording::log_format {
 // Bumped on any change a reader of old logs must know about. 2: the losses table and the
 // complete, first_tick, last_tick, error keys (a schema 1 log has none of them). 3: the
 // decoded tables (decoded_tables.hpp), written at a clean end, and the decoded key; a
-// schema 2 log gets them from `replay --decode`.
-inline constexpr int kSchemaVersion = 3;
+// schema 2 log gets them from `replay --decode`. 4: the samples compressed in blocks
+// (sample_blocks, sample_tail) instead of one row each (sample_data, samples).
+inline constexpr int kSchemaVersion = 4;
+inline constexpr int kFirstBlockSchema = 4;  // the first schema with sample_blocks
+
+// A block closes at this many samples or bytes of CDR, whichever comes first.
+inline constexpr size_t kBlockSamples = 256;
+inline constexpr size_t kBlockBytes = size_t{256} << 10;  // a seek decodes one block
 
 // The statements that create an empty recording.
 const std::string& schema_sql();

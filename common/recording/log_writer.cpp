@@ -59,6 +59,19 @@ int make_reserve(const std::string& path, long bytes) {
 
 }  // namespace
 
+struct LogWriter::BlockStatements {
+  explicit BlockStatements(const sql::Db& db)
+      : add_block(db,
+                  "INSERT INTO sample_blocks(stream, first_seq, last_seq, count, min_ns, "
+                  "max_ns, raw_bytes, codec, seqs, data) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        add_tail(db,
+                 "INSERT INTO sample_tail(seq, stream, source_ns, reception_ns, cdr) "
+                 "VALUES (?, ?, ?, ?, ?)"),
+        drop_tail(db, "DELETE FROM sample_tail WHERE stream = ?") {}
+  sql::Stmt add_block, add_tail, drop_tail;
+  double compress_s = 0;
+};
+
 LogWriter::LogWriter(const std::string& path,
                      const std::vector<std::pair<std::string, std::string>>& match, Options options)
     : path_(path), options_(options) {
@@ -137,8 +150,13 @@ void LogWriter::close() {
   if (db_ && !failed()) {
     try {
       db_->exec("BEGIN;");
+      BlockStatements st(*db_);
+      std::map<std::string, TopicCount> counts;
+      for (auto& [id, p] : pending_)
+        if (p.samples.size() > 0) flush_block(id, p, st, counts);
       write_state(true);
       db_->exec("COMMIT;");
+      add_stored(counts, st.compress_s);
       // a clean recording is one self-contained file, readable from read-only places
       db_->exec("PRAGMA journal_mode=DELETE;");
     } catch (const sql::Error& e) {
@@ -253,6 +271,80 @@ void LogWriter::fail(const std::string& error, const std::deque<Item>& batch) {
   if (callback) callback();
 }
 
+
+void LogWriter::flush_block(int64_t stream, Pending& p, BlockStatements& st,
+                            std::map<std::string, TopicCount>& counts) {
+  const block::Samples& b = p.samples;
+  const auto t0 = std::chrono::steady_clock::now();
+  const block::Encoded e = block::encode(b, block::choose_codec(b));
+  st.compress_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  st.add_block.bind(1, stream)
+      .bind(2, b.seq.front())
+      .bind(3, b.seq.back())
+      .bind(4, static_cast<int64_t>(b.size()))
+      .bind(5, *std::min_element(b.source_ns.begin(), b.source_ns.end()))
+      .bind(6, *std::max_element(b.source_ns.begin(), b.source_ns.end()))
+      .bind(7, static_cast<int64_t>(b.bytes.size()))
+      .bind(8, int64_t{e.codec})
+      .bind_blob(9, e.seqs.data(), e.seqs.size())
+      .bind_blob(10, e.data.data(), e.data.size())
+      .run();
+  if (p.in_tail > 0) st.drop_tail.bind(1, stream).run();
+  TopicCount& c = counts[p.topic];
+  c.stored += e.data.size() + e.seqs.size();
+  ++c.blocks;
+  p.samples.clear();
+  p.in_tail = 0;
+}
+
+void LogWriter::write_tail(BlockStatements& st) {
+  for (auto& [id, p] : pending_) {
+    const block::Samples& b = p.samples;
+    for (; p.in_tail < b.size(); ++p.in_tail) {
+      const size_t i = p.in_tail;
+      st.add_tail.bind(1, b.seq[i])
+          .bind(2, id)
+          .bind(3, b.source_ns[i])
+          .bind(4, b.reception_ns[i])
+          .bind_blob(5, b.cdr(i), b.cdr_size(i))
+          .run();
+    }
+  }
+}
+
+void LogWriter::add_stored(const std::map<std::string, TopicCount>& counts, double compress_s) {
+  std::lock_guard lock(mutex_);
+  for (const auto& [topic, c] : counts) {
+    TopicCount& t = stats_.topics[topic];
+    t.stored += c.stored;
+    t.blocks += c.blocks;
+  }
+  stats_.compress_s += compress_s;
+}
+
+// Inside the open transaction: the stream's row the first time one of its samples comes.
+void LogWriter::add_stream_once(const Stream& s, std::vector<int64_t>& streams_written,
+                                std::vector<int64_t>& added) {
+  if (std::binary_search(streams_written.begin(), streams_written.end(), s.id) ||
+      std::find(added.begin(), added.end(), s.id) != added.end())
+    return;
+  sql::Stmt add_stream(*db_,
+                       "INSERT INTO streams(id, topic, type_name, partition, writer, robot_team, "
+                       "robot_number) VALUES (?, ?, ?, ?, ?, ?, ?)");
+  add_stream.bind(1, s.id)
+      .bind(2, s.topic)
+      .bind(3, s.type_name)
+      .bind(4, s.partition)
+      .bind(5, s.writer);
+  if (s.robot) {
+    add_stream.bind(6, std::string(team_name(s.robot->team))).bind(7, int64_t{s.robot->number});
+  } else {
+    add_stream.bind_null(6).bind_null(7);
+  }
+  add_stream.run();
+  added.push_back(s.id);
+}
+
 void LogWriter::write_batch(std::deque<Item>& batch, std::vector<int64_t>& streams_written) {
   if (failed()) {
     std::lock_guard lock(mutex_);
@@ -263,13 +355,9 @@ void LogWriter::write_batch(std::deque<Item>& batch, std::vector<int64_t>& strea
   std::map<std::string, TopicCount> counts;
   uint64_t rows = 0;
   int64_t first_tick = -1, last_tick = -1;
+  double compress_s = 0;
   try {
-    sql::Stmt add_sample(*db_,
-                         "INSERT INTO sample_data(stream, source_ns, reception_ns, cdr) "
-                         "VALUES (?, ?, ?, ?)");
-    sql::Stmt add_stream(*db_,
-                         "INSERT INTO streams(id, topic, type_name, partition, writer, robot_team, "
-                         "robot_number) VALUES (?, ?, ?, ?, ?, ?, ?)");
+    BlockStatements st(*db_);
     sql::Stmt put_match(*db_, "INSERT OR REPLACE INTO match(key, value) VALUES (?, ?)");
     db_->exec("BEGIN;");
     std::vector<int64_t> added;
@@ -280,27 +368,13 @@ void LogWriter::write_batch(std::deque<Item>& batch, std::vector<int64_t>& strea
       }
       const Record& r = std::get<Record>(item);
       const Stream& s = *r.stream;
-      if (!std::binary_search(streams_written.begin(), streams_written.end(), s.id) &&
-          std::find(added.begin(), added.end(), s.id) == added.end()) {
-        add_stream.bind(1, s.id)
-            .bind(2, s.topic)
-            .bind(3, s.type_name)
-            .bind(4, s.partition)
-            .bind(5, s.writer);
-        if (s.robot) {
-          add_stream.bind(6, std::string(team_name(s.robot->team)))
-              .bind(7, int64_t{s.robot->number});
-        } else {
-          add_stream.bind_null(6).bind_null(7);
-        }
-        add_stream.run();
-        added.push_back(s.id);
-      }
-      add_sample.bind(1, s.id)
-          .bind(2, r.source_ns)
-          .bind(3, r.reception_ns)
-          .bind_blob(4, r.cdr.data(), r.cdr.size());
-      add_sample.run();
+      add_stream_once(s, streams_written, added);
+      Pending& p = pending_[s.id];
+      if (p.topic.empty()) p.topic = s.topic;
+      p.samples.add(++next_seq_, r.source_ns, r.reception_ns, r.cdr.data(), r.cdr.size());
+      if (p.samples.size() >= log_format::kBlockSamples ||
+          p.samples.bytes.size() >= log_format::kBlockBytes)
+        flush_block(s.id, p, st, counts);
       TopicCount& c = counts[s.topic];
       ++c.written;
       c.bytes += r.cdr.size();
@@ -310,6 +384,8 @@ void LogWriter::write_batch(std::deque<Item>& batch, std::vector<int64_t>& strea
         last_tick = std::max(last_tick, r.tick);
       }
     }
+    write_tail(st);
+    compress_s = st.compress_s;
     {
       std::lock_guard lock(mutex_);
       if (stats_.first_tick >= 0 && (first_tick < 0 || stats_.first_tick < first_tick))
@@ -325,6 +401,7 @@ void LogWriter::write_batch(std::deque<Item>& batch, std::vector<int64_t>& strea
     fail(e.what(), batch);
     return;
   }
+  add_stored(counts, compress_s);
   std::lock_guard lock(mutex_);
   stats_.first_tick = first_tick;
   stats_.last_tick = last_tick;

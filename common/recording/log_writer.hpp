@@ -1,5 +1,10 @@
 // The recording's disk side: a SQLite file (schema in log_format.hpp) written by a thread
-// of its own from a queue, in one transaction per commit period.
+// of its own from a queue, in one transaction per commit period. The samples of each
+// stream are gathered into blocks of log_format::kBlockSamples and compressed together
+// (sample_block.hpp); until its block is full a sample waits, uncompressed, in
+// sample_tail, so every commit holds every sample pushed before it. Cost per sample on the
+// writer thread: a copy into its block, one row insert into the tail and its share of the
+// block's compression and insert (docs/recording.md has the measured figures).
 //
 // Reads: Records pushed by the recorder (any thread). Writes: the log file, WAL journal
 // with synchronous=NORMAL while recording (survives kill -9 up to the last commit; see
@@ -32,6 +37,7 @@
 #include <vector>
 
 #include "common/recording/losses.hpp"
+#include "common/recording/sample_block.hpp"
 #include "common/recording/sqlite.hpp"
 #include "common/util/robot_id.hpp"
 
@@ -76,6 +82,8 @@ class LogWriter {
     uint64_t dropped = 0;  // lost to a full queue
     uint64_t disk = 0;     // lost to a failed log (disk full, I/O error)
     uint64_t bytes = 0;    // CDR bytes committed
+    uint64_t stored = 0;   // bytes of the compressed blocks written (data and seqs)
+    uint64_t blocks = 0;   // blocks written
   };
   struct Stats {
     std::map<std::string, TopicCount> topics;
@@ -85,7 +93,8 @@ class LogWriter {
     size_t queued_bytes = 0;
     int64_t first_tick = -1;  // tick range of the committed samples, -1: none yet
     int64_t last_tick = -1;
-    std::string error;  // the first write error; recording stopped there
+    std::string error;      // the first write error; recording stopped there
+    double compress_s = 0;  // writer thread time spent compressing blocks
   };
 
   // Creates the recording at `path`: parent directories as needed, replacing an earlier
@@ -129,6 +138,21 @@ class LogWriter {
   // After the first write error: counts the batch as lost, frees the reserve, writes what it can.
   void fail(const std::string& error, const std::deque<Item>& batch);
   void count_lost(const Record& r, const char* cause);
+  // The samples of one stream not in a block yet; the first `in_tail` are in sample_tail.
+  struct Pending {
+    std::string topic;
+    block::Samples samples;
+    size_t in_tail = 0;
+  };
+  struct BlockStatements;
+  // Compresses a stream's pending samples into a block (inside the open transaction).
+  void flush_block(int64_t stream, Pending& p, BlockStatements& st,
+                   std::map<std::string, TopicCount>& counts);
+  // The pending samples not in sample_tail yet go there, so a commit holds every sample.
+  void write_tail(BlockStatements& st);
+  void add_stored(const std::map<std::string, TopicCount>& counts, double compress_s);
+  void add_stream_once(const Stream& s, std::vector<int64_t>& streams_written,
+                       std::vector<int64_t>& added);
 
   std::string path_;
   Options options_;
@@ -143,6 +167,8 @@ class LogWriter {
   Stats stats_;
   LossBook losses_;
   uint64_t losses_written_ = UINT64_MAX;  // LossBook version in the file (writer thread)
+  std::map<int64_t, Pending> pending_;    // by stream id (writer thread, then close())
+  int64_t next_seq_ = 0;                  // the last sample's seq (writer thread)
   int reserve_fd_ = -1;
   std::function<void()> on_failure_;
   std::thread thread_;

@@ -138,21 +138,21 @@ TEST(Isolation, RobotsSeeOnlyTheirOwnPartitionAndTheMonitorRecordsAll) {
     const std::string where = "partition = '" + r.partition() + "'";
     for (const char* topic :
          {"qs_body_sensors", "qs_camera_frame", "qs_joint_command", "qs_robot_status"}) {
-      const auto n =
-          query(db, "SELECT COUNT(*) FROM samples WHERE " + where + " AND topic = '" + topic + "'");
+      const auto n = query(db, "SELECT IFNULL(SUM(samples), 0) FROM stream_samples WHERE " + where +
+                                   " AND topic = '" + topic + "'");
       ASSERT_EQ(n.size(), 1u);
       EXPECT_GT(std::stoi(n[0]), 0) << r.partition() << " has no " << topic << " in the recording";
     }
     // every body-sensor sample in a robot's partition is that robot's
-    const auto teams =
-        query(db, "SELECT DISTINCT robot_team || '/' || robot_number FROM samples WHERE " + where);
+    const auto teams = query(
+        db, "SELECT DISTINCT robot_team || '/' || robot_number FROM stream_samples WHERE " + where);
     ASSERT_EQ(teams.size(), 1u);
     EXPECT_EQ("robot/" + teams[0], r.partition());
   }
-  EXPECT_FALSE(
-      query(db,
-            "SELECT 1 FROM samples WHERE topic = 'qs_ground_truth' AND partition = 'truth' LIMIT 1")
-          .empty());
+  EXPECT_FALSE(query(db,
+                     "SELECT 1 FROM stream_samples WHERE topic = 'qs_ground_truth' AND partition = "
+                     "'truth' LIMIT 1")
+                   .empty());
   std::remove(db.c_str());
 }
 
@@ -170,11 +170,13 @@ TEST(Isolation, LateMonitorReceivesTheCurrentGameState) {
   std::this_thread::sleep_for(1500ms);
   ASSERT_TRUE(sim.running()) << "the match ended before the late monitor was stopped";
   ASSERT_EQ(monitor.terminate(20s), 0) << monitor.output();
-  const auto states = query(
-      db, "SELECT COUNT(*) FROM samples WHERE topic = 'qs_game_state' AND partition = 'game'");
+  const auto states = query(db,
+                            "SELECT IFNULL(SUM(samples), 0) FROM stream_samples WHERE topic = "
+                            "'qs_game_state' AND partition = 'game'");
   ASSERT_EQ(states.size(), 1u);
   EXPECT_GT(std::stoi(states[0]), 0);
-  const auto status = query(db, "SELECT COUNT(*) FROM samples WHERE topic = 'qs_robot_status'");
+  const auto status = query(
+      db, "SELECT IFNULL(SUM(samples), 0) FROM stream_samples WHERE topic = 'qs_robot_status'");
   EXPECT_GT(std::stoi(status.at(0)), 0);
   std::remove(db.c_str());
 }

@@ -146,11 +146,32 @@ TEST(LogReaderLosses, ASchemaOneLogStaysReadableWithoutALossAccount) {
   {
     // what a schema 1 monitor wrote: no losses table, no complete key
     qs::recording::sql::Db db(path, qs::recording::sql::Db::Mode::kCreate);
-    std::string schema = log_format::schema_sql();
-    schema.erase(schema.find("CREATE TABLE losses"));
-    db.exec(schema + "INSERT INTO match VALUES ('schema_version', '1'), ('dropped', '0');");
+    db.exec(
+        "CREATE TABLE match (key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+        "CREATE TABLE streams (id INTEGER PRIMARY KEY, topic TEXT NOT NULL, type_name TEXT NOT "
+        "NULL, partition TEXT NOT NULL, writer TEXT NOT NULL, robot_team TEXT, robot_number "
+        "INTEGER, UNIQUE (topic, partition, writer));"
+        "CREATE TABLE sample_data (stream INTEGER NOT NULL, source_ns INTEGER NOT NULL, "
+        "reception_ns INTEGER NOT NULL, cdr BLOB NOT NULL);"
+        "INSERT INTO streams VALUES (1, 'qs_game_state', 'qs::msg::GameState', 'game', 'sim', "
+        "NULL, NULL);"
+        "INSERT INTO sample_data VALUES (1, 10, 11, X'00010000'), (1, 20, 21, X'0001000007');"
+        "INSERT INTO match VALUES ('schema_version', '1'), ('dropped', '0');");
   }
   LogReader r(path);
   EXPECT_TRUE(r.losses().empty());
   EXPECT_EQ(r.match().count(log_format::kKeyComplete), 0u);
+  // its samples read as they were written, by visit and by rowid
+  std::vector<std::vector<uint8_t>> cdr;
+  r.for_each([&](const LoggedSample& s) {
+    cdr.emplace_back(s.cdr, s.cdr + s.size);
+    return true;
+  });
+  ASSERT_EQ(cdr.size(), 2u);
+  EXPECT_EQ(cdr[1], (std::vector<uint8_t>{0, 1, 0, 0, 7}));
+  std::vector<uint8_t> again;
+  ASSERT_TRUE(r.cdr_of(2, again));
+  EXPECT_EQ(again, cdr[1]);
+  ASSERT_EQ(r.summary().size(), 1u);
+  EXPECT_EQ(r.summary()[0].samples, 2u);
 }

@@ -25,7 +25,7 @@ std::vector<std::string> monitor_args(const std::string& log) {
 size_t rows(const std::string& path, const std::string& topic) {
   try {
     sql::Db db(path, sql::Db::Mode::kReadOnly);
-    sql::Stmt q(db, "SELECT COUNT(*) FROM samples WHERE topic = ?");
+    sql::Stmt q(db, "SELECT IFNULL(SUM(samples), 0) FROM stream_samples WHERE topic = ?");
     q.bind(1, topic);
     q.step();
     return static_cast<size_t>(q.int_at(0));

@@ -31,12 +31,12 @@ bool record_until(Recorder& r, const std::map<std::string, uint64_t>& want) {
 
 using Row = std::tuple<std::string, std::string, std::string, std::string, int64_t>;
 
-// (topic, partition, writer, team, number) -> samples, from the samples view
+// (topic, partition, writer, team, number) -> samples, from the stream_samples view
 std::map<Row, int64_t> rows_of(const std::string& path) {
   sql::Db db(path, sql::Db::Mode::kReadOnly);
   sql::Stmt q(db,
               "SELECT topic, partition, writer, IFNULL(robot_team, '-'), IFNULL(robot_number, 0), "
-              "COUNT(*) FROM samples GROUP BY 1, 2, 3, 4, 5");
+              "SUM(samples) FROM stream_samples GROUP BY 1, 2, 3, 4, 5");
   std::map<Row, int64_t> out;
   while (q.step())
     out[{q.text_at(0), q.text_at(1), q.text_at(2), q.text_at(3), q.int_at(4)}] = q.int_at(5);

@@ -204,16 +204,31 @@ TEST(ReplayProcess, BadFilesAreOneLineErrors) {
   }
 }
 
+// Copies a recording sample by sample, the first body-sensor sample replaced by `cdr`.
+void copy_with_first_sensors(const std::string& from, const std::string& to,
+                             const std::vector<uint8_t>& cdr) {
+  LogReader in(from);
+  std::map<int64_t, std::shared_ptr<const Stream>> streams;
+  for (const auto& s : in.streams()) streams[s.id] = std::make_shared<Stream>(s);
+  const auto entries = in.match();
+  const std::vector<std::pair<std::string, std::string>> match(entries.begin(), entries.end());
+  LogWriter out(to, match);
+  bool replaced = false;
+  in.for_each([&](const LoggedSample& s) {
+    Record r{streams.at(s.stream), s.source_ns, s.reception_ns,
+             std::vector<uint8_t>(s.cdr, s.cdr + s.size)};
+    if (!replaced && r.stream->topic == topics::kBodySensors) r.cdr = cdr, replaced = true;
+    out.push(std::move(r));
+    return true;
+  });
+  out.close();
+}
+
 TEST(ReplayProcess, CorruptSampleIsRefusedAndTheRestIsReplayed) {
   TempDir dir;
-  const std::string log = dir.file("corrupt.db");
-  make_recording(log);
-  {
-    sql::Db db(log, sql::Db::Mode::kCreate);
-    db.exec(
-        "UPDATE sample_data SET cdr = X'00010000FFFFFFFF' WHERE rowid = (SELECT MIN(d.rowid) FROM "
-        "sample_data d JOIN streams s ON s.id = d.stream WHERE s.topic = 'qs_body_sensors')");
-  }
+  const std::string original = dir.file("original.db"), log = dir.file("corrupt.db");
+  make_recording(original);
+  copy_with_first_sensors(original, log, {0x00, 0x01, 0x00, 0x00, 0xff, 0xff, 0xff, 0xff});
   auto args = replay_args(log);
   args.insert(args.end(), {"--rate", "0", "--wait-readers", "0"});
   const RunResult r = run_tool(args);
@@ -221,6 +236,45 @@ TEST(ReplayProcess, CorruptSampleIsRefusedAndTheRestIsReplayed) {
   EXPECT_NE(r.out.find("published 24 samples"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("refused 1 corrupt"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("refused a sample"), std::string::npos) << r.err;
+}
+
+TEST(ReplayProcess, DamagedBlockIsAOneLineErrorNamingItsRowAndTopic) {
+  TempDir dir;
+  const std::string log = dir.file("damaged.db");
+  make_recording(log);
+  int64_t block = 0;
+  {
+    sql::Db db(log, sql::Db::Mode::kReadWrite);
+    sql::Stmt q(db,
+                "SELECT b.id, b.data FROM sample_blocks b JOIN streams s ON s.id = b.stream "
+                "WHERE s.topic = 'qs_body_sensors' ORDER BY b.id LIMIT 1");
+    ASSERT_TRUE(q.step());
+    block = q.int_at(0);
+    size_t size = 0;
+    const uint8_t* p = q.blob_at(1, size);
+    std::vector<uint8_t> data(p, p + size);
+    ASSERT_GT(data.size(), 20u);
+    data[data.size() / 2] ^= 0x5a;  // zstd's decoder or its checksum must see it
+    sql::Stmt put(db, "UPDATE sample_blocks SET data = ? WHERE id = ?");
+    put.bind_blob(1, data.data(), data.size()).bind(2, block).run();
+  }
+  for (const auto& extra : std::vector<std::vector<std::string>>{
+           {"--rate", "0", "--wait-readers", "0"}, {"--export", "csv", dir.file("csv")}}) {
+    std::vector<std::string> args = {bin("quadsoccer-replay")};
+    if (extra[0] == "--rate") {
+      args = replay_args(log);
+      args.insert(args.end(), extra.begin(), extra.end());
+    } else {
+      args.insert(args.end(), extra.begin(), extra.end());
+      args.push_back(log);
+    }
+    const RunResult r = run_tool(args);
+    EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+    EXPECT_EQ(count_lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("sample_blocks row " + std::to_string(block) + " (qs_body_sensors)"),
+              std::string::npos)
+        << r.err;
+  }
 }
 
 TEST(ReplayProcess, MissingReadersStopTheReplayWithAOneLineError) {

@@ -4,6 +4,7 @@ role shares, time with the ball in view, localisation error; per game the goals.
 
     services/robot/strategy/tools/match_report.py LOG.db [--trace DIR]
 
+Reads schema 4 recordings (compressed blocks, through the `zstd` tool) and older ones.
 Decodes the XCDR1 samples of qs_ground_truth, qs_robot_status, qs_vision_report and
 qs_referee_event (idl/*.idl; every type is @final, little endian). With --trace DIR it
 also reads the robots' decision traces (QS_STRATEGY_TRACE=DIR, docs/strategy.md) and
@@ -14,6 +15,7 @@ import math
 import os
 import sqlite3
 import struct
+import subprocess
 import sys
 from collections import defaultdict
 
@@ -132,8 +134,60 @@ def referee_event(blob):
     return EVENTS[kind] if kind < len(EVENTS) else str(kind), tick, t, team, robot if has_robot else None, detail
 
 
+def varints(buf, pos, n):
+    out = []
+    for _ in range(n):
+        v = shift = 0
+        while True:
+            b = buf[pos]
+            pos += 1
+            v |= (b & 0x7F) << shift
+            shift += 7
+            if not b & 0x80:
+                break
+        out.append(v)
+    return out, pos
+
+
+def block_samples(codec, count, seqs, data):
+    """(seq, cdr) of a schema 4 block (common/recording/sample_block.hpp), via the zstd tool."""
+    raw = subprocess.run(["zstd", "-d", "-q", "-c"], input=data, capture_output=True, check=True).stdout
+    zz, _ = varints(seqs, 0, count)
+    seq, prev = [], 0
+    for v in zz:
+        prev += (v >> 1) ^ -(v & 1)
+        seq.append(prev)
+    sizes, pos = varints(raw, 0, count)
+    _, pos = varints(raw, pos, 2 * count)  # source and reception stamps
+    body = raw[pos:]
+    if codec == 2 and count:  # columns: byte j of every sample, then byte j + 1
+        n, size = count, sizes[0]
+        body = bytes(body[j * n + i] for i in range(n) for j in range(size))
+    out, at = [], 0
+    for k, size in enumerate(sizes):
+        cdr = bytearray(body[at:at + size])
+        if codec == 3:  # pixels: each byte minus the one 2 (even) or 4 (odd) before it
+            for j in range(size):
+                d = 4 if j & 1 else 2
+                if j >= d:
+                    cdr[j] = (cdr[j] + cdr[j - d]) & 0xFF
+        out.append((seq[k], bytes(cdr)))
+        at += size
+    return out
+
+
 def rows(db, topic):
-    return db.execute("SELECT cdr FROM samples WHERE topic = ? ORDER BY id", (topic,))
+    """The samples of a topic in recording order, as (cdr,) rows: schema 4 blocks or older rows."""
+    if not db.execute("SELECT 1 FROM sqlite_master WHERE name = 'sample_blocks'").fetchone():
+        return db.execute("SELECT cdr FROM samples WHERE topic = ? ORDER BY id", (topic,))
+    ids = "SELECT id FROM streams WHERE topic = ?"
+    out = []
+    for codec, count, seqs, data in db.execute(
+            "SELECT codec, count, seqs, data FROM sample_blocks WHERE stream IN (%s)" % ids, (topic,)):
+        out.extend(block_samples(codec, count, seqs, data))
+    out.extend(db.execute("SELECT seq, cdr FROM sample_tail WHERE stream IN (%s)" % ids, (topic,)))
+    out.sort(key=lambda r: r[0])
+    return [(cdr,) for _, cdr in out]
 
 
 def main():

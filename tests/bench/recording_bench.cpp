@@ -1,0 +1,191 @@
+// Recording size and speed: what each topic of a recording takes on disk, how fast it reads
+// back, and how fast the monitor's log writer writes it again.
+//
+//   recording_bench LOG [--out COPY.db] [--no-write] [--seeks N]
+//
+// Reads LOG (any schema): per topic samples, CDR bytes, bytes stored and their ratio, and
+// the file's tables (SQLite's dbstat); then one pass over every sample (decompression and
+// merge into recording order), N random fetches by rowid (the viewer's seek), and, unless
+// --no-write, every sample pushed again through LogWriter into COPY (default: a temporary
+// file next to /tmp, removed) at full speed. Prints MB/s of CDR, samples/s, the writer's
+// CPU per sample and per second of the recorded match. Costs one read and one write of LOG.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <random>
+#include <thread>
+
+#include "common/recording/log_reader.hpp"
+#include "common/recording/log_writer.hpp"
+
+using namespace qs::recording;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct Totals {
+  uint64_t samples = 0, bytes = 0;
+  int64_t first_ns = 0, last_ns = 0;
+};
+
+Totals print_sizes(const LogReader& log) {
+  std::map<std::string, PartitionSummary> topics;
+  Totals t;
+  for (const auto& p : log.summary()) {
+    auto& s = topics[p.topic];
+    s.samples += p.samples;
+    s.bytes += p.bytes;
+    s.stored += p.stored;
+    t.first_ns = t.samples ? std::min(t.first_ns, p.first_ns) : p.first_ns;
+    t.last_ns = std::max(t.last_ns, p.last_ns);
+    t.samples += p.samples;
+    t.bytes += p.bytes;
+  }
+  uint64_t stored = 0;
+  std::printf("%s: schema %d, %.1f s of samples, %.1f MB on disk\n", log.path().c_str(),
+              log.schema(), static_cast<double>(t.last_ns - t.first_ns) / 1e9,
+              static_cast<double>(std::filesystem::file_size(log.path())) / 1e6);
+  std::printf("  %-20s %9s %10s %10s %6s\n", "topic", "samples", "CDR MB", "stored MB", "ratio");
+  for (const auto& [name, s] : topics) {
+    std::printf("  %-20s %9llu %10.2f %10.2f %5.1fx\n", name.c_str(),
+                static_cast<unsigned long long>(s.samples), static_cast<double>(s.bytes) / 1e6,
+                static_cast<double>(s.stored) / 1e6,
+                s.stored ? static_cast<double>(s.bytes) / static_cast<double>(s.stored) : 0.0);
+    stored += s.stored;
+  }
+  std::printf("  %-20s %9llu %10.2f %10.2f %5.1fx\n", "all samples",
+              static_cast<unsigned long long>(t.samples), static_cast<double>(t.bytes) / 1e6,
+              static_cast<double>(stored) / 1e6,
+              stored ? static_cast<double>(t.bytes) / static_cast<double>(stored) : 0.0);
+  try {
+    qs::recording::sql::Stmt q(log.db(),
+                               "SELECT name, SUM(pgsize) FROM dbstat GROUP BY name "
+                               "ORDER BY 2 DESC LIMIT 8");
+    std::printf("  largest tables and indexes (MB):");
+    while (q.step())
+      std::printf(" %s %.1f,", q.text_at(0).c_str(), static_cast<double>(q.int_at(1)) / 1e6);
+    std::printf("\n");
+  } catch (const qs::recording::sql::Error&) {
+  }
+  return t;
+}
+
+void bench_read(const LogReader& log, const Totals& t) {
+  const auto t0 = Clock::now();
+  const double c0 = cpu_s();
+  uint64_t n = 0, bytes = 0;
+  log.for_each([&](const LoggedSample& s) {
+    ++n;
+    bytes += s.size;
+    return true;
+  });
+  const double wall = since(t0), cpu = cpu_s() - c0;
+  std::printf("read: %llu samples in %.2f s (cpu %.2f s): %.0f MB/s of CDR, %.0f samples/s\n",
+              static_cast<unsigned long long>(n), wall, cpu,
+              static_cast<double>(bytes) / 1e6 / wall, static_cast<double>(n) / wall);
+  if (n != t.samples)
+    std::printf("  (the summary counts %llu)\n", static_cast<unsigned long long>(t.samples));
+}
+
+void bench_seeks(const LogReader& log, uint64_t samples, int seeks) {
+  if (samples == 0 || seeks <= 0) return;
+  std::mt19937_64 rng(1);
+  std::vector<double> ms;
+  std::vector<uint8_t> cdr;
+  const auto first = Clock::now();
+  for (int i = 0; i < seeks; ++i) {
+    const auto rowid = static_cast<int64_t>(1 + rng() % samples);
+    const auto t0 = Clock::now();
+    log.cdr_of(rowid, cdr);
+    ms.push_back(since(t0) * 1e3);
+  }
+  const double total = since(first);
+  std::sort(ms.begin(), ms.end());
+  std::printf(
+      "seek: %d random samples by rowid: median %.3f ms, p99 %.3f ms, max %.3f ms "
+      "(the first builds the index: %.1f ms)\n",
+      seeks, ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], ms.back(),
+      total * 1e3 - std::accumulate(ms.begin() + 1, ms.end(), 0.0));
+}
+
+void bench_write(const LogReader& log, const Totals& t, const std::string& out) {
+  std::map<int64_t, std::shared_ptr<const Stream>> streams;
+  for (const auto& s : log.streams()) streams[s.id] = std::make_shared<Stream>(s);
+  // the read pass alone, to subtract it from the copy's cpu
+  const double r0 = cpu_s();
+  log.for_each([](const LoggedSample&) { return true; });
+  const double read_cpu = cpu_s() - r0;
+  const auto t0 = Clock::now();
+  const double c0 = cpu_s();
+  LogWriter copy(out, {});
+  log.for_each([&](const LoggedSample& s) {
+    while (copy.stats().queued_bytes > (size_t{64} << 20))
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    copy.push(Record{streams.at(s.stream), s.source_ns, s.reception_ns,
+                     std::vector<uint8_t>(s.cdr, s.cdr + s.size)});
+    return true;
+  });
+  copy.close();
+  const double wall = since(t0), cpu = cpu_s() - c0 - read_cpu;
+  const auto st = copy.stats();
+  const double match_s = static_cast<double>(t.last_ns - t.first_ns) / 1e9;
+  std::printf(
+      "write: %llu samples in %.2f s: %.0f MB/s of CDR, %.0f samples/s; writer cpu %.2f s "
+      "(compression %.2f s): %.1f us per sample, %.1f ms per second of match; %.1f MB\n",
+      static_cast<unsigned long long>(st.written), wall, static_cast<double>(t.bytes) / 1e6 / wall,
+      static_cast<double>(st.written) / wall, cpu, st.compress_s,
+      cpu / static_cast<double>(std::max<uint64_t>(1, st.written)) * 1e6,
+      match_s > 0 ? cpu / match_s * 1e3 : 0.0,
+      static_cast<double>(std::filesystem::file_size(out)) / 1e6);
+  if (st.dropped || st.disk)
+    std::printf("  lost %llu\n", static_cast<unsigned long long>(st.dropped + st.disk));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string path, out;
+  bool no_write = false;
+  int seeks = 200;
+  CLI::App app{"recording size, read and write speed"};
+  app.add_option("LOG", path, "recording")->required();
+  app.add_option("--out", out, "where the copy is written (default: a temporary file, removed)");
+  app.add_flag("--no-write", no_write, "skip the write benchmark");
+  app.add_option("--seeks", seeks, "random fetches by rowid")->check(CLI::Range(0, 100000));
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const LogReader log(path);
+    const Totals t = print_sizes(log);
+    bench_read(log, t);
+    bench_seeks(log, t.samples, seeks);
+    if (!no_write) {
+      const bool temporary = out.empty();
+      if (temporary) out = "/tmp/qs-recording-bench-" + std::to_string(getpid()) + ".db";
+      bench_write(log, t, out);
+      if (temporary) std::filesystem::remove(out);
+    }
+  } catch (const LogError& e) {
+    std::cerr << "recording_bench: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
