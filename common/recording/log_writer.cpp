@@ -271,7 +271,6 @@ void LogWriter::fail(const std::string& error, const std::deque<Item>& batch) {
   if (callback) callback();
 }
 
-
 void LogWriter::flush_block(int64_t stream, Pending& p, BlockStatements& st,
                             std::map<std::string, TopicCount>& counts) {
   const block::Samples& b = p.samples;
