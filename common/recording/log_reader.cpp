@@ -193,6 +193,7 @@ void LogReader::visit_blocks(const std::string& where, const Visitor& fn) const 
         c.samples = tails.at(-id);
       } else {
         c.samples = load_block(id);
+        index_block(id, *c.samples);
         stream_of.bind(1, id);
         stream_of.step();
         c.stream = stream_of.int_at(0);
@@ -245,6 +246,39 @@ void LogReader::for_each_of(const std::vector<std::string>& topics, const Visito
     visit_rows(where, fn);
 }
 
+void LogReader::index_block(int64_t id, const block::Samples& samples) const {
+  if (samples.size() == 0 || samples.seq.back() <= 0 || samples.seq.back() > int64_t{1} << 32)
+    return;
+  const auto last = static_cast<size_t>(samples.seq.back());
+  if (block_of_seq_.size() < last) block_of_seq_.resize(last, 0);
+  for (int64_t seq : samples.seq)
+    if (seq > 0) block_of_seq_[static_cast<size_t>(seq - 1)] = id;
+}
+
+bool LogReader::known_block(int64_t rowid) const {
+  return rowid > 0 && static_cast<size_t>(rowid) <= block_of_seq_.size() &&
+         block_of_seq_[static_cast<size_t>(rowid - 1)] != 0;
+}
+
+void LogReader::index_all_blocks() const {
+  sql::Stmt all(db_, "SELECT id, count, seqs FROM sample_blocks");
+  while (all.step()) {
+    size_t size = 0;
+    const uint8_t* seqs = all.blob_at(2, size);
+    block::Samples s;
+    try {
+      s.seq =
+          block::decode_seqs(seqs, size, static_cast<size_t>(std::max<int64_t>(0, all.int_at(1))));
+    } catch (const block::CorruptBlock& e) {
+      throw LogError("'" + path_ + "': sample_blocks row " + std::to_string(all.int_at(0)) +
+                     " is damaged: " + e.what());
+    }
+    std::sort(s.seq.begin(), s.seq.end());
+    index_block(all.int_at(0), s);
+  }
+  index_complete_ = true;
+}
+
 bool LogReader::cdr_of(int64_t rowid, std::vector<uint8_t>& cdr) const {
   const bool blocks = schema_ >= log_format::kFirstBlockSchema;
   sql::Stmt q(db_, blocks ? "SELECT cdr FROM sample_tail WHERE seq = ?"
@@ -257,26 +291,8 @@ bool LogReader::cdr_of(int64_t rowid, std::vector<uint8_t>& cdr) const {
     return true;
   }
   if (!blocks) return false;
-  if (block_of_seq_.empty()) {
-    sql::Stmt all(db_, "SELECT id, count, seqs FROM sample_blocks");
-    while (all.step()) {
-      size_t size = 0;
-      const uint8_t* seqs = all.blob_at(2, size);
-      std::vector<int64_t> list;
-      try {
-        list = block::decode_seqs(seqs, size,
-                                  static_cast<size_t>(std::max<int64_t>(0, all.int_at(1))));
-      } catch (const block::CorruptBlock& e) {
-        throw LogError("'" + path_ + "': sample_blocks row " + std::to_string(all.int_at(0)) +
-                       " is damaged: " + e.what());
-      }
-      for (int64_t seq : list) {
-        if (seq <= 0 || seq > int64_t{1} << 32) continue;
-        if (block_of_seq_.size() < static_cast<size_t>(seq)) block_of_seq_.resize(seq, 0);
-        block_of_seq_[static_cast<size_t>(seq - 1)] = all.int_at(0);
-      }
-    }
-  }
+  // the blocks visited so far are indexed already; the others only when a rowid is missing
+  if (!known_block(rowid) && !index_complete_) index_all_blocks();
   if (rowid <= 0 || static_cast<size_t>(rowid) > block_of_seq_.size()) return false;
   const int64_t id = block_of_seq_[static_cast<size_t>(rowid - 1)];
   if (id == 0) return false;

@@ -3,9 +3,10 @@
 // derived tables (decoded_tables.hpp), which adds them through db().
 // Schema 4 (compressed blocks): the visits decompress each block once and merge the streams
 // back into recording order, holding about one block per stream; cdr_of() finds a sample's
-// block through an index of every sequence number (4 bytes per sample, built on first use)
-// and keeps the last few blocks decoded. Schema 1-3 logs are read row by row as before.
-// A damaged block is a LogError naming the file, the block's row and its topic.
+// block through an index of every sequence number (8 bytes per sample, filled by the visits
+// and completed from the blocks' seqs on first need) and keeps the last 8 blocks decoded. Schema
+// 1-3 logs are read row by row as before. A damaged block is a LogError naming the file, the
+// block's row and its topic.
 #pragma once
 
 #include <cstdint>
@@ -74,12 +75,18 @@ class LogReader {
   // A decoded block (cached); throws LogError if it is damaged.
   std::shared_ptr<const block::Samples> load_block(int64_t id) const;
   std::string stream_ids(const std::vector<std::string>& topics) const;
+  // The rowid -> block index: filled by every visit for the blocks it reads, and for all
+  // blocks (their seqs only) the first time cdr_of() meets a rowid no visit gave.
+  void index_block(int64_t id, const block::Samples& samples) const;
+  bool known_block(int64_t rowid) const;
+  void index_all_blocks() const;
 
   std::string path_;
   sql::Db db_;
   int schema_ = 0;
   mutable std::vector<std::pair<int64_t, std::shared_ptr<const block::Samples>>> cache_;
   mutable std::vector<int64_t> block_of_seq_;  // schema 4: block id by seq - 1, 0 if none
+  mutable bool index_complete_ = false;
 };
 
 }  // namespace qs::recording

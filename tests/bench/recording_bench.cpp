@@ -106,25 +106,26 @@ void bench_read(const LogReader& log, const Totals& t) {
     std::printf("  (the summary counts %llu)\n", static_cast<unsigned long long>(t.samples));
 }
 
-void bench_seeks(const LogReader& log, uint64_t samples, int seeks) {
+// On a reader of its own: no visit has indexed any block yet.
+void bench_seeks(const std::string& path, uint64_t samples, int seeks) {
   if (samples == 0 || seeks <= 0) return;
+  const LogReader log(path);
   std::mt19937_64 rng(1);
   std::vector<double> ms;
   std::vector<uint8_t> cdr;
-  const auto first = Clock::now();
   for (int i = 0; i < seeks; ++i) {
     const auto rowid = static_cast<int64_t>(1 + rng() % samples);
     const auto t0 = Clock::now();
     log.cdr_of(rowid, cdr);
     ms.push_back(since(t0) * 1e3);
   }
-  const double total = since(first);
+  const double first = ms.front();
   std::sort(ms.begin(), ms.end());
   std::printf(
-      "seek: %d random samples by rowid: median %.3f ms, p99 %.3f ms, max %.3f ms "
-      "(the first builds the index: %.1f ms)\n",
+      "seek: %d random samples by rowid: median %.3f ms, p99 %.3f ms, max %.3f ms; the first "
+      "%.1f ms (it indexes every block's seqs)\n",
       seeks, ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], ms.back(),
-      total * 1e3 - std::accumulate(ms.begin() + 1, ms.end(), 0.0));
+      first);
 }
 
 void bench_write(const LogReader& log, const Totals& t, const std::string& out) {
@@ -147,7 +148,13 @@ void bench_write(const LogReader& log, const Totals& t, const std::string& out) 
   copy.close();
   const double wall = since(t0), cpu = cpu_s() - c0 - read_cpu;
   const auto st = copy.stats();
-  const double match_s = static_cast<double>(t.last_ns - t.first_ns) / 1e9;
+  // seconds of match: the recorded ticks (10 ms), else the samples' time span
+  const auto m = log.match();
+  double match_s = static_cast<double>(t.last_ns - t.first_ns) / 1e9;
+  if (m.count("first_tick") && m.count("last_tick"))
+    match_s =
+        static_cast<double>(std::stoll(m.at("last_tick")) - std::stoll(m.at("first_tick")) + 1) *
+        0.01;
   std::printf(
       "write: %llu samples in %.2f s: %.0f MB/s of CDR, %.0f samples/s; writer cpu %.2f s "
       "(compression %.2f s): %.1f us per sample, %.1f ms per second of match; %.1f MB\n",
@@ -176,7 +183,7 @@ int main(int argc, char** argv) {
     const LogReader log(path);
     const Totals t = print_sizes(log);
     bench_read(log, t);
-    bench_seeks(log, t.samples, seeks);
+    bench_seeks(path, t.samples, seeks);
     if (!no_write) {
       const bool temporary = out.empty();
       if (temporary) out = "/tmp/qs-recording-bench-" + std::to_string(getpid()) + ".db";
