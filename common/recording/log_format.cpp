@@ -33,6 +33,7 @@ CREATE TABLE sample_blocks (
   seqs BLOB NOT NULL,
   data BLOB NOT NULL);
 CREATE INDEX sample_blocks_by_seq ON sample_blocks(first_seq);
+CREATE INDEX sample_blocks_by_stream ON sample_blocks(stream, first_seq);
 CREATE TABLE sample_tail (
   seq INTEGER PRIMARY KEY,
   stream INTEGER NOT NULL REFERENCES streams(id),

@@ -130,8 +130,12 @@ void LogReader::visit_rows(const std::string& where, const Visitor& fn) const {
 }
 
 std::shared_ptr<const block::Samples> LogReader::load_block(int64_t id) const {
-  for (const auto& [cached, samples] : cache_)
-    if (cached == id) return samples;
+  // least recently used first: a hit moves to the back
+  for (auto it = cache_.begin(); it != cache_.end(); ++it)
+    if (it->first == id) {
+      std::rotate(it, it + 1, cache_.end());
+      return cache_.back().second;
+    }
   sql::Stmt q(db_,
               "SELECT b.codec, b.count, b.seqs, b.data, s.topic FROM sample_blocks b "
               "LEFT JOIN streams s ON s.id = b.stream WHERE b.id = ?");
@@ -146,7 +150,7 @@ std::shared_ptr<const block::Samples> LogReader::load_block(int64_t id) const {
     auto samples = std::make_shared<const block::Samples>(
         block::decode(static_cast<int>(q.int_at(0)), data, data_size, seqs, seqs_size,
                       static_cast<size_t>(count)));
-    constexpr size_t kCached = 8;
+    constexpr size_t kCached = 64;  // a viewer's seek touches about 20 blocks
     if (cache_.size() >= kCached) cache_.erase(cache_.begin());
     cache_.emplace_back(id, samples);
     return samples;

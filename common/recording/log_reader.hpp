@@ -4,8 +4,8 @@
 // Schema 4 (compressed blocks): the visits decompress each block once and merge the streams
 // back into recording order, holding about one block per stream; cdr_of() finds a sample's
 // block through an index of every sequence number (8 bytes per sample, filled by the visits
-// and completed from the blocks' seqs on first need) and keeps the last 8 blocks decoded. Schema
-// 1-3 logs are read row by row as before. A damaged block is a LogError naming the file, the
+// and completed from the blocks' seqs on first need) and keeps the 64 blocks used last decoded.
+// Schema 1-3 logs are read row by row as before. A damaged block is a LogError naming the file, the
 // block's row and its topic.
 #pragma once
 
