@@ -647,7 +647,7 @@ DecodeCounts write_decoded_tables(const std::string& path) {
     }
     sql::Stmt mark(log.db(), "INSERT OR REPLACE INTO match (key, value) VALUES (?, ?)");
     mark.bind(1, std::string(log_format::kKeyDecoded))
-        .bind(2, std::to_string(log_format::kSchemaVersion))
+        .bind(2, std::to_string(log_format::kDecodedTablesVersion))
         .run();
     log.db().exec("COMMIT");
     return counts;

@@ -37,6 +37,9 @@ namespace qs::recording::log_format {
 // (sample_blocks, sample_tail) instead of one row each (sample_data, samples).
 inline constexpr int kSchemaVersion = 4;
 inline constexpr int kFirstBlockSchema = 4;  // the first schema with sample_blocks
+// The layout of the decoded tables (decoded_tables.hpp), the value of the `decoded` key:
+// they came with schema 3 and schema 4 left them as they were.
+inline constexpr int kDecodedTablesVersion = 3;
 
 // A block closes at this many samples or bytes of CDR, whichever comes first.
 inline constexpr size_t kBlockSamples = 256;

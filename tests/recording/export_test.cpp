@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "common/dds/cdr.hpp"
 #include "common/dds/types.hpp"
@@ -318,9 +319,27 @@ TEST(Export, ASchema2LogStillReadsAndGetsItsTablesFromDecode) {
   const test_support::TempDir dir;
   const std::string old_log = dir.file("old.db");
   std::filesystem::copy_file(rectest::recorded_match_path(), old_log);
-  {  // as a schema 2 monitor wrote it: no decoded tables, no decoded key
+  {  // as a schema 2 monitor wrote it: a row per sample, no decoded tables, no decoded key
+    std::vector<std::tuple<int64_t, int64_t, int64_t, std::vector<uint8_t>>> rows;
+    LogReader(old_log).for_each([&](const LoggedSample& s) {
+      rows.emplace_back(s.stream, s.source_ns, s.reception_ns,
+                        std::vector<uint8_t>(s.cdr, s.cdr + s.size));
+      return true;
+    });
     sql::Db db(old_log, sql::Db::Mode::kReadWrite);
     for (const auto& t : decoded_tables()) db.exec("DROP TABLE IF EXISTS " + t.name);
+    db.exec(
+        "DROP VIEW stream_samples; DROP TABLE sample_blocks; DROP TABLE sample_tail; "
+        "CREATE TABLE sample_data (stream INTEGER NOT NULL, source_ns INTEGER NOT NULL, "
+        "reception_ns INTEGER NOT NULL, cdr BLOB NOT NULL); BEGIN;");
+    sql::Stmt add(db, "INSERT INTO sample_data VALUES (?, ?, ?, ?)");
+    for (const auto& [stream, source, reception, cdr] : rows)
+      add.bind(1, stream)
+          .bind(2, source)
+          .bind(3, reception)
+          .bind_blob(4, cdr.data(), cdr.size())
+          .run();
+    db.exec("COMMIT;");
     db.exec(
         "DELETE FROM match WHERE key = 'decoded'; UPDATE match SET value = '2' WHERE key = "
         "'schema_version'");

@@ -40,6 +40,7 @@ TEST(RecordedMatch, ALauncherMatchIsRecordedAndDecodedAtItsEnd) {
   const nlohmann::json s = summary.read();
   EXPECT_EQ(s["recording"]["complete"], true) << s.dump();
   const auto match = recording::LogReader(log).match();
-  EXPECT_EQ(match.at(recording::log_format::kKeySchemaVersion), "3");
+  EXPECT_EQ(match.at(recording::log_format::kKeySchemaVersion),
+            std::to_string(recording::log_format::kSchemaVersion));
   EXPECT_EQ(match.at(recording::log_format::kKeyDecoded), "3") << launch.output();
 }
