@@ -8,6 +8,11 @@ target_link_libraries(match_bench PRIVATE qs_testing nlohmann_json::nlohmann_jso
 target_compile_options(match_bench PRIVATE ${QS_WARNINGS})
 set_target_properties(match_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+add_executable(recording_bench bench/recording_bench.cpp)
+target_link_libraries(recording_bench PRIVATE qs_recording CLI11::CLI11)
+target_compile_options(recording_bench PRIVATE ${QS_WARNINGS})
+set_target_properties(recording_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
 add_subdirectory(architecture)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)

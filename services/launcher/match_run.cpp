@@ -427,7 +427,11 @@ void MatchRun::stop_in_order() {
   group_.stop(*sim_, 5s);
   for (auto& c : group_.children())
     if (&c != monitor_ && &c != sim_) group_.stop(c, 5s);
-  if (monitor_) group_.stop(*monitor_, 10s);
+  // the monitor writes the decoded tables at its clean end: about 1.4 s per simulated
+  // minute on a loaded 2-core machine, so its grace grows with the match
+  if (monitor_)
+    group_.stop(*monitor_, std::chrono::milliseconds(static_cast<long>(
+                               10000 + 100.0 * std::max(0.0, static_cast<double>(m_.duration)))));
   for (auto& c : group_.children()) {
     if (&c == monitor_ && !monitor_lost_.empty()) continue;  // reported as the monitor loss
     if (c.replaced) {

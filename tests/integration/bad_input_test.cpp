@@ -104,6 +104,7 @@ TEST(BadInput, EveryProgramsBadFlagIsOneLineNamingItAndExitTwo) {
       {"quadsoccer-gait-test", "quadsoccer-gait-test"},
       {"match_bench", "match_bench"},
       {"dds_latency_bench", "dds_latency_bench"},
+      {"recording_bench", "recording_bench"},
       {"viewer_bench", "viewer_bench"},
       {"vision_bench", "vision_bench"},
       {"render_bench", "render_bench"},
