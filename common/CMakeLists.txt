@@ -6,17 +6,18 @@ target_include_directories(qs_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(qs_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(qs_util PRIVATE ${QS_WARNINGS})
 
-add_library(qs_config STATIC config/yaml_config.cpp config/referee_config.cpp config/match_config.cpp)
+add_library(qs_config STATIC config/yaml_config.cpp config/referee_config.cpp config/match_config.cpp
+  config/deployment_config.cpp)
 target_link_libraries(qs_config PUBLIC qs_util yaml-cpp)
 target_compile_options(qs_config PRIVATE ${QS_WARNINGS})
 
-add_library(qs_dds STATIC dds/dds.cpp dds/discovery.cpp dds/raw.cpp dds/cdr.cpp)
-target_link_libraries(qs_dds PUBLIC qs_util qs_idl CycloneDDS::ddsc Threads::Threads)
+add_library(qs_dds STATIC dds/dds.cpp dds/config_merge.cpp dds/discovery.cpp dds/raw.cpp dds/cdr.cpp)
+target_link_libraries(qs_dds PUBLIC qs_util qs_idl CycloneDDS::ddsc Threads::Threads PRIVATE tinyxml2::tinyxml2)
 target_compile_options(qs_dds PRIVATE ${QS_WARNINGS})
 
 qs_add_test(common_test
   SOURCES test/dds_test.cpp test/idl_roundtrip_test.cpp test/config_test.cpp test/referee_config_test.cpp
-    test/match_config_test.cpp test/cdr_test.cpp
+    test/match_config_test.cpp test/cdr_test.cpp test/config_merge_test.cpp
   LIBS qs_dds qs_config qs_testing)
 
 add_library(qs_testing STATIC testing/test_domain.cpp testing/child_process.cpp)

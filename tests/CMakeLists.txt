@@ -11,6 +11,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
 endif()
 
 add_subdirectory(recording)
+add_subdirectory(hosts)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/faults/CMakeLists.txt)
   add_subdirectory(faults)

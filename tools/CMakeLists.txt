@@ -3,3 +3,4 @@
 add_subdirectory(vision_eval)
 add_subdirectory(localisation_replay)
 add_subdirectory(config_doc)
+add_subdirectory(deploy)

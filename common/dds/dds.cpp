@@ -1,11 +1,14 @@
 #include "common/dds/dds.hpp"
 
+#include "common/dds/config_merge.hpp"
+
 #include <pthread.h>
 #include <signal.h>
 
 #include <algorithm>
 #include <atomic>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <set>
@@ -29,34 +32,55 @@ void DomainConfig::validate() const {
   if (lease.count() < 100 || lease.count() > 600000)
     throw std::invalid_argument("lease " + std::to_string(lease.count()) +
                                 " ms is out of range (100..600000 ms)");
-  if (!config_file.empty()) {
-    std::ifstream in(config_file);
-    if (!in)
-      throw std::invalid_argument("DDS configuration file '" + config_file + "' cannot be read");
-  }
+  if (!config_file.empty()) domain_config_xml(*this);
 }
 
-std::string loopback_config_xml(const DomainConfig& config) {
+std::string network_config_xml(const NetworkProfile& profile) {
   std::ostringstream xml;
   xml << "<CycloneDDS><Domain id=\"any\">"
          "<General>"
-         "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
+         "<Interfaces><NetworkInterface name=\""
+      << profile.interface
+      << "\"/></Interfaces>"
          "<AllowMulticast>false</AllowMulticast>"
-         // loopback only: large datagrams cut camera-frame latency (DDS-NOTES)
+         // large datagrams cut camera-frame latency on loopback (docs/performance.md)
          "<MaxMessageSize>65500B</MaxMessageSize>"
          "<FragmentSize>62000B</FragmentSize>"
          "</General>"
          "<Discovery>"
          "<ParticipantIndex>auto</ParticipantIndex>"
          "<MaxAutoParticipantIndex>48</MaxAutoParticipantIndex>"
-         "<Peers><Peer address=\"127.0.0.1\"/></Peers>"
+         "<Peers>";
+  for (const auto& p : profile.peers) xml << "<Peer address=\"" << p << "\"/>";
+  xml << "</Peers>"
          "<LeaseDuration>"
-      << config.lease.count()
+      << profile.lease.count()
       << "ms</LeaseDuration>"
          "<EnableTopicDiscoveryEndpoints>true</EnableTopicDiscoveryEndpoints>"
          "</Discovery>"
          "</Domain></CycloneDDS>";
   return xml.str();
+}
+
+std::string loopback_config_xml(const DomainConfig& config) {
+  NetworkProfile loopback;
+  loopback.lease = config.lease;
+  return network_config_xml(loopback);
+}
+
+std::string domain_config_xml(const DomainConfig& config, std::string* merged) {
+  if (merged) merged->clear();
+  if (config.config_file.empty()) return loopback_config_xml(config);
+  std::ifstream in(config.config_file);
+  std::stringstream buf;
+  if (!(in && buf << in.rdbuf()))
+    throw std::invalid_argument("DDS configuration file '" + config.config_file +
+                                "' cannot be read");
+  const ConfigMerge m = merge_config_xml(loopback_config_xml(config), buf.str());
+  if (!m.error.empty())
+    throw std::invalid_argument("DDS configuration file '" + config.config_file + "': " + m.error);
+  if (merged) *merged = "dds: " + config.config_file + " merged into the project's settings: " + m.account;
+  return m.xml;
 }
 
 // ---- QoS
@@ -149,15 +173,10 @@ Entity::~Entity() {
 class Domain {
  public:
   explicit Domain(const DomainConfig& config) {
-    std::string xml;
-    if (config.config_file.empty()) {
-      xml = loopback_config_xml(config);
-    } else {
-      std::ifstream in(config.config_file);
-      std::stringstream buf;
-      buf << in.rdbuf();
-      xml = buf.str();
-    }
+    std::string merged;
+    const std::string xml = domain_config_xml(config, &merged);
+    // the first line a process prints about its DDS set-up: what of the user's file it took
+    if (!merged.empty()) std::cerr << merged << std::endl;
     handle_ = check(dds_create_domain(config.domain_id, xml.c_str()), "dds_create_domain");
   }
   ~Domain() { dds_delete(handle_); }

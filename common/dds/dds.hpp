@@ -43,18 +43,36 @@ using qs::kMaxDomainId;  // common/util/domain_id.hpp
 // How a process joins DDS.
 struct DomainConfig {
   uint32_t domain_id = 0;
-  // Empty: the project's loopback configuration. Otherwise a Cyclone XML file for
-  // multi-host use, taken as the user wrote it.
+  // Empty: the project's loopback configuration. Otherwise a Cyclone XML file (multi-host
+  // use, e.g. the one `deploy plan` writes for a host) merged over the project's settings
+  // (common/dds/config_merge.hpp): its elements replace or add to the project's, the
+  // project's others stay.
   std::string config_file;
   // Lease after which a silently dead process disappears for its peers.
   std::chrono::milliseconds lease{1000};
-  // Throws std::invalid_argument naming the field when out of range.
+  // Throws std::invalid_argument naming the field when out of range, or the file when it
+  // cannot be read or is no Cyclone configuration.
   void validate() const;
 };
 
-// The loopback-only configuration: interface lo, no multicast, unicast peer 127.0.0.1,
-// participant index auto with room for 48 processes per host.
+// Where a domain's traffic goes: one interface, unicast discovery to fixed peers.
+struct NetworkProfile {
+  std::string interface = "lo";
+  std::vector<std::string> peers{"127.0.0.1"};  // addresses discovery is sent to
+  std::chrono::milliseconds lease{1000};
+};
+
+// The project's configuration for a network profile: its interface, no multicast, its
+// unicast peers, participant index auto with room for 48 processes per host, 65500 B
+// messages in 62000 B fragments, topic discovery on. Every process builds its domain from
+// it (the loopback profile unless --dds-config adds to it); `deploy plan` writes it per host.
+std::string network_config_xml(const NetworkProfile& profile);
+// The loopback-only configuration: network_config_xml of interface lo, peer 127.0.0.1.
 std::string loopback_config_xml(const DomainConfig& config);
+// The configuration a domain is created with: the loopback one, or with a config_file the
+// merge of that file over it; `*merged` (if given) gets the one-line account of the merge
+// ("" without a file). Throws std::invalid_argument for an unreadable or invalid file.
+std::string domain_config_xml(const DomainConfig& config, std::string* merged = nullptr);
 
 // A QoS object with named profiles. Copyable.
 class Qos {

@@ -87,7 +87,7 @@ void add_flags(CLI::App& app, Flags& f) {
       ->required();
   app.add_option("--domain", f.domain.domain_id, "DDS domain id (0..230)");
   app.add_option("--dds-config", f.domain.config_file,
-                 "Cyclone XML for multi-host use (default: loopback only)");
+                 "Cyclone XML merged over the loopback settings (multi-host use)");
   app.add_option("--camera-every", f.camera_every,
                  "record every Nth camera frame per robot (1 = all)")
       ->check(CLI::Range(1, 1000000));

@@ -184,7 +184,7 @@ int parse_args(int argc, char** argv, Args& a) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--domain", a.options.domain.domain_id, "DDS domain id (0..230)");
   app.add_option("--dds-config", a.options.domain.config_file,
-                 "Cyclone XML for multi-host use (default: loopback only)");
+                 "Cyclone XML merged over the loopback settings (multi-host use)");
   app.add_option("--wait-readers", a.options.wait_readers,
                  "readers every writer must have matched before the start (0 = do not wait)");
   app.add_option("--wait-timeout", wait_timeout, "seconds to wait for those readers")

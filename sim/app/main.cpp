@@ -55,7 +55,7 @@ int do_main(int argc, char** argv) {
   app.add_option("--match", match_file, "match description (deploy/matches/NAME.yaml)");
   app.add_option("--domain", opt.domain.domain_id, "DDS domain id (0..230)");
   app.add_option("--dds-config", opt.domain.config_file,
-                 "Cyclone XML for multi-host use (default: loopback only)");
+                 "Cyclone XML merged over the loopback settings (multi-host use)");
   app.add_option("--duration", duration, "match length, simulated s");
   app.add_option("--seed", seed, "random seed");
   app.add_option("--mode", mode, "lockstep or realtime");

@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "common/config/deployment_config.hpp"
 #include "common/config/match_config.hpp"
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
@@ -40,8 +41,9 @@ std::string config_reference_page() {
           "Every key of every file the project reads, with its type, unit, default and range.\n"
           "This page is made from the schemas (`match_schema()`, `referee_schema()`,\n"
           "`field_schema()`, `robot_schema()`, `calibration_schema()`, `rule_set_schema()`,\n"
-          "`weights_schema()`), which also load, validate and write the files: do not edit it\n"
-          "by hand, regenerate it with `build/bin/quadsoccer-config-doc > docs/config.md` (the\n"
+          "`weights_schema()`, `deployment_schema()`), which also load, validate and write the\n"
+          "files: do not edit it by hand, regenerate it with\n"
+          "`build/bin/quadsoccer-config-doc > docs/config.md` (the\n"
           "unit test `ConfigDoc.CommittedPageIsCurrent` fails when it is stale).\n\n"
           "A key that is absent keeps its default; an unknown key, a value of the wrong type or\n"
           "out of its range is refused with the file, line, key and value. A dotted key is a\n"
@@ -76,6 +78,13 @@ std::string config_reference_page() {
           "Written by the robots at the end of a match and read at the start of the next.\n\n";
   const strategy::RuleSet no_rules;
   table(page, strategy::weights_schema(no_rules), strategy::LearnedWeights{});
+  page << "\n## Deployment files (`deploy/hosts/*.yaml`)\n\n"
+          "One match across several hosts: `./quadsoccer deploy plan FILE` writes each host's\n"
+          "DDS configuration, commands and systemd units (docs/deployment.md). After loading,\n"
+          "host names and addresses must be unique, `sim` must run on exactly one host and no\n"
+          "process may be placed twice; the plan then checks that every robot of the match\n"
+          "runs on one host.\n\n";
+  table(page, config::deployment_schema(), config::DeploymentConfig{});
   return page.str();
 }
 

@@ -33,7 +33,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option("--number", number, "robot number, 1..11")->required();
   app.add_option("--domain", o.domain.domain_id, "DDS domain id (0..230)");
   app.add_option("--dds-config", o.domain.config_file,
-                 "Cyclone XML for multi-host use (default: loopback only)");
+                 "Cyclone XML merged over the loopback settings (multi-host use)");
   app.add_option("--match", match_file, "match file (program, rules, learning parameters)");
   app.add_option("--summary", o.summary, "write an end-of-run JSON summary to this file");
   try {
