@@ -11,9 +11,9 @@
 namespace qs::config {
 
 bool parse_process_entry(const std::string& text, ProcessEntry& out) {
-  static const std::map<std::string, ProcessEntry::Kind> fixed{
-      {"sim", ProcessEntry::kSim}, {"monitor", ProcessEntry::kMonitor},
-      {"viewer", ProcessEntry::kViewer}};
+  static const std::map<std::string, ProcessEntry::Kind> fixed{{"sim", ProcessEntry::kSim},
+                                                               {"monitor", ProcessEntry::kMonitor},
+                                                               {"viewer", ProcessEntry::kViewer}};
   if (const auto it = fixed.find(text); it != fixed.end()) {
     out.kind = it->second;
     return true;
@@ -74,8 +74,7 @@ const Schema<H>& host_schema() {
         .text("address", &H::address, "its IPv4 address, which the other hosts reach it on")
         .text("interface", &H::interface, "the network interface DDS uses on it")
         .custom(
-            "processes", "list of texts", "",
-            [](const H& h) { return list_text(h.processes); },
+            "processes", "list of texts", "", [](const H& h) { return list_text(h.processes); },
             "sim, monitor, viewer, red, blue, red/N, blue/N",
             "what runs there: the simulator, the monitor, the viewer, a whole team, one robot",
             load_processes,
@@ -83,9 +82,9 @@ const Schema<H>& host_schema() {
         .after_load([](const MapReader& r, H& h) {
           require(r, "name", h.name);
           require(r, "address", h.address);
-          if (!std::all_of(h.name.begin(), h.name.end(),
-                           [](char c) { return std::isalnum(static_cast<unsigned char>(c)) ||
-                                               c == '-' || c == '_'; }))
+          if (!std::all_of(h.name.begin(), h.name.end(), [](char c) {
+                return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+              }))
             r.fail("name", "'" + h.name + "' may hold only letters, digits, - and _");
           in_addr a{};
           if (inet_pton(AF_INET, h.address.c_str(), &a) != 1)
@@ -113,8 +112,8 @@ void check_hosts(const MapReader& r, D& d) {
     }
   }
   if (sims != 1)
-    r.fail("hosts", "the simulator ('sim') must run on exactly one host, not " +
-                        std::to_string(sims));
+    r.fail("hosts",
+           "the simulator ('sim') must run on exactly one host, not " + std::to_string(sims));
 }
 
 Schema<D> build_schema() {
@@ -123,8 +122,7 @@ Schema<D> build_schema() {
       .text("match", &D::match, "the match every host plays, read where the plan is made")
       .text("install_dir", &D::install_dir,
             "the project on every host: its build/bin and the match's files")
-      .text("bin_dir", &D::bin_dir,
-            "the programs on every host; \"\" = install_dir/build/bin")
+      .text("bin_dir", &D::bin_dir, "the programs on every host; \"\" = install_dir/build/bin")
       .text("plan_dir", &D::plan_dir,
             "where each host's plan folder is copied (the units' working directory)")
       .text("secure", &D::secure,
@@ -134,8 +132,9 @@ Schema<D> build_schema() {
               "wall time the simulator waits for every process on every host (else exit 2)")
       .integer("viewer_port", &D::viewer_port, "", 1, 65535,
                "the viewer's port, on its host's address")
-      .list<H>("hosts", &D::hosts, host_schema(), 1, [](size_t) { return H{}; },
-               "the hosts and what runs on each")
+      .list<H>(
+          "hosts", &D::hosts, host_schema(), 1, [](size_t) { return H{}; },
+          "the hosts and what runs on each")
       .after_load(check_hosts);
   return s;
 }

@@ -29,7 +29,7 @@ struct DeploymentConfig {
   std::string match = "deploy/matches/default.yaml";  // the match every host plays
   std::string install_dir = "/opt/quadsoccer";        // the project (build/bin) on every host
   std::string bin_dir;  // the programs on every host; "" = install_dir/build/bin
-  std::string plan_dir = "/etc/quadsoccer";           // where each host's plan folder is copied
+  std::string plan_dir = "/etc/quadsoccer";  // where each host's plan folder is copied
   std::string secure;  // "": no DDS Security; else the folder of `secure init` on every host
   double start_timeout = 120;  // s wall the simulator waits for every process on every host
   int viewer_port = 8080;

@@ -70,8 +70,8 @@ std::string listed(const char* what, const std::vector<std::string>& v) {
 
 std::string account_text(const Account& a) {
   std::string s;
-  for (const std::string& part : {listed("replaced", a.replaced), listed("added", a.added),
-                                  listed("kept", a.kept)})
+  for (const std::string& part :
+       {listed("replaced", a.replaced), listed("added", a.added), listed("kept", a.kept)})
     if (!part.empty()) s += (s.empty() ? "" : "; ") + part;
   return s.empty() ? "nothing to merge" : s;
 }

@@ -1,7 +1,5 @@
 #include "common/dds/dds.hpp"
 
-#include "common/dds/config_merge.hpp"
-
 #include <pthread.h>
 #include <signal.h>
 
@@ -14,6 +12,8 @@
 #include <set>
 #include <sstream>
 #include <thread>
+
+#include "common/dds/config_merge.hpp"
 
 namespace qs::dds {
 
@@ -79,7 +79,8 @@ std::string domain_config_xml(const DomainConfig& config, std::string* merged) {
   const ConfigMerge m = merge_config_xml(loopback_config_xml(config), buf.str());
   if (!m.error.empty())
     throw std::invalid_argument("DDS configuration file '" + config.config_file + "': " + m.error);
-  if (merged) *merged = "dds: " + config.config_file + " merged into the project's settings: " + m.account;
+  if (merged)
+    *merged = "dds: " + config.config_file + " merged into the project's settings: " + m.account;
   return m.xml;
 }
 

@@ -1,10 +1,11 @@
 // A user's DDS configuration merged into the project's: the user's elements replace or add,
 // the project's others stay, the account names each, and Cyclone takes the result.
+#include "common/dds/config_merge.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "common/dds/config_merge.hpp"
 #include "common/dds/dds.hpp"
 #include "common/testing/child_process.hpp"
 #include "common/testing/test_domain.hpp"
@@ -49,8 +50,8 @@ TEST(ConfigMerge, AListIsReplacedWholeNotMergedEntryByEntry) {
 
 TEST(ConfigMerge, RefusesWhatIsNoConfigurationWithTheFileName) {
   EXPECT_NE(dds::merge_config_xml(dds::loopback_config_xml({}), "<CycloneDDS><Domain>").error, "");
-  EXPECT_NE(dds::merge_config_xml(dds::loopback_config_xml({}), "<Other/>").error.find(
-                "expected <CycloneDDS><Domain"),
+  EXPECT_NE(dds::merge_config_xml(dds::loopback_config_xml({}), "<Other/>")
+                .error.find("expected <CycloneDDS><Domain"),
             std::string::npos);
   test_support::TempDir dir;
   std::ofstream(dir.file("bad.xml")) << "<CycloneDDS><Domain>";
@@ -60,8 +61,7 @@ TEST(ConfigMerge, RefusesWhatIsNoConfigurationWithTheFileName) {
     c.validate();
     FAIL() << "an unclosed element passed";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.xml': not valid XML"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.xml': not valid XML"), std::string::npos) << e.what();
   }
 }
 
@@ -75,8 +75,8 @@ TEST(ConfigMerge, AParticipantRunsOnTheMergedConfiguration) {
   c.config_file = dir.file("user.xml");
   std::string merged;
   const std::string xml = dds::domain_config_xml(c, &merged);
-  EXPECT_EQ(merged.rfind("dds: " + dir.file("user.xml") + " merged into the project's settings: ", 0),
-            0u)
+  EXPECT_EQ(
+      merged.rfind("dds: " + dir.file("user.xml") + " merged into the project's settings: ", 0), 0u)
       << merged;
   dds::Participant p(c, "merge-test");
   EXPECT_GT(p.handle(), 0);

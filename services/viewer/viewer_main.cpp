@@ -41,7 +41,8 @@ std::optional<int> parse(int argc, char** argv, Flags& f) {
   app.add_option("--domain", f.domain, "view the live match on this DDS domain (0..230)")
       ->check(CLI::Range(0u, kMaxDomainId));
   app.add_option("--match", f.match, "live: the match file (field, rule names, tick)");
-  app.add_option("--dds-config", f.dds_config, "live: Cyclone XML merged over the loopback settings");
+  app.add_option("--dds-config", f.dds_config,
+                 "live: Cyclone XML merged over the loopback settings");
   app.add_option("--bind", f.bind, "address to listen on (default 127.0.0.1)");
   app.add_option("--port", f.port, "port to listen on (default 8080)");
   app.add_option("--duration", f.duration, "stop after this many wall seconds (0 = never)")

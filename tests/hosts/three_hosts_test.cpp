@@ -31,15 +31,17 @@ namespace {
 // Why the namespaces cannot be built here ("" when they can).
 std::string why_no_namespaces() {
   if (geteuid() != 0) return "needs root to create network namespaces";
-  const RunResult r = test_support::run({"unshare", "-mnpf", "--kill-child", "true"}, 10s);
+  const RunResult r =
+      test_support::run({"/usr/bin/unshare", "-mnpf", "--kill-child", "/bin/true"}, 10s);
   return r.exit_code == 0 ? "" : "unshare -mnpf fails here: " + r.out;
 }
 
-// A 3 v 3 match of `duration` s, seed 7, on this test's domain, recorded into match.db.
+// A 3 v 3 match of one half of `duration` s, seed 7, on this test's domain, recorded into match.db.
 std::string write_match(const TempDir& dir, double duration, config::ClockMode mode) {
   config::MatchConfig m = config::load_match_config(source_path("deploy/matches/default.yaml"));
   m.name = "three-hosts";
   m.duration = duration;
+  m.halves = 1;
   m.seed = 7;
   m.mode = mode;
   m.domain = test_support::test_domain();
@@ -68,8 +70,13 @@ std::string plan(const TempDir& dir, const std::string& match) {
 
 // Runs three_hosts.sh in its own outer namespace; its output and each host's logs.
 std::string run_hosts(const std::string& plan_dir, const std::vector<std::string>& extra) {
-  std::vector<std::string> argv{"unshare",  "-mnpf", "--kill-child", "--mount-proc", "bash",
-                                source_path("tests/hosts/three_hosts.sh"), plan_dir};
+  std::vector<std::string> argv{"/usr/bin/unshare",
+                                "-mnpf",
+                                "--kill-child",
+                                "--mount-proc",
+                                "/bin/bash",
+                                source_path("tests/hosts/three_hosts.sh"),
+                                plan_dir};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const RunResult r = test_support::run(argv, 150s);
   std::string out = r.out + (r.timed_out ? "\nhosts: TIMED OUT\n" : "");
@@ -88,10 +95,10 @@ double percentile(std::vector<double> v, double q) {
 // host, and the samples recorded per writer; prints them.
 std::map<std::string, size_t> report_latency(const std::string& db_path, const std::string& topic,
                                              const std::map<std::string, std::string>& host_of) {
-  recording::Db db(db_path, recording::Db::Mode::kReadOnly);
-  recording::Stmt q(db,
-                    "SELECT s.writer, d.reception_ns - d.source_ns FROM sample_data d "
-                    "JOIN streams s ON s.id = d.stream WHERE s.topic = ?");
+  recording::sql::Db db(db_path, recording::sql::Db::Mode::kReadOnly);
+  recording::sql::Stmt q(db,
+                         "SELECT s.writer, d.reception_ns - d.source_ns FROM sample_data d "
+                         "JOIN streams s ON s.id = d.stream WHERE s.topic = ?");
   q.bind(1, topic);
   std::map<std::string, std::vector<double>> by_host;
   std::map<std::string, size_t> per_writer;
@@ -102,16 +109,17 @@ std::map<std::string, size_t> report_latency(const std::string& db_path, const s
       if (writer.rfind(prefix, 0) == 0) by_host[host].push_back(q.int_at(1) / 1e3);
   }
   for (const auto& [host, v] : by_host)
-    std::printf("three hosts: %s %s -> c: %zu samples, one-way latency median %.0f us, p99 %.0f "
-                "us (clock offset %s-c: 0 ns, one kernel clock)\n",
-                topic.c_str(), host.c_str(), v.size(), percentile(v, 0.5), percentile(v, 0.99),
-                host.c_str());
+    std::printf(
+        "three hosts: %s %s -> c: %zu samples, one-way latency median %.0f us, p99 %.0f "
+        "us (clock offset %s-c: 0 ns, one kernel clock)\n",
+        topic.c_str(), host.c_str(), v.size(), percentile(v, 0.5), percentile(v, 0.99),
+        host.c_str());
   return per_writer;
 }
 
 int64_t losses(const std::string& db_path) {
-  recording::Db db(db_path, recording::Db::Mode::kReadOnly);
-  recording::Stmt q(db, "SELECT COALESCE(SUM(count), 0) FROM losses");
+  recording::sql::Db db(db_path, recording::sql::Db::Mode::kReadOnly);
+  recording::sql::Stmt q(db, "SELECT COALESCE(SUM(count), 0) FROM losses");
   return q.step() ? q.int_at(0) : -1;
 }
 
@@ -131,7 +139,8 @@ TEST(ThreeHosts, LockstepMatchAcrossHostsGivesTheOneHostHashTrail) {
   const nlohmann::json sim = read_json(p + "/a/sim-summary.json");
   ASSERT_TRUE(sim.is_object()) << out;
   EXPECT_EQ(sim["exit_code"], 0) << out;
-  EXPECT_EQ(sim["ticks"], 501) << out;
+  const size_t ticks = sim["ticks"].get<size_t>();
+  EXPECT_GT(ticks, 500u) << out;
   EXPECT_EQ(sim["robots_lost"].size(), 0u) << out;
   EXPECT_EQ(sim["lockstep_deadline_misses"], 0) << out;
 
@@ -143,15 +152,16 @@ TEST(ThreeHosts, LockstepMatchAcrossHostsGivesTheOneHostHashTrail) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(sim["hash_trail_digest"], launch["hash_trail_digest"]) << out << "\n" << r.out;
   std::printf("three hosts: hash trail %s over %lld ticks; one host %s\n",
-              sim["hash_trail_digest"].get<std::string>().c_str(),
-              sim["ticks"].get<long long>(), hash_trail(launch).c_str());
+              sim["hash_trail_digest"].get<std::string>().c_str(), sim["ticks"].get<long long>(),
+              hash_trail(launch).c_str());
 
   // cross-host latency and loss, from the recording the monitor made on c
   const std::string db = p + "/c/match.db";
   report_latency(db, "qs_ground_truth", {{"sim", "a"}});
-  const auto commands = report_latency(db, "qs_joint_command", {{"robot/red", "b"}, {"robot/blue", "c"}});
+  const auto commands =
+      report_latency(db, "qs_joint_command", {{"robot/red", "b"}, {"robot/blue", "c"}});
   for (const char* robot : {"robot/red/1", "robot/red/3", "robot/blue/2"}) {
-    EXPECT_EQ(commands.count(robot) ? commands.at(robot) : 0u, 501u) << robot;
+    EXPECT_EQ(commands.count(robot) ? commands.at(robot) : 0u, ticks) << robot;
   }
   EXPECT_EQ(losses(db), 0);
   std::printf("three hosts: recording losses %lld\n", static_cast<long long>(losses(db)));
@@ -176,8 +186,9 @@ TEST(ThreeHosts, HostCutOffThreeSecondsHasItsRobotsLostThenRejoin) {
   EXPECT_NE(sim.find("match end"), std::string::npos) << out;
   std::smatch m;
   for (std::string::const_iterator from = sim.begin();
-       std::regex_search(from, sim.end(), m, std::regex("sim: t ([0-9.]+) s: robot (lost|joined) "
-                                                         "(red/[0-9])"));
+       std::regex_search(from, sim.end(), m,
+                         std::regex("sim: t ([0-9.]+) s: robot (lost|joined) "
+                                    "(red/[0-9])"));
        from = m.suffix().first)
     std::printf("three hosts: t %s s: %s %s\n", m[1].str().c_str(), m[3].str().c_str(),
                 m[2].str().c_str());

@@ -23,7 +23,8 @@ std::string on_hosts(const std::string& path, const std::string& install_dir) {
 }
 
 std::string bin(const DeploymentConfig& d, const std::string& exe) {
-  const fs::path dir = d.bin_dir.empty() ? fs::path(d.install_dir) / "build" / "bin" : fs::path(d.bin_dir);
+  const fs::path dir =
+      d.bin_dir.empty() ? fs::path(d.install_dir) / "build" / "bin" : fs::path(d.bin_dir);
   return (dir / exe).string();
 }
 
@@ -51,10 +52,11 @@ ProcessPlan sim_process(const DeploymentConfig& d, const MatchConfig& m, bool mo
 
 ProcessPlan robot_process(const DeploymentConfig& d, const MatchConfig& m, const RobotKey& k) {
   const std::string team = team_name(k.team), number = std::to_string(k.number);
-  return with_common({"robot-" + team + "-" + number,
-                      {bin(d, "quadsoccer-robot"), "--team", team, "--number", number, "--match",
-                       "match.yaml", "--summary", "robot-" + team + "-" + number + "-summary.json"}},
-                     d, m);
+  return with_common(
+      {"robot-" + team + "-" + number,
+       {bin(d, "quadsoccer-robot"), "--team", team, "--number", number, "--match", "match.yaml",
+        "--summary", "robot-" + team + "-" + number + "-summary.json"}},
+      d, m);
 }
 
 ProcessPlan monitor_process(const DeploymentConfig& d, const MatchConfig& m) {
@@ -120,9 +122,10 @@ std::vector<HostPlan> make_plan(const DeploymentConfig& d, const MatchConfig& ma
 std::string command_line(const std::vector<std::string>& argv) {
   std::string s;
   for (const auto& w : argv) {
-    const bool plain = !w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyz"
-                                                         "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                         "0123456789-_./=:,+@") == std::string::npos;
+    const bool plain = !w.empty() && w.find_first_not_of(
+                                         "abcdefghijklmnopqrstuvwxyz"
+                                         "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                         "0123456789-_./=:,+@") == std::string::npos;
     std::string q = w;
     if (!plain) {
       q = "'";
@@ -141,15 +144,16 @@ void write_file(const fs::path& path, const std::string& text, bool executable =
   out << text;
   out.close();
   if (!out) throw std::runtime_error("cannot write " + path.string());
-  if (executable) fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec |
-                                            fs::perms::others_exec,
-                                  fs::perm_options::add);
+  if (executable)
+    fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                    fs::perm_options::add);
 }
 
 std::string run_script(const HostPlan& hp, const DeploymentConfig& d) {
   std::string s =
       "#!/bin/sh\n"
-      "# Host '" + hp.host.name + "' (" + hp.host.address + ") of deployment '" + d.name +
+      "# Host '" +
+      hp.host.name + "' (" + hp.host.address + ") of deployment '" + d.name +
       "', written by ./quadsoccer deploy plan.\n"
       "# Starts this host's processes (each logs to NAME.log here) and waits for them;\n"
       "# Ctrl-C or SIGTERM stops them. ./run.sh NAME... starts only those.\n"
@@ -168,15 +172,20 @@ std::string run_script(const HostPlan& hp, const DeploymentConfig& d) {
 std::string unit_file(const HostPlan& hp, const ProcessPlan& p, const DeploymentConfig& d) {
   return "# written by ./quadsoccer deploy plan\n"
          "[Unit]\n"
-         "Description=quadsoccer " + p.name + " (deployment " + d.name + ", host " + hp.host.name +
+         "Description=quadsoccer " +
+         p.name + " (deployment " + d.name + ", host " + hp.host.name +
          ")\n"
          "After=network-online.target\n"
          "Wants=network-online.target\n"
          "PartOf=quadsoccer.target\n\n"
          "[Service]\n"
          "Type=simple\n"
-         "WorkingDirectory=" + d.plan_dir + "\n"
-         "ExecStart=" + command_line(p.argv) + "\n"
+         "WorkingDirectory=" +
+         d.plan_dir +
+         "\n"
+         "ExecStart=" +
+         command_line(p.argv) +
+         "\n"
          "Restart=no\n"
          "KillSignal=SIGTERM\n"
          "TimeoutStopSec=10\n\n"
@@ -189,9 +198,11 @@ std::string target_file(const HostPlan& hp, const DeploymentConfig& d) {
   for (const auto& p : hp.processes) wants += " quadsoccer-" + p.name + ".service";
   return "# written by ./quadsoccer deploy plan\n"
          "[Unit]\n"
-         "Description=quadsoccer: every process of host " + hp.host.name + " (deployment " +
-         d.name + ")\n"
-         "Wants=" + wants.substr(wants.empty() ? 0 : 1) + "\n";
+         "Description=quadsoccer: every process of host " +
+         hp.host.name + " (deployment " + d.name +
+         ")\n"
+         "Wants=" +
+         wants.substr(wants.empty() ? 0 : 1) + "\n";
 }
 
 }  // namespace
@@ -202,8 +213,8 @@ void write_plan(const std::vector<HostPlan>& plan, const DeploymentConfig& d,
     const fs::path dir = fs::path(out_dir) / hp.host.name;
     std::error_code ec;
     fs::create_directories(dir / "systemd", ec);
-    if (ec) throw std::runtime_error("cannot create " + (dir / "systemd").string() + ": " +
-                                     ec.message());
+    if (ec)
+      throw std::runtime_error("cannot create " + (dir / "systemd").string() + ": " + ec.message());
     write_file(dir / "dds.xml", hp.dds_xml + "\n");
     write_file(dir / "match.yaml",
                "# effective match written by ./quadsoccer deploy plan\n" + hp.match_yaml);

@@ -19,11 +19,11 @@ int plan(const std::string& file, std::string out) {
     const auto hosts = deploy::make_plan(d, m);
     deploy::write_plan(hosts, d, out);
     std::cout << "deploy plan '" << d.name << "': match '" << m.name << "' (" << m.robots().size()
-              << " robots, domain " << m.domain << (d.secure.empty() ? "" : ", secure")
-              << ") on " << hosts.size() << " hosts, in " << out << "/\n";
+              << " robots, domain " << m.domain << (d.secure.empty() ? "" : ", secure") << ") on "
+              << hosts.size() << " hosts, in " << out << "/\n";
     for (const auto& h : hosts) {
-      std::cout << "  " << h.host.name << " (" << h.host.address << ", " << h.host.interface
-                << "):";
+      std::cout << "  " << h.host.name << " (" << h.host.address << ", "
+                << h.host.interface << "):";
       for (const auto& p : h.processes) std::cout << " " << p.name;
       std::cout << "\n";
     }

@@ -1,12 +1,13 @@
 // The deployment file and `deploy plan`: what each host's folder holds, and the one-line
 // refusals of a deployment that does not fit its match.
+#include "tools/deploy/deploy_plan.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "common/dds/dds.hpp"
 #include "common/testing/child_process.hpp"
-#include "tools/deploy/deploy_plan.hpp"
 
 using namespace qs;
 using namespace qs::test_support;
@@ -23,8 +24,7 @@ config::MatchConfig default_match() {
 
 size_t count(const std::string& text, const std::string& needle) {
   size_t n = 0;
-  for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
-    ++n;
+  for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
   return n;
 }
 
@@ -128,8 +128,8 @@ TEST(DeployPlan, RefusesBadDeploymentFilesWithTheKey) {
 TEST(DeployPlan, CommandLineExitsTwoWithOneLineOnBadInput) {
   TempDir dir;
   std::ofstream(dir.file("d.yaml")) << "hosts: []\n";
-  const RunResult r = run({bin("quadsoccer-deploy"), "plan", dir.file("d.yaml"), "--out",
-                           dir.file("out")});
+  const RunResult r =
+      run({bin("quadsoccer-deploy"), "plan", dir.file("d.yaml"), "--out", dir.file("out")});
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_EQ(count(r.out, "\n"), 1u) << r.out;
   EXPECT_NE(r.out.find("hosts"), std::string::npos) << r.out;
