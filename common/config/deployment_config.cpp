@@ -151,7 +151,6 @@ DeploymentConfig load_deployment_config(const std::string& path) {
   d.file = path;
   const MapReader r(load_file(path), path);
   deployment_schema().load(r, d);
-  if (!r.has("hosts")) r.fail("hosts", "is required");
   return d;
 }
 

@@ -48,14 +48,35 @@ wait_sim_log() {
   done
   return 1
 }
+now() { date +%s.%N; }
+since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
+count() { grep -c "$1" "$plan/a/sim.log" 2>/dev/null || true; }
+# the cut: the link down for cut_s s, watching a's log for the first robot declared lost;
+# then up, watching until every robot lost meanwhile has joined again (up to 20 s)
+cut() {
+  local joined_before lost_after="" t_cut t_plug
+  joined_before=$(count "robot joined")
+  ip link set "v$cut_host" down
+  t_cut=$(now)
+  say "cut $cut_host"
+  while awk -v a="$t_cut" -v b="$(now)" -v s="$cut_s" 'BEGIN { exit !(b - a < s) }'; do
+    [ -z "$lost_after" ] && [ "$(count "robot lost")" -gt 0 ] && lost_after=$(since "$t_cut")
+    sleep 0.05
+  done
+  ip link set "v$cut_host" up
+  t_plug=$(now)
+  say "plugged $cut_host after $(since "$t_cut") s; first robot lost ${lost_after:-never} s after the cut"
+  for _ in $(seq 400); do
+    [ "$(count "robot lost")" -gt 0 ] &&
+      [ "$(count "robot joined")" -ge $((joined_before + $(count "robot lost"))) ] && break
+    sleep 0.05
+  done
+  say "every lost robot joined again $(since "$t_plug") s after the plug ($(count "robot lost") lost, $(($(count "robot joined") - joined_before)) joined)"
+}
 if [ -n "$cut_host" ]; then
   if wait_sim_log "kick-off" 60; then
     sleep 2
-    ip link set "v$cut_host" down
-    say "cut $cut_host at $(date +%s.%N)"
-    sleep "$cut_s"
-    ip link set "v$cut_host" up
-    say "plugged $cut_host at $(date +%s.%N)"
+    cut
   else
     say "no kick-off within 60 s"
   fi

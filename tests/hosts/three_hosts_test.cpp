@@ -185,6 +185,9 @@ TEST(ThreeHosts, HostCutOffThreeSecondsHasItsRobotsLostThenRejoin) {
     EXPECT_EQ(sim.find(std::string("robot lost ") + robot), std::string::npos) << out;
   EXPECT_NE(sim.find("match end"), std::string::npos) << out;
   std::smatch m;
+  for (const char* line : {"hosts: plugged [^\n]*", "hosts: every lost robot[^\n]*"})
+    if (std::regex_search(out, m, std::regex(line)))
+      std::printf("three hosts: %s\n", m[0].str().substr(7).c_str());
   for (std::string::const_iterator from = sim.begin();
        std::regex_search(from, sim.end(), m,
                          std::regex("sim: t ([0-9.]+) s: robot (lost|joined) "
