@@ -20,7 +20,8 @@ int plan(const std::string& file, std::string out) {
     deploy::write_plan(hosts, d, out);
     std::cout << "deploy plan '" << d.name << "': match '" << m.name << "' (" << m.robots().size()
               << " robots, domain " << m.domain << (d.secure.empty() ? "" : ", secure") << ") on "
-              << hosts.size() << " hosts, in " << out << "/\n";
+              << hosts.size() << (hosts.size() == 1 ? " host" : " hosts") << ", in " << out
+              << "/\n";
     for (const auto& h : hosts) {
       std::cout << "  " << h.host.name << " (" << h.host.address << ", "
                 << h.host.interface << "):";
