@@ -102,6 +102,7 @@ TEST(BadInput, EveryProgramsBadFlagIsOneLineNamingItAndExitTwo) {
       {"quadsoccer-vision", "quadsoccer-vision"},
       {"quadsoccer-calibrate", "quadsoccer-calibrate"},
       {"quadsoccer-gait-test", "quadsoccer-gait-test"},
+      {"quadsoccer-deploy", "quadsoccer deploy"},
       {"match_bench", "match_bench"},
       {"dds_latency_bench", "dds_latency_bench"},
       {"recording_bench", "recording_bench"},
