@@ -26,9 +26,9 @@ struct TeamConfig {
 };
 
 struct LearningConfig {
-  double C = 120.0;                          // weight gained by the selected rule on a ball touch
-  double B = 3000.0;                         // weight gained on a goal
-  double epsilon = 0.003;                    // decay per 200 ms cycle of rules that did not fire
+  double C = 120.0;         // weight gained by the selected rule on a ball touch
+  double B = 3000.0;        // weight gained on a goal
+  double epsilon = 0.003;   // decay per 200 ms cycle of rules that did not fire
   std::string weights_dir;  // "" = fresh weights; a folder: loaded at the start, saved at the end
   bool operator==(const LearningConfig&) const = default;
 };

@@ -15,6 +15,7 @@
 #include <regex>
 
 #include "common/config/match_config.hpp"
+#include "common/recording/log_reader.hpp"
 #include "common/recording/sqlite.hpp"
 #include "common/testing/test_domain.hpp"
 #include "tests/integration/harness.hpp"
@@ -95,19 +96,22 @@ double percentile(std::vector<double> v, double q) {
 // host, and the samples recorded per writer; prints them.
 std::map<std::string, size_t> report_latency(const std::string& db_path, const std::string& topic,
                                              const std::map<std::string, std::string>& host_of) {
-  recording::sql::Db db(db_path, recording::sql::Db::Mode::kReadOnly);
-  recording::sql::Stmt q(db,
-                         "SELECT s.writer, d.reception_ns - d.source_ns FROM sample_data d "
-                         "JOIN streams s ON s.id = d.stream WHERE s.topic = ?");
-  q.bind(1, topic);
+  // through the recording's reader: its samples may sit in compressed blocks
+  const recording::LogReader reader(db_path);
+  std::map<int64_t, std::string> writer_of;
+  for (const auto& st : reader.streams())
+    if (st.topic == topic) writer_of[st.id] = st.writer;
   std::map<std::string, std::vector<double>> by_host;
   std::map<std::string, size_t> per_writer;
-  while (q.step()) {
-    const std::string writer = q.text_at(0);
-    ++per_writer[writer];
+  reader.for_each_of({topic}, [&](const recording::LoggedSample& smp) {
+    const auto w = writer_of.find(smp.stream);
+    if (w == writer_of.end()) return true;
+    ++per_writer[w->second];
     for (const auto& [prefix, host] : host_of)
-      if (writer.rfind(prefix, 0) == 0) by_host[host].push_back(q.int_at(1) / 1e3);
-  }
+      if (w->second.rfind(prefix, 0) == 0)
+        by_host[host].push_back(static_cast<double>(smp.reception_ns - smp.source_ns) / 1e3);
+    return true;
+  });
   for (const auto& [host, v] : by_host)
     std::printf(
         "three hosts: %s %s -> c: %zu samples, one-way latency median %.0f us, p99 %.0f "
