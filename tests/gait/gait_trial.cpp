@@ -304,6 +304,7 @@ KickResult run_kick(const Options& o, const model::RobotModel& robot, int run) {
       kick.kick_leg =
           left ? MotionRequest::KickLeg::kFrontLeft : MotionRequest::KickLeg::kFrontRight;
       kick.kick_ball_y = res.p_BodyBall0.y();
+      kick.kick_ball_x = res.p_BodyBall0.x();
       loco.set_request(kick);
     }
     const auto& cmd = loco.tick(kTick, world.robot_sensors(0).accelerometer);

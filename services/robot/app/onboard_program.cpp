@@ -86,6 +86,7 @@ locomotion::MotionRequest to_request(const strategy::StrategyOutput& o) {
     r.kick_leg = o.kick_left ? locomotion::MotionRequest::KickLeg::kFrontLeft
                              : locomotion::MotionRequest::KickLeg::kFrontRight;
     r.kick_ball_y = o.kick_ball_y;
+    r.kick_ball_x = o.kick_ball_x;
     return r;
   }
   switch (o.motion.kind) {

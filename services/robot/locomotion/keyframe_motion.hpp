@@ -24,6 +24,7 @@
 // rolls onto its right side, from where the right-side stand-up follows.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -100,31 +101,52 @@ KeyframeMotion make_tip_over(FallSide side, const LegJoints& stand,
 KeyframeMotion make_roll_over(const LegJoints& stand, const StandUpParameters& params);
 
 struct KickParameters {
-  double shift_fraction = 0.7;       // body moved this fraction from G toward the support centroid
-  double lift = 0.04;                // m, kicking paw raised above the ground
-  double draw_back = 0.045;          // m, paw drawn back behind its foothold before the strike
-  double reach = 0.085;              // m, paw ahead of its stand foothold at the end of the strike
-  double strike_height = 0.03;       // m, paw centre above its ground height during the strike
-                                     // (the ball's centre is 0.03 m above a paw's centre)
-  double max_aim_offset = 0.025;     // m, the strike moves sideways to the ball by at most this
-  double strike_speed_fraction = 1;  // of the servos' max_speed, the strike's joint speed
+  double shift_fraction = 0.2;    // body moved this fraction from G toward the support centroid
+  double raise = 0.02;            // m, support legs stretched: the hips this much higher
+  double lift = 0.04;             // m, kicking paw raised above the ground
+  double draw_back = 0.035;       // m, the whip's run-up: paw travel before the contact
+  double follow_through = 0.03;   // m, the whip's paw travel after the contact
+  double reach = 0.085;           // m, the contact lies at most this far ahead of the foothold
+  double contact_x = 0.045;       // m, contact ahead of the foothold when the ball's x is unknown
+  double contact_gap = 0.05;      // m, paw centre behind the ball's centre at the contact
+                                  // (ball radius + paw radius)
+  double strike_height = 0.015;   // m, paw centre above its ground height at the contact:
+                                  // 1.5 cm below the ball's centre (0.03 m above a paw's), so
+                                  // the rising paw lifts the ball a little into a roll
+  double max_rise = 0.6;          // the paw may rise at most this fraction of its forward
+                                  // speed at the contact (top spin), never sink
+  double max_aim_offset = 0.025;  // m, the strike moves sideways to the ball by at most this
+  double strike_speed_fraction = 1;  // of the servos' max_speed, the fastest joint's speed
   double shift_time = 0.3;           // s
   double lift_time = 0.25;           // s, lift and draw back
-  double strike_time = 0.05;         // s, the strike's least duration (it runs at the speed)
   double retract_time = 0.3;         // s
   double lower_time = 0.2;           // s
   double unshift_time = 0.3;         // s
   void validate() const;
 };
 
+// The joint rates of a whip at pose q of `leg`: rotator and knee (and the elevator holding
+// the paw's line) at most `vmax`, giving the paw the most forward (+x) speed with a rise of
+// at most max_rise of it. `forward` and `rise` are the paw's speeds (m/s, trunk frame).
+struct WhipRates {
+  Eigen::Vector3d rate = Eigen::Vector3d::Zero();  // rad/s, rotator, elevator, knee
+  double forward = 0.0;
+  double rise = 0.0;
+};
+WhipRates whip_rates(const model::RobotModel& model, int leg, const Eigen::Vector3d& q, double vmax,
+                     double max_rise);
+
 // A kick with front leg `leg` (0 FL or 3 FR) from the stand footholds of `geometry`;
-// the body first shifts over the other three paws. The paw strikes straight ahead (+x) at
-// constant joint speed (strike_speed_fraction of the servo limit), on the line y = the
-// paw's stand foothold + `ball_dy` (the ball's lateral offset from that line, clamped to
-// max_aim_offset): a paw meeting the ball's centre sends it along the body axis.
-// Unreachable paw targets are clamped.
+// the body first shifts over the other three paws. The paw meets the ball in a whip: on a
+// straight line in joint space through the contact pose (paw centre contact_gap behind the
+// ball's centre, at its height, on its line), at the whip_rates of that pose, so that the
+// fastest joint runs at strike_speed_fraction of the servo limit at the contact. `ball_dx`,
+// `ball_dy`: the ball's centre ahead of / across from the kicking paw's stand foothold (m,
+// trunk frame); NaN: unknown (contact_x ahead, on the paw's own line). Offsets are clamped
+// (reach, max_aim_offset), and so are unreachable paw targets.
 KeyframeMotion make_kick(const LegKinematics& kinematics, const GaitGeometry& geometry, int leg,
-                         const KickParameters& params, double ball_dy = 0.0);
+                         const KickParameters& params, double ball_dy = 0.0,
+                         double ball_dx = std::numeric_limits<double>::quiet_NaN());
 
 // A plain move to `target` in `duration` seconds (e.g. back to the stand).
 KeyframeMotion make_move(const std::string& name, const LegJoints& target, double duration);

@@ -70,7 +70,8 @@ void Locomotion::start_kick(double dt) {
   const bool left = kick_request_.kick_leg == MotionRequest::KickLeg::kFrontLeft;
   const int leg = left ? model::kFrontLeft : model::kFrontRight;
   const double ball_dy = kick_request_.kick_ball_y - geometry_.neutral[leg].y();
-  motion_ = make_kick(kinematics_, geometry_, leg, params_.kick, ball_dy);
+  const double ball_dx = kick_request_.kick_ball_x - geometry_.neutral[leg].x();
+  motion_ = make_kick(kinematics_, geometry_, leg, params_.kick, ball_dy, ball_dx);
   script_ = Script::kKick;
   motion_.start(command_.legs);
   command_.legs = motion_.step(dt);

@@ -67,6 +67,9 @@ struct MotionRequest {
   // strikes on that line (within KickParameters::max_aim_offset of its foothold's). NaN:
   // unknown, the paw strikes on its own line
   double kick_ball_y = std::numeric_limits<double>::quiet_NaN();
+  // kicks: the ball's centre ahead of the body centre (m, body frame), as last seen; the
+  // whip meets it there (within KickParameters::reach). NaN: unknown
+  double kick_ball_x = std::numeric_limits<double>::quiet_NaN();
   // head: the body-frame direction to look at; the pan follows it at a limited rate
   double head_pan = 0.0;   // rad, target azimuth, positive left
   double head_tilt = 0.0;  // rad, target tilt, positive up

@@ -223,6 +223,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
     out.motion = MotionIntent{};
   } else if (out.kick) {
     out.kick_ball_y = w.ball.p_Body.y();
+    out.kick_ball_x = w.ball.p_Body.x();
   }
   if (!out.kick)
     if (const std::optional<StrategyOutput> freeing = behaviours_.free_trapped_ball(w)) {

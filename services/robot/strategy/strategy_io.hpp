@@ -94,6 +94,7 @@ struct StrategyOutput {
   bool kick_left = false;  // with the front-left leg (the ball lies left of the body axis)
   // m, body frame: the ball's y when the kick was asked for (the paw strikes on that line)
   double kick_ball_y = std::numeric_limits<double>::quiet_NaN();
+  double kick_ball_x = std::numeric_limits<double>::quiet_NaN();  // m, body frame, ahead
 };
 
 }  // namespace qs::strategy

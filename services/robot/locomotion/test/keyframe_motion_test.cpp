@@ -111,40 +111,79 @@ TEST(Kick, KeepsGInsideTheSupportTriangleWhileThePawIsUp) {
       worst = std::min(worst, support_margin(support, g));
       reach = std::max(reach, w.model.paw_position(leg, leg_q(q, leg)).x());
     }
-    EXPECT_GT(worst, 0.01) << "leg " << leg;
+    // G stays inside the support triangle, statically, with the paw up (the whip itself is
+    // over in about 0.1 s; gait-test --gait kick --runs 50: 50 of 50 kickers upright)
+    EXPECT_GT(worst, 0.003) << "leg " << leg;
     EXPECT_GT(reach, w.loco.geometry().neutral[leg].x() + 0.03);
-    EXPECT_LE(m.peak_speed(), w.model.leg_limits[0].max_speed + 1e-9);
     EXPECT_EQ(m.at(m.duration()), w.loco.stand_joints());
   }
 }
 
-TEST(Kick, StrikesOnTheBallsLineAtConstantSpeedWithinTheServoLimit) {
+// Frame `name` of m and the joint targets before it.
+std::pair<const Keyframe*, LegJoints> frame_named(const KeyframeMotion& m, const std::string& name,
+                                                  const LegJoints& from) {
+  LegJoints prev = from;
+  for (const Keyframe& f : m.frames()) {
+    if (f.name == name) return {&f, prev};
+    prev = f.q;
+  }
+  return {nullptr, prev};
+}
+
+TEST(Kick, TargetsMoveWithinTheServoLimitButTheWhipsLead) {
+  const World w;
+  const double vmax = w.model.leg_limits[0].max_speed;
+  for (int leg : {model::kFrontLeft, model::kFrontRight}) {
+    const KeyframeMotion m = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, {}, 0.0, 0.11);
+    LegJoints prev = w.loco.stand_joints();
+    for (const Keyframe& f : m.frames()) {
+      for (size_t j = 0; j < prev.size(); ++j) {
+        const double step = std::abs(f.q[j] - prev[j]);
+        if (f.name == "whip-start")  // one tick's jump ahead by the servo's lag at vmax
+          EXPECT_LE(step, vmax / w.model.servo.gain + vmax * f.duration + 1e-9) << j;
+        else
+          EXPECT_LE((f.linear ? 1.0 : 1.5) * step / f.duration, vmax + 1e-9) << f.name << j;
+      }
+      prev = f.q;
+    }
+  }
+}
+
+TEST(Kick, WhipRunsItsFastestJointAtTheLimitAndDrivesThePawForward) {
   const World w;
   const KickParameters p;
+  const double vmax = w.model.leg_limits[0].max_speed;
   for (int leg : {model::kFrontLeft, model::kFrontRight}) {
-    KeyframeMotion straight = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p, 0.0);
-    const KeyframeMotion aside = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p, 0.015);
-    const KeyframeMotion far = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p, 0.2);
-    double vmax = 0;
-    for (size_t f = 0; f < straight.frames().size(); ++f) {
-      if (straight.frames()[f].name != "strike") continue;
-      ASSERT_TRUE(straight.frames()[f].linear);
-      const Eigen::Vector3d a = w.model.paw_position(leg, leg_q(straight.frames()[f].q, leg));
-      const Eigen::Vector3d b = w.model.paw_position(leg, leg_q(aside.frames()[f].q, leg));
-      const Eigen::Vector3d c = w.model.paw_position(leg, leg_q(far.frames()[f].q, leg));
-      // (the strike's last target lies at the edge of reach: clamped by under a millimetre)
-      EXPECT_NEAR(b.y() - a.y(), 0.015, 1e-3) << "the paw moves onto the ball's line";
-      EXPECT_NEAR(c.y() - a.y(), p.max_aim_offset, 1e-3) << "by at most max_aim_offset";
-      EXPECT_NEAR(a.z(), w.loco.geometry().ground_z + p.strike_height, 1e-3);
-      const LegJoints& prev = straight.frames()[f - 1].q;
-      for (size_t j = 0; j < prev.size(); ++j)
-        vmax = std::max(
-            vmax, std::abs(straight.frames()[f].q[j] - prev[j]) / straight.frames()[f].duration);
+    const Eigen::Vector3d foothold(w.loco.geometry().neutral[leg].x() + 0.05,
+                                   w.loco.geometry().neutral[leg].y(),
+                                   w.loco.geometry().ground_z + 0.03);
+    const Eigen::Vector3d q = w.loco.kinematics().solve(leg, foothold).q;
+    const WhipRates whip = whip_rates(w.model, leg, q, vmax, p.max_rise);
+    EXPECT_NEAR(whip.rate.cwiseAbs().maxCoeff(), vmax, 1e-9);
+    EXPECT_GE(whip.rise, 0.0);
+    EXPECT_LE(whip.rise, p.max_rise * whip.forward + 1e-9);
+    EXPECT_GT(whip.forward, 0.6) << "m/s";
+    const WhipRates looser = whip_rates(w.model, leg, q, vmax, 10.0);
+    EXPECT_GE(looser.forward, whip.forward - 1e-9) << "a looser rise allows at least as much";
+    // the whip frame moves the joints at the limit, forward, on the ball's line
+    std::vector<double> mid_y;
+    for (double dy : {0.0, 0.015, 0.2}) {
+      const KeyframeMotion m = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p, dy, 0.11);
+      const auto [whip_frame, before] = frame_named(m, "whip", w.loco.stand_joints());
+      ASSERT_NE(whip_frame, nullptr);
+      ASSERT_TRUE(whip_frame->linear);
+      double fastest = 0;
+      for (size_t j = 0; j < before.size(); ++j)
+        fastest = std::max(fastest, std::abs(whip_frame->q[j] - before[j]) / whip_frame->duration);
+      EXPECT_NEAR(fastest, vmax, 1e-6) << "leg " << leg << " dy " << dy;
+      const Eigen::Vector3d a = w.model.paw_position(leg, leg_q(before, leg));
+      const Eigen::Vector3d b = w.model.paw_position(leg, leg_q(whip_frame->q, leg));
+      EXPECT_LT(a.x(), b.x()) << "the whip runs forward";
+      EXPECT_LT(std::abs(a.y() - b.y()), 0.004) << "and stays on its line";
+      mid_y.push_back(0.5 * (a.y() + b.y()));
     }
-    // the joint that moves most runs at the servo's speed limit during the strike
-    EXPECT_NEAR(vmax, w.model.leg_limits[0].max_speed, 1e-9);
-    straight.start(w.loco.stand_joints());
-    EXPECT_LE(straight.peak_speed(), w.model.leg_limits[0].max_speed + 1e-9);
+    EXPECT_NEAR(mid_y[1] - mid_y[0], 0.015, 2e-3) << "the paw moves onto the ball's line";
+    EXPECT_NEAR(mid_y[2] - mid_y[0], p.max_aim_offset, 2e-3) << "by at most max_aim_offset";
   }
 }
 
