@@ -57,6 +57,8 @@ void BehaviourParams::validate() const {
   require(behind_angle > 0, "behind_angle", behind_angle, "must be > 0");
   require(dribble_lead > 0, "dribble_lead", dribble_lead, "must be > 0");
   require(orbit_radius > 0, "orbit_radius", orbit_radius, "must be > 0");
+  require(orbit_keep >= 0 && orbit_keep < std::numbers::pi, "orbit_keep", orbit_keep,
+          "must lie in [0, pi)");
   require(orbit_step > 0 && orbit_step < std::numbers::pi, "orbit_step", orbit_step,
           "must lie in (0, pi)");
   require(shot_margin >= 0, "shot_margin", shot_margin, "must be >= 0");
@@ -268,7 +270,10 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
   // the robot (origin) relative to the ball, as an angle round it: pi is straight behind
   const Eigen::Vector2d r = -ball;
   const double around = std::atan2(r.dot(n), r.dot(u));
-  const double to_go = wrap_angle(std::numbers::pi - around);
+  double to_go = wrap_angle(std::numbers::pi - around);
+  if (std::abs(to_go) > std::numbers::pi - params_.orbit_keep && orbit_sign_ * to_go < 0)
+    to_go -= std::copysign(2 * std::numbers::pi, to_go);  // the same way round as before
+  orbit_sign_ = std::abs(to_go) <= params_.behind_angle ? 0.0 : (to_go > 0 ? 1.0 : -1.0);
   if (std::abs(to_go) <= params_.behind_angle) {
     // behind the ball: walk through it along the paw's line toward the aim; the paw pushes
     // it on (a dribble) until it lies in the kick zone with the aim in tolerance
@@ -341,12 +346,13 @@ StrategyOutput Behaviours::kicker(const WorldModel& world) {
         std::max(params_.aim_tolerance, std::atan2(std::max(room, 0.0), std::max(to_goal, 0.1)));
     out = approach_and_kick(world, *shot, tolerance);
   } else {
-    // every line blocked: dribble the ball past the blocker's side
+    // every line blocked: kick the ball past the blocker's side (it carries on, off the
+    // walls if need be; a dribble is too slow to get round a goal-side defender)
     const auto blocker = first_blocker(ball, goal, opponents, params_.shot_corridor);
     out = approach_and_kick(world,
                             dribble_target(ball, goal, blocker.value_or(goal),
                                            params_.dribble_lead + 0.2, params_.dribble_angle),
-                            params_.loose_aim, false);
+                            params_.loose_aim);
   }
   // the aim comes from a goal seen lately, else from the pose estimate, whose heading drifts
   // while the head follows the ball: glance at the goal now and then, unless about to kick

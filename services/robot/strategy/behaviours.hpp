@@ -56,6 +56,8 @@ struct BehaviourParams {
   double paw_turn_bearing = 0.6;  // rad: only for a ball this near the body axis
   double orbit_radius = 0.3;      // m, the way round the ball keeps this far from it
   double orbit_step = 0.8;        // rad, how far round the ball each waypoint leads
+  double orbit_keep = 1.2;        // rad: this near straight in front of the ball, keep going
+                                  // round the way taken before
   // attacking: shots go at the first open point of the mouth (centre, then outward), the
   // mouth less a ball and a margin either side; a line an opponent stands within
   // shot_corridor of is blocked; with every line blocked the ball is dribbled (walked on,
@@ -69,7 +71,7 @@ struct BehaviourParams {
   double goalie_margin = 0.15;        // m, goalie in front of its goal line
   double goalie_clear = 0.35;         // m, the goalie goes for a ball this close in our half
   double defender_x = -0.7;           // m, team frame, the defender's spot when the ball is away
-  double guard_distance = 0.3;        // m, guard point from the ball toward the own goal
+  double guard_distance = 0.6;        // m, guard point from the ball toward the own goal
   double interceptor_distance = 0.4;  // m, interceptor from the ball toward the own goal
   double carrier_distance = 0.35;     // m, an opponent this close to the ball carries it
   double block_offset = 0.1;          // m, intercept aims this far from the ball toward the carrier
@@ -172,6 +174,9 @@ class Behaviours {
   Pose2 X_FieldHome_;
   BehaviourParams params_;
   double role_start_ = 0;
+  // the way round the ball taken last (+1 counter-clockwise, -1 clockwise, 0 none): from the
+  // far side of the ball the shorter way flips with every bit of noise, so it is kept there
+  mutable double orbit_sign_ = 0;
 };
 
 }  // namespace qs::strategy

@@ -132,6 +132,26 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
   EXPECT_FALSE(b_.kicker(w).kick);
 }
 
+TEST_F(BehavioursTest, InFrontOfTheBallTheWayRoundDoesNotFlipWithNoise) {
+  // robot 0.2 m in front of the ball on the line to the goal, facing the ball: the shorter
+  // way round flips from one side of the line to the other with a few millimetres of noise
+  const Eigen::Vector2d ball(0.0, 0.0);
+  const double facing = std::numbers::pi;  // toward -x, at the ball
+  const auto way = [&](Behaviours& b, double dy) {
+    const StrategyOutput out = b.go_to_ball(red_world({0.2, dy, facing}, ball));
+    EXPECT_EQ(out.motion.kind, Kind::kRotate) << dy;
+    return out.motion.rotation;
+  };
+  Behaviours left(Team::kRed, field_, home_, {}), right(Team::kRed, field_, home_, {});
+  const auto a = way(left, 0.004), b = way(right, -0.004);
+  ASSERT_NE(a, b) << "fresh robots on either side of the line go opposite ways";
+  // once going round, the way taken is kept while the robot stays in front of the ball
+  for (double dy : {-0.004, 0.003, -0.006, 0.001}) {
+    EXPECT_EQ(way(left, dy), a) << dy;
+    EXPECT_EQ(way(right, -dy), b) << dy;
+  }
+}
+
 TEST_F(BehavioursTest, DefenderClearsInOurHalfAndHoldsItsSpotOtherwise) {
   // ball at (-0.6, 0), robot between it and our goal, facing away from the goal, the ball in
   // front of its left paw: clear

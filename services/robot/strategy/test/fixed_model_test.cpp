@@ -98,9 +98,10 @@ class FixedBehaviourTest : public ::testing::Test {
 };
 
 TEST_F(FixedBehaviourTest, DefendStandsOnTheLineFromTheBallToTheOwnGoal) {
-  // blue's goal at (1.4, 0); ball at (0.6, 0.4): the guard point lies 0.3 m from the ball toward it
+  // blue's goal at (1.4, 0); ball at (0.6, 0.4): the guard point lies guard_distance (0.6 m)
+  // from the ball toward it
   const Eigen::Vector2d ball(0.6, 0.4), goal(1.4, 0);
-  const Eigen::Vector2d guard = ball + 0.3 * (goal - ball).normalized();
+  const Eigen::Vector2d guard = ball + b_.params().guard_distance * (goal - ball).normalized();
   const double facing_ball = std::atan2(ball.y() - guard.y(), ball.x() - guard.x());
   StrategyOutput out = b_.guard(world(kBlue, {guard.x(), guard.y(), facing_ball}, ball));
   EXPECT_EQ(out.motion.kind, MotionIntent::Kind::kStop) << "on the spot, facing the ball";
