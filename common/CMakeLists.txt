@@ -1,7 +1,10 @@
 # common/: the vocabulary and small utilities (qs_util), configuration loading (qs_config)
 # and the DDS layer (qs_dds). Knows nothing of sim/ or services/. Only qs_dds links
 # Cyclone DDS and the IDL types: plain libraries link qs_util and qs_config alone.
-add_library(qs_util STATIC util/game.cpp util/robot_id.cpp util/run_summary.cpp)
+add_library(qs_util STATIC util/game.cpp util/robot_id.cpp util/run_summary.cpp util/data_dir.cpp)
+# build-tree programs find deploy/ in the source tree; installed ones in ../share/quadsoccer
+set_property(SOURCE util/data_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  QS_SOURCE_TREE_DIR="${PROJECT_SOURCE_DIR}" QS_BUILD_TREE_DIR="${PROJECT_BINARY_DIR}")
 target_include_directories(qs_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(qs_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(qs_util PRIVATE ${QS_WARNINGS})

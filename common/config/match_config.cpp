@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/config/yaml_config.hpp"
+#include "common/util/data_dir.hpp"
 #include "common/util/domain_id.hpp"
 
 namespace qs::config {
@@ -218,7 +219,7 @@ void MatchConfig::validate() const {
 std::string calibration_for_field(const std::string& field_path) {
   std::string kind = "overhead";
   try {
-    const YAML::Node lighting = YAML::LoadFile(field_path)["lighting"];
+    const YAML::Node lighting = YAML::LoadFile(util::resolve_data_path(field_path))["lighting"];
     if (lighting.IsMap() && lighting["kind"].IsScalar()) kind = lighting["kind"].as<std::string>();
   } catch (const YAML::Exception&) {
   }

@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 
+#include "common/util/data_dir.hpp"
+
 namespace qs::config {
 
 namespace {
@@ -37,7 +39,8 @@ void check_duplicate_keys(const YAML::Node& node, const std::string& path) {
 
 }  // namespace
 
-YAML::Node load_file(const std::string& path) {
+YAML::Node load_file(const std::string& given) {
+  const std::string path = util::resolve_data_path(given);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError(path + ": is a directory, not a YAML file");

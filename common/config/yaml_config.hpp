@@ -20,7 +20,8 @@ class ConfigError : public std::runtime_error {
 
 // Loads a YAML file; throws ConfigError with the file and line on a syntax error, a key
 // repeated in one map ("file:line: duplicate key 'x'"), an unreadable file, a directory,
-// binary data or a file over 1 MB (refused before parsing).
+// binary data or a file over 1 MB (refused before parsing). A relative path missing from the
+// working folder is looked up in the data folder (util::resolve_data_path).
 YAML::Node load_file(const std::string& path);
 
 // Reads keys of one YAML map, remembering the file for messages.

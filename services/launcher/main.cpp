@@ -3,10 +3,8 @@
 // the monitor as separate OS processes, supervised to the end). Exit codes: ExitCode.
 // Reads the match file and the files it names; writes the effective match for the children
 // and, with --summary FILE, the end-of-run summary (JSON).
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -15,21 +13,13 @@
 #include "common/dds/dds.hpp"
 #include "common/dds/process_main.hpp"
 #include "common/util/cli.hpp"
+#include "common/util/data_dir.hpp"
 #include "services/launcher/match_run.hpp"
 #include "services/launcher/preflight.hpp"
 
 using namespace qs;
-namespace fs = std::filesystem;
 
 namespace {
-
-std::string exe_dir() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return ".";
-  buf[n] = 0;
-  return fs::path(buf).parent_path().string();
-}
 
 // "--seed 42": a whole number in [0, kMaxSeed] (a negative or fractional seed is refused,
 // never wrapped).
@@ -122,7 +112,7 @@ config::MatchConfig effective_match(const Flags& f, const std::string& bin) {
 int do_main(int argc, char** argv) {
   Flags f;
   if (const auto code = parse_flags(argc, argv, f)) return *code;
-  const std::string bin = exe_dir();
+  const std::string bin = util::executable_dir();
   config::MatchConfig m;
   try {
     m = effective_match(f, bin);

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "common/config/match_config.hpp"
+#include "common/util/data_dir.hpp"
 #include "services/robot/strategy/rule_set.hpp"
 
 namespace qs::viewer {
@@ -28,7 +29,7 @@ MatchContext context_of(const config::MatchConfig& m, bool lenient) {
   c.tick_s = m.tick;
   const auto usable = [&](const std::string& file) {
     if (file.empty()) return false;
-    if (fs::exists(file) || !lenient) return true;
+    if (fs::exists(util::resolve_data_path(file)) || !lenient) return true;
     std::cerr << "quadsoccer-view: '" << file << "' named by the recording is not here; "
               << "drawn without it\n";
     return false;

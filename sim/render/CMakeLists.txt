@@ -10,7 +10,6 @@ qs_add_test(render_test SOURCES test/geometry_test.cpp test/lighting_test.cpp LI
 add_executable(render_bench bench/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE qs_render CLI11::CLI11)
 target_compile_options(render_bench PRIVATE ${QS_WARNINGS})
-target_compile_definitions(render_bench PRIVATE QS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 # writes example frames and label images as PNG (docs/img)

@@ -62,8 +62,9 @@ def overridden(a) -> schema.Experiment:
 
 
 def launcher() -> str:
+    # QS_BIN_DIR: the programs' folder when installed (the installed front command sets it)
     build = os.environ.get("QS_BUILD_DIR") or os.path.join(ROOT, "build")
-    exe = os.path.join(build, "bin", "quadsoccer-launch")
+    exe = os.path.join(os.environ.get("QS_BIN_DIR") or os.path.join(build, "bin"), "quadsoccer-launch")
     if not os.access(exe, os.X_OK):
         raise ExperimentError(f"{exe}: not built (run ./quadsoccer build)")
     return exe

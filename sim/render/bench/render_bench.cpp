@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common/util/cli.hpp"
+#include "common/util/data_dir.hpp"
 #include "sim/render/camera_renderer.hpp"
 
 namespace {
@@ -65,13 +66,13 @@ int main(int argc, char** argv) {
   int frames = 3000, width = 176, height = 144;
   uint64_t seed = 1;
   bool no_shadows = false;
-  std::string source = QS_SOURCE_DIR;
+  std::string source = qs::util::data_dir();
   app.add_option("--frames", frames, "frames per lighting")->check(CLI::Range(10, 1000000));
   app.add_option("--width", width, "px");
   app.add_option("--height", height, "px");
   app.add_option("--seed", seed, "scene generator seed");
   app.add_flag("--no-shadows", no_shadows, "spotlights without shadows (to see what shadows cost)");
-  app.add_option("--source", source, "project folder (deploy/ is read from there)");
+  app.add_option("--source", source, "folder that holds deploy/ (default: the data folder)");
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "render_bench")) return *rc;
   try {
     const model::RobotModel robot =

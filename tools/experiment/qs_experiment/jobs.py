@@ -20,11 +20,14 @@ def job_dirs(exp: Experiment) -> str:
 def emit(exp: Experiment, root: str, out: str) -> list:
     """Writes the job list and the Slurm script; returns the commands."""
     base = job_dirs(exp)
-    exe = shlex.quote(os.path.join(root, "quadsoccer"))
+    # installed: the front command in bin/ (QS_FRONT_COMMAND), which never builds
+    front = os.environ.get("QS_FRONT_COMMAND")
+    exe = shlex.quote(front or os.path.join(root, "quadsoccer"))
     build = shlex.quote(os.path.abspath(os.environ.get("QS_BUILD_DIR") or os.path.join(root, "build")))
+    env = "" if front else f"QS_BUILD_DIR={build} QS_NO_BUILD=1 "
     commands = []
     for s in plan(exp):
-        commands.append(f"cd {shlex.quote(os.getcwd())} && QS_BUILD_DIR={build} QS_NO_BUILD=1 {exe} experiment "
+        commands.append(f"cd {shlex.quote(os.getcwd())} && {env}{exe} experiment "
                         f"{shlex.quote(os.path.abspath(exp.file))} --series {s.id} --games {exp.games} "
                         f"--replicates {exp.replicates} --jobs 1 --results-dir {shlex.quote(os.path.join(base, s.id))}")
     with open(out, "w") as f:

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import yaml
 
 from .results import GameRow, Results, describe_pairs
-from .schema import Experiment, ExperimentError
+from .schema import Experiment, ExperimentError, data_path
 
 INTERRUPTED = 130
 LOCK_WAIT_S = 60
@@ -56,7 +56,7 @@ def plan(exp: Experiment) -> list:
 
 def series_match(exp: Experiment, s: Series, weights_dir: str) -> dict:
     """The experiment's match file with the series' learning, length and teams."""
-    with open(exp.match) as f:
+    with open(data_path(exp.match)) as f:
         m = yaml.safe_load(f)
     m["name"] = f"{exp.name}-{s.id}"
     m["domain"] = s.domain
@@ -89,7 +89,7 @@ def fresh_weights(match: dict) -> dict:
     for team, t in (match.get("teams") or {}).items():
         if (t or {}).get("program") != "learning" or not t.get("rules"):
             continue
-        with open(t["rules"]) as f:
+        with open(data_path(t["rules"])) as f:
             rules = yaml.safe_load(f) or {}
         initial = float(rules.get("initial_weight", 500))
         for n in t.get("numbers", []):

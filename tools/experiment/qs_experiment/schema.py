@@ -143,6 +143,19 @@ def _value(path, node, k: Key):
     return node.value
 
 
+# The tree this tool lies in: the source tree, or share/quadsoccer when installed.
+DATA_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+
+
+def data_path(path: str) -> str:
+    """The file a path names, as the programs find it: as given when absolute or present in the
+    working folder, else in the data folder ($QUADSOCCER_DATA_DIR, else DATA_ROOT) when there."""
+    if not path or os.path.isabs(path) or os.path.exists(path):
+        return path
+    candidate = os.path.join(os.environ.get("QUADSOCCER_DATA_DIR") or DATA_ROOT, path)
+    return candidate if os.path.exists(candidate) else path
+
+
 def read_text(path: str) -> str:
     """The file's text, refusing what cannot be an experiment file (one line each)."""
     if os.path.isdir(path):
@@ -165,6 +178,7 @@ def read_text(path: str) -> str:
 
 def load(path: str) -> Experiment:
     """Loads and checks an experiment file; raises ExperimentError naming file:line."""
+    path = data_path(path)
     text = read_text(path)
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
@@ -198,7 +212,7 @@ def check(exp: Experiment, where: str) -> None:
         raise ExperimentError(
             f"{where}: {exp.series_count()} series from domain_first {exp.domain_first} need domains up to {last}, "
             f"beyond {MAX_DOMAIN}")
-    if not os.path.isfile(exp.match):
+    if not os.path.isfile(data_path(exp.match)):
         raise ExperimentError(f"{where}: key 'match' = '{exp.match}': no such file")
 
 
