@@ -1,5 +1,7 @@
+# SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.22)
-project(quadsoccer VERSION 0.1.0 LANGUAGES C CXX)
+project(quadsoccer VERSION 0.1.0 LANGUAGES C CXX
+  DESCRIPTION "simulated quadruped robots playing RoboCup-98 soccer over DDS (Apache-2.0)")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -77,3 +79,7 @@ add_subdirectory(sim)
 add_subdirectory(services)
 add_subdirectory(tools)
 add_subdirectory(tests)
+
+# cmake --install and the Debian package (cpack -G DEB, ./quadsoccer package)
+include(cmake/install_programs.cmake)
+include(cmake/package.cmake)
