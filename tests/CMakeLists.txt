@@ -38,6 +38,10 @@ if(TARGET quadsoccer-launch)
   add_subdirectory(experiment)
 endif()
 
+if(TARGET quadsoccer-launch)
+  add_subdirectory(install)
+endif()
+
 if(TARGET qs_locomotion AND TARGET qs_physics)
   add_subdirectory(gait)
 endif()
