@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A series of seeded games in which the red team's learned rule weights carry from one game
-# to the next (SPEC 2.5, the paper's learning series), with one recording per game and a
+# to the next (the paper's learning series, docs/paper.md), with one recording per game and a
 # table at the end: score, red and blue touches, red's role shares, localisation error and
 # wall time per game.
 #

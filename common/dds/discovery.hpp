@@ -1,6 +1,6 @@
 // What DDS discovery knows about the domain: participants (by entity name), readers and
 // writers with their topics and partitions, and who a local reader is matched with.
-// Used to audit the no-communication rule (SPEC 4) and by tools.
+// Used to audit the no-communication rule (docs/architecture.md, "Isolation") and by tools.
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // The project's topic types and names, registered with the DDS layer.
 //
-// Topic names and the partition scheme (SPEC section 4):
+// Topic names and the partition scheme (docs/architecture.md):
 //   robot/<team>/<number>  a robot's camera frames, body sensors, joint commands,
 //                          vision reports, status and belief
 //   game                   game state and referee events (everyone reads)

@@ -30,8 +30,8 @@ bool is_band_colour(const std::string& c) {
   return c == "pink" || c == "yellow" || c == "blue" || c == "green";
 }
 
-// The six beacons of SPEC section 3: corners and both ends of the halfway line, just
-// outside the walls; pink above on the left (+y) side, below on the right side.
+// The six beacons of the RoboCup-98 field (docs/paper.md): corners and both ends of the halfway
+// line, just outside the walls; pink above on the left (+y) side, below on the right side.
 void place_default_beacons(FieldModel& f) {
   const double x = 0.5 * f.length + f.wall_thickness + f.beacon_radius;
   const double y = 0.5 * f.width + f.wall_thickness + f.beacon_radius;

@@ -90,7 +90,7 @@ struct FieldModel {
 FieldModel load_field_model(const std::string& path);
 // The keys of a field file (load, docs/config.md).
 const config::Schema<FieldModel>& field_schema();
-// The defaults above with the six beacons of SPEC section 3 placed.
+// The defaults above with the six beacons of the RoboCup-98 field placed.
 FieldModel default_field_model();
 
 }  // namespace qs::model

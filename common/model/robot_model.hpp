@@ -2,8 +2,8 @@
 // physics and the robot's kinematics so both agree on geometry and joint conventions.
 //
 // Frames: trunk frame at the trunk's centre, x forward, y left, z up. SI units.
-// Legs (SPEC 2.4): 0 front left, 1 hind left, 2 hind right, 3 front right
-// (counter-clockwise seen from above). Joints per leg, index 3 * leg + j:
+// Legs (the paper's numbering, docs/paper.md): 0 front left, 1 hind left, 2 hind right, 3 front
+// right (counter-clockwise seen from above). Joints per leg, index 3 * leg + j:
 //   j = 0 shoulder rotator (pitch): positive swings the paw forward (+x);
 //   j = 1 shoulder elevator (roll): positive swings the paw outward, away from the midline;
 //   j = 2 knee (pitch): positive swings the shin's paw forward relative to the thigh.

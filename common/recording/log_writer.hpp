@@ -8,7 +8,7 @@
 //
 // Reads: Records pushed by the recorder (any thread). Writes: the log file, WAL journal
 // with synchronous=NORMAL while recording (survives kill -9 up to the last commit; see
-// DDS-NOTES), switched back to a single self-contained file at a clean close.
+// measured in docs/recording.md), switched back to a single self-contained file at a clean close.
 // push() never waits for the disk: when more than `max_queued_bytes` wait, the sample is
 // dropped and counted instead (loss cause queue_full), so a slow disk never stalls the DDS
 // side. Every commit also writes the recording's state into the match table: the tick

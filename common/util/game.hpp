@@ -34,7 +34,7 @@ enum class EventKind : uint8_t {
   kCommandRejected,  // a command was clamped or rejected; detail says why
 };
 
-// The eight soccer roles of SPEC 2.5 (and kNone), in the order of qs_msg_Role.
+// The eight soccer roles of the paper (docs/paper.md) (and kNone), in the order of qs_msg_Role.
 enum class Role : uint8_t {
   kNone,         // no decision yet, or the fixed model's "wait"
   kGoToBall,     // go to the ball and kick it, whichever way the robot faces

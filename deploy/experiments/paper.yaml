@@ -1,4 +1,4 @@
-# The paper's learning series (SPEC 2.5): red's weighted rules against blue's fixed model,
+# The paper's learning series (docs/paper.md): red's weighted rules against blue's fixed model,
 # rewarded +C per ball touch and +B per goal, decaying by epsilon per 200 ms cycle; one series
 # per C, each of `games` seeded games whose learned weights carry to the next.
 #   ./quadsoccer experiment deploy/experiments/paper.yaml [--jobs J] [--games N] [--replicates R]

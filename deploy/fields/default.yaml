@@ -1,4 +1,4 @@
-# The Sony legged field of RoboCup-98, approximated (SPEC section 3: the exact 1998 figures
+# The Sony legged field of RoboCup-98, approximated (docs/paper.md: the exact 1998 figures
 # are not documented). Field frame: origin at the centre spot, x toward the blue goal,
 # y to the left seen from the red (yellow-goal) side, z up. SI units; colours RGB 0..255.
 name: legged-1998                       # identifier used in logs

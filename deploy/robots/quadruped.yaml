@@ -1,4 +1,4 @@
-# The quadruped of SPEC section 3 (an approximation of LRP's 1998 prototype).
+# The quadruped of docs/paper.md (an approximation of LRP's 1998 prototype).
 # Frames: trunk frame at the centre of the trunk box, x forward, y left, z up.
 # Joint conventions: common/model/robot_model.hpp. SI units throughout.
 name: quadruped                # identifier used in logs

@@ -1,10 +1,10 @@
-# The red team's weighted rules (SPEC 2.5): IF condition THEN role. Every weight starts at
+# The red team's weighted rules (docs/paper.md): IF condition THEN role. Every weight starts at
 # initial_weight and learns during play (C per ball touch, B per goal, decay epsilon per
 # 200 ms cycle for the rules that did not fire; C, B, epsilon come from the match file).
 # Selection: the triggered rule with the highest weight; equal weights go to the rule
 # written first, so the order below is the priority before anything is learned.
 # Predicates, intervals (m) and roles: docs/strategy.md.
-initial_weight: 500      # SPEC 2.5
+initial_weight: 500      # as in the paper
 default_role: search     # when no rule triggers
 fire: selected           # a cycle's selected rule is the one that fired; the others decay
 

@@ -3,7 +3,7 @@
 // Reads: a LogReader. Writes: every recorded sample, with its recorded source timestamp,
 // from a participant named "replay" with one publisher per recorded partition and one
 // writer per (topic, partition), all created up front (writers created on the fly lose
-// samples to discovery, DDS-NOTES). Timing: the gaps between samples as the monitor took
+// samples to discovery). Timing: the gaps between samples as the monitor took
 // them, divided by `rate`; rate 0 publishes as fast as possible. Writers are reliable
 // keep-all (recorded_topics.hpp): at any rate a write waits while the reliable readers lag,
 // and the end waits for their acknowledgements, so every sample reaches every reliable

@@ -9,3 +9,5 @@ add_test(NAME IdlNames.NoEnumeratorIsNamedLikeACLibraryMacro
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_C_COMPILER} -DIDL_DIR=${PROJECT_SOURCE_DIR}/idl
     -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/idl_names.cmake)
 set_tests_properties(IdlNames.NoEnumeratorIsNamedLikeACLibraryMacro PROPERTIES LABELS unit TIMEOUT 60)
+# the tree stands alone: no reference to notes or paths a clone lacks, the paper cited, LICENSE
+qs_add_test(standalone_test SOURCES standalone_test.cpp LIBS qs_testing TIMEOUT 60)

@@ -1,4 +1,4 @@
-// One seed, one match (issue 10): seeded lockstep matches of the default 3 v 3 give one
+// One seed, one match: seeded lockstep matches of the default 3 v 3 give one
 // per-tick hash trail (the simulator's digest of every tick's world hash) alone, side by
 // side with another match, with an extra reader on every topic (a second monitor) and with
 // both cores loaded. The phase changes (kick-off, half-time, second kick-off) are where a
@@ -125,7 +125,7 @@ TEST(OneSeedOneMatch, PlainLoadedWithAnExtraReaderAndSideBySideGiveOneHashTrail)
 }
 
 #else
-// The issue's acceptance: 20 runs of seed 11 for 30 s (14 alone, 2 pairs side by side, one
+// The acceptance check: 20 runs of seed 11 for 30 s (14 alone, 2 pairs side by side, one
 // with an extra reader on every topic, one with that reader and both cores loaded).
 TEST(OneSeedOneMatchLong, TwentyRunsOfOneSeedGiveOneHashTrail) {
   const uint64_t seed = 11;

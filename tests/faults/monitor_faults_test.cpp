@@ -1,4 +1,4 @@
-// The monitor's faults (issue 10): killed at random moments, a full disk, and a replay as
+// The monitor's faults: killed at random moments, a full disk, and a replay as
 // fast as possible into a second monitor. Each runs real processes on this test's own DDS
 // domain against a synthetic match (synthetic_match.hpp) and stops every process it started.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Bounded inputs (issue 14, item 1): a rogue participant on the match's domain, named like
+// Bounded inputs: a rogue participant on the match's domain, named like
 // the simulator, publishes one camera frame numbered 1000000 into robot/red/2 and one joint
 // command for red/1 with a far-future tick. Both are refused and counted; the match keeps
 // its pace and every robot's play is unchanged: the same hash trail as without them.

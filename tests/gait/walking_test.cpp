@@ -1,4 +1,4 @@
-// The locomotion module on the articulated robot in ODE (SPEC 2.4, issue 5 item 6).
+// The locomotion module on the articulated robot in ODE (the paper's crawl gait).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
-// The no-communication rule (SPEC 4), checked on a running match: robots read only their
-// own partition and "game", no robot reader can match another robot's writer, every robot
+// The no-communication rule (docs/architecture.md), checked on a running match: robots read only
+// their own partition and "game", no robot reader can match another robot's writer, every robot
 // gets its own sensors, and the monitor records every robot. A monitor started late still
 // receives the current game state.
 #include <gtest/gtest.h>

@@ -120,8 +120,8 @@ TEST(LockstepMatch, RestartedRobotRejoinsAndPlaysOn) {
   EXPECT_EQ(blue1.wait(10s), 0);
 }
 
-// SPEC 2 end to end: six robot processes that see (rendered cameras), walk and choose
-// roles by themselves for 60 s of play in lockstep; red's weights change as SPEC 2.5 says.
+// The onboard program end to end: six robot processes that see (rendered cameras), walk and choose
+// roles by themselves for 60 s of play in lockstep; red's weights change as the paper says.
 TEST(LockstepMatch, SixAutonomousRobotsMoveTouchTheBallChangeRolesAndLearn) {
   const std::string match =
       write_match("full", 3, 3, 60, 1,
@@ -160,7 +160,7 @@ TEST(LockstepMatch, SixAutonomousRobotsMoveTouchTheBallChangeRolesAndLearn) {
   ASSERT_EQ(s.at("robots").size(), 6u) << s.dump();
   for (const auto& r : s.at("robots")) {
     EXPECT_GT(r.at("walked_m").get<double>(), 0.1)
-        << r.dump();  // a blue wing may mostly wait (SPEC 2.5 case 4)
+        << r.dump();  // a blue wing may mostly wait (the fixed model's case 4)
     EXPECT_EQ(r.at("missed_ticks"), 0) << r.dump();
   }
   int touches = 0;

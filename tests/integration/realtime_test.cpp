@@ -1,4 +1,4 @@
-// A real-time match (SPEC 5): the simulator keeps pace with the wall clock and each robot
+// A real-time match: the simulator keeps pace with the wall clock and each robot
 // runs the paper's three threads with their priorities (docs/architecture.md).
 #include <gtest/gtest.h>
 #include <unistd.h>

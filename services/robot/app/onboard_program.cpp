@@ -13,7 +13,7 @@
 namespace qs::robot {
 
 namespace {
-constexpr double kDecisionPeriod = 0.2;  // s, SPEC 2: the strategy timer
+constexpr double kDecisionPeriod = 0.2;  // s, the paper's strategy timer
 constexpr double kStatusPeriod = 0.2;    // s
 
 vision::VisionCalibration calibration_for(const config::MatchConfig& m) {

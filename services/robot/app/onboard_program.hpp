@@ -1,4 +1,4 @@
-// The onboard program of one robot, independent of how it is scheduled (SPEC 2):
+// The onboard program of one robot, independent of how it is scheduled (docs/paper.md):
 //   see()  the vision module: one camera image -> identified and spotted objects and the
 //          vision report; runs on the vision thread in real time (lower priority);
 //   act()  locomotion and supervision: one servo period; takes the newest percept that
@@ -48,7 +48,7 @@ struct FrameResult {
 
 // What the program counted, for the end-of-run summary.
 struct ProgramCounts {
-  uint64_t touches = 0;        // ball touches the strategy counted (SPEC 2.5)
+  uint64_t touches = 0;        // ball touches the strategy counted (docs/paper.md)
   uint64_t contact_ticks = 0;  // ticks whose sensors said the robot touched the ball
   uint64_t goals = 0;          // goals this robot scored (referee events naming it)
   // CPU-bound stage times summed over the run, in seconds: vision (see()), strategy (the

@@ -1,5 +1,5 @@
-// How one robot's onboard program is scheduled (SPEC 2): which thread calls see(), act() and
-// sends what, in which order, and who watches them.
+// How one robot's onboard program is scheduled (the paper's threads): which thread calls see(),
+// act() and sends what, in which order, and who watches them.
 //   Lockstep: one thread runs, per tick, the game state and events of that very tick, the
 //     vision of the frame its sensors announce, act(), the command, the status and the belief, in
 //     that fixed order, so a match is reproducible. A sample that misses its deadline (the match's

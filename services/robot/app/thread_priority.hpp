@@ -1,4 +1,4 @@
-// Scheduling of the robot program's threads in real-time mode (SPEC 2: locomotion and
+// Scheduling of the robot program's threads in real-time mode (the paper: locomotion and
 // supervision first, monitoring next, vision last: it is more important to put down a leg
 // than to watch the scene).
 //

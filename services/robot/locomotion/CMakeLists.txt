@@ -1,5 +1,5 @@
 # qs_locomotion: the crawl gait, transitions, inverse kinematics, head control, kick and
-# stand-up motions, fall detection (SPEC 2.4). Plain C++: no DDS.
+# stand-up motions, fall detection (docs/paper.md, "Walking"). Plain C++: no DDS.
 add_library(qs_locomotion STATIC
   motion_request.cpp
   gait_parameters.cpp

@@ -1,4 +1,4 @@
-// Fall detection from the 3-axis accelerometer (SPEC 2, monitoring and recovery).
+// Fall detection from the 3-axis accelerometer (the paper's monitoring and recovery).
 //
 // Reads: the accelerometer (m/s^2, trunk frame, gravity included: standing reads about
 // +9.81 on z) and dt (s) every tick.

@@ -1,4 +1,4 @@
-// Parameters of the crawl gait generator (SPEC 2.4), with the defaults used in docs/gait.md.
+// Parameters of the crawl gait generator (docs/paper.md), with the defaults used in docs/gait.md.
 // validate() throws config::ConfigError naming the field, its value and the broken rule.
 //
 // Frames: trunk frame (x forward, y left, z up). SI units: m, s, rad.

@@ -1,4 +1,4 @@
-// One gait's steady cycle (SPEC 2.4): phase order, stance motion, footholds and sway.
+// One gait's steady cycle (the paper's crawl): phase order, stance motion, footholds and sway.
 //
 // Reads: GaitGeometry (stand footholds and G, from the RobotModel and GaitParameters), the
 // GaitParameters and a GaitSpec (which gait, at what speed, radius or rate).
@@ -37,7 +37,7 @@ struct GaitGeometry {
 };
 
 // Stand footholds under the hips, spread sideways, shifted forward onto G (the head moves
-// G ahead of the trunk centre; ODE-NOTES), G from the stand pose's joint angles.
+// G ahead of the trunk centre; docs/gait.md), G from the stand pose's joint angles.
 GaitGeometry make_gait_geometry(const LegKinematics& kinematics, const GaitParameters& params);
 
 struct GaitSpec {
@@ -61,7 +61,7 @@ struct Twist {
 double swing_horizontal(double s);
 double swing_height(double s);
 
-// The paper's stability relation (SPEC 2.4): a = (T / 2 pi) sqrt(g (d0 tan rho)^2 / h - v^2),
+// The paper's stability relation: a = (T / 2 pi) sqrt(g (d0 tan rho)^2 / h - v^2),
 // m; zero when the root is imaginary.
 double sway_amplitude_formula(double period, double gravity, double d0, double tan_rho,
                               double com_height, double speed);
@@ -69,7 +69,7 @@ double sway_amplitude_formula(double period, double gravity, double d0, double t
 double sway_deviation_for(double a0, double period, double gravity, double tan_rho,
                           double com_height, double speed);
 // 1 for T >= full_period, falling linearly to 0 at T = 2 pi sqrt(h / g), below which a
-// sinusoidal sway no longer shifts the zero-moment point (ODE-NOTES).
+// sinusoidal sway no longer shifts the zero-moment point (docs/gait.md).
 double sway_period_factor(double period, double full_period, double com_height, double gravity);
 
 class GaitPattern {

@@ -1,4 +1,4 @@
-// Head pan/tilt control and the head-to-turn coupling of SPEC 2.4 ("the head pans to keep
+// Head pan/tilt control and the head-to-turn coupling of the paper ("the head pans to keep
 // the ball centred while the body turns toward it, and the head angle sets the next turning
 // radius").
 //

@@ -1,5 +1,5 @@
 // The locomotion module: turns MotionRequests into joint targets every servo period and
-// reports MotionInfo (SPEC 2: the highest-priority thread, and the monitoring-and-recovery
+// reports MotionInfo (the paper: the highest-priority thread, and the monitoring-and-recovery
 // duty that pre-empts it on a fall).
 //
 // Reads: the latest MotionRequest (set_request, any time); per tick dt (s) and, when

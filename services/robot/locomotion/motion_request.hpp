@@ -1,5 +1,5 @@
 // What strategy asks of locomotion (MotionRequest) and what locomotion reports back
-// (MotionInfo). The two threads of SPEC 2 meet only through these plain structs.
+// (MotionInfo). The paper's two threads meet only through these plain structs.
 //
 // Frames: body frame = trunk frame (robot_model.hpp): x forward, y left, z up. SI units.
 // Signs: positive yaw (dtheta, rotation rates) is counter-clockwise seen from above (to the
@@ -11,7 +11,7 @@
 
 namespace qs::locomotion {
 
-// The gaits of SPEC 2.4 and the stand.
+// The paper's gaits and the stand.
 enum class GaitKind {
   kStand,      // all four paws on the ground at the stand footholds
   kForward,    // crawl, straight ahead

@@ -1,5 +1,5 @@
 // Static stability of the crawl: how far G's ground projection lies inside the support
-// polygon of the paws on the ground (SPEC 2.4).
+// polygon of the paws on the ground (the paper's static stability).
 //
 // Reads: a GaitPattern (its steady cycle), LegKinematics (G from the joint angles the paw
 // targets need, so the legs' own masses count).

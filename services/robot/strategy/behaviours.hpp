@@ -1,11 +1,11 @@
-// The role behaviours of SPEC 2.5 (and the fixed model's "guard" and "wait"): each turns
+// The paper's role behaviours (and the fixed model's "guard" and "wait"): each turns
 // the world model into a StrategyOutput, a motion intent plus a head target, on every call.
 //
 // Reads:    WorldModel (body-frame positions; the pose estimate for field targets).
 // Provides: StrategyOutput.
 // Frames: targets are computed in the body frame; field targets (home, goalie line, guard
 // spots) go through the pose estimate, goals seen recently are used directly.
-// Parameters: BehaviourParams (speeds of the crawl of SPEC 2.4: 7 cm/s at most).
+// Parameters: BehaviourParams (speeds of the paper's crawl: 7 cm/s at most).
 // State: the search's phase clock, restarted by start().
 #pragma once
 
@@ -26,7 +26,7 @@ struct BehaviourParams {
   double kick_approach_speed = 0.025;  // m/s, the last of the way to a ball to kick
   double slow_within = 0.25;           // m
   double rotation_rate = 0.6;          // rad/s, rotation in place
-  double min_turn_radius = 0.15;       // m, the turning gait's smallest radius (SPEC 2.4)
+  double min_turn_radius = 0.15;       // m, the turning gait's smallest radius (the paper)
   double rotate_above = 0.6;      // rad: a target further off the body axis is faced by rotating
   double straight_below = 0.12;   // rad: a target nearer the axis is walked to straight
   double arrive_distance = 0.06;  // m, a target this close is reached

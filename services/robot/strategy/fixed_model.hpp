@@ -1,4 +1,4 @@
-// The blue team's fixed four-point model of SPEC 2.5, the opponent of the learning
+// The blue team's fixed four-point model of the paper, the opponent of the learning
 // experiments. Every decision (200 ms) picks one case, in this order:
 //   (3) ball lost (certainty below min_certainty):            search;
 //   (4) ball on the other wing's side while I play a wing:    wait, facing the ball

@@ -1,4 +1,4 @@
-// The thirteen predicates of SPEC 2.5, computed from a WorldModel once per decision.
+// The paper's thirteen predicates, computed from a WorldModel once per decision.
 //
 // Reads:    WorldModel (this robot's own perception), the team.
 // Provides: Situation: the ten yes/no predicates and the distances the three interval

@@ -1,4 +1,4 @@
-// Rule selection and the learning of rule weights (SPEC 2.5, "bucket brigade").
+// Rule selection and the learning of rule weights (the paper's "bucket brigade").
 //
 // Selection policy: among the rules whose condition holds ("triggered"), the one with the
 // highest weight is selected; equal weights go to the rule earlier in the file. With no

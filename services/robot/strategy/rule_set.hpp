@@ -1,9 +1,9 @@
-// The rules of SPEC 2.5, "IF condition THEN role", as read from a rule file
+// The paper's rules, "IF condition THEN role", as read from a rule file
 // (deploy/rules/*.yaml). Weights are not part of a rule: they start at initial_weight
 // and live in RuleLearner (rule_learning.hpp).
 //
 // File format (strict: unknown keys, names and shapes are errors naming file:line and key):
-//   initial_weight: 500      # optional, > 0; SPEC 2.5: every weight starts at 500
+//   initial_weight: 500      # optional, > 0; the paper: every weight starts at 500
 //   default_role: search     # optional: the role when no rule's condition holds
 //   fire: selected           # optional: selected | triggered, which rules count as fired
 //                            # and so escape the decay (see docs/strategy.md)
@@ -50,7 +50,7 @@ struct Condition {
   static Condition negation(Condition c);
 };
 
-// Which rules escape the decay of a cycle (SPEC: "each rule that did not fire decays").
+// Which rules escape the decay of a cycle (the paper: "each rule that did not fire decays").
 enum class FireReading {
   kSelected,   // only the rule selected this cycle fired (the production-system meaning)
   kTriggered,  // every rule whose condition held fired

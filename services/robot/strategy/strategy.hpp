@@ -1,6 +1,6 @@
 // The strategy of one robot: world model, self-localisation, the predicates, the rules and
 // their learning (or the blue team's fixed model), the role behaviours. No DDS, no threads:
-// the robot program calls update() from its locomotion loop (SPEC 2: the strategy runs
+// the robot program calls update() from its locomotion loop (the paper: the strategy runs
 // from the locomotion thread's 200 ms timer) and maps the output to a MotionRequest.
 //
 // Reads:    StrategyInput per call (percepts of the newest frame, odometry, head pan,
@@ -35,7 +35,7 @@
 namespace qs::strategy {
 
 enum class ProgramKind {
-  kLearning,  // the weighted rules of SPEC 2.5, learning during play
+  kLearning,  // the paper's weighted rules, learning during play
   kFixed,     // the four-point model (fixed_model.hpp)
   kStand,     // stands still, head ahead (for tests of other parts)
 };
@@ -53,7 +53,7 @@ struct StrategyParams {
   PredicateParams predicates;
   BehaviourParams behaviour;
   FixedModelParams fixed;
-  double decision_period = 0.2;      // s, simulated (SPEC 2.5: every 200 ms)
+  double decision_period = 0.2;      // s, simulated (the paper: every 200 ms)
   std::optional<Pose2> X_FieldHome;  // kick-off pose (withdraw goes there); default_home() if unset
   uint64_t seed = 1;                 // mixed with the robot's identity
   // the head's glance for localisation: when the pose sigma exceeds glance_sigma or no goal
@@ -66,7 +66,7 @@ struct StrategyParams {
   double glance_ball_distance = 0.25;  // m, no glance while the ball is closer
   // kick-off: the pose prior is the own half with headings this close to the attacked goal's
   double kickoff_heading_spread = 0.8;  // rad
-  // collision avoidance (SPEC 2.3's alert): stop walking while a player is too close,
+  // collision avoidance (the paper's collision alert): stop walking while a player is too close,
   // unless the ball is closer than this
   double collision_ball_distance = 0.3;  // m
   // a ball touch counts (and earns C) once per touch episode, as the referee's BALL_TOUCHED

@@ -12,7 +12,7 @@
 
 namespace qs::strategy {
 
-// The identified objects of SPEC 2.2, in the order of qs::msg::ObjectLabel.
+// The paper's identified objects, in the order of qs::msg::ObjectLabel.
 enum class PerceptLabel { kBall, kBeacon, kGoalYellow, kGoalBlue, kPlayerRed, kPlayerBlue, kEdge };
 
 // One identified object of one camera frame: a mirror of qs::msg::VisionObject.
@@ -27,7 +27,7 @@ struct Percept {
   int bbox_y0 = 0;         // px
   int bbox_x1 = 0;         // px
   int bbox_y1 = 0;         // px
-  bool too_close = false;  // players only: the collision alert of SPEC 2.3
+  bool too_close = false;  // players only: the paper's collision alert
 };
 
 // The result of one camera frame: everything the camera saw then, nothing more.

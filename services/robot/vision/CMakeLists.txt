@@ -1,4 +1,4 @@
-# services/robot/vision: the onboard vision (SPEC 2.1-2.3) as a plain library, its CLI,
+# services/robot/vision: the paper's onboard vision as a plain library, its CLI,
 # its benchmark and its tests. No DDS here; the robot app
 # converts its percepts to the IDL types (services/robot/app/robot_msg.hpp).
 add_library(qs_vision STATIC

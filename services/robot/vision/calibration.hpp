@@ -48,7 +48,7 @@ struct DistanceTable {
   bool operator==(const DistanceTable&) const = default;
 };
 
-// How a pink object and a yellow, blue or green object form a beacon (SPEC 2.2).
+// How a pink object and a yellow, blue or green object form a beacon (the paper's identification).
 struct BeaconPairing {
   int max_gap_px = 4;           // px, empty rows allowed between the two bands
   double min_overlap = 0.5;     // 1, horizontal overlap / narrower band width

@@ -1,4 +1,4 @@
-// SPEC 2.1 step 1, colour detection: every pixel's (Y, U, V) is tested against the eight
+// The paper's vision, step 1, colour detection: every pixel's (Y, U, V) is tested against the eight
 // colour templates (a min/max box per channel); the result is one byte per pixel with one
 // bit per template (the eight bit-planes the Sony hardware produced).
 //

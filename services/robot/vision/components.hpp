@@ -1,7 +1,7 @@
-// SPEC 2.1 step 3, connected components: each colour plane is labelled in a single raster
-// scan with label equivalences (Rosenfeld-Pfaltz), giving per component its area, centre
-// of gravity and bounding box. A pixel may lie in several planes and so in several
-// components, one per plane.
+// The paper's vision, step 3, connected components: each colour plane is labelled in a single
+// raster scan with label equivalences (Rosenfeld-Pfaltz), giving per component its area, centre of
+// gravity and bounding box. A pixel may lie in several planes and so in several components, one per
+// plane.
 //
 // Reads:  a ClassImage (after the opening), transposed once into BitPlanes.
 // Writes: Components, per plane in raster order of each component's first pixel.

@@ -1,4 +1,4 @@
-// SPEC 2.2 identification and SPEC 2.3 spotting: image objects become labelled percepts
+// The paper's identification and spotting: image objects become labelled percepts
 // with azimuth, elevation and a rough distance.
 //
 // Reads:  ImageObjects per colour, largest first (objects.hpp); the calibration; the beacon

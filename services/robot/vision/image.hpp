@@ -14,7 +14,7 @@
 
 namespace qs::vision {
 
-// The eight colour templates of SPEC 2.1. The value is the template's bit index in a class
+// The paper's eight colour templates. The value is the template's bit index in a class
 // byte: pixel p belongs to template c iff (class[p] >> c) & 1.
 enum class Colour : uint8_t { kOrange, kPink, kYellow, kBlue, kGreen, kDarkBlue, kRed, kWhite };
 constexpr int kColours = 8;

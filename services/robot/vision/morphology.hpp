@@ -1,6 +1,6 @@
-// SPEC 2.1 step 2, opening: erosion then dilation with the isotropic 3x3 neighbourhood, on
-// all eight bit-planes at once (a bitwise AND / OR of packed class bytes is eight
-// independent binary erosions / dilations).
+// The paper's vision, step 2, opening: erosion then dilation with the isotropic 3x3 neighbourhood,
+// on all eight bit-planes at once (a bitwise AND / OR of packed class bytes is eight independent
+// binary erosions / dilations).
 //
 // Reads:  a ClassImage whose border is 0xFF (ClassImage(w, h, kErodeBorder)).
 // Writes: a ClassImage of the same size.

@@ -1,4 +1,4 @@
-// SPEC 2.1 steps 4 and 5, filtering and merging: components below an area threshold are
+// The paper's vision, steps 4 and 5, filtering and merging: components below an area threshold are
 // dropped; components of one colour whose bounding boxes are close are merged into one
 // "image object" whose area, centre of gravity and box come from the parts' attributes
 // (it is not itself a connected component).

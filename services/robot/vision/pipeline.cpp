@@ -91,7 +91,7 @@ void VisionPipeline::detect_and_identify(const CameraGeometry& camera) {
   object_begin_[kColours] = objects_.size();
   percept_.image_objects = static_cast<uint32_t>(objects_.size());
 
-  // SPEC 2.2 and 2.3
+  // the paper's identification and spotting
   ObjectsByColour by_colour;
   for (Colour k : kAllColours) by_colour[static_cast<size_t>(colour_index(k))] = objects(k);
   identify(by_colour, classes_.width(), classes_.height(), calibration_, beacons_, camera,

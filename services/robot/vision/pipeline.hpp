@@ -1,5 +1,5 @@
-// The onboard vision of one robot (SPEC 2.1-2.3): camera image in, labelled and spotted
-// objects out. Plain C++, no DDS; the robot program's adapter turns a CameraFrame into an
+// The onboard vision of one robot (the paper's, docs/paper.md): camera image in, labelled and
+// spotted objects out. Plain C++, no DDS; the robot program's adapter turns a CameraFrame into an
 // ImageView and the VisionPercept into a VisionReport (services/robot/app/robot_msg.hpp).
 //
 // Reads:  per frame an ImageView (YUYV or YUV444) and the CameraGeometry at capture time.

@@ -308,7 +308,7 @@ Eigen::Vector3d solve_leg(const model::RobotModel& m, int leg, const Eigen::Vect
 
 // The physics must let the paper's gait walk: an open-loop crawl (duty factor 3/4, T = 1 s,
 // legs lifting in the order 1, 0, 2, 3, 5 cm stride, 1.5 cm sway toward the stance legs)
-// gives a body speed of (1 - beta) / beta * swing speed, about 7 cm/s (SPEC 2.4).
+// gives a body speed of (1 - beta) / beta * swing speed, about 7 cm/s (the paper).
 TEST(PhysicsRobot, OpenLoopCrawlWalksForward) {
   PhysicsWorld w(test_field(), test_robot());
   const model::RobotModel& m = w.robot_model();

@@ -1,4 +1,4 @@
-"""The paper's reported outcomes (SPEC 2.5, the issue's list) side by side with what a
+"""The paper's reported outcomes (docs/paper.md) side by side with what a
 results file measured: for each outcome a measure per series (one replicate), its mean over
 replicates with a 95 % interval, the criterion that counts as reproduced, and where it is
 not, by how much and the measured cause. Rule-based outcomes name rules of

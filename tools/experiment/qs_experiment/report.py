@@ -103,7 +103,7 @@ def _what_was_run(d: Data) -> list:
     walls = [g["wall_s"] for g in d.games]
     ends = [datetime.datetime.fromisoformat(g["finished_at"]) for g in d.games]
     starts = [e - datetime.timedelta(seconds=g["wall_s"]) for e, g in zip(ends, d.games)]
-    sessions = _sessions(sorted(zip(starts, ends)))
+    stretches = _stretches(sorted(zip(starts, ends)))
     seeds = sorted({g["seed"] for g in d.games})
     played = [g["match_time_s"] or 0 for g in d.games]
     per_c = ", ".join(f"{len([g for g in d.games if g['C'] == c])} at C = {c:g}" for c in d.Cs)
@@ -116,14 +116,14 @@ def _what_was_run(d: Data) -> list:
         f"- Games in this file: {len(d.games)} ({per_c}); seeds {_ranges(seeds)}; "
         f"{sum(played) / max(1, len(played)):.0f} s of play per game on average.",
         "- Wall time: " + "; ".join(f"{n} games in {(b - a).total_seconds() / 60:.1f} min from {a:%Y-%m-%d %H:%M}"
-                                     for a, b, n in sessions) + "; "
+                                     for a, b, n in stretches) + "; "
         f"{sum(walls) / 60:.1f} min of game wall time in all, median {sorted(walls)[len(walls) // 2]:.0f} s per game "
         f"(games of different series run side by side).",
         f"- Games whose launcher reported a degraded run (exit 1): "
         f"{sum(1 for g in d.games if g['exit_code'] == 1)}.", ""]
 
 
-def _sessions(intervals):
+def _stretches(intervals):
     """The runs: games whose wall intervals overlap or follow within a minute, as (start, end, games)."""
     out = []
     for a, b in intervals:

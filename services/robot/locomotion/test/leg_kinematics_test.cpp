@@ -59,7 +59,7 @@ TEST(LegKinematics, HeadMovesTheCentreOfMassForward) {
   for (int leg = 0; leg < model::kLegs; ++leg)
     for (int j = 0; j < 3; ++j) q[3 * leg + j] = m.stand_pose[j];
   const Eigen::Vector3d g = kin.centre_of_mass(q);
-  EXPECT_GT(g.x(), 0.008);  // ODE-NOTES: about 12 mm for a similar robot
+  EXPECT_GT(g.x(), 0.008);  // about 12 mm for a similar robot
   EXPECT_LT(g.x(), 0.025);
   EXPECT_NEAR(g.y(), 0.0, 1e-12);
   EXPECT_LT(g.z(), 0.0);  // the legs hang below the trunk centre

@@ -45,7 +45,7 @@ TEST(RuleSetTest, RedRuleFileLoadsWithAboutTwentyRulesCoveringEveryRole) {
   EXPECT_EQ(set.fire, FireReading::kSelected);
   std::set<Role> roles;
   for (const Rule& r : set.rules) roles.insert(r.role);
-  EXPECT_EQ(roles.size(), 8u) << "every role of SPEC 2.5 should be reachable";
+  EXPECT_EQ(roles.size(), 8u) << "every role of the paper should be reachable";
 }
 
 TEST_F(RuleFileTest, ConditionsCombineConjunctionDisjunctionNegationAndIntervals) {

@@ -162,7 +162,7 @@ int run(const Options& o) {
 
 int do_main(int argc, char** argv) {
   Options o;
-  CLI::App app{"quadsoccer-vision: the onboard vision (SPEC 2.1-2.3) on one image; prints JSON"};
+  CLI::App app{"quadsoccer-vision: the onboard vision on one image; prints JSON"};
   app.add_option("image", o.image, "PNG (or any image OpenCV reads) or raw YUYV .yuv")->required();
   app.add_option("--calibration", o.calibration,
                  "vision calibration YAML (default: the built-in draft)");
