@@ -10,7 +10,7 @@ using namespace qs::test_support;
 
 // The first line of `dpkg-deb -f DEB FIELD`.
 std::string deb_field(const std::string& deb, const std::string& field) {
-  const RunResult r = run({"dpkg-deb", "-f", deb, field}, 20s);
+  const RunResult r = run({"/usr/bin/dpkg-deb", "-f", deb, field}, 20s);
   return r.exit_code == 0 ? r.out : "";
 }
 
@@ -35,7 +35,7 @@ TEST_F(Installed, PackageInstallsIntoACleanRootAndPlays) {
     EXPECT_NE(depends.find(lib), std::string::npos) << "Depends lacks " << lib << ": " << depends;
 
   const fs::path root = prefix_.path() / "root";
-  const RunResult x = run({"dpkg-deb", "-x", deb, root.string()}, 60s);
+  const RunResult x = run({"/usr/bin/dpkg-deb", "-x", deb, root.string()}, 60s);
   ASSERT_EQ(x.exit_code, 0) << x.out;
   EXPECT_TRUE(fs::exists(root / "usr/share/doc/quadsoccer/copyright"));
   const std::string log = out_.file("package.db");
