@@ -73,6 +73,6 @@ case "$cmd" in
     exec "$data/scripts/secure_init.sh" "$@"
     ;;
   data) need_data; echo "$data" ;;
-  help|-h|--help) sed -n '6,17p' "$0" | sed 's/^# \{0,1\}//' ;;
+  help|-h|--help) sed -n '6,16p' "$0" | sed 's/^# \{0,1\}//' ;;
   *) say "unknown command '$cmd' (match, view, sim, robot, monitor, replay, vision, calibrate, gait-test, config-doc, experiment, deploy, bench, secure, data)"; exit 2 ;;
 esac
