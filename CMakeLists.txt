@@ -49,6 +49,8 @@ target_include_directories(qs_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(qs_opencv INTERFACE ${OPENCV_core_LIB} ${OPENCV_imgproc_LIB} ${OPENCV_imgcodecs_LIB})
 
 enable_testing()
+include(cmake/QuadsoccerPackage.cmake)
+qs_install_dev(TARGETS qs_opencv)  # the vision's OpenCV, for the installed qs_vision
 include(GoogleTest)
 
 # qs_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary registered with CTest.
@@ -76,4 +78,6 @@ add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(services)
 add_subdirectory(tools)
+add_subdirectory(examples)
+qs_install_package()
 add_subdirectory(tests)

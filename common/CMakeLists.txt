@@ -2,7 +2,8 @@
 # and the DDS layer (qs_dds). Knows nothing of sim/ or services/. Only qs_dds links
 # Cyclone DDS and the IDL types: plain libraries link qs_util and qs_config alone.
 add_library(qs_util STATIC util/game.cpp util/robot_id.cpp util/run_summary.cpp)
-target_include_directories(qs_util PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(qs_util PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${QS_INSTALL_INCLUDE}>)
 target_link_libraries(qs_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(qs_util PRIVATE ${QS_WARNINGS})
 
@@ -34,6 +35,9 @@ target_link_libraries(qs_testing PUBLIC qs_dds)
 target_compile_definitions(qs_testing PRIVATE QS_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QS_DEFAULT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 add_subdirectory(recording)
+add_subdirectory(testkit)
+# installed (component dev): these libraries and every header of common/
+qs_install_dev(TARGETS qs_util qs_config qs_dds qs_testing HEADERS)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/CMakeLists.txt)
   add_subdirectory(model)

@@ -36,6 +36,7 @@ endif()
 
 if(TARGET quadsoccer-launch)
   add_subdirectory(experiment)
+  add_subdirectory(tutorial)
 endif()
 
 if(TARGET qs_locomotion AND TARGET qs_physics)

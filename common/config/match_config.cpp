@@ -51,7 +51,11 @@ const Schema<TeamConfig>& team_schema() {
               "learning (weighted rules), fixed (four-point model), stand; default: red learning, "
               "blue fixed",
               {"learning", "fixed", "stand", "default"})
-        .text("rules", &T::rules, "rule file of the learning program");
+        .text("rules", &T::rules, "rule file of the learning program")
+        .text("library", &T::library,
+              "team library adding roles and predicates the rule file may name: lib<NAME>.so "
+              "in $QS_TEAM_PATH or <prefix>/lib/quadsoccer/teams, or a path to the .so; \"\" "
+              "for none (docs/your-team.md)");
     return s;
   }();
   return schema;

@@ -22,6 +22,9 @@ struct TeamConfig {
   std::string program =
       "default";      // "learning" (weighted rules), "fixed" (four-point model), "stand"
   std::string rules;  // rule file for the learning program
+  // a team library adding roles and predicates the rule file may name
+  // (services/robot/strategy/team_loader.hpp: lib<library>.so on the team search path)
+  std::string library;
   bool operator==(const TeamConfig&) const = default;
 };
 

@@ -41,13 +41,14 @@ static_assert(static_cast<int>(Role::kWithdraw) == qs_msg_ROLE_WITHDRAW);
 static_assert(static_cast<int>(Role::kInterceptor) == qs_msg_ROLE_INTERCEPTOR);
 static_assert(static_cast<int>(Role::kGoalie) == qs_msg_ROLE_GOALIE);
 static_assert(kRoleCount == qs_msg_ROLE_GOALIE + 1);
+static_assert(kRoleCount == qs_msg_ROLE_TEAM_1 && kMaxRoles == qs_msg_ROLE_TEAM_7 + 1);
 
 inline qs_msg_GamePhase to_msg(GamePhase p) { return static_cast<qs_msg_GamePhase>(p); }
 inline qs_msg_RefereeEventKind to_msg(EventKind k) {
   return static_cast<qs_msg_RefereeEventKind>(k);
 }
 inline qs_msg_Role to_msg(Role r) { return static_cast<qs_msg_Role>(r); }
-inline bool valid_role(qs_msg_Role r) { return r >= qs_msg_ROLE_NONE && r <= qs_msg_ROLE_GOALIE; }
+inline bool valid_role(qs_msg_Role r) { return r >= qs_msg_ROLE_NONE && r <= qs_msg_ROLE_TEAM_7; }
 inline Role from_msg(qs_msg_Role r) { return static_cast<Role>(r); }
 // Wire values outside the enumerations (a rogue sample) must be refused before converting.
 inline bool valid_phase(qs_msg_GamePhase p) {

@@ -7,3 +7,5 @@ target_compile_options(qs_model PRIVATE ${QS_WARNINGS})
 qs_add_test(model_test
   SOURCES test/robot_model_test.cpp test/field_model_test.cpp
   LIBS qs_model)
+
+qs_install_dev(TARGETS qs_model)  # installed (component dev)

@@ -17,3 +17,5 @@ add_library(qs_recording STATIC
   log_export.cpp)
 target_link_libraries(qs_recording PUBLIC qs_dds qs_util SQLite::SQLite3 PRIVATE PkgConfig::ZSTD)
 target_compile_options(qs_recording PRIVATE ${QS_WARNINGS})
+
+qs_install_dev(TARGETS qs_recording)  # installed (component dev)

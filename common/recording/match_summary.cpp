@@ -62,6 +62,10 @@ MatchSummary match_summary(const LogReader& log) {
   return out;
 }
 
+std::string RobotResult::role_name_of(size_t role) const {
+  return role < role_names.size() ? role_names[role] : std::string(role_name(role));
+}
+
 std::string format_robot_result(const RobotResult& r) {
   char buf[64];
   std::string out = r.robot.name() + ": touches " + std::to_string(r.touches) + ", goals " +
@@ -72,7 +76,7 @@ std::string format_robot_result(const RobotResult& r) {
   for (float t : r.role_seconds) total += t;
   for (size_t i = 0; i < r.role_seconds.size(); ++i)
     if (r.role_seconds[i] > 0) {
-      std::snprintf(buf, sizeof buf, " %s %.0f%%", role_name(i),
+      std::snprintf(buf, sizeof buf, " %s %.0f%%", r.role_name_of(i).c_str(),
                     100.0 * r.role_seconds[i] / std::max(total, 1e-9));
       out += buf;
     }

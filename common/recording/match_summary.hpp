@@ -20,6 +20,10 @@ struct RobotResult {
   uint32_t own_goals = 0;           // goals into its own team's goal (not in `goals`)
   std::vector<float> role_seconds;  // s per Role (index = Role; names: role_name in game.hpp)
   std::vector<float> weights;       // learned rule weights (empty for non-learning programs)
+  // the names of the role indices when the team plays a team library's roles (the launcher
+  // knows them); empty: role_name() (a library's roles then read team_1 ...)
+  std::vector<std::string> role_names;
+  std::string role_name_of(size_t role) const;
 };
 
 struct MatchSummary {

@@ -127,8 +127,8 @@ TEST(MatchConfig, WrittenMatchLoadsBackEqual) {
   m.field = "deploy/fields/spotlights.yaml";
   m.robot_model = "/tmp/robot model.yaml";
   m.calibration = "deploy/calibration/spotlights.yaml";
-  m.red = {{1, 4, 2}, "learning", "deploy/rules/red.yaml"};
-  m.blue = {{3}, "fixed", ""};
+  m.red = {{1, 4, 2}, "learning", "deploy/rules/red.yaml", "my_team"};
+  m.blue = {{3}, "fixed", "", ""};
   m.tick = 0.02;
   m.physics_step = 0.002;
   m.camera_rate = 1.0 / 3.0 * 10;

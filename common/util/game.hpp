@@ -46,13 +46,21 @@ enum class Role : uint8_t {
   kInterceptor,  // follow the ball carrier at a distance, on the line of a pass
   kGoalie,       // keep the own goal line, clear a close ball
 };
-constexpr int kRoleCount = 9;
+constexpr int kRoleCount = 9;  // the built-in roles, kNone included
+// A team library (services/robot/strategy/team_api.hpp) adds up to kMaxTeamRoles roles of
+// its own: they take the values kRoleCount, kRoleCount + 1, ... in the order it registers
+// them (qs_msg_ROLE_TEAM_1 ...), so the built-in values and a default match stay as they
+// were. Their names are the library's (strategy::TeamRegistry::role_name).
+constexpr int kMaxTeamRoles = 7;
+constexpr int kMaxRoles = kRoleCount + kMaxTeamRoles;  // RobotStatus.role_seconds holds 16
+inline bool is_team_role(Role role) { return static_cast<int>(role) >= kRoleCount; }
+inline Role team_role(int k) { return static_cast<Role>(kRoleCount + k); }  // k from 0
 
 // The one spelling of the roles, in rule files, logs and summaries: "go_to_ball",
-// "kicker", ... ("none" for kNone).
+// "kicker", ... ("none" for kNone); a team library's role without its library: "team_1" ...
 const char* role_name(Role role);
-// The name of a role index (a qs_msg_Role value, an index into role_seconds); "?" out of
-// range.
+// The name of a role index (a qs_msg_Role value, an index into role_seconds); "team_1" ...
+// for a team library's role; "?" out of range.
 const char* role_name(size_t role);
 // The role of a rule-file name; nullopt for another text ("none" is not a role to pick).
 std::optional<Role> parse_role(const std::string& name);

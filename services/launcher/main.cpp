@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -52,6 +53,7 @@ struct Flags {
   std::optional<double> learning_c;
   bool no_log = false;
   std::string on_monitor_loss = "stop";
+  std::vector<std::string> external;  // --external TEAM/N
   launcher::RunOptions run;
 };
 
@@ -95,13 +97,35 @@ std::optional<int> parse_flags(int argc, char** argv, Flags& f) {
   app.add_option("--summary", f.run.summary,
                  "write the end-of-run summary (JSON: exit code, seed, score, robots, failed "
                  "processes, recording, hash trail digest) to this file");
+  app.add_option("--external", f.external,
+                 "TEAM/N: leave this robot to a program started separately (repeatable; the "
+                 "simulator waits for it up to timing.start_timeout_s; docs/your-team.md)");
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer match")) return *rc;
   f.run.stop_on_monitor_loss = f.on_monitor_loss == "stop";
   return std::nullopt;
 }
 
+// --external TEAM/N: a robot of the match; throws naming the flag otherwise.
+RobotKey external_robot(const std::string& text, const config::MatchConfig& m) {
+  const size_t slash = text.find('/');
+  const auto fail = [&](const std::string& what) {
+    throw config::ConfigError("--external '" + text + "': " + what);
+  };
+  if (slash == std::string::npos) fail("must be TEAM/NUMBER, e.g. red/3");
+  RobotKey k;
+  try {
+    k = make_robot_key(text.substr(0, slash), std::stoi(text.substr(slash + 1)));
+  } catch (const std::exception& e) {
+    fail(std::string("must be TEAM/NUMBER, e.g. red/3 (") + e.what() + ")");
+  }
+  const auto robots = m.robots();
+  if (std::find(robots.begin(), robots.end(), k) == robots.end())
+    fail("the match has no robot " + k.name());
+  return k;
+}
+
 // The match file with the flags applied, checked by the preflight; throws what is wrong.
-config::MatchConfig effective_match(const Flags& f, const std::string& bin) {
+config::MatchConfig effective_match(Flags& f, const std::string& bin) {
   config::MatchConfig m = config::load_match_config(f.config_file);
   if (f.red) m.red.numbers = config::numbers_1_to(*f.red);
   if (f.blue) m.blue.numbers = config::numbers_1_to(*f.blue);
@@ -114,6 +138,7 @@ config::MatchConfig effective_match(const Flags& f, const std::string& bin) {
   if (f.weights_dir) m.learning.weights_dir = *f.weights_dir;
   if (f.learning_c) m.learning.C = *f.learning_c;
   launcher::preflight(m, bin, !m.log.empty());
+  for (const std::string& e : f.external) f.run.external.push_back(external_robot(e, m));
   if (!f.run.secure_dir.empty())
     launcher::check_identities(m, f.run.secure_dir, !m.log.empty(), f.run.view);
   return m;

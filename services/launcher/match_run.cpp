@@ -18,6 +18,7 @@
 #include "common/dds/dds.hpp"
 #include "common/recording/localisation_error.hpp"
 #include "common/util/run_summary.hpp"
+#include "services/robot/strategy/team_loader.hpp"
 
 namespace qs::launcher {
 
@@ -184,6 +185,11 @@ MatchRun::MatchRun(const config::MatchConfig& m, const RunOptions& options, std:
   std::ofstream(match_file_) << "# effective match description written by quadsoccer-launch\n"
                              << config::match_config_yaml(m_) << "\n";
   dds_ = std::make_unique<Dds>(m_.domain, options_.secure_dir);
+  // the names of a team library's roles (preflight has loaded and checked it)
+  for (const Team t : {Team::kRed, Team::kBlue})
+    if (const auto lib =
+            strategy::load_team_library(t == Team::kRed ? m_.red.library : m_.blue.library))
+      role_names_[static_cast<int>(t)] = lib->role_names();
 }
 
 MatchRun::~MatchRun() { remove_run_dir(); }
@@ -253,11 +259,18 @@ void MatchRun::start() {
       "sim", secured({bin_ + "/quadsoccer-sim", "--match", match_file_, "--domain", dom,
                       m_.log.empty() ? "--no-wait-monitor" : "--wait-monitor", "--start-timeout",
                       std::to_string(m_.start_timeout), "--summary", child_summary_path("sim")}));
-  for (const auto& k : m_.robots())
+  for (const auto& k : m_.robots()) {
+    if (std::find(options_.external.begin(), options_.external.end(), k) !=
+        options_.external.end()) {
+      std::cout << "quadsoccer match: " << k.name() << " is external: start its program on domain "
+                << dom << " within " << seconds_text(m_.start_timeout) << " s" << std::endl;
+      continue;
+    }
     group_.start(k.name(),
                  secured({bin_ + "/quadsoccer-robot", "--team", team_name(k.team), "--number",
                           std::to_string(k.number), "--domain", dom, "--match", match_file_,
                           "--summary", child_summary_path(k.name())}));
+  }
   started_at_ = std::chrono::steady_clock::now();
   // the launcher's own bound, for a simulator that hangs before its start timeout can fire
   start_deadline_ = started_at_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -383,6 +396,7 @@ void MatchRun::take_status() {
   dds_->status_reader.take_each([&](const qs_msg_RobotStatus& st, const dds_sample_info_t&) {
     recording::RobotResult& r = results_[dds::from_msg(st.robot)];
     r.robot = dds::from_msg(st.robot);
+    r.role_names = role_names_[static_cast<int>(r.robot.team)];
     r.role_seconds.assign(st.role_seconds._buffer,
                           st.role_seconds._buffer + st.role_seconds._length);
     r.weights.assign(st.rule_weights._buffer, st.rule_weights._buffer + st.rule_weights._length);
@@ -540,7 +554,7 @@ nlohmann::json MatchRun::summary() const {
     const auto lost = lost_robots_.find(key.name());
     nlohmann::json roles = nlohmann::json::object();
     for (size_t i = 0; i < r.role_seconds.size(); ++i)
-      if (r.role_seconds[i] > 0) roles[role_name(i)] = r.role_seconds[i];
+      if (r.role_seconds[i] > 0) roles[r.role_name_of(i)] = r.role_seconds[i];
     robots.push_back({{"robot", key.name()},
                       {"touches", r.touches},
                       {"goals", r.goals},

@@ -7,6 +7,7 @@
 // participant and a poll every 100 ms. Writes the end-of-run summary (--summary).
 #pragma once
 
+#include <array>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -39,6 +40,9 @@ struct RunOptions {
   bool view = false;                 // --view: the live viewer (quadsoccer-view) with the match
   int view_port = 8080;              // --port: its port (on 127.0.0.1)
   std::string secure_dir;            // --secure DIR: DDS Security, each process its identity
+  // --external TEAM/N: robots of the match the launcher does not start; another program
+  // joins as them (the simulator waits for them as for any robot, start_timeout_s)
+  std::vector<RobotKey> external;
 };
 
 // Writes the end-of-run summary `s` (with program and exit_code) to `path` ("" = none);
@@ -91,6 +95,7 @@ class MatchRun {
   void remove_run_dir();
 
   config::MatchConfig m_;
+  std::array<std::vector<std::string>, 2> role_names_;  // by Team: a team library's role names
   RunOptions options_;
   std::string bin_;
   std::string run_dir_;

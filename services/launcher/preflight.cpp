@@ -15,6 +15,7 @@
 #include "services/robot/strategy/rule_learning.hpp"
 #include "services/robot/strategy/rule_set.hpp"
 #include "services/robot/strategy/strategy.hpp"
+#include "services/robot/strategy/team_loader.hpp"
 #include "services/robot/vision/calibration.hpp"
 
 namespace qs::launcher {
@@ -88,11 +89,17 @@ void preflight(const config::MatchConfig& m, const std::string& bin_dir, bool wi
     } catch (const std::invalid_argument& e) {
       throw ConfigError(where + ": teams." + team_name(colour) + ".program: " + e.what());
     }
+    std::shared_ptr<const strategy::TeamRegistry> library;
+    try {
+      library = strategy::load_team_library(team->library);
+    } catch (const ConfigError& e) {
+      throw ConfigError(where + ": teams." + team_name(colour) + ".library: " + e.what());
+    }
     if (kind != strategy::ProgramKind::kLearning) continue;
     if (team->rules.empty())
       throw ConfigError(where + ": teams." + team_name(colour) +
                         ": the learning program needs a rules file");
-    const strategy::RuleSet rules = strategy::load_rule_set(team->rules);
+    const strategy::RuleSet rules = strategy::load_rule_set(team->rules, library.get());
     for (int number : team->numbers) {
       const std::string weights = strategy::weights_file(m.learning.weights_dir, {colour, number});
       std::error_code ec;

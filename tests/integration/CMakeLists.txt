@@ -15,7 +15,7 @@ qs_add_test(realtime_test SOURCES realtime_test.cpp LIBS qs_itest TIMEOUT 120 LA
 add_dependencies(realtime_test quadsoccer-sim quadsoccer-robot)
 qs_add_test(launcher_test SOURCES launcher_test.cpp LIBS qs_itest TIMEOUT 240 LABELS integration)
 add_dependencies(launcher_test quadsoccer-sim quadsoccer-robot quadsoccer-launch quadsoccer-monitor)
-qs_add_test(robot_summary_test SOURCES robot_summary_test.cpp LIBS qs_itest qs_util TIMEOUT 150 LABELS integration)
+qs_add_test(robot_summary_test SOURCES robot_summary_test.cpp LIBS qs_itest qs_testkit qs_util TIMEOUT 150 LABELS integration)
 add_dependencies(robot_summary_test quadsoccer-sim quadsoccer-robot)
 qs_add_test(sim_summary_test SOURCES sim_summary_test.cpp LIBS qs_itest qs_util TIMEOUT 180 LABELS integration)
 add_dependencies(sim_summary_test quadsoccer-sim quadsoccer-robot)

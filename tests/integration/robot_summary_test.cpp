@@ -1,16 +1,18 @@
 // quadsoccer-robot --summary: the end-of-run JSON a robot writes, read back after a real
-// lockstep match (simulator and robots as separate processes) and after a robot stopped
-// before any simulator came.
+// lockstep match (simulator and robots as separate processes, started one by one with the
+// test kit) and after a robot stopped before any simulator came.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <memory>
 
+#include "common/testkit/testkit.hpp"
 #include "common/util/run_summary.hpp"
 #include "tests/integration/harness.hpp"
 
-using namespace qs::itest;
+using namespace qs::testkit;
 using namespace std::chrono_literals;
+using qs::itest::write_match;
 
 namespace {
 
@@ -24,11 +26,14 @@ TEST(RobotSummary, ALockstepMatchReportsWhatTheRobotDid) {
   const std::string match =
       write_match("robot_summary", 1, 1, 3, 5, "timing:\n  tick_deadline: 10\n");
   const std::string red_file = summary_path("red1"), blue_file = summary_path("blue1");
-  ChildProcess sim("sim", {bin("quadsoccer-sim"), "--match", match});
-  ChildProcess red("red1", {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match",
-                            match, "--summary", red_file});
-  ChildProcess blue("blue1", {bin("quadsoccer-robot"), "--team", "blue", "--number", "1", "--match",
-                              match, "--summary", blue_file});
+  ChildProcess sim("sim", {program("quadsoccer-sim"), "--match", match});
+  ChildProcess red("red1", {program("quadsoccer-robot"), "--team", "red", "--number", "1",
+                            "--match", match, "--summary", red_file});
+  ChildProcess blue("blue1", {program("quadsoccer-robot"), "--team", "blue", "--number", "1",
+                              "--match", match, "--summary", blue_file});
+  // ready: both robots joined the simulator's game
+  ASSERT_TRUE(wait_for_output(red, "robot/red/1: joined (lockstep)", 60s)) << red.output();
+  ASSERT_TRUE(wait_for_output(blue, "robot/blue/1: joined (lockstep)", 60s)) << blue.output();
   ASSERT_EQ(sim.wait(120s), 0) << sim.output();
   ASSERT_EQ(red.wait(10s), 0) << red.output();
   ASSERT_EQ(blue.wait(10s), 0) << blue.output();
@@ -58,10 +63,9 @@ TEST(RobotSummary, ALockstepMatchReportsWhatTheRobotDid) {
 TEST(RobotSummary, ARobotStoppedBeforeAnySimulatorSaysItActedNothing) {
   const std::string match = write_match("robot_summary_alone", 1, 0, 3, 5);
   const std::string file = summary_path("alone");
-  ChildProcess red("red1", {bin("quadsoccer-robot"), "--team", "red", "--number", "1", "--match",
-                            match, "--summary", file});
-  ASSERT_TRUE(eventually(
-      [&] { return red.output().find("waiting for the simulator") != std::string::npos; }, 30s));
+  ChildProcess red("red1", {program("quadsoccer-robot"), "--team", "red", "--number", "1",
+                            "--match", match, "--summary", file});
+  ASSERT_TRUE(wait_for_output(red, "waiting for the simulator", 30s)) << red.output();
   ASSERT_EQ(red.terminate(10s), 0) << red.output();
   const nlohmann::json s = qs::util::read_run_summary(file);
   EXPECT_EQ(s.at("exit_code"), 0);

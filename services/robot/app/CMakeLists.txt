@@ -7,8 +7,12 @@ target_compile_options(qs_robot_app PRIVATE ${QS_WARNINGS})
 add_executable(quadsoccer-robot main.cpp)
 target_link_libraries(quadsoccer-robot PRIVATE qs_robot_app CLI11::CLI11)
 target_compile_options(quadsoccer-robot PRIVATE ${QS_WARNINGS})
-set_target_properties(quadsoccer-robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# ENABLE_EXPORTS: a team library (team_loader.hpp) it loads resolves the strategy's symbols here
+set_target_properties(quadsoccer-robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
+  ENABLE_EXPORTS ON)
 
 qs_add_test(robot_node_test SOURCES test/robot_node_test.cpp LIBS qs_robot_app qs_testing)
 qs_add_test(robot_app_test SOURCES test/robot_msg_test.cpp test/robot_scheduler_test.cpp test/onboard_program_test.cpp
   LIBS qs_robot_app qs_testing)
+
+qs_install_dev(TARGETS qs_robot_app HEADERS)  # installed (component dev)

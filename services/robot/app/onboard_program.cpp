@@ -9,6 +9,7 @@
 #include "common/dds/convert.hpp"
 #include "common/util/clock.hpp"
 #include "services/robot/app/robot_msg.hpp"
+#include "services/robot/strategy/team_loader.hpp"
 
 namespace qs::robot {
 
@@ -53,9 +54,10 @@ strategy::ProgramKind program_for(const RobotKey& k, const config::MatchConfig& 
   return strategy::parse_program_kind(team_of(k, m).program, k.team);
 }
 
-strategy::StrategyParams strategy_params(const config::MatchConfig& m) {
+strategy::StrategyParams strategy_params(const RobotKey& k, const config::MatchConfig& m) {
   strategy::StrategyParams p;
   p.seed = m.seed;
+  p.team = strategy::load_team_library(team_of(k, m).library);
   return p;
 }
 
@@ -132,7 +134,7 @@ OnboardProgram::OnboardProgram(RobotKey key, const config::MatchConfig& match)
       vision_(calibration_for(match), vision::beacon_table_from(field_)),
       locomotion_(model_),
       strategy_(key, field_, program_for(key, match), team_of(key, match).rules, match.learning,
-                strategy_params(match)) {
+                strategy_params(key, match)) {
   weights_loaded_ = strategy_.load_weights();
   if (const char* dir = std::getenv("QS_STRATEGY_TRACE"); dir && *dir)
     trace_ = std::make_unique<std::ofstream>(std::string(dir) + "/" + team_name(key.team) + "_" +
@@ -305,11 +307,11 @@ std::string OnboardProgram::finish() {
                 100 * strategy_.ball_seen_time() / played,
                 100 * strategy_.ball_usable_time() / played);
   s << ball << "; roles";
-  for (int r = 1; r < kRoleCount; ++r) {
+  for (size_t r = 1; r < strategy_.role_times().size(); ++r) {
     const double t = strategy_.role_time(static_cast<Role>(r));
     if (t > 0)
-      s << " " << role_name(static_cast<Role>(r)) << " " << static_cast<int>(100 * t / played + 0.5)
-        << "%";
+      s << " " << strategy_.role_text(static_cast<Role>(r)) << " "
+        << static_cast<int>(100 * t / played + 0.5) << "%";
   }
   if (!strategy_.rule_weights().empty()) {
     s << "; weights";

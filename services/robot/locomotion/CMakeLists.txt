@@ -12,7 +12,8 @@ add_library(qs_locomotion STATIC
   fall_detector.cpp
   keyframe_motion.cpp
   locomotion.cpp)
-target_include_directories(qs_locomotion PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(qs_locomotion PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${QS_INSTALL_INCLUDE}>)
 target_link_libraries(qs_locomotion PUBLIC qs_model qs_config Eigen3::Eigen)
 target_compile_options(qs_locomotion PRIVATE ${QS_WARNINGS})
 
@@ -26,3 +27,5 @@ qs_add_test(locomotion_test
   SOURCES test/leg_kinematics_test.cpp test/gait_pattern_test.cpp test/gait_generator_test.cpp
           test/fall_detector_test.cpp test/keyframe_motion_test.cpp test/locomotion_test.cpp
   LIBS qs_locomotion)
+
+qs_install_dev(TARGETS qs_locomotion HEADERS)  # installed (component dev)

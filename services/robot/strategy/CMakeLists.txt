@@ -11,8 +11,10 @@ add_library(qs_strategy STATIC
   play_geometry.cpp
   behaviours.cpp
   fixed_model.cpp
+  team_api.cpp
+  team_loader.cpp
   strategy.cpp)
-target_link_libraries(qs_strategy PUBLIC qs_config qs_model Eigen3::Eigen yaml-cpp)
+target_link_libraries(qs_strategy PUBLIC qs_config qs_model Eigen3::Eigen yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_options(qs_strategy PRIVATE ${QS_WARNINGS})
 
 qs_add_test(strategy_test
@@ -27,10 +29,25 @@ qs_add_test(strategy_test
     test/play_geometry_test.cpp
     test/behaviours_test.cpp
     test/strategy_test.cpp
+    test/team_api_test.cpp
   LIBS qs_strategy)
+# the loader's tests: the example team library, and one built against another team API
+add_library(other_abi_team MODULE test/other_abi_team.cpp)
+add_dependencies(strategy_test my_team other_abi_team)
+target_compile_definitions(strategy_test PRIVATE
+  QS_TEST_TEAM_DIR="${PROJECT_BINARY_DIR}/lib/quadsoccer/teams"
+  QS_TEST_OTHER_ABI_TEAM="$<TARGET_FILE:other_abi_team>")
+set_target_properties(strategy_test PROPERTIES ENABLE_EXPORTS ON)
 
 add_executable(strategy_bench tools/strategy_bench.cpp test/synthetic_world.cpp)
 target_link_libraries(strategy_bench PRIVATE qs_strategy)
 target_compile_options(strategy_bench PRIVATE ${QS_WARNINGS})
 
 # offline replay of a match's localisation traces against its recorded ground truth
+
+# qs_team_api: what a team library compiles against (team_api.hpp; cmake/QuadsoccerTeam.cmake)
+add_library(qs_team_api INTERFACE)
+target_include_directories(qs_team_api INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${QS_INSTALL_INCLUDE}>)
+target_link_libraries(qs_team_api INTERFACE Eigen3::Eigen yaml-cpp)
+qs_install_dev(TARGETS qs_strategy qs_team_api HEADERS)  # installed (component dev)

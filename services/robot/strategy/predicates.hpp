@@ -61,6 +61,7 @@ struct Situation {
   std::optional<double> ball_distance;        // m, while known
   std::vector<double> partner_distances;      // m, of each partner known
   std::vector<double> opponent_distances;     // m, of each opponent known
+  std::vector<bool> team_flags;               // a team library's predicates, by its index
 
   bool holds(Predicate p) const { return flags[static_cast<size_t>(p)]; }
   void set(Predicate p, bool value) { flags[static_cast<size_t>(p)] = value; }

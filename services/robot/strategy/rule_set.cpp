@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/config/yaml_config.hpp"
+#include "services/robot/strategy/team_api.hpp"
 
 namespace qs::strategy {
 
@@ -13,6 +14,9 @@ namespace {
 
 using config::ConfigError;
 using config::MapReader;
+
+// The team library of the rule file being read (parse_rule_set), for the schema's loaders.
+thread_local const TeamRegistry* reading_team = nullptr;
 
 // "file:line: key 'path' = 'value': what", as MapReader words it
 [[noreturn]] void fail(const std::string& file, const YAML::Node& n, const std::string& path,
@@ -24,19 +28,30 @@ using config::MapReader;
   throw ConfigError(m.str());
 }
 
+std::string any_role_name(Role r) {
+  return reading_team ? reading_team->role_name(r) : std::string(role_name(r));
+}
+
+std::optional<Role> any_role(const std::string& name) {
+  return reading_team ? reading_team->find_role(name) : parse_role(name);
+}
+
 std::string known_names() {
   std::string s;
   for (int i = 0; i < kPredicateCount; ++i)
     s += std::string(i ? ", " : "") + predicate_name(static_cast<Predicate>(i));
   for (int i = 0; i < kDistanceCount; ++i)
     s += std::string(", {") + distance_name(static_cast<DistanceTo>(i)) + ": [lo, hi]}";
+  if (reading_team)
+    for (size_t i = 0; i < reading_team->predicate_count(); ++i)
+      s += ", " + reading_team->predicate_name(static_cast<int>(i));
   return s + ", {all: [...]}, {any: [...]}, {not: ...}";
 }
 
 std::string role_names() {
   std::string s;
-  for (int i = 1; i < kRoleCount; ++i)
-    s += std::string(i > 1 ? ", " : "") + role_name(static_cast<Role>(i));
+  const int n = kRoleCount + (reading_team ? static_cast<int>(reading_team->role_count()) : 0);
+  for (int i = 1; i < n; ++i) s += std::string(i > 1 ? ", " : "") + any_role_name(Role(i));
   return s;
 }
 
@@ -73,6 +88,8 @@ Condition parse_condition(const std::string& file, const YAML::Node& n, const st
   if (n.IsScalar()) {
     const std::string name = n.Scalar();
     if (const auto p = parse_predicate(name)) return Condition::is(*p);
+    if (const int t = reading_team ? reading_team->find_predicate(name) : -1; t >= 0)
+      return Condition::team(t, name);
     if (parse_distance(name)) fail(file, n, path, "needs an interval: {" + name + ": [lo, hi]}");
     fail(file, n, path, "unknown predicate (known: " + known_names() + ")");
   }
@@ -98,14 +115,14 @@ Condition parse_condition(const std::string& file, const YAML::Node& n, const st
   fail(file, kv.first, sub, "unknown condition (known: " + known_names() + ")");
 }
 
+}  // namespace
+
 bool is_identifier(const std::string& s) {
   if (s.empty()) return false;
   for (char c : s)
     if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
   return true;
 }
-
-}  // namespace
 
 bool Condition::holds(const Situation& s) const {
   switch (kind) {
@@ -123,6 +140,9 @@ bool Condition::holds(const Situation& s) const {
       return false;
     case Kind::kNot:
       return !operands.at(0).holds(s);
+    case Kind::kTeam:
+      return team_predicate >= 0 && static_cast<size_t>(team_predicate) < s.team_flags.size() &&
+             s.team_flags[team_predicate];
   }
   return false;
 }
@@ -145,6 +165,8 @@ std::string Condition::text() const {
       return list("any");
     case Kind::kNot:
       return "{not: " + operands.at(0).text() + "}";
+    case Kind::kTeam:
+      return team_name;
   }
   return "";
 }
@@ -186,14 +208,22 @@ Condition Condition::negation(Condition operand) {
   return c;
 }
 
+Condition Condition::team(int index, std::string name) {
+  Condition c;
+  c.kind = Kind::kTeam;
+  c.team_predicate = index;
+  c.team_name = std::move(name);
+  return c;
+}
+
 int RuleSet::find(const std::string& name) const {
   for (size_t i = 0; i < rules.size(); ++i)
     if (rules[i].name == name) return static_cast<int>(i);
   return -1;
 }
 
-RuleSet load_rule_set(const std::string& path) {
-  return parse_rule_set(config::load_file(path), path);
+RuleSet load_rule_set(const std::string& path, const TeamRegistry* team) {
+  return parse_rule_set(config::load_file(path), path, team);
 }
 
 namespace {
@@ -202,14 +232,14 @@ namespace {
 template <class T>
 void role_key(config::Schema<T>& s, const char* key, Role T::*m, const char* doc) {
   s.custom(
-      key, "role", "", [m](const T& t) { return std::string(role_name(t.*m)); }, role_names(), doc,
+      key, "role", "", [m](const T& t) { return any_role_name(t.*m); }, role_names(), doc,
       [key, m](const MapReader& r, T& t) {
         if (!r.has(key)) return;
-        const auto k = parse_role(r.text(key));
+        const auto k = any_role(r.text(key));
         if (!k || *k == Role::kNone) r.fail(key, "unknown role (known: " + role_names() + ")");
         t.*m = *k;
       },
-      [m](YAML::Emitter& out, const T& t) { out << role_name(t.*m); });
+      [m](YAML::Emitter& out, const T& t) { out << any_role_name(t.*m); });
 }
 
 const config::Schema<Rule>& rule_schema() {
@@ -276,12 +306,18 @@ const config::Schema<RuleSet>& rule_set_schema() {
   return schema;
 }
 
-RuleSet parse_rule_set(const YAML::Node& root, const std::string& file) {
+RuleSet parse_rule_set(const YAML::Node& root, const std::string& file, const TeamRegistry* team) {
+  const config::Schema<RuleSet>& schema = rule_set_schema();  // its docs: the built-in names
+  struct Reading {  // the team library for this file only, also when it throws
+    explicit Reading(const TeamRegistry* t) : saved(reading_team) { reading_team = t; }
+    ~Reading() { reading_team = saved; }
+    const TeamRegistry* saved;
+  } reading(team);
   const MapReader top(root, file);
   RuleSet set;
   if (top.has("rules") && top.node("rules").IsSequence() && top.node("rules").size() == 0)
     top.fail("rules", "must be a non-empty list of rules");
-  rule_set_schema().load(top, set);
+  schema.load(top, set);
   set.file = file;
   return set;
 }

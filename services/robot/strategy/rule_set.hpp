@@ -18,6 +18,10 @@
 //   {all: [c, ...]}          conjunction; a plain list [c, ...] means the same
 //   {any: [c, ...]}          disjunction
 //   {not: c}                 negation
+//   a team library's predicate, by its name (team_api.hpp), when the rule file is read
+//                            with that library
+// `then:` and `default_role:` name a built-in role or, read with a team library, one of its
+// roles.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -32,12 +36,14 @@
 namespace qs::strategy {
 
 struct Condition {
-  enum class Kind { kPredicate, kDistance, kAll, kAny, kNot };
+  enum class Kind { kPredicate, kDistance, kAll, kAny, kNot, kTeam };
   Kind kind = Kind::kAll;                     // an empty kAll holds
   Predicate predicate = Predicate::kSeeBall;  // kPredicate
   DistanceTo distance = DistanceTo::kBall;    // kDistance
   double lo = 0, hi = 0;                      // m, kDistance
   std::vector<Condition> operands;            // kAll, kAny: any number; kNot: one
+  int team_predicate = -1;                    // kTeam: index in the team library
+  std::string team_name;                      // kTeam: its name
 
   bool holds(const Situation& s) const;
   // The condition in the file's notation, e.g. "{all: [see_ball, {ball_distance: [0, 0.4]}]}".
@@ -48,6 +54,7 @@ struct Condition {
   static Condition all(std::vector<Condition> c);
   static Condition any(std::vector<Condition> c);
   static Condition negation(Condition c);
+  static Condition team(int index, std::string name);
 };
 
 // Which rules escape the decay of a cycle (SPEC: "each rule that did not fire decays").
@@ -76,10 +83,17 @@ struct RuleSet {
   int find(const std::string& name) const;
 };
 
-// Reads a rule file; throws config::ConfigError naming the file, line, key and value.
-RuleSet load_rule_set(const std::string& path);
+class TeamRegistry;  // team_api.hpp
+
+// [a-z0-9_]+: the names of rules and of a team library's roles and predicates.
+bool is_identifier(const std::string& s);
+
+// Reads a rule file; throws config::ConfigError naming the file, line, key and value. With
+// a team library its roles and predicates are names the file may use.
+RuleSet load_rule_set(const std::string& path, const TeamRegistry* team = nullptr);
 // The same from a parsed document; `file` names it in messages.
-RuleSet parse_rule_set(const YAML::Node& root, const std::string& file);
+RuleSet parse_rule_set(const YAML::Node& root, const std::string& file,
+                       const TeamRegistry* team = nullptr);
 // The keys of a rule file (load, docs/config.md).
 const config::Schema<RuleSet>& rule_set_schema();
 

@@ -90,8 +90,9 @@ Strategy::Strategy(const RobotKey& robot, const model::FieldModel& field, Progra
   if (!(params_.decision_period > 0))
     throw std::invalid_argument("StrategyParams.decision_period = " +
                                 std::to_string(params_.decision_period) + ": must be > 0");
+  role_times_.assign(kRoleCount + (params_.team ? params_.team->role_count() : 0), 0.0);
   if (program_ == ProgramKind::kLearning) {
-    rules_ = load_rule_set(rule_file);
+    rules_ = load_rule_set(rule_file, params_.team.get());
     learner_.emplace(rules_->rules.size(), LearningParams::from(learning, *rules_));
     rule_selections_.assign(rules_->rules.size(), 0);
   }
@@ -214,7 +215,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
         break;
     }
   } else {
-    out = behaviours_.run(role_, w);
+    out = run_role(w);
   }
   // a kick is asked for from the stand only (locomotion latches it and plays it once the
   // gait has stopped): a walking robot first stops, then kicks the ball where it then lies
@@ -243,7 +244,7 @@ std::string Strategy::trace_line() const {
   std::snprintf(
       buf, sizeof buf,
       "%.2f %s %d %d %d %.2f %.3f %.3f %.3f %.3f %.3f %.3f %s %.3f %.3f %d %.2f %.2f", w.time,
-      role_name(role_), selected_rule(), w.ball.known ? 1 : 0, w.ball.seen ? 1 : 0,
+      role_text(role_).c_str(), selected_rule(), w.ball.known ? 1 : 0, w.ball.seen ? 1 : 0,
       w.ball.certainty, w.ball.p_Body.x(), w.ball.p_Body.y(), w.self.X_FieldBody.x,
       w.self.X_FieldBody.y, w.self.X_FieldBody.theta, w.self.sigma,
       last_output_.kick ? "kick" : kinds[static_cast<int>(m.kind)],
@@ -258,6 +259,7 @@ std::string Strategy::trace_line() const {
 void Strategy::decide() {
   const WorldModel& w = modeller_.model();
   situation_ = assess(w, params_.predicates);
+  if (params_.team) situation_.team_flags = params_.team->assess(team_context(w));
   ++decisions_;
   Role next = Role::kNone;
   bool restart = false;
@@ -281,8 +283,25 @@ void Strategy::decide() {
     case ProgramKind::kStand:
       break;
   }
-  if (restart || next != role_) behaviours_.start(next, w.time);
+  if (restart || next != role_) {
+    behaviours_.start(next, w.time);
+    role_since_ = w.time;
+  }
   role_ = next;
+}
+
+StrategyOutput Strategy::run_role(const WorldModel& w) {
+  if (!is_team_role(role_) || !params_.team) return behaviours_.run(role_, w);
+  return params_.team->run(role_, team_context(w));
+}
+
+TeamContext Strategy::team_context(const WorldModel& w) {
+  return TeamContext{
+      w, situation_, behaviours_, robot_, field_length_, field_width_, w.time - role_since_};
+}
+
+std::string Strategy::role_text(Role r) const {
+  return params_.team ? params_.team->role_name(r) : std::string(role_name(r));
 }
 
 void Strategy::avoid_collisions(StrategyOutput& out) {

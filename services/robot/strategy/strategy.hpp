@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@
 #include "services/robot/strategy/predicates.hpp"
 #include "services/robot/strategy/rule_learning.hpp"
 #include "services/robot/strategy/rule_set.hpp"
+#include "services/robot/strategy/team_api.hpp"
 #include "services/robot/strategy/world_model.hpp"
 
 namespace qs::strategy {
@@ -73,6 +75,9 @@ struct StrategyParams {
   // events do: a contact starts an episode when the previous contact is at least this old
   // (the referee's touch_debounce_s, docs/referee.md); contacts closer together extend it
   double touch_debounce = 0.2;  // s
+  // a team library (team_api.hpp, team_loader.hpp): its roles and predicates are names the
+  // rule file may use; nullptr: the built-in ones only
+  std::shared_ptr<const TeamRegistry> team;
 };
 
 // The kick-off pose this strategy assumes for a robot (field frame), after the referee's
@@ -108,8 +113,13 @@ class Strategy {
   const RobotKey& robot() const { return robot_; }
 
   // the report
-  double role_time(Role r) const { return role_times_[static_cast<size_t>(r)]; }  // s
-  const std::array<double, kRoleCount>& role_times() const { return role_times_; }
+  double role_time(Role r) const {  // s
+    return static_cast<size_t>(r) < role_times_.size() ? role_times_[static_cast<size_t>(r)] : 0;
+  }
+  // by Role value: the built-in roles, then the team library's (if it has roles)
+  const std::vector<double>& role_times() const { return role_times_; }
+  // The rule-file name of a role: the team library's for its roles.
+  std::string role_text(Role r) const;
   double played_time() const;  // s, the sum of the role times
   // cycles each rule was selected, by rule index
   const std::vector<uint64_t>& rule_selections() const { return rule_selections_; }
@@ -145,6 +155,8 @@ class Strategy {
   void decide();
   void apply_head_policy(StrategyOutput& out);
   void avoid_collisions(StrategyOutput& out);
+  StrategyOutput run_role(const WorldModel& w);
+  TeamContext team_context(const WorldModel& w);
 
   RobotKey robot_;
   ProgramKind program_;
@@ -171,7 +183,8 @@ class Strategy {
   double ball_seen_time_ = 0, ball_usable_time_ = 0;
   StrategyOutput last_output_;
   PerceptFrame clean_frame_;  // the newest frame without its non-finite percepts
-  std::array<double, kRoleCount> role_times_{};
+  std::vector<double> role_times_;
+  double role_since_ = 0;  // s, when role_ was chosen
   std::vector<uint64_t> rule_selections_;
   double glance_start_ = -1e9, glance_end_ = -1e9;
   int matches_learned_ = 0;

@@ -44,3 +44,5 @@ qs_add_test(vision_cli_test SOURCES test/vision_cli_test.cpp LIBS qs_vision qs_v
 add_dependencies(vision_cli_test quadsoccer-vision quadsoccer-calibrate vision_accuracy)
 target_compile_definitions(vision_cli_test PRIVATE QS_VISION_CLI="$<TARGET_FILE:quadsoccer-vision>"
   QS_CALIBRATE_CLI="$<TARGET_FILE:quadsoccer-calibrate>" QS_VISION_ACCURACY="$<TARGET_FILE:vision_accuracy>")
+
+qs_install_dev(TARGETS qs_vision HEADERS)  # installed (component dev)

@@ -51,12 +51,14 @@ TEST(RobotMsg, LabelsAndRolesKeepTheirMeaning) {
   EXPECT_EQ(to_percept_label(ObjectLabel::kGoalBlue), PerceptLabel::kGoalBlue);
   EXPECT_EQ(dds::to_msg(Role::kGoalie), qs_msg_ROLE_GOALIE);
   EXPECT_EQ(dds::to_msg(Role::kGoToBall), qs_msg_ROLE_GO_TO_BALL);
-  for (int r = 0; r < kRoleCount; ++r) {
+  for (int r = 0; r < kMaxRoles; ++r) {
     const auto m = dds::to_msg(static_cast<Role>(r));
     EXPECT_TRUE(dds::valid_role(m)) << r;
     EXPECT_EQ(dds::from_msg(m), static_cast<Role>(r));
   }
-  EXPECT_FALSE(dds::valid_role(static_cast<qs_msg_Role>(kRoleCount)));
+  EXPECT_EQ(dds::to_msg(team_role(0)), qs_msg_ROLE_TEAM_1);
+  EXPECT_STREQ(role_name(team_role(0)), "team_1");
+  EXPECT_FALSE(dds::valid_role(static_cast<qs_msg_Role>(kMaxRoles)));
 }
 
 TEST(RobotMsg, TheWorldModelBecomesTheBeliefInTheFieldFrame) {
