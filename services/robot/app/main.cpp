@@ -13,6 +13,7 @@
 #include "services/robot/app/onboard_program.hpp"
 #include "services/robot/app/robot_node.hpp"
 #include "services/robot/app/robot_scheduler.hpp"
+#include "services/robot/strategy/team_loader.hpp"
 
 using namespace qs;
 
@@ -43,6 +44,8 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   try {
     o.key = make_robot_key(team, number);
     if (!match_file.empty()) o.match = config::load_match_config(match_file);
+    // a team library that cannot be loaded is bad input, said before anything starts
+    strategy::load_team_library((o.key.team == Team::kRed ? o.match.red : o.match.blue).library);
     if (!match_file.empty() && !app.get_option("--domain")->count())
       o.domain.domain_id = o.match.domain;
     o.domain.validate();
