@@ -233,6 +233,13 @@ MatchConfig load_match_config(const std::string& path) {
   return c;
 }
 
+MatchConfig parse_match_config(const std::string& text, const std::string& name) {
+  MatchConfig c;
+  match_schema().load(MapReader(parse_text(text, name), name), c);
+  c.validate();
+  return c;
+}
+
 std::string match_config_yaml(const MatchConfig& m) {
   YAML::Emitter out;
   out << YAML::BeginMap;

@@ -91,6 +91,9 @@ struct MatchConfig {
 const Schema<MatchConfig>& match_schema();
 // Loads a match file; throws ConfigError with file, line, key and value.
 MatchConfig load_match_config(const std::string& path);
+// The same from a match description's text (e.g. the one a recording carries); `name`
+// stands for the file in messages.
+MatchConfig parse_match_config(const std::string& text, const std::string& name);
 // The match as a YAML document of every key (calibration resolved, never "auto"), which
 // load_match_config reads back into an equal MatchConfig (its `file` aside).
 std::string match_config_yaml(const MatchConfig& m);

@@ -51,6 +51,10 @@ YAML::Node load_file(const std::string& path) {
   std::string text(std::istreambuf_iterator<char>(in), {});
   if (text.find('\0') != std::string::npos)
     throw ConfigError(path + ": binary data, not a YAML file");
+  return parse_text(text, path);
+}
+
+YAML::Node parse_text(const std::string& text, const std::string& path) {
   try {
     YAML::Node n = YAML::Load(text);
     if (!n.IsDefined() || n.IsNull()) throw ConfigError(path + ": file is empty");

@@ -22,6 +22,8 @@ class ConfigError : public std::runtime_error {
 // repeated in one map ("file:line: duplicate key 'x'"), an unreadable file, a directory,
 // binary data or a file over 1 MB (refused before parsing).
 YAML::Node load_file(const std::string& path);
+// The same checks on a text already read; `path` names it in messages.
+YAML::Node parse_text(const std::string& text, const std::string& path);
 
 // Reads keys of one YAML map, remembering the file for messages.
 class MapReader {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <future>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <tuple>
 
@@ -531,23 +532,6 @@ std::string events_text(const LogReader& log, const Index& ix, uint32_t tick) {
   return text.empty() ? "none" : text;
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      out += b;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 const char* result_name(LogDiff::Result r) {
   switch (r) {
     case LogDiff::Result::kIdentical:
@@ -762,58 +746,41 @@ std::string format_diff(const LogDiff& d, const std::string& a_name, const std::
 }
 
 std::string diff_json(const LogDiff& d, const std::string& a_name, const std::string& b_name) {
-  std::string o = "{";
-  auto key = [&](const char* k) {
-    if (o.size() > 1) o += ',';
-    o += json_string(k) + ':';
-  };
-  key("result");
-  o += json_string(result_name(d.result));
-  key("exit_code");
-  o += std::to_string(diff_exit_code(d));
-  key("a");
-  o += "{\"file\":" + json_string(a_name) + ",\"first_tick\":" + std::to_string(d.a_first) +
-       ",\"last_tick\":" + std::to_string(d.a_last) + "}";
-  key("b");
-  o += "{\"file\":" + json_string(b_name) + ",\"first_tick\":" + std::to_string(d.b_first) +
-       ",\"last_tick\":" + std::to_string(d.b_last) + "}";
-  key("compared");
-  o += "{\"first_tick\":" + std::to_string(d.first) + ",\"last_tick\":" + std::to_string(d.last) +
-       ",\"ticks\":" + std::to_string(d.ticks) +
-       ",\"joint_commands\":" + std::to_string(d.commands) +
-       ",\"ground_truths\":" + std::to_string(d.truths) +
-       ",\"game_states\":" + std::to_string(d.game_states) +
-       ",\"referee_events\":" + std::to_string(d.events) + "}";
-  key("first_difference");
-  o += d.first_difference ? std::to_string(*d.first_difference) : "null";
-  key("findings");
-  o += '[';
-  for (size_t i = 0; i < d.findings.size(); ++i) {
-    const DiffFinding& f = d.findings[i];
-    o += std::string(i ? "," : "") + "{\"kind\":" + json_string(f.kind) +
-         ",\"tick\":" + std::to_string(f.tick) + ",\"subject\":" + json_string(f.subject) +
-         ",\"field\":" + json_string(f.field) + ",\"a\":" + json_string(f.a) +
-         ",\"b\":" + json_string(f.b);
-    if (f.distance_m >= 0) o += ",\"distance_m\":" + num(f.distance_m);
-    if (f.fields_differing) o += ",\"fields_differing\":" + std::to_string(f.fields_differing);
-    o += '}';
+  using Json = nlohmann::ordered_json;  // keys in the order written
+  Json findings = Json::array(), gaps = Json::array();
+  for (const DiffFinding& f : d.findings) {
+    Json j = {{"kind", f.kind},   {"tick", f.tick}, {"subject", f.subject},
+              {"field", f.field}, {"a", f.a},       {"b", f.b}};
+    if (f.distance_m >= 0) j["distance_m"] = f.distance_m;
+    if (f.fields_differing) j["fields_differing"] = f.fields_differing;
+    findings.push_back(j);
   }
-  o += ']';
-  key("gaps");
-  o += '[';
-  for (size_t i = 0; i < d.gaps.size(); ++i) {
-    const DiffGap& g = d.gaps[i];
-    o += std::string(i ? "," : "") + "{\"topic\":" + json_string(g.topic) +
-         ",\"series\":" + json_string(g.series) + ",\"only_in\":\"" + g.only_in +
-         "\",\"first_tick\":" + std::to_string(g.first) +
-         ",\"last_tick\":" + std::to_string(g.last) + ",\"count\":" + std::to_string(g.count) + "}";
-  }
-  o += ']';
-  key("gap_samples");
-  o += std::to_string(d.gap_samples);
-  key("undecodable");
-  o += std::to_string(d.undecodable);
-  return o + "}\n";
+  for (const DiffGap& g : d.gaps)
+    gaps.push_back({{"topic", g.topic},
+                    {"series", g.series},
+                    {"only_in", std::string(1, g.only_in)},
+                    {"first_tick", g.first},
+                    {"last_tick", g.last},
+                    {"count", g.count}});
+  const Json o = {
+      {"result", result_name(d.result)},
+      {"exit_code", diff_exit_code(d)},
+      {"a", {{"file", a_name}, {"first_tick", d.a_first}, {"last_tick", d.a_last}}},
+      {"b", {{"file", b_name}, {"first_tick", d.b_first}, {"last_tick", d.b_last}}},
+      {"compared",
+       {{"first_tick", d.first},
+        {"last_tick", d.last},
+        {"ticks", d.ticks},
+        {"joint_commands", d.commands},
+        {"ground_truths", d.truths},
+        {"game_states", d.game_states},
+        {"referee_events", d.events}}},
+      {"first_difference", d.first_difference ? Json(*d.first_difference) : Json(nullptr)},
+      {"findings", findings},
+      {"gaps", gaps},
+      {"gap_samples", d.gap_samples},
+      {"undecodable", d.undecodable}};
+  return o.dump() + "\n";
 }
 
 uint64_t HashTrail::digest() const {

@@ -78,12 +78,44 @@ std::string format_robot_result(const RobotResult& r) {
     }
   if (!r.weights.empty()) {
     out += "; weights";
-    for (float w : r.weights) {
-      std::snprintf(buf, sizeof buf, " %.0f", w);
+    for (size_t i = 0; i < r.weights.size(); ++i) {
+      std::snprintf(buf, sizeof buf, " %.0f", r.weights[i]);
+      if (i < r.rule_names.size()) out += (i > 0 ? ", " : " ") + r.rule_names[i];
       out += buf;
     }
   }
   return out;
+}
+
+void name_rules(MatchSummary& s, const std::map<Team, std::vector<std::string>>& names) {
+  for (auto& r : s.robots)
+    if (const auto n = names.find(r.robot.team); n != names.end() && !r.weights.empty())
+      r.rule_names = n->second;
+}
+
+nlohmann::json robot_result_json(const RobotResult& r) {
+  nlohmann::json roles = nlohmann::json::object();
+  for (size_t i = 0; i < r.role_seconds.size(); ++i)
+    if (r.role_seconds[i] > 0) roles[role_name(i)] = r.role_seconds[i];
+  nlohmann::json weights = nlohmann::json::array();
+  for (size_t i = 0; i < r.weights.size(); ++i)
+    weights.push_back({{"rule", i < r.rule_names.size() ? nlohmann::json(r.rule_names[i])
+                                                        : nlohmann::json(nullptr)},
+                       {"weight", r.weights[i]}});
+  return {{"robot", r.robot.name()},  {"touches", r.touches}, {"goals", r.goals},
+          {"own_goals", r.own_goals}, {"falls", r.falls},     {"role_seconds", roles},
+          {"weights", weights}};
+}
+
+nlohmann::json match_summary_json(const MatchSummary& s) {
+  nlohmann::json robots = nlohmann::json::array();
+  for (const auto& r : s.robots) robots.push_back(robot_result_json(r));
+  return {{"has_game", s.has_game},
+          {"score", {{"red", s.score_red}, {"blue", s.score_blue}}},
+          {"own_goals", {{"red", s.own_goals_red}, {"blue", s.own_goals_blue}}},
+          {"match_time_s", s.match_time},
+          {"finished", s.finished},
+          {"robots", robots}};
 }
 
 std::string format_robot_results(const MatchSummary& s, const std::string& indent) {

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -17,9 +19,10 @@ namespace qs::recording {
 struct RobotResult {
   RobotKey robot;
   uint32_t touches = 0, goals = 0, falls = 0;
-  uint32_t own_goals = 0;           // goals into its own team's goal (not in `goals`)
-  std::vector<float> role_seconds;  // s per Role (index = Role; names: role_name in game.hpp)
-  std::vector<float> weights;       // learned rule weights (empty for non-learning programs)
+  uint32_t own_goals = 0;               // goals into its own team's goal (not in `goals`)
+  std::vector<float> role_seconds;      // s per Role (index = Role; names: role_name in game.hpp)
+  std::vector<float> weights;           // learned rule weights (empty for non-learning programs)
+  std::vector<std::string> rule_names;  // the rule of each weight, when known (else empty)
 };
 
 struct MatchSummary {
@@ -35,11 +38,22 @@ struct MatchSummary {
 MatchSummary match_summary(const LogReader& log);
 bool is_own_goal(Team scoring, const RobotKey& named);
 
-// "red/2: touches 3, goals 0, falls 0; roles kicker 40% search 60%; weights ..." (no newline);
-// ", own goals N" follows the goals when N > 0.
+// Gives each robot's weights the rule names of its team (Team -> names by weight index).
+void name_rules(MatchSummary& s, const std::map<Team, std::vector<std::string>>& names);
+
+// "red/2: touches 3, goals 0, falls 0; roles kicker 40% search 60%; weights
+// shoot_when_goal_in_view 500, play_ball_at_feet 620, ..." (no newline; "weights 500 620"
+// when the rules are not named); ", own goals N" follows the goals when N > 0.
 // A GOAL event names an own goal when its robot is not of the scoring team.
 std::string format_robot_result(const RobotResult& r);
 // One such line per robot.
 std::string format_robot_results(const MatchSummary& s, const std::string& indent = "  ");
+
+// The same as JSON: {"robot", "touches", "goals", "own_goals", "falls", "role_seconds":
+// {role: s}, "weights": [{"rule": name or null, "weight": w}, ...]}.
+nlohmann::json robot_result_json(const RobotResult& r);
+// {"has_game", "score": {"red", "blue"}, "own_goals": {"red", "blue"}, "match_time_s",
+// "finished", "robots": [robot_result_json, ...]}.
+nlohmann::json match_summary_json(const MatchSummary& s);
 
 }  // namespace qs::recording

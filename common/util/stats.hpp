@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace qs {
@@ -15,6 +16,13 @@ inline double quantile(const std::vector<double>& sorted, double q) {
   if (i + 1 >= sorted.size()) return sorted.back();
   return sorted[i] + (pos - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
 }
+
+// The q-quantile (0..1) of values in any order (sorts a copy); 0 for none.
+inline double quantile_of(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return quantile(values, q);
+}
+inline double median_of(std::vector<double> values) { return quantile_of(std::move(values), 0.5); }
 
 // Values collected one by one, summarised at the end.
 class Samples {

@@ -51,6 +51,7 @@ struct Flags {
   std::optional<uint32_t> domain;
   std::optional<double> learning_c;
   bool no_log = false;
+  bool json = false;
   std::string on_monitor_loss = "stop";
   launcher::RunOptions run;
 };
@@ -95,6 +96,9 @@ std::optional<int> parse_flags(int argc, char** argv, Flags& f) {
   app.add_option("--summary", f.run.summary,
                  "write the end-of-run summary (JSON: exit code, seed, score, robots, failed "
                  "processes, recording, hash trail digest) to this file");
+  app.add_flag("--json", f.json,
+               "print the end-of-match summary (the --summary JSON) on stdout, everything else "
+               "on stderr");
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer match")) return *rc;
   f.run.stop_on_monitor_loss = f.on_monitor_loss == "stop";
   return std::nullopt;
@@ -122,13 +126,15 @@ config::MatchConfig effective_match(const Flags& f, const std::string& bin) {
 int do_main(int argc, char** argv) {
   Flags f;
   if (const auto code = parse_flags(argc, argv, f)) return *code;
+  const util::JsonStdout json(f.json);
+  f.run.json = &json;
   const std::string bin = exe_dir();
   config::MatchConfig m;
   try {
     m = effective_match(f, bin);
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer match: " << e.what() << "\n";
-    return launcher::finish_with_summary(f.run.summary, {{"error", e.what()}}, launcher::kBadStart);
+    return launcher::finish_with_summary(f.run, {{"error", e.what()}}, launcher::kBadStart);
   }
   return launcher::MatchRun(m, f.run, bin).play();
 }

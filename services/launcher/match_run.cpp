@@ -18,6 +18,7 @@
 #include "common/dds/dds.hpp"
 #include "common/recording/localisation_error.hpp"
 #include "common/util/run_summary.hpp"
+#include "services/robot/strategy/strategy.hpp"
 
 namespace qs::launcher {
 
@@ -134,11 +135,13 @@ std::string exit_code_help() {
   return text;
 }
 
-int finish_with_summary(const std::string& path, nlohmann::json s, int code) {
+int finish_with_summary(const RunOptions& options, nlohmann::json s, int code) {
   nlohmann::json out = {{"program", "quadsoccer-launch"}, {"exit_code", code}};
   out.update(s);
+  if (options.json && !options.json->print(out))
+    std::cerr << "quadsoccer match: --json: cannot write the summary to stdout\n";
   std::string error;
-  if (!util::write_run_summary(path, out, &error)) {
+  if (!util::write_run_summary(options.summary, out, &error)) {
     std::cerr << "quadsoccer match: " << error << "\n";
     return kBadStart;
   }
@@ -183,6 +186,7 @@ MatchRun::MatchRun(const config::MatchConfig& m, const RunOptions& options, std:
   match_file_ = run_dir_ + "/match.yaml";
   std::ofstream(match_file_) << "# effective match description written by quadsoccer-launch\n"
                              << config::match_config_yaml(m_) << "\n";
+  rule_names_ = strategy::team_rule_names(m_, false);
   dds_ = std::make_unique<Dds>(m_.domain, options_.secure_dir);
 }
 
@@ -196,18 +200,17 @@ void MatchRun::remove_run_dir() {
 int MatchRun::play() {
   if (options_.view && !start_viewer()) {
     remove_run_dir();
-    return finish_with_summary(options_.summary, {{"error", "the viewer did not start"}},
-                               kBadStart);
+    return finish_with_summary(options_, {{"error", "the viewer did not start"}}, kBadStart);
   }
   start();
-  if (!supervise()) return finish_with_summary(options_.summary, summary(), kBadStart);
+  if (!supervise()) return finish_with_summary(options_, summary(), kBadStart);
   stop_in_order();
   // the results first (they fill what the summary reports), then the summary, which reads
   // the children's summaries from the run folder, then the folder goes
   const int code = results();
   const nlohmann::json s = summary();
   remove_run_dir();
-  return finish_with_summary(options_.summary, s, code);
+  return finish_with_summary(options_, s, code);
 }
 
 bool MatchRun::start_viewer() {
@@ -386,6 +389,8 @@ void MatchRun::take_status() {
     r.role_seconds.assign(st.role_seconds._buffer,
                           st.role_seconds._buffer + st.role_seconds._length);
     r.weights.assign(st.rule_weights._buffer, st.rule_weights._buffer + st.rule_weights._length);
+    if (const auto n = rule_names_.find(r.robot.team); n != rule_names_.end() && !r.weights.empty())
+      r.rule_names = n->second;
     r.touches = st.touches;
     r.goals = st.goals;
     r.falls = st.falls;
@@ -460,7 +465,8 @@ int MatchRun::results() {
               << game_.match_time << " s of play"
               << (stop_match_ ? " (stopped: the monitor was lost)" : "") << "; own goals: red "
               << own_goals(Team::kRed) << ", blue " << own_goals(Team::kBlue) << std::endl;
-  print_summaries(results_, localisation_from(m_.log),
+  localisation_ = localisation_from(m_.log);
+  print_summaries(results_, localisation_,
                   monitor_lost_.empty()
                       ? ""
                       : "from a truncated recording, up to the monitor's loss " + monitor_lost_);
@@ -538,16 +544,13 @@ nlohmann::json MatchRun::summary() const {
   nlohmann::json robots = nlohmann::json::array();
   for (const auto& [key, r] : results_) {
     const auto lost = lost_robots_.find(key.name());
-    nlohmann::json roles = nlohmann::json::object();
-    for (size_t i = 0; i < r.role_seconds.size(); ++i)
-      if (r.role_seconds[i] > 0) roles[role_name(i)] = r.role_seconds[i];
-    robots.push_back({{"robot", key.name()},
-                      {"touches", r.touches},
-                      {"goals", r.goals},
-                      {"own_goals", r.own_goals},
-                      {"falls", r.falls},
-                      {"role_seconds", roles},
-                      {"lost", lost == lost_robots_.end() ? "" : lost->second}});
+    nlohmann::json robot = recording::robot_result_json(r);
+    robot["lost"] = lost == lost_robots_.end() ? "" : lost->second;
+    if (const auto l = localisation_.find(key.name());
+        l != localisation_.end() && l->second.samples)
+      robot["localisation_error_m"] = {
+          {"p50", l->second.median_m}, {"p90", l->second.p90_m}, {"samples", l->second.samples}};
+    robots.push_back(robot);
   }
   s["robots"] = robots;
   // own goals by each team's robots (counted in the other team's score, in nobody's goals)

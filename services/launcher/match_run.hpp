@@ -16,7 +16,9 @@
 
 #include "common/config/match_config.hpp"
 #include "common/dds/types.hpp"
+#include "common/recording/localisation_error.hpp"
 #include "common/recording/match_summary.hpp"
+#include "common/util/json_stdout.hpp"
 #include "services/launcher/process_group.hpp"
 
 namespace qs::launcher {
@@ -39,11 +41,13 @@ struct RunOptions {
   bool view = false;                 // --view: the live viewer (quadsoccer-view) with the match
   int view_port = 8080;              // --port: its port (on 127.0.0.1)
   std::string secure_dir;            // --secure DIR: DDS Security, each process its identity
+  const util::JsonStdout* json = nullptr;  // --json: the summary on stdout, the rest on stderr
 };
 
-// Writes the end-of-run summary `s` (with program and exit_code) to `path` ("" = none);
-// returns `code`, or kBadStart when the file cannot be written (after saying why).
-int finish_with_summary(const std::string& path, nlohmann::json s, int code);
+// Writes the end-of-run summary `s` (with program and exit_code) to options.summary ("" =
+// none) and, with --json, to stdout; returns `code`, or kBadStart when the file
+// cannot be written (after saying why).
+int finish_with_summary(const RunOptions& options, nlohmann::json s, int code);
 
 class MatchRun {
  public:
@@ -95,6 +99,8 @@ class MatchRun {
   std::string bin_;
   std::string run_dir_;
   std::string match_file_;
+  std::map<Team, std::vector<std::string>> rule_names_;  // of each learning team's weights
+  std::map<std::string, recording::PoseErrorStats> localisation_;  // by robot, at the end
   std::unique_ptr<Dds> dds_;
   ProcessGroup group_;
   Child* sim_ = nullptr;

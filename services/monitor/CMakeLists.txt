@@ -9,7 +9,7 @@ target_compile_definitions(quadsoccer-monitor PRIVATE QS_VERSION="${PROJECT_VERS
 target_compile_options(quadsoccer-monitor PRIVATE ${QS_WARNINGS})
 
 add_executable(quadsoccer-replay replay_main.cpp)
-target_link_libraries(quadsoccer-replay PRIVATE qs_monitor CLI11::CLI11)
+target_link_libraries(quadsoccer-replay PRIVATE qs_monitor qs_strategy CLI11::CLI11)
 target_compile_options(quadsoccer-replay PRIVATE ${QS_WARNINGS})
 
 set_target_properties(quadsoccer-monitor quadsoccer-replay PROPERTIES

@@ -1,6 +1,7 @@
 // quadsoccer-replay: republishes a recording, or summarises it (--info), or adds its decoded
 // tables (--decode), or exports it for standard tools (--export csv DIR | mcap FILE).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -17,6 +18,7 @@
 #include "common/recording/match_summary.hpp"
 #include "common/util/cli.hpp"
 #include "services/monitor/replayer.hpp"
+#include "services/robot/strategy/strategy.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
@@ -80,6 +82,60 @@ void print_state(const LogReader& log, const std::map<std::string, std::string>&
   }
 }
 
+// The match summary with the rules named from the rule files the recording's match names
+// (when they are here; a recording from elsewhere keeps its weights unnamed).
+MatchSummary named_match_summary(const LogReader& log, const std::string& config) {
+  MatchSummary result = match_summary(log);
+  if (config.empty()) return result;
+  try {
+    name_rules(result, strategy::team_rule_names(
+                           config::parse_match_config(config, log.path() + " (its match)"), true));
+  } catch (const std::exception& e) {
+    std::cerr << "quadsoccer-replay: rules left unnamed: " << e.what() << "\n";
+  }
+  return result;
+}
+
+// --info --json: the same figures as print_info, one JSON object.
+nlohmann::json info_json(const LogReader& log) {
+  const auto match = log.match();
+  nlohmann::json keys = nlohmann::json::object();
+  for (const auto& [key, value] : match)
+    if (key != log_format::kKeyIdl && key != log_format::kKeyConfig) keys[key] = value;
+  const std::string config = value_or(match, log_format::kKeyConfig, "");
+  keys["config_lines"] = config.empty() ? 0 : std::count(config.begin(), config.end(), '\n') + 1;
+  keys["idl_bytes"] = value_or(match, log_format::kKeyIdl, "").size();
+  nlohmann::json out = {{"recording", log.path()}, {"match", keys}};
+  nlohmann::json losses = nlohmann::json::array();
+  if (match.count(log_format::kKeyComplete))
+    for (const LossRow& r : log.losses()) {
+      nlohmann::json row = {{"topic", r.topic},
+                            {"partition", r.partition},
+                            {"writer", r.writer},
+                            {"cause", r.cause},
+                            {"count", r.count}};
+      if (r.range) row["range"] = {r.range->first, r.range->last};
+      losses.push_back(row);
+    }
+  out["losses"] = losses;
+  nlohmann::json streams = nlohmann::json::array();
+  int64_t t0 = INT64_MAX;
+  for (const auto& p : log.summary()) t0 = std::min(t0, p.first_ns);
+  for (const auto& p : log.summary())
+    streams.push_back({{"topic", p.topic},
+                       {"partition", p.partition},
+                       {"writers", p.writers},
+                       {"samples", p.samples},
+                       {"cdr_bytes", p.bytes},
+                       {"stored_bytes", p.stored},
+                       {"first_s", static_cast<double>(p.first_ns - t0) / 1e9},
+                       {"last_s", static_cast<double>(p.last_ns - t0) / 1e9}});
+  out["streams"] = streams;
+  if (!streams.empty()) out["source_start"] = log_format::iso_time(t0);
+  out["result"] = match_summary_json(named_match_summary(log, config));
+  return out;
+}
+
 void print_info(const LogReader& log, std::ostream& out) {
   const auto match = log.match();
   const auto parts = log.summary();
@@ -128,7 +184,7 @@ void print_info(const LogReader& log, std::ostream& out) {
         << seconds(static_cast<double>(p.last_ns - p.first_ns) / 1e9) << "\n";
   }
   out << "(first/last: source timestamps in seconds after the earliest one)\n";
-  const MatchSummary result = match_summary(log);
+  const MatchSummary result = named_match_summary(log, config);
   if (result.has_game) {
     char line[160];
     std::snprintf(line, sizeof line, "\nresult: red %d : %d blue after %.1f s of play%s\n",
@@ -163,7 +219,8 @@ int parse_args(int argc, char** argv, Args& a) {
                  "compare two recordings tick by tick (A.db B.db): exit 0 identical, 1 different, "
                  "3 no difference but gaps or unequal lengths")
       ->expected(2);
-  app.add_flag("--json", a.json, "with --diff: one JSON object instead of a line per finding");
+  app.add_flag("--json", a.json,
+               "with --diff or --info: one JSON object instead of lines (stdout)");
   app.add_flag("--trail", a.trail,
                "print the recording's hash trail, a line 'tick world_hash' per tick, and exit");
   app.add_flag("--digest", a.digest, "with --trail: one digest of the whole trail instead");
@@ -300,7 +357,10 @@ int do_main(int argc, char** argv) {
     const LogReader log(a.file);
     if (!a.export_to.empty()) return run_export(log, a.export_to[0], a.export_to[1]);
     if (a.info) {
-      print_info(log, std::cout);
+      if (a.json)
+        std::cout << info_json(log).dump(2) << std::endl;
+      else
+        print_info(log, std::cout);
       return 0;
     }
     if (a.localisation) return run_localisation(log, a);

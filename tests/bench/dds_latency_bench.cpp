@@ -27,7 +27,9 @@
 #include "common/dds/types.hpp"
 #include "common/util/cli.hpp"
 #include "common/util/clock.hpp"
+#include "common/util/json_stdout.hpp"
 #include "common/util/robot_id.hpp"
+#include "common/util/stats.hpp"
 
 using namespace qs;
 using namespace std::chrono_literals;
@@ -47,15 +49,9 @@ struct Options {
 
 // Latencies and counts of one run, gathered from the subscriber processes' files.
 struct Result {
-  std::vector<int64_t> latency_ns;  // sorted
+  qs::Samples latency_us;
   uint64_t expected = 0, received = 0;
-  double pct(double q) const {
-    return latency_ns.empty()
-               ? 0.0
-               : static_cast<double>(latency_ns[std::min(
-                     latency_ns.size() - 1, static_cast<size_t>(q * latency_ns.size()))]) /
-                     1000.0;
-  }
+  double pct(double q) const { return latency_us.quantile(q); }
 };
 
 RobotKey robot_key(int i) { return RobotKey{i % 2 ? Team::kBlue : Team::kRed, i / 2 + 1}; }
@@ -262,14 +258,14 @@ Result run_pattern(const Options& o, const std::string& dir, Receiver receiver, 
     r.received += got;
     r.expected += static_cast<uint64_t>(o.seconds * o.rate);
     int64_t v;
-    while (in >> v) r.latency_ns.push_back(v);
+    while (in >> v) r.latency_us.add(static_cast<double>(v) / 1000.0);
     std::remove((dir + "-" + std::to_string(i)).c_str());
   }
-  std::sort(r.latency_ns.begin(), r.latency_ns.end());
   return r;
 }
 
-void print_result(const char* what, const Result& r) {
+// Prints one line and returns its figures as JSON.
+nlohmann::json print_result(const char* what, const Result& r) {
   std::printf(
       "  %-5s samples sent %llu, received %llu, lost %llu; latency us: median %.1f  p90 %.1f"
       "  p99 %.1f  max %.1f\n",
@@ -277,6 +273,13 @@ void print_result(const char* what, const Result& r) {
       static_cast<unsigned long long>(r.received),
       static_cast<unsigned long long>(r.expected - std::min(r.expected, r.received)), r.pct(0.5),
       r.pct(0.9), r.pct(0.99), r.pct(1.0));
+  return {
+      {"transport", what},
+      {"sent", r.expected},
+      {"received", r.received},
+      {"lost", r.expected - std::min(r.expected, r.received)},
+      {"latency_us",
+       {{"median", r.pct(0.5)}, {"p90", r.pct(0.9)}, {"p99", r.pct(0.99)}, {"max", r.pct(1.0)}}}};
 }
 
 }  // namespace
@@ -297,6 +300,8 @@ int main(int argc, char** argv) {
   app.add_flag("!--no-udp", o.udp, "skip the raw UDP comparison");
   app.add_flag("--listener", o.listener,
                "subscribers take samples in a data-available listener instead of a waitset");
+  bool json = false;
+  app.add_flag("--json", json, qs::util::kJsonFlagHelp);
   if (!app.get_option("--domain")->count()) o.domain.domain_id = 200;
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "dds_latency_bench")) return *rc;
 
@@ -312,17 +317,23 @@ int main(int argc, char** argv) {
     udp = run_pattern(
         o, dir, [&](int i, const std::string& f) { return run_udp_receiver(o, i, port, f); },
         [&] { return run_udp_sender(o, port); }, rc);
+  const qs::util::JsonStdout out(json);  // after the runs: the forked children are gone
+  nlohmann::json figures = {
+      {"benchmark", "dds"},     {"robots", o.robots},    {"rate_hz", o.rate},
+      {"width_px", o.width},    {"height_px", o.height}, {"reliable", o.reliable},
+      {"listener", o.listener}, {"seconds", o.seconds},  {"dds_config", o.domain.config_file}};
   std::printf(
       "camera topic, %d robots x %.0f frames/s, %d x %d YUYV (%d B), %s, %s, %.0f s, loopback%s\n",
       o.robots, o.rate, o.width, o.height, o.width * o.height * 2,
       o.reliable ? "reliable" : "best effort", o.listener ? "listener" : "waitset", o.seconds,
       o.domain.config_file.empty() ? "" : (", DDS config " + o.domain.config_file).c_str());
-  print_result("DDS", dds);
+  figures["results"] = {print_result("DDS", dds)};
   if (o.udp) {
-    print_result("UDP", udp);
+    figures["results"].push_back(print_result("UDP", udp));
     std::printf("  DDS / raw UDP: median %.2fx, p99 %.2fx\n",
                 udp.pct(0.5) > 0 ? dds.pct(0.5) / udp.pct(0.5) : 0.0,
                 udp.pct(0.99) > 0 ? dds.pct(0.99) / udp.pct(0.99) : 0.0);
   }
+  if (!out.print(figures)) return 1;
   return rc;
 }

@@ -3,7 +3,8 @@
 // robots, monitor, launcher) per simulated second, the simulator's per-tick stages (render,
 // sensor writes, waiting for commands, step with its physics collision/solver/other per
 // step, output writes) and the robots' stages (vision, strategy, gait, DDS writes, waiting)
-// per simulated second; as a table on stdout and, with --json FILE, as JSON.
+// per simulated second; as a table on stdout, or with --json as JSON on stdout (the table
+// then goes to stderr), and with --json-file FILE also as JSON into FILE.
 // Reads: the launcher's --summary (which holds every child's summary and CPU). Writes: a
 // recording in a temporary folder (unless --no-log), removed at the end. Costs: one match.
 #include <CLI/CLI.hpp>
@@ -18,6 +19,7 @@
 
 #include "common/testing/child_process.hpp"
 #include "common/util/cli.hpp"
+#include "common/util/json_stdout.hpp"
 
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -32,6 +34,7 @@ struct Flags {
   bool no_log = false;
   std::string match = "deploy/matches/default.yaml";
   std::string json_out;
+  bool json = false;
 };
 
 double number(const json& j, const char* key) {
@@ -161,8 +164,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--match", f.match, "match file")->capture_default_str();
   app.add_flag("--no-log", f.no_log, "no monitor and no recording");
-  app.add_option("--json", f.json_out, "also write the figures as JSON to this file");
+  app.add_flag("--json", f.json, qs::util::kJsonFlagHelp);
+  app.add_option("--json-file", f.json_out, "also write the figures as JSON to this file");
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "match_bench")) return *rc;
+  const qs::util::JsonStdout json_stdout(f.json);
   const fs::path bin = fs::canonical("/proc/self/exe").parent_path();
   qs::test_support::TempDir tmp;
   const std::string summary = tmp.file("launcher.json"), log = tmp.file("bench.db");
@@ -210,5 +215,5 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  return 0;
+  return json_stdout.print(report) ? 0 : 1;
 }

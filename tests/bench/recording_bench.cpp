@@ -27,6 +27,8 @@
 #include "common/recording/log_reader.hpp"
 #include "common/recording/log_writer.hpp"
 #include "common/util/cli.hpp"
+#include "common/util/json_stdout.hpp"
+#include "common/util/stats.hpp"
 
 using namespace qs::recording;
 using Clock = std::chrono::steady_clock;
@@ -48,7 +50,7 @@ struct Totals {
   int64_t first_ns = 0, last_ns = 0;
 };
 
-Totals print_sizes(const LogReader& log) {
+Totals print_sizes(const LogReader& log, nlohmann::json& fig) {
   std::map<std::string, PartitionSummary> topics;
   Totals t;
   for (const auto& p : log.summary()) {
@@ -66,7 +68,14 @@ Totals print_sizes(const LogReader& log) {
               log.schema(), static_cast<double>(t.last_ns - t.first_ns) / 1e9,
               static_cast<double>(std::filesystem::file_size(log.path())) / 1e6);
   std::printf("  %-20s %9s %10s %10s %6s\n", "topic", "samples", "CDR MB", "stored MB", "ratio");
+  fig["schema"] = log.schema();
+  fig["span_s"] = static_cast<double>(t.last_ns - t.first_ns) / 1e9;
+  fig["file_mb"] = static_cast<double>(std::filesystem::file_size(log.path())) / 1e6;
   for (const auto& [name, s] : topics) {
+    fig["topics"].push_back({{"topic", name},
+                             {"samples", s.samples},
+                             {"cdr_mb", static_cast<double>(s.bytes) / 1e6},
+                             {"stored_mb", static_cast<double>(s.stored) / 1e6}});
     std::printf("  %-20s %9llu %10.2f %10.2f %5.1fx\n", name.c_str(),
                 static_cast<unsigned long long>(s.samples), static_cast<double>(s.bytes) / 1e6,
                 static_cast<double>(s.stored) / 1e6,
@@ -77,20 +86,25 @@ Totals print_sizes(const LogReader& log) {
               static_cast<unsigned long long>(t.samples), static_cast<double>(t.bytes) / 1e6,
               static_cast<double>(stored) / 1e6,
               stored ? static_cast<double>(t.bytes) / static_cast<double>(stored) : 0.0);
+  fig["all"] = {{"samples", t.samples},
+                {"cdr_mb", static_cast<double>(t.bytes) / 1e6},
+                {"stored_mb", static_cast<double>(stored) / 1e6}};
   try {
     qs::recording::sql::Stmt q(log.db(),
                                "SELECT name, SUM(pgsize) FROM dbstat GROUP BY name "
                                "ORDER BY 2 DESC LIMIT 8");
     std::printf("  largest tables and indexes (MB):");
-    while (q.step())
+    while (q.step()) {
       std::printf(" %s %.1f,", q.text_at(0).c_str(), static_cast<double>(q.int_at(1)) / 1e6);
+      fig["largest_tables_mb"][q.text_at(0)] = static_cast<double>(q.int_at(1)) / 1e6;
+    }
     std::printf("\n");
   } catch (const qs::recording::sql::Error&) {
   }
   return t;
 }
 
-void bench_read(const LogReader& log, const Totals& t) {
+void bench_read(const LogReader& log, const Totals& t, nlohmann::json& fig) {
   const auto t0 = Clock::now();
   const double c0 = cpu_s();
   uint64_t n = 0, bytes = 0;
@@ -103,33 +117,43 @@ void bench_read(const LogReader& log, const Totals& t) {
   std::printf("read: %llu samples in %.2f s (cpu %.2f s): %.0f MB/s of CDR, %.0f samples/s\n",
               static_cast<unsigned long long>(n), wall, cpu,
               static_cast<double>(bytes) / 1e6 / wall, static_cast<double>(n) / wall);
+  fig["read"] = {{"samples", n},
+                 {"wall_s", wall},
+                 {"cpu_s", cpu},
+                 {"cdr_mb_per_s", static_cast<double>(bytes) / 1e6 / wall},
+                 {"samples_per_s", static_cast<double>(n) / wall}};
   if (n != t.samples)
     std::printf("  (the summary counts %llu)\n", static_cast<unsigned long long>(t.samples));
 }
 
 // On a reader of its own: no visit has indexed any block yet.
-void bench_seeks(const std::string& path, uint64_t samples, int seeks) {
+void bench_seeks(const std::string& path, uint64_t samples, int seeks, nlohmann::json& fig) {
   if (samples == 0 || seeks <= 0) return;
   const LogReader log(path);
   std::mt19937_64 rng(1);
-  std::vector<double> ms;
+  qs::Samples ms;
+  double first = 0;
   std::vector<uint8_t> cdr;
   for (int i = 0; i < seeks; ++i) {
     const auto rowid = static_cast<int64_t>(1 + rng() % samples);
     const auto t0 = Clock::now();
     log.cdr_of(rowid, cdr);
-    ms.push_back(since(t0) * 1e3);
+    ms.add(since(t0) * 1e3);
+    if (i == 0) first = since(t0) * 1e3;
   }
-  const double first = ms.front();
-  std::sort(ms.begin(), ms.end());
   std::printf(
       "seek: %d random samples by rowid: median %.3f ms, p99 %.3f ms, max %.3f ms; the first "
       "%.1f ms (it indexes every block's seqs)\n",
-      seeks, ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], ms.back(),
-      first);
+      seeks, ms.quantile(0.5), ms.quantile(0.99), ms.max(), first);
+  fig["seek"] = {{"seeks", seeks},
+                 {"median_ms", ms.quantile(0.5)},
+                 {"p99_ms", ms.quantile(0.99)},
+                 {"max_ms", ms.max()},
+                 {"first_ms", first}};
 }
 
-void bench_write(const LogReader& log, const Totals& t, const std::string& out) {
+void bench_write(const LogReader& log, const Totals& t, const std::string& out,
+                 nlohmann::json& fig) {
   std::map<int64_t, std::shared_ptr<const Stream>> streams;
   for (const auto& s : log.streams()) streams[s.id] = std::make_shared<Stream>(s);
   // the read pass alone, to subtract it from the copy's cpu
@@ -164,6 +188,17 @@ void bench_write(const LogReader& log, const Totals& t, const std::string& out) 
       cpu / static_cast<double>(std::max<uint64_t>(1, st.written)) * 1e6,
       match_s > 0 ? cpu / match_s * 1e3 : 0.0,
       static_cast<double>(std::filesystem::file_size(out)) / 1e6);
+  fig["write"] = {
+      {"samples", st.written},
+      {"wall_s", wall},
+      {"cdr_mb_per_s", static_cast<double>(t.bytes) / 1e6 / wall},
+      {"samples_per_s", static_cast<double>(st.written) / wall},
+      {"writer_cpu_s", cpu},
+      {"compression_s", st.compress_s},
+      {"us_per_sample", cpu / static_cast<double>(std::max<uint64_t>(1, st.written)) * 1e6},
+      {"ms_per_match_s", match_s > 0 ? cpu / match_s * 1e3 : 0.0},
+      {"file_mb", static_cast<double>(std::filesystem::file_size(out)) / 1e6},
+      {"lost", st.dropped + st.disk}};
   if (st.dropped || st.disk)
     std::printf("  lost %llu\n", static_cast<unsigned long long>(st.dropped + st.disk));
 }
@@ -179,21 +214,25 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "where the copy is written (default: a temporary file, removed)");
   app.add_flag("--no-write", no_write, "skip the write benchmark");
   app.add_option("--seeks", seeks, "random fetches by rowid")->check(CLI::Range(0, 100000));
+  bool json = false;
+  app.add_flag("--json", json, qs::util::kJsonFlagHelp);
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "recording_bench")) return *rc;
+  const qs::util::JsonStdout json_out(json);
+  nlohmann::json fig = {{"benchmark", "recording"}, {"recording", path}};
   try {
     const LogReader log(path);
-    const Totals t = print_sizes(log);
-    bench_read(log, t);
-    bench_seeks(path, t.samples, seeks);
+    const Totals t = print_sizes(log, fig);
+    bench_read(log, t, fig);
+    bench_seeks(path, t.samples, seeks, fig);
     if (!no_write) {
       const bool temporary = out.empty();
       if (temporary) out = "/tmp/qs-recording-bench-" + std::to_string(getpid()) + ".db";
-      bench_write(log, t, out);
+      bench_write(log, t, out, fig);
       if (temporary) std::filesystem::remove(out);
     }
   } catch (const LogError& e) {
     std::cerr << "recording_bench: " << e.what() << "\n";
     return 2;
   }
-  return 0;
+  return json_out.print(fig) ? 0 : 1;
 }

@@ -17,12 +17,13 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
-#include <sstream>
 
 #include "common/model/robot_model.hpp"
 #include "common/util/cli.hpp"
+#include "common/util/stats.hpp"
 #include "services/robot/locomotion/locomotion.hpp"
 #include "tests/gait/gait_trial.hpp"
 
@@ -32,27 +33,23 @@ using namespace qs::gait_trial;
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+using Json = nlohmann::ordered_json;  // keys in the order written
+
+double median(const std::vector<double>& v) { return median_of(v); }
+double smallest(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+}
+double largest(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
 }
 
-std::string list(const std::vector<double>& v, int precision) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << std::fixed << "[";
-  for (size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
-  s << "]";
-  return s.str();
-}
+void print(const Json& j) { std::cout << j.dump(1) << std::endl; }
 
 // --gait kick: per run and medians of travel, direction error, time; falls
 int print_kicks(const Options& o, const model::RobotModel& robot) {
   std::vector<double> travel, error, contact, done, speed;
   int falls = 0, kicked = 0;
-  std::printf("{\"gait\": \"kick\", \"runs\": %d, \"seed\": %llu,\n \"per_run\": [\n", o.runs,
-              static_cast<unsigned long long>(o.seed));
+  Json runs = Json::array();
   for (int r = 0; r < o.runs; ++r) {
     const KickResult k = run_kick(o, robot, r);
     travel.push_back(k.travel);
@@ -62,24 +59,102 @@ int print_kicks(const Options& o, const model::RobotModel& robot) {
     speed.push_back(k.ball_speed);
     falls += k.fell;
     kicked += k.kicked;
-    std::printf(
-        "  {\"run\": %d, \"paw\": \"%s\", \"ball_body_xy_m\": [%.4f, %.4f], \"kicked\": %s, "
-        "\"travel_m\": %.3f, \"direction_error_deg\": %.2f, \"ball_speed_mps\": %.3f, "
-        "\"time_to_contact_s\": %.2f, \"time_to_execute_s\": %.2f, \"fell\": %s, "
-        "\"max_tilt_rad\": %.3f}%s\n",
-        r, r % 2 == 0 ? "left" : "right", k.p_BodyBall0.x(), k.p_BodyBall0.y(),
-        k.kicked ? "true" : "false", k.travel, k.direction_error * 180 / M_PI, k.ball_speed,
-        k.time_to_contact, k.time_to_done, k.fell ? "true" : "false", k.max_tilt,
-        r + 1 < o.runs ? "," : "");
+    runs.push_back({{"run", r},
+                    {"paw", r % 2 == 0 ? "left" : "right"},
+                    {"ball_body_xy_m", {k.p_BodyBall0.x(), k.p_BodyBall0.y()}},
+                    {"kicked", k.kicked},
+                    {"travel_m", k.travel},
+                    {"direction_error_deg", k.direction_error * 180 / M_PI},
+                    {"ball_speed_mps", k.ball_speed},
+                    {"time_to_contact_s", k.time_to_contact},
+                    {"time_to_execute_s", k.time_to_done},
+                    {"fell", k.fell},
+                    {"max_tilt_rad", k.max_tilt}});
   }
-  std::printf(
-      " ],\n \"kicked\": %d, \"falls\": %d, \"upright_share\": %.3f,\n \"median\": "
-      "{\"travel_m\": %.3f, \"direction_error_deg\": %.2f, \"ball_speed_mps\": %.3f, "
-      "\"time_to_contact_s\": %.2f, \"time_to_execute_s\": %.2f},\n"
-      " \"min_travel_m\": %.3f, \"max_direction_error_deg\": %.2f}\n",
-      kicked, falls, 1.0 - static_cast<double>(falls) / o.runs, median(travel), median(error),
-      median(speed), median(contact), median(done), *std::min_element(travel.begin(), travel.end()),
-      *std::max_element(error.begin(), error.end()));
+  print({{"gait", "kick"},
+         {"runs", o.runs},
+         {"seed", o.seed},
+         {"per_run", runs},
+         {"kicked", kicked},
+         {"falls", falls},
+         {"upright_share", 1.0 - static_cast<double>(falls) / o.runs},
+         {"median",
+          {{"travel_m", median(travel)},
+           {"direction_error_deg", median(error)},
+           {"ball_speed_mps", median(speed)},
+           {"time_to_contact_s", median(contact)},
+           {"time_to_execute_s", median(done)}}},
+         {"min_travel_m", smallest(travel)},
+         {"max_direction_error_deg", largest(error)}});
+  return 0;
+}
+
+// --standup SIDE: success rate and time to stand
+int print_standups(const Options& o, const model::RobotModel& robot) {
+  if (o.standup != "left" && o.standup != "right" && o.standup != "front" && o.standup != "rear")
+    throw std::invalid_argument("--standup must be left, right, front or rear");
+  int ok = 0;
+  std::vector<double> times;
+  for (int r = 0; r < o.runs; ++r) {
+    const RunResult res = run_standup(o, robot, r);
+    if (res.stood_up) {
+      ++ok;
+      times.push_back(res.stand_time);
+    }
+  }
+  print({{"standup", o.standup},
+         {"runs", o.runs},
+         {"stood_up", ok},
+         {"success_rate", static_cast<double>(ok) / o.runs},
+         {"time_to_stand_s", {{"median", median(times)}, {"max", largest(times)}}}});
+  return 0;
+}
+
+// what the request asked for: speed, and the radius or rotation rate of turns and rotations
+Json commanded(const MotionRequest& target) {
+  using M = MotionRequest::Motion;
+  const bool turning = target.motion == M::kTurnLeft || target.motion == M::kTurnRight;
+  const bool rotating = target.motion == M::kRotateCw || target.motion == M::kRotateCcw;
+  return {{"speed_mps", target.speed},
+          {"radius_m", turning ? Json(target.turn_radius) : Json(nullptr)},
+          {"rotation_rate_dps", rotating ? Json(target.rotation_rate * 180 / M_PI *
+                                                (target.motion == M::kRotateCw ? -1 : 1))
+                                         : Json(nullptr)}};
+}
+
+// a walking gait: speed, turning radius, rotation rate, falls, detector errors, delays
+int print_walks(const Options& o, const model::RobotModel& robot) {
+  const MotionRequest target = request_for(o);
+  std::vector<double> speeds, radii, rates, delays;
+  int falls = 0, false_det = 0, missed_det = 0, runs_with_fall = 0;
+  for (int r = 0; r < o.runs; ++r) {
+    const RunResult res = run_walk(o, robot, r);
+    speeds.push_back(res.speed);
+    radii.push_back(res.radius);
+    rates.push_back(res.rotation_rate * 180 / M_PI);
+    falls += res.falls;
+    runs_with_fall += res.falls > 0;
+    false_det += res.false_detections;
+    missed_det += res.missed_detections;
+    delays.insert(delays.end(), res.switch_delays.begin(), res.switch_delays.end());
+  }
+  Json out = {{"gait", o.gait},
+              {"runs", o.runs},
+              {"seconds", o.seconds},
+              {"sway", !o.no_sway},
+              {"push_Ns", o.push},
+              {"commanded", commanded(target)},
+              {"speed_mps",
+               {{"median", median(speeds)}, {"min", smallest(speeds)}, {"max", largest(speeds)}}}};
+  if (!out["commanded"]["radius_m"].is_null())
+    out["turning_radius_m"] = {{"median", median(radii)}, {"runs", radii}};
+  out["rotation_rate_dps"] = {{"median", median(rates)}};
+  out["falls"] = falls;
+  out["runs_with_a_fall"] = runs_with_fall;
+  out["fall_detector"] = {{"false_detections", false_det}, {"missed", missed_det}};
+  out["transition_delays_s"] = {
+      {"count", delays.size()}, {"median", median(delays)}, {"max", largest(delays)}};
+  print(out);
   return 0;
 }
 
@@ -114,70 +189,9 @@ int main(int argc, char** argv) {
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-gait-test")) return *rc;
   try {
     const model::RobotModel robot = model::load_robot_model(o.robot_file);
-    if (!o.standup.empty()) {
-      if (o.standup != "left" && o.standup != "right" && o.standup != "front" &&
-          o.standup != "rear")
-        throw std::invalid_argument("--standup must be left, right, front or rear");
-      int ok = 0;
-      std::vector<double> times;
-      for (int r = 0; r < o.runs; ++r) {
-        const RunResult res = run_standup(o, robot, r);
-        if (res.stood_up) {
-          ++ok;
-          times.push_back(res.stand_time);
-        }
-      }
-      std::printf(
-          "{\"standup\": \"%s\", \"runs\": %d, \"stood_up\": %d, \"success_rate\": %.3f, "
-          "\"time_to_stand_s\": {\"median\": %.2f, \"max\": %.2f}}\n",
-          o.standup.c_str(), o.runs, ok, static_cast<double>(ok) / o.runs, median(times),
-          times.empty() ? 0.0 : *std::max_element(times.begin(), times.end()));
-      return 0;
-    }
+    if (!o.standup.empty()) return print_standups(o, robot);
     if (o.gait == "kick") return print_kicks(o, robot);
-    const MotionRequest target = request_for(o);
-    std::vector<double> speeds, radii, rates, delays;
-    int falls = 0, false_det = 0, missed_det = 0, runs_with_fall = 0;
-    for (int r = 0; r < o.runs; ++r) {
-      const RunResult res = run_walk(o, robot, r);
-      speeds.push_back(res.speed);
-      radii.push_back(res.radius);
-      rates.push_back(res.rotation_rate * 180 / M_PI);
-      falls += res.falls;
-      runs_with_fall += res.falls > 0;
-      false_det += res.false_detections;
-      missed_det += res.missed_detections;
-      delays.insert(delays.end(), res.switch_delays.begin(), res.switch_delays.end());
-    }
-    const bool turning = target.motion == MotionRequest::Motion::kTurnLeft ||
-                         target.motion == MotionRequest::Motion::kTurnRight;
-    std::printf(
-        "{\"gait\": \"%s\", \"runs\": %d, \"seconds\": %.0f, \"sway\": %s, \"push_Ns\": %.3f,\n",
-        o.gait.c_str(), o.runs, o.seconds, o.no_sway ? "false" : "true", o.push);
-    std::printf(
-        " \"commanded\": {\"speed_mps\": %.4f, \"radius_m\": %s, \"rotation_rate_dps\": %s},\n",
-        target.speed, turning ? std::to_string(target.turn_radius).c_str() : "null",
-        target.motion == MotionRequest::Motion::kRotateCw ||
-                target.motion == MotionRequest::Motion::kRotateCcw
-            ? std::to_string(target.rotation_rate * 180 / M_PI *
-                             (target.motion == MotionRequest::Motion::kRotateCw ? -1 : 1))
-                  .c_str()
-            : "null");
-    std::printf(" \"speed_mps\": {\"median\": %.4f, \"min\": %.4f, \"max\": %.4f},\n",
-                median(speeds), *std::min_element(speeds.begin(), speeds.end()),
-                *std::max_element(speeds.begin(), speeds.end()));
-    if (turning)
-      std::printf(" \"turning_radius_m\": {\"median\": %.3f, \"runs\": %s},\n", median(radii),
-                  list(radii, 3).c_str());
-    std::printf(" \"rotation_rate_dps\": {\"median\": %.2f},\n", median(rates));
-    std::printf(
-        " \"falls\": %d, \"runs_with_a_fall\": %d, \"fall_detector\": {\"false_detections\": %d, "
-        "\"missed\": %d},\n",
-        falls, runs_with_fall, false_det, missed_det);
-    std::printf(" \"transition_delays_s\": {\"count\": %zu, \"median\": %.3f, \"max\": %.3f}}\n",
-                delays.size(), median(delays),
-                delays.empty() ? 0.0 : *std::max_element(delays.begin(), delays.end()));
-    return 0;
+    return print_walks(o, robot);
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer-gait-test: " << e.what() << "\n";
     return 2;

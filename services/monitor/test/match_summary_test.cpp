@@ -93,3 +93,25 @@ TEST(MatchSummary, TakesTheNewestGameStateAndEachRobotsNewestStatus) {
             std::string::npos)
       << text;
 }
+
+TEST(MatchSummary, NamesTheWeightsByTheirTeamsRules) {
+  MatchSummary s;
+  RobotResult red, blue;
+  red.robot = {Team::kRed, 1};
+  red.weights = {500, 620};
+  blue.robot = {Team::kBlue, 1};  // a fixed program: no weights, nothing to name
+  s.robots = {red, blue};
+  name_rules(s, {{Team::kRed, {"shoot", "chase"}}});
+  EXPECT_EQ(s.robots[0].rule_names, (std::vector<std::string>{"shoot", "chase"}));
+  EXPECT_TRUE(s.robots[1].rule_names.empty());
+  EXPECT_NE(format_robot_result(s.robots[0]).find("; weights shoot 500, chase 620"),
+            std::string::npos)
+      << format_robot_result(s.robots[0]);
+  const nlohmann::json j = match_summary_json(s);
+  ASSERT_EQ(j["robots"].size(), 2u);
+  EXPECT_EQ(j["robots"][0]["weights"][1]["rule"], "chase");
+  EXPECT_EQ(j["robots"][0]["weights"][1]["weight"], 620.0);
+  EXPECT_TRUE(j["robots"][1]["weights"].empty());
+  // the JSON survives a round trip through its text
+  EXPECT_EQ(nlohmann::json::parse(j.dump()), j);
+}

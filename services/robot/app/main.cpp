@@ -29,7 +29,7 @@ struct Options {
 // bad input), nothing when it may run.
 std::optional<int> parse_options(int argc, char** argv, Options& o) {
   CLI::App app{"quadsoccer robot: one robot's onboard program (vision, locomotion, strategy)"};
-  std::string team, match_file;
+  std::string team, match_file = "deploy/matches/default.yaml";
   int number = 0;
   app.add_option("--team", team, "red or blue")->required();
   app.add_option("--number", number, "robot number, 1..11")->required();
@@ -37,14 +37,14 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option("--dds-config", o.domain.config_file,
                  "Cyclone XML merged over the loopback settings (multi-host use)");
   app.add_option("--secure", o.domain.secure_dir, dds::kSecureFlagHelp);
-  app.add_option("--match", match_file, "match file (program, rules, learning parameters)");
+  app.add_option("--match", match_file,
+                 "match file (program, rules, calibration, learning parameters, domain)");
   app.add_option("--summary", o.summary, "write an end-of-run JSON summary to this file");
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-robot")) return *rc;
   try {
     o.key = make_robot_key(team, number);
-    if (!match_file.empty()) o.match = config::load_match_config(match_file);
-    if (!match_file.empty() && !app.get_option("--domain")->count())
-      o.domain.domain_id = o.match.domain;
+    o.match = config::load_match_config(match_file);
+    if (!app.get_option("--domain")->count()) o.domain.domain_id = o.match.domain;
     o.domain.validate();
     if (!o.domain.secure_dir.empty()) dds::security_files(o.domain.secure_dir, o.key.partition());
   } catch (const std::exception& e) {
@@ -59,6 +59,9 @@ nlohmann::json summary_of(const Options& o, const robot::RobotScheduler& schedul
                           double wall_s) {
   const robot::RunCounts c = scheduler.counts();
   const robot::ProgramCounts p = program.counts();
+  nlohmann::json weights = nlohmann::json::array();
+  for (const auto& [rule, weight] : p.weights)
+    weights.push_back({{"rule", rule}, {"weight", weight}});
   return {{"program", "quadsoccer-robot"},
           {"exit_code", 0},
           {"robot", o.key.name()},
@@ -70,6 +73,7 @@ nlohmann::json summary_of(const Options& o, const robot::RobotScheduler& schedul
           {"ball_touches", p.touches},
           {"ball_contact_ticks", p.contact_ticks},
           {"goals", p.goals},
+          {"weights", weights},
           {"followed_from_seed", scheduler.lockstep() && !c.deadline_hit},
           {"wall_s", wall_s},
           // summed over the run; the DDS and waiting figures are the lockstep loop's

@@ -284,12 +284,17 @@ void OnboardProgram::on_event(const qs_msg_RefereeEvent& e) {
 }
 
 ProgramCounts OnboardProgram::counts() const {
-  return {static_cast<uint64_t>(strategy_.touches()),
-          touches_,
-          static_cast<uint64_t>(strategy_.goals()),
-          vision_ns_total_ / 1e9,
-          strategy_ns_total_ / 1e9,
-          gait_ns_total_ / 1e9};
+  ProgramCounts c{static_cast<uint64_t>(strategy_.touches()),
+                  touches_,
+                  static_cast<uint64_t>(strategy_.goals()),
+                  vision_ns_total_ / 1e9,
+                  strategy_ns_total_ / 1e9,
+                  gait_ns_total_ / 1e9,
+                  {}};
+  const std::vector<double>& w = strategy_.rule_weights();
+  for (size_t i = 0; i < w.size() && strategy_.rules() && i < strategy_.rules()->rules.size(); ++i)
+    c.weights.emplace_back(strategy_.rules()->rules[i].name, w[i]);
+  return c;
 }
 
 std::string OnboardProgram::finish() {
@@ -311,11 +316,18 @@ std::string OnboardProgram::finish() {
       s << " " << role_name(static_cast<Role>(r)) << " " << static_cast<int>(100 * t / played + 0.5)
         << "%";
   }
-  if (!strategy_.rule_weights().empty()) {
+  const ProgramCounts c = counts();
+  if (!c.weights.empty()) {
     s << "; weights";
-    for (double w : strategy_.rule_weights()) s << " " << static_cast<int>(w + 0.5);
-    s << (weights_loaded_ ? " (continued from " : " (new, saved to ") << strategy_.weights_path()
-      << ")";
+    for (size_t i = 0; i < c.weights.size(); ++i)
+      s << (i > 0 ? ", " : " ") << c.weights[i].first << " "
+        << static_cast<int>(c.weights[i].second + 0.5);
+    if (weights_loaded_)
+      s << " (continued from " << strategy_.weights_path() << ")";
+    else
+      s << (strategy_.weights_path().empty()
+                ? " (fresh, not saved)"
+                : " (fresh, saved to " + strategy_.weights_path() + ")");
   }
   s << "; locomotion max " << locomotion_max_us_ << " us";
   return s.str();

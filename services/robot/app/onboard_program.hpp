@@ -54,6 +54,8 @@ struct ProgramCounts {
   // CPU-bound stage times summed over the run, in seconds: vision (see()), strategy (the
   // rules and behaviours in act()) and gait (the locomotion tick in act())
   double vision_s = 0, strategy_s = 0, gait_s = 0;
+  // the learned weight of each rule, by rule name in the rule file's order (learning only)
+  std::vector<std::pair<std::string, double>> weights;
 };
 
 class OnboardProgram {

@@ -39,6 +39,18 @@ ProgramKind parse_program_kind(const std::string& text, Team team) {
                               "' (expected learning, fixed, stand or default)");
 }
 
+std::map<Team, std::vector<std::string>> team_rule_names(const config::MatchConfig& m,
+                                                         bool lenient) {
+  std::map<Team, std::vector<std::string>> out;
+  for (const Team team : {Team::kRed, Team::kBlue}) {
+    const config::TeamConfig& t = team == Team::kRed ? m.red : m.blue;
+    if (parse_program_kind(t.program, team) != ProgramKind::kLearning || t.rules.empty()) continue;
+    if (lenient && !std::filesystem::exists(t.rules)) continue;
+    for (const Rule& r : load_rule_set(t.rules).rules) out[team].push_back(r.name);
+  }
+  return out;
+}
+
 const char* program_kind_name(ProgramKind kind) {
   switch (kind) {
     case ProgramKind::kLearning:

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,12 @@ const char* program_kind_name(ProgramKind kind);
 // Where a learning robot keeps its weights: <weights_dir>/<team>_<number>.yaml ("" when
 // weights_dir is empty).
 std::string weights_file(const std::string& weights_dir, const RobotKey& robot);
+// The rule names of each learning team of a match, in the order of its weights
+// (RobotStatus.rule_weights by index), read from the team's rule file. A team whose rule
+// file is missing here is left out when `lenient` (a recording made elsewhere); otherwise,
+// and for a bad rule file, throws config::ConfigError naming the file.
+std::map<Team, std::vector<std::string>> team_rule_names(const config::MatchConfig& m,
+                                                         bool lenient);
 
 struct StrategyParams {
   WorldModelParams world;

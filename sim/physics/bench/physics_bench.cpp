@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/util/cli.hpp"
+#include "common/util/json_stdout.hpp"
 #include "sim/physics/physics_world.hpp"
 
 namespace {
@@ -78,8 +79,19 @@ int do_main(int argc, char** argv) {
   app.add_option("--robots", counts, "robot counts to run")->delimiter(',');
   app.add_option("--seconds", seconds, "simulated seconds per row")->check(CLI::PositiveNumber);
   app.add_option("--step", options.step, "time step, s")->check(CLI::Range(1e-4, 0.02));
+  bool json = false;
+  app.add_flag("--json", json, qs::util::kJsonFlagHelp);
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "physics_bench")) return *rc;
   options.validate();
+  const qs::util::JsonStdout out(json);
+  nlohmann::json figures = {{"benchmark", "physics"},
+                            {"step_s", options.step},
+                            {"erp", options.erp},
+                            {"cfm", options.cfm},
+                            {"contact_erp", options.contact_erp},
+                            {"contact_cfm", options.contact_cfm},
+                            {"simulated_s_per_row", seconds},
+                            {"rows", nlohmann::json::array()}};
 
   std::printf(
       "dWorldStep, step %.1f ms, ERP %.2g, CFM %.0e, contact soft ERP %.2g / CFM %.0e, %.0f s "
@@ -99,8 +111,17 @@ int do_main(int argc, char** argv) {
                 r.sim_s / r.cpu_s, r.sim_s / r.wall_s, per_step, r.collision_us * scale,
                 r.solver_us * scale, r.other_us * scale, r.solver_us * scale / n, r.fallen);
     std::fflush(stdout);
+    figures["rows"].push_back({{"robots", r.robots},
+                               {"real_time_factor_cpu", r.sim_s / r.cpu_s},
+                               {"real_time_factor_wall", r.sim_s / r.wall_s},
+                               {"cpu_us_per_step", per_step},
+                               {"collision_us", r.collision_us * scale},
+                               {"solver_us", r.solver_us * scale},
+                               {"other_us", r.other_us * scale},
+                               {"solver_us_per_robot", r.solver_us * scale / n},
+                               {"fallen", r.fallen}});
   }
-  return 0;
+  return out.print(figures) ? 0 : 1;
 }
 
 }  // namespace

@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "common/util/cli.hpp"
+#include "common/util/json_stdout.hpp"
+#include "common/util/stats.hpp"
 #include "sim/render/camera_renderer.hpp"
 
 namespace {
@@ -53,11 +55,6 @@ Sample random_sample(const model::FieldModel& f, const model::RobotModel& m, std
   return s;
 }
 
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(p * (v.size() - 1))];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,7 +69,13 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "scene generator seed");
   app.add_flag("--no-shadows", no_shadows, "spotlights without shadows (to see what shadows cost)");
   app.add_option("--source", source, "project folder (deploy/ is read from there)");
+  bool json = false;
+  app.add_flag("--json", json, qs::util::kJsonFlagHelp);
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "render_bench")) return *rc;
+  const qs::util::JsonStdout out(json);
+  nlohmann::json figures = {{"benchmark", "render"}, {"width_px", width},
+                            {"height_px", height},   {"shadows", !no_shadows},
+                            {"seed", seed},          {"rows", nlohmann::json::array()}};
   try {
     const model::RobotModel robot =
         model::load_robot_model(source + "/deploy/robots/quadruped.yaml");
@@ -93,7 +96,7 @@ int main(int argc, char** argv) {
       std::vector<Sample> samples;
       for (int i = 0; i < frames; ++i) samples.push_back(random_sample(field, robot, rng));
       std::vector<uint8_t> pixels;
-      std::vector<double> ms, cpu;
+      Samples ms, cpu;
       double hits = 0, shadows = 0;
       // a few frames to warm the caches
       for (int i = 0; i < 20; ++i)
@@ -103,24 +106,34 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         const double c0 = thread_cpu_s();
         r.render(s.scene, s.X_FieldCamera, noise, pixels);
-        cpu.push_back(1e3 * (thread_cpu_s() - c0));
-        ms.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count());
+        cpu.add(1e3 * (thread_cpu_s() - c0));
+        ms.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                   .count());
         hits += static_cast<double>(r.stats().hit_tests);
         shadows += static_cast<double>(r.stats().shadow_tests);
       }
       const double cpu_ms = 1e3 * (thread_cpu_s() - cpu0) / frames;
-      const double median = percentile(cpu, 0.5);
+      const double median = cpu.quantile(0.5);
+      const char* lighting =
+          field.lighting.kind == model::Lighting::kSpotlights ? "spotlights" : "overhead";
       std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %.0f | %.1f%% |\n",
-                  field.lighting.kind == model::Lighting::kSpotlights ? "spotlights" : "overhead",
-                  frames, median, percentile(cpu, 0.1), percentile(cpu, 0.9), cpu_ms,
-                  percentile(ms, 0.5), hits / frames, shadows / frames,
+                  lighting, frames, median, cpu.quantile(0.1), cpu.quantile(0.9), cpu_ms,
+                  ms.quantile(0.5), hits / frames, shadows / frames,
                   100.0 * median * 1e-3 * 6 * 15);
+      figures["rows"].push_back({{"lighting", lighting},
+                                 {"frames", frames},
+                                 {"cpu_median_ms", median},
+                                 {"cpu_p10_ms", cpu.quantile(0.1)},
+                                 {"cpu_p90_ms", cpu.quantile(0.9)},
+                                 {"cpu_mean_ms", cpu_ms},
+                                 {"wall_median_ms", ms.quantile(0.5)},
+                                 {"hit_tests_per_frame", hits / frames},
+                                 {"shadow_tests_per_frame", shadows / frames},
+                                 {"core_share_6_cameras_15_hz", median * 1e-3 * 6 * 15}});
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_bench: %s\n", e.what());
     return 1;
   }
-  return 0;
+  return out.print(figures) ? 0 : 1;
 }

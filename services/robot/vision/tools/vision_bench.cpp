@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "common/util/cli.hpp"
+#include "common/util/json_stdout.hpp"
+#include "common/util/stats.hpp"
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/pipeline.hpp"
 #include "services/robot/vision/simd.hpp"
@@ -43,16 +45,14 @@ struct Stat {
 Stat time_it(size_t n_frames, int iterations, const std::function<void(size_t)>& f) {
   for (int i = 0; i < 200; ++i)
     f(static_cast<size_t>(i) % n_frames);  // warm caches and branch predictors
-  std::vector<double> us;
-  us.reserve(static_cast<size_t>(iterations));
+  qs::Samples us;
   for (int i = 0; i < iterations; ++i) {
     const auto t0 = Clock::now();
     f(static_cast<size_t>(i) % n_frames);
     const auto t1 = Clock::now();
-    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    us.add(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
-  std::sort(us.begin(), us.end());
-  return {us[us.size() / 2], us[us.size() * 9 / 10]};
+  return {us.quantile(0.5), us.quantile(0.9)};
 }
 
 // OpenCV's chain for one frame: per template inRange, 3x3 opening, labelling with stats.
@@ -205,8 +205,9 @@ int count_agreement(const Bench& b, const VisionCalibration& cal, const CameraGe
   return agree;
 }
 
-// objects, components: per frame.
-void print_table(const Bench& b, double objects, double components, const Timings& t, int agree) {
+// objects, components: per frame. Returns the same figures as JSON.
+nlohmann::json print_table(const Bench& b, double objects, double components, const Timings& t,
+                           int agree) {
   const size_t nf = b.nf();
   std::printf(
       "frames: %zu synthetic %dx%d (carpet, wall band, ball, beacon, goal, player, noise sigma 2), "
@@ -215,9 +216,14 @@ void print_table(const Bench& b, double objects, double components, const Timing
       nf, b.width, b.height, objects, components, b.iterations,
       t.avx2 ? "on" : "off (CPU lacks AVX2)");
   std::printf("| what | median us | p90 us | vs our pipeline |\n|---|---:|---:|---:|\n");
+  nlohmann::json rows = nlohmann::json::array();
   auto row = [&](const char* what, const Stat& s) {
     std::printf("| %s | %.2f | %.2f | %.2fx |\n", what, s.median_us, s.p90_us,
                 s.median_us / t.full_yuyv.median_us);
+    rows.push_back({{"what", what},
+                    {"median_us", s.median_us},
+                    {"p90_us", s.p90_us},
+                    {"vs_pipeline", s.median_us / t.full_yuyv.median_us}});
   };
   row("ours: whole pipeline, YUYV in (classify .. spotting)", t.full_yuyv);
   row("ours: whole pipeline, YUV444 in (scalar classification)", t.full_444);
@@ -237,6 +243,18 @@ void print_table(const Bench& b, double objects, double components, const Timing
               t.full_yuyv.median_us / t.cv_lut.median_us);
   std::printf("component counts equal to OpenCV's chain (area filter off): %d of %zu frames\n",
               agree, nf);
+  return {{"benchmark", "vision"},
+          {"frames", nf},
+          {"width_px", b.width},
+          {"height_px", b.height},
+          {"objects_per_frame", objects},
+          {"components_per_frame", components},
+          {"iterations", b.iterations},
+          {"avx2", t.avx2},
+          {"rows", rows},
+          {"opencv_chain_vs_pipeline", t.cv_full.median_us / t.full_yuyv.median_us},
+          {"pipeline_vs_lut_floor", t.full_yuyv.median_us / t.cv_lut.median_us},
+          {"frames_agreeing_with_opencv", agree}};
 }
 
 int do_main(int argc, char** argv) {
@@ -251,7 +269,10 @@ int do_main(int argc, char** argv) {
       ->check(CLI::Range(10, 10000000));
   app.add_option("--width", b.width, "px (even)")->check(CLI::Range(16, 4096));
   app.add_option("--height", b.height, "px")->check(CLI::Range(16, 4096));
+  bool json = false;
+  app.add_flag("--json", json, qs::util::kJsonFlagHelp);
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "vision_bench")) return *rc;
+  const qs::util::JsonStdout out(json);
   if (b.width % 2) b.width += 1;
   cv::setNumThreads(1);  // one core, as onboard
 
@@ -273,7 +294,7 @@ int do_main(int argc, char** argv) {
   time_floors(b, cv_chain, t);
   const int agree = count_agreement(b, cal, camera, cv_chain);
   const double nf = static_cast<double>(b.nf());
-  print_table(b, objects / nf, components / nf, t, agree);
+  if (!out.print(print_table(b, objects / nf, components / nf, t, agree))) return 1;
   return agree == static_cast<int>(b.nf()) ? 0 : 1;
 }
 
