@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/testing/child_process.hpp"
@@ -53,7 +54,13 @@ TEST(VisionCli, PngInJsonOutWithOverlay) {
   const Result r = run(png + " --overlay " + overlay + " --tilt-deg -20");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.front(), '[');
-  EXPECT_NE(r.out.find("{\"label\": \"ball\", \"azimuth_deg\": "), std::string::npos) << r.out;
+  // one JSON array on stdout; the ball with its bearing and distance
+  const nlohmann::json objects = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_TRUE(objects.is_array()) << r.out;
+  bool ball = false;
+  for (const auto& o : objects)
+    ball |= o["label"] == "ball" && o["azimuth_deg"].is_number() && o["distance_m"].is_number();
+  EXPECT_TRUE(ball) << r.out;
   EXPECT_NE(r.out.find("\"label\": \"beacon-"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"label\": \"goal-"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"label\": \"player-red\""), std::string::npos) << r.out;

@@ -2,6 +2,7 @@
 // as JSON (a list of {label, azimuth_deg, elevation_deg, distance_m, area_px, bbox, ...}).
 //
 //   quadsoccer-vision IMAGE [--calibration FILE] [--field FILE] [--overlay OUT.png]
+//       (default calibration: the one fitted for the field's lighting, named on stderr)
 //                     [--width W --height H] [--fov-deg D] [--camera-height M] [--tilt-deg D]
 //
 // IMAGE is a picture OpenCV can read (PNG, ...; converted BGR -> YUV) or, if it ends in
@@ -10,14 +11,17 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "common/config/match_config.hpp"
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
 #include "services/robot/vision/cv_image.hpp"
@@ -47,46 +51,35 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+constexpr const char* kDefaultField = "deploy/fields/default.yaml";
+
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
-std::string number(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
+// v rounded to `decimals` places, for a readable JSON number.
+double rounded(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) / scale;
 }
 
 void print_json(const VisionPercept& percept, const BeaconTable& beacons) {
-  std::string out = "[";
-  for (size_t i = 0; i < percept.objects.size(); ++i) {
-    const ObjectPercept& p = percept.objects[i];
-    out += i ? ",\n " : "\n ";
-    out += "{\"label\": " + json_string(percept_name(p, beacons));
-    if (p.label == ObjectLabel::kBeacon) out += ", \"beacon_id\": " + std::to_string(p.beacon_id);
-    out += ", \"azimuth_deg\": " + number(deg(p.azimuth), 2);
-    out += ", \"elevation_deg\": " + number(deg(p.elevation), 2);
-    out += ", \"distance_m\": " + (p.distance >= 0 ? number(p.distance, 3) : std::string("null"));
-    out += ", \"area_px\": " + std::to_string(p.area);
-    out += ", \"bbox\": [" + std::to_string(p.bbox.x0) + ", " + std::to_string(p.bbox.y0) + ", " +
-           std::to_string(p.bbox.x1) + ", " + std::to_string(p.bbox.y1) + "]";
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const ObjectPercept& p : percept.objects) {
+    nlohmann::ordered_json o = {{"label", percept_name(p, beacons)}};
+    if (p.label == ObjectLabel::kBeacon) o["beacon_id"] = p.beacon_id;
+    o["azimuth_deg"] = rounded(deg(p.azimuth), 2);
+    o["elevation_deg"] = rounded(deg(p.elevation), 2);
+    o["distance_m"] = p.distance >= 0 ? nlohmann::ordered_json(rounded(p.distance, 3)) : nullptr;
+    o["area_px"] = p.area;
+    o["bbox"] = {p.bbox.x0, p.bbox.y0, p.bbox.x1, p.bbox.y1};
     if (p.label == ObjectLabel::kPlayerRed || p.label == ObjectLabel::kPlayerBlue)
-      out += std::string(", \"too_close\": ") + (p.too_close ? "true" : "false");
-    out += "}";
+      o["too_close"] = p.too_close;
+    out.push_back(o);
   }
-  out += percept.objects.empty() ? "]\n" : "\n]\n";
-  std::fputs(out.c_str(), stdout);
+  std::fputs((out.dump(2) + "\n").c_str(), stdout);
 }
 
 // The camera image as BGR (for the overlay) plus the bytes the pipeline reads.
@@ -141,9 +134,25 @@ void write_overlay(const Options& o, const Loaded& l, const VisionPipeline& pipe
                      ": cannot write the overlay (use a .png name in a writable folder)");
 }
 
+// --calibration, else the one fitted for the lighting of the field (--field, else
+// deploy/fields/default.yaml), else (outside the project's folder) the built-in draft; says
+// on stderr which one it uses when it chose it.
+VisionCalibration calibration_of(const Options& o) {
+  if (!o.calibration.empty()) return load_calibration(o.calibration);
+  const std::string field = o.field.empty() ? std::string(kDefaultField) : o.field;
+  const std::string fitted = qs::config::calibration_for_field(field);
+  if (!std::filesystem::exists(fitted)) {
+    std::fprintf(stderr, "quadsoccer-vision: calibration: the built-in draft (%s is not here)\n",
+                 fitted.c_str());
+    return default_calibration();
+  }
+  std::fprintf(stderr, "quadsoccer-vision: calibration: %s (fitted for the lighting of %s)\n",
+               fitted.c_str(), field.c_str());
+  return load_calibration(fitted);
+}
+
 int run(const Options& o) {
-  const VisionCalibration calibration =
-      o.calibration.empty() ? default_calibration() : load_calibration(o.calibration);
+  const VisionCalibration calibration = calibration_of(o);
   const BeaconTable beacons = o.field.empty()
                                   ? default_beacon_table()
                                   : beacon_table_from(qs::model::load_field_model(o.field));
@@ -165,7 +174,8 @@ int do_main(int argc, char** argv) {
   CLI::App app{"quadsoccer-vision: the onboard vision (SPEC 2.1-2.3) on one image; prints JSON"};
   app.add_option("image", o.image, "PNG (or any image OpenCV reads) or raw YUYV .yuv")->required();
   app.add_option("--calibration", o.calibration,
-                 "vision calibration YAML (default: the built-in draft)");
+                 "vision calibration YAML (default: the one fitted for the field's lighting, "
+                 "deploy/calibration/<lighting>.yaml)");
   app.add_option("--field", o.field,
                  "field YAML for the beacon list (default: deploy/fields/default.yaml's)");
   app.add_option("--overlay", o.overlay,
