@@ -14,6 +14,8 @@
 #include <optional>
 #include <sstream>
 
+#include "common/config/match_config.hpp"
+#include "common/config/yaml_config.hpp"
 #include "common/dds/process_main.hpp"
 #include "common/dds/security.hpp"
 #include "common/recording/decoded_tables.hpp"
@@ -79,6 +81,8 @@ struct Flags {
   int camera_every = 15;
   double duration = 0;
   std::string match_info;
+  std::string match_file = "deploy/matches/default.yaml";
+  bool seed_from_game = false;  // the description is --match's file: the game says the seed
   double stats_every = 10;
   std::string summary_file;
   bool no_decode = false;
@@ -97,7 +101,11 @@ void add_flags(CLI::App& app, Flags& f) {
   app.add_option("--duration", f.duration, "stop after S seconds (0 = until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--match-info", f.match_info,
-                 "match description stored in the log: YAML/JSON text or a file");
+                 "match description stored in the log: YAML/JSON text or a file (default: "
+                 "--match's file)");
+  app.add_option("--match", f.match_file,
+                 "match file whose domain and monitor.camera_every apply unless given, as the "
+                 "launcher's monitor gets them");
   app.add_option("--stats-every", f.stats_every,
                  "one stats line on stderr every S seconds (0 = none)")
       ->check(CLI::NonNegativeNumber);
@@ -107,9 +115,11 @@ void add_flags(CLI::App& app, Flags& f) {
 }
 
 // Creates the recording with the match's description; returns the seed of --match-info
-// ("" if none). Throws LogError or std::invalid_argument on bad input.
+// ("" if none, or if the game state is to say it). Throws LogError or std::invalid_argument on bad
+// input.
 std::string open_log(const Flags& f, std::optional<LogWriter>& log) {
-  const auto [match_text, seed] = read_match_info(f.match_info);
+  auto [match_text, seed] = read_match_info(f.match_info);
+  if (f.seed_from_game) seed.clear();
   const int64_t start_ns = static_cast<int64_t>(wall_ns());
   log.emplace(f.log_path, std::vector<std::pair<std::string, std::string>>{
                               {log_format::kKeyVersion, QS_VERSION},
@@ -322,6 +332,22 @@ int run_recording(const Flags& f, LogWriter& log, bool seed_from_game_state) {
   return with_summary(f, summary, code);
 }
 
+// Started by hand, the monitor takes what the launcher would give it from the match file:
+// its domain, its camera decimation and the match description itself. Throws ConfigError
+// naming the file when it cannot be read.
+void apply_match_defaults(const CLI::App& app, Flags& f) {
+  const bool domain = app.get_option("--domain")->count() > 0;
+  const bool camera = app.get_option("--camera-every")->count() > 0;
+  if (domain && camera && !f.match_info.empty()) return;  // nothing to take from it
+  const config::MatchConfig m = config::load_match_config(f.match_file);
+  if (!domain) f.domain.domain_id = m.domain;
+  if (!camera) f.camera_every = m.camera_every;
+  if (!f.match_info.empty()) return;
+  // a simulator started by hand may play another seed than its match file's
+  f.match_info = config::match_config_yaml(m);
+  f.seed_from_game = true;
+}
+
 // Bad input (a flag, an unwritable log path): one line, exit 2.
 int refused(const Flags& f, const std::exception& e) {
   std::cerr << "quadsoccer-monitor: " << e.what() << "\n";
@@ -338,6 +364,7 @@ int do_main(int argc, char** argv) {
   // everything a user can get wrong is refused before recording starts
   std::optional<LogWriter> log;
   try {
+    apply_match_defaults(app, f);
     f.domain.validate();
     if (!f.domain.secure_dir.empty()) dds::security_files(f.domain.secure_dir, "monitor");
     const std::string seed = open_log(f, log);
@@ -345,6 +372,8 @@ int do_main(int argc, char** argv) {
   } catch (const LogError& e) {
     return refused(f, e);
   } catch (const std::invalid_argument& e) {
+    return refused(f, e);
+  } catch (const config::ConfigError& e) {
     return refused(f, e);
   }
 }

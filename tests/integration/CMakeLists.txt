@@ -19,3 +19,7 @@ qs_add_test(robot_summary_test SOURCES robot_summary_test.cpp LIBS qs_itest qs_u
 add_dependencies(robot_summary_test quadsoccer-sim quadsoccer-robot)
 qs_add_test(sim_summary_test SOURCES sim_summary_test.cpp LIBS qs_itest qs_util TIMEOUT 180 LABELS integration)
 add_dependencies(sim_summary_test quadsoccer-sim quadsoccer-robot)
+if(TARGET quadsoccer-monitor)
+  qs_add_test(by_hand_test SOURCES by_hand_test.cpp LIBS qs_itest qs_recording TIMEOUT 240 LABELS integration)
+  add_dependencies(by_hand_test quadsoccer-sim quadsoccer-robot quadsoccer-monitor)
+endif()
