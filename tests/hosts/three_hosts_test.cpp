@@ -18,6 +18,7 @@
 #include "common/recording/log_reader.hpp"
 #include "common/recording/sqlite.hpp"
 #include "common/testing/test_domain.hpp"
+#include "common/util/stats.hpp"
 #include "tests/integration/harness.hpp"
 
 using namespace qs;
@@ -86,10 +87,8 @@ std::string run_hosts(const std::string& plan_dir, const std::vector<std::string
   return out;
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+double percentile(const std::vector<double>& v, double q) {
+  return v.empty() ? -1 : quantile_of(v, q);
 }
 
 // One-way latency (reception on c minus the writer's stamp, us) of one topic by the writer's

@@ -13,6 +13,7 @@
 #include "common/dds/cdr.hpp"
 #include "common/dds/types.hpp"
 #include "common/recording/log_reader.hpp"
+#include "common/util/stats.hpp"
 #include "tests/recording/recorded_match.hpp"
 
 using namespace qs;
@@ -23,11 +24,7 @@ struct BallTruth {
   double x = 0, y = 0;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+double median(const std::vector<double>& v) { return v.empty() ? NAN : median_of(v); }
 
 }  // namespace
 

@@ -32,6 +32,7 @@
 #include "common/dds/convert.hpp"
 #include "common/model/field_model.hpp"
 #include "common/recording/log_reader.hpp"
+#include "common/util/stats.hpp"
 #include "services/robot/strategy/self_localiser.hpp"
 
 namespace qs::strategy {
@@ -65,10 +66,8 @@ struct Trace {
   std::vector<Event> events;
 };
 
-double quant(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+double quant(const std::vector<double>& v, double q) {
+  return v.empty() ? NAN : qs::quantile_of(v, q);
 }
 
 Trace read_trace(const std::string& path) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/util/stats.hpp"
+
 namespace qs::vision::eval {
 
 using render::Label;
@@ -100,12 +102,7 @@ Spread spread_of(std::vector<double> v) {
   s.n = v.size();
   if (v.empty()) return s;
   std::sort(v.begin(), v.end());
-  auto at = [&](double q) {
-    const double i = q * static_cast<double>(v.size() - 1);
-    const size_t lo = static_cast<size_t>(std::floor(i));
-    const size_t hi = std::min(v.size() - 1, lo + 1);
-    return v[lo] + (i - static_cast<double>(lo)) * (v[hi] - v[lo]);
-  };
+  auto at = [&](double q) { return quantile(v, q); };
   s.median = at(0.5);
   s.p95 = at(0.95);
   return s;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/util/check.hpp"
+#include "common/util/stats.hpp"
 #include "services/robot/vision/pipeline.hpp"
 #include "tools/vision_eval/evaluate.hpp"
 
@@ -219,11 +220,7 @@ DistanceTable fit_table(std::vector<TableSample> samples, const DistanceTable& f
     double lf, ld, w;
   };
   std::vector<Bin> pts;
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-  };
+  auto median = [](std::vector<double> v) { return median_of(std::move(v)); };
   for (int b = 0; b < bins; ++b) {
     const int i0 = b * n / bins, i1 = (b + 1) * n / bins;
     std::vector<double> lf, ld;
