@@ -22,6 +22,7 @@
 #include <numbers>
 #include <vector>
 
+#include "common/util/stats.hpp"
 #include "services/robot/strategy/strategy.hpp"
 #include "services/robot/strategy/test/synthetic_world.hpp"
 #include "services/robot/strategy/world_model.hpp"
@@ -33,10 +34,7 @@ struct Errors {
   std::vector<double> position, heading, sigma;
 };
 
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
-}
+double percentile(const std::vector<double>& v, double q) { return quantile_of(v, q); }
 
 double mean(const std::vector<double>& v) {
   double s = 0;
