@@ -21,5 +21,6 @@ qs_add_test(sim_summary_test SOURCES sim_summary_test.cpp LIBS qs_itest qs_util 
 add_dependencies(sim_summary_test quadsoccer-sim quadsoccer-robot)
 if(TARGET quadsoccer-monitor)
   qs_add_test(by_hand_test SOURCES by_hand_test.cpp LIBS qs_itest qs_recording TIMEOUT 240 LABELS integration)
-  add_dependencies(by_hand_test quadsoccer-sim quadsoccer-robot quadsoccer-monitor)
+  add_dependencies(by_hand_test quadsoccer-sim quadsoccer-robot quadsoccer-monitor quadsoccer-replay
+    recording_bench viewer_bench render_bench vision_bench physics_bench)
 endif()

@@ -52,6 +52,14 @@ std::vector<std::string> argv_of(const std::string& line, const std::string& log
   return argv;
 }
 
+// What a program printed on stdout, parsed (null when it is not one JSON value).
+nlohmann::json json_of(const std::vector<std::string>& argv) {
+  const test_support::RunResult r =
+      test_support::run(argv, 60s, {.merge_stderr = false, .workdir = ""});
+  EXPECT_EQ(r.exit_code, 0) << argv[0] << ": " << r.err;
+  return nlohmann::json::parse(r.out, nullptr, false);
+}
+
 size_t robots_lost(const recording::LogReader& log) {
   std::map<int64_t, std::string> topic_of;
   for (const auto& s : log.streams()) topic_of[s.id] = s.topic;
@@ -97,4 +105,21 @@ TEST(ProcessesByHand, TheDocumentedCommandsPlayAMatch) {
   // the recording says which match it was: replay names red's rules from it
   EXPECT_NE(reader.match().at(recording::log_format::kKeyConfig).find("deploy/rules/red.yaml"),
             std::string::npos);
+  const nlohmann::json info = json_of({bin("quadsoccer-replay"), "--info", "--json", log});
+  ASSERT_TRUE(info.is_object());
+  EXPECT_EQ(info["match"]["complete"], "1");
+  const nlohmann::json& red_weights = info["result"]["robots"][0]["weights"];
+  ASSERT_FALSE(red_weights.empty()) << info.dump();
+  EXPECT_EQ(red_weights[0]["rule"], "shoot_when_goal_in_view") << "deploy/rules/red.yaml's first";
+  // the quick benchmarks' --json on this recording and on small inputs: one object each
+  const std::string build = fs::path(bin("quadsoccer-sim")).parent_path().parent_path().string();
+  for (const std::vector<std::string>& bench :
+       {std::vector<std::string>{bin("recording_bench"), "--json", "--seeks", "5", log},
+        {bin("viewer_bench"), "--json", "--seeks", "5", log},
+        {bin("render_bench"), "--json", "--frames", "10"},
+        {bin("vision_bench"), "--json", "--frames", "1", "--iterations", "10"},
+        {build + "/sim/physics/physics_bench", "--json", "--robots", "2", "--seconds", "0.5"}}) {
+    const nlohmann::json figures = json_of(bench);
+    EXPECT_TRUE(figures.is_object() && figures.contains("benchmark")) << bench[0];
+  }
 }

@@ -203,5 +203,25 @@ TEST(VisionAccuracyCli, RefusesTheCalibrationsTrainingSeed) {
   EXPECT_NE(other.out.find("Ball recall at >= 20 visible px"), std::string::npos) << other.out;
 }
 
+TEST(VisionCli, ThroughTheWrapperStdoutIsJsonAndStderrNamesTheFittedCalibration) {
+  const std::string png = tmp("wrapped.png");
+  ASSERT_TRUE(cv::imwrite(png, render_scene_bgr(example_scene(2))));
+  // in the project's folder, as a user types it: the default field's fitted calibration
+  const std::string build =
+      std::filesystem::path(QS_VISION_CLI).parent_path().parent_path().string();
+  const test_support::RunResult r =
+      test_support::run({"/bin/sh", "-c",
+                         "QS_NO_BUILD=1 QS_BUILD_DIR=" + build + " ./quadsoccer vision " + png +
+                             " | python3 -m json.tool"},
+                        std::chrono::seconds(120), {.merge_stderr = false, .workdir = ""});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out, nullptr, false).is_array()) << r.out;
+  EXPECT_NE(r.err.find("calibration: deploy/calibration/overhead.yaml (fitted for the lighting "
+                       "of deploy/fields/default.yaml)"),
+            std::string::npos)
+      << r.err;
+  std::remove(png.c_str());
+}
+
 }  // namespace
 }  // namespace qs::vision

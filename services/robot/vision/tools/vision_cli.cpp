@@ -18,6 +18,7 @@
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -152,12 +153,16 @@ VisionCalibration calibration_of(const Options& o) {
 }
 
 int run(const Options& o) {
-  const VisionCalibration calibration = calibration_of(o);
+  // a bad file given is refused first, and the default calibration is named only for an
+  // image that loaded (a bad image stays one line on stderr)
+  std::optional<VisionCalibration> calibration;
+  if (!o.calibration.empty()) calibration = load_calibration(o.calibration);
   const BeaconTable beacons = o.field.empty()
                                   ? default_beacon_table()
                                   : beacon_table_from(qs::model::load_field_model(o.field));
   const Loaded l = load_image(o);
-  VisionPipeline pipeline(calibration, beacons);
+  if (!calibration) calibration = calibration_of(o);
+  VisionPipeline pipeline(*calibration, beacons);
   CameraGeometry camera;
   camera.horizontal_fov = o.fov_deg * std::numbers::pi / 180.0;
   camera.height = o.camera_height;
