@@ -180,9 +180,11 @@ TEST(LockstepMatch, SixAutonomousRobotsMoveTouchTheBallChangeRolesAndLearn) {
       // decayed weights all equal 500 (1 - 0.003)^n; a touched rule's gained C on top
       const auto w_at = ro.find("; weights");
       ASSERT_NE(w_at, std::string::npos) << ro;
-      std::istringstream ws(ro.substr(w_at + 9));
+      // "; weights shoot_when_goal_in_view 457, play_ball_at_feet 457, ... (fresh, ...)"
+      const std::string list = ro.substr(w_at + 9, ro.find(" (", w_at) - w_at - 9);
+      std::istringstream ws(list);
       std::vector<int> w;
-      for (int v; ws >> v;) w.push_back(v);
+      for (std::string rule, value; ws >> rule >> value;) w.push_back(std::stoi(value));
       ASSERT_GE(w.size(), 10u) << ro;
       const int lowest = *std::min_element(w.begin(), w.end());
       EXPECT_LT(lowest, 500) << "weights did not decay: " << ro;
