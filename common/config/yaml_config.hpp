@@ -23,6 +23,8 @@ class ConfigError : public std::runtime_error {
 // binary data or a file over 1 MB (refused before parsing). A relative path missing from the
 // working folder is looked up in the data folder (util::resolve_data_path).
 YAML::Node load_file(const std::string& path);
+// The same checks on a text already read; `path` names it in messages.
+YAML::Node parse_text(const std::string& text, const std::string& path);
 
 // Reads keys of one YAML map, remembering the file for messages.
 class MapReader {

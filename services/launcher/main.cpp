@@ -43,6 +43,7 @@ struct Flags {
   std::optional<uint32_t> domain;
   std::optional<double> learning_c;
   bool no_log = false;
+  bool json = false;
   std::string on_monitor_loss = "stop";
   std::vector<std::string> external;  // --external TEAM/N
   launcher::RunOptions run;
@@ -91,6 +92,9 @@ std::optional<int> parse_flags(int argc, char** argv, Flags& f) {
   app.add_option("--external", f.external,
                  "TEAM/N: leave this robot to a program started separately (repeatable; the "
                  "simulator waits for it up to timing.start_timeout_s; docs/your-team.md)");
+  app.add_flag("--json", f.json,
+               "print the end-of-match summary (the --summary JSON) on stdout, everything else "
+               "on stderr");
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer match")) return *rc;
   f.run.stop_on_monitor_loss = f.on_monitor_loss == "stop";
   return std::nullopt;
@@ -138,13 +142,15 @@ config::MatchConfig effective_match(Flags& f, const std::string& bin) {
 int do_main(int argc, char** argv) {
   Flags f;
   if (const auto code = parse_flags(argc, argv, f)) return *code;
+  const util::JsonStdout json(f.json);
+  f.run.json = &json;
   const std::string bin = util::executable_dir();
   config::MatchConfig m;
   try {
     m = effective_match(f, bin);
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer match: " << e.what() << "\n";
-    return launcher::finish_with_summary(f.run.summary, {{"error", e.what()}}, launcher::kBadStart);
+    return launcher::finish_with_summary(f.run, {{"error", e.what()}}, launcher::kBadStart);
   }
   return launcher::MatchRun(m, f.run, bin).play();
 }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/testing/child_process.hpp"
@@ -53,7 +54,13 @@ TEST(VisionCli, PngInJsonOutWithOverlay) {
   const Result r = run(png + " --overlay " + overlay + " --tilt-deg -20");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.front(), '[');
-  EXPECT_NE(r.out.find("{\"label\": \"ball\", \"azimuth_deg\": "), std::string::npos) << r.out;
+  // one JSON array on stdout; the ball with its bearing and distance
+  const nlohmann::json objects = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_TRUE(objects.is_array()) << r.out;
+  bool ball = false;
+  for (const auto& o : objects)
+    ball |= o["label"] == "ball" && o["azimuth_deg"].is_number() && o["distance_m"].is_number();
+  EXPECT_TRUE(ball) << r.out;
   EXPECT_NE(r.out.find("\"label\": \"beacon-"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"label\": \"goal-"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"label\": \"player-red\""), std::string::npos) << r.out;
@@ -194,6 +201,26 @@ TEST(VisionAccuracyCli, RefusesTheCalibrationsTrainingSeed) {
   const Result other = run_tool(QS_VISION_ACCURACY, args + " --seed 1000");
   EXPECT_EQ(other.status, 0) << other.err;
   EXPECT_NE(other.out.find("Ball recall at >= 20 visible px"), std::string::npos) << other.out;
+}
+
+TEST(VisionCli, ThroughTheWrapperStdoutIsJsonAndStderrNamesTheFittedCalibration) {
+  const std::string png = tmp("wrapped.png");
+  ASSERT_TRUE(cv::imwrite(png, render_scene_bgr(example_scene(2))));
+  // in the project's folder, as a user types it: the default field's fitted calibration
+  const std::string build =
+      std::filesystem::path(QS_VISION_CLI).parent_path().parent_path().string();
+  const test_support::RunResult r =
+      test_support::run({"/bin/sh", "-c",
+                         "QS_NO_BUILD=1 QS_BUILD_DIR=" + build + " ./quadsoccer vision " + png +
+                             " | python3 -m json.tool"},
+                        std::chrono::seconds(120), {.merge_stderr = false, .workdir = ""});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out, nullptr, false).is_array()) << r.out;
+  EXPECT_NE(r.err.find("calibration: deploy/calibration/overhead.yaml (fitted for the lighting "
+                       "of deploy/fields/default.yaml)"),
+            std::string::npos)
+      << r.err;
+  std::remove(png.c_str());
 }
 
 }  // namespace
