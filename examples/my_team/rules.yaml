@@ -2,7 +2,7 @@
 # names the team library's predicate `ball_in_opponent_third` and its role `sweeper`
 # (examples/my_team/my_team.cpp). Read with the library (teams.red.library: my_team);
 # without it the names are unknown and the match does not start.
-initial_weight: 500      # SPEC 2.5
+initial_weight: 500      # as in the paper
 default_role: search     # when no rule triggers
 fire: selected           # a cycle's selected rule is the one that fired; the others decay
 

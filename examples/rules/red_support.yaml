@@ -1,7 +1,7 @@
 # examples/rules: the red team's rules (deploy/rules/red.yaml) with one change
 # (docs/your-team.md, step a): a robot whose partner is nearer a far ball follows the play
 # as interceptor instead of walking home (withdraw).
-initial_weight: 500      # SPEC 2.5
+initial_weight: 500      # as in the paper
 default_role: search     # when no rule triggers
 fire: selected           # a cycle's selected rule is the one that fired; the others decay
 

@@ -18,8 +18,8 @@
 #include "common/dds/dds.hpp"
 #include "common/recording/localisation_error.hpp"
 #include "common/util/run_summary.hpp"
-#include "services/robot/strategy/team_loader.hpp"
 #include "services/robot/strategy/strategy.hpp"
+#include "services/robot/strategy/team_loader.hpp"
 
 namespace qs::launcher {
 

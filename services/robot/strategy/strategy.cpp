@@ -8,6 +8,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "services/robot/strategy/team_loader.hpp"
+
 namespace qs::strategy {
 
 namespace {
@@ -46,7 +48,9 @@ std::map<Team, std::vector<std::string>> team_rule_names(const config::MatchConf
     const config::TeamConfig& t = team == Team::kRed ? m.red : m.blue;
     if (parse_program_kind(t.program, team) != ProgramKind::kLearning || t.rules.empty()) continue;
     if (lenient && !std::filesystem::exists(t.rules)) continue;
-    for (const Rule& r : load_rule_set(t.rules).rules) out[team].push_back(r.name);
+    // a team library's predicates and roles may appear in the rules: load them with it
+    const std::shared_ptr<const TeamRegistry> library = load_team_library(t.library);
+    for (const Rule& r : load_rule_set(t.rules, library.get()).rules) out[team].push_back(r.name);
   }
   return out;
 }
