@@ -19,7 +19,7 @@ add_custom_command(
 add_library(qs_viewer STATIC view_json.cpp match_context.cpp recording_source.cpp live_source.cpp
   http_server.cpp ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 target_include_directories(qs_viewer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(qs_viewer PUBLIC qs_recording qs_dds qs_config qs_model qs_strategy qs_opencv
+target_link_libraries(qs_viewer PUBLIC qs_recording qs_dds qs_config qs_model qs_strategy
   PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(qs_viewer PRIVATE ${QS_WARNINGS})
 

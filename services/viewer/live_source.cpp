@@ -11,7 +11,9 @@ namespace {
 constexpr size_t kTickerEvents = 12;
 constexpr size_t kVisionKept = 32;  // reports per robot: 2 s of frames
 constexpr double kTrailKeptS = 10.0, kTrailStepS = 0.1;
-constexpr auto kPollPeriod = std::chrono::milliseconds(20);  // the page gets 25 states/s
+// the stream sends at most one state per 40 ms: a poll inside every such period keeps it at
+// 25 states/s, and a third fewer polls than at 20 ms
+constexpr auto kPollPeriod = std::chrono::milliseconds(30);
 }  // namespace
 
 struct LiveSource::Readers {
@@ -25,12 +27,15 @@ struct LiveSource::Readers {
         vision_topic(participant, topics::kVisionReport),
         camera_topic(participant, topics::kCameraFrame),
         all(participant, {"*"}),
-        // only the latest ground truth is shown: a depth of 1 converts one sample per poll
+        // only the latest of each stream is shown: a depth of 1 converts one sample per poll,
+        // and best-effort volatile readers cost their writers (the simulator and the robots)
+        // no acknowledgements; these streams come again within 0.2 s. The game state and the
+        // ticker's events stay reliable, with their history (a paused game sends no more).
         truth(all, truth_topic, dds::Qos::sensor_stream(1, false)),
         game(all, game_topic, dds::Qos::state(1)),
         events(all, event_topic, dds::Qos::events(64)),
-        status(all, status_topic, dds::Qos::state(1)),
-        belief(all, belief_topic, dds::Qos::state(1)) {}
+        status(all, status_topic, dds::Qos::sensor_stream(1, false)),
+        belief(all, belief_topic, dds::Qos::sensor_stream(1, false)) {}
   dds::Participant participant;
   dds::Topic<qs_msg_GroundTruth> truth_topic;
   dds::Topic<qs_msg_GameState> game_topic;
@@ -205,7 +210,7 @@ json LiveSource::camera(const std::string& robot) {
               {"tick", f.tick},
               {"width", f.width},
               {"height", f.height},
-              {"png", base64(camera_png(f))},
+              {"bmp", base64(camera_bmp(f))},
               {"objects", objects_of(f.frame)}};
   answer_ = out;
   return out;

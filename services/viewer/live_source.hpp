@@ -2,13 +2,15 @@
 // partition (the robots', "game" and "truth") and writes nothing.
 //
 // Reads:  qs_ground_truth, qs_game_state, qs_referee_event, qs_robot_status and
-//         qs_vision_report on every partition (best-effort readers for the streams, so a
-//         slow viewer never holds a writer back), and qs_camera_frame only in the partition
-//         of the robot the page selected (one reader, replaced when the selection changes:
-//         the other robots' images never reach this process).
+//         qs_robot_belief on every partition (best-effort volatile readers for ground truth,
+//         statuses and beliefs, so a slow viewer never holds a writer back and costs it no
+//         acknowledgements; the game state and referee events reliable, with their
+//         history), and qs_camera_frame and qs_vision_report only in the partition of the
+//         robot the page selected (readers replaced when the selection changes: the other
+//         robots' images never reach this process).
 // Keeps:  the latest of each, the last referee events, 10 s of trails (one point per 0.1 s
 //         of play), the objects of each robot's last vision reports by frame.
-// Cost:   one thread polling the readers every 10 ms; JSON is built when the page asks.
+// Cost:   one thread polling the readers every 30 ms; JSON is built when the page asks.
 #pragma once
 
 #include <atomic>

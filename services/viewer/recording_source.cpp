@@ -185,7 +185,7 @@ json RecordingSource::camera_at(const std::string& robot, int64_t tick) const {
   if (!decode_row(r->rowid, frame)) return nullptr;
   json out = {{"robot", robot},          {"frame", frame->frame},
               {"tick", frame->tick},     {"width", frame->width},
-              {"height", frame->height}, {"png", base64(camera_png(*frame))},
+              {"height", frame->height}, {"bmp", base64(camera_bmp(*frame))},
               {"objects", nullptr}};
   // the objects the robot's vision found in this very frame
   const auto reports = vision_by_frame_.find(robot);

@@ -1,10 +1,8 @@
 #include "services/viewer/view_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "common/dds/convert.hpp"
 #include "common/util/game.hpp"
@@ -191,26 +189,53 @@ json vision_objects_json(const qs_msg_VisionReport& r) {
   return out;
 }
 
-std::vector<uint8_t> camera_png(const qs_msg_CameraFrame& f) {
+namespace {
+
+void put_le(std::vector<uint8_t>& out, size_t at, uint32_t v, int bytes) {
+  for (int i = 0; i < bytes; ++i) out[at + i] = static_cast<uint8_t>(v >> (8 * i));
+}
+
+uint8_t clip_byte(double v) { return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L)); }
+
+}  // namespace
+
+std::vector<uint8_t> camera_bmp(const qs_msg_CameraFrame& f) {
   const int w = f.width, h = f.height;
   const bool yuyv = f.layout == qs_msg_PIXEL_YUYV;
   const size_t need = static_cast<size_t>(w) * h * (yuyv ? 2 : 3);
   if (w <= 0 || h <= 0 || (yuyv && w % 2) || f.data._length < need) return {};
-  // YUV444 per pixel, then OpenCV's inverse of the COLOR_BGR2YUV the renderer applied
-  cv::Mat yuv(h, w, CV_8UC3);
+  // a 24-bit BMP: 54 bytes of headers, then bottom-up rows of BGR padded to 4 bytes
+  const size_t row = (3 * static_cast<size_t>(w) + 3) & ~size_t{3}, size = 54 + row * h;
+  std::vector<uint8_t> out(size, 0);
+  out[0] = 'B';
+  out[1] = 'M';
+  put_le(out, 2, static_cast<uint32_t>(size), 4);
+  put_le(out, 10, 54, 4);  // where the pixels start
+  put_le(out, 14, 40, 4);  // BITMAPINFOHEADER
+  put_le(out, 18, static_cast<uint32_t>(w), 4);
+  put_le(out, 22, static_cast<uint32_t>(h), 4);
+  put_le(out, 26, 1, 2);   // planes
+  put_le(out, 28, 24, 2);  // bits per pixel
+  put_le(out, 34, static_cast<uint32_t>(row * h), 4);
   const uint8_t* d = f.data._buffer;
-  for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) {
+  for (int r = 0; r < h; ++r) {
+    uint8_t* px = out.data() + 54 + row * (h - 1 - r);
+    for (int c = 0; c < w; ++c, px += 3) {
       const size_t i = static_cast<size_t>(r) * w + c;
-      const uint8_t* pair = yuyv ? d + 2 * (i & ~size_t{1}) : nullptr;
-      yuv.at<cv::Vec3b>(r, c) = yuyv ? cv::Vec3b{(i & 1) ? pair[2] : pair[0], pair[1], pair[3]}
-                                     : cv::Vec3b{d[3 * i], d[3 * i + 1], d[3 * i + 2]};
+      const uint8_t* pair = d + 2 * (i & ~size_t{1});
+      const double y = yuyv ? ((i & 1) ? pair[2] : pair[0]) : d[3 * i];
+      const double u = (yuyv ? pair[1] : d[3 * i + 1]) - 128.0;
+      const double v = (yuyv ? pair[3] : d[3 * i + 2]) - 128.0;
+      // the inverse of the renderer's Y = 0.299 R + 0.587 G + 0.114 B, U = 128 + 0.492 (B - Y),
+      // V = 128 + 0.877 (R - Y) (OpenCV's COLOR_BGR2YUV)
+      const double red = y + v / 0.877, blue = y + u / 0.492;
+      const double green = (y - 0.299 * red - 0.114 * blue) / 0.587;
+      px[0] = clip_byte(blue);
+      px[1] = clip_byte(green);
+      px[2] = clip_byte(red);
     }
-  cv::Mat bgr;
-  cv::cvtColor(yuv, bgr, cv::COLOR_YUV2BGR);
-  std::vector<uint8_t> png;
-  cv::imencode(".png", bgr, png);
-  return png;
+  }
+  return out;
 }
 
 std::string base64(const std::vector<uint8_t>& bytes) {

@@ -45,8 +45,9 @@ void add_belief(json& status, const qs_msg_RobotBelief& belief);
 // A vision report's objects: [{label, beacon, box[x0, y0, x1, y1], distance (null if not
 // estimated), azimuth, too_close}].
 json vision_objects_json(const qs_msg_VisionReport& report);
-// The frame as PNG (YUYV or YUV444 shown as RGB); empty if the frame is malformed.
-std::vector<uint8_t> camera_png(const qs_msg_CameraFrame& frame);
+// The frame as a 24-bit BMP (YUYV or YUV444 shown as RGB), which costs no compression and
+// no image library; empty if the frame is malformed.
+std::vector<uint8_t> camera_bmp(const qs_msg_CameraFrame& frame);
 // Base64 of bytes (for an image inside a JSON answer).
 std::string base64(const std::vector<uint8_t>& bytes);
 

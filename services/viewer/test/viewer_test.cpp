@@ -190,7 +190,7 @@ TEST_F(RecordingSourceTest, CameraIsTheLatestFrameWithItsOwnVisionObjects) {
   const json late = src_.camera_at("red/1", 99);
   EXPECT_EQ(late["frame"], 45);
   EXPECT_EQ(late["objects"].size(), 1u);
-  EXPECT_GT(late["png"].get<std::string>().size(), 1000u);
+  EXPECT_GT(late["bmp"].get<std::string>().size(), 1000u);
   EXPECT_TRUE(src_.camera_at("blue/2", 99).is_null());
 }
 
@@ -201,17 +201,36 @@ TEST_F(RecordingSourceTest, JumpsToTheNextEventOfAKind) {
   EXPECT_EQ(src_.next_event("robot_fallen", 0), std::nullopt);
 }
 
-TEST(ViewJson, CameraImageIsTheFrameAsPng) {
-  std::vector<uint8_t> yuyv(4 * 2 * 2, 128);  // 4 x 2 grey
+TEST(ViewJson, CameraImageIsTheFrameAsBmp) {
+  // 2 x 2: the top row grey, the bottom row RGB (200, 50, 50) and (50, 50, 200) as the
+  // renderer turns RGB into YUV (Y = 0.299 R + 0.587 G + 0.114 B, U = 128 + 0.492 (B - Y),
+  // V = 128 + 0.877 (R - Y)), rounded
+  std::vector<uint8_t> yuv = {128, 128, 128, 128, 128, 128,   // grey, grey
+                              95,  106, 220, 67,  193, 113};  // reddish, bluish
   auto f = zeroed<qs_msg_CameraFrame>();
-  f.width = 4;
+  f.width = 2;
   f.height = 2;
+  f.layout = qs_msg_PIXEL_YUV444;
+  qs_borrow(f.data, yuv.data(), static_cast<uint32_t>(yuv.size()));
+  const auto bmp = camera_bmp(f);
+  ASSERT_EQ(bmp.size(), 54u + 2 * 8);  // rows of 6 bytes padded to 8
+  EXPECT_EQ(bmp[0], 'B');
+  EXPECT_EQ(bmp[1], 'M');
+  EXPECT_EQ(bmp[22], 2);  // height: bottom-up
+  // the file's first row is the image's bottom one, as B, G, R: within the rounding of YUV
+  const auto near = [](int a, int b) { return std::abs(a - b) <= 1; };
+  EXPECT_TRUE(near(bmp[54], 50) && near(bmp[55], 50) && near(bmp[56], 200))
+      << int(bmp[54]) << " " << int(bmp[55]) << " " << int(bmp[56]);
+  EXPECT_TRUE(near(bmp[57], 200) && near(bmp[58], 50) && near(bmp[59], 50))
+      << int(bmp[57]) << " " << int(bmp[58]) << " " << int(bmp[59]);
+  EXPECT_EQ(bmp[62], 128);                    // the grey row above
+  std::vector<uint8_t> yuyv(4 * 2 * 2, 128);  // 4 x 2 grey, YUYV
+  f.width = 4;
+  f.layout = qs_msg_PIXEL_YUYV;
   qs_borrow(f.data, yuyv.data(), static_cast<uint32_t>(yuyv.size()));
-  const auto png = camera_png(f);
-  ASSERT_GT(png.size(), 8u);
-  EXPECT_EQ(png[1], 'P');
+  EXPECT_EQ(camera_bmp(f).size(), 54u + 2 * 12);
   f.width = 400;  // more pixels than bytes: refused
-  EXPECT_TRUE(camera_png(f).empty());
+  EXPECT_TRUE(camera_bmp(f).empty());
   EXPECT_EQ(base64({'a', 'b', 'c', 'd'}), "YWJjZA==");
 }
 

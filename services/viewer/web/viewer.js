@@ -242,7 +242,7 @@ function drawCamera(cam) {
     $('camera-caption').textContent = `frame ${cam.frame} at tick ${cam.tick}: ${boxes} objects`;
     qs.camera = { robot: cam.robot, frame: cam.frame, tick: cam.tick, objects: (cam.objects || []).length, boxes };
   };
-  img.src = 'data:image/png;base64,' + cam.png;
+  img.src = 'data:image/bmp;base64,' + cam.bmp;
 }
 
 async function fetchCamera() {
