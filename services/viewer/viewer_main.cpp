@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -167,7 +168,11 @@ int do_main(int argc, char** argv) {
     return kBadInput;
   }
   // before any thread starts: Linux keeps the nice value per thread and new threads inherit it
-  if (f.nice > 0 && setpriority(PRIO_PROCESS, 0, f.nice) != 0)
+  // (an offset from the priority the viewer was started with, as nice(1) gives it)
+  errno = 0;
+  const int started_at = getpriority(PRIO_PROCESS, 0);
+  if (f.nice > 0 &&
+      (errno != 0 || setpriority(PRIO_PROCESS, 0, std::min(started_at + f.nice, 19)) != 0))
     std::cerr << "quadsoccer-view: cannot lower the CPU priority: " << std::strerror(errno) << "\n";
   dds::DomainConfig dc;
   dc.domain_id = *f.domain;
