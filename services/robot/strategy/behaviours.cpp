@@ -63,6 +63,7 @@ void BehaviourParams::validate() const {
           "must lie in (0, pi)");
   require(shot_margin >= 0, "shot_margin", shot_margin, "must be >= 0");
   require(shot_corridor > 0, "shot_corridor", shot_corridor, "must be > 0");
+  require(aim_hold >= 0, "aim_hold", aim_hold, "must be >= 0");
   require(dribble_angle >= 0 && dribble_angle < std::numbers::pi / 2, "dribble_angle",
           dribble_angle, "must lie in [0, pi/2)");
   require(detour_clearance > 0, "detour_clearance", detour_clearance, "must be > 0");
@@ -90,7 +91,10 @@ Behaviours::Behaviours(Team team, const model::FieldModel& field, const Pose2& X
   params_.validate();
 }
 
-void Behaviours::start(Role, double time) { role_start_ = time; }
+void Behaviours::start(Role, double time) {
+  role_start_ = time;
+  held_until_ = -1;  // a new role chooses its aim afresh
+}
 
 StrategyOutput Behaviours::run(Role role, const WorldModel& world) {
   switch (role) {
@@ -337,23 +341,30 @@ StrategyOutput Behaviours::kicker(const WorldModel& world) {
   const std::vector<Eigen::Vector2d> opponents = opponent_points(world);
   const std::optional<Eigen::Vector2d> shot =
       open_shot(ball, goal, mouth, usable, opponents, params_.shot_corridor);
-  StrategyOutput out;
-  if (shot) {
-    // a miss within the mouth still goes in: the tolerance is the angle to the nearer edge
-    const double to_goal = (*shot - ball).norm();
-    const double room = usable - std::abs((*shot - goal).dot(mouth.normalized())) + 0.02;
-    const double tolerance =
-        std::max(params_.aim_tolerance, std::atan2(std::max(room, 0.0), std::max(to_goal, 0.1)));
-    out = approach_and_kick(world, *shot, tolerance);
-  } else {
-    // every line blocked: kick the ball past the blocker's side (it carries on, off the
-    // walls if need be; a dribble is too slow to get round a goal-side defender)
-    const auto blocker = first_blocker(ball, goal, opponents, params_.shot_corridor);
-    out = approach_and_kick(world,
-                            dribble_target(ball, goal, blocker.value_or(goal),
-                                           params_.dribble_lead + 0.2, params_.dribble_angle),
-                            params_.loose_aim);
+  if (!(world.time < held_until_)) {
+    Eigen::Vector2d aim;
+    double tolerance;
+    if (shot) {
+      // a miss within the mouth still goes in: the tolerance is the angle to the nearer edge
+      const double to_goal = (*shot - ball).norm();
+      const double room = usable - std::abs((*shot - goal).dot(mouth.normalized())) + 0.02;
+      aim = *shot;
+      tolerance =
+          std::max(params_.aim_tolerance, std::atan2(std::max(room, 0.0), std::max(to_goal, 0.1)));
+    } else {
+      // every line blocked: kick the ball past the blocker's side (it carries on, off the
+      // walls if need be; a dribble is too slow to get round a goal-side defender)
+      const auto blocker = first_blocker(ball, goal, opponents, params_.shot_corridor);
+      aim = dribble_target(ball, goal, blocker.value_or(goal), params_.dribble_lead + 0.2,
+                           params_.dribble_angle);
+      tolerance = params_.loose_aim;
+    }
+    held_aim_Field_ = world.to_field(aim);
+    held_tolerance_ = tolerance;
+    held_until_ = world.time + params_.aim_hold;
   }
+  StrategyOutput out = approach_and_kick(world, world.to_body(held_aim_Field_), held_tolerance_);
+  if (out.kick) held_until_ = -1;  // the next ball gets an aim of its own
   // the aim comes from a goal seen lately, else from the pose estimate, whose heading drifts
   // while the head follows the ball: glance at the goal now and then, unless about to kick
   const ObjectModel& g = world.opponent_goal;
@@ -374,8 +385,9 @@ StrategyOutput Behaviours::defender(const WorldModel& world) {
   const Eigen::Vector2d ball = world.ball.p_Body;
   const Eigen::Vector2d p_TeamBall = team_.to_team(world.to_field(ball));
   if (p_TeamBall.x() < 0) {  // in our half: clear it, away from our goal
+    // any kick that goes away from our goal clears it: loosely aimed
     const Eigen::Vector2d own_goal = goal_body(world, true);
-    return approach_and_kick(world, ball + (ball - own_goal));
+    return approach_and_kick(world, ball + (ball - own_goal), params_.loose_aim);
   }
   return go_to(world, field_point_body(world, params_.defender_x, 0.5 * p_TeamBall.y()),
                bearing_of(ball));
@@ -471,7 +483,7 @@ StrategyOutput Behaviours::goalie(const WorldModel& world) {
   const Eigen::Vector2d ball = world.ball.p_Body;
   const Eigen::Vector2d p_TeamBall = team_.to_team(world.to_field(ball));
   if (p_TeamBall.x() < 0 && ball.norm() < params_.goalie_clear)
-    return approach_and_kick(world, ball + (ball - goal_body(world, true)));
+    return approach_and_kick(world, ball + (ball - goal_body(world, true)), params_.loose_aim);
   // between the ball and the goal: on the line from the goal's centre to the ball, in the
   // team frame (the pose estimate), then back to the body frame
   const Eigen::Vector2d spot_Team =

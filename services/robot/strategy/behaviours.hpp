@@ -33,16 +33,16 @@ struct BehaviourParams {
   double face_tolerance = 0.2;    // rad, a heading this close is faced
   // the ball
   double ball_min_certainty = 0.2;  // a remembered ball is used while at least this certain
-  // the kick zone: the kicking paw strikes straight ahead at the ball's centre height, on
-  // the ball's line within 2.5 cm of its foothold's (y = +-0.06 m), reaching 8.5 cm past
-  // the foothold (docs/gait.md), so the ball must lie in front of that paw; a ball straight
-  // ahead passes between the front legs and under the trunk (its underside is 9.5 cm high,
-  // the ball 8 cm). Standing, the knee stops a ball on the paw's line at 0.145 m; the
-  // strike meets balls out to about 0.19 m
+  // the kick zone: the whip kick (docs/gait.md) drives the ball straight ahead, 1.6-2 m for
+  // a ball 0.15-0.18 m ahead of the trunk centre and 0.025-0.095 m to the side, 0.35 m at
+  // 0.19-0.21 m; the vision puts such a near ball about 1.8 cm short, hence 0.16 m believed.
+  // A ball straight ahead passes between the front legs and under the trunk (its underside
+  // is 9.5 cm high, the ball 8 cm); standing, the knee stops a ball on the paw's line at
+  // 0.145 m
   double kick_min_x = 0.095;     // m, kick when the ball lies this far ahead of the body centre ...
-  double kick_max_x = 0.19;      // m, ... and not further ...
-  double kick_paw_y = 0.05;      // m, ... and this close ...
-  double kick_max_dy = 0.025;    // m, ... to the kicking paw's line, y = +-kick_paw_y
+  double kick_max_x = 0.16;      // m, ... and not further ...
+  double kick_paw_y = 0.06;      // m, ... and this close ...
+  double kick_max_dy = 0.035;    // m, ... to the kicking paw's line, y = +-kick_paw_y
   double too_close_x = 0.095;    // m, a ball nearer than this in front of the legs: back off
   double back_off_speed = 0.03;  // m/s
   double aim_tolerance = 0.15;   // rad, ball-to-target direction vs body axis for a kick
@@ -62,9 +62,12 @@ struct BehaviourParams {
   // mouth less a ball and a margin either side; a line an opponent stands within
   // shot_corridor of is blocked; with every line blocked the ball is dribbled (walked on,
   // not kicked) dribble_lead ahead, turned dribble_angle away from the blocker
-  double shot_margin = 0.03;       // m
-  double shot_corridor = 0.1;      // m, a robot's half width and a ball's radius
-  double dribble_angle = 0.9;      // rad
+  double shot_margin = 0.03;   // m
+  double shot_corridor = 0.1;  // m, a robot's half width and a ball's radius
+  double dribble_angle = 0.9;  // rad
+  double aim_hold = 3.0;       // s: the kicker keeps the aim it chose this long (a shot or the way
+                               // past a blocker), so that a blocker seen now and then does not
+                               // turn it back and forth round the ball
   double detour_clearance = 0.25;  // m, the way to the ball passes an opponent this far off
   // places
   double wall_clearance = 0.08;       // m, targets stay this far inside the carpet
@@ -177,6 +180,9 @@ class Behaviours {
   // the way round the ball taken last (+1 counter-clockwise, -1 clockwise, 0 none): from the
   // far side of the ball the shorter way flips with every bit of noise, so it is kept there
   mutable double orbit_sign_ = 0;
+  // the kicker's aim in the field frame, its tolerance and until when it holds
+  Eigen::Vector2d held_aim_Field_ = Eigen::Vector2d::Zero();
+  double held_tolerance_ = 0, held_until_ = -1;
 };
 
 }  // namespace qs::strategy
