@@ -1,7 +1,8 @@
 # common/: the vocabulary and small utilities (qs_util), configuration loading (qs_config)
 # and the DDS layer (qs_dds). Knows nothing of sim/ or services/. Only qs_dds links
 # Cyclone DDS and the IDL types: plain libraries link qs_util and qs_config alone.
-add_library(qs_util STATIC util/game.cpp util/robot_id.cpp util/run_summary.cpp util/data_dir.cpp)
+add_library(qs_util STATIC util/game.cpp util/robot_id.cpp util/run_summary.cpp util/data_dir.cpp
+                    util/camera_noise.cpp)
 # build-tree programs find deploy/ in the source tree; installed ones in ../share/quadsoccer
 set_property(SOURCE util/data_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   QS_SOURCE_TREE_DIR="${PROJECT_SOURCE_DIR}" QS_BUILD_TREE_DIR="${PROJECT_BINARY_DIR}")

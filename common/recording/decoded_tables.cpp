@@ -94,8 +94,9 @@ struct Spec {
   DecodedTable table;
   std::vector<std::function<Cell(const E&)>> getters;
 
-  Spec(size_t i, std::string name, std::string topic, std::string doc, bool in_log = true)
-      : index(i), table{std::move(name), std::move(topic), std::move(doc), {}, in_log} {}
+  Spec(size_t i, std::string name, std::string topic, std::string doc, bool in_log = true,
+       bool at_end = true)
+      : index(i), table{std::move(name), std::move(topic), std::move(doc), {}, in_log, at_end} {}
   template <class F>
   Spec& operator()(std::string column, F get) {
     using R = std::decay_t<std::invoke_result_t<F, const E&>>;
@@ -166,7 +167,8 @@ enum TableIndex : size_t {
 Spec<TruthRobot> ground_truth_spec() {
   using E = TruthRobot;
   Spec<E> s(kGroundTruthTable, "ground_truth", topics::kGroundTruth,
-            "one row per robot per tick: the simulator's true pose and motion of its trunk");
+            "one row per robot per tick: the simulator's true pose and motion of its trunk", true,
+            false);
   s("tick", [](const E& e) { return e.g->tick; })("match_time_s",
                                                   [](const E& e) { return e.g->match_time; });
   s.robot([](const E& e) { return e.r->robot; });
@@ -191,7 +193,8 @@ Spec<TruthRobot> ground_truth_spec() {
 Spec<qs_msg_GroundTruth> ball_truth_spec() {
   using E = qs_msg_GroundTruth;
   Spec<E> s(kBallTruthTable, "ball_truth", topics::kGroundTruth,
-            "one row per tick: the ball's true position and velocity, the world hash after it");
+            "one row per tick: the ball's true position and velocity, the world hash after it",
+            true, false);
   s("tick", [](const E& e) { return e.tick; })("match_time_s", [](const E& e) {
     return e.match_time;
   })("x_m", [](const E& e) { return e.ball.position.x; })("y_m", [](const E& e) {
@@ -293,7 +296,7 @@ Spec<PlayerItem> belief_players_spec() {
 Spec<qs_msg_GameState> game_state_spec() {
   using E = qs_msg_GameState;
   Spec<E> s(kGameStateTable, "game_state", topics::kGameState,
-            "one row per game state (every tick): tick is the tick played next");
+            "one row per game state (every tick): tick is the tick played next", true, false);
   s("tick", [](const E& e) { return e.tick; })(
       "match_time_s", [](const E& e) { return e.match_time; })("phase", [](const E& e) {
     return name_in(kPhases, e.phase);
@@ -330,7 +333,8 @@ Spec<qs_msg_RefereeEvent> referee_event_spec() {
 Spec<Vision> vision_report_spec() {
   using E = Vision;
   Spec<E> s(kVisionReportTable, "vision_report", topics::kVisionReport,
-            "one row per vision report (camera frame): timing and the number of objects");
+            "one row per vision report (camera frame): timing and the number of objects", true,
+            false);
   s("tick", [](const E& e) { return e.tick(); })("frame", [](const E& e) { return e.v->frame; });
   s.robot([](const E& e) { return e.v->robot; });
   s("capture_ns", [](const E& e) { return e.v->capture_ns; })(
@@ -343,7 +347,7 @@ Spec<Vision> vision_report_spec() {
 Spec<VisionItem> vision_object_spec() {
   using E = VisionItem;
   Spec<E> s(kVisionObjectTable, "vision_object", topics::kVisionReport,
-            "one row per object a vision report identified, in report order");
+            "one row per object a vision report identified, in report order", true, false);
   s("tick", [](const E& e) { return e.v.tick(); })("frame",
                                                    [](const E& e) { return e.v.v->frame; });
   s.robot([](const E& e) { return e.v.v->robot; });
@@ -566,15 +570,18 @@ const std::vector<DecodedTable>& decoded_tables() {
   return all;
 }
 
-DecodeCounts decode_samples(const LogReader& log, RowSink& sink, bool in_log_only) {
+bool in_set(const DecodedTable& t, TableSet set) {
+  return set == TableSet::kAll || (t.in_log && (set == TableSet::kInLog || t.at_end));
+}
+
+DecodeCounts decode_samples(const LogReader& log, RowSink& sink, TableSet set) {
   DecodeCounts counts;
   counts.rows.assign(kTableCount, 0);
   std::map<int64_t, std::string> topic_of;
   for (const Stream& s : log.streams()) topic_of[s.id] = s.topic;
   std::vector<std::string> topics;
   for (const DecodedTable& t : decoded_tables())
-    if ((t.in_log || !in_log_only) &&
-        std::find(topics.begin(), topics.end(), t.topic) == topics.end())
+    if (in_set(t, set) && std::find(topics.begin(), topics.end(), t.topic) == topics.end())
       topics.push_back(t.topic);
   const int64_t tick_ns = tick_period_ns(log);
   Emitter emit(sink, counts);
@@ -590,11 +597,11 @@ namespace {
 // Rows into the tables of the recording, through one prepared INSERT per table.
 class SqlSink : public RowSink {
  public:
-  explicit SqlSink(const sql::Db& db) {
+  SqlSink(const sql::Db& db, TableSet set) {
     for (const DecodedTable& t : decoded_tables()) {
       std::string sql = "INSERT INTO " + t.name + " VALUES (";
       for (size_t i = 0; i < t.columns.size(); ++i) sql += i ? ",?" : "?";
-      inserts_.push_back(t.in_log ? std::make_unique<sql::Stmt>(db, sql + ")") : nullptr);
+      inserts_.push_back(in_set(t, set) ? std::make_unique<sql::Stmt>(db, sql + ")") : nullptr);
     }
   }
   void row(size_t table, const std::vector<Cell>& cells) override {
@@ -634,21 +641,25 @@ std::string create_sql(const DecodedTable& t) {
 }
 }  // namespace
 
-DecodeCounts write_decoded_tables(const std::string& path) {
+DecodeCounts write_decoded_tables(const std::string& path, TableSet set) {
   const LogReader log(path, true);
   try {
     log.db().exec("BEGIN");
-    for (const DecodedTable& t : decoded_tables())
-      log.db().exec(t.in_log ? create_sql(t) : "DROP TABLE IF EXISTS " + t.name);
+    std::string names;
+    for (const DecodedTable& t : decoded_tables()) {
+      log.db().exec(in_set(t, set) ? create_sql(t) : "DROP TABLE IF EXISTS " + t.name);
+      if (in_set(t, set)) names += (names.empty() ? "" : ",") + t.name;
+    }
     DecodeCounts counts;
     {
-      SqlSink sink(log.db());
-      counts = decode_samples(log, sink, true);
+      SqlSink sink(log.db(), set);
+      counts = decode_samples(log, sink, set);
     }
     sql::Stmt mark(log.db(), "INSERT OR REPLACE INTO match (key, value) VALUES (?, ?)");
     mark.bind(1, std::string(log_format::kKeyDecoded))
         .bind(2, std::to_string(log_format::kDecodedTablesVersion))
         .run();
+    mark.bind(1, std::string(log_format::kKeyDecodedTables)).bind(2, names).run();
     log.db().exec("COMMIT");
     return counts;
   } catch (const sql::Error& e) {

@@ -41,7 +41,15 @@ struct DecodedTable {
   // written into the recording (write_decoded_tables); false: CSV export only (the 100 Hz
   // per-robot streams and the camera frames' numbers, which would double the tables' size)
   bool in_log = true;
+  // written by the monitor at its clean end too; false: only by `replay --decode` (the
+  // tables of the 100 Hz and per-frame streams, which would take most of the file)
+  bool at_end = true;
 };
+
+// Which tables: every one (CSV), those kept in the log (`replay --decode`), or those the
+// monitor writes at its clean end.
+enum class TableSet { kAll, kInLog, kAtEnd };
+bool in_set(const DecodedTable& t, TableSet set);
 
 // Every decoded table, in a fixed order (a RowSink's table index is an index into this).
 const std::vector<DecodedTable>& decoded_tables();
@@ -59,14 +67,15 @@ struct DecodeCounts {
   uint64_t undecodable = 0;    // samples of a known topic whose CDR did not decode
 };
 
-// Decodes the samples of `log`, in recording order, into rows of `sink`: of every table, or
-// only of the tables kept in the log (`in_log_only`; the other topics are not read at all).
-DecodeCounts decode_samples(const LogReader& log, RowSink& sink, bool in_log_only = false);
+// Decodes the samples of `log`, in recording order, into rows of `sink`: of the tables of
+// `set` (the topics of no such table are not read at all).
+DecodeCounts decode_samples(const LogReader& log, RowSink& sink, TableSet set = TableSet::kAll);
 
-// Writes the decoded tables kept in the log into the recording at `path` (an earlier set is
-// replaced), in one transaction, and sets the match key "decoded" to the schema of the tables.
+// Writes the decoded tables of `set` (kInLog or kAtEnd) into the recording at `path` (an
+// earlier set is replaced; the other tables are dropped), in one transaction, and sets the
+// match key "decoded" to the schema of the tables and "decoded_tables" to their names.
 // Throws LogError naming the path (no such recording, read-only file, disk full).
-DecodeCounts write_decoded_tables(const std::string& path);
+DecodeCounts write_decoded_tables(const std::string& path, TableSet set = TableSet::kInLog);
 
 // The text of a cell as CSV and the CLI show it: "" for NULL, integers in decimal, reals in
 // the shortest form that reads back exactly.

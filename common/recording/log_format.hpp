@@ -34,8 +34,9 @@ namespace qs::recording::log_format {
 // complete, first_tick, last_tick, error keys (a schema 1 log has none of them). 3: the
 // decoded tables (decoded_tables.hpp), written at a clean end, and the decoded key; a
 // schema 2 log gets them from `replay --decode`. 4: the samples compressed in blocks
-// (sample_blocks, sample_tail) instead of one row each (sample_data, samples).
-inline constexpr int kSchemaVersion = 4;
+// (sample_blocks, sample_tail) instead of one row each (sample_data, samples). 5: the same
+// tables, blocks also coded by the codecs kFrames and kPredicted (sample_block.hpp).
+inline constexpr int kSchemaVersion = 5;
 inline constexpr int kFirstBlockSchema = 4;  // the first schema with sample_blocks
 // The layout of the decoded tables (decoded_tables.hpp), the value of the `decoded` key:
 // they came with schema 3 and schema 4 left them as they were.
@@ -70,6 +71,8 @@ inline constexpr const char* kKeyLastTick = "last_tick";    //   updated with ev
 inline constexpr const char* kKeyError = "error";  // the write error that stopped the recording
 inline constexpr const char* kKeyDecoded =
     "decoded";  // schema version of the decoded tables the log holds; absent: none
+inline constexpr const char* kKeyDecodedTables =
+    "decoded_tables";  // the decoded tables the log holds, comma separated
 
 // ns since the epoch as "2026-12-13T06:21:08.123Z".
 std::string iso_time(int64_t ns);

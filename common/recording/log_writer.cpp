@@ -275,7 +275,7 @@ void LogWriter::flush_block(int64_t stream, Pending& p, BlockStatements& st,
                             std::map<std::string, TopicCount>& counts) {
   const block::Samples& b = p.samples;
   const auto t0 = std::chrono::steady_clock::now();
-  const block::Encoded e = block::encode(b, block::choose_codec(b));
+  const block::Encoded e = block::encode_smallest(b, p.topic);
   st.compress_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   st.add_block.bind(1, stream)
       .bind(2, b.seq.front())

@@ -8,9 +8,17 @@
 // the bytes transposed: byte j of every sample, then byte j + 1; counters become constants
 // and fields that change slowly long runs), kPixels (each byte minus the one 2 or 4
 // before it in its sample: the left neighbour of the same channel of a YUYV image, so
-// camera frames keep only their noise and edges). choose_codec() picks one by the sizes.
+// camera frames keep only their noise and edges), kFrames (camera frames: the bytes
+// before the pixels as they are, the pixels minus the noise their noise_key regenerates
+// (common/util/camera_noise.hpp), each byte then minus its LOCO-I median-edge prediction
+// from its left, upper and upper-left neighbours of the same channel; the block holds the
+// noise tables; a sample that is no frame with a key: kPixels after the frame's header), kPredicted
+// (samples of one size: per 32-bit word of the sample the predictor of order 0, 1 or 2 whose
+// residuals are smallest in this block, the residuals zigzagged and transposed into byte planes).
+// choose_codec() picks one by the sizes and the topic; decode() reads every codec.
 // Cost: zstd level 3 compresses about 100-300 MB/s and decompresses 500+ MB/s on one core;
-// kColumns adds one pass over the bytes.
+// kPredicted adds three passes over the words, kFrames one noise regeneration per frame
+// (about 30 us).
 #pragma once
 
 #include <cstddef>
@@ -21,7 +29,9 @@
 
 namespace qs::recording::block {
 
-enum Codec : int { kRows = 1, kColumns = 2, kPixels = 3 };
+enum Codec : int { kRows = 1, kColumns = 2, kPixels = 3, kFrames = 4, kPredicted = 5 };
+
+inline constexpr const char* kCameraTopic = "qs_camera_frame";  // the topic kFrames codes
 
 // A block that cannot be decoded: a damaged file, or one written by another program.
 class CorruptBlock : public std::runtime_error {
@@ -45,9 +55,9 @@ struct Samples {
   void clear();
 };
 
-// kColumns for samples of one size up to 4 KB, kPixels for samples of 16 KB or more,
-// else kRows.
-Codec choose_codec(const Samples& s);
+// kPredicted for samples of one size up to 4 KB; for samples of 16 KB or more kFrames on
+// the camera topic, else kPixels; else kRows.
+Codec choose_codec(const Samples& s, const std::string& topic = "");
 
 struct Encoded {
   Codec codec = kRows;
@@ -55,6 +65,9 @@ struct Encoded {
   std::vector<uint8_t> seqs;  // the sequence numbers, varint deltas (sample_blocks.seqs)
 };
 Encoded encode(const Samples& s, Codec codec, int level = 3);
+// The codec choose_codec() names, but for samples of one size the smaller of kPredicted
+// and kColumns (each wins on some data: kColumns when every byte carries its own noise).
+Encoded encode_smallest(const Samples& s, const std::string& topic, int level = 3);
 
 // Decodes a block of `count` samples; throws CorruptBlock saying what is wrong.
 Samples decode(int codec, const uint8_t* data, size_t size, const uint8_t* seqs, size_t seqs_size,

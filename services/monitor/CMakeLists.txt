@@ -15,7 +15,8 @@ target_compile_options(quadsoccer-replay PRIVATE ${QS_WARNINGS})
 set_target_properties(quadsoccer-monitor quadsoccer-replay PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-qs_add_test(monitor_log_test SOURCES test/log_writer_test.cpp test/losses_test.cpp LIBS qs_monitor qs_testing)
+qs_add_test(monitor_log_test SOURCES test/log_writer_test.cpp test/losses_test.cpp
+  test/sample_block_test.cpp LIBS qs_monitor qs_testing)
 qs_add_test(monitor_recorder_test SOURCES test/recorder_test.cpp LIBS qs_monitor qs_testing)
 qs_add_test(monitor_process_test SOURCES test/monitor_process_test.cpp LIBS qs_monitor qs_testing
   LABELS integration TIMEOUT 60)

@@ -211,7 +211,7 @@ DecodeReport decode_log(const Flags& f) {
   const auto t0 = Clock::now();
   const double c0 = cpu_seconds();
   try {
-    const DecodeCounts counts = write_decoded_tables(f.log_path);
+    const DecodeCounts counts = write_decoded_tables(f.log_path, TableSet::kAtEnd);
     for (uint64_t n : counts.rows) r.rows += n;
     r.done = true;
   } catch (const LogError& e) {

@@ -45,6 +45,8 @@ qs_msg_CameraFrame camera_frame(const RobotKey& key, const Sensing& sensing, con
   f.layout = qs_msg_PIXEL_YUYV;
   f.width = static_cast<uint16_t>(sensing.camera_width);
   f.height = static_cast<uint16_t>(sensing.camera_height);
+  f.noise_key = r.noise_key;
+  f.noise_sigma = r.noise_key ? sensing.noise_sigma : 0.0f;
   qs_borrow(f.data, const_cast<uint8_t*>(pixels.data()), static_cast<uint32_t>(pixels.size()));
   return f;
 }

@@ -68,6 +68,7 @@ SimWorld::SimWorld(const config::MatchConfig& match, const referee::RefereeConfi
     QS_CHECK(body == i);  // robots_[i] is physics body i
   }
   sensing_.camera_width = match.camera_width;
+  sensing_.noise_sigma = renderer_.noise_sigma();
   sensing_.camera_height = match.camera_height;
   sensing_.robots.resize(robots_.size());
 }
@@ -99,9 +100,11 @@ const Sensing& SimWorld::sense() {
     s.body = physics_.robot_sensors(r.body);
     s.ball_touch = referee_.take_ball_touch(r.key);
     s.camera_frame = 0;
+    s.noise_key = 0;
     if (due[i] && !r.lost) {
       renderer_.render(scene_, physics_.camera_pose(r.body).isometry(), r.noise, r.pixels);
       s.camera_frame = ++r.frame;
+      s.noise_key = renderer_.stats().noise_key;
     }
   }
   return sensing_;

@@ -62,12 +62,14 @@ struct RobotSensing {
   physics::RobotSensorData body;
   bool ball_touch = false;    // touched the ball since its previous sensors
   uint32_t camera_frame = 0;  // frame taken this tick (pixels in SimRobot::pixels), 0 none
+  uint64_t noise_key = 0;     // key of that frame's noise (camera_noise.hpp), 0 none
 };
 
 struct Sensing {
   uint32_t tick = 0;
   uint64_t sim_ns = 0;                      // simulated time of the tick
   int camera_width = 0, camera_height = 0;  // px
+  float noise_sigma = 0;                    // levels of camera noise (0: none)
   std::vector<RobotSensing> robots;         // index as SimWorld::robots()
 };
 

@@ -13,6 +13,7 @@
 #include <immintrin.h>
 #endif
 
+#include "common/util/camera_noise.hpp"
 #include "sim/render/primitives.hpp"
 
 namespace qs::render {
@@ -45,30 +46,6 @@ constexpr uint16_t kSky = 0xffff;              // nothing hit
 }
 
 // Inverse of the standard normal CDF at (i + 0.5) / 4096, i = 0..4095.
-const std::array<float, 4096>& gaussian_table() {
-  static const std::array<float, 4096> table = [] {
-    std::array<float, 4096> t{};
-    for (int i = 0; i < 4096; ++i) {
-      const double p = (i + 0.5) / 4096;
-      double lo = -8, hi = 8;
-      for (int k = 0; k < 60; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (0.5 * std::erfc(-mid / std::numbers::sqrt2) < p ? lo : hi) = mid;
-      }
-      t[static_cast<size_t>(i)] = static_cast<float>(0.5 * (lo + hi));
-    }
-    return t;
-  }();
-  return table;
-}
-
-uint64_t splitmix(uint64_t& x) {
-  uint64_t z = (x += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
 inline uint8_t to_byte(float v) {
   v = v < 0 ? 0 : (v > 255 ? 255 : v);
   return static_cast<uint8_t>(v + 0.5f);
@@ -212,45 +189,9 @@ bool Pinhole::project(const Eigen::Vector3d& p, Eigen::Vector2d* pixel) const {
   return true;
 }
 
-CameraNoise::CameraNoise(uint64_t seed) {
-  uint64_t x = seed;
-  for (uint64_t& s : s_) s = splitmix(x);
-}
-
-uint64_t CameraNoise::next() {
-  const uint64_t result = std::rotl(s_[1] * 5, 7) * 9;
-  const uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = std::rotl(s_[3], 45);
-  return result;
-}
-
-float CameraNoise::gaussian() {
-  if (left_ == 0) {
-    bits_ = next();
-    left_ = 5;  // five 12-bit groups of the 64 bits
-  }
-  const float z = gaussian_table()[bits_ & 4095];
-  bits_ >>= 12;
-  --left_;
-  return z;
-}
-
-void CameraNoise::fill(float sigma, float* out, size_t n) {
-  const std::array<float, 4096>& table = gaussian_table();
-  for (size_t i = 0; i < n; ++i) {
-    if (left_ == 0) {
-      bits_ = next();
-      left_ = 5;
-    }
-    out[i] = sigma * table[bits_ & 4095];
-    bits_ >>= 12;
-    --left_;
-  }
+uint64_t CameraNoise::next_key() {
+  key_ = camera_noise::frame_key(seed_, ++frames_);
+  return key_;
 }
 
 Eigen::Vector3d rgb_to_yuv(const Eigen::Vector3d& c) {
@@ -314,7 +255,8 @@ struct CameraRenderer::Impl {
   std::vector<float> depth;
   std::vector<uint16_t> ids;
   std::vector<float> yuv;  // per pixel Y U V of one frame, before noise
-  std::vector<float> noise_samples;
+  std::vector<int16_t> noise_samples;
+  camera_noise::Levels noise_levels{};  // of the field's noise sigma
   RenderStats stats;
 
   Impl(const model::FieldModel& f, const model::RobotModel& r, const RenderOptions& o)
@@ -324,6 +266,7 @@ struct CameraRenderer::Impl {
       col_a.push_back(static_cast<float>((pinhole.cx - c) / pinhole.f));
     for (int row = 0; row < opt.height; ++row)
       row_b.push_back(static_cast<float>((pinhole.cy - row) / pinhole.f));
+    noise_levels = camera_noise::noise_levels(noise_sigma());
     build_materials();
     build_lights();
     build_static_scene();
@@ -1090,29 +1033,33 @@ struct CameraRenderer::Impl {
   // (one call per frame; kept out of line so that profiles show the passes)
   [[gnu::noinline]] void pack(CameraNoise& noise, std::vector<uint8_t>& pixels) {
     const size_t n = static_cast<size_t>(opt.width) * opt.height;
-    const float sigma = opt.noise ? static_cast<float>(field.lighting.noise_sigma) : 0.0f;
-    // one noise sample per output byte, in byte order
+    // one noise level per output byte, in byte order
     const size_t bytes = static_cast<size_t>(bytes_per_pixel(opt.layout)) * n;
-    noise_samples.resize(bytes);
-    if (sigma > 0)
-      noise.fill(sigma, noise_samples.data(), bytes);
-    else
-      std::fill(noise_samples.begin(), noise_samples.end(), 0.0f);
-    const float* g = noise_samples.data();
     pixels.resize(bytes);
     if (opt.layout == PixelLayout::kYuyv) {
       for (size_t i = 0; i < n; i += 2) {
         const float* a = &yuv[3 * i];
         const float* b = a + 3;
         uint8_t* o = &pixels[2 * i];
-        o[0] = to_byte(a[0] + g[2 * i]);
-        o[1] = to_byte(0.5f * (a[1] + b[1]) + g[2 * i + 1]);
-        o[2] = to_byte(b[0] + g[2 * i + 2]);
-        o[3] = to_byte(0.5f * (a[2] + b[2]) + g[2 * i + 3]);
+        o[0] = to_byte(a[0]);
+        o[1] = to_byte(0.5f * (a[1] + b[1]));
+        o[2] = to_byte(b[0]);
+        o[3] = to_byte(0.5f * (a[2] + b[2]));
       }
     } else {
-      for (size_t i = 0; i < bytes; ++i) pixels[i] = to_byte(yuv[i] + g[i]);
+      for (size_t i = 0; i < bytes; ++i) pixels[i] = to_byte(yuv[i]);
     }
+    stats.noise_key = 0;
+    if (noise_sigma() <= 0) return;
+    stats.noise_key = noise.next_key();
+    noise_samples.resize(bytes);
+    camera_noise::fill(stats.noise_key, noise_levels, noise_samples.data(), bytes);
+    for (size_t i = 0; i < bytes; ++i)
+      pixels[i] = static_cast<uint8_t>(std::clamp(int{pixels[i]} + noise_samples[i], 0, 255));
+  }
+
+  float noise_sigma() const {
+    return opt.noise ? static_cast<float>(field.lighting.noise_sigma) : 0.0f;
   }
 
   void render(const Scene& scene, const Eigen::Isometry3d& X, CameraNoise& noise,
@@ -1156,6 +1103,7 @@ void CameraRenderer::render(const Scene& scene, const Eigen::Isometry3d& X_Field
 
 const RenderOptions& CameraRenderer::options() const { return impl_->opt; }
 const RenderStats& CameraRenderer::stats() const { return impl_->stats; }
+float CameraRenderer::noise_sigma() const { return impl_->noise_sigma(); }
 
 RenderedFrame render_frame(const model::FieldModel& field, const model::RobotModel& robot,
                            const Scene& scene, const Eigen::Isometry3d& X_FieldCamera,

@@ -18,8 +18,9 @@
 //          + 255 * specular * gloss * sum_i intensity_i * lit_i * (s + 8) / 8 * max(0, n.h_i)^s
 //          (Lambert plus normalised Blinn-Phong; lit_i = 0 in light i's shadow), clipped at 255
 //          like a saturating CCD, then YUV as OpenCV's COLOR_BGR2YUV (Y = 0.299 R + 0.587 G +
-//          0.114 B, U = 128 + 0.492 (B - Y), V = 128 + 0.877 (R - Y)), then Gaussian noise of
-//          lighting.noise_sigma levels on every Y, U and V sample, rounded and clipped to 0..255.
+//          0.114 B, U = 128 + 0.492 (B - Y), V = 128 + 0.877 (R - Y)), rounded, then integer
+//          Gaussian noise of lighting.noise_sigma levels (common/util/camera_noise.hpp, keyed
+//          per frame) added to every Y, U and V byte, clipped to 0..255.
 //          Overhead lighting casts no shadows (a soft light); spotlights cast hard shadows of
 //          every object (walls, goals, beacons, ball, robots) on every surface. Gloss: ball 1
 //          and goals 0.4 (s = 64: highlights near a lamp's mirror direction, which saturate
@@ -96,19 +97,20 @@ struct Pinhole {
 
 // Seeded camera noise, one per robot camera so that lockstep matches are reproducible: the
 // n-th frame of a camera depends only on its seed and the scenes, not on other cameras.
+// Frame n's noise is the counter-based generator of common/util/camera_noise.hpp keyed
+// camera_noise::frame_key(seed, n), so the key alone regenerates it (the recorder does).
 class CameraNoise {
  public:
-  explicit CameraNoise(uint64_t seed = 1);
-  // Standard normal samples (an inverse-CDF table of 4096 levels, |z| < 3.6).
-  float gaussian();
-  // n samples scaled by sigma, the same as n calls of sigma * gaussian().
-  void fill(float sigma, float* out, size_t n);
-  uint64_t next();  // the raw generator (xoshiro256**)
+  explicit CameraNoise(uint64_t seed = 1) : seed_(seed) {}
+  // The key of the next frame; the renderer takes one per frame it adds noise to.
+  uint64_t next_key();
+  uint64_t last_key() const { return key_; }  // 0 before the first
+  uint64_t seed() const { return seed_; }
 
  private:
-  uint64_t s_[4];
-  uint64_t bits_ = 0;  // unused 12-bit groups of the last draw
-  int left_ = 0;
+  uint64_t seed_;
+  uint32_t frames_ = 0;
+  uint64_t key_ = 0;
 };
 
 // Counters of the last render() call, for the benchmark.
@@ -117,6 +119,7 @@ struct RenderStats {
   int drawn = 0;             // of them inside the view
   int64_t hit_tests = 0;     // ray-primitive tests of the camera pass
   int64_t shadow_tests = 0;  // ray-primitive tests of shadow rays
+  uint64_t noise_key = 0;    // key of the frame's noise (camera_noise.hpp), 0: no noise
 };
 
 class CameraRenderer {
@@ -136,6 +139,8 @@ class CameraRenderer {
 
   const RenderOptions& options() const;
   const RenderStats& stats() const;
+  // Levels of noise added to each byte: the field's lighting.noise_sigma, 0 without noise.
+  float noise_sigma() const;
 
  private:
   struct Impl;

@@ -1,7 +1,7 @@
 // Recording size and speed: what each topic of a recording takes on disk, how fast it reads
 // back, and how fast the monitor's log writer writes it again.
 //
-//   recording_bench LOG [--out COPY.db] [--no-write] [--seeks N]
+//   recording_bench LOG [--out COPY.db] [--no-write] [--seeks N] [--codecs]
 //
 // Reads LOG (any schema): per topic samples, CDR bytes, bytes stored and their ratio, and
 // the file's tables (SQLite's dbstat); then one pass over every sample (decompression and
@@ -9,6 +9,8 @@
 // --no-write, every sample pushed again through LogWriter into COPY (default: a temporary
 // file next to /tmp, removed) at full speed. Prints MB/s of CDR, samples/s, the writer's
 // CPU per sample and per second of the recorded match. Costs one read and one write of LOG.
+// --codecs instead codes every stream again by each codec, block size and zstd level and
+// prints the stored bytes per topic (holds every sample in memory: for short recordings).
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -24,8 +26,10 @@
 #include <random>
 #include <thread>
 
+#include "common/recording/log_format.hpp"
 #include "common/recording/log_reader.hpp"
 #include "common/recording/log_writer.hpp"
+#include "common/recording/sample_block.hpp"
 #include "common/util/cli.hpp"
 #include "common/util/json_stdout.hpp"
 #include "common/util/stats.hpp"
@@ -203,6 +207,70 @@ void bench_write(const LogReader& log, const Totals& t, const std::string& out,
     std::printf("  lost %llu\n", static_cast<unsigned long long>(st.dropped + st.disk));
 }
 
+// --codecs: every stream's samples coded again in blocks of each size, by each codec that
+// applies to them, at each zstd level: the stored bytes per topic (for choosing the codecs).
+struct CodecTrial {
+  block::Codec codec;
+  size_t block_samples;
+  int level;
+};
+
+std::vector<CodecTrial> trials_for(const block::Samples& s, const std::string& topic) {
+  std::vector<block::Codec> codecs = {block::kRows};
+  const block::Codec chosen = block::choose_codec(s, topic);
+  if (chosen == block::kPredicted) codecs = {block::kRows, block::kColumns, block::kPredicted};
+  if (chosen == block::kFrames || chosen == block::kPixels) codecs = {block::kPixels, chosen};
+  if (chosen == block::kPixels) codecs = {block::kPixels};
+  std::vector<CodecTrial> out;
+  for (block::Codec c : codecs)
+    for (size_t b : {size_t{256}, size_t{1024}, size_t{4096}})
+      for (int level : {3, 9, 19}) out.push_back({c, b, level});
+  return out;
+}
+
+void bench_codecs(const LogReader& log) {
+  std::map<int64_t, std::string> topic_of;
+  for (const auto& s : log.streams()) topic_of[s.id] = s.topic;
+  std::map<int64_t, block::Samples> all;
+  log.for_each([&](const LoggedSample& s) {
+    all[s.stream].add(s.rowid, s.source_ns, s.reception_ns, s.cdr, s.size);
+    return true;
+  });
+  struct Cell {
+    uint64_t bytes = 0;
+    double seconds = 0;
+  };
+  std::map<std::string, std::map<std::tuple<int, size_t, int>, Cell>> table;
+  for (const auto& [id, samples] : all) {
+    const std::string& topic = topic_of[id];
+    for (const CodecTrial& t : trials_for(samples, topic)) {
+      Cell& c = table[topic][{t.codec, t.block_samples, t.level}];
+      const size_t cap = log_format::kBlockBytes * t.block_samples / log_format::kBlockSamples;
+      block::Samples b;
+      auto flush = [&] {
+        if (b.size() == 0) return;
+        const auto t0 = Clock::now();
+        const block::Encoded e = block::encode(b, t.codec, t.level);
+        c.seconds += since(t0);
+        c.bytes += e.data.size() + e.seqs.size();
+        b.clear();
+      };
+      for (size_t i = 0; i < samples.size(); ++i) {
+        b.add(samples.seq[i], samples.source_ns[i], samples.reception_ns[i], samples.cdr(i),
+              samples.cdr_size(i));
+        if (b.size() >= t.block_samples || b.bytes.size() >= cap) flush();
+      }
+      flush();
+    }
+  }
+  std::printf("codecs: %-18s %6s %6s %6s %10s %10s\n", "topic", "codec", "block", "level",
+              "stored MB", "encode s");
+  for (const auto& [topic, cells] : table)
+    for (const auto& [k, c] : cells)
+      std::printf("codecs: %-18s %6d %6zu %6d %10.3f %10.2f\n", topic.c_str(), std::get<0>(k),
+                  std::get<1>(k), std::get<2>(k), static_cast<double>(c.bytes) / 1e6, c.seconds);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -214,6 +282,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "where the copy is written (default: a temporary file, removed)");
   app.add_flag("--no-write", no_write, "skip the write benchmark");
   app.add_option("--seeks", seeks, "random fetches by rowid")->check(CLI::Range(0, 100000));
+  bool codecs = false;
+  app.add_flag("--codecs", codecs,
+               "code every stream again by each codec, block size and zstd level (sizes)");
   bool json = false;
   app.add_flag("--json", json, qs::util::kJsonFlagHelp);
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "recording_bench")) return *rc;
@@ -222,6 +293,10 @@ int main(int argc, char** argv) {
   try {
     const LogReader log(path);
     const Totals t = print_sizes(log, fig);
+    if (codecs) {
+      bench_codecs(log);
+      return 0;
+    }
     bench_read(log, t, fig);
     bench_seeks(path, t.samples, seeks, fig);
     if (!no_write) {

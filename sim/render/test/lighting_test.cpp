@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "common/util/camera_noise.hpp"
 #include "sim/render/test/render_test_util.hpp"
 
 namespace qs::render {
@@ -206,21 +207,60 @@ TEST(RenderNoise, NoiseHasTheFieldFilesSigmaAndNoBias) {
               0.1);
 }
 
-TEST(RenderNoise, GaussianSamplesAreStandardNormal) {
-  CameraNoise g(3);
+TEST(RenderNoise, NoiseLevelsAreIntegerGaussianOfTheSigma) {
+  const camera_noise::Levels levels = camera_noise::noise_levels(2.0f);
+  std::vector<int16_t> z(200000);
+  camera_noise::fill(camera_noise::frame_key(3, 1), levels, z.data(), z.size());
   double sum = 0, sum2 = 0, sum4 = 0;
-  const int n = 200000;
-  for (int i = 0; i < n; ++i) {
-    const double z = g.gaussian();
-    sum += z, sum2 += z * z, sum4 += z * z * z * z;
+  for (int16_t v : z) sum += v, sum2 += v * v, sum4 += double(v) * v * v * v;
+  const double n = static_cast<double>(z.size()), var = sum2 / n;
+  EXPECT_NEAR(sum / n, 0, 0.02);
+  EXPECT_NEAR(var, 4 + 1.0 / 12, 0.08);  // rounding to levels adds 1/12
+  EXPECT_NEAR(sum4 / n / (var * var), 3, 0.15);
+  // other keys, other noise; the same key, the same noise
+  std::vector<int16_t> a(1000), b(1000);
+  camera_noise::fill(camera_noise::frame_key(3, 2), levels, a.data(), a.size());
+  camera_noise::fill(camera_noise::frame_key(3, 2), levels, b.data(), b.size());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(std::vector<int16_t>(z.begin(), z.begin() + 1000), a);
+}
+
+// What the recorder relies on: a frame minus the noise its key regenerates is the frame
+// rendered without noise, wherever the noise did not clip.
+TEST(RenderNoise, FrameMinusItsKeyedNoiseIsTheCleanFrame) {
+  const model::FieldModel field = overhead_field();
+  RenderOptions with_noise = clean_options(PixelLayout::kYuyv);
+  with_noise.noise = true;
+  CameraRenderer noisy(field, robot_model(), with_noise);
+  CameraRenderer clean(field, robot_model(), clean_options(PixelLayout::kYuyv));
+  Scene s;
+  s.ball = {0.4, 0.1, 0.04};
+  const Eigen::Isometry3d X = look_at({0, 0, 0.2}, s.ball);
+  CameraNoise noise(11), unused(11);
+  std::vector<uint8_t> f, c;
+  noisy.render(s, X, noise, f);
+  noisy.render(s, X, noise, f);  // the second frame of that camera
+  clean.render(s, X, unused, c);
+  EXPECT_EQ(noise.last_key(), camera_noise::frame_key(11, 2));
+  EXPECT_EQ(noisy.stats().noise_key, noise.last_key());
+  EXPECT_EQ(clean.stats().noise_key, 0u);
+  EXPECT_EQ(unused.last_key(), 0u);
+  EXPECT_FLOAT_EQ(noisy.noise_sigma(), static_cast<float>(field.lighting.noise_sigma));
+  const camera_noise::Levels levels = camera_noise::noise_levels(noisy.noise_sigma());
+  std::vector<uint8_t> restored = f;
+  camera_noise::apply_mod256(noise.last_key(), levels, -1, restored.data(), restored.size());
+  std::vector<int16_t> g(f.size());
+  camera_noise::fill(noise.last_key(), levels, g.data(), g.size());
+  size_t equal = 0, unclipped = 0;
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (c[i] + g[i] < 0 || c[i] + g[i] > 255) continue;
+    ++unclipped;
+    equal += restored[i] == c[i];
   }
-  EXPECT_NEAR(sum / n, 0, 0.01);
-  EXPECT_NEAR(sum2 / n, 1, 0.02);
-  EXPECT_NEAR(sum4 / n, 3, 0.1);  // kurtosis of a normal
-  CameraNoise h(3), k(3);
-  std::vector<float> bulk(1000);
-  h.fill(2.0f, bulk.data(), bulk.size());
-  for (float v : bulk) EXPECT_EQ(v, 2.0f * k.gaussian());
+  EXPECT_GT(unclipped, f.size() * 9 / 10);
+  EXPECT_EQ(equal, unclipped);
+  camera_noise::apply_mod256(noise.last_key(), levels, +1, restored.data(), restored.size());
+  EXPECT_EQ(restored, f);
 }
 
 }  // namespace

@@ -149,6 +149,25 @@ def varints(buf, pos, n):
     return out, pos
 
 
+def predicted_samples(body, n, size):
+    """Codec 5: per 32-bit word its predictor's order, then the zigzagged residuals as byte
+    planes, then the bytes after the last word as planes of deltas from the sample before."""
+    words, out = size // 4, bytearray(n * size)
+    planes = body[words:]
+    for k in range(words):
+        order, x = body[k], []
+        for i in range(n):
+            z = sum(planes[(4 * k + b) * n + i] << (8 * b) for b in range(4))
+            r = (z >> 1) ^ (-(z & 1) & 0xFFFFFFFF)
+            p = 0 if order == 0 or i == 0 else x[i - 1] if order == 1 or i == 1 else 2 * x[i - 1] - x[i - 2]
+            x.append((r + p) & 0xFFFFFFFF)
+            out[i * size + 4 * k:i * size + 4 * k + 4] = x[i].to_bytes(4, "little")
+    for j in range(4 * words, size):
+        for i in range(n):
+            out[i * size + j] = (planes[j * n + i] + (out[(i - 1) * size + j] if i else 0)) & 0xFF
+    return bytes(out)
+
+
 def block_samples(codec, count, seqs, data):
     """(seq, cdr) of a schema 4 block (common/recording/sample_block.hpp), via the zstd tool."""
     raw = subprocess.run(["zstd", "-d", "-q", "-c"], input=data, capture_output=True, check=True).stdout
@@ -163,6 +182,10 @@ def block_samples(codec, count, seqs, data):
     if codec == 2 and count:  # columns: byte j of every sample, then byte j + 1
         n, size = count, sizes[0]
         body = bytes(body[j * n + i] for i in range(n) for j in range(size))
+    if codec == 5 and count:
+        body = predicted_samples(body, count, sizes[0])
+    if codec == 4:
+        raise SystemExit("match_report.py: camera frame blocks (codec 4) are not read here")
     out, at = [], 0
     for k, size in enumerate(sizes):
         cdr = bytearray(body[at:at + size])
