@@ -237,7 +237,7 @@ Spec<qs_msg_RobotStatus> status_spec() {
 Spec<StatusItem> status_item_spec(size_t index, const char* name, const char* doc, const char* key,
                                   const char* value, bool by_role) {
   using E = StatusItem;
-  Spec<E> s(index, name, topics::kRobotStatus, doc);
+  Spec<E> s(index, name, topics::kRobotStatus, doc, true, false);
   s("tick", [](const E& e) { return e.s->tick; });
   s.robot([](const E& e) { return e.s->robot; });
   if (by_role)
@@ -279,7 +279,7 @@ Spec<qs_msg_RobotBelief> belief_spec() {
 Spec<PlayerItem> belief_players_spec() {
   using E = PlayerItem;
   Spec<E> s(kBeliefPlayersTable, "belief_players", topics::kRobotBelief,
-            "one row per player a belief holds: who the robot believes is where");
+            "one row per player a belief holds: who the robot believes is where", true, false);
   s("tick", [](const E& e) { return e.b->tick; });
   s.robot([](const E& e) { return e.b->robot; });
   s("player", [](const E& e) { return e.i; })(
