@@ -75,6 +75,16 @@ function(qs_add_test name)
   # through qs_testing, where both paths are compiled in as fallbacks.
 endfunction()
 
+# the programs cmake --install installs (cmake/install_programs.cmake); the suite checks
+# each one's command line (tests/integration/bad_input_test.cpp)
+set(QS_INSTALLED_PROGRAMS
+  quadsoccer-launch quadsoccer-sim quadsoccer-robot quadsoccer-monitor quadsoccer-replay
+  quadsoccer-view quadsoccer-vision quadsoccer-calibrate quadsoccer-gait-test quadsoccer-deploy
+  quadsoccer-config-doc
+  # benchmarks and measuring tools: programs that print figures (docs/performance.md)
+  match_bench dds_latency_bench physics_bench render_bench vision_bench vision_accuracy
+  viewer_bench recording_bench strategy_bench localisation_replay gait_stability)
+
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(sim)

@@ -1,19 +1,13 @@
 # `cmake --install BUILD [--prefix P]`: the programs into P/bin, the data they read into
 # P/share/quadsoccer (deploy/: matches, fields, robots, rules, calibration, experiments,
-# hosts; the learning experiment's tool; DDS Security's set-up script) and the docs into
-# P/share/doc/quadsoccer. An installed program finds its data through ../share/quadsoccer
+# hosts; the learning experiment's tool; DDS Security's set-up script; the plot script)
+# and the docs into P/share/doc/quadsoccer. An installed program finds its data through ../share/quadsoccer
 # next to its own folder (common/util/data_dir.hpp), so it runs from the installed files
 # alone. The web viewer's files and the DDS loopback configuration are compiled into the
 # programs. Headers, libraries and the CMake package are the `dev` component's.
 include(GNUInstallDirs)
 
-set(QS_INSTALLED_PROGRAMS
-  quadsoccer-launch quadsoccer-sim quadsoccer-robot quadsoccer-monitor quadsoccer-replay
-  quadsoccer-view quadsoccer-vision quadsoccer-calibrate quadsoccer-gait-test quadsoccer-deploy
-  quadsoccer-config-doc
-  # benchmarks and measuring tools: programs that print figures (docs/performance.md)
-  match_bench dds_latency_bench physics_bench render_bench vision_bench vision_accuracy
-  viewer_bench recording_bench strategy_bench localisation_replay gait_stability)
+# QS_INSTALLED_PROGRAMS: set in the top-level CMakeLists.txt (the tests loop over it too)
 foreach(t ${QS_INSTALLED_PROGRAMS})
   if(TARGET ${t})
     install(TARGETS ${t} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
@@ -31,6 +25,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/experiment DESTINATION ${QS_DATA_D
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/services/robot/strategy/tools/match_report.py
   DESTINATION ${QS_DATA_DEST}/tools COMPONENT runtime)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/secure_init.sh
+  ${PROJECT_SOURCE_DIR}/scripts/qs_plot.py  # the figures of gait_stability and calibrate
   DESTINATION ${QS_DATA_DEST}/scripts COMPONENT runtime)
 
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE

@@ -1,13 +1,15 @@
 # common/: the vocabulary and small utilities (qs_util), configuration loading (qs_config)
 # and the DDS layer (qs_dds). Knows nothing of sim/ or services/. Only qs_dds links
 # Cyclone DDS and the IDL types: plain libraries link qs_util and qs_config alone.
-add_library(qs_util STATIC util/game.cpp util/robot_id.cpp util/run_summary.cpp util/data_dir.cpp)
+add_library(qs_util STATIC util/game.cpp util/robot_id.cpp util/run_summary.cpp util/data_dir.cpp
+  util/log.cpp util/plot.cpp)
 # build-tree programs find deploy/ in the source tree; installed ones in ../share/quadsoccer
 set_property(SOURCE util/data_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   QS_SOURCE_TREE_DIR="${PROJECT_SOURCE_DIR}" QS_BUILD_TREE_DIR="${PROJECT_BINARY_DIR}")
 target_include_directories(qs_util PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${QS_INSTALL_INCLUDE}>)
-target_link_libraries(qs_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(qs_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  spdlog::spdlog CLI11::CLI11)
 target_compile_options(qs_util PRIVATE ${QS_WARNINGS})
 
 add_library(qs_config STATIC config/yaml_config.cpp config/referee_config.cpp config/match_config.cpp

@@ -14,6 +14,7 @@ target_compile_options(recording_bench PRIVATE ${QS_WARNINGS})
 set_target_properties(recording_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(architecture)
+add_subdirectory(plots)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
@@ -45,4 +46,18 @@ endif()
 
 if(TARGET qs_locomotion AND TARGET qs_physics)
   add_subdirectory(gait)
+endif()
+
+# bad_input_test loops over every installed program's file (':'-separated), after every
+# folder has made its programs
+if(TARGET bad_input_test)
+  set(qs_program_files "")
+  foreach(t ${QS_INSTALLED_PROGRAMS} render_dump)
+    if(TARGET ${t})
+      list(APPEND qs_program_files "$<TARGET_FILE:${t}>")
+      add_dependencies(bad_input_test ${t})
+    endif()
+  endforeach()
+  list(JOIN qs_program_files ":" qs_program_files)
+  target_compile_definitions(bad_input_test PRIVATE "QS_PROGRAM_FILES=\"${qs_program_files}\"")
 endif()

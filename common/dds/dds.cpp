@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <atomic>
@@ -179,7 +180,7 @@ class Domain {
     std::string merged;
     std::string xml = domain_config_xml(config, &merged);
     // the first line a process prints about its DDS set-up: what of the user's file it took
-    if (!merged.empty()) std::cerr << merged << std::endl;
+    if (!merged.empty()) spdlog::info("{}", merged);
     if (!config.secure_dir.empty())
       xml += security_config_document(security_files(config.secure_dir, participant_name));
     handle_ = check(dds_create_domain(config.domain_id, xml.c_str()), "dds_create_domain");

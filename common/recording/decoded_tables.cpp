@@ -14,6 +14,7 @@
 #include "common/dds/cdr.hpp"
 #include "common/dds/types.hpp"
 #include "common/recording/log_format.hpp"
+#include "common/recording/match_summary.hpp"
 #include "common/util/game.hpp"
 
 namespace qs::recording {
@@ -138,7 +139,20 @@ struct StatusItem {
   const qs_msg_RobotStatus* s;
   uint32_t i;
   float value;
+  const TeamRoleNames* roles;
 };
+// A status with the recording's role names.
+struct StatusRow {
+  const qs_msg_RobotStatus* m;
+  const TeamRoleNames* roles;
+};
+
+// The name of role value `role` of a robot of `team`: its team library's, else role_name().
+std::string role_text(const TeamRoleNames& roles, int32_t team, size_t role) {
+  const auto names = roles.find(team == qs_msg_TEAM_BLUE ? Team::kBlue : Team::kRed);
+  if (names != roles.end() && role < names->second.size()) return names->second[role];
+  return role_name(role);
+}
 struct PlayerItem {
   const qs_msg_RobotBelief* b;
   uint32_t i;
@@ -204,30 +218,31 @@ Spec<qs_msg_GroundTruth> ball_truth_spec() {
   return s;
 }
 
-Spec<qs_msg_RobotStatus> status_spec() {
-  using E = qs_msg_RobotStatus;
+Spec<StatusRow> status_spec() {
+  using E = StatusRow;
   Spec<E> s(kStatusTable, "robot_status", topics::kRobotStatus,
             "one row per status (every 200 ms per robot): role, gait, counts, pose estimate");
-  s("tick", [](const E& e) { return e.tick; });
-  s.robot([](const E& e) { return e.robot; });
-  s("role", [](const E& e) { return std::string(role_name(static_cast<size_t>(e.role))); })(
-      "selected_rule", [](const E& e) { return e.selected_rule; })("gait", [](const E& e) {
-    return name_in(kGaits, e.gait);
-  })("gait_phase", [](const E& e) { return e.gait_phase; })("fallen", [](const E& e) {
-    return e.fallen;
-  })("falls", [](const E& e) { return e.falls; })("touches", [](const E& e) {
-    return e.touches;
-  })("goals", [](const E& e) { return e.goals; })("pose_x_m", [](const E& e) {
-    return e.pose_estimate.x;
-  })("pose_y_m", [](const E& e) { return e.pose_estimate.y; })("pose_theta_rad", [](const E& e) {
-    return e.pose_estimate.theta;
-  })("pose_sigma_m", [](const E& e) { return e.pose_sigma; })("locomotion_us", [](const E& e) {
-    return e.timings.locomotion_us;
-  })("vision_us", [](const E& e) { return e.timings.vision_us; })("strategy_us", [](const E& e) {
-    return e.timings.strategy_us;
+  s("tick", [](const E& e) { return e.m->tick; });
+  s.robot([](const E& e) { return e.m->robot; });
+  s("role", [](const E& e) {
+    return role_text(*e.roles, e.m->robot.team, static_cast<size_t>(e.m->role));
+  })("selected_rule", [](const E& e) { return e.m->selected_rule; })("gait", [](const E& e) {
+    return name_in(kGaits, e.m->gait);
+  })("gait_phase", [](const E& e) { return e.m->gait_phase; })("fallen", [](const E& e) {
+    return e.m->fallen;
+  })("falls", [](const E& e) { return e.m->falls; })("touches", [](const E& e) {
+    return e.m->touches;
+  })("goals", [](const E& e) { return e.m->goals; })("pose_x_m", [](const E& e) {
+    return e.m->pose_estimate.x;
+  })("pose_y_m", [](const E& e) { return e.m->pose_estimate.y; })("pose_theta_rad", [](const E& e) {
+    return e.m->pose_estimate.theta;
+  })("pose_sigma_m", [](const E& e) { return e.m->pose_sigma; })("locomotion_us", [](const E& e) {
+    return e.m->timings.locomotion_us;
+  })("vision_us", [](const E& e) { return e.m->timings.vision_us; })("strategy_us", [](const E& e) {
+    return e.m->timings.strategy_us;
   })("locomotion_max_us", [](const E& e) {
-    return e.timings.locomotion_max_us;
-  })("missed_ticks", [](const E& e) { return e.timings.missed_ticks; });
+    return e.m->timings.locomotion_max_us;
+  })("missed_ticks", [](const E& e) { return e.m->timings.missed_ticks; });
   return s;
 }
 
@@ -238,7 +253,7 @@ Spec<StatusItem> status_item_spec(size_t index, const char* name, const char* do
   s("tick", [](const E& e) { return e.s->tick; });
   s.robot([](const E& e) { return e.s->robot; });
   if (by_role)
-    s(key, [](const E& e) { return std::string(role_name(static_cast<size_t>(e.i))); });
+    s(key, [](const E& e) { return role_text(*e.roles, e.s->robot.team, e.i); });
   else
     s(key, [](const E& e) { return e.i; });
   s(value, [](const E& e) { return e.value; });
@@ -419,7 +434,7 @@ Spec<qs_msg_CameraFrame> camera_frame_spec() {
 struct Specs {
   Spec<TruthRobot> ground_truth = ground_truth_spec();
   Spec<qs_msg_GroundTruth> ball_truth = ball_truth_spec();
-  Spec<qs_msg_RobotStatus> status = status_spec();
+  Spec<StatusRow> status = status_spec();
   Spec<StatusItem> rule_weights = status_item_spec(
       kRuleWeightsTable, "robot_rule_weights",
       "one row per rule weight a status holds (learning robots)", "rule", "weight", false);
@@ -477,14 +492,14 @@ bool truth_rows(const LoggedSample& sample, Emitter& emit) {
   });
 }
 
-bool status_rows(const LoggedSample& sample, Emitter& emit) {
+bool status_rows(const LoggedSample& sample, const TeamRoleNames& roles, Emitter& emit) {
   const Specs& s = specs();
   return decode_then<qs_msg_RobotStatus>(sample, [&](const qs_msg_RobotStatus& m) {
-    emit(s.status, m);
+    emit(s.status, StatusRow{&m, &roles});
     for (uint32_t i = 0; i < m.rule_weights._length; ++i)
-      emit(s.rule_weights, StatusItem{&m, i, m.rule_weights._buffer[i]});
+      emit(s.rule_weights, StatusItem{&m, i, m.rule_weights._buffer[i], &roles});
     for (uint32_t i = 0; i < m.role_seconds._length; ++i)
-      emit(s.role_seconds, StatusItem{&m, i, m.role_seconds._buffer[i]});
+      emit(s.role_seconds, StatusItem{&m, i, m.role_seconds._buffer[i], &roles});
   });
 }
 
@@ -510,11 +525,19 @@ bool one_row(const Spec<T>& spec, const LoggedSample& sample, Emitter& emit) {
   return decode_then<T>(sample, [&](const T& m) { emit(spec, m); });
 }
 
+// What rows need besides their sample: the tick period and the team libraries' role names.
+struct RowContext {
+  int64_t tick_ns = 0;
+  TeamRoleNames roles;
+};
+
 // The rows of one sample of `topic`; false if its CDR does not decode.
-bool rows_of(const std::string& topic, const LoggedSample& sample, int64_t tick_ns, Emitter& emit) {
+bool rows_of(const std::string& topic, const LoggedSample& sample, const RowContext& c,
+             Emitter& emit) {
+  const int64_t tick_ns = c.tick_ns;
   const Specs& s = specs();
   if (topic == topics::kGroundTruth) return truth_rows(sample, emit);
-  if (topic == topics::kRobotStatus) return status_rows(sample, emit);
+  if (topic == topics::kRobotStatus) return status_rows(sample, c.roles, emit);
   if (topic == topics::kRobotBelief) return belief_rows(sample, emit);
   if (topic == topics::kVisionReport) return vision_rows(sample, tick_ns, emit);
   if (topic == topics::kGameState) return one_row(s.game_state, sample, emit);
@@ -576,11 +599,11 @@ DecodeCounts decode_samples(const LogReader& log, RowSink& sink, bool in_log_onl
     if ((t.in_log || !in_log_only) &&
         std::find(topics.begin(), topics.end(), t.topic) == topics.end())
       topics.push_back(t.topic);
-  const int64_t tick_ns = tick_period_ns(log);
+  const RowContext context{tick_period_ns(log), recorded_role_names(log)};
   Emitter emit(sink, counts);
   log.for_each_of(topics, [&](const LoggedSample& sample) {
     ++counts.samples;
-    if (!rows_of(topic_of[sample.stream], sample, tick_ns, emit)) ++counts.undecodable;
+    if (!rows_of(topic_of[sample.stream], sample, context, emit)) ++counts.undecodable;
     return true;
   });
   return counts;

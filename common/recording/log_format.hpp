@@ -68,6 +68,9 @@ inline constexpr const char* kKeyComplete =
 inline constexpr const char* kKeyFirstTick = "first_tick";  // tick range of the recorded samples,
 inline constexpr const char* kKeyLastTick = "last_tick";    //   updated with every commit
 inline constexpr const char* kKeyError = "error";  // the write error that stopped the recording
+// the role names of the teams that play a team library: {"red": [...], "blue": [...]}, every
+// role value in order (built-in ones first); absent: no library, or an older recording
+inline constexpr const char* kKeyRoleNames = "role_names";
 inline constexpr const char* kKeyDecoded =
     "decoded";  // schema version of the decoded tables the log holds; absent: none
 

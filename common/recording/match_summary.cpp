@@ -5,6 +5,7 @@
 
 #include "common/dds/cdr.hpp"
 #include "common/dds/convert.hpp"
+#include "common/recording/log_format.hpp"
 
 namespace qs::recording {
 
@@ -58,8 +59,35 @@ MatchSummary match_summary(const LogReader& log) {
     r.weights.assign(st->rule_weights._buffer, st->rule_weights._buffer + st->rule_weights._length);
     return true;
   });
-  for (auto& [key, r] : robots) out.robots.push_back(std::move(r));
+  const TeamRoleNames roles = recorded_role_names(log);
+  for (auto& [key, r] : robots) {
+    if (const auto n = roles.find(key.team); n != roles.end()) r.role_names = n->second;
+    out.robots.push_back(std::move(r));
+  }
   return out;
+}
+
+TeamRoleNames recorded_role_names(const LogReader& log) {
+  TeamRoleNames out;
+  const auto meta = log.match();
+  const auto text = meta.find(log_format::kKeyRoleNames);
+  if (text == meta.end() || text->second.empty()) return out;
+  const nlohmann::json j = nlohmann::json::parse(text->second, nullptr, false);
+  if (!j.is_object()) return out;
+  for (const Team team : {Team::kRed, Team::kBlue}) {
+    const auto names = j.find(team_name(team));
+    if (names == j.end() || !names->is_array()) continue;
+    for (const auto& n : *names)
+      if (n.is_string()) out[team].push_back(n.get<std::string>());
+  }
+  return out;
+}
+
+std::string role_names_text(const TeamRoleNames& names) {
+  if (names.empty()) return "";
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [team, list] : names) j[team_name(team)] = list;
+  return j.dump();
 }
 
 std::string RobotResult::role_name_of(size_t role) const {

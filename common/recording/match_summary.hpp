@@ -39,7 +39,16 @@ struct MatchSummary {
   std::vector<RobotResult> robots;            // by team, then number
 };
 
+// Each robot's role_names are the recording's (recorded_role_names) for a team library.
 MatchSummary match_summary(const LogReader& log);
+
+// A team library's role names by team (every role value in order, built-in ones first).
+using TeamRoleNames = std::map<Team, std::vector<std::string>>;
+// The role names the recording holds (its role_names key, written by the monitor from the
+// match's team libraries); empty when it has none or they do not parse.
+TeamRoleNames recorded_role_names(const LogReader& log);
+// The role_names key's text: {"red": [...], "blue": [...]}; "" when `names` is empty.
+std::string role_names_text(const TeamRoleNames& names);
 bool is_own_goal(Team scoring, const RobotKey& named);
 
 // Gives each robot's weights the rule names of its team (Team -> names by weight index).

@@ -1,12 +1,16 @@
 // One way for every program to read its flags (CLI11): `--help` lists every flag with its
 // default and exits 0; a bad or missing flag is one line on stderr that names the tool and
-// ends in "(see --help)", and the program exits 2. Header only; costs nothing after parsing.
+// ends in "(see --help)", and the program exits 2. Every program gets `--quiet` and
+// `--verbose` here, which set the level of its log lines (log.hpp). Costs nothing after
+// parsing.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
 #include <string>
+
+#include "common/util/log.hpp"
 
 namespace qs::util {
 
@@ -17,6 +21,7 @@ constexpr int kBadFlags = 2;  // the exit code of a bad command line, in every t
 // the defaults shown by --help are the bound variables' values at this call.
 inline std::optional<int> parse_flags(CLI::App& app, int argc, char** argv,
                                       const std::string& tool) {
+  add_log_flags(app);
   for (CLI::Option* o : app.get_options())
     if (o->get_expected_min() > 0 && o->get_default_str().empty()) o->capture_default_str();
   try {
@@ -29,6 +34,7 @@ inline std::optional<int> parse_flags(CLI::App& app, int argc, char** argv,
     std::cerr << tool << ": " << e.what() << " (see --help)\n";
     return kBadFlags;
   }
+  setup_log();
   return std::nullopt;
 }
 

@@ -14,6 +14,7 @@
 #include "common/dds/convert.hpp"
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
+#include "common/util/cli.hpp"
 #include "services/robot/app/robot_msg.hpp"
 #include "services/robot/app/robot_node.hpp"
 #include "services/robot/locomotion/locomotion.hpp"
@@ -82,19 +83,12 @@ int main(int argc, char** argv) {
   std::string team = "red", match_file;
   int number = 3;
   dds::DomainConfig domain;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--team")
-      team = value;
-    else if (flag == "--number")
-      number = std::stoi(value);
-    else if (flag == "--domain")
-      domain.domain_id = static_cast<uint32_t>(std::stoul(value));
-    else if (flag == "--match")
-      match_file = value;
-    else
-      return std::cerr << "external_robot: unknown flag " << flag << "\n", 2;
-  }
+  CLI::App app{"external_robot: a robot program of its own (docs/your-team.md, step c)"};
+  app.add_option("--team", team, "red or blue");
+  app.add_option("--number", number, "its number in the team");
+  app.add_option("--domain", domain.domain_id, "the match's DDS domain id");
+  app.add_option("--match", match_file, "the match file (its robot, field and calibration)");
+  if (const auto rc = util::parse_flags(app, argc, argv, "external_robot")) return *rc;
   dds::Shutdown::install();
   const RobotKey key = make_robot_key(team, number);
   const config::MatchConfig match =

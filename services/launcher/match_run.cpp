@@ -17,6 +17,7 @@
 #include "common/dds/convert.hpp"
 #include "common/dds/dds.hpp"
 #include "common/recording/localisation_error.hpp"
+#include "common/util/log.hpp"
 #include "common/util/run_summary.hpp"
 #include "services/robot/strategy/strategy.hpp"
 #include "services/robot/strategy/team_loader.hpp"
@@ -92,7 +93,7 @@ std::map<std::string, recording::PoseErrorStats> localisation_from(const std::st
     const auto report = recording::localisation_error(reader);
     for (const auto& r : report.robots) out[r.robot] = r;
   } catch (const std::exception& e) {
-    std::cerr << "quadsoccer match: no localisation error from " << log << ": " << e.what() << "\n";
+    spdlog::warn("quadsoccer match: no localisation error from {}: {}", log, e.what());
   }
   return out;
 }
@@ -140,7 +141,7 @@ int finish_with_summary(const RunOptions& options, nlohmann::json s, int code) {
   nlohmann::json out = {{"program", "quadsoccer-launch"}, {"exit_code", code}};
   out.update(s);
   if (options.json && !options.json->print(out))
-    std::cerr << "quadsoccer match: --json: cannot write the summary to stdout\n";
+    spdlog::error("quadsoccer match: --json: cannot write the summary to stdout");
   std::string error;
   if (!util::write_run_summary(options.summary, out, &error)) {
     std::cerr << "quadsoccer match: " << error << "\n";
@@ -188,12 +189,12 @@ MatchRun::MatchRun(const config::MatchConfig& m, const RunOptions& options, std:
   std::ofstream(match_file_) << "# effective match description written by quadsoccer-launch\n"
                              << config::match_config_yaml(m_) << "\n";
   rule_names_ = strategy::team_rule_names(m_, false);
+  // --quiet: the children's own output (their end-of-run figures) stays in their tails
+  group_.set_relay_output(util::log_level() != util::LogLevel::kQuiet);
   dds_ = std::make_unique<Dds>(m_.domain, options_.secure_dir);
   // the names of a team library's roles (preflight has loaded and checked it)
-  for (const Team t : {Team::kRed, Team::kBlue})
-    if (const auto lib =
-            strategy::load_team_library(t == Team::kRed ? m_.red.library : m_.blue.library))
-      role_names_[static_cast<int>(t)] = lib->role_names();
+  for (auto& [team, names] : strategy::team_role_names(m_, false))
+    role_names_[static_cast<int>(team)] = names;
 }
 
 MatchRun::~MatchRun() { remove_run_dir(); }
@@ -224,12 +225,13 @@ bool MatchRun::start_viewer() {
   // match's processes rather than before them, and its port is checked here so that a busy
   // one still stops everything before it starts
   if (const std::string why = port_unavailable(options_.view_port); !why.empty()) {
-    std::cerr << "quadsoccer match: the viewer cannot listen on 127.0.0.1:" << options_.view_port
-              << " (" << why << "); nothing was started" << std::endl;
+    spdlog::error(
+        "quadsoccer match: the viewer cannot listen on 127.0.0.1:{} ({}); nothing was "
+        "started",
+        options_.view_port, why);
     return false;
   }
-  std::cout << "quadsoccer match: live viewer at http://127.0.0.1:" << options_.view_port << "/"
-            << std::endl;
+  spdlog::info("quadsoccer match: live viewer at http://127.0.0.1:{}/", options_.view_port);
   viewer_ = &group_.start(
       "viewer", secured({bin_ + "/quadsoccer-view", "--domain", std::to_string(m_.domain),
                          "--match", match_file_, "--port", std::to_string(options_.view_port),
@@ -238,19 +240,24 @@ bool MatchRun::start_viewer() {
 }
 
 std::vector<std::string> MatchRun::secured(std::vector<std::string> argv) const {
+  for (const std::string& flag : util::child_log_flags()) argv.push_back(flag);
   if (!options_.secure_dir.empty()) {
     argv.push_back("--secure");
     argv.push_back(options_.secure_dir);
   }
+  std::string line;
+  for (const std::string& a : argv) line += (line.empty() ? "" : " ") + a;
+  spdlog::debug("quadsoccer match: starting {}", line);
   return argv;
 }
 
 void MatchRun::start() {
   const std::string dom = std::to_string(m_.domain);
-  std::cout << "quadsoccer match '" << m_.name << "': " << m_.red.numbers.size() << " red v "
-            << m_.blue.numbers.size() << " blue, " << m_.duration << " s simulated, "
-            << config::clock_mode_name(m_.mode) << ", seed " << m_.seed << ", domain " << m_.domain
-            << (m_.log.empty() ? "" : ", log " + m_.log) << ", " << weights_origin() << std::endl;
+  spdlog::info(
+      "quadsoccer match '{}': {} red v {} blue, {:g} s simulated, {}, seed {}, domain {}{}, {}",
+      m_.name, m_.red.numbers.size(), m_.blue.numbers.size(), m_.duration,
+      config::clock_mode_name(m_.mode), m_.seed, m_.domain, m_.log.empty() ? "" : ", log " + m_.log,
+      weights_origin());
   if (!m_.log.empty())
     monitor_ = &group_.start(
         "monitor", secured({bin_ + "/quadsoccer-monitor", "--log", m_.log, "--domain", dom,
@@ -265,8 +272,8 @@ void MatchRun::start() {
   for (const auto& k : m_.robots()) {
     if (std::find(options_.external.begin(), options_.external.end(), k) !=
         options_.external.end()) {
-      std::cout << "quadsoccer match: " << k.name() << " is external: start its program on domain "
-                << dom << " within " << seconds_text(m_.start_timeout) << " s" << std::endl;
+      spdlog::warn("quadsoccer match: {} is external: start its program on domain {} within {} s",
+                   k.name(), dom, seconds_text(m_.start_timeout));
       continue;
     }
     group_.start(k.name(),
@@ -299,7 +306,7 @@ bool MatchRun::supervise() {
       break;
     }
     if (!start_failure_.empty()) {
-      std::cerr << "quadsoccer match: " << start_failure_ << "; stopping everything" << std::endl;
+      spdlog::error("quadsoccer match: {}; stopping everything", start_failure_);
       group_.stop_all(3s);  // first, so that the culprits' last lines include their final words
       for (const auto* c : culprits_) print_tail(*c);
       remove_run_dir();
@@ -319,11 +326,10 @@ void MatchRun::take_game() {
   });
   if (!started_ && have_game_ && game_.phase != qs_msg_PHASE_INITIAL) {
     started_ = true;
-    std::cout << "quadsoccer match: every process ready after "
-              << seconds_text(
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_)
-                         .count())
-              << " s; kick-off" << std::endl;
+    spdlog::info(
+        "quadsoccer match: every process ready after {} s; kick-off",
+        seconds_text(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_).count()));
   }
 }
 
@@ -355,13 +361,12 @@ void MatchRun::on_monitor_lost(Child& c) {
   char at[64];
   std::snprintf(at, sizeof at, "at t %.1f s (tick %u)", game_.match_time, game_.tick);
   monitor_lost_ = at;
-  std::cerr << (isatty(STDERR_FILENO) ? "\n" : "") << "quadsoccer match: monitor lost "
-            << monitor_lost_ << " (" << c.describe_exit() << "): the recording " << m_.log
-            << " ends there; "
-            << (options_.stop_on_monitor_loss
+  if (isatty(STDERR_FILENO)) std::cerr << "\n";
+  spdlog::error("quadsoccer match: monitor lost {} ({}): the recording {} ends there; {}",
+                monitor_lost_, c.describe_exit(), m_.log,
+                options_.stop_on_monitor_loss
                     ? "stopping the match (--on-monitor-loss stop)"
-                    : "playing on unrecorded (--on-monitor-loss continue)")
-            << std::endl;
+                    : "playing on unrecorded (--on-monitor-loss continue)");
   print_tail(c);
   show_progress(true);
   stop_match_ = options_.stop_on_monitor_loss;
@@ -370,8 +375,8 @@ void MatchRun::on_monitor_lost(Child& c) {
 void MatchRun::respawn(Child& c) {
   const int n = ++respawned_[c.name];
   c.replaced = true;
-  std::cerr << "quadsoccer match: " << c.name << " died (" << c.describe_exit()
-            << "); starting it again (" << n << " of " << options_.respawn << ")" << std::endl;
+  spdlog::warn("quadsoccer match: {} died ({}); starting it again ({} of {})", c.name,
+               c.describe_exit(), n, options_.respawn);
   const std::string name = c.name;
   const std::vector<std::string> argv = c.argv;
   group_.start(name, argv);  // may move nothing: children live in a deque
@@ -429,6 +434,7 @@ size_t MatchRun::robots_running() const {
 void MatchRun::show_progress(bool now) {
   const std::string suffix =
       monitor_lost_.empty() ? std::string() : "  MONITOR LOST " + monitor_lost_ + ": unrecorded";
+  if (util::log_level() == util::LogLevel::kQuiet) return;  // the progress is an info line
   if (now) {
     group_.set_progress_line(progress_text(game_, robots_running()) + suffix);
     return;
@@ -454,13 +460,13 @@ void MatchRun::stop_in_order() {
   for (auto& c : group_.children()) {
     if (&c == monitor_ && !monitor_lost_.empty()) continue;  // reported as the monitor loss
     if (c.replaced) {
-      std::cerr << "quadsoccer match: " << c.name << " was restarted after it died ("
-                << c.describe_exit() << ")\n";
+      spdlog::warn("quadsoccer match: {} was restarted after it died ({})", c.name,
+                   c.describe_exit());
       degraded_.push_back(c.name + " died and was restarted");
       continue;
     }
     if (c.failed()) {
-      std::cerr << "quadsoccer match: " << c.name << " failed (" << c.describe_exit() << ")\n";
+      spdlog::error("quadsoccer match: {} failed ({})", c.name, c.describe_exit());
       degraded_.push_back(c.name + " failed (" + c.describe_exit() + ")");
     }
   }
@@ -468,7 +474,7 @@ void MatchRun::stop_in_order() {
 
 int MatchRun::results() {
   if (interrupted_) {
-    std::cerr << "quadsoccer match: interrupted\n";
+    spdlog::warn("quadsoccer match: interrupted");
     return kInterrupted;
   }
   take_events();
@@ -485,14 +491,16 @@ int MatchRun::results() {
                       ? ""
                       : "from a truncated recording, up to the monitor's loss " + monitor_lost_);
   if (!monitor_lost_.empty()) {
-    std::cerr << "quadsoccer match: the recording is incomplete: the monitor was lost "
-              << monitor_lost_ << "; " << m_.log << " holds the match up to there\n";
+    spdlog::error(
+        "quadsoccer match: the recording is incomplete: the monitor was lost {}; {} holds the "
+        "match up to there",
+        monitor_lost_, m_.log);
     return kMonitorLost;
   }
   if (!degraded_.empty()) {
     std::string list;
     for (const auto& d : degraded_) list += (list.empty() ? "" : "; ") + d;
-    std::cerr << "quadsoccer match: the match finished degraded: " << list << "\n";
+    spdlog::warn("quadsoccer match: the match finished degraded: {}", list);
     return kDegraded;
   }
   return kClean;

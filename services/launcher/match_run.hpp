@@ -73,7 +73,8 @@ class MatchRun {
   std::string child_summary_path(std::string name) const;  // in the run folder
   std::string weights_origin() const;
   nlohmann::json processes_json() const;
-  // `argv` with --secure DIR when the match is secure.
+  // `argv` of a child: with the launcher's --quiet/--verbose, and --secure DIR when the match
+  // is secure; the command is a debug line.
   std::vector<std::string> secured(std::vector<std::string> argv) const;
   void start();
   // Until the simulator ends, the monitor is lost (with stop) or Ctrl-C; false after a

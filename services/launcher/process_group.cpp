@@ -35,8 +35,13 @@ std::string Child::describe_exit() const {
 ProcessGroup::~ProcessGroup() { stop_all(std::chrono::milliseconds(2000)); }
 
 Child& ProcessGroup::start(const std::string& name, const std::vector<std::string>& argv) {
-  int fds[2];
+  int fds[2], err[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + strerror(errno));
+  if (pipe2(err, O_CLOEXEC) != 0) {
+    close(fds[0]);
+    close(fds[1]);
+    throw std::runtime_error(std::string("pipe: ") + strerror(errno));
+  }
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + strerror(errno));
@@ -50,7 +55,7 @@ Child& ProcessGroup::start(const std::string& name, const std::vector<std::strin
     sigemptyset(&all);
     pthread_sigmask(SIG_SETMASK, &all, nullptr);
     dup2(fds[1], STDOUT_FILENO);
-    dup2(fds[1], STDERR_FILENO);
+    dup2(err[1], STDERR_FILENO);
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
@@ -59,12 +64,15 @@ Child& ProcessGroup::start(const std::string& name, const std::vector<std::strin
     _exit(127);
   }
   close(fds[1]);
+  close(err[1]);
   fcntl(fds[0], F_SETFL, O_NONBLOCK);
+  fcntl(err[0], F_SETFL, O_NONBLOCK);
   Child c;
   c.name = name;
   c.argv = argv;
   c.pid = pid;
   c.out_fd = fds[0];
+  c.err_fd = err[0];
   c.running = true;
   children_.push_back(std::move(c));
   return children_.back();
@@ -81,39 +89,48 @@ void ProcessGroup::set_progress_line(const std::string& line) {
 
 void ProcessGroup::emit(const std::string& text) {
   if (isatty(STDERR_FILENO) && !progress_.empty()) std::cerr << "\r\033[K";
-  std::cout << text << std::flush;
+  std::cerr << text << std::flush;
   if (isatty(STDERR_FILENO) && !progress_.empty()) std::cerr << progress_ << std::flush;
 }
 
-void ProcessGroup::forward(Child& c, bool flush_all) {
+void ProcessGroup::take_lines(Child& c, int fd, std::string& partial, bool flush_all, bool relay,
+                              std::string& out) {
   char buf[4096];
   for (;;) {
-    const ssize_t n = read(c.out_fd, buf, sizeof buf);
+    const ssize_t n = read(fd, buf, sizeof buf);
     if (n <= 0) break;
-    c.partial.append(buf, static_cast<size_t>(n));
+    partial.append(buf, static_cast<size_t>(n));
   }
-  std::string out;
   auto line = [&](std::string text) {
-    out += "[" + c.name + "] " + text + "\n";
+    if (relay) out += "[" + c.name + "] " + text + "\n";
     c.tail.push_back(std::move(text));
     if (c.tail.size() > kTailLines) c.tail.pop_front();
   };
   size_t pos;
-  while ((pos = c.partial.find('\n')) != std::string::npos) {
-    line(c.partial.substr(0, pos));
-    c.partial.erase(0, pos + 1);
+  while ((pos = partial.find('\n')) != std::string::npos) {
+    line(partial.substr(0, pos));
+    partial.erase(0, pos + 1);
   }
-  if (flush_all && !c.partial.empty()) {
-    line(c.partial);
-    c.partial.clear();
+  if (flush_all && !partial.empty()) {
+    line(partial);
+    partial.clear();
   }
+}
+
+void ProcessGroup::forward(Child& c, bool flush_all) {
+  std::string out;
+  take_lines(c, c.err_fd, c.err_partial, flush_all, true, out);
+  take_lines(c, c.out_fd, c.partial, flush_all, relay_output_, out);
   if (!out.empty()) emit(out);
 }
 
 std::vector<Child*> ProcessGroup::pump(std::chrono::milliseconds wait) {
   std::vector<pollfd> pfds;
   for (auto& c : children_)
-    if (c.out_fd >= 0) pfds.push_back({c.out_fd, POLLIN, 0});
+    if (c.out_fd >= 0) {
+      pfds.push_back({c.out_fd, POLLIN, 0});
+      pfds.push_back({c.err_fd, POLLIN, 0});
+    }
   if (!pfds.empty())
     poll(pfds.data(), pfds.size(), static_cast<int>(wait.count()));
   else
@@ -132,7 +149,8 @@ std::vector<Child*> ProcessGroup::pump(std::chrono::milliseconds wait) {
       if (c.out_fd >= 0) {
         forward(c, true);
         close(c.out_fd);
-        c.out_fd = -1;
+        close(c.err_fd);
+        c.out_fd = c.err_fd = -1;
       }
       exited.push_back(&c);
     }

@@ -22,11 +22,13 @@
 #include "common/recording/log_format.hpp"
 #include "common/recording/log_writer.hpp"
 #include "common/recording/losses.hpp"
+#include "common/recording/match_summary.hpp"
 #include "common/util/cli.hpp"
 #include "common/util/clock.hpp"
 #include "common/util/run_summary.hpp"
 #include "qs_idl_text.hpp"
 #include "services/monitor/recorder.hpp"
+#include "services/robot/strategy/strategy.hpp"
 
 using namespace qs;
 using namespace qs::monitor;
@@ -114,6 +116,19 @@ void add_flags(CLI::App& app, Flags& f) {
                "leave out the decoded tables at the end (replay --decode LOG adds them later)");
 }
 
+// The role names of the match's team libraries as the recording's role_names key ("" when
+// the description names none, or is not a match description).
+std::string role_names_of(const std::string& match_text) {
+  if (match_text.empty()) return "";
+  try {
+    const config::MatchConfig m = config::parse_match_config(match_text, "--match-info");
+    return role_names_text(strategy::team_role_names(m, true));
+  } catch (const std::exception& e) {
+    spdlog::debug("monitor: no team library's role names from --match-info: {}", e.what());
+    return "";
+  }
+}
+
 // Creates the recording with the match's description; returns the seed of --match-info
 // ("" if none, or if the game state is to say it). Throws LogError or std::invalid_argument on bad
 // input.
@@ -130,6 +145,7 @@ std::string open_log(const Flags& f, std::optional<LogWriter>& log) {
                               {log_format::kKeyStartNs, std::to_string(start_ns)},
                               {log_format::kKeyDomain, std::to_string(f.domain.domain_id)},
                               {log_format::kKeyCameraEvery, std::to_string(f.camera_every)},
+                              {log_format::kKeyRoleNames, role_names_of(match_text)},
                           });
   return seed;
 }
@@ -151,9 +167,9 @@ void record(const Flags& f, Recorder& recorder, LogWriter& log, Clock::time_poin
     const bool stop = recorder.run_until(std::min(end, next_stats));
     if (stop || Clock::now() >= end || log.failed()) break;
     const auto s = log.stats();
-    std::cerr << "monitor: " << s.written << " samples (+" << s.written - last_written << "), "
-              << megabytes(file_bytes(f.log_path)) << ", queued " << megabytes(s.queued_bytes)
-              << ", " << format_losses(log.losses().by_cause()) << std::endl;
+    spdlog::info("monitor: {} samples (+{}), {}, queued {}, {}", s.written,
+                 s.written - last_written, megabytes(file_bytes(f.log_path)),
+                 megabytes(s.queued_bytes), format_losses(log.losses().by_cause()));
     last_written = s.written;
     next_stats += period;
   }
@@ -172,11 +188,13 @@ LogWriter::TopicCount count_of(const LogWriter::Stats& s, const std::string& top
 // closed without draining.
 void stop_failed_log(const Flags& f, LogWriter& log) {
   const auto s = log.stats();
-  std::cerr << "quadsoccer-monitor: writing log '" << f.log_path << "' failed: " << s.error
-            << "; recording stopped, last tick safely recorded: " << last_tick_text(s) << std::endl;
+  spdlog::error(
+      "quadsoccer-monitor: writing log '{}' failed: {}; recording stopped, last tick safely "
+      "recorded: {}",
+      f.log_path, s.error, last_tick_text(s));
   log.close();
-  std::cerr << "quadsoccer-monitor: " << f.log_path << " keeps " << s.written << " samples; "
-            << format_losses(log.losses().by_cause()) << std::endl;
+  spdlog::error("quadsoccer-monitor: {} keeps {} samples; {}", f.log_path, s.written,
+                format_losses(log.losses().by_cause()));
 }
 
 // A clean stop after the drain: the end time, then everything queued.
@@ -216,8 +234,10 @@ DecodeReport decode_log(const Flags& f) {
     r.done = true;
   } catch (const LogError& e) {
     r.error = e.what();
-    std::cerr << "quadsoccer-monitor: warning: " << r.error
-              << " (the raw samples are complete; replay --decode adds the tables)" << std::endl;
+    spdlog::warn(
+        "quadsoccer-monitor: warning: {} (the raw samples are complete; replay --decode adds "
+        "the tables)",
+        r.error);
   }
   r.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   r.cpu_s = cpu_seconds() - c0;
@@ -298,9 +318,8 @@ int run_recording(const Flags& f, LogWriter& log, bool seed_from_game_state) {
   // monitor reads ground truth then means a recording)
   Recorder recorder(options, log);
   log.on_failure([&recorder] { recorder.interrupt(); });
-  std::cout << "monitor: recording " << f.log_path << std::endl;
-  std::cerr << "monitor: domain " << f.domain.domain_id << ", camera frames: 1 in "
-            << f.camera_every << std::endl;
+  spdlog::info("monitor: recording {}", f.log_path);
+  spdlog::debug("monitor: domain {}, camera frames: 1 in {}", f.domain.domain_id, f.camera_every);
   const auto start = Clock::now();
   record(f, recorder, log, start);
   const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -317,8 +336,8 @@ int run_recording(const Flags& f, LogWriter& log, bool seed_from_game_state) {
   const DecodeReport decoded = s.error.empty() ? decode_log(f) : DecodeReport{};
   int code = 0;
   if (!s.error.empty()) {
-    std::cerr << "quadsoccer-monitor: writing log '" << f.log_path << "' failed: " << s.error
-              << "; last tick safely recorded: " << last_tick_text(s) << "\n";
+    spdlog::error("quadsoccer-monitor: writing log '{}' failed: {}; last tick safely recorded: {}",
+                  f.log_path, s.error, last_tick_text(s));
     code = 3;
   }
   nlohmann::json summary = summary_of(f, recorder, log, code, seconds);

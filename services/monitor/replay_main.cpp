@@ -91,7 +91,7 @@ MatchSummary named_match_summary(const LogReader& log, const std::string& config
     name_rules(result, strategy::team_rule_names(
                            config::parse_match_config(config, log.path() + " (its match)"), true));
   } catch (const std::exception& e) {
-    std::cerr << "quadsoccer-replay: rules left unnamed: " << e.what() << "\n";
+    spdlog::warn("quadsoccer-replay: rules left unnamed: {}", e.what());
   }
   return result;
 }
@@ -320,7 +320,7 @@ int run_replay(const LogReader& log, const Args& a) {
   a.options.domain.validate();
   Replayer replayer(log, a.options);
   for (const auto& t : replayer.unknown_topics())
-    std::cerr << "quadsoccer-replay: skipping topic '" << t << "' (unknown to this build)\n";
+    spdlog::warn("quadsoccer-replay: skipping topic '{}' (unknown to this build)", t);
   char rate[32] = "max";
   if (a.options.rate > 0) std::snprintf(rate, sizeof rate, "%gx", a.options.rate);
   std::cout << "replay: " << a.file << " on domain " << a.options.domain.domain_id << ", "
@@ -337,11 +337,9 @@ int run_replay(const LogReader& log, const Args& a) {
   if (s.undelivered || !s.unacknowledged.empty()) {
     std::string writers;
     for (const auto& w : s.unacknowledged) writers += (writers.empty() ? "" : ", ") + w;
-    std::cerr << "quadsoccer-replay: " << s.undelivered
-              << " samples not delivered (no acknowledgement for "
-              << kReplayMaxBlocking.count() / 1000 << " s)";
-    if (!writers.empty()) std::cerr << "; not acknowledged at the end: " << writers;
-    std::cerr << "\n";
+    spdlog::error("quadsoccer-replay: {} samples not delivered (no acknowledgement for {} s){}",
+                  s.undelivered, kReplayMaxBlocking.count() / 1000,
+                  writers.empty() ? "" : "; not acknowledged at the end: " + writers);
     return 1;
   }
   return 0;

@@ -26,7 +26,9 @@ target_compile_options(qs_viewer PRIVATE ${QS_WARNINGS})
 add_executable(quadsoccer-view viewer_main.cpp)
 target_link_libraries(quadsoccer-view PRIVATE qs_viewer CLI11::CLI11)
 target_compile_options(quadsoccer-view PRIVATE ${QS_WARNINGS})
-set_target_properties(quadsoccer-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# ENABLE_EXPORTS: a team library it loads (its role names) resolves the strategy's symbols here
+set_target_properties(quadsoccer-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
+  ENABLE_EXPORTS ON)
 
 qs_add_test(viewer_test SOURCES test/viewer_test.cpp LIBS qs_viewer qs_testing)
 add_dependencies(viewer_test quadsoccer-view)

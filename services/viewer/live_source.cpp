@@ -89,9 +89,7 @@ void LiveSource::take_all() {
     ++counts_[topics::kRefereeEvent];
   });
   n += dds_->status.take_each([&](const qs_msg_RobotStatus& s, const dds_sample_info_t&) {
-    const auto names = context_.rules.find(team_name(dds::from_msg(s.robot.team)));
-    status_[robot_name(s.robot)] =
-        status_json(s, names == context_.rules.end() ? std::vector<std::string>{} : names->second);
+    status_[robot_name(s.robot)] = status_json(s, context_);
     ++counts_[topics::kRobotStatus];
   });
   n += dds_->belief.take_each([&](const qs_msg_RobotBelief& b, const dds_sample_info_t&) {

@@ -1,5 +1,6 @@
 #include "services/viewer/match_context.hpp"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "common/config/match_config.hpp"
 #include "common/util/data_dir.hpp"
 #include "services/robot/strategy/rule_set.hpp"
+#include "services/robot/strategy/strategy.hpp"
 
 namespace qs::viewer {
 
@@ -30,14 +32,16 @@ MatchContext context_of(const config::MatchConfig& m, bool lenient) {
   const auto usable = [&](const std::string& file) {
     if (file.empty()) return false;
     if (fs::exists(util::resolve_data_path(file)) || !lenient) return true;
-    std::cerr << "quadsoccer-view: '" << file << "' named by the recording is not here; "
-              << "drawn without it\n";
+    spdlog::warn("quadsoccer-view: '{}' named by the recording is not here; drawn without it",
+                 file);
     return false;
   };
   if (usable(m.field)) c.field = model::load_field_model(m.field);
   for (const auto* team : {&m.red, &m.blue})
     if (team->program == "learning" && usable(team->rules))
       c.rules[team == &m.red ? "red" : "blue"] = rule_names(team->rules);
+  for (auto& [team, names] : strategy::team_role_names(m, lenient))
+    c.roles[team_name(team)] = names;
   return c;
 }
 

@@ -1,7 +1,8 @@
 // What the viewer needs to know of the match besides the samples: the field to draw, the
-// rule names of each team (RobotStatus.rule_weights is indexed by rule) and the tick length.
-// Reads the match file (or the match description a recording carries) and the field and
-// rule files it names, relative to the working folder; once at start.
+// rule names of each team (RobotStatus.rule_weights is indexed by rule), the role names of
+// a team library's team (RobotStatus.role) and the tick length. Reads the match file (or
+// the match description a recording carries) and the field, rule files and team libraries
+// it names, relative to the working folder; once at start.
 #pragma once
 
 #include <map>
@@ -15,7 +16,9 @@ namespace qs::viewer {
 struct MatchContext {
   model::FieldModel field = model::default_field_model();
   std::map<std::string, std::vector<std::string>> rules;  // team name -> rule names
-  double tick_s = 0.01;                                   // s, one simulator tick
+  // team name -> role names, for a team that plays a team library (its roles by name)
+  std::map<std::string, std::vector<std::string>> roles;
+  double tick_s = 0.01;  // s, one simulator tick
 };
 
 // From a match file. Throws (config::ConfigError, std::runtime_error) naming the file and

@@ -5,6 +5,7 @@
 
 #include "common/dds/convert.hpp"
 #include "common/recording/log_format.hpp"
+#include "common/recording/match_summary.hpp"
 
 namespace qs::viewer {
 
@@ -62,8 +63,11 @@ RecordingSource::RecordingSource(const std::string& path) : log_(path) {
 }
 
 void RecordingSource::set_context(const MatchContext& context) {
-  rules_ = context.rules;
+  context_ = context;
   tick_s_ = context.tick_s;
+  // the role names the recording holds win: its team library need not be here
+  for (const auto& [team, names] : recording::recorded_role_names(log_))
+    context_.roles[team_name(team)] = names;
 }
 
 void RecordingSource::index_sample(const recording::LoggedSample& s, const std::string& topic) {
@@ -133,9 +137,7 @@ json RecordingSource::state_at(int64_t tick, double trail_s) const {
     if (const TickRow* r = at_or_before(rows, tick)) {
       dds::Decoded<qs_msg_RobotStatus> d;
       if (!decode_row(r->rowid, d)) continue;
-      const auto names = rules_.find(team_name(dds::from_msg(d->robot.team)));
-      robots[robot] =
-          status_json(*d, names == rules_.end() ? std::vector<std::string>{} : names->second);
+      robots[robot] = status_json(*d, context_);
       add_belief_at(robots[robot], robot, tick);
     }
   state["status"] = robots;

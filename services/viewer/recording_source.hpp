@@ -38,7 +38,8 @@ class RecordingSource {
   // Throws recording::LogError (or std::runtime_error) naming the file when it cannot be
   // read or holds no ground truth.
   explicit RecordingSource(const std::string& path);
-  // The match's rule names and tick (from config_text(), see match_context.hpp).
+  // The match's rule and role names and tick (from config_text(), see match_context.hpp;
+  // role names the recording holds replace those of the context).
   void set_context(const MatchContext& context);
 
   int64_t first_tick() const { return first_tick_; }
@@ -69,7 +70,7 @@ class RecordingSource {
   void add_belief_at(json& status, const std::string& robot, int64_t tick) const;
 
   recording::LogReader log_;
-  std::map<std::string, std::vector<std::string>> rules_;
+  MatchContext context_;  // the rule and role names
   std::map<int64_t, std::string> stream_topic_;
   std::string config_;
   double tick_s_ = 0.01;

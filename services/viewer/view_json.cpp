@@ -127,7 +127,15 @@ json event_json(const qs_msg_RefereeEvent& e) {
           {"detail", std::string(e.detail)}};
 }
 
-json status_json(const qs_msg_RobotStatus& s, const std::vector<std::string>& rule_names) {
+json status_json(const qs_msg_RobotStatus& s, const MatchContext& context) {
+  const std::string team = team_name(dds::from_msg(s.robot.team));
+  static const std::vector<std::string> none;
+  const auto rule_list = context.rules.find(team);
+  const auto role_list = context.roles.find(team);
+  const std::vector<std::string>& rule_names =
+      rule_list == context.rules.end() ? none : rule_list->second;
+  const std::vector<std::string>& role_names =
+      role_list == context.roles.end() ? none : role_list->second;
   json rules = json::array();
   for (uint32_t i = 0; i < s.rule_weights._length; ++i)
     rules.push_back({{"name", i < rule_names.size() ? rule_names[i] : "rule " + std::to_string(i)},
@@ -139,9 +147,12 @@ json status_json(const qs_msg_RobotStatus& s, const std::vector<std::string>& ru
               {"theta", s.pose_estimate.theta},
               {"sigma", number(s.pose_sigma)}};
   const bool role_ok = dds::valid_role(s.role);
+  const auto role = static_cast<size_t>(s.role);
   return {{"robot", robot_name(s.robot)},
           {"tick", s.tick},
-          {"role", role_ok ? role_name(dds::from_msg(s.role)) : "?"},
+          {"role", !role_ok                   ? std::string("?")
+                   : role < role_names.size() ? role_names[role]
+                                              : std::string(role_name(dds::from_msg(s.role)))},
           {"belief", belief},
           {"ball", nullptr},
           {"players", json::array()},

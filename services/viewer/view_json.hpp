@@ -15,6 +15,7 @@
 #include "common/dds/types.hpp"
 #include "common/model/field_model.hpp"
 #include "common/util/robot_id.hpp"
+#include "services/viewer/match_context.hpp"
 
 namespace qs::viewer {
 
@@ -36,8 +37,9 @@ json event_json(const qs_msg_RefereeEvent& event);
 // What a robot believes and does: {robot, tick, role, belief{x, y, theta, sigma}
 // (null while not localised), ball (null: the believed ball is not on the wire yet),
 // players ([]: the perceived players likewise), rules[{name, weight}], selected_rule,
-// falls, touches, goals, fallen, gait}. `rule_names` names rule_weights by index.
-json status_json(const qs_msg_RobotStatus& status, const std::vector<std::string>& rule_names);
+// falls, touches, goals, fallen, gait}. The match context names rule_weights by index
+// (its team's rules) and the role (its team library's roles, else the built-in names).
+json status_json(const qs_msg_RobotStatus& status, const MatchContext& context);
 // Puts what a robot believes (its RobotBelief) into its status JSON: "ball" (null when it
 // knows of none) with x, y, sigma, age, certainty, seen; "players" it perceives; the
 // heading sigma beside the believed pose.

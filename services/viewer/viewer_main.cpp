@@ -154,8 +154,8 @@ int do_main(int argc, char** argv) {
       return kBadInput;
     }
     src->set_context(ctx);
-    std::cerr << "quadsoccer-view: " << f.log << ": ticks " << src->first_tick() << ".."
-              << src->last_tick() << ", indexed in " << src->open_seconds() << " s\n";
+    spdlog::info("quadsoccer-view: {}: ticks {}..{}, indexed in {:g} s", f.log, src->first_tick(),
+                 src->last_tick(), src->open_seconds());
     return serve(f, recording_api(*src, ctx),
                  {{"mode", "recording"}, {"recording", f.log}, {"open_s", src->open_seconds()}});
   }
@@ -168,7 +168,7 @@ int do_main(int argc, char** argv) {
   }
   // before any thread starts: Linux keeps the nice value per thread and new threads inherit it
   if (f.nice > 0 && setpriority(PRIO_PROCESS, 0, f.nice) != 0)
-    std::cerr << "quadsoccer-view: cannot lower the CPU priority: " << std::strerror(errno) << "\n";
+    spdlog::warn("quadsoccer-view: cannot lower the CPU priority: {}", std::strerror(errno));
   dds::DomainConfig dc;
   dc.domain_id = *f.domain;
   dc.config_file = f.dds_config;

@@ -1,5 +1,7 @@
 #include "sim/app/simulation.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -66,18 +68,19 @@ struct Simulation::Impl {
       if (Clock::now() > deadline && strict)
         throw StartTimeout(missing_participants(wait_s, monitor_ok));
       if (Clock::now() > deadline) {
-        std::cout << "sim: join timeout: " << connected << " of " << keys.size()
-                  << " robots connected" << (monitor_ok ? "" : ", no monitor")
-                  << "; starting anyway" << std::endl;
+        spdlog::warn("sim: join timeout: {} of {} robots connected{}; starting anyway", connected,
+                     keys.size(), monitor_ok ? "" : ", no monitor");
         break;
       }
       if (Clock::now() - last_report > 5s) {
-        std::cout << "sim: waiting for robots: " << connected << " of " << keys.size()
-                  << " connected" << (monitor_ok ? "" : ", waiting for the monitor") << std::endl;
+        spdlog::info("sim: waiting for robots: {} of {} connected{}", connected, keys.size(),
+                     monitor_ok ? "" : ", waiting for the monitor");
         last_report = Clock::now();
       }
       if (bridge.sleep_or_shutdown(50ms)) return;
     }
+    spdlog::debug("sim: every robot{} matched; tick 0 in 200 ms",
+                  opt.wait_monitor ? " and the monitor" : "");
     // let the robots' readers settle before tick 0 is published
     bridge.sleep_or_shutdown(200ms);
     start_wall = Clock::now();
@@ -121,10 +124,10 @@ struct Simulation::Impl {
         if (!need[i] || answered[i]) continue;
         // a live process that missed the deadline made the course depend on timing
         if (bridge.command_writer_alive(i) && deadline_misses++ == 0)
-          std::cout << "sim: warning: " << keys[i].name() << " missed tick " << k
-                    << " while its process is alive (tick_deadline " << opt.match.tick_deadline
-                    << " s): this lockstep match no longer follows from its seed alone"
-                    << std::endl;
+          spdlog::warn(
+              "sim: warning: {} missed tick {} while its process is alive (tick_deadline {:g} s): "
+              "this lockstep match no longer follows from its seed alone",
+              keys[i].name(), k, opt.match.tick_deadline);
       }
     } else {
       // real time: a robot answers sensors already a tick or two old; older ones are gone
@@ -168,8 +171,8 @@ struct Simulation::Impl {
     for (const auto& e : out.events) {
       bridge.publish_event(e);
       if (e.kind != EventKind::kBallTouched)
-        std::cout << "sim: t " << e.time << " s: " << event_name(e.kind) << " "
-                  << (e.robot ? e.robot->name() : "") << " " << e.detail << std::endl;
+        spdlog::info("sim: t {:g} s: {} {} {}", e.time, event_name(e.kind),
+                     e.robot ? e.robot->name() : "", e.detail);
     }
     for (auto& e : rejected_events) {
       e.match_time = out.truth.match_time;
@@ -205,10 +208,10 @@ struct Simulation::Impl {
   }
 
   SimulationSummary run() {
-    std::cout << "sim: " << keys.size() << " robots, " << config::clock_mode_name(opt.match.mode)
-              << ", tick " << opt.match.tick * 1000 << " ms (" << world.steps_per_tick()
-              << " physics steps), camera " << opt.match.camera_rate << " frames/s, seed "
-              << opt.match.seed << std::endl;
+    spdlog::info(
+        "sim: {} robots, {}, tick {:g} ms ({} physics steps), camera {:g} frames/s, seed {}",
+        keys.size(), config::clock_mode_name(opt.match.mode), opt.match.tick * 1000,
+        world.steps_per_tick(), opt.match.camera_rate, opt.match.seed);
     wait_for_participants();
     const auto t0 = Clock::now();
     auto rtf_mark = t0;
@@ -239,8 +242,7 @@ struct Simulation::Impl {
     }
     // the recording gets the last tick too: every reliable reader acknowledged every sample
     if (!bridge.flush(3s))
-      std::cout << "sim: warning: not every reader acknowledged the last samples within 3 s"
-                << std::endl;
+      spdlog::warn("sim: warning: not every reader acknowledged the last samples within 3 s");
     report(sum);
     return sum;
   }

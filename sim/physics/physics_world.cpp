@@ -1,6 +1,7 @@
 #include "sim/physics/physics_world.hpp"
 
 #include <ode/ode.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <atomic>
@@ -68,9 +69,9 @@ std::atomic<std::uint64_t> g_ode_messages{0};
 
 void count_ode_message(int num, const char* msg, va_list ap) {
   if (g_ode_messages.fetch_add(1) == 0) {
-    std::fprintf(stderr, "ODE message %d (further ones are only counted): ", num);
-    std::vfprintf(stderr, msg, ap);
-    std::fprintf(stderr, "\n");
+    char text[512];
+    std::vsnprintf(text, sizeof text, msg, ap);
+    spdlog::warn("ODE message {} (further ones are only counted): {}", num, text);
   }
 }
 

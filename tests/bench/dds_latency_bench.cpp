@@ -124,7 +124,7 @@ int run_publisher(const Options& o) {
   }
   for (auto& w : writers)
     if (!w->wait_for_readers(1, 20s)) {
-      std::cerr << "a subscriber did not match within 20 s\n";
+      spdlog::error("dds_latency_bench: a subscriber did not match within 20 s");
       return 1;
     }
   std::this_thread::sleep_for(500ms);

@@ -199,8 +199,8 @@ int main(int argc, char** argv) {
   std::ifstream in(summary);
   const json launcher = in ? json::parse(in, nullptr, false) : json();
   if (res.exit_code != 0 || !launcher.is_object()) {
-    std::cerr << "match_bench: the match failed (exit " << res.exit_code << "); its last output:\n"
-              << res.out.substr(res.out.size() > 2000 ? res.out.size() - 2000 : 0);
+    spdlog::error("match_bench: the match failed (exit {}); its last output:\n{}", res.exit_code,
+                  res.out.substr(res.out.size() > 2000 ? res.out.size() - 2000 : 0));
     return 1;
   }
   std::error_code ec;
@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
     std::ofstream out(f.json_out);
     out << report.dump(2) << "\n";
     if (!out) {
-      std::cerr << "match_bench: cannot write " << f.json_out << "\n";
+      spdlog::error("match_bench: cannot write {}", f.json_out);
       return 1;
     }
   }

@@ -2,7 +2,10 @@
 // starts.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 #include "tests/integration/harness.hpp"
 
@@ -88,38 +91,29 @@ TEST(BadInput, SimSummaryInAMissingFolder) {
   EXPECT_EQ(r.code, 2);
 }
 
-// Every program's command line: a flag it does not know is one line on stderr that names
-// the program, exit 2 (never CLI11's own codes 105-115 or a second "Run with --help" line);
-// --help exits 0 and shows the defaults.
-TEST(BadInput, EveryProgramsBadFlagIsOneLineNamingItAndExitTwo) {
-  const std::vector<std::pair<std::string, std::string>> programs = {
-      {"quadsoccer-launch", "quadsoccer match"},
-      {"quadsoccer-sim", "quadsoccer-sim"},
-      {"quadsoccer-robot", "quadsoccer-robot"},
-      {"quadsoccer-monitor", "quadsoccer-monitor"},
-      {"quadsoccer-replay", "quadsoccer-replay"},
-      {"quadsoccer-view", "quadsoccer-view"},
-      {"quadsoccer-vision", "quadsoccer-vision"},
-      {"quadsoccer-calibrate", "quadsoccer-calibrate"},
-      {"quadsoccer-gait-test", "quadsoccer-gait-test"},
-      {"quadsoccer-deploy", "quadsoccer deploy"},
-      {"match_bench", "match_bench"},
-      {"dds_latency_bench", "dds_latency_bench"},
-      {"recording_bench", "recording_bench"},
-      {"viewer_bench", "viewer_bench"},
-      {"vision_bench", "vision_bench"},
-      {"render_bench", "render_bench"},
-      {"render_dump", "render_dump"},
-      {"vision_accuracy", "vision_accuracy"},
-      {"gait_stability", "gait_stability"}};
-  for (const auto& [program, name] : programs) {
-    const Result bad = run({bin(program), "--no-such-flag"});
+// Every installed program's command line (the list cmake --install installs, paths from
+// the build): a flag it does not know is one line on stderr that names the program, exit 2
+// (never CLI11's own codes 105-115 or a second "Run with --help" line); --help exits 0 and
+// shows the defaults and the log-level flags.
+TEST(BadInput, EveryInstalledProgramsBadFlagIsOneLineNamingItAndExitTwo) {
+  const std::map<std::string, std::string> spelled = {{"quadsoccer-launch", "quadsoccer match"},
+                                                      {"quadsoccer-deploy", "quadsoccer deploy"}};
+  std::vector<std::string> programs;
+  std::stringstream list(QS_PROGRAM_FILES);
+  for (std::string path; std::getline(list, path, ':');) programs.push_back(path);
+  ASSERT_GE(programs.size(), 20u) << QS_PROGRAM_FILES;
+  for (const std::string& program : programs) {
+    const std::string base = std::filesystem::path(program).filename().string();
+    const std::string name = spelled.count(base) ? spelled.at(base) : base;
+    const Result bad = run({program, "--no-such-flag"});
     EXPECT_EQ(bad.code, 2) << program << ": " << bad.output;
     EXPECT_EQ(std::count(bad.output.begin(), bad.output.end(), '\n'), 1)
         << program << ": " << bad.output;
     EXPECT_EQ(bad.output.rfind(name + ": ", 0), 0u) << program << ": " << bad.output;
-    const Result help = run({bin(program), "--help"});
+    const Result help = run({program, "--help"});
     EXPECT_EQ(help.code, 0) << program << ": " << help.output;
     EXPECT_NE(help.output.find("--help"), std::string::npos) << program << ": " << help.output;
+    EXPECT_NE(help.output.find("--quiet"), std::string::npos) << program << ": " << help.output;
+    EXPECT_NE(help.output.find("--verbose"), std::string::npos) << program << ": " << help.output;
   }
 }

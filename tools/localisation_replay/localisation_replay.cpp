@@ -14,7 +14,8 @@
 // It is a tool: it reads ground truth, which no robot may do.
 //
 // Usage: localisation_replay LOG TRACE_DIR [name=value ...] (LocalisationParams fields)
-//        [--dump CSV] [--diagnose]
+//        [--dump CSV] [--diagnose] [--frames-of ROBOT]
+// Bad flags, parameters or files: one line on stderr, exit 2.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +33,7 @@
 #include "common/dds/convert.hpp"
 #include "common/model/field_model.hpp"
 #include "common/recording/log_reader.hpp"
+#include "common/util/cli.hpp"
 #include "common/util/stats.hpp"
 #include "services/robot/strategy/self_localiser.hpp"
 
@@ -156,8 +158,7 @@ void set_param(LocalisationParams& p, const std::string& name, double v) {
   QS_LOCALISER_EXTRA_PARAMS
 #endif
 #undef QS_P
-  std::fprintf(stderr, "unknown parameter %s\n", name.c_str());
-  std::exit(2);
+  throw std::invalid_argument("unknown parameter '" + name + "'");
 }
 
 struct Options {
@@ -167,21 +168,16 @@ struct Options {
   std::string verbose;    // a robot's name: print its frames
 };
 
-Options parse_options(int argc, char** argv) {
-  Options o;
-  for (int i = 3; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--dump" && i + 1 < argc) {
-      o.dump = argv[++i];
-    } else if (a == "--verbose" && i + 1 < argc) {
-      o.verbose = argv[++i];
-    } else if (a == "--diagnose") {
-      o.diagnose = true;
-    } else if (auto eq = a.find('='); eq != std::string::npos) {
-      set_param(o.params, a.substr(0, eq), std::atof(a.c_str() + eq + 1));
-    }
+// The name=value arguments into the localiser's parameters; throws std::invalid_argument.
+void set_params(Options& o, const std::vector<std::string>& assignments) {
+  for (const std::string& a : assignments) {
+    const size_t eq = a.find('=');
+    char* end = nullptr;
+    const double v = eq == std::string::npos ? 0 : std::strtod(a.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || end == a.c_str() + eq + 1 || *end != '\0')
+      throw std::invalid_argument("'" + a + "': must be name=value with a number");
+    set_param(o.params, a.substr(0, eq), v);
   }
-  return o;
 }
 
 constexpr double kTickS = 0.01;  // s, the default match's control period
@@ -261,8 +257,9 @@ Recording read_recording(const std::string& path) {
   for (auto& [k, v] : rec.reports)
     std::sort(v.begin(), v.end(),
               [](const Report& a, const Report& b) { return a.capture < b.capture; });
-  std::fprintf(stderr, "log: %zu truth samples, tick %.4f s, %zu robots with vision reports\n",
-               rec.truth.size(), kTickS, rec.reports.size());
+  spdlog::info(
+      "localisation_replay: {} truth samples, tick {:.4f} s, {} robots with vision reports",
+      rec.truth.size(), kTickS, rec.reports.size());
   return rec;
 }
 
@@ -559,7 +556,7 @@ Errors replay_traces(const Options& opt, const Recording& rec, const char* dir, 
     const Trace trace = read_trace(entry.path().string());
     const RobotKey* robot = match_robot(trace, rec.reports);
     if (!robot) {
-      std::fprintf(stderr, "%s: no robot matches\n", entry.path().c_str());
+      spdlog::warn("localisation_replay: {}: no robot matches", entry.path().string());
       continue;
     }
     diag.add_blind(rec.reports.at(*robot), rec);
@@ -574,16 +571,29 @@ Errors replay_traces(const Options& opt, const Recording& rec, const char* dir, 
 }
 
 int run(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(
-        stderr,
-        "usage: localisation_replay LOG TRACE_DIR [name=value ...] [--dump CSV] [--diagnose]\n");
+  CLI::App app{"localisation_replay: a match's self-localisation traces replayed and diagnosed"};
+  Options opt;
+  std::string log, traces;
+  std::vector<std::string> assignments;
+  app.add_option("log", log, "the match's recording")->required();
+  app.add_option("traces", traces, "the folder of its QS_LOCALISER_TRACE traces")->required();
+  app.add_option("params", assignments, "name=value: LocalisationParams fields to override");
+  app.add_option("--dump", opt.dump, "CSV of every corrected frame");
+  app.add_flag("--diagnose", opt.diagnose, "print the diagnosis of the sightings and odometry");
+  app.add_option("--frames-of", opt.verbose, "a robot (red/1) whose frames are printed");
+  if (const auto rc = util::parse_flags(app, argc, argv, "localisation_replay")) return *rc;
+  Recording rec;
+  try {
+    set_params(opt, assignments);
+    if (!std::filesystem::is_directory(traces))
+      throw std::invalid_argument(traces + ": no such folder");
+    rec = read_recording(log);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "localisation_replay: %s\n", e.what());
     return 2;
   }
-  const Options opt = parse_options(argc, argv);
-  const Recording rec = read_recording(argv[1]);
   Diagnosis diag;
-  replay_traces(opt, rec, argv[2], diag).print("all");
+  replay_traces(opt, rec, traces, diag).print("all");
   std::printf("\n");
   if (opt.diagnose) diag.print();
   return 0;

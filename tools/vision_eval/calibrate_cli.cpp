@@ -1,9 +1,10 @@
 // quadsoccer-calibrate: fits a vision calibration (colour templates and distance tables) to
 // frames the simulator's renderer makes of random match situations, with their label images
 // and true distances (tools/vision_eval), and writes it in the format of
-// calibration.hpp with a header saying how it was made. Optionally writes overlay PNGs a
-// person can check: per frame the camera image, the segmentation the labels ask for, and the
-// pipeline's segmentation with its objects; and a plot of the fitted distance tables.
+// calibration.hpp with a header saying how it was made. Optionally writes figures a person
+// can check (matplotlib, scripts/qs_plot.py): per frame the camera image, the segmentation
+// the labels ask for, and the pipeline's segmentation with its objects, with the colour
+// classes' legend; and the fitted distance tables with their samples.
 //
 //   quadsoccer-calibrate --field deploy/fields/default.yaml --out deploy/calibration/overhead.yaml
 //       [--robot FILE] [--frames 600] [--seed 1] [--name NAME] [--base CALIBRATION]
@@ -11,6 +12,8 @@
 //
 // Paths are relative to the working folder (the project folder under ./quadsoccer).
 // Bad flags or files: one line on stderr, exit 2.
+#include <stdlib.h>
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +25,8 @@
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
+#include "common/util/cli.hpp"
+#include "common/util/plot.hpp"
 #include "tools/vision_eval/dataset.hpp"
 #include "tools/vision_eval/fit.hpp"
 #include "tools/vision_eval/pictures.hpp"
@@ -54,6 +59,56 @@ std::string command_line(int argc, char** argv) {
   std::string s = "quadsoccer-calibrate";
   for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
   return s;
+}
+
+// A temporary folder for the figures' data, removed with everything in it.
+class DataFolder {
+ public:
+  DataFolder() {
+    std::string name =
+        (std::filesystem::temp_directory_path() / "quadsoccer-calibrate-XXXXXX").string();
+    if (!mkdtemp(name.data())) throw std::runtime_error("cannot create a temporary folder");
+    path_ = name;
+  }
+  ~DataFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  DataFolder(const DataFolder&) = delete;
+  DataFolder& operator=(const DataFolder&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// Draws one figure (matplotlib) from its data; a figure that cannot be drawn is an error.
+void plot(const std::string& kind, const std::string& data, const std::string& png) {
+  if (const std::string error = util::draw_plot(kind, data, png); !error.empty())
+    throw std::runtime_error(error);
+  std::printf("wrote %s\n", png.c_str());
+}
+
+// --overlays: figures of evenly spaced frames and of the fitted tables, drawn from data
+// written to a temporary folder (removed after).
+void write_overlays(const Options& o, const model::FieldModel& field,
+                    const std::vector<eval::LabelledFrame>& frames,
+                    const eval::CalibrationFit& fit) {
+  const DataFolder data;
+  VisionPipeline pipeline(fit.calibration, beacon_table_from(field));
+  const int n = std::min(o.overlay_frames, o.frames);
+  for (int j = 0; j < n; ++j) {
+    const eval::LabelledFrame& f = frames[static_cast<size_t>(j * o.frames / n)];
+    const std::string stem = "frame_" + std::to_string(f.index);
+    plot("calibration-frame", eval::write_frame_figure_data(data.path(), stem, field, f, pipeline),
+         o.overlays + "/" + stem + ".png");
+  }
+  const std::string tables = data.path() + "/tables.csv";
+  eval::write_tables_csv(
+      tables, {{"ball", "area px", &fit.ball_samples, &fit.calibration.ball_area},
+               {"beacon", "area px", &fit.beacon_samples, &fit.calibration.beacon_area},
+               {"goal", "box height px", &fit.goal_samples, &fit.calibration.goal_height}});
+  plot("calibration-tables", tables, o.overlays + "/tables.png");
 }
 
 int run(const Options& o, const std::string& command) {
@@ -164,29 +219,7 @@ int run(const Options& o, const std::string& command) {
               static_cast<unsigned long long>(o.seed), header.c_str());
   std::printf("\n");
 
-  // overlays: evenly spaced frames, and the tables
-  if (!o.overlays.empty()) {
-    VisionPipeline pipeline(fit.calibration, beacon_table_from(field));
-    const int n = std::min(o.overlay_frames, o.frames);
-    for (int j = 0; j < n; ++j) {
-      const eval::LabelledFrame& f = frames[static_cast<size_t>(j * o.frames / n)];
-      const std::string path = o.overlays + "/frame_" + std::to_string(f.index) + ".png";
-      if (!eval::write_png(path, eval::frame_panel(field, f, pipeline)))
-        throw InputError(path + ": cannot be written");
-      std::printf("wrote %s\n", path.c_str());
-    }
-    cv::Mat plots;
-    cv::hconcat(
-        std::vector<cv::Mat>{
-            eval::table_plot("ball", fit.ball_samples, fit.calibration.ball_area, "area px"),
-            eval::table_plot("beacon", fit.beacon_samples, fit.calibration.beacon_area, "area px"),
-            eval::table_plot("goal", fit.goal_samples, fit.calibration.goal_height,
-                             "box height px")},
-        plots);
-    if (!eval::write_png(o.overlays + "/tables.png", plots))
-      throw InputError(o.overlays + "/tables.png: cannot be written");
-    std::printf("wrote %s/tables.png\n", o.overlays.c_str());
-  }
+  if (!o.overlays.empty()) write_overlays(o, field, frames, fit);
   return 0;
 }
 
@@ -212,14 +245,7 @@ int do_main(int argc, char** argv) {
   app.add_option("--overlays", o.overlays, "folder for overlay PNGs (created)");
   app.add_option("--overlay-frames", o.overlay_frames, "frames drawn into the overlay folder")
       ->check(CLI::Range(1, 1000));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "quadsoccer-calibrate: error: %s\n", e.what());
-    return 2;
-  }
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-calibrate")) return *rc;
   try {
     return run(o, command_line(argc, argv));
   } catch (const config::ConfigError& e) {
@@ -228,6 +254,9 @@ int do_main(int argc, char** argv) {
     std::fprintf(stderr, "quadsoccer-calibrate: error: %s\n", e.what());
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "quadsoccer-calibrate: error: %s\n", e.what());
+  } catch (const std::runtime_error& e) {  // the calibration is written; a figure is not
+    std::fprintf(stderr, "quadsoccer-calibrate: error: %s\n", e.what());
+    return 1;
   }
   return 2;
 }

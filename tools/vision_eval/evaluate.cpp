@@ -331,4 +331,56 @@ void AccuracyReport::print(std::FILE* out, const std::string& title) const {
       false_by_kind_[PerceptMatch::kPlayer]);
 }
 
+namespace {
+nlohmann::json spread_json(const Spread& s) {
+  return {{"n", s.n}, {"median", s.median}, {"p95", s.p95}};
+}
+}  // namespace
+
+nlohmann::json AccuracyReport::to_json() const {
+  nlohmann::json bins = nlohmann::json::array();
+  bins.push_back({{"min_px", 0},
+                  {"max_px", 0},
+                  {"frames", ball_invisible_frames_},
+                  {"ball_percepts", ball_invisible_detections_}});
+  for (size_t b = 0; b + 1 < kBallBins.size(); ++b) {
+    const BallBin& k = ball_bins_[b];
+    bins.push_back({{"min_px", kBallBins[b]},
+                    {"max_px", b + 2 < kBallBins.size() ? nlohmann::json(kBallBins[b + 1] - 1)
+                                                        : nlohmann::json(nullptr)},
+                    {"frames", k.frames},
+                    {"ball_percepts", k.detections},
+                    {"correct", k.correct}});
+  }
+  const auto errors = [](const Spread& azimuth, const Spread& distance) {
+    return nlohmann::json{{"azimuth_deg", spread_json(azimuth)},
+                          {"distance_rel", spread_json(distance)}};
+  };
+  return {
+      {"frames", frames_},
+      {"ball_bins", bins},
+      {"ball_recall_20px", ball_recall(20)},
+      {"ball_precision", ball_precision()},
+      {"ball_all", errors(ball_azimuth_deg(false), ball_distance_rel(false))},
+      {"ball_whole", errors(ball_azimuth_deg(true), ball_distance_rel(true))},
+      {"beacon_all", errors(beacon_azimuth_deg(false), beacon_distance_rel(false))},
+      {"beacon_whole", errors(beacon_azimuth_deg(true), beacon_distance_rel(true))},
+      {"goal", errors(goal_azimuth_deg(false), goal_distance_rel())},
+      {"goal_azimuth_visible_deg", spread_json(goal_azimuth_deg(true))},
+      {"beacon_percepts", beacon_percepts_},
+      {"beacon_matched", beacon_matched_},
+      {"beacon_identity", beacon_identity()},
+      {"beacon_recall_whole", beacons_whole_ ? 1.0 * beacons_whole_found_ / beacons_whole_ : 0.0},
+      {"goal_percepts", goal_percepts_},
+      {"goal_matched", goal_matched_},
+      {"goal_identity", goal_identity()},
+      {"goal_recall_100px", goals_big_ ? 1.0 * goals_big_found_ / goals_big_ : 0.0},
+      {"false_objects_per_frame", false_objects_per_frame()},
+      {"false_objects",
+       {{"ball", false_by_kind_[PerceptMatch::kBall]},
+        {"beacon", false_by_kind_[PerceptMatch::kBeacon]},
+        {"goal", false_by_kind_[PerceptMatch::kGoal]},
+        {"player", false_by_kind_[PerceptMatch::kPlayer]}}}};
+}
+
 }  // namespace qs::vision::eval

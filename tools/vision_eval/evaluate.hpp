@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,8 @@ class AccuracyReport {
 
   // Markdown tables of every figure, titled `title`.
   void print(std::FILE* out, const std::string& title) const;
+  // The same figures as one JSON object (shares 0..1, errors in deg and as fractions).
+  nlohmann::json to_json() const;
 
  private:
   struct Errors {

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/overlay.hpp"
@@ -48,48 +52,78 @@ cv::Mat frame_panel(const model::FieldModel& field, const LabelledFrame& f,
   return out;
 }
 
-cv::Mat table_plot(const std::string& title, const std::vector<TableSample>& samples,
-                   const DistanceTable& table, const std::string& feature_name) {
-  const int w = 420, h = 320, l = 50, r = 10, t = 28, b = 40;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  double f0 = 1e9, f1 = 0, d0 = 1e9, d1 = 0;
-  auto extend = [&](double f, double d) {
-    f0 = std::min(f0, f), f1 = std::max(f1, f), d0 = std::min(d0, d), d1 = std::max(d1, d);
-  };
-  for (const TableSample& s : samples) extend(s.feature, s.distance);
-  for (const DistanceTable::Point& p : table.points) extend(p.feature, p.distance);
-  if (!(f1 > f0) || !(d1 > d0)) return img;
-  auto px = [&](double f, double d) {
-    const double x = std::log(f / f0) / std::log(f1 / f0), y = std::log(d / d0) / std::log(d1 / d0);
-    return cv::Point(l + static_cast<int>(x * (w - l - r)),
-                     h - b - static_cast<int>(y * (h - t - b)));
-  };
-  cv::rectangle(img, {l, t}, {w - r, h - b}, cv::Scalar(0, 0, 0), 1);
-  for (const TableSample& s : samples)
-    cv::circle(img, px(s.feature, s.distance), 1, cv::Scalar(200, 120, 0), -1);
-  for (size_t i = 1; i < table.points.size(); ++i)
-    cv::line(img, px(table.points[i - 1].feature, table.points[i - 1].distance),
-             px(table.points[i].feature, table.points[i].distance), cv::Scalar(0, 0, 220), 2,
-             cv::LINE_AA);
-  for (const DistanceTable::Point& p : table.points)
-    cv::circle(img, px(p.feature, p.distance), 3, cv::Scalar(0, 0, 220), -1);
-  char text[200];
-  std::snprintf(text, sizeof text, "%s %.3g..%.3g (log)", feature_name.c_str(), f0, f1);
-  cv::putText(img, text, {l, h - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
-  std::snprintf(text, sizeof text, "%s: %zu samples, distance %.2f..%.2f m (log)", title.c_str(),
-                samples.size(), d0, d1);
-  cv::putText(img, text, {8, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
-  return img;
-}
-
 bool write_png(const std::string& path, const cv::Mat& image) {
   try {
     return cv::imwrite(path, image);
   } catch (const cv::Exception&) {
     return false;
   }
+}
+
+namespace {
+std::string hex_rgb(const cv::Vec3b& bgr) {
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", bgr[2], bgr[1], bgr[0]);
+  return text;
+}
+}  // namespace
+
+std::string write_frame_figure_data(const std::string& dir, const std::string& stem,
+                                    const model::FieldModel& field, const LabelledFrame& f,
+                                    VisionPipeline& pipeline) {
+  constexpr int k = 3;  // the pipeline's boxes and labels need the magnification
+  const cv::Mat bgr = yuyv_to_bgr(f.pixels.data(), f.width, f.height);
+  pipeline.process(f.view(), f.truth.camera);
+  const std::pair<std::string, cv::Mat> images[] = {
+      {"camera", bgr},
+      {"wanted", class_image_to_bgr(ideal_classes(field, f))},
+      {"pipeline", draw_percepts(bgr, pipeline, k)}};
+  nlohmann::json panels = nlohmann::json::array();
+  const char* titles[] = {"camera image", "wanted segmentation (label image)",
+                          "pipeline: opened segmentation, objects"};
+  for (size_t i = 0; i < std::size(images); ++i) {
+    const std::string name = stem + "_" + images[i].first + ".png";
+    if (!write_png(dir + "/" + name, images[i].second))
+      throw std::runtime_error(dir + "/" + name + ": cannot be written");
+    panels.push_back({{"title", titles[i]}, {"image", name}});
+  }
+  nlohmann::json classes = nlohmann::json::array();
+  for (Colour c : kAllColours)
+    classes.push_back({{"name", colour_name(c)}, {"colour", hex_rgb(display_bgr(c))}});
+  classes.push_back({{"name", "no class"}, {"colour", "#000000"}});
+  char title[160];
+  std::snprintf(title, sizeof title, "frame %d: camera %.2f m high, tilt %.0f deg", f.index,
+                f.truth.camera.height, f.truth.camera.tilt * 180 / 3.14159265358979);
+  const std::string path = dir + "/" + stem + ".json";
+  std::ofstream out(path);
+  out << nlohmann::json{{"title", title},
+                        {"width_px", f.width},
+                        {"height_px", f.height},
+                        {"panels", panels},
+                        {"classes", classes}}
+             .dump(1)
+      << "\n";
+  if (!out) throw std::runtime_error(path + ": cannot be written");
+  return path;
+}
+
+void write_tables_csv(const std::string& path, const std::vector<TableFigure>& tables) {
+  std::ofstream out(path);
+  out << "table,feature_name,kind,feature,distance_m\n";
+  char line[160];
+  for (const TableFigure& t : tables) {
+    for (const TableSample& s : *t.samples) {
+      std::snprintf(line, sizeof line, "%s,%s,sample,%.6g,%.6g\n", t.name.c_str(),
+                    t.feature.c_str(), s.feature, s.distance);
+      out << line;
+    }
+    for (const DistanceTable::Point& p : t.table->points) {
+      std::snprintf(line, sizeof line, "%s,%s,fitted,%.6g,%.6g\n", t.name.c_str(),
+                    t.feature.c_str(), p.feature, p.distance);
+      out << line;
+    }
+  }
+  if (!out) throw std::runtime_error(path + ": cannot be written");
 }
 
 }  // namespace qs::vision::eval

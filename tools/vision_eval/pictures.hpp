@@ -1,5 +1,6 @@
 // Pictures of labelled frames and fitted tables for people checking a calibration or the
-// accuracy figures (quadsoccer-calibrate --overlays, vision_accuracy --failures). OpenCV.
+// accuracy figures (quadsoccer-calibrate --overlays, vision_accuracy --failures): OpenCV
+// panels, and the data of the calibration figures that scripts/qs_plot.py draws.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -18,11 +19,26 @@ namespace qs::vision::eval {
 cv::Mat frame_panel(const model::FieldModel& field, const LabelledFrame& frame,
                     VisionPipeline& pipeline, const std::string& note = "");
 
-// Log-log plot of table samples (dots) and the fitted table (line), titled.
-cv::Mat table_plot(const std::string& title, const std::vector<TableSample>& samples,
-                   const DistanceTable& table, const std::string& feature_name);
-
 // Writes a PNG; false if OpenCV cannot.
 bool write_png(const std::string& path, const cv::Mat& image);
+
+// The data of one frame's calibration figure (scripts/qs_plot.py calibration-frame): the
+// camera image, the segmentation its labels ask for and the pipeline's opened segmentation
+// with its objects, as PNGs <stem>_camera.png ..., and <stem>.json naming them with the
+// colour classes' legend, all in `dir`. Runs `pipeline` on the frame; returns the JSON's
+// path; throws std::runtime_error naming a file it cannot write.
+std::string write_frame_figure_data(const std::string& dir, const std::string& stem,
+                                    const model::FieldModel& field, const LabelledFrame& frame,
+                                    VisionPipeline& pipeline);
+
+// One fitted distance table and its samples, for write_tables_csv.
+struct TableFigure {
+  std::string name;     // "ball"
+  std::string feature;  // "area px"
+  const std::vector<TableSample>* samples;
+  const DistanceTable* table;
+};
+// The CSV of scripts/qs_plot.py calibration-tables; throws std::runtime_error naming it.
+void write_tables_csv(const std::string& path, const std::vector<TableFigure>& tables);
 
 }  // namespace qs::vision::eval

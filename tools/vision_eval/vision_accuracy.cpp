@@ -5,6 +5,7 @@
 //   vision_accuracy [--frames 500] [--seed 1000] [--source DIR] [--robot FILE]
 //                   [--field F --calibration C]...   (default: both lightings of deploy/)
 //                   [--failures DIR]   (panels of frames with false objects, missed balls)
+//                   [--json]   (the figures as one JSON object on stdout, the tables on stderr)
 //
 // The seed must differ from the one the calibration was fitted with (its header's "fitted:
 // seed N" line): frames depend on (seed, index) only, so another seed shares no frame with
@@ -22,6 +23,8 @@
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
 #include "common/model/robot_model.hpp"
+#include "common/util/cli.hpp"
+#include "common/util/json_stdout.hpp"
 #include "services/robot/vision/pipeline.hpp"
 #include "tools/vision_eval/dataset.hpp"
 #include "tools/vision_eval/evaluate.hpp"
@@ -52,18 +55,23 @@ long long fitted_seed(const std::string& path) {
 
 // Per colour: share of its labelled pixels that carry its bit after the opening, and
 // share of other pixels (background included) that carry it.
-void print_pixels(const std::vector<int64_t>& own, const std::vector<int64_t>& own_hit,
-                  const std::vector<int64_t>& other_hit, int64_t total) {
+nlohmann::json print_pixels(const std::vector<int64_t>& own, const std::vector<int64_t>& own_hit,
+                            const std::vector<int64_t>& other_hit, int64_t total) {
+  nlohmann::json out = nlohmann::json::object();
   std::printf("\nPixels after classification and opening (label image as truth):\n\n");
   std::printf(
       "| colour | labelled px | with its bit %% | other px with the bit %% "
       "|\n|---|---:|---:|---:|\n");
   for (Colour c : kAllColours) {
     const size_t k = static_cast<size_t>(colour_index(c));
+    const double with_bit = own[k] ? 1.0 * own_hit[k] / own[k] : 0.0;
+    const double others = total - own[k] ? 1.0 * other_hit[k] / (total - own[k]) : 0.0;
     std::printf("| %s | %lld | %.1f | %.3f |\n", colour_name(c), static_cast<long long>(own[k]),
-                own[k] ? 100.0 * own_hit[k] / own[k] : 0.0,
-                total - own[k] ? 100.0 * other_hit[k] / (total - own[k]) : 0.0);
+                100 * with_bit, 100 * others);
+    out[colour_name(c)] = {
+        {"labelled_px", own[k]}, {"with_its_bit", with_bit}, {"other_px_with_the_bit", others}};
   }
+  return out;
 }
 
 struct Run {
@@ -75,7 +83,8 @@ struct Run {
   int max_failures = 24;
 };
 
-void run_one(const Run& r) {
+// Prints the lighting's tables; returns the same figures as JSON.
+nlohmann::json run_one(const Run& r) {
   const int frames = r.frames;
   const uint64_t seed = r.seed;
   const model::FieldModel field = model::load_field_model(r.field_path);
@@ -106,7 +115,7 @@ void run_one(const Run& r) {
     const std::string failed = report.add(f, p);
     if (!failed.empty() && !r.failures.empty() && failures_written < r.max_failures) {
       const std::string path = r.failures + "/" + lighting + "_" + std::to_string(i) + ".png";
-      std::fprintf(stderr, "frame %d: %s -> %s\n", i, failed.c_str(), path.c_str());
+      spdlog::info("vision_accuracy: frame {}: {} -> {}", i, failed, path);
       if (!eval::write_png(path, eval::frame_panel(field, f, pipeline, failed)))
         throw InputError(path + ": cannot be written");
       ++failures_written;
@@ -130,12 +139,20 @@ void run_one(const Run& r) {
   }
   report.print(stdout, std::string(lighting) + " (" + r.field + ", " + r.calibration + ", seed " +
                            std::to_string(seed) + ")");
-  print_pixels(own, own_hit, other_hit, total);
+  const nlohmann::json pixels = print_pixels(own, own_hit, other_hit, total);
   const eval::Spread t = eval::spread_of(vision_us);
   std::printf(
       "\nvision time per frame on these frames: median %.1f us, p95 %.1f us (not a timed "
       "benchmark: see vision_bench)\n",
       t.median, t.p95);
+  nlohmann::json j = {{"lighting", lighting},
+                      {"field", r.field},
+                      {"calibration", r.calibration},
+                      {"seed", seed},
+                      {"pixels", pixels},
+                      {"vision_us", {{"median", t.median}, {"p95", t.p95}}}};
+  j.update(report.to_json());
+  return j;
 }
 
 int do_main(int argc, char** argv) {
@@ -145,6 +162,7 @@ int do_main(int argc, char** argv) {
   std::string robot = "deploy/robots/quadruped.yaml";
   std::vector<std::string> fields, calibrations;
   std::string failures;
+  bool json = false;
   CLI::App app{"vision_accuracy: the vision against ground truth on rendered frames, per lighting"};
   app.add_option("--frames", frames, "frames per lighting")->check(CLI::Range(1, 1000000));
   app.add_option("--seed", seed, "data set seed (not the calibration's)");
@@ -156,14 +174,9 @@ int do_main(int argc, char** argv) {
   app.add_option(
       "--failures", failures,
       "folder (created) for panels of frames with false objects, missed balls, wrong ids");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "vision_accuracy: error: %s\n", e.what());
-    return 2;
-  }
+  app.add_flag("--json", json, qs::util::kJsonFlagHelp);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "vision_accuracy")) return *rc;
+  const qs::util::JsonStdout json_stdout(json);
   if (fields.size() != calibrations.size()) {
     std::fprintf(stderr, "vision_accuracy: error: give as many --calibration as --field\n");
     return 2;
@@ -182,6 +195,7 @@ int do_main(int argc, char** argv) {
       if (ec || !std::filesystem::is_directory(failures))
         throw InputError(failures + ": cannot create the folder");
     }
+    nlohmann::json lightings = nlohmann::json::array();
     for (size_t i = 0; i < fields.size(); ++i) {
       Run r;
       r.field = fields[i];
@@ -192,9 +206,13 @@ int do_main(int argc, char** argv) {
       r.frames = frames;
       r.seed = seed;
       r.failures = failures;
-      run_one(r);
+      lightings.push_back(run_one(r));
     }
-    return 0;
+    const nlohmann::json out = {{"program", "vision_accuracy"},
+                                {"frames", frames},
+                                {"seed", seed},
+                                {"lightings", lightings}};
+    return json_stdout.print(out) ? 0 : 1;
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "vision_accuracy: error: %s\n", e.what());
   } catch (const InputError& e) {

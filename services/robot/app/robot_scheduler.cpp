@@ -1,5 +1,7 @@
 #include "services/robot/app/robot_scheduler.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -34,12 +36,14 @@ RobotScheduler::RobotScheduler(RobotNode& node, OnboardProgram& program, double 
 RobotScheduler::~RobotScheduler() { stop_threads(); }
 
 bool RobotScheduler::join() {
-  std::cout << who() << ": waiting for the simulator on domain " << node_.domain_id() << std::endl;
+  spdlog::info("{}: waiting for the simulator on domain {}", who(), node_.domain_id());
   const auto game = node_.wait_for_game();
   if (!game) return false;
   lockstep_ = game->clock == qs_msg_CLOCK_MODE_LOCKSTEP;
+  spdlog::debug("{}: first game state: tick {}, phase {}, {} robots", who(), game->tick,
+                static_cast<int>(game->phase), game->robots_total);
   node_.open_streams(lockstep_);
-  std::cout << who() << ": joined (" << (lockstep_ ? "lockstep" : "real time") << ")" << std::endl;
+  spdlog::info("{}: joined ({})", who(), lockstep_ ? "lockstep" : "real time");
   return true;
 }
 
@@ -85,11 +89,9 @@ void RobotScheduler::monitoring_loop() {
     const Watchdog::Warnings w =
         watchdog.check(steady_ns(), last_tick_steady_ns_, last_frame_steady_ns_);
     if (w.body_silent)
-      std::cout << who() << ": warning: no body sensors for 1 s (simulator gone or paused?)"
-                << std::endl;
+      spdlog::warn("{}: warning: no body sensors for 1 s (simulator gone or paused?)", who());
     if (w.vision_silent)
-      std::cout << who() << ": warning: vision produced nothing for 2 s while the body runs"
-                << std::endl;
+      spdlog::warn("{}: warning: vision produced nothing for 2 s while the body runs", who());
   }
 }
 
@@ -103,14 +105,15 @@ void RobotScheduler::stop_threads() {
 void RobotScheduler::say_unreproducible(const std::string& what) {
   if (counts_.deadline_hit) return;
   counts_.deadline_hit = true;
-  std::cout << who() << ": warning: " << what
-            << " did not arrive in time; acting without it, so this "
-            << "lockstep match no longer follows from its seed alone" << std::endl;
+  spdlog::warn(
+      "{}: warning: {} did not arrive in time; acting without it, so this lockstep match no "
+      "longer follows from its seed alone",
+      who(), what);
 }
 
 void RobotScheduler::run() {
   start_threads();
-  std::cout << who() << ": threads: " << schedule_ << std::endl;
+  spdlog::info("{}: threads: {}", who(), schedule_);
   qs_msg_BodySensors sensors;
   CameraImage frame;
   const auto on_event = [&](const qs_msg_RefereeEvent& e) { program_.on_event(e); };
@@ -153,8 +156,7 @@ void RobotScheduler::run() {
   }
   stop_threads();
   if (!node_.flush(2000ms))
-    std::cout << who() << ": warning: not every reader acknowledged the last samples within 2 s"
-              << std::endl;
+    spdlog::warn("{}: warning: not every reader acknowledged the last samples within 2 s", who());
 }
 
 void RobotScheduler::act_once(const qs_msg_BodySensors& sensors) {

@@ -17,9 +17,10 @@ target_include_directories(qs_locomotion PUBLIC $<BUILD_INTERFACE:${PROJECT_SOUR
 target_link_libraries(qs_locomotion PUBLIC qs_model qs_config Eigen3::Eigen)
 target_compile_options(qs_locomotion PRIVATE ${QS_WARNINGS})
 
-# gait_stability: prints the stability table and draws docs/gait_stability.png
+# gait_stability: prints the stability table and draws docs/img/gait_stability.png
+# (matplotlib, scripts/qs_plot.py)
 add_executable(gait_stability tools/gait_stability.cpp)
-target_link_libraries(gait_stability PRIVATE qs_locomotion qs_opencv CLI11::CLI11)
+target_link_libraries(gait_stability PRIVATE qs_locomotion CLI11::CLI11)
 target_compile_options(gait_stability PRIVATE ${QS_WARNINGS})
 set_target_properties(gait_stability PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

@@ -1,5 +1,7 @@
 #include "services/robot/strategy/strategy.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -51,6 +53,22 @@ std::map<Team, std::vector<std::string>> team_rule_names(const config::MatchConf
     // a team library's predicates and roles may appear in the rules: load them with it
     const std::shared_ptr<const TeamRegistry> library = load_team_library(t.library);
     for (const Rule& r : load_rule_set(t.rules, library.get()).rules) out[team].push_back(r.name);
+  }
+  return out;
+}
+
+std::map<Team, std::vector<std::string>> team_role_names(const config::MatchConfig& m,
+                                                         bool lenient) {
+  std::map<Team, std::vector<std::string>> out;
+  for (const Team team : {Team::kRed, Team::kBlue}) {
+    const std::string& library = (team == Team::kRed ? m.red : m.blue).library;
+    if (library.empty()) continue;
+    try {
+      if (const auto registry = load_team_library(library)) out[team] = registry->role_names();
+    } catch (const config::ConfigError& e) {
+      if (!lenient) throw;
+      spdlog::warn("{} team's roles left unnamed: {}", team_name(team), e.what());
+    }
   }
   return out;
 }

@@ -55,6 +55,13 @@ std::string weights_file(const std::string& weights_dir, const RobotKey& robot);
 // and for a bad rule file, throws config::ConfigError naming the file.
 std::map<Team, std::vector<std::string>> team_rule_names(const config::MatchConfig& m,
                                                          bool lenient);
+// The role names of each team that plays a team library (teams.<colour>.library): every
+// role value in order, the built-in ones first, then the library's (TeamRegistry::
+// role_names), so a role index in RobotStatus reads by its name. A library that cannot be
+// loaded here is left out with a warning when `lenient` (a recording made elsewhere);
+// otherwise throws config::ConfigError naming it.
+std::map<Team, std::vector<std::string>> team_role_names(const config::MatchConfig& m,
+                                                         bool lenient);
 
 struct StrategyParams {
   WorldModelParams world;

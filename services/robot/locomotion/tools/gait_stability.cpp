@@ -1,20 +1,24 @@
 // gait_stability: the static stability margin of every gait over one cycle, with and
 // without the lateral sway. Prints the parameters and a Markdown table, and draws margin
-// against phase for each gait into a PNG (default docs/gait_stability.png).
+// against phase for each gait into a PNG (default docs/img/gait_stability.png) with
+// matplotlib (scripts/qs_plot.py) from a CSV of the curves (kept with --data FILE).
 //
-//   gait_stability [--robot deploy/robots/quadruped.yaml] [--out docs/gait_stability.png]
+//   gait_stability [--robot deploy/robots/quadruped.yaml] [--out docs/img/gait_stability.png]
+//                  [--data FILE.csv]
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "common/util/cli.hpp"
+#include "common/util/plot.hpp"
 #include "services/robot/locomotion/gait_limits.hpp"
 #include "services/robot/locomotion/gait_pattern.hpp"
 #include "services/robot/locomotion/stability.hpp"
@@ -50,71 +54,39 @@ void print_table(const std::vector<Row>& rows, const GaitParameters& params) {
   }
 }
 
-void draw(const std::vector<Row>& rows, const std::string& path) {
-  const int cols = 3, panel_w = 420, panel_h = 270, margin_l = 52, margin_b = 34, margin_t = 26;
-  const int grid_rows = static_cast<int>((rows.size() + cols - 1) / cols);
-  cv::Mat img(grid_rows * panel_h + 40, cols * panel_w, CV_8UC3, cv::Scalar(255, 255, 255));
-  double lo = 0.0, hi = 0.0;
+// The margin against phase of every gait, as CSV for scripts/qs_plot.py.
+void write_data(const std::vector<Row>& rows, const std::string& path) {
+  std::ofstream out(path);
+  out << "gait,sway_mm,phase,margin_mm,margin_no_sway_mm\n";
+  char line[160];
   for (const Row& r : rows)
     for (const auto& s : r.profile.samples) {
-      lo = std::min({lo, s.margin, s.margin_no_sway});
-      hi = std::max({hi, s.margin, s.margin_no_sway});
+      std::snprintf(line, sizeof line, "\"%s\",%.2f,%.4f,%.3f,%.3f\n", r.name.c_str(),
+                    1e3 * std::abs(r.pattern.sway_amplitude()), s.phase, 1e3 * s.margin,
+                    1e3 * s.margin_no_sway);
+      out << line;
     }
-  lo = std::floor(lo * 1e3 / 5.0) * 5.0;
-  hi = std::ceil(hi * 1e3 / 5.0) * 5.0;
-  const cv::Scalar ink(40, 40, 40), grid(225, 225, 225), sway(200, 90, 20), plain(60, 60, 220);
-  const auto font = cv::FONT_HERSHEY_SIMPLEX;
-  cv::putText(img,
-              "static stability margin (mm) vs phase: blue = with sway, red dashed = without sway",
-              {12, grid_rows * panel_h + 26}, font, 0.5, ink, 1, cv::LINE_AA);
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const int ox = static_cast<int>(i % cols) * panel_w, oy = static_cast<int>(i / cols) * panel_h;
-    const int x0 = ox + margin_l, x1 = ox + panel_w - 14, y0 = oy + margin_t,
-              y1 = oy + panel_h - margin_b;
-    const auto X = [&](double phase) {
-      return static_cast<int>(std::lround(x0 + phase * (x1 - x0)));
-    };
-    const auto Y = [&](double mm) {
-      return static_cast<int>(std::lround(y1 - (mm - lo) / (hi - lo) * (y1 - y0)));
-    };
-    // grid: quarter instants and 5 mm steps
-    for (double mm = lo; mm <= hi + 1e-9; mm += 5.0) {
-      cv::line(img, {x0, Y(mm)}, {x1, Y(mm)}, mm == 0.0 ? ink : grid, 1);
-      char t[16];
-      std::snprintf(t, sizeof t, "%.0f", mm);
-      cv::putText(img, t, {ox + 18, Y(mm) + 4}, font, 0.35, ink, 1, cv::LINE_AA);
-    }
-    for (int k = 0; k <= 4; ++k) {
-      cv::line(img, {X(0.25 * k), y0}, {X(0.25 * k), y1}, grid, 1);
-      static const char* labels[] = {"0", "T/4", "T/2", "3T/4", "T"};
-      cv::putText(img, labels[k], {X(0.25 * k) - 8, y1 + 16}, font, 0.35, ink, 1, cv::LINE_AA);
-    }
-    cv::rectangle(img, {x0, y0}, {x1, y1}, ink, 1);
-    const Row& r = rows[i];
-    char title[96];
-    std::snprintf(title, sizeof title, "%s  (a = %.1f mm)", r.name.c_str(),
-                  1e3 * std::abs(r.pattern.sway_amplitude()));
-    cv::putText(img, title, {x0, oy + 18}, font, 0.45, ink, 1, cv::LINE_AA);
-    // curves; a sample at phase 1 closes the cycle
-    const auto& s = r.profile.samples;
-    for (size_t j = 0; j < s.size(); ++j) {
-      const size_t n = (j + 1) % s.size();
-      const double p0 = s[j].phase, p1 = n == 0 ? 1.0 : s[n].phase;
-      if ((j / 4) % 2 == 0)  // dashes of four samples
-        cv::line(img, {X(p0), Y(1e3 * s[j].margin_no_sway)}, {X(p1), Y(1e3 * s[n].margin_no_sway)},
-                 plain, 2, cv::LINE_AA);
-      cv::line(img, {X(p0), Y(1e3 * s[j].margin)}, {X(p1), Y(1e3 * s[n].margin)}, sway, 2,
-               cv::LINE_AA);
-    }
-  }
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+// The figure (matplotlib): from `data` if given (kept), else from a temporary file.
+void draw(const std::vector<Row>& rows, const std::string& png, const std::string& data) {
+  const std::string csv = data.empty() ? (std::filesystem::temp_directory_path() /
+                                          ("gait_stability_" + std::to_string(getpid()) + ".csv"))
+                                             .string()
+                                       : data;
+  write_data(rows, csv);
+  const std::string error = util::draw_plot("gait-stability", csv, png);
+  if (data.empty()) std::filesystem::remove(csv);
+  if (!error.empty()) throw std::runtime_error(error);
 }
 
 int do_main(int argc, char** argv) {
   CLI::App app{"Static stability margin of each gait over a cycle, with and without sway"};
-  std::string robot, out = "docs/gait_stability.png";
+  std::string robot, out = "docs/img/gait_stability.png", data;
   app.add_option("--robot", robot, "robot file (deploy/robots/*.yaml); default: built-in model");
   app.add_option("--out", out, "PNG to write");
+  app.add_option("--data", data, "keep the plotted curves in this CSV (default: none kept)");
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "gait_stability")) return *rc;
 
   const model::RobotModel model =
@@ -170,7 +142,7 @@ int do_main(int argc, char** argv) {
       2 * M_PI * std::sqrt(geo.com_height / params.gravity));
   std::printf("worst IK residual over all cycles: %.2g m\n\n", worst_ik);
   print_table(rows, params);
-  draw(rows, out);
+  draw(rows, out, data);
   std::printf("\nwrote %s\n", out.c_str());
   return 0;
 }

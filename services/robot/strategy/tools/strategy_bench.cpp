@@ -11,7 +11,8 @@
 //     robot model; go_to_ball and kicker: how often and how fast they kick, how well the
 //     kicker aims at the goal; the cost of Strategy::update.
 //
-// Usage: strategy_bench [poses=200] [seed=1]
+// Usage: strategy_bench [poses=200] [seed=1] [--json]   (--json: the figures as one JSON
+// object on stdout, the lines on stderr)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,8 @@
 #include <numbers>
 #include <vector>
 
+#include "common/util/cli.hpp"
+#include "common/util/json_stdout.hpp"
 #include "common/util/stats.hpp"
 #include "services/robot/strategy/strategy.hpp"
 #include "services/robot/strategy/test/synthetic_world.hpp"
@@ -42,7 +45,16 @@ double mean(const std::vector<double>& v) {
   return s / static_cast<double>(v.size());
 }
 
-void print(const char* what, const Errors& e) {
+void print(const char* what, const Errors& e, nlohmann::json& out) {
+  out.push_back(
+      {{"what", what},
+       {"position_error_m",
+        {{"mean", mean(e.position)},
+         {"p50", percentile(e.position, 0.5)},
+         {"p95", percentile(e.position, 0.95)},
+         {"max", percentile(e.position, 1.0)}}},
+       {"heading_error_rad", {{"mean", mean(e.heading)}, {"p95", percentile(e.heading, 0.95)}}},
+       {"sigma_m_mean", mean(e.sigma)}});
   std::printf(
       "%-34s pos err m: mean %.3f  p50 %.3f  p95 %.3f  max %.3f | heading err rad: mean %.3f  p95 "
       "%.3f | "
@@ -51,7 +63,7 @@ void print(const char* what, const Errors& e) {
       percentile(e.position, 1.0), mean(e.heading), percentile(e.heading, 0.95), mean(e.sigma));
 }
 
-void closed_loop(const char* role, int trials, Rng& rng) {
+void closed_loop(const char* role, int trials, Rng& rng, nlohmann::json& out) {
   const model::FieldModel field = model::default_field_model();
   const std::string rules =
       (std::filesystem::temp_directory_path() / (std::string("strategy_bench_") + role + ".yaml"))
@@ -96,9 +108,20 @@ void closed_loop(const char* role, int trials, Rng& rng) {
       "\n%-11s Strategy::update %.1f us of CPU per call on average (100 calls/s, 14.3 frames/s, "
       "%.0f s simulated, synthetic camera included)\n",
       "", update_ns / 1000.0 / static_cast<double>(calls), seconds);
+  out[role] = {{"trials", trials},
+               {"kicked", kicked},
+               {"time_to_kick_s",
+                {{"p50", times.empty() ? 0.0 : percentile(times, 0.5)},
+                 {"p95", times.empty() ? 0.0 : percentile(times, 0.95)}}},
+               {"update_cpu_us", update_ns / 1000.0 / static_cast<double>(calls)},
+               {"simulated_s", seconds}};
+  if (!aim.empty())
+    out[role]["kick_heading_error_rad"] = {{"p50", percentile(aim, 0.5)},
+                                           {"p95", percentile(aim, 0.95)}};
 }
 
-int do_main(int poses, uint64_t seed) {
+nlohmann::json do_main(int poses, uint64_t seed) {
+  nlohmann::json localisation = nlohmann::json::array(), loop = nlohmann::json::object();
   const model::FieldModel field = model::default_field_model();
   Rng rng(seed);
   const std::vector<double> checkpoints = {1.0, 2.0, 4.0, 6.0};
@@ -184,11 +207,11 @@ int do_main(int poses, uint64_t seed) {
   for (size_t i = 0; i < checkpoints.size(); ++i) {
     char what[64];
     std::snprintf(what, sizeof what, "standing, after %.0f s from uniform", checkpoints[i]);
-    print(what, at[i]);
+    print(what, at[i], localisation);
   }
-  print("walking 10 s, odometry +10 %", walking);
-  print("then blocked 6 s, odometry 5 cm/s", blocked);
-  print("then blind 5 s walking, exact odo", blind);
+  print("walking 10 s, odometry +10 %", walking, localisation);
+  print("then blocked 6 s, odometry 5 cm/s", blocked, localisation);
+  print("then blind 5 s walking, exact odo", blind, localisation);
   std::printf("within 2 sigma: blocked %.0f %%, blind %.0f %%\n",
               100.0 * static_cast<double>(blocked_in_2sigma) / poses,
               100.0 * static_cast<double>(blind_in_2sigma) / poses);
@@ -199,20 +222,32 @@ int do_main(int poses, uint64_t seed) {
               checkpoints.back(), worst.x, worst.y, worst.theta, worst_error);
   std::printf("\nclosed loop: kinematic robot, still ball, random starts at least 0.4 m apart\n");
   const int trials = std::max(1, poses / 4);
-  closed_loop("go_to_ball", trials, rng);
-  closed_loop("kicker", trials, rng);
-  return 0;
+  closed_loop("go_to_ball", trials, rng, loop);
+  closed_loop("kicker", trials, rng, loop);
+  return {{"program", "strategy_bench"},
+          {"poses", poses},
+          {"seed", seed},
+          {"localisation", localisation},
+          {"within_2_sigma",
+           {{"blocked", static_cast<double>(blocked_in_2sigma) / poses},
+            {"blind", static_cast<double>(blind_in_2sigma) / poses}}},
+          {"world_modeller_update_cpu_us", update_ns / 1000.0 / static_cast<double>(updates)},
+          {"closed_loop", loop}};
 }
 
 }  // namespace
 }  // namespace qs::strategy
 
 int main(int argc, char** argv) {
-  const int poses = argc > 1 ? std::atoi(argv[1]) : 200;
-  const uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
-  if (poses < 1) {
-    std::fprintf(stderr, "usage: strategy_bench [poses >= 1] [seed]\n");
-    return 2;
-  }
-  return qs::strategy::do_main(poses, seed);
+  CLI::App app{"strategy_bench: self-localisation and closed-loop figures on synthetic data"};
+  int poses = 200;
+  uint64_t seed = 1;
+  bool json = false;
+  app.add_option("poses", poses, "random poses (closed loop: a quarter as many trials)")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("seed", seed, "random seed");
+  app.add_flag("--json", json, qs::util::kJsonFlagHelp);
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "strategy_bench")) return *rc;
+  const qs::util::JsonStdout json_stdout(json);
+  return json_stdout.print(qs::strategy::do_main(poses, seed)) ? 0 : 1;
 }

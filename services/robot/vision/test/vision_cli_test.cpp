@@ -46,6 +46,29 @@ Result run(const std::string& args) { return run_tool(QS_VISION_CLI, args); }
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
+// The log level: the calibration it chose is an info line on stderr; --quiet leaves stderr
+// empty, --verbose adds the debug line of what it found; stdout is the same JSON each time.
+TEST(VisionCli, QuietSilencesInfoLinesAndVerboseAddsDebugOnes) {
+  const std::string png = tmp("levels.png");
+  ASSERT_TRUE(cv::imwrite(png, render_scene_bgr(example_scene(2))));
+  const Result normal = run(png + " --tilt-deg -20");
+  const Result quiet = run(png + " --tilt-deg -20 --quiet");
+  const Result verbose = run(png + " --tilt-deg -20 --verbose");
+  std::remove(png.c_str());
+  ASSERT_EQ(normal.status, 0) << normal.err;
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  ASSERT_EQ(verbose.status, 0) << verbose.err;
+  EXPECT_NE(normal.err.find("quadsoccer-vision: calibration: "), std::string::npos) << normal.err;
+  EXPECT_EQ(normal.err.find("debug"), std::string::npos) << normal.err;
+  EXPECT_EQ(normal.err.find(" objects in "), std::string::npos) << normal.err;
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_NE(verbose.err.find("quadsoccer-vision: calibration: "), std::string::npos) << verbose.err;
+  EXPECT_NE(verbose.err.find(" objects in "), std::string::npos) << verbose.err;
+  EXPECT_EQ(quiet.out, normal.out);
+  EXPECT_EQ(verbose.out, normal.out);
+  EXPECT_EQ(run(png + " --quiet --verbose").status, 2);
+}
+
 TEST(VisionCli, PngInJsonOutWithOverlay) {
   const SceneSpec s = example_scene(2);
   const std::string png = tmp("scene.png"), overlay = tmp("overlay.png");
@@ -160,7 +183,7 @@ TEST(VisionCalibrateCli, BadFlagsAndFilesAreOneLineAndExit2) {
     const Result r = run_tool(QS_CALIBRATE_CLI, c.args);
     EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
-    EXPECT_EQ(r.err.rfind("quadsoccer-calibrate: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind("quadsoccer-calibrate: ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
   }
   std::remove(out.c_str());
@@ -201,6 +224,16 @@ TEST(VisionAccuracyCli, RefusesTheCalibrationsTrainingSeed) {
   const Result other = run_tool(QS_VISION_ACCURACY, args + " --seed 1000");
   EXPECT_EQ(other.status, 0) << other.err;
   EXPECT_NE(other.out.find("Ball recall at >= 20 visible px"), std::string::npos) << other.out;
+  // --json: the same figures as one object on stdout, the tables on stderr
+  const Result json = run_tool(QS_VISION_ACCURACY, args + " --seed 1000 --json");
+  ASSERT_EQ(json.status, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << json.out;
+  ASSERT_EQ(j.at("lightings").size(), 1u) << json.out;
+  EXPECT_EQ(j.at("lightings")[0].at("frames"), 3) << json.out;
+  EXPECT_EQ(j.at("lightings")[0].at("lighting"), "overhead") << json.out;
+  EXPECT_TRUE(j.at("lightings")[0].at("ball_precision").is_number()) << json.out;
+  EXPECT_NE(json.err.find("Ball recall at >= 20 visible px"), std::string::npos) << json.err;
 }
 
 TEST(VisionCli, ThroughTheWrapperStdoutIsJsonAndStderrNamesTheFittedCalibration) {

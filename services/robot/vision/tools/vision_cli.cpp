@@ -25,6 +25,7 @@
 #include "common/config/match_config.hpp"
 #include "common/config/yaml_config.hpp"
 #include "common/model/field_model.hpp"
+#include "common/util/cli.hpp"
 #include "services/robot/vision/cv_image.hpp"
 #include "services/robot/vision/image_header.hpp"
 #include "services/robot/vision/overlay.hpp"
@@ -143,12 +144,10 @@ VisionCalibration calibration_of(const Options& o) {
   const std::string field = o.field.empty() ? std::string(kDefaultField) : o.field;
   const std::string fitted = qs::config::calibration_for_field(field);
   if (!std::filesystem::exists(fitted)) {
-    std::fprintf(stderr, "quadsoccer-vision: calibration: the built-in draft (%s is not here)\n",
-                 fitted.c_str());
+    spdlog::warn("quadsoccer-vision: calibration: the built-in draft ({} is not here)", fitted);
     return default_calibration();
   }
-  std::fprintf(stderr, "quadsoccer-vision: calibration: %s (fitted for the lighting of %s)\n",
-               fitted.c_str(), field.c_str());
+  spdlog::info("quadsoccer-vision: calibration: {} (fitted for the lighting of {})", fitted, field);
   return load_calibration(fitted);
 }
 
@@ -169,6 +168,8 @@ int run(const Options& o) {
   camera.tilt = o.tilt_deg * std::numbers::pi / 180.0;
   const VisionPercept& percept = pipeline.process(l.view, camera);
   if (percept.error) throw InputError(o.image + ": " + percept.error);
+  spdlog::debug("quadsoccer-vision: {} objects in {} ({} x {} px)", percept.objects.size(), o.image,
+                l.view.width, l.view.height);
   print_json(percept, pipeline.beacons());
   if (!o.overlay.empty()) write_overlay(o, l, pipeline);
   return 0;
@@ -195,14 +196,7 @@ int do_main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 10.0));
   app.add_option("--tilt-deg", o.tilt_deg, "camera tilt above the horizontal, degrees")
       ->check(CLI::Range(-89.0, 89.0));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "quadsoccer-vision: error: %s\n", e.what());
-    return 2;
-  }
+  if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-vision")) return *rc;
   try {
     return run(o);
   } catch (const qs::config::ConfigError& e) {  // bad input: exit 2, like every tool here
