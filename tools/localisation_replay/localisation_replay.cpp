@@ -593,7 +593,7 @@ int run(int argc, char** argv) {
     return 2;
   }
   Diagnosis diag;
-  replay_traces(opt, rec, traces, diag).print("all");
+  replay_traces(opt, rec, traces.c_str(), diag).print("all");
   std::printf("\n");
   if (opt.diagnose) diag.print();
   return 0;
