@@ -20,7 +20,7 @@ namespace {
 
 // The distinct values of one text column of a decoded table, red robots only.
 std::set<std::string> red_roles(const recording::LogReader& log, const std::string& table) {
-  sql::Stmt q(log.db(), "SELECT DISTINCT role FROM " + table + " WHERE team = 'red'");
+  recording::sql::Stmt q(log.db(), "SELECT DISTINCT role FROM " + table + " WHERE team = 'red'");
   std::set<std::string> out;
   while (q.step()) out.insert(q.text_at(0));
   return out;
