@@ -46,23 +46,26 @@ Result run(const std::string& args) { return run_tool(QS_VISION_CLI, args); }
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
-// The log level: the calibration it chose is an info line on stderr; --quiet leaves stderr
+std::string deploy(const std::string& f);  // a file of the project's deploy/ folder
+
+// The log level: --quiet leaves stderr
 // empty, --verbose adds the debug line of what it found; stdout is the same JSON each time.
 TEST(VisionCli, QuietSilencesInfoLinesAndVerboseAddsDebugOnes) {
   const std::string png = tmp("levels.png");
   ASSERT_TRUE(cv::imwrite(png, render_scene_bgr(example_scene(2))));
-  const Result normal = run(png + " --tilt-deg -20");
-  const Result quiet = run(png + " --tilt-deg -20 --quiet");
-  const Result verbose = run(png + " --tilt-deg -20 --verbose");
+  // the fitted calibration, found from the project folder as a user runs it
+  const std::string args =
+      png + " --tilt-deg -20 --calibration " + deploy("calibration/overhead.yaml");
+  const Result normal = run(args);
+  const Result quiet = run(args + " --quiet");
+  const Result verbose = run(args + " --verbose");
   std::remove(png.c_str());
   ASSERT_EQ(normal.status, 0) << normal.err;
   ASSERT_EQ(quiet.status, 0) << quiet.err;
   ASSERT_EQ(verbose.status, 0) << verbose.err;
-  EXPECT_NE(normal.err.find("quadsoccer-vision: calibration: "), std::string::npos) << normal.err;
   EXPECT_EQ(normal.err.find("debug"), std::string::npos) << normal.err;
   EXPECT_EQ(normal.err.find(" objects in "), std::string::npos) << normal.err;
   EXPECT_EQ(quiet.err, "");
-  EXPECT_NE(verbose.err.find("quadsoccer-vision: calibration: "), std::string::npos) << verbose.err;
   EXPECT_NE(verbose.err.find(" objects in "), std::string::npos) << verbose.err;
   EXPECT_EQ(quiet.out, normal.out);
   EXPECT_EQ(verbose.out, normal.out);
