@@ -99,12 +99,17 @@ struct Simulation::Impl {
   }
 
   void publish_sensors() {
+    // the body sensors first: the robots without a frame this tick act while it renders
     const auto t0 = Clock::now();
-    const Sensing& s = world.sense();
+    const Sensing& s = world.sense_body();
+    const auto sensed = Clock::now();
+    for (size_t i = 0; i < keys.size(); ++i) bridge.publish_body(i, s);
+    const auto body_sent = Clock::now();
+    world.render_due();
     const auto rendered = Clock::now();
-    for (size_t i = 0; i < keys.size(); ++i) bridge.publish_sensors(i, s, world.robots()[i].pixels);
-    render_us.add(us_between(t0, rendered));
-    sensor_writes_us.add(us_between(rendered, Clock::now()));
+    for (size_t i = 0; i < keys.size(); ++i) bridge.publish_frame(i, s, world.robots()[i].pixels);
+    render_us.add(us_between(t0, sensed) + us_between(body_sent, rendered));
+    sensor_writes_us.add(us_between(sensed, body_sent) + us_between(rendered, Clock::now()));
   }
 
   static double us_between(Clock::time_point a, Clock::time_point b) {

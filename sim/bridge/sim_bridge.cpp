@@ -136,28 +136,31 @@ void SimBridge::reset_command_tick(size_t i, uint32_t tick) {
   robots_[i]->validator.reset_tick(tick);
 }
 
-void SimBridge::publish_sensors(size_t i, const Sensing& sensing,
-                                const std::vector<uint8_t>& pixels) {
+void SimBridge::publish_body(size_t i, const Sensing& sensing) {
   RobotLink& r = *robots_[i];
-  const RobotSensing& in = sensing.robots[i];
-  if (in.camera_frame != 0) {
-    qs_msg_CameraFrame f = camera_frame(r.key, sensing, in, pixels);
-    f.wall_ns = wall_ns();
-    r.camera.write(f);
-    if (lockstep_) {
-      r.last_frame = f;
-      r.last_pixels = pixels;
-      qs_borrow(r.last_frame.data, r.last_pixels.data(),
-                static_cast<uint32_t>(r.last_pixels.size()));
-    }
-  }
-  qs_msg_BodySensors s = body_sensors(r.key, sensing, in);
+  qs_msg_BodySensors s = body_sensors(r.key, sensing, sensing.robots[i]);
   s.wall_ns = wall_ns();
   r.sensors.write(s);
   r.last_sensors = s;
   r.have_sensors = true;
-  r.frame_this_tick = s.camera_frame != 0 && r.last_frame.frame == s.camera_frame;
+  r.frame_this_tick = false;
   r.readers_at_publish = r.sensors.matched_readers();
+}
+
+void SimBridge::publish_frame(size_t i, const Sensing& sensing,
+                              const std::vector<uint8_t>& pixels) {
+  RobotLink& r = *robots_[i];
+  const RobotSensing& in = sensing.robots[i];
+  if (in.camera_frame == 0) return;
+  qs_msg_CameraFrame f = camera_frame(r.key, sensing, in, pixels);
+  f.wall_ns = wall_ns();
+  r.camera.write(f);
+  if (lockstep_) {
+    r.last_frame = f;
+    r.last_pixels = pixels;
+    qs_borrow(r.last_frame.data, r.last_pixels.data(), static_cast<uint32_t>(r.last_pixels.size()));
+  }
+  r.frame_this_tick = r.last_frame.frame == in.camera_frame;
 }
 
 void SimBridge::republish_to_new_readers(size_t i) {

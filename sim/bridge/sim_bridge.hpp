@@ -32,10 +32,12 @@ class SimBridge {
   size_t robot_count() const { return robots_.size(); }
   const RobotKey& robot(size_t i) const;
 
-  // Robot i's camera frame of the tick (if it has one; `pixels` holds it), then its body
-  // sensors. Lockstep keeps both to write them again, while the tick waits, to a sensor
-  // reader that matched after they were sent (a restarted robot).
-  void publish_sensors(size_t i, const Sensing& s, const std::vector<uint8_t>& pixels);
+  // Robot i's body sensors of the tick (they name the frame to come, if any), then
+  // publish_frame() once that frame is rendered (`pixels` holds it): robots without a frame
+  // act while the frames render. Lockstep keeps both to write them again, while the tick
+  // waits, to a sensor reader that matched after they were sent (a restarted robot).
+  void publish_body(size_t i, const Sensing& s);
+  void publish_frame(size_t i, const Sensing& s, const std::vector<uint8_t>& pixels);
   uint64_t republished() const { return republished_; }
   // The game state in `phase` (the view's own phase, or INITIAL while waiting, FINISHED at
   // the end); carries the clock mode and the seq of the last event published.

@@ -39,6 +39,7 @@ render::RenderOptions render_options(const config::MatchConfig& m) {
 physics::PhysicsOptions physics_options(const config::MatchConfig& m) {
   physics::PhysicsOptions p;
   p.step = m.physics_step;
+  p.island_threads = m.physics_threads;
   return p;
 }
 
@@ -83,28 +84,41 @@ void SimWorld::build_scene() {
 }
 
 const Sensing& SimWorld::sense() {
+  sense_body();
+  render_due();
+  return sensing_;
+}
+
+const Sensing& SimWorld::sense_body() {
   const uint32_t k = tick_;
   sensing_.tick = k;
   sensing_.sim_ns = static_cast<uint64_t>(std::llround(k * match_.tick * 1e9));
-  // every schedule advances every tick, lost robots' too, so a rejoining robot keeps its turn
-  std::vector<char> due(robots_.size());
-  bool any_due = false;
-  for (size_t i = 0; i < robots_.size(); ++i) any_due |= (due[i] = robots_[i].camera.due(k));
-  if (any_due) build_scene();
   for (size_t i = 0; i < robots_.size(); ++i) {
     // a lost robot still gets its body sensors (not its camera): a restarted process
-    // answers them, the referee sees its commands again and revives the body
+    // answers them, the referee sees its commands again and revives the body; every
+    // schedule advances every tick, lost robots' too, so a rejoining robot keeps its turn
     SimRobot& r = robots_[i];
     RobotSensing& s = sensing_.robots[i];
     s.body = physics_.robot_sensors(r.body);
     s.ball_touch = referee_.take_ball_touch(r.key);
     s.camera_frame = 0;
-    if (due[i] && !r.lost) {
-      renderer_.render(scene_, physics_.camera_pose(r.body).isometry(), r.noise, r.pixels);
-      s.camera_frame = ++r.frame;
-    }
+    if (r.camera.due(k) && !r.lost) s.camera_frame = ++r.frame;
   }
+  rendered_tick_ = false;
   return sensing_;
+}
+
+void SimWorld::render_due() {
+  if (rendered_tick_) return;
+  rendered_tick_ = true;
+  bool any = false;
+  for (const RobotSensing& s : sensing_.robots) any |= s.camera_frame != 0;
+  if (!any) return;
+  build_scene();
+  for (size_t i = 0; i < robots_.size(); ++i)
+    if (sensing_.robots[i].camera_frame != 0)
+      renderer_.render(scene_, physics_.camera_pose(robots_[i].body).isometry(), robots_[i].noise,
+                       robots_[i].pixels);
 }
 
 referee::WorldSnapshot SimWorld::snapshot(const TickInputs& in) const {

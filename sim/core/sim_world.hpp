@@ -124,7 +124,14 @@ class SimWorld {
   SimWorld(const config::MatchConfig& match, const referee::RefereeConfig& rules,
            const model::FieldModel& field, const model::RobotModel& robot_model);
 
+  // sense_body() then render_due().
   const Sensing& sense();
+  // The body sensors of tick k and the numbers of the frames due (none rendered yet), so
+  // the edge can send the body sensors before the frames: robots without a frame act
+  // while the frames render.
+  const Sensing& sense_body();
+  // Renders the frames sense_body() numbered into each robot's pixels (once per tick).
+  void render_due();
   TickOutputs step(const TickInputs& inputs);
   // Leave INITIAL at the next step even if some robots are silent.
   void request_start() { referee_.request_start(); }
@@ -165,6 +172,7 @@ class SimWorld {
   std::mt19937_64 placement_rng_;
   uint64_t trail_digest_ = kFnvOffsetBasis;
   uint32_t tick_ = 0;
+  bool rendered_tick_ = true;  // render_due() ran for the last sense_body()
 };
 
 }  // namespace qs::sim

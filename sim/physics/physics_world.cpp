@@ -185,6 +185,8 @@ void PhysicsOptions::validate() const {
        "must lie in [1, 16]");
   need(fallen_tilt > 0 && fallen_tilt < M_PI, "fallen_tilt", fallen_tilt,
        "must lie in (0, pi) rad");
+  need(island_threads >= 1 && island_threads <= 16, "island_threads", island_threads,
+       "must lie in [1, 16]");
 }
 
 Eigen::Isometry3d Pose3::isometry() const {
@@ -217,6 +219,8 @@ struct PhysicsWorld::Impl {
   model::RobotModel rmodel;
   PhysicsOptions opt;
   dWorldID world = nullptr;
+  dThreadingImplementationID threading = nullptr;  // island_threads > 1
+  dThreadingThreadPoolID pool = nullptr;
   dSpaceID space = nullptr;
   dJointGroupID contacts = nullptr;
   dBodyID ball = nullptr;
@@ -248,9 +252,35 @@ struct PhysicsWorld::Impl {
     contact_buffer.resize(static_cast<std::size_t>(opt.max_contacts));
     build_field();
     build_ball();
+    start_island_threads();
+  }
+
+  // ODE's built-in thread pool steps the islands; without it (an ODE built without its
+  // threading implementation) the caller steps them all, with the same result.
+  void start_island_threads() {
+    if (opt.island_threads <= 1) return;
+    threading = dThreadingAllocateMultiThreadedImplementation();
+    if (!threading) return;
+    pool = dThreadingAllocateThreadPool(static_cast<unsigned>(opt.island_threads - 1), 0,
+                                        dAllocateFlagBasicData, nullptr);
+    if (!pool) {
+      dThreadingFreeImplementation(threading);
+      threading = nullptr;
+      return;
+    }
+    dThreadingThreadPoolServeMultiThreadedImplementation(pool, threading);
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                         threading);
+    dWorldSetStepIslandsProcessingMaxThreadCount(world, static_cast<unsigned>(opt.island_threads));
   }
 
   ~Impl() {
+    if (threading) {
+      dThreadingImplementationShutdownProcessing(threading);
+      dThreadingFreeThreadPool(pool);
+      dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+      dThreadingFreeImplementation(threading);
+    }
     dJointGroupDestroy(contacts);
     dSpaceDestroy(space);  // cleanup mode: destroys the robot spaces and every geom
     dWorldDestroy(world);

@@ -23,7 +23,8 @@
 // Errors: bad options and robot indices are programming errors (std::invalid_argument /
 // std::out_of_range). Non-finite targets are ignored and counted; a body that becomes
 // non-finite resets its robot (or the ball) and is counted in Anomalies, never propagated.
-// Threads: one World may be used by one thread at a time.
+// Threads: one World may be used by one thread at a time; with island_threads > 1 it
+// steps with a pool of its own (started in the constructor, joined in the destructor).
 #pragma once
 
 #include <Eigen/Core>
@@ -58,6 +59,11 @@ struct PhysicsOptions {
   double bounce_min_speed = 0.05;  // m/s, slower impacts do not bounce
   int max_contacts = 4;            // per geom pair
   double fallen_tilt = 0.9;        // rad, trunk z axis this far from vertical = fallen
+  // threads that step separate islands (bodies not joined by a joint or a contact: robots
+  // apart from each other and the ball) side by side: ODE's own thread pool of
+  // island_threads - 1 threads beside the caller. Each island is solved by one thread alone,
+  // so the state after a step is the same bit for bit as with 1 thread.
+  int island_threads = 1;
 
   // Throws std::invalid_argument naming the field, its value and the constraint.
   void validate() const;

@@ -4,10 +4,13 @@
 // sensor writes, waiting for commands, step with its physics collision/solver/other per
 // step, output writes) and the robots' stages (vision, strategy, gait, DDS writes, waiting)
 // per simulated second; as a table on stdout, or with --json as JSON on stdout (the table
-// then goes to stderr), and with --json-file FILE also as JSON into FILE.
-// Reads: the launcher's --summary (which holds every child's summary and CPU). Writes: a
+// then goes to stderr), and with --json-file FILE also as JSON into FILE. More than 5 robots
+// a side play on the field scaled for 11 v 11 (deploy/matches/eleven.yaml) unless --match.
+// Reads: the launcher's --summary (which holds every child's summary and CPU) and the UDP
+// datagrams received in the network namespace during the match (/proc/net/snmp). Writes: a
 // recording in a temporary folder (unless --no-log), removed at the end. Costs: one match.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -26,16 +29,35 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr int kMaxOnDefaultField = 5;  // robots per team the default field is played with
+
 struct Flags {
   int red = 3, blue = 3;
   double duration = 120;
   long long seed = 1;
   int domain = 222;
   bool no_log = false;
-  std::string match = "deploy/matches/default.yaml";
+  std::string match;  // "" = default.yaml, or eleven.yaml (the larger field) above 5 a side
   std::string json_out;
   bool json = false;
 };
+
+// UDP datagrams received so far in this network namespace (/proc/net/snmp "Udp: InDatagrams");
+// -1 if unreadable. Inside the private namespace of ./quadsoccer bench only the match's own.
+double udp_datagrams_in() {
+  std::ifstream in("/proc/net/snmp");
+  std::string line;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("Udp: ", 0) != 0) continue;
+    if (!header) {
+      header = true;  // the names; the next Udp: line holds the values, InDatagrams first
+      continue;
+    }
+    return std::stod(line.substr(5));
+  }
+  return -1;
+}
 
 double number(const json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
@@ -65,7 +87,8 @@ Totals totals_of(const json& launcher) {
   return t;
 }
 
-json report_of(const Flags& f, const json& launcher, double wall_s, double log_mb) {
+json report_of(const Flags& f, const json& launcher, double wall_s, double log_mb,
+               double datagrams) {
   const Totals t = totals_of(launcher);
   const double sim_s = t.sim.is_object() ? number(t.sim, "simulated_s") : 0;
   const double per = sim_s > 0 ? 1.0 / sim_s : 0;
@@ -83,6 +106,7 @@ json report_of(const Flags& f, const json& launcher, double wall_s, double log_m
       {"red", f.red},
       {"blue", f.blue},
       {"seed", f.seed},
+      {"match", f.match},
       {"recording", !f.no_log},
       {"recording_mb", log_mb},
       {"simulated_s", sim_s},
@@ -91,6 +115,7 @@ json report_of(const Flags& f, const json& launcher, double wall_s, double log_m
       {"x_real_time", wall_s > 0 ? sim_s / wall_s : 0},
       {"cpu", cpu},
       {"cpu_total_per_simulated_s", total * per},
+      {"udp_datagrams_per_simulated_s", datagrams >= 0 ? datagrams * per : -1.0},
       {"sim_stages_us_per_tick", t.sim.is_object() ? t.sim["stages_us_per_tick"] : json()},
       {"physics_us_per_step", t.sim.is_object() ? t.sim["physics_us_per_step"] : json()},
       {"robot_stages_all_robots", robots},
@@ -100,10 +125,11 @@ json report_of(const Flags& f, const json& launcher, double wall_s, double log_m
 
 void print_table(const json& r) {
   std::printf(
-      "match: %d red v %d blue, seed %lld, %.1f s simulated in %.1f s wall: %.2fx real "
+      "match: %d red v %d blue (%s), seed %lld, %.1f s simulated in %.1f s wall: %.2fx real "
       "time (the played ticks alone: %.2fx); recording %s\n",
-      r["red"].get<int>(), r["blue"].get<int>(), r["seed"].get<long long>(),
-      r["simulated_s"].get<double>(), r["wall_s"].get<double>(), r["x_real_time"].get<double>(),
+      r["red"].get<int>(), r["blue"].get<int>(), r["match"].get<std::string>().c_str(),
+      r["seed"].get<long long>(), r["simulated_s"].get<double>(), r["wall_s"].get<double>(),
+      r["x_real_time"].get<double>(),
       r["match_wall_s"].get<double>() > 0
           ? r["simulated_s"].get<double>() / r["match_wall_s"].get<double>()
           : 0.0,
@@ -121,6 +147,8 @@ void print_table(const json& r) {
   }
   std::printf("  %-10s %9s %10s %9.3f\n", "total", "", "",
               r["cpu_total_per_simulated_s"].get<double>());
+  std::printf("  UDP datagrams received per simulated second: %.0f\n",
+              r["udp_datagrams_per_simulated_s"].get<double>());
   std::printf("\nsimulator per tick (us)\n  %-14s %8s %8s %8s\n", "stage", "p50", "p99", "mean");
   for (const char* stage : {"render", "sensor_writes", "wait_commands", "step", "output_writes"}) {
     const json& st = r["sim_stages_us_per_tick"];
@@ -162,11 +190,16 @@ int main(int argc, char** argv) {
   app.add_option("--domain", f.domain, "DDS domain id")
       ->check(CLI::Range(0, 230))
       ->capture_default_str();
-  app.add_option("--match", f.match, "match file")->capture_default_str();
+  app.add_option("--match", f.match,
+                 "match file (default: deploy/matches/default.yaml, or deploy/matches/eleven.yaml, "
+                 "the field scaled for 11 v 11, when a team has more than 5 robots)");
   app.add_flag("--no-log", f.no_log, "no monitor and no recording");
   app.add_flag("--json", f.json, qs::util::kJsonFlagHelp);
   app.add_option("--json-file", f.json_out, "also write the figures as JSON to this file");
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "match_bench")) return *rc;
+  if (f.match.empty())
+    f.match = std::max(f.red, f.blue) > kMaxOnDefaultField ? "deploy/matches/eleven.yaml"
+                                                           : "deploy/matches/default.yaml";
   const qs::util::JsonStdout json_stdout(f.json);
   const fs::path bin = fs::canonical("/proc/self/exe").parent_path();
   qs::test_support::TempDir tmp;
@@ -192,10 +225,12 @@ int main(int argc, char** argv) {
     cmd.push_back("--no-log");
   else
     cmd.insert(cmd.end(), {"--log", log});
+  const double datagrams0 = udp_datagrams_in();
   const auto t0 = std::chrono::steady_clock::now();
   const auto res =
       qs::test_support::run(cmd, std::chrono::seconds(static_cast<long>(f.duration * 20 + 300)));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double datagrams1 = udp_datagrams_in();
   std::ifstream in(summary);
   const json launcher = in ? json::parse(in, nullptr, false) : json();
   if (res.exit_code != 0 || !launcher.is_object()) {
@@ -205,7 +240,8 @@ int main(int argc, char** argv) {
   }
   std::error_code ec;
   const double log_mb = f.no_log ? 0 : static_cast<double>(fs::file_size(log, ec)) / 1e6;
-  const json report = report_of(f, launcher, wall, ec ? 0 : log_mb);
+  const json report = report_of(f, launcher, wall, ec ? 0 : log_mb,
+                                datagrams0 >= 0 && datagrams1 >= 0 ? datagrams1 - datagrams0 : -1);
   print_table(report);
   if (!f.json_out.empty()) {
     std::ofstream out(f.json_out);

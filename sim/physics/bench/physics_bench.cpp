@@ -79,6 +79,9 @@ int do_main(int argc, char** argv) {
   app.add_option("--robots", counts, "robot counts to run")->delimiter(',');
   app.add_option("--seconds", seconds, "simulated seconds per row")->check(CLI::PositiveNumber);
   app.add_option("--step", options.step, "time step, s")->check(CLI::Range(1e-4, 0.02));
+  app.add_option("--island-threads", options.island_threads,
+                 "threads stepping separate islands (CPU then counts the calling thread only)")
+      ->check(CLI::Range(1, 16));
   bool json = false;
   app.add_flag("--json", json, qs::util::kJsonFlagHelp);
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "physics_bench")) return *rc;
@@ -86,6 +89,7 @@ int do_main(int argc, char** argv) {
   const qs::util::JsonStdout out(json);
   nlohmann::json figures = {{"benchmark", "physics"},
                             {"step_s", options.step},
+                            {"island_threads", options.island_threads},
                             {"erp", options.erp},
                             {"cfm", options.cfm},
                             {"contact_erp", options.contact_erp},
@@ -94,10 +98,10 @@ int do_main(int argc, char** argv) {
                             {"rows", nlohmann::json::array()}};
 
   std::printf(
-      "dWorldStep, step %.1f ms, ERP %.2g, CFM %.0e, contact soft ERP %.2g / CFM %.0e, %.0f s "
-      "simulated per row\n",
-      options.step * 1e3, options.erp, options.cfm, options.contact_erp, options.contact_cfm,
-      seconds);
+      "dWorldStep, step %.1f ms, %d island thread(s), ERP %.2g, CFM %.0e, contact soft ERP %.2g "
+      "/ CFM %.0e, %.0f s simulated per row\n",
+      options.step * 1e3, options.island_threads, options.erp, options.cfm, options.contact_erp,
+      options.contact_cfm, seconds);
   // the split comes from the world's wall-clock timers, scaled to the CPU time
   std::printf(
       "| robots | x real time (CPU) | x real time (wall) | CPU us/step | collision us | solver us "

@@ -59,6 +59,23 @@ TEST(PhysicsDeterminism, IdenticalInputsGiveIdenticalHashes) {
   EXPECT_GT(a.touches, 0);
 }
 
+TEST(PhysicsDeterminism, IslandThreadsGiveTheSameStateBitForBit) {
+  // robots apart are islands of their own; the ball joins the one it touches
+  PhysicsOptions threaded;
+  threaded.island_threads = 2;
+  Scenario one, two(threaded);
+  for (int i = 0; i < 2000; ++i) {
+    one.step();
+    two.step();
+    if (i % 100 == 0) {
+      ASSERT_EQ(one.w.state_hash(), two.w.state_hash()) << "step " << i;
+    }
+  }
+  EXPECT_EQ(one.w.state_hash(), two.w.state_hash());
+  EXPECT_EQ(one.w.robot_sensors(4).joint_angle, two.w.robot_sensors(4).joint_angle);
+  EXPECT_GT(two.touches, 0);
+}
+
 TEST(PhysicsDeterminism, AWorldBuiltLaterRepeatsTheFirst) {
   std::uint64_t first = 0;
   {

@@ -1,0 +1,60 @@
+# The legged field scaled for 11 v 11: the RoboCup-98 field of default.yaml (2.8 m x 1.8 m
+# for 3 v 3) made 1.64 times longer and wider, so 22 robots have about 0.62 m2 each (3 v 3 on
+# the default field: 0.84 m2), with the goals 1.5 times wider, the six beacons just outside
+# the longer walls and the overhead light raised so the carpet's corners are lit at the same
+# angle as the default field's. Kick-off formations for any team size come from these
+# dimensions (a goalie on its goal line, a forward at the centre circle, the others spread
+# over the own half). Field frame: origin at the centre spot, x toward the blue goal, y to
+# the left seen from the red (yellow-goal) side, z up. SI units; colours RGB 0..255.
+name: legged-1998-eleven                # identifier used in logs
+
+carpet:
+  length: 4.6                  # m, along x, goal line to goal line
+  width: 3.0                   # m, along y
+  friction: 0.8                # Coulomb friction coefficient of paws and ball on the carpet
+
+walls:
+  height: 0.10                 # m, white walls all round
+  thickness: 0.02              # m
+
+goals:                         # yellow at x = -length/2 (red defends it), blue at +length/2
+  width: 0.9                   # m, mouth along y, centred on the short wall
+  depth: 0.2                   # m, behind the goal line
+  height: 0.12                 # m, of the goal's back and side walls
+
+beacons:                       # cylinders: a pink band above or below a coloured band
+  radius: 0.05                 # m
+  band_height: 0.1             # m, each of the two bands
+  base_height: 0.1             # m, the bottom band starts this high above the carpet
+  list:                        # x, y in m (field frame), just outside the walls
+    - {id: 1, name: pink-yellow, x: -2.37, y: 1.57, top: pink, bottom: yellow}
+    - {id: 2, name: yellow-pink, x: -2.37, y: -1.57, top: yellow, bottom: pink}
+    - {id: 3, name: pink-green, x: 0.0, y: 1.57, top: pink, bottom: green}
+    - {id: 4, name: green-pink, x: 0.0, y: -1.57, top: green, bottom: pink}
+    - {id: 5, name: pink-blue, x: 2.37, y: 1.57, top: pink, bottom: blue}
+    - {id: 6, name: blue-pink, x: 2.37, y: -1.57, top: blue, bottom: pink}
+
+ball:
+  radius: 0.04                 # m (8 cm diameter)
+  mass: 0.05                   # kg, light
+  rolling_friction: 0.02       # 1, rolling resistance: deceleration on the carpet = this * g
+  restitution: 0.6             # 1, outgoing / incoming normal speed off walls and robots
+
+lighting:
+  kind: overhead               # one light above the centre spot: no strong shadows or highlights
+  ambient: 0.35                # 1, fraction of full brightness with no direct light
+  specular: 0.0                # 1, strength of highlights (0..1)
+  noise_sigma: 2.0             # camera noise, standard deviation in 8-bit levels
+  lights:
+    - position: [0.0, 0.0, 4.1]  # m, field frame
+      intensity: 1.0             # 1, relative
+colours:                       # RGB 0..255 (linear reflectance x 255)
+  carpet: [40, 140, 60]
+  wall: [235, 235, 235]
+  pink: [240, 110, 170]
+  yellow: [235, 215, 40]
+  blue: [40, 110, 220]
+  green: [30, 170, 90]
+  orange: [250, 120, 20]       # ball
+  red: [210, 30, 30]           # red team uniform
+  dark-blue: [20, 30, 110]     # blue team uniform
