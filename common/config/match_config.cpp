@@ -85,8 +85,9 @@ Schema<M> timing_schema() {
       .number("physics_step", &M::physics_step, "s", 1e-4, 0.01,
               "physics integration step; tick is a whole number of them")
       .integer("physics_threads", &M::physics_threads, "", 1, 16,
-               "threads that step robots not in contact (separate islands) side by side; the "
-               "result is the same bit for bit as with 1")
+               "threads that step robots not in contact (separate islands) side by side, the "
+               "same result bit for bit; only for idle cores (on a loaded machine the extra "
+               "thread waits for a core and each step takes longer)")
       .number("tick_deadline", &M::tick_deadline, "s", 1e-3, 60,
               "wall time a lockstep tick waits for a live robot's command")
       .number("join_timeout", &M::join_timeout, "s", 1, 3600,

@@ -447,10 +447,13 @@ void MatchRun::stop_in_order() {
   for (auto& c : group_.children())
     if (&c != monitor_ && &c != sim_) group_.stop(c, 5s);
   // the monitor writes the decoded tables at its clean end: about 1.4 s per simulated
-  // minute on a loaded 2-core machine, so its grace grows with the match
+  // minute of 3 v 3 on a loaded 2-core machine, so its grace grows with the match and with
+  // the robots in it (11 v 11 records almost four times the samples)
+  const double robots_factor = std::max(1.0, static_cast<double>(m_.robots().size()) / 6.0);
   if (monitor_)
     group_.stop(*monitor_, std::chrono::milliseconds(static_cast<long>(
-                               10000 + 100.0 * std::max(0.0, static_cast<double>(m_.duration)))));
+                               10000 + 100.0 * robots_factor *
+                                           std::max(0.0, static_cast<double>(m_.duration)))));
   for (auto& c : group_.children()) {
     if (&c == monitor_ && !monitor_lost_.empty()) continue;  // reported as the monitor loss
     if (c.replaced) {
