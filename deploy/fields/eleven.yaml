@@ -1,5 +1,5 @@
 # The legged field scaled for 11 v 11: the RoboCup-98 field of default.yaml (2.8 m x 1.8 m
-# for 3 v 3) made 1.64 times longer and wider, so 22 robots have about 0.62 m2 each (3 v 3 on
+# for 3 v 3) made about 1.65 times longer and wider, so 22 robots have about 0.62 m2 each (3 v 3 on
 # the default field: 0.84 m2), with the goals 1.5 times wider, the six beacons just outside
 # the longer walls and the overhead light raised so the carpet's corners are lit at the same
 # angle as the default field's. Kick-off formations for any team size come from these
