@@ -19,12 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> rule_names(const std::string& file) {
-  std::vector<std::string> names;
-  for (const auto& r : strategy::load_rule_set(file).rules) names.push_back(r.name);
-  return names;
-}
-
 // `lenient`: a missing field or rule file is a warning (a recording from elsewhere)
 MatchContext context_of(const config::MatchConfig& m, bool lenient) {
   MatchContext c;
@@ -37,9 +31,14 @@ MatchContext context_of(const config::MatchConfig& m, bool lenient) {
     return false;
   };
   if (usable(m.field)) c.field = model::load_field_model(m.field);
-  for (const auto* team : {&m.red, &m.blue})
-    if (team->program == "learning" && usable(team->rules))
-      c.rules[team == &m.red ? "red" : "blue"] = rule_names(team->rules);
+  // rule names as the robots load them (a team library's predicates and roles with them)
+  try {
+    for (auto& [team, names] : strategy::team_rule_names(m, lenient))
+      c.rules[team_name(team)] = names;
+  } catch (const config::ConfigError& e) {
+    if (!lenient) throw;
+    spdlog::warn("quadsoccer-view: rule names left out: {}", e.what());
+  }
   for (auto& [team, names] : strategy::team_role_names(m, lenient))
     c.roles[team_name(team)] = names;
   return c;

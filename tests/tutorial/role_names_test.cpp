@@ -37,11 +37,16 @@ TEST(RoleNames, ATeamLibrarysRolesAreNamedInSummaryRecordingReplayAndViewer) {
 
   // the launcher's summary (and its table)
   bool summary_sweeper = false;
-  for (const auto& robot : match.summary().at("robots"))
+  const nlohmann::json summary = match.summary();  // kept: a range-for over a temporary dangles
+  for (const auto& robot : summary.at("robots"))
     summary_sweeper = summary_sweeper || robot.at("role_seconds").contains("sweeper");
   EXPECT_TRUE(summary_sweeper) << match.summary().dump();
 
-  // the recording's decoded tables
+  // the recording's decoded tables: robot_status as the monitor wrote it, robot_role_seconds
+  // as `replay --decode` makes it on demand
+  const auto decode = test_support::run(
+      {testkit::program("quadsoccer-replay"), "--decode", match.recording()}, 120s);
+  ASSERT_EQ(decode.exit_code, 0) << decode.out;
   const recording::LogReader log(match.recording());
   for (const char* table : {"robot_status", "robot_role_seconds"}) {
     const std::set<std::string> roles = red_roles(log, table);
@@ -61,9 +66,11 @@ TEST(RoleNames, ATeamLibrarysRolesAreNamedInSummaryRecordingReplayAndViewer) {
   viewer::RecordingSource src(match.recording());
   src.set_context(viewer::context_from_match_text(src.config_text()));
   std::set<std::string> shown;
-  for (int64_t tick = src.first_tick(); tick <= src.last_tick(); tick += 20)
-    for (const auto& [robot, status] : src.state_at(tick, 0).at("status").items())
+  for (int64_t tick = src.first_tick(); tick <= src.last_tick(); tick += 20) {
+    const nlohmann::json state = src.state_at(tick, 0);
+    for (const auto& [robot, status] : state.at("status").items())
       if (robot.rfind("red/", 0) == 0) shown.insert(status.at("role").get<std::string>());
+  }
   EXPECT_TRUE(shown.count("sweeper"));
   for (const std::string& r : shown) EXPECT_NE(r.rfind("team_", 0), 0u) << r;
 }

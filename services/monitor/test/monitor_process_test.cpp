@@ -141,8 +141,9 @@ TEST(MonitorProcess, ReadsMatchInfoFromAFileAndStopsCleanlyOnSigint) {
   args.insert(args.end(), {"--match-info", match});
   const SummaryFile summary;
   ChildProcess monitor("monitor", summary.with(args), ChildOptions::stderr_apart());
+  // its log line (stderr): the recording is open
   ASSERT_TRUE(
-      eventually([&] { return monitor.output().find("recording") != std::string::npos; }, 10s));
+      eventually([&] { return monitor.errors().find("recording") != std::string::npos; }, 10s));
   monitor.signal(SIGINT);
   const RunResult r = monitor.finish(10s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
