@@ -140,7 +140,7 @@ def calibration_frame(data, out):
     here = os.path.dirname(os.path.abspath(data))
     panels = spec["panels"]
     w, h = spec["width_px"], spec["height_px"]
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.4 * len(panels), 4.1), squeeze=False)
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.4 * len(panels), 4.5), squeeze=False)
     for ax, p in zip(axes[0], panels):
         path = os.path.join(here, p["image"])
         try:
@@ -159,7 +159,7 @@ def calibration_frame(data, out):
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=9,
                title="colour classes of the segmentations", title_fontsize=9, frameon=False)
     fig.suptitle(spec["title"], fontsize=11)
-    fig.tight_layout(rect=(0, 0.12, 1, 1))
+    fig.tight_layout(rect=(0, 0.17, 1, 1))
     fig.savefig(out, dpi=DPI)
 
 

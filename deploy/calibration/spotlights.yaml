@@ -2,26 +2,27 @@
 # Made with (from the project folder):
 #   ./quadsoccer calibrate --field deploy/fields/spotlights.yaml --frames 1500 --seed 1 --out deploy/calibration/spotlights.yaml --overlays docs/img/calibration/spotlights --overlay-frames 2
 # fitted: seed 1, frames 1500, robot deploy/robots/quadruped.yaml
-# Frames: random match situations rendered by sim/render with label images (services/robot/vision/eval/dataset.hpp).
+# Frames: random match situations rendered by sim/render with label images (tools/vision_eval/dataset.hpp).
 # Templates: per colour the box maximising own pixels - 3.00 x other classes' pixels inside,
 # started from the 0.2..99.8 % quantiles (eval/fit.hpp). Training pixels, own inside / own, others inside:
-#   orange     73.17 % of 778748 px, 6230 px of others
-#             (yellow 1338, red 4892)
-#   pink      100.00 % of 169898 px, 0 px of others
-#   yellow     95.97 % of 307480 px, 4131 px of others
-#             (orange 4131)
-#   blue       99.73 % of 308174 px, 126 px of others
-#             (dark-blue 126)
-#   green      27.10 % of 98504 px, 316 px of others
-#             (background 316)
-#   dark-blue  96.84 % of 292214 px, 988 px of others
-#             (blue 268, background 720)
-#   red        83.41 % of 314014 px, 758 px of others
-#             (orange 754, pink 4)
-#   white      99.73 % of 2896270 px, 28 px of others
-#             (orange 28)
+#   orange     73.16 % of 778748 px, 6196 px of others
+#             (yellow 1528, red 4668)
+#   pink      100.00 % of 169898 px, 1 px of others
+#             (red 1)
+#   yellow     96.55 % of 307480 px, 4866 px of others
+#             (orange 4866)
+#   blue       99.76 % of 308174 px, 164 px of others
+#             (dark-blue 164)
+#   green      27.57 % of 98504 px, 341 px of others
+#             (background 341)
+#   dark-blue  96.87 % of 292214 px, 898 px of others
+#             (blue 279, background 619)
+#   red        83.35 % of 314014 px, 746 px of others
+#             (orange 742, pink 4)
+#   white      99.73 % of 2896270 px, 34 px of others
+#             (orange 34)
 # Tables: median true horizontal distance per equal-count bin of the pipeline's feature
-# (whole balls: 377, whole beacons: 455, goals: 470 samples), ends extended along the fitted power law.
+# (whole balls: 377, whole beacons: 455, goals: 471 samples), ends extended along the fitted power law.
 # Area filter, merge gaps, beacon pairing and too-close area from the built-in default.
 name: spotlights
 reference_width_px: 176        # px, image width the pixel figures below refer to
@@ -30,11 +31,11 @@ merge_gap_px: 3                # px, default merge gap between parts' boxes
 too_close_area_px: 3000        # px, a player object this large: stop
 
 templates:                     # inclusive YUV levels (OpenCV COLOR_BGR2YUV)
-  orange:    {y: [26, 255], u: [62, 103], v: [160, 223], min_area_px: 9}
-  pink:      {y: [64, 183], u: [122, 145], v: [154, 203]}
-  yellow:    {y: [50, 231], u: [40, 89], v: [132, 159]}
+  orange:    {y: [32, 255], u: [62, 103], v: [160, 223], min_area_px: 9}
+  pink:      {y: [60, 183], u: [122, 145], v: [154, 207]}
+  yellow:    {y: [50, 229], u: [38, 91], v: [132, 159]}
   blue:      {y: [36, 171], u: [140, 197], v: [64, 109]}
-  green:     {y: [56, 125], u: [120, 129], v: [60, 77]}
+  green:     {y: [56, 125], u: [120, 129], v: [62, 77]}
   dark-blue: {y: [0, 37], u: [138, 175], v: [108, 129], merge_gap_px: 6}
   red:       {y: [12, 87], u: [102, 125], v: [176, 247], merge_gap_px: 6}
   white:     {y: [84, 239], u: [116, 139], v: [116, 139], min_area_px: 40, merge_gap_px: 6}
@@ -46,6 +47,6 @@ beacon:
 
 # [feature, metres]: horizontal distance from the camera to the object's centre
 distance:
-  ball_area:   [[7.1, 3.159], [28.3, 1.657], [63.6, 1.42], [113.1, 1.204], [153.9, 0.961], [254.5, 0.797], [571.8, 0.539], [907.9, 0.423], [1256.6, 0.343], [1963.5, 0.274], [3524.9, 0.194], [14099.5, 0.102]]
-  beacon_area: [[19.3, 5.375], [77, 2.851], [88, 2.652], [104, 2.592], [119, 2.509], [136, 2.332], [152, 2.096], [186, 1.933], [235.5, 1.725], [323, 1.51], [471, 1.231], [1884, 0.653]]
-  goal_height: [[2.3, 8.213], [9, 2.474], [10, 2.33], [12, 1.957], [13, 1.725], [15, 1.532], [19, 1.247], [22, 1.02], [29, 0.795], [49, 0.601], [196, 0.181]]
+  ball_area:   [[7.1, 3.202], [28.3, 1.694], [56.5, 1.42], [113.1, 1.204], [153.9, 0.964], [254.5, 0.781], [615.8, 0.539], [907.9, 0.423], [1256.6, 0.343], [1963.5, 0.274], [3524.9, 0.194], [14099.5, 0.103]]
+  beacon_area: [[19, 5.366], [76, 2.851], [88, 2.65], [102, 2.592], [119, 2.509], [136, 2.309], [153, 2.103], [186, 1.922], [236.5, 1.725], [323, 1.51], [472, 1.231], [1888, 0.654]]
+  goal_height: [[2.2, 7.948], [8.9, 2.404], [10, 2.24], [12, 1.973], [13, 1.725], [15, 1.532], [19, 1.26], [22, 1.02], [29, 0.788], [47, 0.602], [188, 0.182]]

@@ -74,10 +74,13 @@ std::string write_frame_figure_data(const std::string& dir, const std::string& s
   constexpr int k = 3;  // the pipeline's boxes and labels need the magnification
   const cv::Mat bgr = yuyv_to_bgr(f.pixels.data(), f.width, f.height);
   pipeline.process(f.view(), f.truth.camera);
+  // the pipeline's panel shows its segmentation alone (drawn over itself, the blend is the
+  // segmentation), so that it compares pixel for pixel with the wanted one
+  const cv::Mat segmentation = class_image_to_bgr(pipeline.opened());
   const std::pair<std::string, cv::Mat> images[] = {
       {"camera", bgr},
       {"wanted", class_image_to_bgr(ideal_classes(field, f))},
-      {"pipeline", draw_percepts(bgr, pipeline, k)}};
+      {"pipeline", draw_percepts(segmentation, pipeline, k)}};
   nlohmann::json panels = nlohmann::json::array();
   const char* titles[] = {"camera image", "wanted segmentation (label image)",
                           "pipeline: opened segmentation, objects"};
