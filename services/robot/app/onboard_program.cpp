@@ -158,6 +158,7 @@ qs_msg_VisionReport OnboardProgram::see(const CameraImage& image) {
   const Eigen::Isometry3d X_TrunkCamera = model_.camera_in_trunk(pan, tilt);
   vision::CameraGeometry camera;
   camera.height = locomotion_.parameters().gait.body_height + X_TrunkCamera.translation().z();
+  camera.ball_radius = field_.ball.radius;
   camera.tilt =
       std::asin(std::clamp((X_TrunkCamera.linear() * Eigen::Vector3d::UnitX()).z(), -1.0, 1.0));
   last_camera_ = camera;

@@ -48,6 +48,8 @@ void BehaviourParams::validate() const {
   require(kick_min_x < kick_max_x, "kick_min_x", kick_min_x, "must be < kick_max_x");
   require(kick_paw_y >= 0, "kick_paw_y", kick_paw_y, "must be >= 0");
   require(kick_max_dy > 0, "kick_max_dy", kick_max_dy, "must be > 0");
+  require(kick_commit_time >= 0, "kick_commit_time", kick_commit_time, "must be >= 0");
+  require(kick_commit_margin >= 0, "kick_commit_margin", kick_commit_margin, "must be >= 0");
   require(too_close_x <= kick_min_x, "too_close_x", too_close_x, "must be <= kick_min_x");
   require(back_off_speed > 0 && back_off_speed <= walk_speed, "back_off_speed", back_off_speed,
           "must lie in (0, walk_speed]");
@@ -64,6 +66,9 @@ void BehaviourParams::validate() const {
   require(shot_margin >= 0, "shot_margin", shot_margin, "must be >= 0");
   require(shot_corridor > 0, "shot_corridor", shot_corridor, "must be > 0");
   require(aim_hold >= 0, "aim_hold", aim_hold, "must be >= 0");
+  require(shoot_range > 0, "shoot_range", shoot_range, "must be > 0");
+  require(advance_aim >= aim_tolerance && advance_aim < std::numbers::pi / 2, "advance_aim",
+          advance_aim, "must lie in [aim_tolerance, pi/2)");
   require(dribble_angle >= 0 && dribble_angle < std::numbers::pi / 2, "dribble_angle",
           dribble_angle, "must lie in [0, pi/2)");
   require(detour_clearance > 0, "detour_clearance", detour_clearance, "must be > 0");
@@ -91,9 +96,13 @@ Behaviours::Behaviours(Team team, const model::FieldModel& field, const Pose2& X
   params_.validate();
 }
 
-void Behaviours::start(Role, double time) {
+void Behaviours::start(Role role, double time) {
   role_start_ = time;
-  held_until_ = -1;  // a new role chooses its aim afresh
+  // a new role chooses its aim afresh, but the roles that play the ball share the kicker's:
+  // the rules switch among them within seconds, and each switch to another aim turned the
+  // robot back round the ball (recorded: one way and back for 15 s, the ball untouched)
+  if (role != Role::kKicker && role != Role::kGoToBall && role != Role::kIntercept)
+    held_until_ = -1;
 }
 
 StrategyOutput Behaviours::run(Role role, const WorldModel& world) {
@@ -146,9 +155,18 @@ MotionIntent Behaviours::face(double bearing, double tolerance) const {
   return rotate(bearing, params_.rotation_rate);
 }
 
-bool Behaviours::kickable(const Eigen::Vector2d& p_BodyBall) const {
-  return p_BodyBall.x() >= params_.kick_min_x && p_BodyBall.x() <= params_.kick_max_x &&
-         std::abs(std::abs(p_BodyBall.y()) - params_.kick_paw_y) <= params_.kick_max_dy;
+bool Behaviours::kickable(const Eigen::Vector2d& p_BodyBall, double margin) const {
+  return p_BodyBall.x() >= params_.kick_min_x - margin &&
+         p_BodyBall.x() <= params_.kick_max_x + margin &&
+         std::abs(std::abs(p_BodyBall.y()) - params_.kick_paw_y) <= params_.kick_max_dy + margin;
+}
+
+StrategyOutput Behaviours::kick_ball(const WorldModel& world) const {
+  StrategyOutput out;
+  out.head = look_at(world.ball.p_Body);
+  out.kick = true;
+  out.kick_left = world.ball.p_Body.y() > 0;
+  return out;
 }
 
 bool Behaviours::too_close(const Eigen::Vector2d& p_BodyBall) const {
@@ -242,11 +260,8 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
   const double misaim = bearing_of(u);  // the aim direction against the body axis
   const double tol = tolerance < 0 ? params_.aim_tolerance : tolerance;
   const bool aligned = std::abs(misaim) <= tol;
-  if (kickable(ball) && aligned && may_kick) {
-    out.kick = true;
-    out.kick_left = ball.y() > 0;
-    return out;
-  }
+
+  if (kickable(ball) && aligned && may_kick) return kick_ball(world);
   if (too_close(ball)) {  // between the front legs: back off so that a paw can reach it
     out.motion.kind = MotionIntent::Kind::kWalk;
     out.motion.speed = -params_.back_off_speed;
@@ -319,7 +334,11 @@ std::optional<StrategyOutput> Behaviours::free_trapped_ball(const WorldModel& wo
 
 StrategyOutput Behaviours::go_to_ball(const WorldModel& world) {
   if (!ball_usable(world)) return search(world);
-  // kick it on toward the opponent goal, loosely aimed: never back toward our own
+  // kick it on toward the opponent goal, loosely aimed: never back toward our own; toward
+  // the kicker's aim while it holds (the rules switch between the two)
+  if (world.time < held_until_)
+    return approach_and_kick(world, world.to_body(held_aim_Field_),
+                             std::max(held_tolerance_, params_.loose_aim));
   return approach_and_kick(world, goal_body(world, false), params_.loose_aim);
 }
 
@@ -344,7 +363,11 @@ StrategyOutput Behaviours::kicker(const WorldModel& world) {
   if (!(world.time < held_until_)) {
     Eigen::Vector2d aim;
     double tolerance;
-    if (shot) {
+    const bool far = (goal - ball).norm() > params_.shoot_range;
+    if (far && !first_blocker(ball, goal, opponents, params_.shot_corridor)) {
+      aim = goal;
+      tolerance = params_.advance_aim;
+    } else if (shot && !far) {
       // a miss within the mouth still goes in: the tolerance is the angle to the nearer edge
       const double to_goal = (*shot - ball).norm();
       const double room = usable - std::abs((*shot - goal).dot(mouth.normalized())) + 0.02;
@@ -400,11 +423,7 @@ StrategyOutput Behaviours::intercept(const WorldModel& world) {
   const Eigen::Vector2d ball = world.ball.p_Body;
   StrategyOutput out;
   out.head = look_at(ball);
-  if (kickable(ball)) {
-    out.kick = true;
-    out.kick_left = ball.y() > 0;
-    return out;
-  }
+  if (kickable(ball)) return kick_ball(world);
   // between the ball and its carrier
   out.motion = walk_to(ball + params_.block_offset * unit_or(c->p_Body - ball, {1, 0}));
   return out;

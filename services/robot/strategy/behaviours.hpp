@@ -21,9 +21,9 @@ namespace qs::strategy {
 
 struct BehaviourParams {
   // walking
-  double walk_speed = 0.07;            // m/s, the crawl's top speed
-  double approach_speed = 0.04;        // m/s, within slow_within of the target
-  double kick_approach_speed = 0.025;  // m/s, the last of the way to a ball to kick
+  double walk_speed = 0.09;            // m/s (the crawl walks stably up to 9.7 cm/s: docs/gait.md)
+  double approach_speed = 0.05;        // m/s, within slow_within of the target
+  double kick_approach_speed = 0.035;  // m/s, the last of the way to a ball to kick
   double slow_within = 0.25;           // m
   double rotation_rate = 0.6;          // rad/s, rotation in place
   double min_turn_radius = 0.15;       // m, the turning gait's smallest radius (the paper)
@@ -34,27 +34,35 @@ struct BehaviourParams {
   // the ball
   double ball_min_certainty = 0.2;  // a remembered ball is used while at least this certain
   // the kick zone: the whip kick (docs/gait.md) drives the ball straight ahead, 1.6-2 m for
-  // a ball 0.15-0.18 m ahead of the trunk centre and 0.025-0.095 m to the side, 0.35 m at
-  // 0.19-0.21 m; the vision puts such a near ball about 1.8 cm short, hence 0.16 m believed.
-  // A ball straight ahead passes between the front legs and under the trunk (its underside
-  // is 9.5 cm high, the ball 8 cm); standing, the knee stops a ball on the paw's line at
-  // 0.145 m
-  double kick_min_x = 0.095;     // m, kick when the ball lies this far ahead of the body centre ...
-  double kick_max_x = 0.16;      // m, ... and not further ...
-  double kick_paw_y = 0.06;      // m, ... and this close ...
-  double kick_max_dy = 0.035;    // m, ... to the kicking paw's line, y = +-kick_paw_y
-  double too_close_x = 0.095;    // m, a ball nearer than this in front of the legs: back off
-  double back_off_speed = 0.03;  // m/s
-  double aim_tolerance = 0.15;   // rad, ball-to-target direction vs body axis for a kick
-  double loose_aim = 1.0;        // rad, go_to_ball kicks when the kick goes this near the aim
-  double behind_angle = 0.6;     // rad: a robot this close to the line behind the ball goes for it
-  double dribble_lead = 0.3;     // m: from behind, the robot walks to this point beyond the ball
+  // a ball 0.15-0.18 m ahead of the trunk centre, 0.35 m at 0.19-0.21 m, 0.94 m at
+  // 0.13-0.15 m. The paw moves onto the ball's line by up to 2.5 cm from its own line
+  // (y = +-kick_paw_y); a ball beyond that is met off centre and goes off by
+  // asin(miss / 5 cm): 15-30 degrees for 1-2 cm, as measured in matches. A ball straight
+  // ahead passes between the front legs and under the trunk (its underside is 9.5 cm high,
+  // the ball 8 cm); standing, the knee stops a ball on the paw's line at 0.145 m
+  // (believed; a ball this near is believed 1-2 cm short, median 1.4 cm in matches)
+  double kick_min_x = 0.125;  // m, kick when the ball lies this far ahead of the body centre ...
+  double kick_max_x = 0.165;  // m, ... and not further ...
+  double kick_paw_y = 0.06;   // m, ... and this close ...
+  double kick_max_dy = 0.03;  // m, ... to the kicking paw's line, y = +-kick_paw_y
+  // a kick once asked for is carried through while the gait stops (up to a cycle), as long as
+  // the ball stays within kick_commit_margin of the zone: the belief of so near a ball
+  // flickers across the zone's edges with the vision's noise, and every flicker back to
+  // walking restarted the stop, so that a robot could stand at the ball for 15 s unkicking
+  double kick_commit_time = 2.0;     // s
+  double kick_commit_margin = 0.01;  // m
+  double too_close_x = 0.095;        // m, a ball nearer than this in front of the legs: back off
+  double back_off_speed = 0.03;      // m/s
+  double aim_tolerance = 0.15;       // rad, ball-to-target direction vs body axis for a kick
+  double loose_aim = 1.0;            // rad, go_to_ball kicks when the kick goes this near the aim
+  double behind_angle = 0.6;  // rad: a robot this close to the line behind the ball goes for it
+  double dribble_lead = 0.3;  // m: from behind, the robot walks to this point beyond the ball
   // a ball in reach but between the paws: turn on the spot to bring it before one, if the
   // kick then still goes within the aim's tolerance
   double paw_turn_reach = 0.02;   // m, beyond the kick zone's farthest point
   double paw_turn_rate = 0.4;     // rad/s
   double paw_turn_bearing = 0.6;  // rad: only for a ball this near the body axis
-  double orbit_radius = 0.3;      // m, the way round the ball keeps this far from it
+  double orbit_radius = 0.22;     // m, the way round the ball keeps this far from it
   double orbit_step = 0.8;        // rad, how far round the ball each waypoint leads
   double orbit_keep = 1.2;        // rad: this near straight in front of the ball, keep going
                                   // round the way taken before
@@ -62,12 +70,18 @@ struct BehaviourParams {
   // mouth less a ball and a margin either side; a line an opponent stands within
   // shot_corridor of is blocked; with every line blocked the ball is dribbled (walked on,
   // not kicked) dribble_lead ahead, turned dribble_angle away from the blocker
-  double shot_margin = 0.03;   // m
-  double shot_corridor = 0.1;  // m, a robot's half width and a ball's radius
-  double dribble_angle = 0.9;  // rad
-  double aim_hold = 3.0;       // s: the kicker keeps the aim it chose this long (a shot or the way
-                               // past a blocker), so that a blocker seen now and then does not
-                               // turn it back and forth round the ball
+  double shot_margin = 0.03;    // m
+  double shot_corridor = 0.16;  // m: a robot's half width with its legs (0.1), a ball's radius
+                                // and the kick's spread over half a metre
+  double dribble_angle = 0.9;   // rad
+  // far from the goal a shot seldom goes in, and walking round the ball to aim one is slow
+  // (a half turn round it at the crawl's speed takes about 10 s): a ball farther than
+  // shoot_range from the goal's centre is kicked on toward the goal within advance_aim
+  double shoot_range = 1.2;  // m
+  double advance_aim = 0.8;  // rad
+  double aim_hold = 3.0;     // s: the kicker keeps the aim it chose this long (a shot or the way
+                             // past a blocker), so that a blocker seen now and then does not
+                             // turn it back and forth round the ball
   double detour_clearance = 0.25;  // m, the way to the ball passes an opponent this far off
   // places
   double wall_clearance = 0.08;       // m, targets stay this far inside the carpet
@@ -147,8 +161,10 @@ class Behaviours {
                                    double tolerance = -1, bool may_kick = true) const;
   // The opponents known with certainty (body frame), the obstacles of play.
   std::vector<Eigen::Vector2d> opponent_points(const WorldModel& world) const;
-  // The ball lies in front of a front paw, in reach of its kick.
-  bool kickable(const Eigen::Vector2d& p_BodyBall) const;
+  // The ball lies in front of a front paw, in reach of its kick (the zone grown by `margin`).
+  bool kickable(const Eigen::Vector2d& p_BodyBall, double margin = 0) const;
+  // A kick of the ball where it lies now, with the paw on its side, looking at it.
+  StrategyOutput kick_ball(const WorldModel& world) const;
   // The ball lies between the front legs, too close to kick: walk back.
   bool too_close(const Eigen::Vector2d& p_BodyBall) const;
   // The ball (seen lately, certain or not) lies under the trunk: walk straight out (back

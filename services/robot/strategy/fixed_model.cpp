@@ -33,12 +33,17 @@ const char* wing_name(Wing w) {
   return "?";
 }
 
-FixedCase choose_fixed_case(const WorldModel& world, Wing wing, const FixedModelParams& params) {
+FixedCase choose_fixed_case(const WorldModel& world, Wing wing, const FixedModelParams& params,
+                            std::optional<FixedCase> previous) {
   if (!world.ball.known || world.ball.certainty < params.min_certainty) return FixedCase::kSearch;
   const Eigen::Vector2d p_TeamBall =
       TeamFrame(world.team).to_team(world.to_field(world.ball.p_Body));
   if (wing == Wing::kLeft && p_TeamBall.y() < -params.wing_dead_band) return FixedCase::kWait;
   if (wing == Wing::kRight && p_TeamBall.y() > params.wing_dead_band) return FixedCase::kWait;
+  if (previous == FixedCase::kDefend && p_TeamBall.x() < params.half_hysteresis)
+    return FixedCase::kDefend;
+  if (previous == FixedCase::kAttack && p_TeamBall.x() > -params.half_hysteresis)
+    return FixedCase::kAttack;
   return p_TeamBall.x() < 0 ? FixedCase::kDefend : FixedCase::kAttack;
 }
 

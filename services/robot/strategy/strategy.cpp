@@ -251,6 +251,20 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   } else {
     out = run_role(w);
   }
+  // a kick asked for is carried through while the gait stops, unless the ball leaves the
+  // zone by more than the margin (BehaviourParams::kick_commit_*)
+  const BehaviourParams& bp = behaviours_.params();
+  if (in.kick_busy) {
+    kick_commit_until_ = -1;
+  } else if (out.kick) {
+    if (kick_commit_until_ < 0) kick_commit_until_ = w.time + bp.kick_commit_time;
+  } else if (w.time < kick_commit_until_ && behaviours_.ball_usable(w) &&
+             behaviours_.kickable(w.ball.p_Body, bp.kick_commit_margin)) {
+    out = behaviours_.kick_ball(w);
+    ++committed_kick_calls_;
+  } else {
+    kick_commit_until_ = -1;
+  }
   // a kick is asked for from the stand only (locomotion latches it and plays it once the
   // gait has stopped): a walking robot first stops, then kicks the ball where it then lies
   if (out.kick && (in.kick_busy || !in.standing)) {
@@ -309,7 +323,7 @@ void Strategy::decide() {
       break;
     }
     case ProgramKind::kFixed: {
-      const FixedCase c = choose_fixed_case(w, wing_, params_.fixed);
+      const FixedCase c = choose_fixed_case(w, wing_, params_.fixed, fixed_case_);
       restart = !fixed_case_ || *fixed_case_ != c;
       fixed_case_ = c;
       next = role_of(c);

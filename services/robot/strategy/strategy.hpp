@@ -120,6 +120,7 @@ class Strategy {
   const RuleSet* rules() const { return rules_ ? &*rules_ : nullptr; }
   std::optional<FixedCase> fixed_case() const { return fixed_case_; }
   const Situation& situation() const { return situation_; }
+  const Behaviours& behaviours() const { return behaviours_; }
   const WorldModel& world() const;
   Pose2 pose_estimate() const;  // field frame
   double pose_sigma() const;    // m
@@ -151,6 +152,8 @@ class Strategy {
   uint64_t collision_stops() const { return collision_stops_; }  // calls that stopped for the alert
   // calls that walked straight to free a ball trapped under the trunk
   uint64_t trapped_ball_calls() const { return trapped_ball_calls_; }
+  // calls in which a kick asked for earlier was carried through (kick_commit_time)
+  uint64_t committed_kick_calls() const { return committed_kick_calls_; }
   // Anomalies survived: non-finite odometry, head pan or percept fields (dropped), and time
   // running backwards (the decision clock restarts).
   uint64_t rejected_inputs() const { return rejected_inputs_; }
@@ -196,6 +199,8 @@ class Strategy {
   uint64_t trapped_ball_calls_ = 0;
   double ball_seen_time_ = 0, ball_usable_time_ = 0;
   StrategyOutput last_output_;
+  double kick_commit_until_ = -1;  // s: until then a kick asked for is carried through
+  uint64_t committed_kick_calls_ = 0;
   PerceptFrame clean_frame_;  // the newest frame without its non-finite percepts
   std::vector<double> role_times_;
   double role_since_ = 0;  // s, when role_ was chosen

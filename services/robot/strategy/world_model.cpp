@@ -35,11 +35,15 @@ void WorldModelParams::validate() const {
   require(image_height > 0, "image_height", image_height, "must be > 0");
   require(neck_height > ball_radius, "neck_height", neck_height, "must be > ball_radius");
   require(min_depression > 0, "min_depression", min_depression, "must be > 0");
+  require(vision_range_depression > 0, "vision_range_depression", vision_range_depression,
+          "must be > 0");
   require(max_ground_range > 0, "max_ground_range", max_ground_range, "must be > 0");
   require(image_width > 0, "image_width", image_width, "must be > 0");
   require(horizontal_fov > 0 && horizontal_fov < std::numbers::pi, "horizontal_fov", horizontal_fov,
           "must lie in (0, pi)");
   require(player_area > 0, "player_area", player_area, "must be > 0");
+  require(player_point_height >= 0 && player_point_height < neck_height, "player_point_height",
+          player_point_height, "must lie in [0, neck_height)");
   require(ball_radius > 0, "ball_radius", ball_radius, "must be > 0");
   require(player_merge >= 0, "player_merge", player_merge, "must be >= 0");
   require(player_gate > 0, "player_gate", player_gate, "must be > 0");
@@ -171,14 +175,16 @@ double WorldModeller::range_of(const Percept& p, double head_tilt) const {
           elevation = top - std::asin(std::min(1.0, params_.ball_radius / std::hypot(d, h)));
         }
         r = ground_range(p.azimuth, elevation, head_tilt, params_.ball_radius);
+      } else if (p.distance > 0 && -(p.elevation + head_tilt) >= params_.vision_range_depression) {
+        r = p.distance;
       } else {
         r = ground_range(p.azimuth, p.elevation, head_tilt, params_.ball_radius);
       }
     } else if (p.label == PerceptLabel::kPlayerRed || p.label == PerceptLabel::kPlayerBlue) {
-      // the lowest row of the blob: the paws on the carpet
+      // the lowest row of the blob: the uniform's lowest point seen
       const double f = params_.focal_px();
       const double row_up = (0.5 * (params_.image_height - 1) - (p.bbox_y1 + 0.5)) / f;
-      r = ground_range(p.azimuth, std::atan(row_up), head_tilt, 0.0);
+      r = ground_range(p.azimuth, std::atan(row_up), head_tilt, params_.player_point_height);
     }
     if (r > 0) return r;
   }

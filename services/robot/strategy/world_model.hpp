@@ -101,14 +101,23 @@ struct WorldModelParams {
   // ranges on the carpet from the camera's angles (measured tilt): a ball's centre, a player's
   // lowest pixel row, when the ray points down by at least this much; vision's own range
   // (from the blob area) otherwise
-  double min_depression = 0.03;    // rad
-  double max_ground_range = 3.5;   // m
-  double image_width = 176;        // px
-  double image_height = 144;       // px
-  double horizontal_fov = 0.9076;  // rad (52 degrees)
+  double min_depression = 0.03;  // rad
+  // a ball whose centre's ray points down by at least this much takes vision's range, which
+  // is the ray's with the nominal geometry (vision/identification.hpp): near the feet the
+  // effective neck_height above reads 15 % short (a ball 0.17 m ahead read 0.155 m, and the
+  // kick zone's paw line then missed the ball by 1.5 cm, sending it off 15-30 degrees)
+  double vision_range_depression = 0.35;  // rad
+  double max_ground_range = 3.5;          // m
+  double image_width = 176;               // px
+  double image_height = 144;              // px
+  double horizontal_fov = 0.9076;         // rad (52 degrees)
   // rough distances where vision gives none
   double player_area = 0.006;  // m^2, apparent area of a player's uniform
-  double ball_radius = 0.04;   // m
+  // m: the height of the lowest point of a player's uniform that the camera sees (the
+  // trunk's lower edges; the legs are not in the team's colour). Ranges through the blob's
+  // lowest row taken to the carpet (0) read 1.4-1.7 times too far on recorded matches
+  double player_point_height = 0.04;
+  double ball_radius = 0.04;  // m
   // players: one track per player seen, matched frame to frame by position
   double player_merge = 0.15;  // m, two blobs of one colour this close are one player
   double player_gate = 0.35;   // m, a sighting this close to a track updates it

@@ -161,8 +161,18 @@ void identify(const ObjectsByColour& objects, int width, int height, const Visio
   // ball: the largest orange object
   if (!of(Colour::kOrange).empty()) {
     ObjectPercept p = spot.percept(ObjectLabel::kBall, of(Colour::kOrange)[0]);
-    p.distance = static_cast<float>(
-        cal.ball_area.distance(ball_size_feature(p.area, p.bbox) * spot.area_scale));
+    double d = cal.ball_area.distance(ball_size_feature(p.area, p.bbox) * spot.area_scale);
+    const bool clear =
+        p.bbox.x0 > 0 && p.bbox.y0 > 0 && p.bbox.x1 < width - 1 && p.bbox.y1 < height - 1;
+    const double depression = -spot.pinhole.ray_elevation(p.cx, p.cy, camera.tilt);
+    const double w =
+        std::clamp((depression - kBallGroundFrom) / (kBallGroundFull - kBallGroundFrom), 0.0, 1.0);
+    if (clear && w > 0) {
+      const double g =
+          spot.pinhole.ground_distance(p.cx, p.cy, camera.height - camera.ball_radius, camera.tilt);
+      if (g > 0) d = w * g + (1 - w) * d;
+    }
+    p.distance = static_cast<float>(d);
     push(p);
   }
 

@@ -26,8 +26,13 @@
 //   azimuth   = atan((cx0 - x) / f), x the centre of gravity, cx0 = (width - 1) / 2: the
 //               image's left edge (x = -0.5) is at +fov / 2;
 //   elevation = atan((cy0 - y) / f) likewise, positive up;
-//   distance  ball: ball_area(ball_size_feature(area, bbox)); beacon: beacon_area(area of both
-//   bands); goal:
+//   distance  ball: ball_area(ball_size_feature(area, bbox)), and for a ball clear of the image
+//             border whose centre's ray goes down steeply, where that ray meets the plane of
+//             the ball's centre (ball_radius above the carpet): weighted from 0 at a
+//             depression of kBallGroundFrom to 1 at kBallGroundFull. Near the feet the size
+//             reads short (the table's power law is of the horizontal distance, the picture's
+//             size of the slant one); the ray's error there is the tilt's, a few mm;
+//             beacon: beacon_area(area of both bands); goal:
 //             goal_height(bbox height); players: not estimated (-1) but too_close when the
 //             area exceeds too_close_area_px; edge: where the ray through the lower
 //             boundary of the object's lowest row (y1 + 0.5) at its centre column meets the
@@ -55,7 +60,8 @@ namespace qs::vision {
 struct CameraGeometry {
   double horizontal_fov = 52.0 * std::numbers::pi / 180.0;  // rad
   double height = 0.17;                                     // m, optical centre above the carpet
-  double tilt = 0.0;  // rad, optical axis above the horizontal (negative looks down)
+  double tilt = 0.0;          // rad, optical axis above the horizontal (negative looks down)
+  double ball_radius = 0.04;  // m: the ball's centre lies this high above the carpet
 };
 
 // The pinhole model of an image of width x height px.
@@ -135,6 +141,9 @@ constexpr size_t kMaxEdgeObjects = 4;
 double ball_size_feature(uint32_t area, const BoundingBox& box);
 // rad (1 degree): slack of the goal's stands-on-the-carpet test (camera tilt errors)
 constexpr double kGoalBottomSlack = std::numbers::pi / 180;
+// the ball's distance from its ray (see above): depressions in rad
+constexpr double kBallGroundFrom = 10 * std::numbers::pi / 180;
+constexpr double kBallGroundFull = 25 * std::numbers::pi / 180;
 // rad: the highest elevation the lower boundary of a goal at table distance d may have.
 double goal_bottom_limit(double camera_height, double d);
 

@@ -45,9 +45,9 @@ class BehavioursTest : public ::testing::Test {
 TEST_F(BehavioursTest, WalkToPicksStraightTurnOrRotation) {
   MotionIntent m = b_.walk_to({1.0, 0.02});
   EXPECT_EQ(m.kind, Kind::kWalk);
-  EXPECT_EQ(m.speed, 0.07);
+  EXPECT_EQ(m.speed, b_.params().walk_speed);
   m = b_.walk_to({0.1, 0.005});
-  EXPECT_EQ(m.speed, 0.04) << "slower near the target";
+  EXPECT_EQ(m.speed, b_.params().approach_speed) << "slower near the target";
   // 0.4 rad to the left at 1 m: the circle through the target tangent to the body axis
   m = b_.walk_to({std::cos(0.4), std::sin(0.4)});
   EXPECT_EQ(m.kind, Kind::kTurn);
@@ -71,11 +71,11 @@ TEST_F(BehavioursTest, LookAtPansTowardTheTargetAndTiltsDown) {
 }
 
 TEST_F(BehavioursTest, GoToBallKicksWithTheLegOnTheBallsSide) {
-  StrategyOutput out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.12, 0.03)));
+  StrategyOutput out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.145, 0.05)));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
   EXPECT_EQ(out.motion.kind, Kind::kStop);
-  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.12, -0.03)));
+  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.145, -0.05)));
   EXPECT_TRUE(out.kick);
   EXPECT_FALSE(out.kick_left);
   // between the front legs: not in reach of a paw, too close to step in: it backs off
@@ -117,10 +117,10 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
   out = b_.kicker(red_world({front.x(), front.y(), std::atan2(-u.y(), -u.x())}, ball));
   EXPECT_FALSE(out.kick);
   EXPECT_EQ(out.motion.kind, Kind::kRotate);
-  // on the line, 0.12 m behind the ball, beside it by the left paw's offset, facing along it:
-  // kick with the left leg
+  // on the line, 0.145 m behind the ball, beside it by the left paw's offset, facing along
+  // it: kick with the left leg
   const Eigen::Vector2d n(-u.y(), u.x());
-  const Eigen::Vector2d at = ball - 0.12 * u - 0.05 * n;
+  const Eigen::Vector2d at = ball - 0.145 * u - 0.05 * n;
   out = b_.kicker(red_world({at.x(), at.y(), std::atan2(u.y(), u.x())}, ball));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
@@ -155,7 +155,7 @@ TEST_F(BehavioursTest, InFrontOfTheBallTheWayRoundDoesNotFlipWithNoise) {
 TEST_F(BehavioursTest, DefenderClearsInOurHalfAndHoldsItsSpotOtherwise) {
   // ball at (-0.6, 0), robot between it and our goal, facing away from the goal, the ball in
   // front of its left paw: clear
-  StrategyOutput out = b_.defender(red_world({-0.72, -0.05, 0}, Eigen::Vector2d(-0.6, 0)));
+  StrategyOutput out = b_.defender(red_world({-0.745, -0.05, 0}, Eigen::Vector2d(-0.6, 0)));
   EXPECT_TRUE(out.kick);
   // ball in their half: stand at (-0.7, y_ball / 2) facing it
   const Eigen::Vector2d ball(0.5, 0.4);
@@ -176,7 +176,7 @@ TEST_F(BehavioursTest, GoalieKeepsItsLineAndClearsACloseBall) {
   out = b_.goalie(red_world({-1.25, -0.25, 0}, ball));
   EXPECT_NE(out.motion.kind, Kind::kStop);
   // close ball in our half: clear it
-  out = b_.goalie(red_world({-1.22, 0.05, 0}, Eigen::Vector2d(-1.1, 0.0)));
+  out = b_.goalie(red_world({-1.245, 0.05, 0}, Eigen::Vector2d(-1.1, 0.0)));
   EXPECT_TRUE(out.kick);
   EXPECT_FALSE(out.kick_left);
 }
@@ -260,12 +260,13 @@ TEST_F(BehavioursTest, ABallStraightAheadIsPlayedWithAPawNotTheChest) {
   StrategyOutput out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.14, 0.0)));
   EXPECT_FALSE(out.kick);
   EXPECT_EQ(out.motion.kind, Kind::kRotate);
-  // the kicker's tight aim forbids that turn: it walks on, its paw's line beside the ball
-  out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.14, 0.0)));
+  // the kicker's tight aim (a shot, within shoot_range of the goal) forbids that turn: it
+  // walks on, its paw's line beside the ball
+  out = b_.kicker(red_world({0.5, 0, 0}, Eigen::Vector2d(0.64, 0.0)));
   EXPECT_FALSE(out.kick);
   EXPECT_NE(out.motion.kind, Kind::kRotate);
   // in front of the left paw and aimed: kick with the left leg; farther than the paw reaches: no
-  out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.12, 0.05)));
+  out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.145, 0.05)));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
   EXPECT_FALSE(b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.21, 0.05))).kick);

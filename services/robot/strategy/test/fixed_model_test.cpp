@@ -48,6 +48,24 @@ TEST(FixedModelTest, Case3BallLostSearches) {
   EXPECT_EQ(role_of(FixedCase::kSearch), Role::kSearch);
 }
 
+TEST(FixedModelTest, TheHalfChangesOnlyWhenTheBallIsClearlyInTheOther) {
+  // blue defends +x: a ball 5 cm into blue's half keeps an attacking robot attacking, and a
+  // ball 5 cm into red's half keeps a defending one defending; 15 cm decides
+  const FixedModelParams p;
+  ASSERT_LT(0.05, p.half_hysteresis);
+  ASSERT_GT(0.15, p.half_hysteresis);
+  const auto at = [&](double x, std::optional<FixedCase> previous) {
+    return choose_fixed_case(world(kBlue, {0, 0, 0}, Eigen::Vector2d(x, 0.0)), Wing::kCentre, p,
+                             previous);
+  };
+  EXPECT_EQ(at(0.05, FixedCase::kAttack), FixedCase::kAttack);
+  EXPECT_EQ(at(0.05, std::nullopt), FixedCase::kDefend);
+  EXPECT_EQ(at(0.15, FixedCase::kAttack), FixedCase::kDefend);
+  EXPECT_EQ(at(-0.05, FixedCase::kDefend), FixedCase::kDefend);
+  EXPECT_EQ(at(-0.05, FixedCase::kSearch), FixedCase::kAttack);
+  EXPECT_EQ(at(-0.15, FixedCase::kDefend), FixedCase::kAttack);
+}
+
 TEST(FixedModelTest, Case1BallInMyHalfDefendsCase2OtherHalfAttacks) {
   const FixedModelParams p;
   // blue defends +x
@@ -115,10 +133,10 @@ TEST_F(FixedBehaviourTest, DefendStandsOnTheLineFromTheBallToTheOwnGoal) {
 }
 
 TEST_F(FixedBehaviourTest, AttackKicksOnlyWithTheBallInFrontTowardTheOpponentGoal) {
-  // blue attacks the yellow goal at -1.4: robot at (-0.2, 0.05) facing -x, ball 0.12 m ahead
+  // blue attacks the yellow goal at -1.4: robot at (-0.2, 0.05) facing -x, ball 0.145 m ahead
   // in front of its left front paw (facing -x, its left is field -y: body y +0.05)
   StrategyOutput out =
-      b_.kicker(world(kBlue, {-0.2, 0.05, std::numbers::pi}, Eigen::Vector2d(-0.32, 0.0)));
+      b_.kicker(world(kBlue, {-0.2, 0.05, std::numbers::pi}, Eigen::Vector2d(-0.345, 0.0)));
   EXPECT_TRUE(out.kick);
   EXPECT_TRUE(out.kick_left);
   // straight ahead, between the front legs: no kick (it would roll under the trunk)

@@ -99,8 +99,8 @@ TEST_F(StrategyTest, AKickIsAskedForFromTheStandOnlyAndOnceAtATime) {
   Strategy s(red2_, field_, ProgramKind::kLearning,
              rules("rules:\n  - {name: play, if: {ball_distance: [0, 1]}, then: go_to_ball}\n"),
              learning_);
-  // camera at (0.11, 0) with the head straight: the ball 0.12 m ahead and 0.05 m left
-  const Eigen::Vector2d ball(0.12, 0.05);
+  // camera at (0.11, 0) with the head straight: the ball 0.145 m ahead and 0.05 m left
+  const Eigen::Vector2d ball(0.145, 0.05);
   const Eigen::Vector2d camera(0.11, 0);
   const Eigen::Vector2d d = ball - camera;
   Percept p{PerceptLabel::kBall, 0, std::atan2(d.y(), d.x()), 0, d.norm(), 3000};
@@ -120,6 +120,53 @@ TEST_F(StrategyTest, AKickIsAskedForFromTheStandOnlyAndOnceAtATime) {
   busy.kick_busy = true;
   out = s.update(busy);
   EXPECT_FALSE(out.kick) << "one kick at a time";
+}
+
+TEST_F(StrategyTest, AKickAskedForIsCarriedThroughWhileTheGaitStops) {
+  // the ball's belief flickers just out of the kick zone while the robot stops: the kick
+  // stands (the robot keeps stopping, then kicks); a ball gone well out of the zone ends it
+  Strategy s(red2_, field_, ProgramKind::kLearning,
+             rules("rules:\n  - {name: play, if: {ball_distance: [0, 1]}, then: go_to_ball}\n"),
+             learning_);
+  const BehaviourParams& bp = s.behaviours().params();
+  const Eigen::Vector2d camera(0.11, 0);
+  auto frame_of = [&](double t, const Eigen::Vector2d& ball) {
+    const Eigen::Vector2d d = ball - camera;
+    return PerceptFrame{
+        t, {Percept{PerceptLabel::kBall, 0, std::atan2(d.y(), d.x()), 0, d.norm(), 3000}}};
+  };
+  auto walking = [](double t, const PerceptFrame* f) {
+    StrategyInput in{t, f, {}, 0, false, false};
+    in.standing = false;
+    return in;
+  };
+  PerceptFrame f1 = frame_of(0.0, {0.145, 0.06});
+  StrategyOutput out = s.update(walking(0.0, &f1));
+  ASSERT_FALSE(out.kick);
+  ASSERT_EQ(out.motion.kind, MotionIntent::Kind::kStop);
+  // just beyond the zone's far edge, within the margin: still stopping for the kick
+  const double x_out = bp.kick_max_x + 0.5 * bp.kick_commit_margin;
+  ASSERT_FALSE(s.behaviours().kickable({x_out, 0.06}));
+  PerceptFrame f2 = frame_of(0.01, {x_out, 0.06});
+  out = s.update(walking(0.01, &f2));
+  EXPECT_FALSE(out.kick);
+  EXPECT_EQ(out.motion.kind, MotionIntent::Kind::kStop) << "the kick asked for stands";
+  EXPECT_EQ(s.committed_kick_calls(), 1u);
+  // standing now: it kicks, on the ball's line
+  PerceptFrame f3 = frame_of(0.02, {x_out, 0.06});
+  out = s.update(StrategyInput{0.02, &f3, {}, 0, false, false});
+  ASSERT_TRUE(out.kick);
+  EXPECT_NEAR(out.kick_ball_x, x_out, 0.01);
+  EXPECT_EQ(s.committed_kick_calls(), 2u);
+  // the kick plays (busy), then a ball well out of the zone is walked to, not kicked
+  PerceptFrame f4 = frame_of(0.03, {0.3, 0.06});
+  StrategyInput busy{0.03, &f4, {}, 0, false, false};
+  busy.kick_busy = true;
+  EXPECT_FALSE(s.update(busy).kick);
+  PerceptFrame f5 = frame_of(0.04, {0.3, 0.06});
+  out = s.update(StrategyInput{0.04, &f5, {}, 0, false, false});
+  EXPECT_FALSE(out.kick);
+  EXPECT_EQ(s.committed_kick_calls(), 2u);
 }
 
 TEST_F(StrategyTest, GivesUpItsPlanWithinOneDecisionWhenTheBallAppears) {
@@ -196,8 +243,12 @@ TEST_F(StrategyTest, KickerKicksTowardTheOpponentGoal) {
   const KickReport k = play_until_kick(s, robot, ball, 120);
   ASSERT_TRUE(k.kicked) << "robot ended at (" << k.pose.x << ", " << k.pose.y << ", "
                         << k.pose.theta << ")";
+  // 1.4 m from the goal, beyond shoot_range: kicked on toward the goal within advance_aim
   const double to_goal = std::atan2(0.0 - ball.y(), 1.4 - ball.x());
-  EXPECT_LT(std::abs(wrap_angle(k.pose.theta - to_goal)), 0.5) << "heading " << k.pose.theta;
+  ASSERT_GT((Eigen::Vector2d(1.4, 0) - ball).norm(), s.behaviours().params().shoot_range);
+  EXPECT_LT(std::abs(wrap_angle(k.pose.theta - to_goal)),
+            s.behaviours().params().advance_aim + 0.05)
+      << "heading " << k.pose.theta;
   EXPECT_LT(std::abs(k.p_BodyBall.y()), 0.1);
 }
 

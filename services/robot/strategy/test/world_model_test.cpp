@@ -52,23 +52,59 @@ TEST_F(WorldModelTest, BallPositionFromAzimuthHeadPanAndDistance) {
 }
 
 TEST_F(WorldModelTest, BallRangeFromTheTiltOnTheCarpetNotFromTheBlobArea) {
-  // head tilted down 0.5 rad, the ball's centre 0.1 rad below the image centre: the ray
-  // meets the ball's centre height at (h - r) / tan(0.6) from the camera
+  // head tilted down 0.2 rad, the ball's centre 0.1 rad below the image centre: the ray
+  // meets the ball's centre height at (h - r) / tan(0.3) from the camera
   Percept p = ball_at(0.0, 2.5);  // vision's area range, far off
   p.elevation = -0.1;
   p.bbox_y0 = 60;
   p.bbox_y1 = 90;
   PerceptFrame f{0, {p}};
-  const double tilt = -0.5;
+  const double tilt = -0.2;
+  ASSERT_LT(0.3, params_.vision_range_depression);
   const WorldModel& w = modeller_.update(0, &f, {}, 0, tilt);
   const double h = params_.neck_height + params_.camera_forward * std::sin(tilt) +
                    params_.camera_up * std::cos(tilt);
-  const double expected = (h - params_.ball_radius) / std::tan(0.6);
+  const double expected = (h - params_.ball_radius) / std::tan(0.3);
   EXPECT_NEAR(w.ball.p_Body.x(), modeller_.camera_body(0).x() + expected, 1e-9);
   // without a tilt (NaN), vision's range stands
   WorldModeller plain(Team::kRed, field_, {}, {}, 7);
   PerceptFrame g{0, {p}};
   EXPECT_NEAR(plain.update(0, &g, {}, 0).ball.distance(), 2.5 + plain.camera_body(0).x(), 1e-9);
+}
+
+TEST_F(WorldModelTest, ASteepBallRayTakesVisionsRange) {
+  // near the feet (the ray down by more than vision_range_depression) vision's range, which
+  // is its own ray's with the nominal camera height, beats the effective neck_height's
+  Percept p = ball_at(0.0, 0.09);
+  p.elevation = -0.1;
+  p.bbox_y0 = 60;
+  p.bbox_y1 = 90;
+  PerceptFrame f{0, {p}};
+  const double tilt = -0.8;
+  ASSERT_GT(0.9, params_.vision_range_depression);
+  const WorldModel& w = modeller_.update(0, &f, {}, 0, tilt);
+  EXPECT_NEAR(w.ball.p_Body.x(), modeller_.camera_body(0).x() + 0.09, 1e-9);
+}
+
+TEST_F(WorldModelTest, APlayersRangeIsWhereItsLowestRowMeetsTheUniformsLowestPoint) {
+  // the blob's lowest row 0.25 rad below the image centre, head tilted down 0.1 rad: the ray
+  // down 0.35 rad meets the height player_point_height at (h - that) / tan(0.35)
+  Percept p = player_at(PerceptLabel::kPlayerBlue, 0.0, 400);
+  const double f_px = params_.focal_px();
+  const double row = 0.5 * (params_.image_height - 1) + f_px * std::tan(0.25) - 0.5;
+  p.bbox_y0 = 30;
+  p.bbox_y1 = static_cast<int>(row);
+  const double row_up = (0.5 * (params_.image_height - 1) - (p.bbox_y1 + 0.5)) / f_px;
+  PerceptFrame fr{0, {p}};
+  const double tilt = -0.1;
+  const WorldModel& w = modeller_.update(0, &fr, {}, 0, tilt);
+  ASSERT_EQ(w.opponents.size(), 1u);
+  const double h = params_.neck_height + params_.camera_forward * std::sin(tilt) +
+                   params_.camera_up * std::cos(tilt);
+  const double down = -(std::sin(tilt) + row_up * std::cos(tilt));
+  const double forward = std::cos(tilt) - row_up * std::sin(tilt);
+  const double expected = (h - params_.player_point_height) / down * forward;
+  EXPECT_NEAR(w.opponents[0].p_Body.x(), modeller_.camera_body(0).x() + expected, 1e-6);
 }
 
 TEST_F(WorldModelTest, TheBallsShadowIsNotAPlayer) {

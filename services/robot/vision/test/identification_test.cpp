@@ -180,6 +180,40 @@ TEST(VisionIdentification, AGoalIsAYellowObjectThatIsNoBeaconBand) {
   EXPECT_NEAR(out[1].distance, default_calibration().goal_height.distance(25), 1e-6);
 }
 
+// A near ball whose centre's ray goes down steeply is placed where the ray meets the plane
+// of ball centres; a shallow ray keeps the size table's distance; in between, a blend.
+TEST(VisionIdentification, ANearBallsDistanceIsWhereItsRayMeetsTheBallCentresPlane) {
+  const Pinhole pin = Pinhole::of(kW, kH, 52 * kDeg);
+  CameraGeometry camera;
+  camera.height = 0.14;
+  camera.tilt = -0.8;
+  Scene s;
+  s.add(object(Colour::kOrange, 3000, {60, 40, 120, 100}));  // centre (90, 70), clear of the border
+  auto out = s.identify(camera);
+  ASSERT_EQ(out.size(), 1u);
+  const double ray = pin.ground_distance(90, 70, camera.height - camera.ball_radius, camera.tilt);
+  ASSERT_GT(-pin.ray_elevation(90, 70, camera.tilt), kBallGroundFull);
+  EXPECT_NEAR(out[0].distance, ray, 1e-5);
+  const double size = default_calibration().ball_area.distance(
+      ball_size_feature(3000, BoundingBox{60, 40, 120, 100}));
+  EXPECT_GT(std::abs(size - ray), 0.01) << "the test tells the two apart";
+  // the same blob touching the border: the size table
+  Scene cut;
+  cut.add(object(Colour::kOrange, 3000, {60, 84, 120, 143}));
+  out = cut.identify(camera);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].distance,
+              default_calibration().ball_area.distance(
+                  ball_size_feature(3000, BoundingBox{60, 84, 120, 143})),
+              1e-5);
+  // level camera: the ray barely goes down, the size table stands
+  camera.tilt = 0;
+  out = s.identify(camera);
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_LT(-pin.ray_elevation(90, 70, 0), kBallGroundFrom);
+  EXPECT_NEAR(out[0].distance, size, 1e-5);
+}
+
 // A goal stands on the carpet: a yellow or blue object whose lowest row is not well below
 // the horizon is a lone beacon band (its pink partner hidden), not a goal.
 TEST(VisionIdentification, ABandThatDoesNotStandOnTheCarpetIsNoGoal) {
