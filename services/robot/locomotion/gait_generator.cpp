@@ -51,7 +51,7 @@ void GaitGenerator::reset_to_stand() {
 }
 
 GaitSpec GaitGenerator::normalise(const GaitSpec& spec) const {
-  return normalise_spec(spec, geometry_, params_, kinematics_);
+  return normalise_spec(spec, geometry_, params_, kinematics_, &limits_);
 }
 
 void GaitGenerator::request(const GaitSpec& spec) {

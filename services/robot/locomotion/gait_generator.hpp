@@ -54,7 +54,8 @@ class GaitGenerator {
   // scripted motion that ended in the stand).
   void reset_to_stand();
 
-  // The request as request() would queue it (normalise_spec).
+  // The request as request() would queue it (normalise_spec, with this generator's
+  // JointSpeedLimits).
   GaitSpec normalise(const GaitSpec& spec) const;
 
   const std::array<Eigen::Vector3d, model::kLegs>& paws() const { return paws_; }
@@ -99,7 +100,8 @@ class GaitGenerator {
   GaitGeometry geometry_;
   GaitParameters params_;
   const LegKinematics* kinematics_;
-  GaitSpec last_raw_;  // the last request as asked (normalising is not free)
+  mutable JointSpeedLimits limits_;  // the joints' limits found so far (normalise())
+  GaitSpec last_raw_;                // the last request as asked (normalising is not free)
   GaitPattern current_;
   GaitSpec desired_;
   double phase_ = 0.0;

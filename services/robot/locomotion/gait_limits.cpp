@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace qs::locomotion {
 
@@ -18,10 +19,10 @@ double peak_joint_speed_ratio(const GaitPattern& pattern, const LegKinematics& k
   const double dt = pattern.period() / samples;
   double peak = 0.0;
   for (int leg = 0; leg < model::kLegs; ++leg) {
-    Eigen::Vector3d prev = kinematics.solve(leg, pattern.paw(leg, 0.0)).q;
+    Eigen::Vector3d prev = kinematics.angles(leg, pattern.paw(leg, 0.0)).q;
     for (int i = 1; i <= samples; ++i) {
       const Eigen::Vector3d q =
-          kinematics.solve(leg, pattern.paw(leg, static_cast<double>(i) / samples)).q;
+          kinematics.angles(leg, pattern.paw(leg, static_cast<double>(i) / samples)).q;
       for (int j = 0; j < model::kJointsPerLeg; ++j)
         peak = std::max(peak, std::abs(q[j] - prev[j]) / dt / limits[j].max_speed);
       prev = q;
@@ -30,8 +31,72 @@ double peak_joint_speed_ratio(const GaitPattern& pattern, const LegKinematics& k
   return peak;
 }
 
+namespace {
+
+bool turning(GaitKind k) { return k == GaitKind::kTurnLeft || k == GaitKind::kTurnRight; }
+bool rotating(GaitKind k) { return k == GaitKind::kRotateCcw || k == GaitKind::kRotateCw; }
+
+// index of the grid radius at or below `radius` (>= min_turn_radius); radii beyond the
+// last grid point (kTurnRadiusGridEnd) take its limit
+long radius_index(double radius, const GaitParameters& params) {
+  const double last = std::log(kTurnRadiusGridEnd / params.min_turn_radius);
+  const double steps = std::min(std::log(radius / params.min_turn_radius), last);
+  return static_cast<long>(std::floor(std::max(steps, 0.0) / std::log(kTurnRadiusStep) + 1e-9));
+}
+
+}  // namespace
+
+double JointSpeedLimits::limit(GaitKind kind, double turn_radius, const GaitGeometry& geometry,
+                               const GaitParameters& params, const LegKinematics& kinematics) {
+  const long index = turning(kind) ? radius_index(turn_radius, params) : 0;
+  const auto key = std::make_pair(static_cast<int>(kind), index);
+  if (const auto it = found_.find(key); it != found_.end()) return it->second;
+  ++searches_;
+  GaitSpec s;
+  s.kind = kind;
+  double cap = 0.0;
+  if (rotating(kind)) {
+    cap = params.max_rotation_rate;
+  } else if (turning(kind)) {
+    s.turn_radius = params.min_turn_radius * std::pow(kTurnRadiusStep, static_cast<double>(index));
+    cap = std::min(params.max_speed(), max_turn_speed(geometry, params, s.turn_radius));
+  } else {
+    cap = params.max_speed();
+  }
+  const auto with = [&](double m) {
+    GaitSpec t = s;
+    (rotating(kind) ? t.rotation_rate : t.speed) = m;
+    return t;
+  };
+  const auto too_fast = [&](double m) {
+    return peak_joint_speed_ratio(GaitPattern(geometry, params, with(m)), kinematics) >
+           params.joint_speed_fraction;
+  };
+  // The limit grows with the radius: the nearest limits found below and above this radius
+  // bracket this one. Bisection to 1/4096 of the cap.
+  double lo = 0.0, hi = cap;
+  if (turning(kind)) {
+    const auto above = found_.upper_bound(key);
+    if (above != found_.end() && above->first.first == key.first) hi = std::min(hi, above->second);
+    const auto below = found_.lower_bound(key);
+    if (below != found_.begin() && std::prev(below)->first.first == key.first)
+      lo = std::min(std::prev(below)->second, hi);
+  }
+  if (!too_fast(hi)) {
+    lo = hi;
+  } else {
+    while (hi - lo > cap / 4096.0) {
+      const double mid = 0.5 * (lo + hi);
+      (too_fast(mid) ? hi : lo) = mid;
+    }
+  }
+  found_.emplace(key, lo);
+  return lo;
+}
+
 GaitSpec normalise_spec(const GaitSpec& spec, const GaitGeometry& geometry,
-                        const GaitParameters& params, const LegKinematics* kinematics) {
+                        const GaitParameters& params, const LegKinematics* kinematics,
+                        JointSpeedLimits* limits) {
   const auto finite_or = [](double v, double fallback) { return std::isfinite(v) ? v : fallback; };
   GaitSpec s;
   s.kind = spec.kind;
@@ -57,25 +122,12 @@ GaitSpec normalise_spec(const GaitSpec& spec, const GaitGeometry& geometry,
   }
   if (kinematics == nullptr || !s.moving()) return s;
 
-  // lower the speed (or rate) by bisection until the joints keep up
-  const bool rotating = s.kind == GaitKind::kRotateCcw || s.kind == GaitKind::kRotateCw;
-  const auto with = [&](double m) {
-    GaitSpec t = s;
-    (rotating ? t.rotation_rate : t.speed) = m;
-    return t;
-  };
-  const auto too_fast = [&](double m) {
-    return peak_joint_speed_ratio(GaitPattern(geometry, params, with(m)), *kinematics) >
-           params.joint_speed_fraction;
-  };
-  double hi = rotating ? s.rotation_rate : s.speed;
-  if (!too_fast(hi)) return s;
-  double lo = 0.0;
-  for (int i = 0; i < 12; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (too_fast(mid) ? hi : lo) = mid;
-  }
-  return with(lo);
+  JointSpeedLimits once;
+  const double m = (limits != nullptr ? *limits : once)
+                       .limit(s.kind, s.turn_radius, geometry, params, *kinematics);
+  double& value = rotating(s.kind) ? s.rotation_rate : s.speed;
+  value = std::min(value, m);
+  return s;
 }
 
 }  // namespace qs::locomotion

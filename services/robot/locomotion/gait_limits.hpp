@@ -6,7 +6,18 @@
 // speed limited so that no stance arc is longer than max_stride, and, with kinematics, the
 // speed (or rotation rate) lowered until no joint needs more than
 // joint_speed_fraction x its max_speed over the steady cycle.
+//
+// The joints' limit is a speed (or rate) per gait kind and, for turns, per radius; finding
+// it costs a bisection of thousands of inverse-kinematics solutions, so a JointSpeedLimits
+// keeps each limit it has found (the gait generator holds one: the strategy asks for a new
+// turning radius nearly every tick). A turn's limit is taken at the radius of a geometric
+// grid (steps of kTurnRadiusStep from min_turn_radius to kTurnRadiusGridEnd) at or below
+// the one asked for: a tighter turn is never faster, so the limit found there holds for the
+// radius asked, and the limits already found below and above bracket a new one's search.
 #pragma once
+
+#include <map>
+#include <utility>
 
 #include "services/robot/locomotion/gait_pattern.hpp"
 #include "services/robot/locomotion/leg_kinematics.hpp"
@@ -22,11 +33,35 @@ double max_turn_speed(const GaitGeometry& geometry, const GaitParameters& params
 double peak_joint_speed_ratio(const GaitPattern& pattern, const LegKinematics& kinematics,
                               int samples = 400);
 
+// Ratio between neighbouring radii of the grid turns' joint-speed limits are taken on, and
+// the grid's last radius (m): wider turns take its limit.
+inline constexpr double kTurnRadiusStep = 1.05;
+inline constexpr double kTurnRadiusGridEnd = 30.0;
+
+// The joints' speed limits found so far, per gait kind and turn-radius grid point.
+class JointSpeedLimits {
+ public:
+  // Fastest speed (straight gaits and turns, m/s) or rate (rotations, rad/s) of `kind` at
+  // which no joint of the steady cycle needs more than joint_speed_fraction x its max_speed,
+  // at most the parameters' cap (max_speed(), max_turn_speed(), max_rotation_rate); a
+  // turn's at its grid radius at or below `turn_radius` (>= min_turn_radius).
+  double limit(GaitKind kind, double turn_radius, const GaitGeometry& geometry,
+               const GaitParameters& params, const LegKinematics& kinematics);
+  // How many limits were searched for (each a bisection), for tests and benchmarks.
+  int searches() const { return searches_; }
+
+ private:
+  std::map<std::pair<int, long>, double> found_;  // (kind, grid index) -> limit
+  int searches_ = 0;
+};
+
 // The request made feasible: speed clamped to [0, max_speed()] (turns also to
 // max_turn_speed), radius to at least min_turn_radius, rate to [0, max_rotation_rate];
 // fields the gait does not use are zero; NaN counts as zero (a NaN radius as straight).
-// With kinematics the speed or rate is then lowered to respect the joint speeds.
+// With kinematics the speed or rate is then lowered to at most the joints' limit
+// (JointSpeedLimits::limit; `limits`, when given, keeps what was found for the next call).
 GaitSpec normalise_spec(const GaitSpec& spec, const GaitGeometry& geometry,
-                        const GaitParameters& params, const LegKinematics* kinematics = nullptr);
+                        const GaitParameters& params, const LegKinematics* kinematics = nullptr,
+                        JointSpeedLimits* limits = nullptr);
 
 }  // namespace qs::locomotion

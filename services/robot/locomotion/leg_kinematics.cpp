@@ -8,6 +8,12 @@ namespace qs::locomotion {
 LegKinematics::LegKinematics(const model::RobotModel& model) : model_(model) {}
 
 LegSolution LegKinematics::solve(int leg, const Eigen::Vector3d& paw) const {
+  LegSolution s = angles(leg, paw);
+  s.error = (model_.paw_position(leg, s.q) - paw).norm();
+  return s;
+}
+
+LegSolution LegKinematics::angles(int leg, const Eigen::Vector3d& paw) const {
   LegSolution s;
   const double l1 = model_.thigh_length;
   const double l2 = model_.shin_length;
@@ -38,7 +44,6 @@ LegSolution LegKinematics::solve(int leg, const Eigen::Vector3d& paw) const {
       s.q[j] = std::clamp(s.q[j], lim.lower, lim.upper);
     }
   }
-  s.error = (model_.paw_position(leg, s.q) - paw).norm();
   return s;
 }
 

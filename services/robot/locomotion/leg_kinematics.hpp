@@ -28,6 +28,9 @@ class LegKinematics {
 
   // Joint angles putting the paw centre of `leg` at `paw` (trunk frame).
   LegSolution solve(int leg, const Eigen::Vector3d& paw) const;
+  // The same angles (and reachability) without the forward-kinematics check of the error:
+  // for callers that sample whole cycles (the joint-speed limits).
+  LegSolution angles(int leg, const Eigen::Vector3d& paw) const;
 
   // Centre of mass in the trunk frame for the leg joints and head angles.
   Eigen::Vector3d centre_of_mass(const LegJoints& q, double head_pan = 0.0,

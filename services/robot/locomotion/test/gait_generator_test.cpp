@@ -192,6 +192,57 @@ TEST(GaitGenerator, RequestsAreSlowedToTheJointSpeedLimits) {
   EXPECT_DOUBLE_EQ(g.requested().speed, w.params.default_speed());
 }
 
+TEST(GaitGenerator, ATurnsJointLimitHoldsAtEveryRadiusOfItsGridCell) {
+  // The limit of a grid radius is used for every radius up to the next one: it must never
+  // fall as the radius grows, and a turn made feasible at any radius must stay within it.
+  const GaitWorld w;
+  JointSpeedLimits limits;
+  for (GaitKind kind : {GaitKind::kTurnLeft, GaitKind::kTurnRight}) {
+    double previous = 0.0;
+    for (double r = w.params.min_turn_radius; r < 3.0; r *= 1.13) {
+      // searched afresh (a shared cache brackets each search by its neighbours)
+      JointSpeedLimits fresh;
+      const double m = fresh.limit(kind, r, w.geo, w.params, w.kin);
+      EXPECT_GE(m, previous - 1e-12) << "radius " << r;
+      previous = m;
+      // just below the next grid radius: the slowest point of the cell's spread
+      const double upper = r * kTurnRadiusStep * 0.999;
+      const GaitSpec s = normalise_spec({kind, 1.0, upper, 0}, w.geo, w.params, &w.kin, &limits);
+      EXPECT_LE(peak_joint_speed_ratio(w.pattern(s), w.kin), w.params.joint_speed_fraction)
+          << "radius " << upper;
+    }
+  }
+}
+
+TEST(GaitGenerator, EachJointLimitIsSearchedOnce) {
+  const GaitWorld w;
+  JointSpeedLimits limits;
+  const GaitSpec first =
+      normalise_spec({GaitKind::kTurnLeft, 0.09, 0.40, 0}, w.geo, w.params, &w.kin, &limits);
+  EXPECT_EQ(limits.searches(), 1);
+  // radii within the same grid cell (0.398-0.418 m), speeds above and below the limit: no
+  // new search
+  for (double r : {0.399, 0.405, 0.417}) {
+    const GaitSpec s =
+        normalise_spec({GaitKind::kTurnLeft, 0.09, r, 0}, w.geo, w.params, &w.kin, &limits);
+    EXPECT_DOUBLE_EQ(s.speed, first.speed);
+    EXPECT_DOUBLE_EQ(s.turn_radius, r);
+  }
+  const GaitSpec slow =
+      normalise_spec({GaitKind::kTurnLeft, 0.01, 0.40, 0}, w.geo, w.params, &w.kin, &limits);
+  EXPECT_DOUBLE_EQ(slow.speed, 0.01);
+  EXPECT_EQ(limits.searches(), 1);
+  // the same as without a cache
+  const GaitSpec fresh =
+      normalise_spec({GaitKind::kTurnLeft, 0.09, 0.40, 0}, w.geo, w.params, &w.kin);
+  EXPECT_DOUBLE_EQ(fresh.speed, first.speed);
+  // each kind has its own
+  normalise_spec({GaitKind::kForward, 0.2, 0, 0}, w.geo, w.params, &w.kin, &limits);
+  normalise_spec({GaitKind::kForward, 0.05, 0, 0}, w.geo, w.params, &w.kin, &limits);
+  normalise_spec({GaitKind::kRotateCw, 0, 0, 0.8}, w.geo, w.params, &w.kin, &limits);
+  EXPECT_EQ(limits.searches(), 3);
+}
+
 TEST(GaitGenerator, OdometryIntegratesTheNominalMotion) {
   const GaitWorld w;
   const double v = 0.06, r = 0.4;
