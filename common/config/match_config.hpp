@@ -64,7 +64,7 @@ struct MatchConfig {
   TeamConfig blue;
   // simulator timing
   double tick = 0.01;           // s, control period (sensors out, commands in)
-  double physics_step = 0.002;  // s
+  double physics_step = 0.005;  // s
   int physics_threads = 1;      // threads stepping separate physics islands (same result as 1)
   double camera_rate = 15.0;    // frames/s
   int camera_width = 176;       // px

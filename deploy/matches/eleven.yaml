@@ -21,7 +21,7 @@ teams:
     program: fixed
 timing:
   tick: 0.01           # s, control period: sensors out, joint commands in
-  physics_step: 0.002  # s
+  physics_step: 0.005  # s, two ODE steps per tick (docs/physics.md)
   tick_deadline: 10    # s wall, how long a lockstep tick waits for a live robot's command; only a
                        # hung process meets it (a dead or stopped one is not waited for once its
                        # DDS lease of 1 s runs out), and a missed tick makes the match unreproducible

@@ -45,7 +45,7 @@ using model::kLegJoints;
 using model::kLegs;
 
 struct PhysicsOptions {
-  double step = 0.002;                // s, fixed time step
+  double step = 0.005;                // s, fixed time step (two per 10 ms tick)
   double gravity = 9.81;              // m/s^2
   double erp = 0.2;                   // world error reduction (joints), 0..1
   double cfm = 1e-5;                  // world constraint force mixing (joints), >= 0

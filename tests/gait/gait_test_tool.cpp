@@ -186,7 +186,14 @@ int main(int argc, char** argv) {
                  "left|right|front|rear: stand-up trials from lying on that side (front, rear: "
                  "standing on the trunk's front or rear end)");
   app.add_option("--robot", o.robot_file, "robot model file");
+  app.add_option("--physics-step", o.physics_step, "s, ODE step, a divisor of the 10 ms tick")
+      ->check(CLI::Range(0.0005, 0.01));
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-gait-test")) return *rc;
+  if (const double n = kTick / o.physics_step; std::abs(n - std::round(n)) > 1e-6) {
+    std::cerr << "quadsoccer-gait-test: --physics-step " << o.physics_step
+              << " s does not divide the 10 ms tick\n";
+    return 2;
+  }
   try {
     const model::RobotModel robot = model::load_robot_model(o.robot_file);
     if (!o.standup.empty()) return print_standups(o, robot);

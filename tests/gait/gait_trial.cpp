@@ -48,6 +48,12 @@ model::FieldModel open_carpet() {
   return f;
 }
 
+physics::PhysicsOptions physics_options(const Options& o) {
+  physics::PhysicsOptions p;
+  p.step = o.physics_step;
+  return p;
+}
+
 }  // namespace
 
 MotionRequest request_for(const Options& o) {
@@ -79,7 +85,7 @@ MotionRequest request_for(const Options& o) {
 
 RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
   std::mt19937_64 rng(o.seed * 7919 + static_cast<uint64_t>(run));
-  physics::PhysicsWorld world(open_carpet(), robot);
+  physics::PhysicsWorld world(open_carpet(), robot, physics_options(o));
   std::uniform_real_distribution<double> jitter(-0.01, 0.01);
   world.add_robot(RobotKey{Team::kRed, 1}, {-8.0 + jitter(rng), jitter(rng), jitter(rng)});
   world.set_ball(Eigen::Vector3d(12, 12, robot.paw_radius + 0.04), Eigen::Vector3d::Zero());
@@ -191,7 +197,7 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
 
 RunResult run_standup(const Options& o, const model::RobotModel& robot, int run) {
   std::mt19937_64 rng(o.seed * 104729 + static_cast<uint64_t>(run));
-  physics::PhysicsWorld world(open_carpet(), robot);
+  physics::PhysicsWorld world(open_carpet(), robot, physics_options(o));
   world.add_robot(RobotKey{Team::kRed, 1}, {0, 0, 0});
   world.set_ball(Eigen::Vector3d(12, 12, 0.05), Eigen::Vector3d::Zero());
   // lying on its side (rolled +-90 degrees about the trunk's x axis) or standing on an end
@@ -274,7 +280,7 @@ PushOverResult run_push_over(const model::RobotModel& robot, double impulse) {
 KickResult run_kick(const Options& o, const model::RobotModel& robot, int run) {
   std::mt19937_64 rng(o.seed * 15485863 + static_cast<uint64_t>(run));
   std::uniform_real_distribution<double> along(0.15, 0.18), across(-0.01, 0.01), yaw(-0.05, 0.05);
-  physics::PhysicsWorld world(open_carpet(), robot);
+  physics::PhysicsWorld world(open_carpet(), robot, physics_options(o));
   world.add_robot(RobotKey{Team::kRed, 1}, {0, 0, yaw(rng)});
   locomotion::Locomotion loco(robot);
   const bool left = run % 2 == 0;

@@ -28,6 +28,7 @@ struct Options {
   bool transitions = false;  // toggle between stand/forward and the gait at random instants
   std::string standup;       // left | right
   std::string robot_file = "deploy/robots/quadruped.yaml";
+  double physics_step = 0.005;  // s, ODE step (a divisor of the 10 ms tick), as in a match
 };
 
 struct RunResult {

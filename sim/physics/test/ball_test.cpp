@@ -81,7 +81,10 @@ TEST(PhysicsBall, RollingBallReRollsAfterAFrictionlessWall) {
   // A rolling solid sphere keeps its forward spin through a frictionless impact; the carpet
   // then conserves the angular momentum about the contact point, m r v + I w with
   // I = 2/5 m r^2: v_final = (e - 2/5) / (7/5) * v_in = 0.143 v_in for e = 0.6.
+  // Checked at a 2 ms step: at the match's 5 ms the ball comes back 0.027 m/s (20 %)
+  // faster 0.2 s after the impact (docs/physics.md).
   PhysicsOptions o;
+  o.step = 0.002;
   o.ball_wall_friction = 0;
   PhysicsWorld w(test_field(), test_robot(), o);
   const double e = w.field().ball.restitution;

@@ -95,25 +95,27 @@ TEST(PhysicsRobot, ServoStepResponseReachesTheTargetInTimeWithoutOvershoot) {
   }
   w.set_joint_targets(r, q, 0.5, 0.0);
   const double settle = 0.12;  // s, the 0.105 s above with a margin
+  const double dt = w.options().step;
+  const int steps = static_cast<int>(std::lround(0.3 / dt));
+  const int half = static_cast<int>(std::lround(0.05 / dt));
   double max_overshoot = 0, max_error_after = 0, max_knee_error_at_half = 0;
-  for (int i = 1; i <= 150; ++i) {
+  for (int i = 1; i <= steps; ++i) {
     w.step();
     const RobotSensorData s = w.robot_sensors(r);
     for (int leg = 0; leg < kLegs; ++leg) {
       // overshoot: beyond the target in the direction of the step
       max_overshoot = std::max(max_overshoot, s.joint_angle[3 * leg] - q[3 * leg]);
       max_overshoot = std::max(max_overshoot, q[3 * leg + 2] - s.joint_angle[3 * leg + 2]);
-      if (i * 0.002 >= settle)
+      if (i * dt >= settle)
         for (int j = 0; j < 3; ++j)
           max_error_after =
               std::max(max_error_after, std::abs(s.joint_angle[3 * leg + j] - q[3 * leg + j]));
-      if (i == 25)
+      if (i == half)
         max_knee_error_at_half =
             std::max(max_knee_error_at_half, std::abs(s.joint_angle[3 * leg + 2] - q[3 * leg + 2]));
     }
     max_overshoot = std::max(max_overshoot, s.head_pan - 0.5);
-    if (i * 0.002 >= settle)
-      max_error_after = std::max(max_error_after, std::abs(s.head_pan - 0.5));
+    if (i * dt >= settle) max_error_after = std::max(max_error_after, std::abs(s.head_pan - 0.5));
   }
   EXPECT_LT(max_error_after, 0.01);
   EXPECT_LT(max_overshoot, 0.005);
@@ -323,8 +325,10 @@ TEST(PhysicsRobot, OpenLoopCrawlWalksForward) {
   const double lift_off[kLegs] = {0.25, 0.0, 0.5, 0.75};  // fraction of T, per leg
   const double duration = 12.0;
   double x_at_2s = 0, max_tilt = 0;
-  for (int i = 0; i < static_cast<int>(duration / 0.002); ++i) {
-    const double t = i * 0.002;
+  const double dt = w.options().step;
+  const int at_2s = static_cast<int>(std::lround(2.0 / dt));
+  for (int i = 0; i < static_cast<int>(std::lround(duration / dt)); ++i) {
+    const double t = i * dt;
     const double ramp = std::min(1.0, t / 2.0);
     std::array<double, kLegJoints> targets{};
     for (int leg = 0; leg < kLegs; ++leg) {
@@ -345,7 +349,7 @@ TEST(PhysicsRobot, OpenLoopCrawlWalksForward) {
     w.set_joint_targets(r, targets, 0, 0);
     w.step();
     ASSERT_FALSE(w.is_fallen(r)) << "at " << t << " s";
-    if (i == 1000) x_at_2s = w.trunk_state(r).X_FieldTrunk.position.x();
+    if (i == at_2s) x_at_2s = w.trunk_state(r).X_FieldTrunk.position.x();
     max_tilt = std::max(max_tilt, tilt(w.trunk_state(r)));
   }
   const TrunkState end = w.trunk_state(r);
