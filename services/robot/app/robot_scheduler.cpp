@@ -134,29 +134,33 @@ void RobotScheduler::run() {
     if (lockstep_ && !node_.sync_game(sensors.tick, sample_wait_, on_event) &&
         !dds::Shutdown::requested())
       say_unreproducible("the game state of tick " + std::to_string(sensors.tick));
-    if (lockstep_ && sensors.camera_frame != 0) {
-      // lockstep: the frame of this tick is seen before this tick's command, always
-      const bool have = node_.wait_frame(sensors.camera_frame, frame, sample_wait_);
-      counts_.wait_s += (steady_ns() - w0) / 1e9;
-      if (have) {
-        const auto report = program_.see(frame);
-        w0 = steady_ns();
-        node_.send(report);
-        counts_.dds_write_s += (steady_ns() - w0) / 1e9;
-        ++frames_seen_;
-      } else if (!dds::Shutdown::requested()) {
-        ++counts_.missing_frames;
-        say_unreproducible("camera frame " + std::to_string(sensors.camera_frame) + " of tick " +
-                           std::to_string(sensors.tick));
-      }
-    } else {
-      counts_.wait_s += (steady_ns() - w0) / 1e9;
-    }
+    counts_.wait_s += (steady_ns() - w0) / 1e9;
     act_once(sensors);
+    // lockstep: the frame taken at this tick is seen after this tick's command and before
+    // the next one's, always: its objects reach the strategy one tick (10 ms) after the
+    // capture, and the simulator renders it while this robot acts instead of before
+    if (lockstep_ && sensors.camera_frame != 0) see_frame(sensors, frame);
   }
   stop_threads();
   if (!node_.flush(2000ms))
     spdlog::warn("{}: warning: not every reader acknowledged the last samples within 2 s", who());
+}
+
+void RobotScheduler::see_frame(const qs_msg_BodySensors& sensors, CameraImage& frame) {
+  const uint64_t w0 = steady_ns();
+  const bool have = node_.wait_frame(sensors.camera_frame, frame, sample_wait_);
+  counts_.wait_s += (steady_ns() - w0) / 1e9;
+  if (have) {
+    const auto report = program_.see(frame);
+    const uint64_t s0 = steady_ns();
+    node_.send(report);
+    counts_.dds_write_s += (steady_ns() - s0) / 1e9;
+    ++frames_seen_;
+  } else if (!dds::Shutdown::requested()) {
+    ++counts_.missing_frames;
+    say_unreproducible("camera frame " + std::to_string(sensors.camera_frame) + " of tick " +
+                       std::to_string(sensors.tick));
+  }
 }
 
 void RobotScheduler::act_once(const qs_msg_BodySensors& sensors) {

@@ -1,9 +1,10 @@
 // How one robot's onboard program is scheduled (the paper's threads): which thread calls see(),
 // act() and sends what, in which order, and who watches them.
-//   Lockstep: one thread runs, per tick, the game state and events of that very tick, the
-//     vision of the frame its sensors announce, act(), the command, the status and the belief, in
-//     that fixed order, so a match is reproducible. A sample that misses its deadline (the match's
-//     tick_deadline, at least 2 s) is acted without, and said once.
+//   Lockstep: one thread runs, per tick, the game state and events of that very tick, act(),
+//     the command, the status and the belief, then the vision of the frame its sensors
+//     announce (whose percepts the next tick's act() takes), in that fixed order, so a match is
+//     reproducible. A sample that misses its deadline (the match's tick_deadline, at least
+//     2 s) is acted without, and said once.
 //   Real time: the paper's three threads (thread_priority.hpp): locomotion and supervision
 //     (SCHED_FIFO: body sensors -> act() -> joint command every tick; fall detection and
 //     stand-up pre-empt the gait inside act()), monitoring (publishes the status and belief the
@@ -87,6 +88,8 @@ class RobotScheduler {
   void vision_loop();
   void monitoring_loop();
   void stop_threads();
+  // lockstep: waits for the frame the sensors announce, processes it and reports it
+  void see_frame(const qs_msg_BodySensors& sensors, CameraImage& frame);
   void act_once(const qs_msg_BodySensors& sensors);
   void say_unreproducible(const std::string& what);
   std::string who() const { return node_.key().partition(); }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <thread>
 #include <vector>
@@ -12,6 +14,8 @@
 #include "common/dds/convert.hpp"
 #include "common/dds/types.hpp"
 #include "common/testing/test_domain.hpp"
+#include "services/robot/app/onboard_program.hpp"
+#include "services/robot/app/robot_scheduler.hpp"
 
 using namespace qs;
 using namespace std::chrono_literals;
@@ -208,4 +212,100 @@ TEST(RobotNodeLockstep, AFrameCarriesTheHeadAnglesOfTheSensorsThatAnnouncedIt) {
   EXPECT_TRUE(image.head_known);
   EXPECT_FLOAT_EQ(static_cast<float>(image.head_pan), 0.25f);
   EXPECT_FLOAT_EQ(static_cast<float>(image.head_tilt), -0.5f);
+}
+
+// The lockstep loop of a whole robot (RobotScheduler with the standing program): the command
+// of a tick whose sensors announce a frame goes out before that frame has come; the frame is
+// then seen and reported before the next tick's command.
+TEST(RobotSchedulerLockstep, ATicksCommandDoesNotWaitForTheFrameItAnnounces) {
+  const RobotKey key{Team::kRed, 5};
+  FakeSim sim(key);
+  dds::Topic<qs_msg_CameraFrame> camera_topic(sim.p, topics::kCameraFrame);
+  dds::Topic<qs_msg_JointCommand> command_topic(sim.p, topics::kJointCommand);
+  dds::Topic<qs_msg_VisionReport> vision_topic(sim.p, topics::kVisionReport);
+  dds::Subscriber robot_sub(sim.p, {key.partition()});
+  dds::Writer<qs_msg_CameraFrame> camera(sim.robot_pub, camera_topic,
+                                         dds::Qos::sensor_stream(2, true));
+  dds::Reader<qs_msg_JointCommand> commands(robot_sub, command_topic, dds::Qos::command(16));
+  dds::Reader<qs_msg_VisionReport> reports(robot_sub, vision_topic,
+                                           dds::Qos::sensor_stream(4, true));
+  config::MatchConfig match;
+  match.field = test_support::source_dir() + "/deploy/fields/default.yaml";
+  match.robot_model = test_support::source_dir() + "/deploy/robots/quadruped.yaml";
+  match.red.program = "stand";
+  match.tick_deadline = 10;  // a frame waited for would hold the command 10 s
+  robot::RobotNode node(cfg(), key);
+  robot::OnboardProgram program(key, match);
+  robot::RobotScheduler scheduler(node, program, match.tick_deadline);
+  sim.state(0, qs_msg_PHASE_INITIAL, 0);
+  ASSERT_TRUE(scheduler.join());
+  std::atomic<bool> finished{false};
+  std::thread robot([&] {
+    scheduler.run();
+    finished = true;
+  });
+  ASSERT_TRUE(sim.sensors.wait_for_readers(1, 5s));
+  ASSERT_TRUE(camera.wait_for_readers(1, 5s));
+
+  // the newest command's tick, waiting up to `timeout` for one of tick `tick`
+  const auto command_of = [&](uint32_t tick, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    int64_t newest = -1;
+    while (newest < tick && std::chrono::steady_clock::now() < end) {
+      commands.take_each([&](const qs_msg_JointCommand& c, const dds_sample_info_t&) {
+        newest = std::max<int64_t>(newest, c.tick);
+      });
+      std::this_thread::sleep_for(5ms);
+    }
+    return newest;
+  };
+  const auto send_sensors = [&](uint32_t tick, uint32_t frame,
+                                qs_msg_GamePhase phase = qs_msg_PHASE_PLAYING) {
+    qs_msg_BodySensors s;
+    std::memset(&s, 0, sizeof s);
+    s.robot = dds::to_msg(key);
+    s.tick = tick;
+    s.accelerometer[2] = 9.81f;
+    s.camera_frame = frame;
+    sim.state(tick, phase, 0);
+    sim.sensors.write(s);
+  };
+
+  send_sensors(1, 0);
+  EXPECT_EQ(command_of(1, 3000ms), 1);
+  // tick 2 announces frame 1, which is not sent yet: the command comes all the same
+  send_sensors(2, 1);
+  EXPECT_EQ(command_of(2, 3000ms), 2) << "the command waited for the frame of its tick";
+  uint32_t reported = 0;
+  reports.take_each(
+      [&](const qs_msg_VisionReport& r, const dds_sample_info_t&) { reported = r.frame; });
+  EXPECT_EQ(reported, 0u) << "a report of a frame that never came";
+  // the frame comes: it is seen and reported, then tick 3 is answered
+  qs_msg_CameraFrame f;
+  std::memset(&f, 0, sizeof f);
+  f.robot = dds::to_msg(key);
+  f.frame = 1;
+  f.tick = 2;
+  f.width = 176;
+  f.height = 144;
+  f.layout = qs_msg_PIXEL_YUYV;
+  std::vector<uint8_t> pixels(176 * 144 * 2, 0x80);
+  qs_borrow(f.data, pixels.data(), static_cast<uint32_t>(pixels.size()));
+  camera.write(f);
+  for (int i = 0; i < 300 && reported == 0; ++i) {
+    reports.take_each(
+        [&](const qs_msg_VisionReport& r, const dds_sample_info_t&) { reported = r.frame; });
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_EQ(reported, 1u);
+  send_sensors(3, 0);
+  EXPECT_EQ(command_of(3, 3000ms), 3);
+
+  send_sensors(4, 0, qs_msg_PHASE_FINISHED);
+  for (int i = 0; i < 1000 && !finished; ++i) std::this_thread::sleep_for(10ms);
+  EXPECT_TRUE(finished) << "the robot did not stop at the end of the match";
+  if (!finished) dds::Shutdown::request();  // the last test of this program
+  robot.join();
+  EXPECT_EQ(scheduler.counts().frames_seen, 1u);
+  EXPECT_FALSE(scheduler.counts().deadline_hit);
 }
