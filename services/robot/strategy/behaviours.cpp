@@ -71,6 +71,10 @@ void BehaviourParams::validate() const {
           advance_aim, "must lie in [aim_tolerance, pi/2)");
   require(dribble_angle >= 0 && dribble_angle < std::numbers::pi / 2, "dribble_angle",
           dribble_angle, "must lie in [0, pi/2)");
+  require(straight_on_margin >= 0, "straight_on_margin", straight_on_margin, "must be >= 0");
+  require(pass_clearance > 0, "pass_clearance", pass_clearance, "must be > 0");
+  require(pass_hysteresis >= 0, "pass_hysteresis", pass_hysteresis, "must be >= 0");
+  require(paw_turn_keep >= 0, "paw_turn_keep", paw_turn_keep, "must be >= 0");
   require(detour_clearance > 0, "detour_clearance", detour_clearance, "must be > 0");
   require(near_ball >= 0, "near_ball", near_ball, "must be >= 0");
   require(back_off_time >= 0, "back_off_time", back_off_time, "must be >= 0");
@@ -267,8 +271,14 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
     out.motion.speed = -params_.back_off_speed;
     return out;
   }
+  // once begun, a paw turn goes on while the ball stays a little beyond the reach that began
+  // it: the ball's belief at the feet jitters by a centimetre or two, and each flicker out of
+  // reach sent the robot the other way round the ball (recorded: 6 s at the ball, no kick)
+  const double reach = std::hypot(params_.kick_max_x, params_.kick_paw_y) + params_.paw_turn_reach +
+                       (paw_turning_ ? params_.paw_turn_keep : 0.0);
+  paw_turning_ = false;
   if (std::abs(bearing_of(ball)) < params_.paw_turn_bearing && ball.norm() >= params_.kick_min_x &&
-      ball.norm() <= std::hypot(params_.kick_max_x, params_.kick_paw_y) + params_.paw_turn_reach) {
+      ball.norm() <= reach) {
     // in reach but not in front of a paw: turning on the spot by phi moves the ball's
     // bearing by -phi; do it if the kick still goes within the tolerance of the aim
     double best = std::numeric_limits<double>::infinity();
@@ -279,24 +289,33 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
     if (std::isfinite(best) &&
         !(std::abs(std::abs(ball.y()) - params_.kick_paw_y) <= params_.kick_max_dy)) {
       out.motion = rotate(best, params_.paw_turn_rate);
+      paw_turning_ = true;
       return out;
     }
   }
   // the line the body centre follows: beside the ball by the paw's offset, on the side
   // where the ball lies now (the left paw plays a ball on the left)
   const double paw = ball.y() >= 0 ? 1.0 : -1.0;
-  const Eigen::Vector2d line = ball - paw * params_.kick_paw_y * n;
   // the robot (origin) relative to the ball, as an angle round it: pi is straight behind
   const Eigen::Vector2d r = -ball;
   const double around = std::atan2(r.dot(n), r.dot(u));
   double to_go = wrap_angle(std::numbers::pi - around);
   if (std::abs(to_go) > std::numbers::pi - params_.orbit_keep && orbit_sign_ * to_go < 0)
     to_go -= std::copysign(2 * std::numbers::pi, to_go);  // the same way round as before
-  orbit_sign_ = std::abs(to_go) <= params_.behind_angle ? 0.0 : (to_go > 0 ? 1.0 : -1.0);
-  if (std::abs(to_go) <= params_.behind_angle) {
-    // behind the ball: walk through it along the paw's line toward the aim; the paw pushes
-    // it on (a dribble) until it lies in the kick zone with the aim in tolerance
-    out.motion = walk_to(line + params_.dribble_lead * u);
+  // near enough behind: a kick along the way from here to the ball goes within the aim's
+  // tolerance (the angle round the ball is the angle between the two), so go straight on
+  // rather than round (a loose aim let the robot walk round a ball it could kick at once)
+  const bool straight_on =
+      std::abs(to_go) > params_.behind_angle && std::abs(to_go) <= tol - params_.straight_on_margin;
+  const bool behind = std::abs(to_go) <= params_.behind_angle || straight_on;
+  orbit_sign_ = behind ? 0.0 : (to_go > 0 ? 1.0 : -1.0);
+  if (behind) {
+    // behind the ball: walk through it along the paw's line toward the aim (from straight
+    // on, the line from here through the ball); the paw pushes it on (a dribble) until it
+    // lies in the kick zone with the aim in tolerance
+    const Eigen::Vector2d w = straight_on ? unit_or(ball, u) : u;
+    const Eigen::Vector2d wn{-w.y(), w.x()};
+    out.motion = walk_to(ball - paw * params_.kick_paw_y * wn + params_.dribble_lead * w);
     // near the ball, creep: the gait stops at worst a cycle after a kick is asked for, and
     // walking on meanwhile pushes the ball out of the paw's reach
     if (out.motion.kind != MotionIntent::Kind::kRotate)
@@ -375,11 +394,18 @@ StrategyOutput Behaviours::kicker(const WorldModel& world) {
       tolerance =
           std::max(params_.aim_tolerance, std::atan2(std::max(room, 0.0), std::max(to_goal, 0.1)));
     } else {
-      // every line blocked: kick the ball past the blocker's side (it carries on, off the
-      // walls if need be; a dribble is too slow to get round a goal-side defender)
+      // every line blocked: kick the ball past the blocker's side, turned no more than
+      // needed (it carries on, off the walls if need be; a dribble is too slow to get round
+      // a goal-side defender). The side is kept while the blocker stands near the line: at
+      // a kick-off the opponent's forward stands on it, and a side flipping with the noise
+      // of its position turned the kicker back and forth round the ball for 10 s
       const auto blocker = first_blocker(ball, goal, opponents, params_.shot_corridor);
-      aim = dribble_target(ball, goal, blocker.value_or(goal), params_.dribble_lead + 0.2,
-                           params_.dribble_angle);
+      const Eigen::Vector2d goal_Field = world.to_field(goal), ball_Field = world.to_field(ball);
+      const PassAim pass = pass_blocker(
+          ball_Field, goal_Field, world.to_field(blocker.value_or(goal)), params_.pass_clearance,
+          params_.dribble_angle, params_.dribble_lead + 0.2, pass_side_, params_.pass_hysteresis);
+      pass_side_ = pass.side;
+      aim = world.to_body(pass.point);
       tolerance = params_.loose_aim;
     }
     held_aim_Field_ = world.to_field(aim);

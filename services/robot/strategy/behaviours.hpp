@@ -62,18 +62,23 @@ struct BehaviourParams {
   double paw_turn_reach = 0.02;   // m, beyond the kick zone's farthest point
   double paw_turn_rate = 0.4;     // rad/s
   double paw_turn_bearing = 0.6;  // rad: only for a ball this near the body axis
-  double orbit_radius = 0.22;     // m, the way round the ball keeps this far from it
-  double orbit_step = 0.8;        // rad, how far round the ball each waypoint leads
-  double orbit_keep = 1.2;        // rad: this near straight in front of the ball, keep going
-                                  // round the way taken before
+  double paw_turn_keep = 0.04;    // m: a paw turn begun goes on this much beyond the reach
+  double straight_on_margin =
+      0.15;                    // rad: straight on from behind_angle to the tolerance less this
+  double orbit_radius = 0.22;  // m, the way round the ball keeps this far from it
+  double orbit_step = 0.8;     // rad, how far round the ball each waypoint leads
+  double orbit_keep = 1.2;     // rad: this near straight in front of the ball, keep going
+                               // round the way taken before
   // attacking: shots go at the first open point of the mouth (centre, then outward), the
   // mouth less a ball and a margin either side; a line an opponent stands within
   // shot_corridor of is blocked; with every line blocked the ball is dribbled (walked on,
   // not kicked) dribble_lead ahead, turned dribble_angle away from the blocker
-  double shot_margin = 0.03;    // m
-  double shot_corridor = 0.16;  // m: a robot's half width with its legs (0.1), a ball's radius
-                                // and the kick's spread over half a metre
-  double dribble_angle = 0.9;   // rad
+  double shot_margin = 0.03;      // m
+  double shot_corridor = 0.16;    // m: a robot's half width with its legs (0.1), a ball's radius
+                                  // and the kick's spread over half a metre
+  double dribble_angle = 0.9;     // rad, at most
+  double pass_clearance = 0.2;    // m: a kick past a blocker passes its centre this far aside
+  double pass_hysteresis = 0.06;  // m: a blocker this near the line keeps the side chosen before
   // far from the goal a shot seldom goes in, and walking round the ball to aim one is slow
   // (a half turn round it at the crawl's speed takes about 10 s): a ball farther than
   // shoot_range from the goal's centre is kicked on toward the goal within advance_aim
@@ -196,9 +201,13 @@ class Behaviours {
   // the way round the ball taken last (+1 counter-clockwise, -1 clockwise, 0 none): from the
   // far side of the ball the shorter way flips with every bit of noise, so it is kept there
   mutable double orbit_sign_ = 0;
+  // a paw turn was asked for last time (its reach is then kept a little longer)
+  mutable bool paw_turning_ = false;
   // the kicker's aim in the field frame, its tolerance and until when it holds
   Eigen::Vector2d held_aim_Field_ = Eigen::Vector2d::Zero();
   double held_tolerance_ = 0, held_until_ = -1;
+  // the side (+1 left, -1 right of the line to the goal) of the last kick past a blocker
+  double pass_side_ = 0;
 };
 
 }  // namespace qs::strategy

@@ -11,10 +11,6 @@ Eigen::Vector2d unit(const Eigen::Vector2d& v, const Eigen::Vector2d& fallback) 
   return n > 1e-9 ? Eigen::Vector2d(v / n) : fallback;
 }
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 }  // namespace
 
 Eigen::Vector2d behind_ball_point(const Eigen::Vector2d& ball, const Eigen::Vector2d& aim,
@@ -66,13 +62,20 @@ std::optional<Eigen::Vector2d> open_shot(const Eigen::Vector2d& ball,
   return std::nullopt;
 }
 
-Eigen::Vector2d dribble_target(const Eigen::Vector2d& ball, const Eigen::Vector2d& goal,
-                               const Eigen::Vector2d& blocker, double lead, double angle) {
+PassAim pass_blocker(const Eigen::Vector2d& ball, const Eigen::Vector2d& goal,
+                     const Eigen::Vector2d& blocker, double clearance, double max_angle,
+                     double lead, double previous_side, double hysteresis) {
   const Eigen::Vector2d u = unit(goal - ball, {1, 0});
-  // the blocker's side of the line; turn the other way (left when it stands on the line)
-  const double side = cross(u, blocker - ball) > 0 ? -1.0 : 1.0;
-  const double c = std::cos(side * angle), s = std::sin(side * angle);
-  return ball + lead * Eigen::Vector2d(c * u.x() - s * u.y(), s * u.x() + c * u.y());
+  const Eigen::Vector2d n{-u.y(), u.x()};
+  const Eigen::Vector2d d = blocker - ball;
+  const double lateral = d.dot(n), along = std::max(d.dot(u), 1e-3);
+  double side = previous_side != 0 ? previous_side : 1.0;
+  if (std::abs(lateral) > hysteresis) side = lateral > 0 ? -1.0 : 1.0;
+  // the line through the point `clearance` beside the blocker, on the chosen side
+  const double angle =
+      std::clamp(std::atan2(side * clearance + lateral, along), -max_angle, max_angle);
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {ball + lead * Eigen::Vector2d(c * u.x() - s * u.y(), s * u.x() + c * u.y()), side};
 }
 
 Eigen::Vector2d detour(const Eigen::Vector2d& from, const Eigen::Vector2d& to,

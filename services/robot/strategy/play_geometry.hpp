@@ -39,10 +39,18 @@ std::optional<Eigen::Vector2d> open_shot(const Eigen::Vector2d& ball,
                                          const std::vector<Eigen::Vector2d>& obstacles,
                                          double corridor, int samples = 3);
 
-// Where to dribble a ball whose shot is blocked by `blocker`: `lead` ahead of the ball,
-// turned away from the blocker's side of the ball-to-goal line by `angle` (rad).
-Eigen::Vector2d dribble_target(const Eigen::Vector2d& ball, const Eigen::Vector2d& goal,
-                               const Eigen::Vector2d& blocker, double lead, double angle);
+// The way past `blocker` for a ball whose shot at `goal` it blocks: a point `lead` ahead of the
+// ball on the line that passes the blocker `clearance` off its side, turned no more than
+// `max_angle` (rad) from the ball-to-goal line. The side (+1 left of that line, -1 right) is
+// away from the blocker; a blocker within `hysteresis` of the line keeps `previous_side`
+// (0: none yet, then left), since noise flips the side it is believed on.
+struct PassAim {
+  Eigen::Vector2d point;
+  double side;
+};
+PassAim pass_blocker(const Eigen::Vector2d& ball, const Eigen::Vector2d& goal,
+                     const Eigen::Vector2d& blocker, double clearance, double max_angle,
+                     double lead, double previous_side, double hysteresis);
 
 // The way from `from` to `to` round the first obstacle within `clearance` of it: a waypoint
 // `clearance` beside that obstacle, on the side where the segment passes it (the target's

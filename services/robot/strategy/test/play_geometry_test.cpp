@@ -51,16 +51,25 @@ TEST(PlayGeometry, TheOpenShotGoesPastAGuardOnTheCentreLine) {
   EXPECT_FALSE(open_shot(ball, goal, mouth, 0.22, {V{0.12, 0.0}}, 0.1));
 }
 
-TEST(PlayGeometry, TheDribbleTurnsAwayFromTheBlocker) {
+TEST(PlayGeometry, TheWayPastABlockerClearsItsSideByTheClearance) {
   const V ball{0, 0}, goal{1, 0};
-  const V left_blocker{0.3, 0.05}, right_blocker{0.3, -0.05};
-  const V a = dribble_target(ball, goal, left_blocker, 0.4, 0.8);
-  const V b = dribble_target(ball, goal, right_blocker, 0.4, 0.8);
-  EXPECT_LT(a.y(), 0.0);  // blocker on the left: go right
-  EXPECT_GT(b.y(), 0.0);
-  EXPECT_NEAR(a.norm(), 0.4, 1e-12);
-  EXPECT_NEAR(std::atan2(b.y(), b.x()), 0.8, 1e-12);
-  EXPECT_GT(a.x(), 0.0);  // still forward
+  // blocker 0.5 m ahead, a little left: pass on its right, the line 0.2 m off its centre
+  const PassAim a = pass_blocker(ball, goal, V{0.5, 0.05}, 0.2, 0.9, 0.5, 0, 0.03);
+  EXPECT_EQ(a.side, -1.0);
+  EXPECT_NEAR(a.point.norm(), 0.5, 1e-12);
+  EXPECT_NEAR(std::atan2(a.point.y(), a.point.x()), std::atan2(-0.15, 0.5), 1e-12);
+  EXPECT_GT(distance_to_segment(V{0.5, 0.05}, ball, 10 * a.point),
+            0.19);  // 0.2 across the goal line
+  // a right-hand blocker: the left
+  EXPECT_EQ(pass_blocker(ball, goal, V{0.5, -0.05}, 0.2, 0.9, 0.5, 0, 0.03).side, 1.0);
+  // on the line within the hysteresis: the side taken before, either way
+  EXPECT_EQ(pass_blocker(ball, goal, V{0.5, 0.02}, 0.2, 0.9, 0.5, 1, 0.03).side, 1.0);
+  EXPECT_EQ(pass_blocker(ball, goal, V{0.5, -0.02}, 0.2, 0.9, 0.5, -1, 0.03).side, -1.0);
+  EXPECT_EQ(pass_blocker(ball, goal, V{0.5, 0.0}, 0.2, 0.9, 0.5, 0, 0.03).side, 1.0);
+  // a blocker close in front: the turn is capped
+  const PassAim c = pass_blocker(ball, goal, V{0.1, 0.0}, 0.2, 0.9, 0.5, -1, 0.03);
+  EXPECT_NEAR(std::atan2(c.point.y(), c.point.x()), -0.9, 1e-12);
+  EXPECT_GT(c.point.x(), 0.0);  // still forward
 }
 
 TEST(PlayGeometry, TheDetourPassesBesideTheObstacle) {
