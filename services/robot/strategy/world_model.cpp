@@ -32,7 +32,6 @@ void WorldModelParams::validate() const {
   require(missed_certainty > forget_below && missed_certainty < 1, "missed_certainty",
           missed_certainty, "must lie in (forget_below, 1)");
   require(view_margin >= 0, "view_margin", view_margin, "must be >= 0");
-  require(occluder_margin >= 0, "occluder_margin", occluder_margin, "must be >= 0");
   require(image_height > 0, "image_height", image_height, "must be > 0");
   require(neck_height > ball_radius, "neck_height", neck_height, "must be > ball_radius");
   require(min_depression > 0, "min_depression", min_depression, "must be > 0");
@@ -129,24 +128,6 @@ double WorldModeller::rough_distance(const Percept& p) const {
     default:
       return -1;
   }
-}
-
-bool WorldModeller::hidden_by_player(const PerceptFrame& frame, const Eigen::Vector2d& p_Body,
-                                     double head_pan, double head_tilt) const {
-  const Eigen::Vector2d rel = p_Body - camera_body(head_pan);
-  const double azimuth = wrap_angle(std::atan2(rel.y(), rel.x()) - head_pan);
-  const double f = params_.focal_px(), cx = 0.5 * (params_.image_width - 1);
-  for (const Percept& p : frame.objects) {
-    if (p.label != PerceptLabel::kPlayerRed && p.label != PerceptLabel::kPlayerBlue) continue;
-    // the blob's columns as azimuths (positive to the left: column 0 is the leftmost)
-    const double left = std::atan((cx - (p.bbox_x0 - 0.5)) / f) + params_.occluder_margin;
-    const double right = std::atan((cx - (p.bbox_x1 + 0.5)) / f) - params_.occluder_margin;
-    if (azimuth > left || azimuth < right) continue;
-    const double range = range_of(p, head_tilt);
-    // a player too close to place, or nearer than the ball, is in front of it
-    if (p.too_close || range <= 0 || range < rel.norm()) return true;
-  }
-  return false;
 }
 
 bool WorldModeller::shadow_of(const Percept& player, const Percept& ball) const {
@@ -279,8 +260,7 @@ void WorldModeller::apply_frame(const PerceptFrame& frame, double head_pan, doub
         frame.capture_time);
     model_.ball.misses = 0;
   } else if (model_.ball.known && std::isfinite(head_tilt) &&
-             in_view(model_.ball.p_Body, head_pan, head_tilt) &&
-             !hidden_by_player(frame, model_.ball.p_Body, head_pan, head_tilt)) {
+             in_view(model_.ball.p_Body, head_pan, head_tilt)) {
     // it should be in this picture and is not
     if (++model_.ball.misses >= params_.miss_frames) {
       if (model_.ball.certainty <= params_.missed_certainty) {

@@ -91,9 +91,6 @@ struct WorldModelParams {
   double missed_certainty = 0.15;
   double view_margin = 0.08;       // rad, kept from the image edges
   double view_max_distance = 1.5;  // m, farther balls may be too small to see
-  // a player seen nearer than the ball, whose blob covers the ball's expected direction
-  // (its columns widened by occluder_margin each side), hides it: no negative information
-  double occluder_margin = 0.05;  // rad
   // camera on the head (defaults: deploy/robots/quadruped.yaml)
   double neck_x = 0.075;          // m, pan axis ahead of the trunk centre
   double camera_forward = 0.035;  // m, camera ahead of the pan axis
@@ -172,9 +169,6 @@ class WorldModeller {
                       double point_height) const;
   double range_of(const Percept& p, double head_tilt) const;
   bool shadow_of(const Percept& player, const Percept& ball) const;
-  // Whether a player in this frame stands in front of a body-frame point on the carpet.
-  bool hidden_by_player(const PerceptFrame& frame, const Eigen::Vector2d& p_Body, double head_pan,
-                        double head_tilt) const;
   double camera_height(double head_tilt) const;
 
   WorldModelParams params_;

@@ -148,27 +148,6 @@ TEST_F(WorldModelTest, ABallMissingWhereTheCameraLooksIsSoonDoubted) {
   EXPECT_FALSE(other.in_view(other.model().ball.p_Body, 1.4, tilt));
 }
 
-TEST_F(WorldModelTest, ABallHiddenBehindAPlayerIsNotDoubted) {
-  // seen 0.6 m ahead; then a partner stands in front of it, its blob over the image centre
-  const double tilt = -std::atan2(params_.neck_height - params_.ball_radius, 0.6);
-  PerceptFrame seen{0, {ball_at(0.0, 0.6)}};
-  modeller_.update(0, &seen, {}, 0, tilt);
-  Percept partner = player_at(PerceptLabel::kPlayerRed, 0.0, 900, true);
-  partner.bbox_x0 = 60, partner.bbox_x1 = 115, partner.bbox_y0 = 40, partner.bbox_y1 = 143;
-  for (int i = 1; i <= 5; ++i) {
-    PerceptFrame hidden{i * 0.07, {partner}};
-    modeller_.update(i * 0.07, &hidden, {}, 0, tilt);
-  }
-  EXPECT_GT(modeller_.model().ball.certainty, 0.8) << "behind the partner: not missing";
-  // the same partner off to the side hides nothing: the ball is doubted as before
-  partner.bbox_x0 = 0, partner.bbox_x1 = 30;
-  for (int i = 6; i <= 8; ++i) {
-    PerceptFrame aside{i * 0.07, {partner}};
-    modeller_.update(i * 0.07, &aside, {}, 0, tilt);
-  }
-  EXPECT_LE(modeller_.model().ball.certainty, params_.missed_certainty + 1e-9);
-}
-
 TEST_F(WorldModelTest, LargestBallBlobWins) {
   const WorldModel& w = frame(0, {ball_at(0.3, 1.0, 50), ball_at(-0.2, 0.4, 300)});
   EXPECT_LT(w.ball.bearing(), 0);
