@@ -124,6 +124,10 @@ Strategy::Strategy(const RobotKey& robot, const model::FieldModel& field, Progra
   if (!(params_.decision_period > 0))
     throw std::invalid_argument("StrategyParams.decision_period = " +
                                 std::to_string(params_.decision_period) + ": must be > 0");
+  if (!(params_.reset_ball_certainty > 0 && params_.reset_ball_certainty <= 1))
+    throw std::invalid_argument(
+        "StrategyParams.reset_ball_certainty = " + std::to_string(params_.reset_ball_certainty) +
+        ": must lie in (0, 1]");
   role_times_.assign(kRoleCount + (params_.team ? params_.team->role_count() : 0), 0.0);
   if (program_ == ProgramKind::kLearning) {
     rules_ = load_rule_set(rule_file, params_.team.get());
@@ -142,6 +146,12 @@ void Strategy::on_kickoff() {
                                       -0.5 * field_width_, 0.5 * field_width_, facing,
                                       params_.kickoff_heading_spread);
   modeller_.forget_objects();
+}
+
+void Strategy::on_ball_reset() {
+  // the referee drops it at the centre spot, or at the free point nearest it: a few
+  // centimetres off at most, which the first sight of it corrects
+  modeller_.place_ball({0, 0}, params_.reset_ball_certainty, modeller_.model().time);
 }
 
 const WorldModel& Strategy::world() const { return modeller_.model(); }

@@ -82,6 +82,8 @@ struct StrategyParams {
   double glance_ball_distance = 0.25;  // m, no glance while the ball is closer
   // kick-off: the pose prior is the own half with headings this close to the attacked goal's
   double kickoff_heading_spread = 0.8;  // rad
+  // a ball the referee dropped back is believed at the centre spot this certainly
+  double reset_ball_certainty = 0.9;
   // collision avoidance (the paper's collision alert): stop walking while a player is too close,
   // unless the ball is closer than this
   double collision_ball_distance = 0.3;  // m
@@ -112,6 +114,8 @@ class Strategy {
   // facing the attacked goal (also done at construction), and the remembered ball, goals,
   // beacons and players are forgotten.
   void on_kickoff();
+  // The referee dropped the ball back (at the centre spot, or the free point nearest it).
+  void on_ball_reset();
 
   // the decision
   Role role() const { return role_; }

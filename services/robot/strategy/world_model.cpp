@@ -92,6 +92,17 @@ const WorldModel& WorldModeller::update(double time, const PerceptFrame* frame,
   return model_;
 }
 
+void WorldModeller::place_ball(const Eigen::Vector2d& p_Field, double certainty, double time) {
+  ObjectModel& b = model_.ball;
+  b.known = true;
+  b.seen = false;
+  b.misses = 0;
+  b.p_Body = model_.to_body(p_Field);
+  b.certainty = std::clamp(certainty, params_.forget_below, 1.0);
+  // as if last seen that long ago: it then fades, and is doubted when missed, like any other
+  b.last_seen = time - params_.ball_memory * std::log(1 / b.certainty);
+}
+
 void WorldModeller::forget_objects() {
   model_.ball = model_.own_goal = model_.opponent_goal = ObjectModel{};
   model_.beacons.fill(ObjectModel{});

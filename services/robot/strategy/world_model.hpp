@@ -146,6 +146,10 @@ class WorldModeller {
   // the camera's view for these head angles.
   bool in_view(const Eigen::Vector2d& p_Body, double head_pan, double head_tilt) const;
 
+  // The referee announced the ball at a field point (a ball dropped back after standing
+  // untouched): believed there, unseen, with this certainty (0..1], by the pose estimate.
+  void place_ball(const Eigen::Vector2d& p_Field, double certainty, double time);
+
   // The robot was carried elsewhere: forgets every object and takes the self model from
   // the localiser again (call it after resetting the localiser).
   void forget_objects();

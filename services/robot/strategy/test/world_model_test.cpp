@@ -148,6 +148,27 @@ TEST_F(WorldModelTest, ABallMissingWhereTheCameraLooksIsSoonDoubted) {
   EXPECT_FALSE(other.in_view(other.model().ball.p_Body, 1.4, tilt));
 }
 
+TEST_F(WorldModelTest, ABallTheRefereeDroppedIsBelievedWhereItFellUntilMissed) {
+  // the robot localised at its kick-off spot: it knows where the centre spot lies
+  modeller_.localiser().reset_around(Pose2{-0.5, 0, 0}, 0.001, 0.001);
+  modeller_.update(0, nullptr, {}, 0);
+  modeller_.place_ball({0, 0}, 0.9, 10.0);
+  const WorldModel& w = modeller_.update(10.0, nullptr, {}, 0);
+  ASSERT_TRUE(w.ball.known);
+  EXPECT_FALSE(w.ball.seen);
+  EXPECT_NEAR(w.ball.certainty, 0.9, 1e-9);
+  EXPECT_NEAR((w.ball.p_Body - Eigen::Vector2d(0.5, 0)).norm(), 0, 0.02);
+  // it fades like any ball
+  EXPECT_LT(modeller_.update(11.0, nullptr, {}, 0).ball.certainty, 0.9);
+  // and looking straight at it three times without seeing it, it is doubted
+  const double tilt = -std::atan2(params_.neck_height - params_.ball_radius, 0.42);
+  for (int i = 1; i <= 3; ++i) {
+    PerceptFrame empty{11.0 + i * 0.07, {}};
+    modeller_.update(11.0 + i * 0.07, &empty, {}, 0, tilt);
+  }
+  EXPECT_LE(modeller_.model().ball.certainty, params_.missed_certainty + 1e-9);
+}
+
 TEST_F(WorldModelTest, LargestBallBlobWins) {
   const WorldModel& w = frame(0, {ball_at(0.3, 1.0, 50), ball_at(-0.2, 0.4, 300)});
   EXPECT_LT(w.ball.bearing(), 0);
