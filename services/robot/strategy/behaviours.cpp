@@ -71,6 +71,9 @@ void BehaviourParams::validate() const {
           advance_aim, "must lie in [aim_tolerance, pi/2)");
   require(dribble_angle >= 0 && dribble_angle < std::numbers::pi / 2, "dribble_angle",
           dribble_angle, "must lie in [0, pi/2)");
+  require(patience_distance > 0, "patience_distance", patience_distance, "must be > 0");
+  require(patience_delay >= 0, "patience_delay", patience_delay, "must be >= 0");
+  require(patience_rate >= 0, "patience_rate", patience_rate, "must be >= 0");
   require(straight_on_margin >= 0, "straight_on_margin", straight_on_margin, "must be >= 0");
   require(pass_clearance > 0, "pass_clearance", pass_clearance, "must be > 0");
   require(pass_hysteresis >= 0, "pass_hysteresis", pass_hysteresis, "must be >= 0");
@@ -262,10 +265,25 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
   const Eigen::Vector2d u = unit_or(p_BodyAim - ball, unit_or(ball, {1, 0}));
   const Eigen::Vector2d n{-u.y(), u.x()};
   const double misaim = bearing_of(u);  // the aim direction against the body axis
-  const double tol = tolerance < 0 ? params_.aim_tolerance : tolerance;
+  // patience: a robot at the ball that has not kicked within patience_delay takes a looser
+  // aim, growing to loose_aim. At the crawl's pace the way round a ball to a precise aim
+  // takes many seconds, a ball nobody kicks for 15 s is dropped back at the centre (all its
+  // progress lost), and a looser kick still goes on toward the aim
+  if (ball.norm() > params_.patience_distance || world.time - patience_seen_ > 0.5)
+    near_ball_since_ = world.time;
+  patience_seen_ = world.time;
+  const double base = tolerance < 0 ? params_.aim_tolerance : tolerance;
+  const double waited = world.time - near_ball_since_ - params_.patience_delay;
+  const double tol =
+      waited > 0
+          ? std::max(base, std::min(base + params_.patience_rate * waited, params_.loose_aim))
+          : base;
   const bool aligned = std::abs(misaim) <= tol;
 
-  if (kickable(ball) && aligned && may_kick) return kick_ball(world);
+  if (kickable(ball) && aligned && may_kick) {
+    near_ball_since_ = world.time;
+    return kick_ball(world);
+  }
   if (too_close(ball)) {  // between the front legs: back off so that a paw can reach it
     out.motion.kind = MotionIntent::Kind::kWalk;
     out.motion.speed = -params_.back_off_speed;

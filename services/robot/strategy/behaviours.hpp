@@ -55,6 +55,11 @@ struct BehaviourParams {
   double back_off_speed = 0.03;      // m/s
   double aim_tolerance = 0.15;       // rad, ball-to-target direction vs body axis for a kick
   double loose_aim = 1.0;            // rad, go_to_ball kicks when the kick goes this near the aim
+  // a robot within patience_distance of the ball for patience_delay without a kick widens
+  // its aim's tolerance by patience_rate, up to loose_aim
+  double patience_distance = 0.3;  // m
+  double patience_delay = 2.0;     // s
+  double patience_rate = 0.2;      // rad/s
   double behind_angle = 0.6;  // rad: a robot this close to the line behind the ball goes for it
   double dribble_lead = 0.3;  // m: from behind, the robot walks to this point beyond the ball
   // a ball in reach but between the paws: turn on the spot to bring it before one, if the
@@ -203,6 +208,8 @@ class Behaviours {
   mutable double orbit_sign_ = 0;
   // a paw turn was asked for last time (its reach is then kept a little longer)
   mutable bool paw_turning_ = false;
+  // since when the ball has been near without a kick, and when that was last looked at
+  mutable double near_ball_since_ = 0, patience_seen_ = -1;
   // the kicker's aim in the field frame, its tolerance and until when it holds
   Eigen::Vector2d held_aim_Field_ = Eigen::Vector2d::Zero();
   double held_tolerance_ = 0, held_until_ = -1;

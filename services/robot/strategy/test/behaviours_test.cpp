@@ -132,6 +132,32 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
   EXPECT_FALSE(b_.kicker(w).kick);
 }
 
+TEST_F(BehavioursTest, AtTheBallTooLongTheKickerTakesALooserAim) {
+  // the ball in front of the left paw, the body 0.5 rad off the line to the goal: no kick at
+  // first; held there, the aim's tolerance widens after patience_delay until the kick comes
+  const Eigen::Vector2d ball(0.5, 0.3);
+  const Eigen::Vector2d u = (Eigen::Vector2d(1.4, 0) - ball).normalized();
+  const double heading = std::atan2(u.y(), u.x()) + 0.5;
+  const Eigen::Vector2d axis(std::cos(heading), std::sin(heading)), left(-axis.y(), axis.x());
+  const Eigen::Vector2d at = ball - 0.145 * axis - 0.06 * left;
+  double kicked_at = -1;
+  for (int i = 0; i <= 100 && kicked_at < 0; ++i) {
+    WorldModel w = red_world({at.x(), at.y(), heading}, ball);
+    w.time = 0.1 * i;
+    if (b_.kicker(w).kick) kicked_at = w.time;
+  }
+  const BehaviourParams& p = b_.params();
+  EXPECT_GT(kicked_at, p.patience_delay) << "not at once: the aim is missed by 0.5 rad";
+  EXPECT_LT(kicked_at, p.patience_delay + 0.5 / p.patience_rate + 0.2);
+  // a robot that goes away from the ball and comes back waits again
+  WorldModel away = red_world({-0.5, 0.3, 0}, ball);
+  away.time = 20;
+  b_.kicker(away);
+  WorldModel back = red_world({at.x(), at.y(), heading}, ball);
+  back.time = 20.1;
+  EXPECT_FALSE(b_.kicker(back).kick);
+}
+
 TEST_F(BehavioursTest, InFrontOfTheBallTheWayRoundDoesNotFlipWithNoise) {
   // robot 0.2 m in front of the ball on the line to the goal, facing the ball: the shorter
   // way round flips from one side of the line to the other with a few millimetres of noise

@@ -243,11 +243,13 @@ TEST_F(StrategyTest, KickerKicksTowardTheOpponentGoal) {
   const KickReport k = play_until_kick(s, robot, ball, 120);
   ASSERT_TRUE(k.kicked) << "robot ended at (" << k.pose.x << ", " << k.pose.y << ", "
                         << k.pose.theta << ")";
-  // 1.4 m from the goal, beyond shoot_range: kicked on toward the goal within advance_aim
+  // 1.4 m from the goal, beyond shoot_range: kicked on toward the goal within advance_aim,
+  // or within loose_aim once it has waited at the ball (BehaviourParams::patience_*)
   const double to_goal = std::atan2(0.0 - ball.y(), 1.4 - ball.x());
-  ASSERT_GT((Eigen::Vector2d(1.4, 0) - ball).norm(), s.behaviours().params().shoot_range);
+  const BehaviourParams& p = s.behaviours().params();
+  ASSERT_GT((Eigen::Vector2d(1.4, 0) - ball).norm(), p.shoot_range);
   EXPECT_LT(std::abs(wrap_angle(k.pose.theta - to_goal)),
-            s.behaviours().params().advance_aim + 0.05)
+            std::max(p.advance_aim, p.loose_aim) + 0.05)
       << "heading " << k.pose.theta;
   EXPECT_LT(std::abs(k.p_BodyBall.y()), 0.1);
 }
