@@ -298,6 +298,23 @@ TEST_F(BehavioursTest, ABallStraightAheadIsPlayedWithAPawNotTheChest) {
   EXPECT_FALSE(b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.21, 0.05))).kick);
 }
 
+TEST_F(BehavioursTest, APawTurnBegunGoesOnWhileTheBallJittersJustOutOfReach) {
+  const BehaviourParams& p = b_.params();
+  const double reach = std::hypot(p.kick_max_x, p.kick_paw_y) + p.paw_turn_reach;
+  const Eigen::Vector2d beyond(reach + 0.5 * p.paw_turn_keep, 0.0);  // between the paws
+  // a fresh robot with the ball that far does not turn on the spot for it (paw_turn_rate)
+  Behaviours fresh(Team::kRed, field_, home_, {});
+  StrategyOutput out = fresh.go_to_ball(red_world({0, 0, 0}, beyond));
+  EXPECT_FALSE(out.motion.kind == Kind::kRotate && out.motion.rotation_rate == p.paw_turn_rate);
+  // one that began a paw turn with the ball in reach goes on turning when its belief of the
+  // ball flickers to there
+  out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.15, 0.0)));
+  ASSERT_EQ(out.motion.kind, Kind::kRotate);
+  out = b_.go_to_ball(red_world({0, 0, 0}, beyond));
+  EXPECT_EQ(out.motion.kind, Kind::kRotate);
+  EXPECT_EQ(out.motion.rotation_rate, p.paw_turn_rate);
+}
+
 TEST_F(BehavioursTest, SearchSweepsFarAndNearInTurnAndLooksAtAStaleBall) {
   EXPECT_EQ(b_.search_sweep(0.3).tilt, b_.params().scan_tilt);
   EXPECT_EQ(b_.search_sweep(1.3).tilt, b_.params().near_tilt);
