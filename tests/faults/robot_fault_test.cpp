@@ -72,7 +72,10 @@ pid_t signal_red2_in_play(ChildProcess& launch, int sig) {
 }  // namespace
 
 TEST(RobotFaults, StoppedFiveSecondsIsLostInTicksAndRejoinsWhenContinued) {
-  ChildProcess launch("launch", launch_args(40, {}));
+  // 90 s of play: a match of three robots runs at about 7x real time, and the robot stopped
+  // for 5 s of wall time needs a second or two after it goes on to find the simulator again
+  // (40 s of play were over 1 s after it went on, and it never rejoined)
+  ChildProcess launch("launch", launch_args(90, {}));
   const pid_t red2 = signal_red2_in_play(launch, SIGSTOP);
   ASSERT_GT(red2, 0) << launch.output();
   const auto stopped = std::chrono::steady_clock::now();
