@@ -49,6 +49,7 @@ void BehaviourParams::validate() const {
   require(kick_paw_y >= 0, "kick_paw_y", kick_paw_y, "must be >= 0");
   require(kick_max_dy > 0, "kick_max_dy", kick_max_dy, "must be > 0");
   require(kick_commit_time >= 0, "kick_commit_time", kick_commit_time, "must be >= 0");
+  require(kick_commit_grace >= 0, "kick_commit_grace", kick_commit_grace, "must be >= 0");
   require(kick_commit_margin >= 0, "kick_commit_margin", kick_commit_margin, "must be >= 0");
   require(too_close_x <= kick_min_x, "too_close_x", too_close_x, "must be <= kick_min_x");
   require(back_off_speed > 0 && back_off_speed <= walk_speed, "back_off_speed", back_off_speed,

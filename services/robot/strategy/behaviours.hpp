@@ -49,8 +49,12 @@ struct BehaviourParams {
   // the ball stays within kick_commit_margin of the zone: the belief of so near a ball
   // flickers across the zone's edges with the vision's noise, and every flicker back to
   // walking restarted the stop, so that a robot could stand at the ball for 15 s unkicking
+  // A belief outside that grown zone for up to kick_commit_grace holds the robot still rather
+  // than ending the commitment: from frame to frame the belief of a ball at the feet jumps
+  // by 2-3 cm (recorded), and one such jump used to end the kick and send the robot walking
   double kick_commit_time = 2.0;     // s
   double kick_commit_margin = 0.01;  // m
+  double kick_commit_grace = 0.3;    // s
   double too_close_x = 0.095;        // m, a ball nearer than this in front of the legs: back off
   double back_off_speed = 0.03;      // m/s
   double aim_tolerance = 0.15;       // rad, ball-to-target direction vs body axis for a kick

@@ -265,15 +265,28 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   // zone by more than the margin (BehaviourParams::kick_commit_*)
   const BehaviourParams& bp = behaviours_.params();
   if (in.kick_busy) {
-    kick_commit_until_ = -1;
+    kick_commit_until_ = kick_out_since_ = -1;
   } else if (out.kick) {
+    kick_out_since_ = -1;
     if (kick_commit_until_ < 0) kick_commit_until_ = w.time + bp.kick_commit_time;
-  } else if (w.time < kick_commit_until_ && behaviours_.ball_usable(w) &&
-             behaviours_.kickable(w.ball.p_Body, bp.kick_commit_margin)) {
-    out = behaviours_.kick_ball(w);
-    ++committed_kick_calls_;
+  } else if (w.time < kick_commit_until_ && behaviours_.ball_usable(w)) {
+    if (behaviours_.kickable(w.ball.p_Body, bp.kick_commit_margin)) {
+      out = behaviours_.kick_ball(w);
+      kick_out_since_ = -1;
+      ++committed_kick_calls_;
+    } else {
+      // out of reach now: a jump of the belief holds the robot still for a moment; a ball
+      // out for longer has gone, and the role plays on
+      if (kick_out_since_ < 0) kick_out_since_ = w.time;
+      if (w.time - kick_out_since_ <= bp.kick_commit_grace + kTimeSlack) {
+        out.motion = MotionIntent{};
+        out.head = behaviours_.look_at(w.ball.p_Body);
+      } else {
+        kick_commit_until_ = kick_out_since_ = -1;
+      }
+    }
   } else {
-    kick_commit_until_ = -1;
+    kick_commit_until_ = kick_out_since_ = -1;
   }
   // a kick is asked for from the stand only (locomotion latches it and plays it once the
   // gait has stopped): a walking robot first stops, then kicks the ball where it then lies

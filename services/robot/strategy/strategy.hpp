@@ -204,6 +204,7 @@ class Strategy {
   double ball_seen_time_ = 0, ball_usable_time_ = 0;
   StrategyOutput last_output_;
   double kick_commit_until_ = -1;  // s: until then a kick asked for is carried through
+  double kick_out_since_ = -1;     // s: since then the committed kick's ball is out of reach
   uint64_t committed_kick_calls_ = 0;
   PerceptFrame clean_frame_;  // the newest frame without its non-finite percepts
   std::vector<double> role_times_;

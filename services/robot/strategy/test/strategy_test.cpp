@@ -169,6 +169,52 @@ TEST_F(StrategyTest, AKickAskedForIsCarriedThroughWhileTheGaitStops) {
   EXPECT_EQ(s.committed_kick_calls(), 2u);
 }
 
+TEST_F(StrategyTest, AJumpOfTheBallsBeliefDoesNotEndAKickAskedFor) {
+  // the belief of a ball at the feet jumps 2-3 cm from frame to frame: out of the grown zone
+  // for less than kick_commit_grace the robot holds still and the kick comes; out for
+  // longer, the role plays on
+  Strategy s(red2_, field_, ProgramKind::kLearning,
+             rules("rules:\n  - {name: play, if: {ball_distance: [0, 1]}, then: go_to_ball}\n"),
+             learning_);
+  const BehaviourParams& bp = s.behaviours().params();
+  const Eigen::Vector2d camera(0.11, 0);
+  auto frame_of = [&](double t, const Eigen::Vector2d& ball) {
+    const Eigen::Vector2d d = ball - camera;
+    return PerceptFrame{
+        t, {Percept{PerceptLabel::kBall, 0, std::atan2(d.y(), d.x()), 0, d.norm(), 3000}}};
+  };
+  auto walking = [](double t, const PerceptFrame* f) {
+    StrategyInput in{t, f, {}, 0, false, false};
+    in.standing = false;
+    return in;
+  };
+  const Eigen::Vector2d in_zone(0.145, 0.06), jumped(0.145, 0.06 + bp.kick_max_dy + 0.03);
+  ASSERT_FALSE(s.behaviours().kickable(jumped, bp.kick_commit_margin));
+  PerceptFrame f0 = frame_of(0.0, in_zone);
+  ASSERT_EQ(s.update(walking(0.0, &f0)).motion.kind, MotionIntent::Kind::kStop);
+  for (double t = 0.07; t < 0.07 + 0.8 * bp.kick_commit_grace; t += 0.07) {
+    PerceptFrame f = frame_of(t, jumped);
+    const StrategyOutput out = s.update(walking(t, &f));
+    EXPECT_FALSE(out.kick);
+    EXPECT_EQ(out.motion.kind, MotionIntent::Kind::kStop) << "held still at t " << t;
+  }
+  PerceptFrame back = frame_of(0.35, in_zone);
+  EXPECT_TRUE(s.update(StrategyInput{0.35, &back, {}, 0, false, false}).kick);
+  // another kick asked for, and then the ball out for longer than the grace: given up
+  Strategy t(red2_, field_, ProgramKind::kLearning,
+             rules("rules:\n  - {name: play, if: {ball_distance: [0, 1]}, then: go_to_ball}\n"),
+             learning_);
+  PerceptFrame g0 = frame_of(0.0, in_zone);
+  ASSERT_EQ(t.update(walking(0.0, &g0)).motion.kind, MotionIntent::Kind::kStop);
+  StrategyOutput last;
+  for (double time = 0.07; time < 0.07 + bp.kick_commit_grace + 0.3; time += 0.07) {
+    PerceptFrame g = frame_of(time, jumped);
+    last = t.update(walking(time, &g));
+  }
+  EXPECT_FALSE(last.kick);
+  EXPECT_NE(last.motion.kind, MotionIntent::Kind::kStop) << "the ball has gone: played on";
+}
+
 TEST_F(StrategyTest, GivesUpItsPlanWithinOneDecisionWhenTheBallAppears) {
   Strategy s(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
   for (int i = 0; i < 30; ++i) s.update(StrategyInput{i * 0.01, nullptr, {}, 0, false, false});
