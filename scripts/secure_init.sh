@@ -127,11 +127,12 @@ rule() {
 }
 
 # The allow rules of participant $1 (the topic and partition names of common/dds/types.hpp;
-# 'robot/*' is every robot's partition).
+# 'robot/*' is every robot's partition, 'record/*' the frames due for recording).
 rules() {
   case "$1" in
     sim)
       rule publish "qs_camera_frame qs_body_sensors" 'robot/*'
+      rule publish qs_camera_frame 'record/*'
       rule publish "qs_game_state qs_referee_event" game
       rule publish qs_ground_truth truth
       rule subscribe qs_joint_command 'robot/*' ;;

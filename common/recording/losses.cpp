@@ -11,7 +11,9 @@ bool counts_as_lost(const std::string& cause) {
 }  // namespace
 
 void LossBook::add_range(const std::string& topic, const std::string& partition,
-                         const std::string& writer, const std::string& cause, Range range) {
+                         const std::string& writer, const std::string& cause, Range range,
+                         std::optional<uint64_t> count) {
+  const uint64_t n = count ? *count : range.size();
   std::lock_guard lock(mutex_);
   Entry& e = entries_[{topic, partition, writer, cause}];
   if (!e.ranges.empty() &&
@@ -19,10 +21,10 @@ void LossBook::add_range(const std::string& topic, const std::string& partition,
     Range& last = e.ranges.back();
     if (range.first < last.first) last.first = range.first;
     if (range.last > last.last) last.last = range.last;
-    e.counts.back() += range.size();
+    e.counts.back() += n;
   } else {
     e.ranges.push_back(range);
-    e.counts.push_back(range.size());
+    e.counts.push_back(n);
   }
   ++version_;
 }

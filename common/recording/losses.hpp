@@ -75,9 +75,10 @@ class LossBook {
   // row (its count stays exact, its range then spans numbers that did arrive).
   static constexpr size_t kMaxRanges = 256;
 
-  // Numbers [first, last] missing from a stream.
+  // Numbers [first, last] missing from a stream: all of them, or `count` of them when the
+  // stream's numbers step by more than one (the recorded camera frames 1, 16, 31, ...).
   void add_range(const std::string& topic, const std::string& partition, const std::string& writer,
-                 const std::string& cause, Range range);
+                 const std::string& cause, Range range, std::optional<uint64_t> count = {});
   // `count` samples lost; `number` is the lost sample's number when known.
   void add_count(const std::string& topic, const std::string& partition, const std::string& writer,
                  const std::string& cause, uint64_t count, std::optional<uint64_t> number = {});

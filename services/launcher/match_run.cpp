@@ -259,10 +259,12 @@ void MatchRun::start() {
       config::clock_mode_name(m_.mode), m_.seed, m_.domain, m_.log.empty() ? "" : ", log " + m_.log,
       weights_origin());
   if (!m_.log.empty())
-    monitor_ = &group_.start(
-        "monitor", secured({bin_ + "/quadsoccer-monitor", "--log", m_.log, "--domain", dom,
-                            "--camera-every", std::to_string(m_.camera_every), "--match-info",
-                            match_file_, "--summary", child_summary_path("monitor")}));
+    monitor_ =
+        &group_.start("monitor", secured({bin_ + "/quadsoccer-monitor", "--log", m_.log, "--domain",
+                                          dom, "--camera-every", std::to_string(m_.camera_every),
+                                          // the simulator sends it the frames due alone
+                                          "--camera-from", "record", "--match-info", match_file_,
+                                          "--summary", child_summary_path("monitor")}));
   // the simulator leaves PHASE_INITIAL only once every robot and the monitor are matched;
   // not by the start timeout, it exits 2 naming who is missing (never "starts anyway")
   sim_ = &group_.start(

@@ -81,6 +81,7 @@ struct Flags {
   std::string log_path;
   dds::DomainConfig domain;
   int camera_every = 15;
+  std::string camera_from = "robots";
   double duration = 0;
   std::string match_info;
   std::string match_file = "deploy/matches/default.yaml";
@@ -100,6 +101,12 @@ void add_flags(CLI::App& app, Flags& f) {
   app.add_option("--camera-every", f.camera_every,
                  "record every Nth camera frame per robot (1 = all)")
       ->check(CLI::Range(1, 1000000));
+  app.add_option("--camera-from", f.camera_from,
+                 "where camera frames are read: 'robots' (every frame of the robots' partitions, "
+                 "any publisher) or 'record' (the simulator's copies of the frames due, in "
+                 "record/robot/T/N, at its monitor.camera_every, which must equal "
+                 "--camera-every)")
+      ->check(CLI::IsMember({"robots", "record"}));
   app.add_option("--duration", f.duration, "stop after S seconds (0 = until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--match-info", f.match_info,
@@ -279,11 +286,8 @@ nlohmann::json summary_of(const Flags& f, const Recorder& recorder, LogWriter& l
   nlohmann::json topics = nlohmann::json::object();
   for (const auto& [topic, rs] : recorder.stats()) {
     const LogWriter::TopicCount c = count_of(s, topic);
-    topics[topic] = {{"written", c.written},
-                     {"skipped", rs.skipped},
-                     {"dropped", c.dropped},
-                     {"disk", c.disk},
-                     {"bytes", c.bytes}};
+    topics[topic] = {{"written", c.written}, {"received", rs.received}, {"skipped", rs.skipped},
+                     {"dropped", c.dropped}, {"disk", c.disk},          {"bytes", c.bytes}};
   }
   const auto& losses = log.losses();
   return {{"program", "quadsoccer-monitor"},
@@ -313,13 +317,15 @@ int run_recording(const Flags& f, LogWriter& log, bool seed_from_game_state) {
   RecorderOptions options;
   options.domain = f.domain;
   options.camera_every = f.camera_every;
+  parse_camera_source(f.camera_from, options.camera_from);
   options.seed_from_game_state = seed_from_game_state;
   // the log is open and writable: only now the readers appear (the simulator's check that a
   // monitor reads ground truth then means a recording)
   Recorder recorder(options, log);
   log.on_failure([&recorder] { recorder.interrupt(); });
   spdlog::info("monitor: recording {}", f.log_path);
-  spdlog::debug("monitor: domain {}, camera frames: 1 in {}", f.domain.domain_id, f.camera_every);
+  spdlog::debug("monitor: domain {}, camera frames: 1 in {}, from the {} partitions",
+                f.domain.domain_id, f.camera_every, f.camera_from);
   const auto start = Clock::now();
   record(f, recorder, log, start);
   const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };

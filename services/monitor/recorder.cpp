@@ -1,5 +1,7 @@
 #include "services/monitor/recorder.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cstring>
 #include <thread>
@@ -12,11 +14,11 @@ using namespace qs::recording;
 
 struct Recorder::TopicReader {
   // `best_effort` makes the twin that keeps only the samples of best-effort writers
-  TopicReader(const Recorder& r, const RecordedTopic& t, const dds::RawTopic& raw, bool best_effort,
-              dds::WriterDirectory& directory)
+  TopicReader(const dds::Subscriber& sub, const RecordedTopic& t, const dds::RawTopic& raw,
+              bool best_effort, dds::WriterDirectory& directory)
       : topic(&t),
         raw_topic(&raw),
-        reader(r.subscriber_, raw, recording_qos(t, !best_effort), directory),
+        reader(sub, raw, recording_qos(t, !best_effort), directory),
         best_effort_twin(best_effort),
         is_camera(std::strcmp(t.name, topics::kCameraFrame) == 0),
         is_game_state(std::strcmp(t.name, topics::kGameState) == 0),
@@ -35,12 +37,29 @@ constexpr intptr_t kShutdownTag = -1;
 constexpr intptr_t kSeedTag = -2;
 constexpr auto kStatusPeriod = std::chrono::milliseconds(100);
 
+// The partitions as a stream names them; a record partition as the robot's own.
 std::string join(const std::vector<std::string>& parts) {
   std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : ",") + p;
+  for (const auto& p : parts) out += (out.empty() ? "" : ",") + topics::recorded_from(p);
   return out;
 }
+
+bool in_record_partition(const dds::WriterInfo& w) {
+  for (const auto& p : w.partitions)
+    if (topics::is_record_partition(p)) return true;
+  return false;
+}
 }  // namespace
+
+bool parse_camera_source(const std::string& text, CameraSource& out) {
+  if (text == "robots")
+    out = CameraSource::kRobots;
+  else if (text == "record")
+    out = CameraSource::kRecord;
+  else
+    return false;
+  return true;
+}
 
 Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
     : options_(options),
@@ -48,6 +67,7 @@ Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
       participant_(options.domain, options.participant_name),
       directory_(participant_),
       subscriber_(participant_, {"*"}),
+      record_subscriber_(participant_, {std::string(topics::kRecordPrefix) + "*"}),
       shutdown_(participant_),
       interrupt_(participant_),
       waitset_(participant_),
@@ -56,8 +76,11 @@ Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
     raw_topics_.push_back(std::make_unique<dds::RawTopic>(participant_, t.name, t.descriptor));
     for (bool best_effort : {false, true}) {
       if (best_effort && t.kind != TopicKind::kStream) continue;
+      const bool from_record = options.camera_from == CameraSource::kRecord &&
+                               std::strcmp(t.name, topics::kCameraFrame) == 0;
       readers_.push_back(
-          std::make_unique<TopicReader>(*this, t, *raw_topics_.back(), best_effort, directory_));
+          std::make_unique<TopicReader>(from_record ? record_subscriber_ : subscriber_, t,
+                                        *raw_topics_.back(), best_effort, directory_));
       readers_.back()->reader.attach(waitset_, static_cast<intptr_t>(readers_.size() - 1));
     }
   }
@@ -130,18 +153,22 @@ void Recorder::take(TopicReader& t) {
   t.reader.take([&](dds::RawSample&& s) {
     // a reliable writer's samples are the reliable twin's
     if (t.best_effort_twin && s.writer->reliable) return;
+    const bool recorded_frame = t.is_camera && options_.camera_from == CameraSource::kRecord;
+    // reading the robots' frames: the simulator's copies of some of them are not news
+    if (t.is_camera && !recorded_frame && in_record_partition(*s.writer)) return;
     ++t.stats.received;
     std::shared_ptr<const Stream> stream = stream_for(t, s);
     const SampleNumbers n = sample_numbers(*t.topic, s.cdr.data(), s.cdr.size());
+    if (recorded_frame && !keep_recorded_frame(t, *stream, s, n)) return;
     if (t.is_game_state && n.seq) lockstep_ = n.lockstep;
     // real-time vision skips frames by design; in lockstep every frame gets its report
-    if (n.seq && (!t.is_vision || lockstep_)) {
+    if (n.seq && !recorded_frame && (!t.is_vision || lockstep_)) {
       SequenceGaps& gaps = sequences_[{s.publication, s.instance}];
       if (const auto gap = gaps.observe(*n.seq))
         log_.losses().add_range(stream->topic, stream->partition, stream->writer,
                                 t.is_game_state ? loss_cause::kSuperseded : loss_cause::kGap, *gap);
     }
-    if (t.is_camera && !camera_.keep(stream->id)) {
+    if (t.is_camera && !recorded_frame && !camera_.keep(stream->id)) {
       ++t.stats.skipped;
       return;
     }
@@ -149,6 +176,39 @@ void Recorder::take(TopicReader& t) {
                      n.tick ? static_cast<int64_t>(*n.tick) : -1,
                      n.seq ? static_cast<int64_t>(*n.seq) : -1});
   });
+}
+
+// A frame from a record partition: the simulator sent frames 1, 1 + N, ... there (N its
+// monitor.camera_every). Gaps are counted over those due frames alone, the frames between
+// two of them as skipped; a frame not due under our N (the simulator records another rate)
+// is skipped too, with one warning.
+bool Recorder::keep_recorded_frame(TopicReader& t, const Stream& stream, const dds::RawSample& s,
+                                   const SampleNumbers& n) {
+  if (!n.seq) return true;  // not decodable: recorded as it came
+  const uint64_t every = static_cast<uint64_t>(std::max(options_.camera_every, 1));
+  const uint64_t frame = *n.seq;
+  if (!topics::frame_due_for_recording(frame, options_.camera_every)) {
+    if (!warned_not_due_)
+      spdlog::warn(
+          "monitor: camera frame {} of {} is not one of 1 in {}: the simulator records another "
+          "rate (monitor.camera_every); keeping 1 in {} of the frames it sends",
+          frame, stream.partition, every, every);
+    warned_not_due_ = true;
+    ++t.stats.skipped;
+    return false;
+  }
+  // the due frames numbered 1, 2, ...
+  const uint64_t index = (frame - 1) / every + 1;
+  SequenceGaps& gaps = sequences_[{s.publication, s.instance}];
+  const bool seen = gaps.seen();
+  const uint64_t highest = gaps.highest();
+  if (const auto gap = gaps.observe(index))
+    log_.losses().add_range(stream.topic, stream.partition, stream.writer, loss_cause::kGap,
+                            Range{(gap->first - 1) * every + 1, (gap->last - 1) * every + 1},
+                            gap->size());
+  // the frames between the due ones were not sent: skipped, as the decimation would have
+  if (seen && index > highest) t.stats.skipped += (index - highest) * (every - 1);
+  return true;
 }
 
 std::shared_ptr<const Stream> Recorder::stream_for(const TopicReader& t, const dds::RawSample& s) {

@@ -6,6 +6,11 @@
 // LogWriter, which never blocks; camera frames are decimated to every Nth frame per
 // stream (one stream per robot: its partition). When asked, the seed of the first
 // game state goes into the match table.
+// Camera frames come from one of two places (CameraSource): the robots' partitions, every
+// frame, the first of every N received kept; or the simulator's record partitions
+// (record/robot/<team>/<n>, types.hpp), which hold the frames due for recording alone
+// (numbers 1, 1 + N, ...): those are kept and stored under the robot's partition, the
+// frames between them count as skipped, a due one missing as a gap.
 // Losses: every received sample's number (tick, frame, seq: recorded_topics.hpp) is checked
 // per writer and instance before the decimation; skipped numbers go to the LogWriter's loss
 // book as gaps (a game state's as `superseded`: keep-last 1, expected under load; a vision
@@ -45,9 +50,17 @@ class Decimator {
   std::unordered_map<int64_t, uint64_t> seen_;
 };
 
+enum class CameraSource {
+  kRobots,  // every frame in the robots' partitions (any publisher; a replay)
+  kRecord,  // the simulator's copies of the due frames in record/robot/<team>/<n>
+};
+// "robots" | "record"; false for another text.
+bool parse_camera_source(const std::string& text, CameraSource& out);
+
 struct RecorderOptions {
   dds::DomainConfig domain;
-  int camera_every = 15;              // record every Nth camera frame per robot; 1 = all
+  int camera_every = 15;  // record every Nth camera frame per robot; 1 = all
+  CameraSource camera_from = CameraSource::kRobots;
   bool seed_from_game_state = false;  // put the first game state's seed into the match table
   std::string participant_name = "monitor";
 };
@@ -56,7 +69,9 @@ class Recorder {
  public:
   struct TopicStats {
     uint64_t received = 0;  // samples taken from DDS
-    uint64_t skipped = 0;   // left out by the camera decimation
+    // left out by the camera decimation; from the record partitions also the frames the
+    // simulator did not send there (not due), counted from the numbers of those it sent
+    uint64_t skipped = 0;
   };
 
   // Creates every reader; throws dds::Error. `log` must outlive the recorder.
@@ -79,6 +94,8 @@ class Recorder {
  private:
   struct TopicReader;
   void take(TopicReader& t);
+  bool keep_recorded_frame(TopicReader& t, const Stream& stream, const dds::RawSample& s,
+                           const SampleNumbers& n);
   std::shared_ptr<const Stream> stream_for(const TopicReader& t, const dds::RawSample& s);
   void poll_seed();
   void poll_loss_status();
@@ -88,6 +105,7 @@ class Recorder {
   dds::Participant participant_;
   dds::WriterDirectory directory_;
   dds::Subscriber subscriber_;
+  dds::Subscriber record_subscriber_;  // record/*: the camera readers of CameraSource::kRecord
   std::vector<std::unique_ptr<dds::RawTopic>> raw_topics_;
   std::vector<std::unique_ptr<TopicReader>> readers_;
   dds::GuardCondition shutdown_;
@@ -102,6 +120,7 @@ class Recorder {
   // per (writer, instance): the numbers seen
   std::map<std::pair<dds_instance_handle_t, dds_instance_handle_t>, SequenceGaps> sequences_;
   bool lockstep_ = false;  // the clock mode of the newest game state
+  bool warned_not_due_ = false;
   std::chrono::steady_clock::time_point next_status_{};
   // the seed's source, dropped once read
   std::unique_ptr<dds::Topic<qs_msg_GameState>> seed_topic_;

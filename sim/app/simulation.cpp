@@ -47,7 +47,9 @@ struct Simulation::Impl {
         robot_model(model::load_robot_model(o.match.robot_model)),
         keys(o.match.robots()),
         world(o.match, o.match.referee_rules(), field, robot_model),
-        bridge(o.domain, robot_model, keys, o.match.mode == config::ClockMode::kLockstep) {}
+        // the frames a monitor keeping monitor.camera_every records go to it alone
+        bridge(o.domain, robot_model, keys, o.match.mode == config::ClockMode::kLockstep,
+               o.match.camera_every) {}
 
   bool lockstep() const { return opt.match.mode == config::ClockMode::kLockstep; }
 
@@ -63,7 +65,7 @@ struct Simulation::Impl {
       bridge.publish_game_state(world.game(), GamePhase::kInitial, rtf);
       size_t connected = 0;
       for (size_t i = 0; i < keys.size(); ++i) connected += bridge.robot_connected(i);
-      const bool monitor_ok = !opt.wait_monitor || bridge.truth_readers() > 0;
+      const bool monitor_ok = !opt.wait_monitor || bridge.monitor_matched();
       if (connected == keys.size() && monitor_ok) break;
       if (Clock::now() > deadline && strict)
         throw StartTimeout(missing_participants(wait_s, monitor_ok));

@@ -56,7 +56,7 @@ qs_msg_CameraFrame camera_frame(const RobotKey& key, const Sensing& sensing, con
 struct SimBridge::RobotLink {
   RobotLink(const dds::Participant& p, const model::RobotModel& model, RobotKey k,
             const dds::Topic<qs_msg_CameraFrame>& cam, const dds::Topic<qs_msg_BodySensors>& sens,
-            const dds::Topic<qs_msg_JointCommand>& cmd, bool lockstep)
+            const dds::Topic<qs_msg_JointCommand>& cmd, bool lockstep, bool record)
       : key(k),
         // one publisher per robot partition, or every robot would get every image
         pub(p, {k.partition()}),
@@ -66,6 +66,12 @@ struct SimBridge::RobotLink {
         commands(sub, cmd, dds::Qos::command(16)),
         ready(commands.handle()),
         validator(model, k) {
+    if (record) {
+      record_pub = std::make_unique<dds::Publisher>(
+          p, std::vector<std::string>{topics::record_partition(k.partition())});
+      record_camera = std::make_unique<dds::Writer<qs_msg_CameraFrame>>(
+          *record_pub, cam, dds::Qos::sensor_stream(2, lockstep));
+    }
     for (int i = 0; i < model::kLegJoints; ++i)
       targets.leg[i] = static_cast<float>(model.stand_pose[i % model::kJointsPerLeg]);
   }
@@ -73,6 +79,9 @@ struct SimBridge::RobotLink {
   dds::Publisher pub;
   dds::Subscriber sub;
   dds::Writer<qs_msg_CameraFrame> camera;
+  // the frames due for recording, in record/<partition> (null: none recorded)
+  std::unique_ptr<dds::Publisher> record_pub;
+  std::unique_ptr<dds::Writer<qs_msg_CameraFrame>> record_camera;
   dds::Writer<qs_msg_BodySensors> sensors;
   dds::Reader<qs_msg_JointCommand> commands;
   dds::ReadCondition ready;
@@ -92,8 +101,9 @@ struct SimBridge::RobotLink {
 };
 
 SimBridge::SimBridge(const dds::DomainConfig& domain, const model::RobotModel& model,
-                     const std::vector<RobotKey>& robots, bool lockstep)
+                     const std::vector<RobotKey>& robots, bool lockstep, int record_camera_every)
     : lockstep_(lockstep),
+      record_camera_every_(record_camera_every),
       participant_(domain, "sim"),
       camera_topic_(participant_, topics::kCameraFrame),
       sensors_topic_(participant_, topics::kBodySensors),
@@ -114,7 +124,8 @@ SimBridge::SimBridge(const dds::DomainConfig& domain, const model::RobotModel& m
       truth_pub_, truth_topic_, dds::Qos::sensor_stream(4, true));
   for (const auto& k : robots) {
     robots_.push_back(std::make_unique<RobotLink>(participant_, model, k, camera_topic_,
-                                                  sensors_topic_, command_topic_, lockstep));
+                                                  sensors_topic_, command_topic_, lockstep,
+                                                  record_camera_every > 0));
     waitset_.attach(robots_.back()->ready, static_cast<intptr_t>(robots_.size()));
   }
   dds::Shutdown::watch(shutdown_guard_);
@@ -157,6 +168,12 @@ void SimBridge::publish_frame(size_t i, const Sensing& sensing,
   qs_msg_CameraFrame f = camera_frame(r.key, sensing, in, pixels);
   f.wall_ns = wall_ns();
   r.camera.write(f);
+  // the monitor's copy; no reader there (no recording): not even serialized
+  if (r.record_camera && topics::frame_due_for_recording(f.frame, record_camera_every_) &&
+      r.record_camera->matched_readers() > 0) {
+    r.record_camera->write(f);
+    ++recorded_frames_;
+  }
   if (lockstep_) {
     r.last_frame = f;
     r.last_pixels = pixels;
@@ -311,6 +328,13 @@ std::string SimBridge::robot_missing(size_t i) const {
   return out;
 }
 
+bool SimBridge::monitor_matched() const {
+  if (truth_writer_->matched_readers() == 0) return false;
+  for (const auto& r : robots_)
+    if (r->record_camera && r->record_camera->matched_readers() == 0) return false;
+  return true;
+}
+
 bool SimBridge::flush(std::chrono::milliseconds timeout) const {
   const auto end = std::chrono::steady_clock::now() + timeout;
   auto left = [&] {
@@ -324,6 +348,7 @@ bool SimBridge::flush(std::chrono::milliseconds timeout) const {
   for (const auto& r : robots_) {
     all = r->sensors.wait_for_acks(left()) && all;
     all = r->camera.wait_for_acks(left()) && all;
+    if (r->record_camera) all = r->record_camera->wait_for_acks(left()) && all;
   }
   return all;
 }

@@ -4,6 +4,9 @@
 //
 // Writes, per robot partition robot/<team>/<n>: qs_camera_frame, qs_body_sensors
 //   (sensor stream; reliable in lockstep so no tick is lost).
+// Writes, per robot, to record/robot/<team>/<n>: the camera frames due for recording (1 in
+//   `record_camera_every`, frames 1, 1 + N, ...) once more, with the same QoS, so that the
+//   monitor receives those alone (types.hpp); only while a reader there is matched.
 // Writes to "game": qs_game_state (state, transient local), qs_referee_event (events).
 // Writes to "truth": qs_ground_truth (only the monitor joins it).
 // Reads, per robot partition: qs_joint_command (command), validated by CommandValidator.
@@ -25,8 +28,9 @@ namespace qs::sim {
 
 class SimBridge {
  public:
+  // `record_camera_every`: 1 in N frames per robot also go to the record partition; 0 none.
   SimBridge(const dds::DomainConfig& domain, const model::RobotModel& model,
-            const std::vector<RobotKey>& robots, bool lockstep);
+            const std::vector<RobotKey>& robots, bool lockstep, int record_camera_every = 0);
   ~SimBridge();
 
   size_t robot_count() const { return robots_.size(); }
@@ -39,6 +43,8 @@ class SimBridge {
   void publish_body(size_t i, const Sensing& s);
   void publish_frame(size_t i, const Sensing& s, const std::vector<uint8_t>& pixels);
   uint64_t republished() const { return republished_; }
+  // Frames written to the record partitions so far (all robots).
+  uint64_t recorded_frames() const { return recorded_frames_; }
   // The game state in `phase` (the view's own phase, or INITIAL while waiting, FINISHED at
   // the end); carries the clock mode and the seq of the last event published.
   void publish_game_state(const GameView& g, GamePhase phase, double real_time_factor);
@@ -80,6 +86,9 @@ class SimBridge {
   // "no sensor reader" or both.
   std::string robot_missing(size_t i) const;
   size_t truth_readers() const { return truth_writer_->matched_readers(); }
+  // A monitor is matched: it reads ground truth and, when frames are recorded, every robot's
+  // record partition (so that it misses none of the first frames).
+  bool monitor_matched() const;
   // Before exit: waits (up to `timeout` in all) until every reliable reader, the monitor's
   // among them, acknowledged every sample written; false if some did not.
   bool flush(std::chrono::milliseconds timeout) const;
@@ -90,6 +99,8 @@ class SimBridge {
   struct RobotLink;
   void republish_to_new_readers(size_t i);
   bool lockstep_;
+  int record_camera_every_;
+  uint64_t recorded_frames_ = 0;
   dds::Participant participant_;
   dds::Topic<qs_msg_CameraFrame> camera_topic_;
   dds::Topic<qs_msg_BodySensors> sensors_topic_;

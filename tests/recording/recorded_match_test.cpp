@@ -9,7 +9,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
+#include "common/dds/cdr.hpp"
+#include "common/dds/types.hpp"
 #include "common/recording/decoded_tables.hpp"
 #include "common/recording/log_format.hpp"
 #include "common/recording/log_reader.hpp"
@@ -63,4 +66,39 @@ TEST(RecordedMatch, ALauncherMatchIsRecordedAndDecodedAtItsEnd) {
   // every robot's status in its own partition, about one per 200 ms of the 8 s
   for (const char* p : {"robot/red/1", "robot/red/2", "robot/blue/1"})
     EXPECT_GE(recording.count(topics::kRobotStatus, p), 30u) << p;
+
+  // The camera frames: the monitor received from the simulator's record partitions only the
+  // frames it keeps (1 in monitor.camera_every, 15), none of the robots' own, and the
+  // recording holds the frames a monitor decimating every frame kept: per robot frames 1, 16,
+  // 31, ... without a hole, under the robot's partition and the simulator's name.
+  nlohmann::json monitor;
+  for (const auto& p : s["processes"])
+    if (p["kind"] == "monitor") monitor = p["summary"];
+  ASSERT_TRUE(monitor.is_object()) << s.dump();
+  const auto& frames = monitor["topics"][topics::kCameraFrame];
+  EXPECT_EQ(frames["received"], frames["written"]) << frames.dump();
+  EXPECT_GT(frames["written"].get<int64_t>(), 10) << frames.dump();
+  // the frames between the kept ones, counted from their numbers: 14 per kept frame, but for
+  // the first (nothing before it is counted)
+  EXPECT_EQ(frames["skipped"].get<int64_t>(), 14 * (frames["written"].get<int64_t>() - 3))
+      << frames.dump();
+  EXPECT_EQ(monitor["losses"]["total"], 0) << monitor.dump();
+  const recording::LogReader reader(log);
+  std::map<int64_t, std::pair<std::string, std::string>> stream;
+  for (const auto& st : reader.streams()) stream[st.id] = {st.partition, st.writer};
+  std::map<std::string, std::vector<uint32_t>> numbers;
+  reader.for_each_of({topics::kCameraFrame}, [&](const recording::LoggedSample& x) {
+    dds::Decoded<qs_msg_CameraFrame> f;
+    EXPECT_TRUE(f.decode(x.cdr, x.size));
+    EXPECT_EQ(stream.at(x.stream).second, "sim");
+    numbers[stream.at(x.stream).first].push_back(f->frame);
+    return true;
+  });
+  ASSERT_EQ(numbers.size(), 3u);
+  for (const auto& [partition, got] : numbers) {
+    std::vector<uint32_t> want;
+    for (uint32_t n = 1; want.size() < got.size(); n += 15) want.push_back(n);
+    EXPECT_EQ(got, want) << partition;
+    EXPECT_GE(got.size(), 7u) << partition;  // 15 frames/s, 8 s of play
+  }
 }

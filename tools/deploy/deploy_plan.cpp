@@ -60,10 +60,11 @@ ProcessPlan robot_process(const DeploymentConfig& d, const MatchConfig& m, const
 }
 
 ProcessPlan monitor_process(const DeploymentConfig& d, const MatchConfig& m) {
-  return with_common({"monitor",
-                      {bin(d, "quadsoccer-monitor"), "--log", m.log, "--camera-every",
-                       std::to_string(m.camera_every), "--match-info", "match.yaml"}},
-                     d, m);
+  return with_common(
+      {"monitor",
+       {bin(d, "quadsoccer-monitor"), "--log", m.log, "--camera-every",
+        std::to_string(m.camera_every), "--camera-from", "record", "--match-info", "match.yaml"}},
+      d, m);
 }
 
 ProcessPlan viewer_process(const DeploymentConfig& d, const MatchConfig& m,

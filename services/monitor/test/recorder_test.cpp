@@ -159,3 +159,114 @@ TEST(Recorder, KeepsEveryNthCameraFramePerRobot) {
   EXPECT_EQ(frames["robot/red/1"], kept);
   EXPECT_EQ(frames["robot/blue/3"], kept);
 }
+
+namespace {
+
+// A "sim" writing red/1's camera frames into its partition (`all`) and the frames due into
+// its record partition (`due`), both reliable as in lockstep.
+struct RedCamera {
+  RobotKey red1{Team::kRed, 1};
+  dds::Participant sim{domain(), "sim"};
+  dds::Topic<qs_msg_CameraFrame> topic{sim, topics::kCameraFrame};
+  dds::Publisher robot_pub{sim, {red1.partition()}};
+  dds::Publisher record_pub{sim, {topics::record_partition(red1.partition())}};
+  dds::Writer<qs_msg_CameraFrame> all{robot_pub, topic, dds::Qos::sensor_stream(2, true)};
+  dds::Writer<qs_msg_CameraFrame> due{record_pub, topic, dds::Qos::sensor_stream(2, true)};
+  std::vector<uint8_t> pixels;
+  void write(uint32_t f, bool to_record) {
+    all.write(camera_frame(red1, f, pixels));
+    if (to_record) due.write(camera_frame(red1, f, pixels));
+  }
+};
+
+RecorderOptions camera_options(CameraSource from) {
+  RecorderOptions o;
+  o.domain = domain();
+  o.camera_every = 3;
+  o.camera_from = from;
+  return o;
+}
+
+// Takes what came, then the camera's counts.
+Recorder::TopicStats camera_stats_after_drain(Recorder& recorder) {
+  recorder.run_until(std::chrono::steady_clock::now() + 200ms);
+  recorder.drain();
+  for (const auto& [topic, st] : recorder.stats())
+    if (topic == topics::kCameraFrame) return st;
+  return {};
+}
+
+}  // namespace
+
+// CameraSource::kRecord (the launcher's monitor): the recorder's camera readers match the
+// record partitions alone, so a robot's own frames never reach it; the due frames are stored
+// under the robot's partition, the frames between them count as skipped and a due frame that
+// never came as a gap of one frame.
+TEST(Recorder, FromTheRecordPartitionReceivesOnlyTheFramesDue) {
+  TempDir dir;
+  const std::string path = dir.file("log.db");
+  RedCamera cam;
+  EXPECT_EQ(topics::record_partition(cam.red1.partition()), "record/robot/red/1");
+  std::vector<LossRow> losses;
+  {
+    LogWriter log(path);
+    Recorder recorder(camera_options(CameraSource::kRecord), log);
+    ASSERT_TRUE(cam.due.wait_for_readers(1, 5s));
+    recorder.run_until(std::chrono::steady_clock::now() + 200ms);
+    EXPECT_EQ(cam.all.matched_readers(), 0u) << "the recorder reads the robot's own frames";
+    std::vector<uint32_t> sent;
+    for (uint32_t f = 1; f <= 13; ++f) {
+      // frames 1, 4, 7, 10, 13 are due; 7 is lost on the way
+      const bool to_record = topics::frame_due_for_recording(f, 3) && f != 7;
+      cam.write(f, to_record);
+      if (to_record) sent.push_back(f);
+    }
+    EXPECT_EQ(sent, (std::vector<uint32_t>{1, 4, 10, 13}));
+    ASSERT_TRUE(record_until(recorder, {{topics::kCameraFrame, 4}}));
+    const Recorder::TopicStats st = camera_stats_after_drain(recorder);
+    EXPECT_EQ(st.received, 4u);
+    EXPECT_EQ(st.skipped, 8u);  // 2, 3, 5, 6, 8, 9, 11, 12
+    log.close();
+    losses = log.losses().snapshot();
+  }
+  ASSERT_EQ(losses.size(), 1u);
+  EXPECT_EQ(losses[0].topic, topics::kCameraFrame);
+  EXPECT_EQ(losses[0].partition, "robot/red/1");
+  EXPECT_EQ(losses[0].cause, loss_cause::kGap);
+  ASSERT_TRUE(losses[0].range.has_value());
+  EXPECT_EQ(losses[0].range->first, 7u);
+  EXPECT_EQ(losses[0].range->last, 7u);
+  EXPECT_EQ(losses[0].count, 1u);
+  const std::map<Row, int64_t> want = {{{"qs_camera_frame", "robot/red/1", "sim", "red", 1}, 4}};
+  EXPECT_EQ(rows_of(path), want);
+  LogReader reader(path);
+  std::vector<uint32_t> frames;
+  reader.for_each([&](const LoggedSample& s) {
+    frames.push_back(u32_at_12(s.cdr, s.size));
+    return true;
+  });
+  EXPECT_EQ(frames, (std::vector<uint32_t>{1, 4, 10, 13}));
+}
+
+// CameraSource::kRobots (the default): every frame of the robots' partitions, decimated here;
+// the simulator's copies in the record partitions are not recorded a second time.
+TEST(Recorder, FromTheRobotsPartitionsLeavesTheRecordCopiesOut) {
+  TempDir dir;
+  const std::string path = dir.file("log.db");
+  RedCamera cam;
+  {
+    LogWriter log(path);
+    Recorder recorder(camera_options(CameraSource::kRobots), log);
+    ASSERT_TRUE(cam.all.wait_for_readers(1, 5s));
+    ASSERT_TRUE(cam.due.wait_for_readers(1, 5s));
+    for (uint32_t f = 1; f <= 10; ++f) cam.write(f, topics::frame_due_for_recording(f, 3));
+    ASSERT_TRUE(record_until(recorder, {{topics::kCameraFrame, 10}}));
+    const Recorder::TopicStats st = camera_stats_after_drain(recorder);
+    EXPECT_EQ(st.received, 10u);
+    EXPECT_EQ(st.skipped, 6u);
+    log.close();
+    EXPECT_EQ(log.losses().total(), 0u);
+  }
+  const std::map<Row, int64_t> want = {{{"qs_camera_frame", "robot/red/1", "sim", "red", 1}, 4}};
+  EXPECT_EQ(rows_of(path), want);
+}
