@@ -44,10 +44,19 @@ uint64_t frame_key(uint64_t camera_seed, uint32_t frame) {
 }
 
 Levels noise_levels(float sigma) {
+  // a match has one sigma: its table (4,096 quantiles, about 5 ms) is made once per thread
+  // (the recorder asks for it with every block of frames)
+  thread_local bool have_last = false;
+  thread_local float last_sigma = 0;
+  thread_local Levels last{};
+  if (have_last && sigma == last_sigma) return last;
   Levels t{};
   const double s = std::clamp(static_cast<double>(sigma), 0.0, 60.0);
   for (int i = 0; i < 4096; ++i)
     t[static_cast<size_t>(i)] = static_cast<int16_t>(std::lround(s * quantile(i)));
+  have_last = true;
+  last_sigma = sigma;
+  last = t;
   return t;
 }
 

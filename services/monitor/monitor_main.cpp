@@ -295,6 +295,7 @@ nlohmann::json summary_of(const Flags& f, const Recorder& recorder, LogWriter& l
           {"recording", f.log_path},
           {"complete", exit_code == 0},
           {"samples", s.written},
+          {"batches", recorder.batches()},
           {"topics", topics},
           {"losses", {{"total", losses.total()}, {"by_cause", losses.by_cause()}}},
           {"last_tick", s.last_tick},

@@ -71,6 +71,7 @@ Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
       shutdown_(participant_),
       interrupt_(participant_),
       waitset_(participant_),
+      guard_waitset_(participant_),
       camera_(options.camera_every) {
   for (const auto& t : recorded_topics()) {
     raw_topics_.push_back(std::make_unique<dds::RawTopic>(participant_, t.name, t.descriptor));
@@ -86,6 +87,8 @@ Recorder::Recorder(const RecorderOptions& options, LogWriter& log)
   }
   waitset_.attach(shutdown_, kShutdownTag);
   waitset_.attach(interrupt_, kShutdownTag);
+  guard_waitset_.attach(shutdown_, kShutdownTag);
+  guard_waitset_.attach(interrupt_, kShutdownTag);
   dds::Shutdown::watch(shutdown_);
   if (options.seed_from_game_state) {
     seed_topic_ = std::make_unique<dds::Topic<qs_msg_GameState>>(participant_, topics::kGameState);
@@ -112,6 +115,7 @@ bool Recorder::run_until(std::chrono::steady_clock::time_point deadline) {
     // bounded wait: a far deadline would overflow the nanosecond count
     const auto wait =
         std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::seconds(1));
+    bool took = false;
     for (intptr_t tag : waitset_.wait(wait)) {
       if (tag == kShutdownTag) return true;
       if (tag == kSeedTag) {
@@ -119,6 +123,16 @@ bool Recorder::run_until(std::chrono::steady_clock::time_point deadline) {
         continue;
       }
       take(*readers_[static_cast<size_t>(tag)]);
+      took = true;
+    }
+    batches_ += took;
+    // the samples that follow gather meanwhile and are taken on the next wake-up
+    if (took && options_.batch_window.count() > 0) {
+      const auto left = deadline - std::chrono::steady_clock::now();
+      if (left > std::chrono::steady_clock::duration::zero())
+        for (intptr_t tag : guard_waitset_.wait(
+                 std::min<std::chrono::steady_clock::duration>(left, options_.batch_window)))
+          if (tag == kShutdownTag) return true;
     }
   }
 }

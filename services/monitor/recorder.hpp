@@ -18,6 +18,9 @@
 // readers' DDS sample-lost and sample-rejected counts (polled every 100 ms).
 // Cost: one decode of each sample's header fields (cdr.hpp) and one map lookup per sample.
 // Threads: one; the caller's. Shutdown (dds::Shutdown) wakes run_until.
+// Wake-ups: after taking what woke it, run_until lets `batch_window` pass before it waits
+// again, so a match's ~1,500 samples per simulated second are taken in batches instead of
+// one wake-up (two thread switches) each; the readers' histories hold seconds.
 #pragma once
 
 #include <chrono>
@@ -63,6 +66,7 @@ struct RecorderOptions {
   CameraSource camera_from = CameraSource::kRobots;
   bool seed_from_game_state = false;  // put the first game state's seed into the match table
   std::string participant_name = "monitor";
+  std::chrono::milliseconds batch_window{10};  // 0: take every sample as it comes
 };
 
 class Recorder {
@@ -90,6 +94,8 @@ class Recorder {
   // Per topic name, in recorded_topics() order.
   std::vector<std::pair<std::string, TopicStats>> stats() const;
   const dds::Participant& participant() const { return participant_; }
+  // Wake-ups that took samples (batches); with the batch window far fewer than samples.
+  uint64_t batches() const { return batches_; }
 
  private:
   struct TopicReader;
@@ -111,6 +117,7 @@ class Recorder {
   dds::GuardCondition shutdown_;
   dds::GuardCondition interrupt_;
   dds::WaitSet waitset_;
+  dds::WaitSet guard_waitset_;  // the shutdown and interrupt guards alone: the batch window
   Decimator camera_;
   int64_t next_stream_id_ = 1;
   std::map<std::pair<const TopicReader*, dds_instance_handle_t>, std::shared_ptr<const Stream>>
@@ -121,6 +128,7 @@ class Recorder {
   std::map<std::pair<dds_instance_handle_t, dds_instance_handle_t>, SequenceGaps> sequences_;
   bool lockstep_ = false;  // the clock mode of the newest game state
   bool warned_not_due_ = false;
+  uint64_t batches_ = 0;
   std::chrono::steady_clock::time_point next_status_{};
   // the seed's source, dropped once read
   std::unique_ptr<dds::Topic<qs_msg_GameState>> seed_topic_;

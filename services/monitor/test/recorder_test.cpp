@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <map>
+#include <thread>
 #include <tuple>
 
 #include "common/recording/log_reader.hpp"
@@ -269,4 +271,38 @@ TEST(Recorder, FromTheRobotsPartitionsLeavesTheRecordCopiesOut) {
   }
   const std::map<Row, int64_t> want = {{{"qs_camera_frame", "robot/red/1", "sim", "red", 1}, 4}};
   EXPECT_EQ(rows_of(path), want);
+}
+
+// The batch window: samples that come one after another are taken a window's worth at a
+// time, not one wake-up each, and none is lost by it.
+TEST(Recorder, TakesSamplesInBatchesOfItsWindow) {
+  TempDir dir;
+  const RobotKey red1{Team::kRed, 1};
+  dds::Participant sim(domain(), "sim");
+  dds::Topic<qs_msg_BodySensors> sensors_t(sim, topics::kBodySensors);
+  dds::Publisher pub(sim, {red1.partition()});
+  dds::Writer<qs_msg_BodySensors> sensors(pub, sensors_t, dds::Qos::sensor_stream(4, true));
+  LogWriter log(dir.file("log.db"));
+  RecorderOptions o;
+  o.domain = domain();
+  o.batch_window = 40ms;
+  Recorder recorder(o, log);
+  ASSERT_TRUE(sensors.wait_for_readers(1, 5s));
+  std::atomic<bool> done{false};
+  std::thread writer([&] {
+    // 60 samples 2 ms apart: 120 ms, three windows and a bit
+    for (uint32_t t = 1; t <= 60; ++t) {
+      sensors.write(body_sensors(red1, t));
+      std::this_thread::sleep_for(2ms);
+    }
+    done = true;
+  });
+  ASSERT_TRUE(record_until(recorder, {{topics::kBodySensors, 60}}));
+  writer.join();
+  EXPECT_TRUE(done);
+  EXPECT_LE(recorder.batches(), 12u) << "one wake-up per sample";
+  EXPECT_GE(recorder.batches(), 2u);
+  log.close();
+  EXPECT_EQ(log.losses().total(), 0u);
+  EXPECT_EQ(log.stats().written, 60u);
 }

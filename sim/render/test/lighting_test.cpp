@@ -207,6 +207,19 @@ TEST(RenderNoise, NoiseHasTheFieldFilesSigmaAndNoBias) {
               0.1);
 }
 
+// The last sigma's table is kept (the recorder asks for it with every block of frames): asked
+// again, another sigma in between, each sigma still gets its own table.
+TEST(RenderNoise, NoiseLevelsOfEachSigmaAreItsOwnWhenAskedAgain) {
+  const camera_noise::Levels two = camera_noise::noise_levels(2.0f);
+  const camera_noise::Levels three = camera_noise::noise_levels(3.0f);
+  EXPECT_NE(two, three);
+  EXPECT_EQ(camera_noise::noise_levels(3.0f), three);
+  EXPECT_EQ(camera_noise::noise_levels(2.0f), two);
+  EXPECT_EQ(camera_noise::noise_levels(2.0f), two);
+  EXPECT_EQ(camera_noise::noise_levels(0.0f), camera_noise::Levels{});
+  EXPECT_EQ(two[4095], -camera_noise::noise_levels(2.0f)[0]);
+}
+
 TEST(RenderNoise, NoiseLevelsAreIntegerGaussianOfTheSigma) {
   const camera_noise::Levels levels = camera_noise::noise_levels(2.0f);
   std::vector<int16_t> z(200000);
