@@ -108,7 +108,8 @@ Schema<M> camera_schema() {
 Schema<M> monitor_schema() {
   Schema<M> monitor("the recording");
   monitor.integer("camera_every", &M::camera_every, "", 1, 100000,
-                  "record every Nth camera frame per robot (1 = all)");
+                  "record every Nth camera frame per robot (1 = all): frames 1, 1 + N, ...; the "
+                  "simulator sends the monitor those alone (record/robot/T/N)");
   return monitor;
 }
 
