@@ -1,5 +1,7 @@
 #include "sim/bridge/sim_bridge.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cstring>
 
 #include "common/dds/convert.hpp"
@@ -67,10 +69,21 @@ struct SimBridge::RobotLink {
         ready(commands.handle()),
         validator(model, k) {
     if (record) {
-      record_pub = std::make_unique<dds::Publisher>(
-          p, std::vector<std::string>{topics::record_partition(k.partition())});
-      record_camera = std::make_unique<dds::Writer<qs_msg_CameraFrame>>(
-          *record_pub, cam, dds::Qos::sensor_stream(2, lockstep));
+      try {
+        record_pub = std::make_unique<dds::Publisher>(
+            p, std::vector<std::string>{topics::record_partition(k.partition())});
+        record_camera = std::make_unique<dds::Writer<qs_msg_CameraFrame>>(
+            *record_pub, cam, dds::Qos::sensor_stream(2, lockstep));
+      } catch (const dds::Error& e) {
+        // permissions made before the record partitions (secure init of an older build)
+        spdlog::warn(
+            "sim: warning: no writer of {}'s frames due for recording in {} ({}): a monitor "
+            "reading them (--camera-from record) records no frame of it; run `secure init` "
+            "again to allow it",
+            k.name(), topics::record_partition(k.partition()), e.what());
+        record_camera.reset();
+        record_pub.reset();
+      }
     }
     for (int i = 0; i < model::kLegJoints; ++i)
       targets.leg[i] = static_cast<float>(model.stand_pose[i % model::kJointsPerLeg]);
