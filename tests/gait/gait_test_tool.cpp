@@ -72,6 +72,7 @@ int print_kicks(const Options& o, const model::RobotModel& robot) {
                     {"max_tilt_rad", k.max_tilt}});
   }
   print({{"gait", "kick"},
+         {"kick_from", o.kick_from},
          {"runs", o.runs},
          {"seed", o.seed},
          {"per_run", runs},
@@ -185,6 +186,12 @@ int main(int argc, char** argv) {
   app.add_option("--standup", o.standup,
                  "left|right|front|rear: stand-up trials from lying on that side (front, rear: "
                  "standing on the trunk's front or rear end)");
+  app.add_option("--kick-from", o.kick_from,
+                 "kicks: stand (a standing approach) or creep (asked for while creeping forward, "
+                 "as in a match)")
+      ->check(CLI::IsMember({"stand", "creep"}));
+  app.add_option("--creep-speed", o.creep_speed, "m/s, --kick-from creep: the creep's speed")
+      ->check(CLI::Range(0.01, 0.06));
   app.add_option("--robot", o.robot_file, "robot model file");
   app.add_option("--physics-step", o.physics_step, "s, ODE step, a divisor of the 10 ms tick")
       ->check(CLI::Range(0.0005, 0.01));

@@ -292,25 +292,44 @@ KickResult run_kick(const Options& o, const model::RobotModel& robot, int run) {
   // parked far away while the robot settles, so that it does not touch it
   world.set_ball(Eigen::Vector3d(12, 12, 0.04), Eigen::Vector3d::Zero());
   const int steps = static_cast<int>(std::lround(kTick / world.options().step));
-  const double request_at = 1.0;
+  const bool creep = o.kick_from == "creep";
+  if (!creep && o.kick_from != "stand")
+    throw std::invalid_argument("--kick-from must be stand or creep, not '" + o.kick_from + "'");
+  const double request_at = creep ? 2.5 : 1.0;
   double stopped_for = 0;
   Eigen::Vector2d last = Eigen::Vector2d::Zero();
+  MotionRequest kick;
+  kick.motion = MotionRequest::Motion::kKick;
+  kick.kick_leg = left ? MotionRequest::KickLeg::kFrontLeft : MotionRequest::KickLeg::kFrontRight;
   for (int k = 0; k < static_cast<int>((request_at + 15.0) / kTick); ++k) {
     const double t = k * kTick;
+    if (creep && std::abs(t - 0.2) < kTick / 2) {
+      MotionRequest walk;
+      walk.motion = MotionRequest::Motion::kWalk;
+      walk.speed = o.creep_speed;
+      loco.set_request(walk);
+    }
     if (std::abs(t - request_at) < kTick / 2) {
-      // the ball in front of the paw where the robot now stands
+      // the ball in front of the paw where the robot now stands (creeping: a centimetre
+      // farther, for the way to the halt)
       const physics::Pose3 X = world.trunk_state(0).X_FieldTrunk;
       heading = yaw_of(X.orientation);
-      p_FieldBall0 = X.position.head<2>() + Eigen::Rotation2Dd(heading) * res.p_BodyBall0;
+      const Eigen::Vector2d p_BodyBall = res.p_BodyBall0 + Eigen::Vector2d(creep ? 0.01 : 0, 0);
+      p_FieldBall0 = X.position.head<2>() + Eigen::Rotation2Dd(heading) * p_BodyBall;
       last = p_FieldBall0;
       world.set_ball(Eigen::Vector3d(p_FieldBall0.x(), p_FieldBall0.y(), 0.04),
                      Eigen::Vector3d::Zero());
-      MotionRequest kick;
-      kick.motion = MotionRequest::Motion::kKick;
-      kick.kick_leg =
-          left ? MotionRequest::KickLeg::kFrontLeft : MotionRequest::KickLeg::kFrontRight;
-      kick.kick_ball_y = res.p_BodyBall0.y();
-      kick.kick_ball_x = res.p_BodyBall0.x();
+      kick.kick_ball_y = p_BodyBall.y();
+      kick.kick_ball_x = p_BodyBall.x();
+      loco.set_request(kick);
+    } else if (creep && t > request_at && loco.info().kick_pending) {
+      // the request follows the ball, as the strategy's does, until the kick plays
+      const physics::Pose3 X = world.trunk_state(0).X_FieldTrunk;
+      const Eigen::Vector2d p_BodyBall =
+          Eigen::Rotation2Dd(-yaw_of(X.orientation)) * (p_FieldBall0 - X.position.head<2>());
+      heading = yaw_of(X.orientation);
+      kick.kick_ball_y = p_BodyBall.y();
+      kick.kick_ball_x = p_BodyBall.x();
       loco.set_request(kick);
     }
     const auto& cmd = loco.tick(kTick, world.robot_sensors(0).accelerometer);

@@ -29,6 +29,10 @@ struct Options {
   std::string standup;       // left | right
   std::string robot_file = "deploy/robots/quadruped.yaml";
   double physics_step = 0.005;  // s, ODE step (a divisor of the 10 ms tick), as in a match
+  // kicks: "stand" (from the stand) or "creep" (asked for while creeping forward at
+  // creep_speed, as a match's approach does; the request follows the ball until it plays)
+  std::string kick_from = "stand";
+  double creep_speed = 0.035;  // m/s
 };
 
 struct RunResult {
@@ -61,9 +65,12 @@ struct PushOverResult {
 PushOverResult run_push_over(const model::RobotModel& robot, double impulse);
 
 // A kick from a standing approach: the robot stands still (1 s), the ball lies at rest in
-// front of a front paw (run parity picks the paw; seeded placement: 0.11-0.13 m ahead of the
+// front of a front paw (run parity picks the paw; seeded placement: 0.15-0.18 m ahead of the
 // trunk centre, within +-1 cm of the paw's line), the kick is asked for with the ball's
-// lateral position, and the ball is followed until it stops (or 15 s).
+// position, and the ball is followed until it stops (or 15 s). From a creep (kick_from
+// "creep") the robot creeps forward from 0.2 s; at 2.5 s the ball is placed 1 cm farther
+// (the creep goes on until the gait halts) and the kick is asked for, the request giving
+// the ball's position in the body frame on every tick until the kick plays.
 struct KickResult {
   bool kicked = false;          // the kick motion completed
   double travel = 0;            // m, from the ball's start to where it stopped

@@ -142,7 +142,17 @@ void GaitGenerator::on_quarter(int quarter) {
     if (desired_.kind == GaitKind::kStand) {
       const unsigned allowed = rotation(current_.kind()) ? kAnyQuarter : kClass1;
       if (current_.spec().moving()) {
-        if (allowed & (1u << quarter)) switch_to(still(current_.spec()));
+        if (allowed & (1u << quarter)) {
+          // a creep halts with every paw near its stand foothold: stand there at once (all
+          // four paws are down at this instant, and the sway's offset is zero)
+          if (paws_near_stand(params_.quick_stand_within)) {
+            switch_to(desired_);
+            phase_ = 0.0;
+            ++quick_stands_;
+          } else {
+            switch_to(still(current_.spec()));
+          }
+        }
       } else if (still_quarters_ >= 4 && (allowed & (1u << quarter))) {
         // every paw has stepped onto its stand foothold
         switch_to(desired_);
@@ -183,6 +193,13 @@ GaitGenerator::Route GaitGenerator::route(const GaitSpec& cur, const GaitSpec& w
   if (straight(w)) return {want, kQuarters13};
   if (turn(w)) return {want, turn_quarter(w)};
   return {want, kAnyQuarter};
+}
+
+bool GaitGenerator::paws_near_stand(double within) const {
+  if (!(within > 0.0)) return false;
+  for (int leg = 0; leg < model::kLegs; ++leg)
+    if (legs_[leg].swing || (legs_[leg].pos - geometry_.neutral[leg]).norm() > within) return false;
+  return true;
 }
 
 void GaitGenerator::switch_to(const GaitSpec& next) {

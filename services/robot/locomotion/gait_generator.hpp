@@ -69,6 +69,8 @@ class GaitGenerator {
   double last_switch_delay() const { return last_switch_delay_; }
   double last_transition_delay() const { return last_transition_delay_; }
   int transitions() const { return transitions_; }
+  // stops that stood at once on the footholds of a halted creep (quick_stand_within)
+  int quick_stands() const { return quick_stands_; }
   const std::vector<GaitSwitch>& switches() const { return switches_; }  // the latest 64
   double sway_amplitude() const { return sway_amplitude_; }              // m, signed, in effect now
   double sway_offset() const;  // m, body's lateral offset now
@@ -93,6 +95,7 @@ class GaitGenerator {
   void on_quarter(int quarter);
   Route route(const GaitSpec& cur, const GaitSpec& want) const;
   void switch_to(const GaitSpec& next);
+  bool paws_near_stand(double within) const;
   void remap_legs(double new_phase);
   void begin_swings(int quarter);
   void update_paws();
@@ -115,6 +118,7 @@ class GaitGenerator {
   double last_switch_delay_ = 0.0;
   double last_transition_delay_ = 0.0;
   int transitions_ = 0;
+  int quick_stands_ = 0;
   std::vector<GaitSwitch> switches_;
   Eigen::Isometry2d odometry_ = Eigen::Isometry2d::Identity();
 };

@@ -27,6 +27,8 @@ void GaitParameters::validate() const {
   require(foot_spread >= -0.02 && foot_spread <= 0.05, o, "foot_spread", foot_spread,
           "must lie in [-0.02, 0.05] m");
   require(std::abs(foot_shift) <= 0.04, o, "foot_shift", foot_shift, "must lie in [-0.04, 0.04] m");
+  require(quick_stand_within >= 0.0 && quick_stand_within <= 0.05, o, "quick_stand_within",
+          quick_stand_within, "must lie in [0, 0.05] m");
   require(stride >= 0.0 && stride <= max_stride, o, "stride", stride,
           "must lie in [0, max_stride]");
   require(max_stride > 0.0 && max_stride <= 0.12, o, "max_stride", max_stride,

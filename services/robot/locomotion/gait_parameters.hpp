@@ -31,7 +31,11 @@ struct GaitParameters {
   double max_rotation_rate = 0.8;     // rad/s, rotation in place
   double joint_speed_fraction = 1.0;  // requests are slowed until no joint of the steady cycle
                                       // needs more than this fraction of its max_speed
-  double gravity = 9.81;              // m/s^2
+  // a stop whose halt leaves every paw within this of its stand foothold stands at once,
+  // on the footholds where the paws are, without the cycle of stepping in place (a creep:
+  // the approach to a kick); 0: always step in place first
+  double quick_stand_within = 0.02;  // m
+  double gravity = 9.81;             // m/s^2
 
   // Body speed for a stance stroke and the reverse, m/s.
   double speed_for_stride(double s) const { return s / (kDutyFactor * cycle_period); }

@@ -69,9 +69,13 @@ void Locomotion::set_request(const MotionRequest& request) {
 void Locomotion::start_kick(double dt) {
   const bool left = kick_request_.kick_leg == MotionRequest::KickLeg::kFrontLeft;
   const int leg = left ? model::kFrontLeft : model::kFrontRight;
-  const double ball_dy = kick_request_.kick_ball_y - geometry_.neutral[leg].y();
-  const double ball_dx = kick_request_.kick_ball_x - geometry_.neutral[leg].x();
-  motion_ = make_kick(kinematics_, geometry_, leg, params_.kick, ball_dy, ball_dx);
+  // from the footholds where the paws stand: the stand footholds, or those of a halted
+  // creep (GaitParameters::quick_stand_within); the kick ends on them, as the gait holds them
+  GaitGeometry from = geometry_;
+  for (int l = 0; l < model::kLegs; ++l) from.neutral[l] = gait_.paws()[l].head<2>();
+  const double ball_dy = kick_request_.kick_ball_y - from.neutral[leg].y();
+  const double ball_dx = kick_request_.kick_ball_x - from.neutral[leg].x();
+  motion_ = make_kick(kinematics_, from, leg, params_.kick, ball_dy, ball_dx);
   script_ = Script::kKick;
   motion_.start(command_.legs);
   command_.legs = motion_.step(dt);

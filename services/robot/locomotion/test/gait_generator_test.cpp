@@ -132,8 +132,10 @@ TEST(GaitGenerator, RotationReversesAtOnceAndSmoothly) {
 
 TEST(GaitGenerator, StopsOntoTheStandFootholds) {
   const GaitWorld w;
+  GaitParameters stepping = w.params;
+  stepping.quick_stand_within = 0.0;  // every stop steps in place onto the stand footholds
   for (const auto& gait : testing::all_gaits(w.params, w.geo, w.kin)) {
-    GaitGenerator g(w.geo, w.params);
+    GaitGenerator g(w.geo, stepping);
     g.request(gait.spec);
     testing::run(g, 2.3, kDt, [] {});
     g.request({});
@@ -148,6 +150,43 @@ TEST(GaitGenerator, StopsOntoTheStandFootholds) {
       EXPECT_NEAR(g.paws()[leg].z(), w.geo.ground_z, 1e-12);
     }
   }
+}
+
+TEST(GaitGenerator, AHaltedCreepStandsAtOnceWhereItsPawsAre) {
+  // the approach to a kick: no cycle of stepping in place, the paws stay where they landed
+  const GaitWorld w;
+  GaitGenerator g(w.geo, w.params);
+  g.request({GaitKind::kForward, 0.035, 0, 0});
+  testing::run(g, 2.3, kDt, [] {});
+  g.request({});
+  const double jump = run_tracking_jumps(g, 1.0);
+  ASSERT_EQ(g.pattern().kind(), GaitKind::kStand);
+  EXPECT_EQ(g.quick_stands(), 1);
+  EXPECT_LE(g.last_transition_delay(), 0.5 + 1e-9);
+  EXPECT_LT(jump, 0.01);
+  double off = 0.0;
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_FALSE(g.in_swing(leg));
+    EXPECT_NEAR(g.paws()[leg].z(), w.geo.ground_z, 1e-12);
+    const double d = (g.paws()[leg].head<2>() - w.geo.neutral[leg]).norm();
+    EXPECT_LE(d, w.params.quick_stand_within + 1e-9);
+    off = std::max(off, d);
+  }
+  EXPECT_GT(off, 0.005);  // on the creep's footholds, not moved home
+}
+
+TEST(GaitGenerator, AWalkAtSpeedStillStepsInPlaceBeforeItStands) {
+  const GaitWorld w;
+  GaitGenerator g(w.geo, w.params);
+  g.request({GaitKind::kForward, 0.09, 0, 0});
+  testing::run(g, 2.3, kDt, [] {});
+  g.request({});
+  testing::run(g, 2.0, kDt, [] {});
+  ASSERT_EQ(g.pattern().kind(), GaitKind::kStand);
+  EXPECT_EQ(g.quick_stands(), 0);
+  EXPECT_GT(g.last_transition_delay(), 0.9);
+  for (int leg = 0; leg < 4; ++leg)
+    EXPECT_LT((g.paws()[leg].head<2>() - w.geo.neutral[leg]).norm(), 1e-9);
 }
 
 TEST(GaitGenerator, StartsFromTheStandAtOnce) {

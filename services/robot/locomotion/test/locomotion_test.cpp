@@ -62,7 +62,9 @@ TEST(Locomotion, WalksAndReportsMotionInfo) {
 
 TEST(Locomotion, KicksOnceFromTheStand) {
   const model::RobotModel m;
-  Locomotion l(m);
+  LocomotionParameters p;
+  p.gait.quick_stand_within = 0.0;  // the stop steps in place onto the stand footholds
+  Locomotion l(m, p);
   MotionRequest r;
   r.motion = MotionRequest::Motion::kWalk;
   r.speed = 0.05;
@@ -79,6 +81,36 @@ TEST(Locomotion, KicksOnceFromTheStand) {
   EXPECT_EQ(l.info().kicks, 1);
   EXPECT_EQ(l.info().activity, Activity::kGait);
   EXPECT_EQ(l.command().legs, l.stand_joints());
+}
+
+TEST(Locomotion, AKickFromACreepStartsWithinHalfACycleAndEndsOnItsFootholds) {
+  // the approach to a kick creeps; its stop stands at once where the paws are, the kick
+  // plays from there and ends on those footholds, which the gait holds on
+  const model::RobotModel m;
+  Locomotion l(m);
+  MotionRequest r;
+  r.motion = MotionRequest::Motion::kWalk;
+  r.speed = 0.035;
+  l.set_request(r);
+  run(l, 2.3);
+  r.motion = MotionRequest::Motion::kKick;
+  l.set_request(r);
+  int ticks_to_kick = -1;
+  LegJoints before{};
+  for (int i = 0; i < 600; ++i) {
+    const LegJoints last = l.command().legs;
+    l.tick(kDt, kUpright);
+    if (ticks_to_kick < 0 && l.info().activity == Activity::kKick) {
+      ticks_to_kick = i + 1;
+      before = last;
+    }
+  }
+  ASSERT_GT(ticks_to_kick, 0);
+  EXPECT_LE(ticks_to_kick * kDt, 0.5 + 1e-9);
+  EXPECT_EQ(l.info().kicks, 1);
+  EXPECT_EQ(l.info().activity, Activity::kGait);
+  EXPECT_NE(before, l.stand_joints());
+  for (size_t j = 0; j < before.size(); ++j) EXPECT_NEAR(l.command().legs[j], before[j], 1e-6) << j;
 }
 
 TEST(Locomotion, AKickRequestIsLatchedUntilItHasPlayed) {
