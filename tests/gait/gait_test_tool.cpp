@@ -73,6 +73,7 @@ int print_kicks(const Options& o, const model::RobotModel& robot) {
   }
   print({{"gait", "kick"},
          {"kick_from", o.kick_from},
+         {"kick_angle_deg", o.kick_angle * 180.0 / M_PI},
          {"runs", o.runs},
          {"seed", o.seed},
          {"per_run", runs},
@@ -192,10 +193,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"stand", "creep"}));
   app.add_option("--creep-speed", o.creep_speed, "m/s, --kick-from creep: the creep's speed")
       ->check(CLI::Range(0.01, 0.06));
+  double kick_angle_deg = 0.0;
+  app.add_option("--kick-angle", kick_angle_deg,
+                 "deg, kicks: the ball's direction off the body axis (+ left; an angled kick)")
+      ->check(CLI::Range(-45.0, 45.0));
   app.add_option("--robot", o.robot_file, "robot model file");
   app.add_option("--physics-step", o.physics_step, "s, ODE step, a divisor of the 10 ms tick")
       ->check(CLI::Range(0.0005, 0.01));
   if (const auto rc = qs::util::parse_flags(app, argc, argv, "quadsoccer-gait-test")) return *rc;
+  o.kick_angle = kick_angle_deg * M_PI / 180.0;
   if (const double n = kTick / o.physics_step; std::abs(n - std::round(n)) > 1e-6) {
     std::cerr << "quadsoccer-gait-test: --physics-step " << o.physics_step
               << " s does not divide the 10 ms tick\n";

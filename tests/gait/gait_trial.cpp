@@ -295,12 +295,16 @@ KickResult run_kick(const Options& o, const model::RobotModel& robot, int run) {
   const bool creep = o.kick_from == "creep";
   if (!creep && o.kick_from != "stand")
     throw std::invalid_argument("--kick-from must be stand or creep, not '" + o.kick_from + "'");
-  const double request_at = creep ? 2.5 : 1.0;
+  // creeping: asked for at a seeded instant of the cycle, so that the gait halts at either
+  // of its two class-1 instants (their footholds are mirror images)
+  std::uniform_real_distribution<double> cycle_phase(0.0, 1.0);
+  const double request_at = creep ? 2.5 + std::round(100 * cycle_phase(rng)) / 100 : 1.0;
   double stopped_for = 0;
   Eigen::Vector2d last = Eigen::Vector2d::Zero();
   MotionRequest kick;
   kick.motion = MotionRequest::Motion::kKick;
   kick.kick_leg = left ? MotionRequest::KickLeg::kFrontLeft : MotionRequest::KickLeg::kFrontRight;
+  kick.kick_angle = o.kick_angle;
   for (int k = 0; k < static_cast<int>((request_at + 15.0) / kTick); ++k) {
     const double t = k * kTick;
     if (creep && std::abs(t - 0.2) < kTick / 2) {
@@ -358,9 +362,10 @@ KickResult run_kick(const Options& o, const model::RobotModel& robot, int run) {
   }
   const Eigen::Vector2d d = last - p_FieldBall0;
   res.travel = d.norm();
-  res.direction_error = res.travel > 1e-3
-                            ? std::abs(std::remainder(std::atan2(d.y(), d.x()) - heading, 2 * M_PI))
-                            : M_PI;
+  res.direction_error =
+      res.travel > 1e-3
+          ? std::abs(std::remainder(std::atan2(d.y(), d.x()) - heading - o.kick_angle, 2 * M_PI))
+          : M_PI;
   return res;
 }
 

@@ -33,6 +33,7 @@ struct Options {
   // creep_speed, as a match's approach does; the request follows the ball until it plays)
   std::string kick_from = "stand";
   double creep_speed = 0.035;  // m/s
+  double kick_angle = 0.0;     // rad, kicks: the ball's direction off the body axis (+ left)
 };
 
 struct RunResult {
@@ -68,8 +69,8 @@ PushOverResult run_push_over(const model::RobotModel& robot, double impulse);
 // front of a front paw (run parity picks the paw; seeded placement: 0.15-0.18 m ahead of the
 // trunk centre, within +-1 cm of the paw's line), the kick is asked for with the ball's
 // position, and the ball is followed until it stops (or 15 s). From a creep (kick_from
-// "creep") the robot creeps forward from 0.2 s; at 2.5 s the ball is placed 1 cm farther
-// (the creep goes on until the gait halts) and the kick is asked for, the request giving
+// "creep") the robot creeps forward from 0.2 s; at 2.5-3.5 s (seeded) the ball is placed 1 cm
+// farther (the creep goes on until the gait halts) and the kick is asked for, the request giving
 // the ball's position in the body frame on every tick until the kick plays.
 struct KickResult {
   bool kicked = false;          // the kick motion completed

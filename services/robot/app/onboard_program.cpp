@@ -89,6 +89,7 @@ locomotion::MotionRequest to_request(const strategy::StrategyOutput& o) {
                              : locomotion::MotionRequest::KickLeg::kFrontRight;
     r.kick_ball_y = o.kick_ball_y;
     r.kick_ball_x = o.kick_ball_x;
+    r.kick_angle = o.kick_angle;
     return r;
   }
   switch (o.motion.kind) {

@@ -180,6 +180,8 @@ void KickParameters::validate() const {
   require(max_rise >= 0.0 && max_rise <= 1.0, o, "max_rise", max_rise, "must lie in [0, 1]");
   require(max_aim_offset >= 0.0 && max_aim_offset <= 0.04, o, "max_aim_offset", max_aim_offset,
           "must lie in [0, 0.04] m");
+  require(max_angle >= 0.0 && max_angle <= 0.8, o, "max_angle", max_angle,
+          "must lie in [0, 0.8] rad");
   require(strike_speed_fraction > 0.0 && strike_speed_fraction <= 1.0, o, "strike_speed_fraction",
           strike_speed_fraction, "must lie in (0, 1]");
   for (double t : {shift_time, lift_time, retract_time, lower_time, unshift_time})
@@ -254,7 +256,7 @@ WhipPath whip_path(const LegKinematics& kin, int leg, const Eigen::Vector3d& qc,
 }  // namespace
 
 KeyframeMotion make_kick(const LegKinematics& kin, const GaitGeometry& g, int leg,
-                         const KickParameters& p, double ball_dy, double ball_dx) {
+                         const KickParameters& p, double ball_dy, double ball_dx, double angle) {
   QS_CHECK(leg == model::kFrontLeft || leg == model::kFrontRight);
   p.validate();
   // the body moves over the three support paws: in the trunk frame the paws move back
@@ -285,11 +287,18 @@ KeyframeMotion make_kick(const LegKinematics& kin, const GaitGeometry& g, int le
   const Eigen::Vector2d home = g.neutral[leg] - shift;
   // the ball's line and the contact, ahead of the stand foothold; the body has shifted by
   // `shift` since, so in the trunk frame they (like the paws) moved by -shift
+  // an angled kick: the paw's centre at the contact lies contact_gap behind the ball's
+  // centre along the direction the ball is to leave in
+  const double theta = std::isfinite(angle) && std::isfinite(ball_dy)
+                           ? std::clamp(angle, -p.max_angle, p.max_angle)
+                           : 0.0;
   const double y =
       g.neutral[leg].y() - shift.y() +
-      std::clamp(std::isfinite(ball_dy) ? ball_dy : 0.0, -p.max_aim_offset, p.max_aim_offset);
+      std::clamp(std::isfinite(ball_dy) ? ball_dy - p.contact_gap * std::sin(theta) : 0.0,
+                 -p.max_aim_offset, p.max_aim_offset);
   double ahead =
-      std::clamp(std::isfinite(ball_dx) ? ball_dx - p.contact_gap : p.contact_x, 0.0, p.reach);
+      std::clamp(std::isfinite(ball_dx) ? ball_dx - p.contact_gap * std::cos(theta) : p.contact_x,
+                 0.0, p.reach);
   const double z0 = g.ground_z - p.raise;  // the carpet, in the trunk frame while shifted
   const double zs = z0 + p.strike_height;
   // a contact out of reach moves back until the paw reaches it: the whip then meets the

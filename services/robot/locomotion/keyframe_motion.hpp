@@ -116,6 +116,7 @@ struct KickParameters {
   double max_rise = 0.6;          // the paw may rise at most this fraction of its forward
                                   // speed at the contact (top spin), never sink
   double max_aim_offset = 0.025;  // m, the strike moves sideways to the ball by at most this
+  double max_angle = 0.5;         // rad, an angled kick leaves at most this far off the axis
   double strike_speed_fraction = 1;  // of the servos' max_speed, the fastest joint's speed
   double shift_time = 0.3;           // s
   double lift_time = 0.25;           // s, lift and draw back
@@ -144,9 +145,13 @@ WhipRates whip_rates(const model::RobotModel& model, int leg, const Eigen::Vecto
 // `ball_dy`: the ball's centre ahead of / across from the kicking paw's stand foothold (m,
 // trunk frame); NaN: unknown (contact_x ahead, on the paw's own line). Offsets are clamped
 // (reach, max_aim_offset), and so are unreachable paw targets.
+// `angle`: the ball's direction off the body axis (rad, + left, clamped to max_angle): the
+// paw meets the ball contact_gap behind its centre along that direction, so that the line of
+// centres, along which the ball leaves, points there (a known ball only).
 KeyframeMotion make_kick(const LegKinematics& kinematics, const GaitGeometry& geometry, int leg,
                          const KickParameters& params, double ball_dy = 0.0,
-                         double ball_dx = std::numeric_limits<double>::quiet_NaN());
+                         double ball_dx = std::numeric_limits<double>::quiet_NaN(),
+                         double angle = 0.0);
 
 // A plain move to `target` in `duration` seconds (e.g. back to the stand).
 KeyframeMotion make_move(const std::string& name, const LegJoints& target, double duration);

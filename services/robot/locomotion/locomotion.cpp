@@ -75,7 +75,8 @@ void Locomotion::start_kick(double dt) {
   for (int l = 0; l < model::kLegs; ++l) from.neutral[l] = gait_.paws()[l].head<2>();
   const double ball_dy = kick_request_.kick_ball_y - from.neutral[leg].y();
   const double ball_dx = kick_request_.kick_ball_x - from.neutral[leg].x();
-  motion_ = make_kick(kinematics_, from, leg, params_.kick, ball_dy, ball_dx);
+  motion_ =
+      make_kick(kinematics_, from, leg, params_.kick, ball_dy, ball_dx, kick_request_.kick_angle);
   script_ = Script::kKick;
   motion_.start(command_.legs);
   command_.legs = motion_.step(dt);

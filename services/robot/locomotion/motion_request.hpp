@@ -70,6 +70,10 @@ struct MotionRequest {
   // kicks: the ball's centre ahead of the body centre (m, body frame), as last seen; the
   // whip meets it there (within KickParameters::reach). NaN: unknown
   double kick_ball_x = std::numeric_limits<double>::quiet_NaN();
+  // kicks: the direction the ball should leave in, off the body axis (rad, + left, within
+  // KickParameters::max_angle): the paw meets the ball off its centre line, on the line
+  // from the ball's centre back along that direction
+  double kick_angle = 0.0;
   // head: the body-frame direction to look at; the pan follows it at a limited rate
   double head_pan = 0.0;   // rad, target azimuth, positive left
   double head_tilt = 0.0;  // rad, target tilt, positive up

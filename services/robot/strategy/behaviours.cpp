@@ -52,6 +52,10 @@ void BehaviourParams::validate() const {
   require(kick_commit_grace >= 0, "kick_commit_grace", kick_commit_grace, "must be >= 0");
   require(kick_commit_margin >= 0, "kick_commit_margin", kick_commit_margin, "must be >= 0");
   require(too_close_x <= kick_min_x, "too_close_x", too_close_x, "must be <= kick_min_x");
+  require(kick_max_angle >= 0 && kick_max_angle < 0.8, "kick_max_angle", kick_max_angle,
+          "must lie in [0, 0.8)");
+  require(kick_angle_reach >= 0, "kick_angle_reach", kick_angle_reach, "must be >= 0");
+  require(kick_contact_gap > 0, "kick_contact_gap", kick_contact_gap, "must be > 0");
   require(back_off_speed > 0 && back_off_speed <= walk_speed, "back_off_speed", back_off_speed,
           "must lie in (0, walk_speed]");
   require(kick_approach_speed > 0 && kick_approach_speed <= walk_speed, "kick_approach_speed",
@@ -169,11 +173,30 @@ bool Behaviours::kickable(const Eigen::Vector2d& p_BodyBall, double margin) cons
          std::abs(std::abs(p_BodyBall.y()) - params_.kick_paw_y) <= params_.kick_max_dy + margin;
 }
 
-StrategyOutput Behaviours::kick_ball(const WorldModel& world) const {
+std::pair<double, double> Behaviours::kick_angles(const Eigen::Vector2d& p_BodyBall) const {
+  // the paw's centre meets the ball kick_contact_gap behind its centre along the direction
+  // it is to leave in, so it moves off the ball's line by gap sin(angle); it reaches
+  // kick_angle_reach beyond the ball's offset from its own line
+  const double paw_y = p_BodyBall.y() > 0 ? params_.kick_paw_y : -params_.kick_paw_y;
+  const double dy = p_BodyBall.y() - paw_y, g = params_.kick_contact_gap;
+  const double s_lo = std::clamp((dy - params_.kick_angle_reach) / g, -1.0, 1.0);
+  const double s_hi = std::clamp((dy + params_.kick_angle_reach) / g, -1.0, 1.0);
+  const double lo = std::max(std::asin(s_lo), -params_.kick_max_angle);
+  const double hi = std::min(std::asin(s_hi), params_.kick_max_angle);
+  return lo <= hi ? std::pair{lo, hi} : std::pair{0.0, 0.0};
+}
+
+StrategyOutput Behaviours::kick_ball(const WorldModel& world,
+                                     std::optional<Eigen::Vector2d> p_FieldAim) const {
+  const Eigen::Vector2d ball = world.ball.p_Body;
   StrategyOutput out;
-  out.head = look_at(world.ball.p_Body);
+  out.head = look_at(ball);
   out.kick = true;
-  out.kick_left = world.ball.p_Body.y() > 0;
+  out.kick_left = ball.y() > 0;
+  if (p_FieldAim) {
+    const auto [lo, hi] = kick_angles(ball);
+    out.kick_angle = std::clamp(bearing_of(world.to_body(*p_FieldAim) - ball), lo, hi);
+  }
   return out;
 }
 
@@ -279,11 +302,16 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
       waited > 0
           ? std::max(base, std::min(base + params_.patience_rate * waited, params_.loose_aim))
           : base;
-  const bool aligned = std::abs(misaim) <= tol;
+  // an angled kick sends the ball up to kick_max_angle off the body axis
+  const auto [angle_lo, angle_hi] = kick_angles(ball);
+  const bool aligned = std::abs(misaim - std::clamp(misaim, angle_lo, angle_hi)) <= tol;
+  // the way to the ball counts on half of it (where the ball will lie is not known yet)
+  const double approach_tol = tol + 0.5 * params_.kick_max_angle;
 
   if (kickable(ball) && aligned && may_kick) {
     near_ball_since_ = world.time;
-    return kick_ball(world);
+    kick_aim_ = world.to_field(p_BodyAim);
+    return kick_ball(world, kick_aim_);
   }
   if (too_close(ball)) {  // between the front legs: back off so that a paw can reach it
     out.motion.kind = MotionIntent::Kind::kWalk;
@@ -303,7 +331,7 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
     double best = std::numeric_limits<double>::infinity();
     for (double side : {1.0, -1.0}) {
       const double phi = bearing_of(ball) - side * std::atan2(params_.kick_paw_y, ball.x());
-      if (std::abs(misaim - phi) <= tol && std::abs(phi) < std::abs(best)) best = phi;
+      if (std::abs(misaim - phi) <= approach_tol && std::abs(phi) < std::abs(best)) best = phi;
     }
     if (std::isfinite(best) &&
         !(std::abs(std::abs(ball.y()) - params_.kick_paw_y) <= params_.kick_max_dy)) {
@@ -324,8 +352,8 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
   // near enough behind: a kick along the way from here to the ball goes within the aim's
   // tolerance (the angle round the ball is the angle between the two), so go straight on
   // rather than round (a loose aim let the robot walk round a ball it could kick at once)
-  const bool straight_on =
-      std::abs(to_go) > params_.behind_angle && std::abs(to_go) <= tol - params_.straight_on_margin;
+  const bool straight_on = std::abs(to_go) > params_.behind_angle &&
+                           std::abs(to_go) <= approach_tol - params_.straight_on_margin;
   const bool behind = std::abs(to_go) <= params_.behind_angle || straight_on;
   orbit_sign_ = behind ? 0.0 : (to_go > 0 ? 1.0 : -1.0);
   if (behind) {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 
 #include "common/model/field_model.hpp"
 #include "common/util/game.hpp"
@@ -56,9 +57,17 @@ struct BehaviourParams {
   double kick_commit_margin = 0.01;  // m
   double kick_commit_grace = 0.3;    // s
   double too_close_x = 0.095;        // m, a ball nearer than this in front of the legs: back off
-  double back_off_speed = 0.03;      // m/s
-  double aim_tolerance = 0.15;       // rad, ball-to-target direction vs body axis for a kick
-  double loose_aim = 1.0;            // rad, go_to_ball kicks when the kick goes this near the aim
+  // angled kicks: the paw meets the ball off its centre so that it leaves up to
+  // kick_max_angle off the body axis (docs/gait.md: 2.2 m, within 1-2 degrees at 20 degrees
+  // from the stand); the paw's sideways reach counted on is kick_angle_reach (the kick's
+  // max_aim_offset, 2.5 cm, less a margin for the belief's noise), kick_contact_gap the
+  // distance of the paw's centre from the ball's at the contact. 0: straight kicks only
+  double kick_max_angle = 0.35;    // rad
+  double kick_angle_reach = 0.02;  // m
+  double kick_contact_gap = 0.05;  // m
+  double back_off_speed = 0.03;    // m/s
+  double aim_tolerance = 0.15;     // rad, ball-to-target direction vs body axis for a kick
+  double loose_aim = 1.0;          // rad, go_to_ball kicks when the kick goes this near the aim
   // a robot within patience_distance of the ball for patience_delay without a kick widens
   // its aim's tolerance by patience_rate, up to loose_aim
   double patience_distance = 0.3;  // m
@@ -177,8 +186,16 @@ class Behaviours {
   std::vector<Eigen::Vector2d> opponent_points(const WorldModel& world) const;
   // The ball lies in front of a front paw, in reach of its kick (the zone grown by `margin`).
   bool kickable(const Eigen::Vector2d& p_BodyBall, double margin = 0) const;
-  // A kick of the ball where it lies now, with the paw on its side, looking at it.
-  StrategyOutput kick_ball(const WorldModel& world) const;
+  // A kick of the ball where it lies now, with the paw on its side, looking at it; toward
+  // `p_FieldAim` as far as an angled kick reaches (straight when none is given).
+  StrategyOutput kick_ball(const WorldModel& world,
+                           std::optional<Eigen::Vector2d> p_FieldAim = std::nullopt) const;
+  // The kick asked for last by approach_and_kick again (a kick carried through while the gait
+  // stops): toward the same aim.
+  StrategyOutput kick_again(const WorldModel& world) const { return kick_ball(world, kick_aim_); }
+  // The directions (rad off the body axis, + left) an angled kick of a ball there can give:
+  // within kick_max_angle, and within the paw's sideways reach of the ball's line.
+  std::pair<double, double> kick_angles(const Eigen::Vector2d& p_BodyBall) const;
   // The ball lies between the front legs, too close to kick: walk back.
   bool too_close(const Eigen::Vector2d& p_BodyBall) const;
   // The ball (seen lately, certain or not) lies under the trunk: walk straight out (back
@@ -219,6 +236,8 @@ class Behaviours {
   double held_tolerance_ = 0, held_until_ = -1;
   // the side (+1 left, -1 right of the line to the goal) of the last kick past a blocker
   double pass_side_ = 0;
+  // the aim (field frame) of the kick approach_and_kick asked for last
+  mutable std::optional<Eigen::Vector2d> kick_aim_;
 };
 
 }  // namespace qs::strategy

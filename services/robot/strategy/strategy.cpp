@@ -271,7 +271,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
     if (kick_commit_until_ < 0) kick_commit_until_ = w.time + bp.kick_commit_time;
   } else if (w.time < kick_commit_until_ && behaviours_.ball_usable(w)) {
     if (behaviours_.kickable(w.ball.p_Body, bp.kick_commit_margin)) {
-      out = behaviours_.kick_ball(w);
+      out = behaviours_.kick_again(w);
       kick_out_since_ = -1;
       ++committed_kick_calls_;
     } else {

@@ -95,6 +95,9 @@ struct StrategyOutput {
   // m, body frame: the ball's y when the kick was asked for (the paw strikes on that line)
   double kick_ball_y = std::numeric_limits<double>::quiet_NaN();
   double kick_ball_x = std::numeric_limits<double>::quiet_NaN();  // m, body frame, ahead
+  // rad, + left: the direction off the body axis the ball is to leave in (an angled kick:
+  // the paw meets it off centre; within the kick's max_angle and the paw's reach)
+  double kick_angle = 0.0;
 };
 
 }  // namespace qs::strategy

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "common/config/yaml_config.hpp"
 #include "services/robot/locomotion/locomotion.hpp"
 #include "services/robot/locomotion/stability.hpp"
@@ -184,6 +186,38 @@ TEST(Kick, WhipRunsItsFastestJointAtTheLimitAndDrivesThePawForward) {
     }
     EXPECT_NEAR(mid_y[1] - mid_y[0], 0.015, 2e-3) << "the paw moves onto the ball's line";
     EXPECT_NEAR(mid_y[2] - mid_y[0], p.max_aim_offset, 2e-3) << "by at most max_aim_offset";
+  }
+}
+
+TEST(Kick, AnAngledKickMeetsTheBallOffItsLineByTheContactGapTowardTheAngle) {
+  // the ball leaves along the line of centres: for a direction theta off the body axis the
+  // paw meets it contact_gap sin(theta) beside its line, on the side away from the direction
+  const World w;
+  const KickParameters p;
+  for (int leg : {model::kFrontLeft, model::kFrontRight}) {
+    const auto whip_y = [&](double angle) {
+      const KeyframeMotion m =
+          make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p, 0.0, 0.11, angle);
+      const auto [whip_frame, before] = frame_named(m, "whip", w.loco.stand_joints());
+      const Eigen::Vector3d a = w.model.paw_position(leg, leg_q(before, leg));
+      const Eigen::Vector3d b = w.model.paw_position(leg, leg_q(whip_frame->q, leg));
+      return 0.5 * (a.y() + b.y());
+    };
+    // (the whip's mid-point: the contact lies 2 mm farther ahead, and the whip's straight
+    // line in joint space drifts a few millimetres sideways along its way)
+    const double straight = whip_y(0.0);
+    EXPECT_NEAR(whip_y(0.3) - straight, -p.contact_gap * std::sin(0.3), 5e-3) << leg;
+    EXPECT_NEAR(whip_y(-0.3) - straight, p.contact_gap * std::sin(0.3), 5e-3) << leg;
+    // beyond max_angle the angle is clamped; the paw never moves past max_aim_offset
+    EXPECT_NEAR(whip_y(0.7), whip_y(p.max_angle), 1e-9) << leg;
+    EXPECT_GE(whip_y(0.7) - straight, -p.max_aim_offset - 2e-3) << leg;
+    // an unknown ball (NaN) gets a straight kick whatever the angle
+    const KeyframeMotion unknown = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p,
+                                             std::numeric_limits<double>::quiet_NaN(), 0.11, 0.3);
+    const KeyframeMotion plain = make_kick(w.loco.kinematics(), w.loco.geometry(), leg, p,
+                                           std::numeric_limits<double>::quiet_NaN(), 0.11, 0.0);
+    EXPECT_EQ(frame_named(unknown, "whip", w.loco.stand_joints()).first->q,
+              frame_named(plain, "whip", w.loco.stand_joints()).first->q);
   }
 }
 

@@ -133,11 +133,12 @@ TEST_F(BehavioursTest, KickerApproachesFromBehindTheBallOnTheGoalLine) {
 }
 
 TEST_F(BehavioursTest, AtTheBallTooLongTheKickerTakesALooserAim) {
-  // the ball in front of the left paw, the body 0.5 rad off the line to the goal: no kick at
-  // first; held there, the aim's tolerance widens after patience_delay until the kick comes
+  // the ball in front of the left paw, the body 0.5 rad off the line to the goal beyond what
+  // an angled kick reaches: no kick at first; held there, the aim's tolerance widens after
+  // patience_delay until the kick comes
   const Eigen::Vector2d ball(0.5, 0.3);
   const Eigen::Vector2d u = (Eigen::Vector2d(1.4, 0) - ball).normalized();
-  const double heading = std::atan2(u.y(), u.x()) + 0.5;
+  const double heading = std::atan2(u.y(), u.x()) + 0.5 + b_.params().kick_max_angle;
   const Eigen::Vector2d axis(std::cos(heading), std::sin(heading)), left(-axis.y(), axis.x());
   const Eigen::Vector2d at = ball - 0.145 * axis - 0.06 * left;
   double kicked_at = -1;
@@ -156,6 +157,51 @@ TEST_F(BehavioursTest, AtTheBallTooLongTheKickerTakesALooserAim) {
   WorldModel back = red_world({at.x(), at.y(), heading}, ball);
   back.time = 20.1;
   EXPECT_FALSE(b_.kicker(back).kick);
+}
+
+TEST_F(BehavioursTest, AnAngledKickReachesAsFarAsThePawMovesOffTheBallsLine) {
+  const BehaviourParams& p = b_.params();
+  // a ball on the left paw's line: the paw reaches kick_angle_reach either side, up to the
+  // largest angle
+  auto [lo, hi] = b_.kick_angles({0.145, p.kick_paw_y});
+  EXPECT_NEAR(hi, std::min(p.kick_max_angle, std::asin(p.kick_angle_reach / p.kick_contact_gap)),
+              1e-12);
+  EXPECT_NEAR(lo, -hi, 1e-12);
+  // a ball 2 cm outside the left paw's line can go out to the left, hardly to the right
+  std::tie(lo, hi) = b_.kick_angles({0.145, p.kick_paw_y + 0.02});
+  EXPECT_NEAR(lo, 0.0, 1e-12);
+  EXPECT_NEAR(hi, p.kick_max_angle, 1e-12);
+  // the same on the right paw, mirrored
+  std::tie(lo, hi) = b_.kick_angles({0.145, -p.kick_paw_y - 0.02});
+  EXPECT_NEAR(hi, 0.0, 1e-12);
+  EXPECT_NEAR(lo, -p.kick_max_angle, 1e-12);
+}
+
+TEST_F(BehavioursTest, AKickerOffItsAimByLessThanAnAngledKickKicksAtOnceTowardIt) {
+  // the ball in front of the left paw, the goal 0.3 rad to the right of the body axis, 1.4 m
+  // off (beyond shoot_range: loosely aimed, advance_aim): straight kicks would go on within
+  // the tolerance; the kick asks for the angle that points at the goal
+  const BehaviourParams& p = b_.params();
+  const double heading = 0.3;
+  const Eigen::Vector2d axis(std::cos(heading), std::sin(heading)), left(-axis.y(), axis.x());
+  const Eigen::Vector2d ball = Eigen::Vector2d(0.0, 0.0);
+  const Eigen::Vector2d at = ball - 0.145 * axis - p.kick_paw_y * left;
+  StrategyOutput out = b_.kicker(red_world({at.x(), at.y(), heading}, ball));
+  ASSERT_TRUE(out.kick);
+  EXPECT_NEAR(out.kick_angle, -0.3, 0.02);
+  // a shot (within shoot_range: aimed within the mouth, 0.33 rad from 0.7 m) 0.45 rad off:
+  // straight kicks would not go; the angled kick goes at once, as far round as it reaches
+  const Eigen::Vector2d near_ball(0.7, 0.0);
+  const double h2 = 0.45;
+  const Eigen::Vector2d a2(std::cos(h2), std::sin(h2)), l2(-a2.y(), a2.x());
+  const Eigen::Vector2d at2 = near_ball - 0.145 * a2 - p.kick_paw_y * l2;
+  BehaviourParams straight;
+  straight.kick_max_angle = 0;
+  Behaviours b(Team::kRed, field_, home_, straight);
+  EXPECT_FALSE(b.kicker(red_world({at2.x(), at2.y(), h2}, near_ball)).kick);
+  out = b_.kicker(red_world({at2.x(), at2.y(), h2}, near_ball));
+  ASSERT_TRUE(out.kick);
+  EXPECT_NEAR(out.kick_angle, -p.kick_max_angle, 1e-9);
 }
 
 TEST_F(BehavioursTest, InFrontOfTheBallTheWayRoundDoesNotFlipWithNoise) {
@@ -286,11 +332,18 @@ TEST_F(BehavioursTest, ABallStraightAheadIsPlayedWithAPawNotTheChest) {
   StrategyOutput out = b_.go_to_ball(red_world({0, 0, 0}, Eigen::Vector2d(0.14, 0.0)));
   EXPECT_FALSE(out.kick);
   EXPECT_EQ(out.motion.kind, Kind::kRotate);
-  // the kicker's tight aim (a shot, within shoot_range of the goal) forbids that turn: it
-  // walks on, its paw's line beside the ball
-  out = b_.kicker(red_world({0.5, 0, 0}, Eigen::Vector2d(0.64, 0.0)));
+  // with straight kicks only, the kicker's tight aim (a shot, within shoot_range of the goal)
+  // forbids that turn: it walks on, its paw's line beside the ball
+  BehaviourParams straight;
+  straight.kick_max_angle = 0;
+  Behaviours b(Team::kRed, field_, home_, straight);
+  out = b.kicker(red_world({0.5, 0, 0}, Eigen::Vector2d(0.64, 0.0)));
   EXPECT_FALSE(out.kick);
   EXPECT_NE(out.motion.kind, Kind::kRotate);
+  // an angled kick brings the ball back onto that aim after the turn: the turn is taken
+  out = b_.kicker(red_world({0.5, 0, 0}, Eigen::Vector2d(0.64, 0.0)));
+  EXPECT_FALSE(out.kick);
+  EXPECT_EQ(out.motion.kind, Kind::kRotate);
   // in front of the left paw and aimed: kick with the left leg; farther than the paw reaches: no
   out = b_.kicker(red_world({0, 0, 0}, Eigen::Vector2d(0.145, 0.05)));
   EXPECT_TRUE(out.kick);

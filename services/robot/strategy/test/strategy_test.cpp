@@ -294,9 +294,11 @@ TEST_F(StrategyTest, KickerKicksTowardTheOpponentGoal) {
   const double to_goal = std::atan2(0.0 - ball.y(), 1.4 - ball.x());
   const BehaviourParams& p = s.behaviours().params();
   ASSERT_GT((Eigen::Vector2d(1.4, 0) - ball).norm(), p.shoot_range);
-  EXPECT_LT(std::abs(wrap_angle(k.pose.theta - to_goal)),
+  // the kick leaves along the body axis turned by the angled kick's angle
+  EXPECT_LE(std::abs(k.kick_angle), p.kick_max_angle + 1e-9);
+  EXPECT_LT(std::abs(wrap_angle(k.pose.theta + k.kick_angle - to_goal)),
             std::max(p.advance_aim, p.loose_aim) + 0.05)
-      << "heading " << k.pose.theta;
+      << "heading " << k.pose.theta << ", kick angle " << k.kick_angle;
   EXPECT_LT(std::abs(k.p_BodyBall.y()), 0.1);
 }
 

@@ -110,7 +110,8 @@ KickReport play_until_kick(Strategy& strategy, KinematicRobot& robot,
       std::printf("TRUE (%.2f %.2f %.2f) ball_b (%.3f %.3f) %s\n", robot.pose.x, robot.pose.y,
                   robot.pose.theta, b.x(), b.y(), strategy.trace_line().c_str());
     }
-    if (out.kick) return KickReport{true, t, robot.pose, robot.pose.to_child(p_FieldBall)};
+    if (out.kick)
+      return KickReport{true, t, robot.pose, robot.pose.to_child(p_FieldBall), out.kick_angle};
     since_last = robot.step(out, 0.01);
   }
   return KickReport{false, seconds, robot.pose, robot.pose.to_child(p_FieldBall)};

@@ -63,6 +63,7 @@ struct KickReport {
   double time = 0;                   // s, of the kick (or the end)
   Pose2 pose;                        // true robot pose then
   Eigen::Vector2d p_BodyBall{0, 0};  // true ball position in the body frame then, m
+  double kick_angle = 0;             // rad, the kick's direction off the body axis asked for
 };
 
 // Runs the strategy on the robot (100 calls/s, a frame every 7th call: 14.3 frames/s)
