@@ -197,6 +197,8 @@ int main(int argc, char** argv) {
   app.add_option("--kick-angle", kick_angle_deg,
                  "deg, kicks: the ball's direction off the body axis (+ left; an angled kick)")
       ->check(CLI::Range(-45.0, 45.0));
+  app.add_flag("--step-in-place", o.step_in_place,
+               "every stop steps in place onto the stand footholds first (no quick stand)");
   app.add_option("--robot", o.robot_file, "robot model file");
   app.add_option("--physics-step", o.physics_step, "s, ODE step, a divisor of the 10 ms tick")
       ->check(CLI::Range(0.0005, 0.01));

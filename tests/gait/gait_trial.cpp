@@ -282,7 +282,9 @@ KickResult run_kick(const Options& o, const model::RobotModel& robot, int run) {
   std::uniform_real_distribution<double> along(0.15, 0.18), across(-0.01, 0.01), yaw(-0.05, 0.05);
   physics::PhysicsWorld world(open_carpet(), robot, physics_options(o));
   world.add_robot(RobotKey{Team::kRed, 1}, {0, 0, yaw(rng)});
-  locomotion::Locomotion loco(robot);
+  locomotion::LocomotionParameters lp;
+  if (o.step_in_place) lp.gait.quick_stand_within = 0.0;
+  locomotion::Locomotion loco(robot, lp);
   const bool left = run % 2 == 0;
   const double paw_y = loco.geometry().neutral[left ? model::kFrontLeft : model::kFrontRight].y();
   KickResult res;

@@ -34,6 +34,8 @@ struct Options {
   std::string kick_from = "stand";
   double creep_speed = 0.035;  // m/s
   double kick_angle = 0.0;     // rad, kicks: the ball's direction off the body axis (+ left)
+  bool step_in_place =
+      false;  // every stop steps in place first (GaitParameters::quick_stand_within 0)
 };
 
 struct RunResult {

@@ -95,6 +95,7 @@ locomotion::MotionRequest to_request(const strategy::StrategyOutput& o) {
   switch (o.motion.kind) {
     case K::kStop:
       r.motion = M::kStand;
+      r.quick_stand = o.motion.for_kick;
       break;
     case K::kWalk:
       r.motion = M::kWalk;
@@ -120,9 +121,10 @@ bool differs(const locomotion::MotionRequest& a, const locomotion::MotionRequest
   auto rel = [](double x, double y) {
     return std::abs(x - y) > 0.1 * std::max(std::abs(x), std::abs(y)) + 1e-3;
   };
-  return a.motion != b.motion || a.kick_leg != b.kick_leg || rel(a.speed, b.speed) ||
-         rel(a.turn_radius, b.turn_radius) || rel(a.rotation_rate, b.rotation_rate) ||
-         std::abs(a.head_pan - b.head_pan) > 0.02 || std::abs(a.head_tilt - b.head_tilt) > 0.02;
+  return a.motion != b.motion || a.kick_leg != b.kick_leg || a.quick_stand != b.quick_stand ||
+         rel(a.speed, b.speed) || rel(a.turn_radius, b.turn_radius) ||
+         rel(a.rotation_rate, b.rotation_rate) || std::abs(a.head_pan - b.head_pan) > 0.02 ||
+         std::abs(a.head_tilt - b.head_tilt) > 0.02;
 }
 
 }  // namespace

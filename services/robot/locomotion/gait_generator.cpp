@@ -54,7 +54,8 @@ GaitSpec GaitGenerator::normalise(const GaitSpec& spec) const {
   return normalise_spec(spec, geometry_, params_, kinematics_, &limits_);
 }
 
-void GaitGenerator::request(const GaitSpec& spec) {
+void GaitGenerator::request(const GaitSpec& spec, bool quick_stand) {
+  quick_stand_ = quick_stand;
   if (spec == last_raw_) return;
   last_raw_ = spec;
   const GaitSpec s = normalise(spec);
@@ -145,7 +146,7 @@ void GaitGenerator::on_quarter(int quarter) {
         if (allowed & (1u << quarter)) {
           // a creep halts with every paw near its stand foothold: stand there at once (all
           // four paws are down at this instant, and the sway's offset is zero)
-          if (paws_near_stand(params_.quick_stand_within)) {
+          if (quick_stand_ && paws_near_stand(params_.quick_stand_within)) {
             switch_to(desired_);
             phase_ = 0.0;
             ++quick_stands_;

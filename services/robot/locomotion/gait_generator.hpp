@@ -46,8 +46,10 @@ class GaitGenerator {
                 const LegKinematics* kinematics = nullptr);
 
   // Queues the gait, made feasible by normalise_spec(); it starts at once from the stand,
-  // otherwise at the next allowed instant.
-  void request(const GaitSpec& spec);
+  // otherwise at the next allowed instant. quick_stand: a stop (the stand) whose halt leaves
+  // every paw within quick_stand_within of its stand foothold stands there at once, without
+  // the cycle of stepping in place (a stop for a kick); else it steps in place first.
+  void request(const GaitSpec& spec, bool quick_stand = false);
   // Advances by dt seconds (dt > 0).
   void step(double dt);
   // Drops the gait: all paws at the stand footholds, stand requested (after a fall or a
@@ -119,6 +121,7 @@ class GaitGenerator {
   double last_transition_delay_ = 0.0;
   int transitions_ = 0;
   int quick_stands_ = 0;
+  bool quick_stand_ = false;  // the latest request allows a quick stand
   std::vector<GaitSwitch> switches_;
   Eigen::Isometry2d odometry_ = Eigen::Isometry2d::Identity();
 };

@@ -31,9 +31,10 @@ struct GaitParameters {
   double max_rotation_rate = 0.8;     // rad/s, rotation in place
   double joint_speed_fraction = 1.0;  // requests are slowed until no joint of the steady cycle
                                       // needs more than this fraction of its max_speed
-  // a stop whose halt leaves every paw within this of its stand foothold stands at once,
-  // on the footholds where the paws are, without the cycle of stepping in place (a creep:
-  // the approach to a kick); 0: always step in place first
+  // a stop for a kick (GaitGenerator::request's quick_stand) whose halt leaves every paw
+  // within this of its stand foothold stands at once, on the footholds where the paws are,
+  // without the cycle of stepping in place (a creep: the approach to a kick); 0: always
+  // step in place first
   double quick_stand_within = 0.02;  // m
   double gravity = 9.81;             // m/s^2
 

@@ -122,7 +122,8 @@ const JointCommand& Locomotion::tick(double dt,
   switch (activity_) {
     case Activity::kGait:
       // a pending kick holds the gait to the stand, whatever was asked for since
-      gait_.request(kick_wanted_ ? GaitSpec{} : gait_spec(request_));
+      gait_.request(kick_wanted_ ? GaitSpec{} : gait_spec(request_),
+                    kick_wanted_ || request_.quick_stand);
       if (kick_wanted_ && gait_.pattern().kind() == GaitKind::kStand && !gait_.pending()) {
         start_kick(dt);
         break;

@@ -63,6 +63,10 @@ struct MotionRequest {
   double turn_radius = 0.5;    // m, > 0, distance from G to the turning centre (turns)
   double rotation_rate = 0.5;  // rad/s, > 0, yaw rate magnitude (rotations)
   KickLeg kick_leg = KickLeg::kFrontRight;
+  // kStand: a stop for a kick; a halted creep stands at once on the footholds where its paws
+  // are (GaitParameters::quick_stand_within) instead of stepping in place first. A pending
+  // kick's stop always does
+  bool quick_stand = false;
   // kicks: the ball's centre across the body (m, body frame, + left), as last seen; the paw
   // strikes on that line (within KickParameters::max_aim_offset of its foothold's). NaN:
   // unknown, the paw strikes on its own line

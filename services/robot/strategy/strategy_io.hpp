@@ -79,6 +79,9 @@ struct MotionIntent {
   double turn_radius = 0;              // m: kTurn only, signed, |r| >= the gait's minimum radius
   Rotation rotation = Rotation::kCcw;  // kRotate only
   double rotation_rate = 0;            // rad/s, > 0: kRotate only
+  // kStop only: a stop for a kick. A creeping robot then stands at once on the footholds
+  // where its paws are (GaitParameters::quick_stand_within) instead of stepping in place
+  bool for_kick = false;
 };
 
 // Where the head should look: a body-frame direction (maps onto MotionRequest.head_*).

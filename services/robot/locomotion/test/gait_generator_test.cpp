@@ -158,7 +158,7 @@ TEST(GaitGenerator, AHaltedCreepStandsAtOnceWhereItsPawsAre) {
   GaitGenerator g(w.geo, w.params);
   g.request({GaitKind::kForward, 0.035, 0, 0});
   testing::run(g, 2.3, kDt, [] {});
-  g.request({});
+  g.request({}, true);
   const double jump = run_tracking_jumps(g, 1.0);
   ASSERT_EQ(g.pattern().kind(), GaitKind::kStand);
   EXPECT_EQ(g.quick_stands(), 1);
@@ -175,12 +175,26 @@ TEST(GaitGenerator, AHaltedCreepStandsAtOnceWhereItsPawsAre) {
   EXPECT_GT(off, 0.005);  // on the creep's footholds, not moved home
 }
 
+TEST(GaitGenerator, APlainStopOfACreepStillStepsInPlace) {
+  // only a stop for a kick stands at once: a plain stop steps onto the stand footholds
+  const GaitWorld w;
+  GaitGenerator g(w.geo, w.params);
+  g.request({GaitKind::kForward, 0.035, 0, 0});
+  testing::run(g, 2.3, kDt, [] {});
+  g.request({});
+  testing::run(g, 2.0, kDt, [] {});
+  ASSERT_EQ(g.pattern().kind(), GaitKind::kStand);
+  EXPECT_EQ(g.quick_stands(), 0);
+  for (int leg = 0; leg < 4; ++leg)
+    EXPECT_LT((g.paws()[leg].head<2>() - w.geo.neutral[leg]).norm(), 1e-9);
+}
+
 TEST(GaitGenerator, AWalkAtSpeedStillStepsInPlaceBeforeItStands) {
   const GaitWorld w;
   GaitGenerator g(w.geo, w.params);
   g.request({GaitKind::kForward, 0.09, 0, 0});
   testing::run(g, 2.3, kDt, [] {});
-  g.request({});
+  g.request({}, true);
   testing::run(g, 2.0, kDt, [] {});
   ASSERT_EQ(g.pattern().kind(), GaitKind::kStand);
   EXPECT_EQ(g.quick_stands(), 0);

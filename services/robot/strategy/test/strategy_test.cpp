@@ -110,6 +110,7 @@ TEST_F(StrategyTest, AKickIsAskedForFromTheStandOnlyAndOnceAtATime) {
   StrategyOutput out = s.update(walking);
   EXPECT_FALSE(out.kick);
   EXPECT_EQ(out.motion.kind, MotionIntent::Kind::kStop) << "stop first";
+  EXPECT_TRUE(out.motion.for_kick) << "a stop for the kick: a creep stands at once";
   PerceptFrame f2{0.01, {p}};
   out = s.update(StrategyInput{0.01, &f2, {}, 0, false, false});
   ASSERT_TRUE(out.kick);
@@ -197,6 +198,7 @@ TEST_F(StrategyTest, AJumpOfTheBallsBeliefDoesNotEndAKickAskedFor) {
     const StrategyOutput out = s.update(walking(t, &f));
     EXPECT_FALSE(out.kick);
     EXPECT_EQ(out.motion.kind, MotionIntent::Kind::kStop) << "held still at t " << t;
+    EXPECT_TRUE(out.motion.for_kick);
   }
   PerceptFrame back = frame_of(0.35, in_zone);
   EXPECT_TRUE(s.update(StrategyInput{0.35, &back, {}, 0, false, false}).kick);
