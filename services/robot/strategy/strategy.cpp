@@ -280,7 +280,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
       if (kick_out_since_ < 0) kick_out_since_ = w.time;
       if (w.time - kick_out_since_ <= bp.kick_commit_grace + kTimeSlack) {
         out.motion = MotionIntent{};
-        out.motion.for_kick = true;
+        out.motion.for_kick = params_.quick_kick_stop;
         out.head = behaviours_.look_at(w.ball.p_Body);
       } else {
         kick_commit_until_ = kick_out_since_ = -1;
@@ -294,7 +294,7 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
   if (out.kick && (in.kick_busy || !in.standing)) {
     out.kick = false;
     out.motion = MotionIntent{};
-    out.motion.for_kick = !in.kick_busy;  // a creep stands at once where its paws are
+    out.motion.for_kick = params_.quick_kick_stop && !in.kick_busy;
   } else if (out.kick) {
     out.kick_ball_y = w.ball.p_Body.y();
     out.kick_ball_x = w.ball.p_Body.x();

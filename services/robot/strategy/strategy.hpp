@@ -87,6 +87,10 @@ struct StrategyParams {
   // collision avoidance (the paper's collision alert): stop walking while a player is too close,
   // unless the ball is closer than this
   double collision_ball_distance = 0.3;  // m
+  // the stop before a kick is marked MotionIntent::for_kick, so that a creeping robot stands
+  // at once where its paws are and kicks 1 s sooner (docs/gait.md). Off: in 20 matches
+  // (seeds 11-30) it doubled the falls, 16 in 8 games against 4 without it
+  bool quick_kick_stop = false;
   // a ball touch counts (and earns C) once per touch episode, as the referee's BALL_TOUCHED
   // events do: a contact starts an episode when the previous contact is at least this old
   // (the referee's touch_debounce_s, docs/referee.md); contacts closer together extend it

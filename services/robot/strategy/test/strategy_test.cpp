@@ -110,7 +110,17 @@ TEST_F(StrategyTest, AKickIsAskedForFromTheStandOnlyAndOnceAtATime) {
   StrategyOutput out = s.update(walking);
   EXPECT_FALSE(out.kick);
   EXPECT_EQ(out.motion.kind, MotionIntent::Kind::kStop) << "stop first";
-  EXPECT_TRUE(out.motion.for_kick) << "a stop for the kick: a creep stands at once";
+  EXPECT_FALSE(out.motion.for_kick) << "a plain stop (StrategyParams::quick_kick_stop off)";
+  {
+    StrategyParams quick;
+    quick.quick_kick_stop = true;
+    Strategy q(red2_, field_, ProgramKind::kLearning,
+               rules("rules:\n  - {name: play, if: {ball_distance: [0, 1]}, then: go_to_ball}\n"),
+               learning_, quick);
+    const StrategyOutput stop = q.update(walking);
+    EXPECT_EQ(stop.motion.kind, MotionIntent::Kind::kStop);
+    EXPECT_TRUE(stop.motion.for_kick) << "a stop for the kick: a creep stands at once";
+  }
   PerceptFrame f2{0.01, {p}};
   out = s.update(StrategyInput{0.01, &f2, {}, 0, false, false});
   ASSERT_TRUE(out.kick);
@@ -198,7 +208,6 @@ TEST_F(StrategyTest, AJumpOfTheBallsBeliefDoesNotEndAKickAskedFor) {
     const StrategyOutput out = s.update(walking(t, &f));
     EXPECT_FALSE(out.kick);
     EXPECT_EQ(out.motion.kind, MotionIntent::Kind::kStop) << "held still at t " << t;
-    EXPECT_TRUE(out.motion.for_kick);
   }
   PerceptFrame back = frame_of(0.35, in_zone);
   EXPECT_TRUE(s.update(StrategyInput{0.35, &back, {}, 0, false, false}).kick);
