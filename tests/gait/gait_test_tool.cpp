@@ -10,6 +10,8 @@
 //       [--speed M/S] [--radius M] [--rate RAD/S] [--seconds S] [--runs N] [--seed S]
 //       [--push N_S] [--no-sway] [--transitions]
 //   quadsoccer-gait-test --standup left|right|front|rear [--runs N]
+//   quadsoccer-gait-test --gait G --ball-under [--speed M/S] [--runs N]: a ball under the
+//       trunk; how long the gait takes to walk it out
 //   quadsoccer-gait-test --gait kick [--runs N] [--seed S]: kicks from a standing approach
 //       (ball travel, direction error, falls, time to execute; per run and medians)
 #include <CLI/CLI.hpp>
@@ -160,6 +162,35 @@ int print_walks(const Options& o, const model::RobotModel& robot) {
   return 0;
 }
 
+// --ball-under: how long the gait takes to walk out a ball trapped under the trunk
+int print_ball_under(const Options& o, const model::RobotModel& robot) {
+  std::vector<double> times;
+  int freed = 0, falls = 0;
+  Json runs = Json::array();
+  for (int r = 0; r < o.runs; ++r) {
+    const BallUnderResult b = run_ball_under(o, robot, r);
+    freed += b.freed;
+    falls += b.fell;
+    if (b.freed) times.push_back(b.time_to_free);
+    runs.push_back({{"run", r},
+                    {"ball_body_xy_m", {b.p_BodyBall0.x(), b.p_BodyBall0.y()}},
+                    {"freed", b.freed},
+                    {"time_to_free_s", b.time_to_free},
+                    {"ball_out_body_xy_m", {b.p_BodyBallOut.x(), b.p_BodyBallOut.y()}},
+                    {"fell", b.fell}});
+  }
+  print({{"gait", o.gait},
+         {"ball_under", true},
+         {"commanded", commanded(request_for(o))},
+         {"runs", o.runs},
+         {"seed", o.seed},
+         {"per_run", runs},
+         {"freed", freed},
+         {"falls", falls},
+         {"time_to_free_s", {{"median", median(times)}, {"max", largest(times)}}}});
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -199,6 +230,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(-45.0, 45.0));
   app.add_flag("--step-in-place", o.step_in_place,
                "every stop steps in place onto the stand footholds first (no quick stand)");
+  app.add_flag("--ball-under", o.ball_under,
+               "walking gaits: a ball placed under the trunk; time until the gait walks it out");
   app.add_option("--robot", o.robot_file, "robot model file");
   app.add_option("--physics-step", o.physics_step, "s, ODE step, a divisor of the 10 ms tick")
       ->check(CLI::Range(0.0005, 0.01));
@@ -213,6 +246,7 @@ int main(int argc, char** argv) {
     const model::RobotModel robot = model::load_robot_model(o.robot_file);
     if (!o.standup.empty()) return print_standups(o, robot);
     if (o.gait == "kick") return print_kicks(o, robot);
+    if (o.ball_under) return print_ball_under(o, robot);
     return print_walks(o, robot);
   } catch (const std::exception& e) {
     std::cerr << "quadsoccer-gait-test: " << e.what() << "\n";

@@ -371,4 +371,45 @@ KickResult run_kick(const Options& o, const model::RobotModel& robot, int run) {
   return res;
 }
 
+BallUnderResult run_ball_under(const Options& o, const model::RobotModel& robot, int run) {
+  std::mt19937_64 rng(o.seed * 104729 + static_cast<uint64_t>(run));
+  std::uniform_real_distribution<double> along(-0.06, 0.04), across(-0.02, 0.02);
+  physics::PhysicsWorld world(open_carpet(), robot, physics_options(o));
+  world.add_robot(RobotKey{Team::kRed, 1}, {0, 0, 0});
+  world.set_ball(Eigen::Vector3d(12, 12, 0.04), Eigen::Vector3d::Zero());
+  locomotion::LocomotionParameters lp;
+  locomotion::Locomotion loco(robot, lp);
+  const MotionRequest target = request_for(o);
+  BallUnderResult res;
+  res.p_BodyBall0 = {along(rng), across(rng)};
+  const int steps = static_cast<int>(std::lround(kTick / world.options().step));
+  constexpr double kStart = 1.0;
+  for (int k = 0; k < static_cast<int>((kStart + 15.0) / kTick); ++k) {
+    const double t = k * kTick;
+    const physics::Pose3 X = world.trunk_state(0).X_FieldTrunk;
+    const double heading = yaw_of(X.orientation);
+    if (std::abs(t - kStart) < kTick / 2) {
+      const Eigen::Vector2d p =
+          X.position.head<2>() + Eigen::Rotation2Dd(heading) * res.p_BodyBall0;
+      world.set_ball(Eigen::Vector3d(p.x(), p.y(), 0.04), Eigen::Vector3d::Zero());
+      loco.set_request(target);
+    }
+    if (t > kStart) {
+      const Eigen::Vector2d b = Eigen::Rotation2Dd(-heading) *
+                                (world.ball_state().position.head<2>() - X.position.head<2>());
+      if (b.x() > 0.16 || b.x() < -0.15 || std::abs(b.y()) > 0.11) {
+        res.freed = true;
+        res.time_to_free = t - kStart;
+        res.p_BodyBallOut = b;
+        break;
+      }
+    }
+    const auto& cmd = loco.tick(kTick, world.robot_sensors(0).accelerometer);
+    world.set_joint_targets(0, cmd.legs, cmd.head_pan, cmd.head_tilt);
+    for (int i = 0; i < steps; ++i) world.step();
+    res.fell = res.fell || world.is_fallen(0);
+  }
+  return res;
+}
+
 }  // namespace qs::gait_trial

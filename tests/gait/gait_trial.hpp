@@ -36,6 +36,7 @@ struct Options {
   double kick_angle = 0.0;     // rad, kicks: the ball's direction off the body axis (+ left)
   bool step_in_place =
       false;  // every stop steps in place first (GaitParameters::quick_stand_within 0)
+  bool ball_under = false;  // walking gaits: a ball placed under the trunk (run_ball_under)
 };
 
 struct RunResult {
@@ -86,5 +87,18 @@ struct KickResult {
   Eigen::Vector2d p_BodyBall0 = Eigen::Vector2d::Zero();  // m, where the ball lay
 };
 KickResult run_kick(const Options& o, const model::RobotModel& robot, int run);
+
+// A ball trapped under the trunk: the robot stands (1 s), the ball is placed between its legs
+// (seeded: 0.06 m behind to 0.04 m ahead of the trunk centre, within 2 cm of its axis), the
+// gait of the options starts, and the run ends when the ball has left the trunk's footprint
+// (more than 0.16 m ahead, 0.15 m behind or 0.11 m aside) or after 15 s.
+struct BallUnderResult {
+  bool freed = false;
+  double time_to_free = -1;  // s, gait start to the ball out of the footprint
+  Eigen::Vector2d p_BodyBall0 = Eigen::Vector2d::Zero();    // m, where it was placed
+  Eigen::Vector2d p_BodyBallOut = Eigen::Vector2d::Zero();  // m, where it left the footprint
+  bool fell = false;
+};
+BallUnderResult run_ball_under(const Options& o, const model::RobotModel& robot, int run);
 
 }  // namespace qs::gait_trial

@@ -103,3 +103,25 @@ TEST(KickInOde, KicksTheBallAheadAndStaysUpright) {
   std::sort(travel.begin(), travel.end());
   EXPECT_GT(0.5 * (travel[1] + travel[2]), 0.2) << "median travel";
 }
+
+// A ball trapped under the trunk comes out (mostly in front) when the robot walks back at the
+// strategy's free_ball_speed (6 cm/s), within its free_ball_time (4.5 s); rotating on the spot
+// keeps a ball under the trunk's centre there (BehaviourParams, docs/strategy.md).
+TEST(WalkingInOde, ABallUnderTheTrunkIsWalkedOutBackwardAndNotByRotating) {
+  Options o;
+  o.gait = "backward";
+  o.speed = 0.06;
+  o.ball_under = true;
+  for (int run = 0; run < 4; ++run) {
+    const BallUnderResult b = run_ball_under(o, robot(), run);
+    ASSERT_TRUE(b.freed) << "run " << run;
+    EXPECT_LE(b.time_to_free, 4.5) << "run " << run;
+    EXPECT_FALSE(b.fell);
+  }
+  o.gait = "rotate-cw";
+  o.speed.reset();
+  o.rate = 0.6;
+  bool rotation_freed_all = true;
+  for (int run = 0; run < 4; ++run) rotation_freed_all &= run_ball_under(o, robot(), run).freed;
+  EXPECT_FALSE(rotation_freed_all);
+}

@@ -89,6 +89,9 @@ void BehaviourParams::validate() const {
   require(under_front >= 0 && under_back >= 0 && under_side >= 0, "under_side", under_side,
           "the trunk's footprint (under_front, under_back, under_side) must be >= 0");
   require(under_memory >= 0, "under_memory", under_memory, "must be >= 0");
+  require(free_ball_time >= 0, "free_ball_time", free_ball_time, "must be >= 0");
+  require(free_ball_speed > 0 && free_ball_speed <= walk_speed, "free_ball_speed", free_ball_speed,
+          "must lie in (0, walk_speed]");
   require(sweep_period > 0, "sweep_period", sweep_period, "must be > 0");
   require(search_rotate_time > 0, "search_rotate_time", search_rotate_time, "must be > 0");
   require(search_walk_time >= 0, "search_walk_time", search_walk_time, "must be >= 0");
@@ -394,7 +397,7 @@ std::optional<StrategyOutput> Behaviours::free_trapped_ball(const WorldModel& wo
   StrategyOutput out;
   out.head = HeadRequest{0, params_.tilt_min};
   out.motion.kind = MotionIntent::Kind::kWalk;
-  out.motion.speed = p.x() >= -0.02 ? -params_.back_off_speed : params_.back_off_speed;
+  out.motion.speed = p.x() >= -0.02 ? -params_.free_ball_speed : params_.free_ball_speed;
   return out;
 }
 

@@ -65,9 +65,13 @@ struct BehaviourParams {
   double kick_max_angle = 0.35;    // rad
   double kick_angle_reach = 0.02;  // m
   double kick_contact_gap = 0.05;  // m
-  double back_off_speed = 0.03;    // m/s
-  double aim_tolerance = 0.15;     // rad, ball-to-target direction vs body axis for a kick
-  double loose_aim = 1.0;          // rad, go_to_ball kicks when the kick goes this near the aim
+  double back_off_speed = 0.03;    // m/s, walking back from a ball too close
+  // m/s, walking a ball trapped under the trunk out. It comes out in front after a median
+  // 5.6 s (at most 6.7) at 3 cm/s, 2.9 s (at most 4.2) at 6 cm/s; rotating at 0.6 rad/s freed
+  // 6 of 20 (`gait-test --gait backward --ball-under`, docs/strategy.md)
+  double free_ball_speed = 0.06;
+  double aim_tolerance = 0.15;  // rad, ball-to-target direction vs body axis for a kick
+  double loose_aim = 1.0;       // rad, go_to_ball kicks when the kick goes this near the aim
   // a robot within patience_distance of the ball for patience_delay without a kick widens
   // its aim's tolerance by patience_rate, up to loose_aim
   double patience_distance = 0.3;  // m
@@ -143,6 +147,12 @@ struct BehaviourParams {
   double under_side = 0.07;    // m, |body y|
   double unseen_front = 0.16;  // m, body x: an unseen ball believed nearer than this is at the feet
   double under_memory = 8.0;   // s, a ball seen this long ago may still be there
+  // once begun, walking a trapped ball out goes on this long (the slowest of 20 trials at
+  // free_ball_speed, with a margin), unless the ball is seen beyond unseen_front (a ball under the
+  // trunk shows at the picture's lower edge, believed 0.11-0.14 m ahead: recorded): a caged ball
+  // moves with the robot, while its belief moves with the odometry and left the trunk's footprint
+  // after 1 s of walking (recorded: a robot then rotated in place with the ball under it for 12 s)
+  double free_ball_time = 4.5;  // s
 
   void validate() const;  // throws std::invalid_argument naming the field
 };

@@ -68,7 +68,8 @@ std::string Situation::text() const {
   return s.str();
 }
 
-Situation assess(const WorldModel& world, const PredicateParams& params) {
+Situation assess(const WorldModel& world, const PredicateParams& params,
+                 const Situation* previous) {
   Situation s;
   // seeing: the newest frame only
   s.set(Predicate::kSeeBall, world.ball.seen);
@@ -103,9 +104,13 @@ Situation assess(const WorldModel& world, const PredicateParams& params) {
         if (certain(p)) d = std::min(d, (p.p_Body - ball).norm());
       return d;
     };
-    const double me = *s.ball_distance;
-    const double partner = nearest(world.partners);
-    const double opponent = nearest(world.opponents);
+    // the answer of the last decision is favoured by closest_keep: its distance counts less
+    const auto kept = [&](Predicate p) {
+      return previous && previous->holds(p) ? params.closest_keep : 0.0;
+    };
+    const double me = *s.ball_distance - kept(Predicate::kClosestToBall);
+    const double partner = nearest(world.partners) - kept(Predicate::kPartnerClosest);
+    const double opponent = nearest(world.opponents) - kept(Predicate::kOpponentClosest);
     s.set(Predicate::kClosestToBall, me <= partner && me <= opponent);
     s.set(Predicate::kPartnerClosest, partner < me && partner <= opponent);
     s.set(Predicate::kOpponentClosest, opponent < me && opponent < partner);

@@ -54,6 +54,11 @@ std::optional<DistanceTo> parse_distance(const std::string& name);
 struct PredicateParams {
   double min_certainty = 0.3;   // a remembered position counts while at least this certain
   double max_pose_sigma = 0.5;  // m, the half predicates need a pose at least this good
+  // who is the closest to the ball keeps its answer of the last decision until another player
+  // is nearer by this margin: the distances of other players come from vision and jump by
+  // 0.1 m and more from frame to frame, and each flip of the answer switched the robot's role
+  // and its target (recorded: a kicker 0.6 m from the ball went through six roles in 12 s)
+  double closest_keep = 0.1;  // m
 };
 
 struct Situation {
@@ -71,6 +76,8 @@ struct Situation {
   std::string text() const;
 };
 
-Situation assess(const WorldModel& world, const PredicateParams& params);
+// previous: the situation of the last decision (for closest_keep), if any.
+Situation assess(const WorldModel& world, const PredicateParams& params,
+                 const Situation* previous = nullptr);
 
 }  // namespace qs::strategy

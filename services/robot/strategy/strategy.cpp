@@ -299,11 +299,25 @@ StrategyOutput Strategy::update(const StrategyInput& raw) {
     out.kick_ball_y = w.ball.p_Body.y();
     out.kick_ball_x = w.ball.p_Body.x();
   }
-  if (!out.kick)
+  if (!out.kick) {
+    // a trapped ball is walked out, and the walk goes on for free_ball_time once begun unless
+    // the ball shows in front of the feet (BehaviourParams::free_ball_time): a ball under the
+    // trunk shows at the picture's lower edge, believed 0.11-0.14 m ahead (recorded)
     if (const std::optional<StrategyOutput> freeing = behaviours_.free_trapped_ball(w)) {
       out = *freeing;
       ++trapped_ball_calls_;
+      if (!(w.time < freeing_until_)) freeing_until_ = w.time + bp.free_ball_time;
+      freeing_speed_ = out.motion.speed;
+    } else if (w.time < freeing_until_ && !(w.ball.seen && w.ball.p_Body.x() > bp.unseen_front)) {
+      out = StrategyOutput{};
+      out.head = HeadRequest{0, bp.tilt_min};
+      out.motion.kind = MotionIntent::Kind::kWalk;
+      out.motion.speed = freeing_speed_;
+      ++trapped_ball_calls_;
+    } else {
+      freeing_until_ = -1;
     }
+  }
   avoid_collisions(out);
   apply_head_policy(out);
   last_output_ = out;
@@ -332,7 +346,10 @@ std::string Strategy::trace_line() const {
 
 void Strategy::decide() {
   const WorldModel& w = modeller_.model();
-  situation_ = assess(w, params_.predicates);
+  {
+    const bool had = situation_.ball_distance.has_value();
+    situation_ = assess(w, params_.predicates, had ? &situation_ : nullptr);
+  }
   if (params_.team) situation_.team_flags = params_.team->assess(team_context(w));
   ++decisions_;
   Role next = Role::kNone;

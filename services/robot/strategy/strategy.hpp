@@ -208,6 +208,8 @@ class Strategy {
   double ball_seen_time_ = 0, ball_usable_time_ = 0;
   StrategyOutput last_output_;
   double kick_commit_until_ = -1;  // s: until then a kick asked for is carried through
+  double freeing_until_ = -1;      // s: until then a trapped ball is walked out (free_ball_time)
+  double freeing_speed_ = 0;       // m/s, signed, the walk that frees it
   double kick_out_since_ = -1;     // s: since then the committed kick's ball is out of reach
   uint64_t committed_kick_calls_ = 0;
   PerceptFrame clean_frame_;  // the newest frame without its non-finite percepts

@@ -130,6 +130,42 @@ TEST(PredicatesTest, ClosestToTheBallAmongWhatIsKnown) {
   EXPECT_NE(s.text().find("closest_to_ball"), std::string::npos);
 }
 
+TEST(PredicatesTest, WhoIsClosestKeepsTheLastAnswerUntilAnotherIsNearerByTheMargin) {
+  WorldModel w = localised_at(0, 0);
+  w.ball = object(1.0, 0, 1.0, true);     // 1.0 m from me
+  w.partners = {player(1.95, 0)};         // 0.95 m from the ball
+  const Situation fresh = assess(w, {});  // no previous answer: the nearer one
+  EXPECT_TRUE(fresh.holds(Predicate::kPartnerClosest));
+
+  Situation mine;
+  mine.set(Predicate::kClosestToBall, true);
+  Situation s = assess(w, {}, &mine);  // I was the closest: 5 cm do not take it from me
+  EXPECT_TRUE(s.holds(Predicate::kClosestToBall));
+  EXPECT_FALSE(s.holds(Predicate::kPartnerClosest));
+
+  w.partners = {player(1.85, 0)};  // 0.85 m: nearer by more than the margin (0.1 m)
+  s = assess(w, {}, &mine);
+  EXPECT_FALSE(s.holds(Predicate::kClosestToBall));
+  EXPECT_TRUE(s.holds(Predicate::kPartnerClosest));
+
+  // the same the other way: a partner that was the closest stays so while I am 5 cm nearer
+  w.partners = {player(2.05, 0)};  // 1.05 m from the ball
+  s = assess(w, {}, &fresh);
+  EXPECT_TRUE(s.holds(Predicate::kPartnerClosest));
+  PredicateParams none;
+  none.closest_keep = 0;
+  EXPECT_TRUE(assess(w, none, &fresh).holds(Predicate::kClosestToBall));
+
+  // an opponent kept the closest, and exactly one of the three holds
+  Situation theirs;
+  theirs.set(Predicate::kOpponentClosest, true);
+  w.partners.clear();
+  w.opponents = {player(1.95, 0)};  // 0.95 m from the ball, I am at 1.0
+  s = assess(w, {}, &theirs);
+  EXPECT_TRUE(s.holds(Predicate::kOpponentClosest));
+  EXPECT_FALSE(s.holds(Predicate::kClosestToBall));
+}
+
 TEST(PredicatesTest, FromPerceptsSeeingIsFalseOutsideTheFieldOfView) {
   const model::FieldModel field = model::default_field_model();
   WorldModeller modeller(Team::kRed, field, {}, {}, 3);

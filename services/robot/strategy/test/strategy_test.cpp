@@ -226,6 +226,71 @@ TEST_F(StrategyTest, AJumpOfTheBallsBeliefDoesNotEndAKickAskedFor) {
   EXPECT_NE(last.motion.kind, MotionIntent::Kind::kStop) << "the ball has gone: played on";
 }
 
+TEST_F(StrategyTest, AWalkThatFreesATrappedBallGoesOnOnceItsBeliefLeavesTheTrunk) {
+  // the ball was last seen just in front, then vanished: it lies between the legs, and the
+  // robot walks back. The caged ball moves with it while its belief moves with the
+  // odometry and soon leaves the trunk's footprint; the walk goes on for free_ball_time,
+  // and a ball seen in front ends it at once
+  auto make = [&] {
+    return Strategy(
+        red2_, field_, ProgramKind::kLearning,
+        rules("rules:\n  - {name: play, if: {ball_distance: [0, 1]}, then: go_to_ball}\n"),
+        learning_);
+  };
+  Strategy s = make();
+  const BehaviourParams& bp = s.behaviours().params();
+  const Eigen::Vector2d camera(0.11, 0);
+  auto frame_of = [&](double t, std::optional<Eigen::Vector2d> ball) {
+    PerceptFrame f{t, {}};
+    if (ball) {
+      const Eigen::Vector2d d = *ball - camera;
+      f.objects.push_back(
+          Percept{PerceptLabel::kBall, 0, std::atan2(d.y(), d.x()), 0, d.norm(), 3000});
+    }
+    return f;
+  };
+  PerceptFrame f0 = frame_of(0.0, Eigen::Vector2d(0.12, 0.0));
+  s.update(StrategyInput{0.0, &f0, {}, 0, false, false});
+  double t = 0.1;
+  int backing = 0;
+  for (; t < bp.free_ball_time - 0.2; t += 0.1) {
+    PerceptFrame f = frame_of(t, std::nullopt);
+    StrategyInput in{t, &f, {}, 0, false, false};
+    in.odometry.dx = -bp.free_ball_speed * 0.1;  // walked back: the belief moves ahead
+    const StrategyOutput out = s.update(in);
+    ASSERT_EQ(out.motion.kind, MotionIntent::Kind::kWalk) << "t " << t;
+    EXPECT_LT(out.motion.speed, 0) << "t " << t;
+    backing += s.behaviours().free_trapped_ball(s.world()) ? 0 : 1;
+  }
+  EXPECT_GT(backing, 10) << "the belief left the footprint early; the walk went on";
+  EXPECT_GE(s.trapped_ball_calls(), 30u);
+  // after free_ball_time the role plays again
+  for (; t < bp.free_ball_time + 0.5; t += 0.1) {
+    PerceptFrame f = frame_of(t, std::nullopt);
+    s.update(StrategyInput{t, &f, {}, 0, false, false});
+  }
+  PerceptFrame late = frame_of(t, std::nullopt);
+  const StrategyOutput after = s.update(StrategyInput{t, &late, {}, 0, false, false});
+  EXPECT_FALSE(after.motion.kind == MotionIntent::Kind::kWalk && after.motion.speed < 0 &&
+               after.head.tilt == bp.tilt_min)
+      << "the freeing walk ended";
+
+  // the ball seen in front, out of the footprint, ends the walk at once
+  Strategy u = make();
+  PerceptFrame g0 = frame_of(0.0, Eigen::Vector2d(0.12, 0.0));
+  u.update(StrategyInput{0.0, &g0, {}, 0, false, false});
+  for (double time = 0.1; time < 1.0; time += 0.1) {
+    PerceptFrame g = frame_of(time, std::nullopt);
+    StrategyInput in{time, &g, {}, 0, false, false};
+    in.odometry.dx = -bp.free_ball_speed * 0.1;
+    ASSERT_LT(u.update(in).motion.speed, 0);
+  }
+  const uint64_t calls = u.trapped_ball_calls();
+  PerceptFrame seen = frame_of(1.0, Eigen::Vector2d(0.3, 0.0));
+  u.update(StrategyInput{1.0, &seen, {}, 0, false, false});
+  EXPECT_EQ(u.trapped_ball_calls(), calls) << "a ball seen 0.3 m ahead is free";
+}
+
 TEST_F(StrategyTest, GivesUpItsPlanWithinOneDecisionWhenTheBallAppears) {
   Strategy s(red2_, field_, ProgramKind::kLearning, two_rules(), learning_);
   for (int i = 0; i < 30; ++i) s.update(StrategyInput{i * 0.01, nullptr, {}, 0, false, false});
