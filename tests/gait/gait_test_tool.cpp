@@ -242,6 +242,12 @@ int main(int argc, char** argv) {
               << " s does not divide the 10 ms tick\n";
     return 2;
   }
+  if (o.ball_under && (o.gait == "kick" || !o.standup.empty())) {
+    std::cerr << "quadsoccer-gait-test: --ball-under goes with a walking gait (forward, "
+                 "backward, turns, rotations), not with "
+              << (o.standup.empty() ? "--gait kick" : "--standup") << "\n";
+    return 2;
+  }
   try {
     const model::RobotModel robot = model::load_robot_model(o.robot_file);
     if (!o.standup.empty()) return print_standups(o, robot);
