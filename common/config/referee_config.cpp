@@ -54,7 +54,7 @@ const Schema<RefereeConfig>& referee_schema() {
         .number("goal_reset_pause_s", &R::goal_reset_pause_s, "s", 0, kHour,
                 "after a goal, before the kick-off reset")
         .number("ball_stuck_s", &R::ball_stuck_s, "s", 0, kHour,
-                "an untouched ball is dropped at the centre after this; 0 = off")
+                "an untouched ball is dropped at the nearest free neutral spot after this; 0 = off")
         .number("fallen_reset_s", &R::fallen_reset_s, "s", 0, kHour,
                 "a fallen robot is put back standing after this; 0 = off (robots get up)")
         .number("lost_after_s", &R::lost_after_s, "s", 0.1, kHour,

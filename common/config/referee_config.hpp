@@ -17,7 +17,7 @@ struct RefereeConfig {
   double halftime_s = 10.0;         // s, pause between two halves
   double kickoff_pause_s = 2.0;     // s, robots stand in formation before play starts
   double goal_reset_pause_s = 3.0;  // s, after a goal, before the kick-off reset
-  double ball_stuck_s = 15.0;       // s, untouched ball is dropped at the centre; 0 = off
+  double ball_stuck_s = 15.0;       // s, untouched ball dropped at a neutral spot; 0 = off
   double fallen_reset_s = 0.0;      // s, fallen robot put back standing; 0 = off
   double lost_after_s = 2.0;        // s, without a valid joint command a robot is lost
   double touch_debounce_s = 0.2;    // s, without contact before a robot's touch counts anew

@@ -1,5 +1,6 @@
 #include "common/model/field_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -192,6 +193,12 @@ const Schema<FieldModel>& field_schema() {
               return b;
             },
             "the six beacons; default: corners and halfway line, pink above on the +y side");
+    Schema<NeutralSpots> spots(
+        "where the referee drops a ball nobody plays: the free one of these nearest the ball");
+    spots
+        .number("x", &NeutralSpots::x, "m", 0.0, 25.0,
+                "the four spots' distance from the halfway line; x = y = 0: the centre spot only")
+        .number("y", &NeutralSpots::y, "m", 0.0, 25.0, "their distance from the long axis");
     Schema<F> s("a field file");
     s.text("name", &F::name, "identifier used in logs")
         .section("carpet", carpet)
@@ -200,6 +207,7 @@ const Schema<FieldModel>& field_schema() {
         .section("beacons", beacons)
         .section("ball", &F::ball, ball_schema())
         .section("lighting", &F::lighting, lighting_schema())
+        .section("neutral_spots", &F::neutral_spots, spots)
         .section("colours", colours_schema());
     return s;
   }();
@@ -288,9 +296,32 @@ void FieldModel::validate(const std::string& f) const {
     invalid(f, "lighting.specular", num(lighting.specular), "must lie in [0, 1]");
   if (lighting.noise_sigma < 0)
     invalid(f, "lighting.noise_sigma", num(lighting.noise_sigma), "must be >= 0");
+  // neutral spots: on the carpet, clear of the walls by a ball
+  if (neutral_spots.x > 0.5 * length - 2 * ball.radius)
+    invalid(f, "neutral_spots.x", num(neutral_spots.x),
+            "must keep a ball's width from the goal line (< " +
+                num(0.5 * length - 2 * ball.radius) + ")");
+  if (neutral_spots.y > 0.5 * width - 2 * ball.radius)
+    invalid(f, "neutral_spots.y", num(neutral_spots.y),
+            "must keep a ball's width from the side wall (< " + num(0.5 * width - 2 * ball.radius) +
+                ")");
   for (const auto& [name, rgb] : default_colours())
     if (!colours.count(name))
       invalid(f, "colours." + name, "missing", "every named colour is needed");
+}
+
+std::vector<Eigen::Vector2d> FieldModel::drop_spots() const {
+  std::vector<Eigen::Vector2d> spots{Eigen::Vector2d::Zero()};
+  const double x = neutral_spots.x, y = neutral_spots.y;
+  if (x == 0 && y == 0) return spots;
+  for (const double sx : {x, -x})
+    for (const double sy : {y, -y}) {
+      const Eigen::Vector2d spot(sx, sy);
+      // a spot on an axis (x or y 0) is listed once
+      if (std::none_of(spots.begin(), spots.end(), [&](const auto& s) { return s == spot; }))
+        spots.push_back(spot);
+    }
+  return spots;
 }
 
 FieldModel default_field_model() {

@@ -56,6 +56,16 @@ struct Ball {
   double restitution = 0.6;        // coefficient of restitution off walls
 };
 
+// Where the referee drops a ball nobody plays (the walled RoboCup leagues' "neutral spots",
+// marked on the carpet): the centre spot and, unless x and y are both 0, the four spots
+// (+-x, +-y). The referee takes the free one nearest the ball; a robot told of the drop
+// believes the ball at the spot nearest where it believed it.
+struct NeutralSpots {
+  double x = 0.7;   // m, from the halfway line (a quarter of the default carpet's length);
+                    // x = y = 0: the centre spot only
+  double y = 0.45;  // m, from the long axis (a quarter of its width)
+};
+
 struct FieldModel {
   std::string name = "legged-1998";
   double length = 2.8;              // m, carpet along x (goal line to goal line)
@@ -73,6 +83,7 @@ struct FieldModel {
   std::array<Goal, 2> goals;  // [0] yellow at -length/2, [1] blue at +length/2
   Lighting lighting;
   Ball ball;
+  NeutralSpots neutral_spots;
   std::map<std::string, Rgb> colours = default_colours();  // by name, see colour()
   std::string file;                                        // where it was loaded from
 
@@ -81,6 +92,9 @@ struct FieldModel {
   Rgb colour(const std::string& name) const;
   // Total height of a beacon (base plus both bands), m.
   double beacon_top() const { return beacon_base_height + 2 * beacon_band_height; }
+  // The centre spot first, then (x, y), (x, -y), (-x, y), (-x, -y) of neutral_spots (a spot
+  // listed once if x or y is 0).
+  std::vector<Eigen::Vector2d> drop_spots() const;
   // Throws config::ConfigError naming the file, the field and the value when inconsistent.
   void validate(const std::string& file) const;
 };

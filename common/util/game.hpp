@@ -27,7 +27,7 @@ enum class EventKind : uint8_t {
   kRobotReset,  // robot put back on its feet by the referee
   kRobotLost,   // robot process silent; its body went limp
   kRobotJoined,
-  kBallReset,  // ball stuck, dropped back at the centre
+  kBallReset,  // ball stuck (dropped at a neutral spot) or its state lost
   kKickoff,
   kHalftime,
   kMatchEnd,

@@ -40,6 +40,11 @@ ball:
   rolling_friction: 0.02       # 1, rolling resistance: deceleration on the carpet = this * g
   restitution: 0.6             # 1, outgoing / incoming normal speed off walls and robots
 
+neutral_spots:                 # where the referee drops a ball nobody played for ball_stuck_s: the free
+                               # one nearest where it lay, of the centre spot and (+-x, +-y)
+  x: 1.15                      # m, from the halfway line (a quarter of the length); x = y = 0: centre only
+  y: 0.75                      # m, from the long axis (a quarter of the width)
+
 lighting:
   kind: overhead               # one light above the centre spot: no strong shadows or highlights
   ambient: 0.35                # 1, fraction of full brightness with no direct light

@@ -35,6 +35,11 @@ ball:
   rolling_friction: 0.02       # 1, rolling resistance: deceleration on the carpet = this * g
   restitution: 0.6             # 1, outgoing / incoming normal speed off walls and robots
 
+neutral_spots:                 # where the referee drops a ball nobody played for ball_stuck_s: the free
+                               # one nearest where it lay, of the centre spot and (+-x, +-y)
+  x: 0.7                       # m, from the halfway line (a quarter of the length); x = y = 0: centre only
+  y: 0.45                      # m, from the long axis (a quarter of the width)
+
 lighting:
   kind: spotlights             # four oblique spotlights: shadows and saturating highlights
   ambient: 0.25                # 1, fraction of full brightness with no direct light

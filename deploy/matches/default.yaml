@@ -32,7 +32,7 @@ camera:
   width: 176           # px
   height: 144          # px
 referee:
-  ball_stuck_s: 15     # s untouched before the ball is dropped at the centre
+  ball_stuck_s: 15     # s untouched before the ball is dropped at a neutral spot
   fallen_reset_s: 0    # s lying before the referee puts a robot back; 0 = never
   lost_after_s: 2      # s without commands before a robot is reported lost (lockstep: simulated
                        # s, i.e. 200 missed ticks; real time: wall s)

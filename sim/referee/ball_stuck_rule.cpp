@@ -51,4 +51,16 @@ Eigen::Vector2d free_ball_spot(const std::vector<Eigen::Vector2d>& robots, doubl
   return centre;
 }
 
+Eigen::Vector2d drop_spot(const Eigen::Vector2d& ball, const std::vector<Eigen::Vector2d>& spots,
+                          const std::vector<Eigen::Vector2d>& robots, double clearance,
+                          double length, double width, double margin) {
+  const Eigen::Vector2d at = ball.allFinite() ? ball : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d* best = nullptr;
+  for (const auto& spot : spots)
+    if (is_free(spot, robots, clearance) &&
+        (!best || (spot - at).squaredNorm() < (*best - at).squaredNorm()))
+      best = &spot;
+  return best ? *best : free_ball_spot(robots, clearance, length, width, margin);
+}
+
 }  // namespace qs::referee

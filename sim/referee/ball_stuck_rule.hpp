@@ -1,9 +1,9 @@
-// BallStuckRule: drops a ball nobody plays back at the centre.
+// BallStuckRule: drops a ball nobody plays back at a neutral spot.
 //
 // Reads: the time of each touch, and when the ball is put in play. Parameter: stuck_s
 // (s; 0 switches the rule off). Provides: true at the first tick at which no robot has
 // touched the ball for stuck_s since the later of its last touch and its last placement;
-// the referee then raises BALL_RESET and drops the ball at free_ball_spot().
+// the referee then raises BALL_RESET and drops the ball at drop_spot().
 //
 // "Stuck" is deliberately only "untouched": a ball trapped still against a wall and a
 // ball rolling slowly between idle robots are both out of play.
@@ -38,5 +38,13 @@ class BallStuckRule {
 // Ball centre height is the caller's (ball radius).
 Eigen::Vector2d free_ball_spot(const std::vector<Eigen::Vector2d>& robots, double clearance,
                                double length, double width, double margin);
+
+// Where to drop a ball nobody played, lying at `ball`: the spot of `spots` (the field's
+// neutral spots) nearest it that no robot's trunk centre is within `clearance` of (the
+// first listed among equally near ones); free_ball_spot() when every spot is taken. A
+// ball whose position is not finite counts as lying at the centre spot.
+Eigen::Vector2d drop_spot(const Eigen::Vector2d& ball, const std::vector<Eigen::Vector2d>& spots,
+                          const std::vector<Eigen::Vector2d>& robots, double clearance,
+                          double length, double width, double margin);
 
 }  // namespace qs::referee

@@ -46,6 +46,7 @@ Referee::Referee(const RefereeConfig& config, const model::FieldModel& field,
       length_(field.length),
       width_(field.width),
       ball_radius_(field.ball.radius),
+      drop_spots_(field.drop_spots()),
       formation_(field, formation),
       goal_(field),
       touch_(config.touch_debounce_s),
@@ -186,7 +187,8 @@ void Referee::step_phase(const WorldSnapshot& world, RefereeActions& out) {
         }
       } else if (stuck_.update(time)) {
         const auto last = touch_.last_toucher();
-        const Eigen::Vector2d spot = place_ball_free(world, out);
+        const Eigen::Vector2d lay = world.ball_position.head<2>();
+        const Eigen::Vector2d spot = place_ball_free(world, out, &lay);
         emit(out, EventKind::kBallReset, last ? last->team : Team::kRed, std::nullopt,
              format("ball untouched for %.1f s; dropped at (%.2f, %.2f)", config_.ball_stuck_s,
                     spot.x(), spot.y()));
@@ -257,12 +259,15 @@ void Referee::enter_kickoff(const WorldSnapshot& world, Team team, const std::st
        format("%s: %s kicks off, %s", why.c_str(), team_name(team), score_text().c_str()));
 }
 
-Eigen::Vector2d Referee::place_ball_free(const WorldSnapshot& world, RefereeActions& out) {
+Eigen::Vector2d Referee::place_ball_free(const WorldSnapshot& world, RefereeActions& out,
+                                         const Eigen::Vector2d* near) {
   std::vector<Eigen::Vector2d> robots;
   for (const auto& r : world.robots) robots.push_back(r.trunk_position.head<2>());
   const double clearance = formation_.params().robot_radius + ball_radius_ + 0.01;
+  const double margin = formation_.params().wall_margin;
   const Eigen::Vector2d spot =
-      free_ball_spot(robots, clearance, length_, width_, formation_.params().wall_margin);
+      near ? drop_spot(*near, drop_spots_, robots, clearance, length_, width_, margin)
+           : free_ball_spot(robots, clearance, length_, width_, margin);
   out.ball = BallPlacement{Eigen::Vector3d(spot.x(), spot.y(), ball_radius_)};
   stuck_.restart(time_);
   return spot;

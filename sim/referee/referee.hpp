@@ -98,8 +98,11 @@ class Referee {
   void end_half(RefereeActions& out);
   void enter_kickoff(const WorldSnapshot& world, Team team, const std::string& why,
                      RefereeActions& out);
-  // Drops the ball at free_ball_spot() and restarts the stuck rule; returns the spot.
-  Eigen::Vector2d place_ball_free(const WorldSnapshot& world, RefereeActions& out);
+  // Drops the ball and restarts the stuck rule; returns the spot. With `near` (a ball
+  // nobody played, where it lay) at drop_spot() among the field's neutral spots, else (a
+  // ball whose state is lost) at free_ball_spot().
+  Eigen::Vector2d place_ball_free(const WorldSnapshot& world, RefereeActions& out,
+                                  const Eigen::Vector2d* near = nullptr);
   void emit(RefereeActions& out, EventKind kind, Team team, std::optional<RobotKey> robot,
             std::string detail);
   Team kickoff_of_half(int half) const;
@@ -109,6 +112,7 @@ class Referee {
   double length_;
   double width_;
   double ball_radius_;
+  std::vector<Eigen::Vector2d> drop_spots_;  // m, the field's neutral spots, centre first
   KickoffFormation formation_;
   GoalRule goal_;
   BallTouchRule touch_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -62,7 +63,32 @@ TEST(FieldModel, DefaultFileMatchesTheCodeDefaults) {
   for (const auto& [name, rgb] : d.colours) {
     EXPECT_DOUBLE_EQ(f.colour(name).g, rgb.g) << name;
   }
+  EXPECT_DOUBLE_EQ(f.neutral_spots.x, d.neutral_spots.x);
+  EXPECT_DOUBLE_EQ(f.neutral_spots.y, d.neutral_spots.y);
   d.validate("defaults");
+}
+
+TEST(FieldModel, NeutralSpotsAreTheCentreAndFourMore) {
+  const FieldModel d = qs::model::default_field_model();
+  const std::vector<Eigen::Vector2d> spots = d.drop_spots();
+  ASSERT_EQ(spots.size(), 5u);
+  EXPECT_EQ(spots[0], Eigen::Vector2d::Zero());
+  for (const Eigen::Vector2d& s : {Eigen::Vector2d(0.7, 0.45), Eigen::Vector2d(0.7, -0.45),
+                                   Eigen::Vector2d(-0.7, 0.45), Eigen::Vector2d(-0.7, -0.45)})
+    EXPECT_NE(std::find(spots.begin(), spots.end(), s), spots.end()) << s.transpose();
+  // x = y = 0: the centre only; a spot on an axis is listed once
+  auto path = write_tmp("spots0.yaml", "neutral_spots:\n  x: 0\n  y: 0\n");
+  EXPECT_EQ(qs::model::load_field_model(path).drop_spots().size(), 1u);
+  path = write_tmp("spots_axis.yaml", "neutral_spots:\n  x: 0.9\n  y: 0\n");
+  EXPECT_EQ(qs::model::load_field_model(path).drop_spots().size(), 3u);
+  // a spot must leave a ball's width to the wall
+  path = write_tmp("spots_wall.yaml", "neutral_spots:\n  x: 1.36\n");
+  EXPECT_EQ(
+      error_of([&] { qs::model::load_field_model(path); }),
+      path + ": neutral_spots.x = 1.36: must keep a ball's width from the goal line (< 1.32)");
+  path = write_tmp("spots_neg.yaml", "neutral_spots:\n  y: -0.4\n");
+  EXPECT_NE(error_of([&] { qs::model::load_field_model(path); }).find("neutral_spots.y"),
+            std::string::npos);
 }
 
 TEST(FieldModel, SixUniqueBeaconsAtTheEdge) {

@@ -294,8 +294,8 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
   const double misaim = bearing_of(u);  // the aim direction against the body axis
   // patience: a robot at the ball that has not kicked within patience_delay takes a looser
   // aim, growing to loose_aim. At the crawl's pace the way round a ball to a precise aim
-  // takes many seconds, a ball nobody kicks for 15 s is dropped back at the centre (all its
-  // progress lost), and a looser kick still goes on toward the aim
+  // takes many seconds, a ball nobody kicks for 15 s is dropped back at a neutral spot (most
+  // of its progress lost), and a looser kick still goes on toward the aim
   if (ball.norm() > params_.patience_distance || world.time - patience_seen_ > 0.5)
     near_ball_since_ = world.time;
   patience_seen_ = world.time;

@@ -117,6 +117,7 @@ Strategy::Strategy(const RobotKey& robot, const model::FieldModel& field, Progra
       params_(params),
       field_length_(field.length),
       field_width_(field.width),
+      drop_spots_(field.drop_spots()),
       X_FieldHome_(params.X_FieldHome ? *params.X_FieldHome : default_home(robot, field)),
       modeller_(robot.team, field, params.world, params.localisation, mix_seed(params.seed, robot)),
       behaviours_(robot.team, field, X_FieldHome_, params.behaviour),
@@ -149,9 +150,16 @@ void Strategy::on_kickoff() {
 }
 
 void Strategy::on_ball_reset() {
-  // the referee drops it at the centre spot, or at the free point nearest it: a few
-  // centimetres off at most, which the first sight of it corrects
-  modeller_.place_ball({0, 0}, params_.reset_ball_certainty, modeller_.model().time);
+  // the referee drops it at the free neutral spot nearest where it lay: the one nearest the
+  // belief, unless a robot stood on it (then the first sight of the ball corrects it)
+  const WorldModel& w = modeller_.model();
+  Eigen::Vector2d spot = drop_spots_.front();
+  if (w.ball.known) {
+    const Eigen::Vector2d believed = w.to_field(w.ball.p_Body);
+    for (const auto& s : drop_spots_)
+      if ((s - believed).squaredNorm() < (spot - believed).squaredNorm()) spot = s;
+  }
+  modeller_.place_ball(spot, params_.reset_ball_certainty, w.time);
 }
 
 const WorldModel& Strategy::world() const { return modeller_.model(); }

@@ -82,7 +82,7 @@ struct StrategyParams {
   double glance_ball_distance = 0.25;  // m, no glance while the ball is closer
   // kick-off: the pose prior is the own half with headings this close to the attacked goal's
   double kickoff_heading_spread = 0.8;  // rad
-  // a ball the referee dropped back is believed at the centre spot this certainly
+  // a ball the referee dropped back is believed at its neutral spot this certainly
   double reset_ball_certainty = 0.9;
   // collision avoidance (the paper's collision alert): stop walking while a player is too close,
   // unless the ball is closer than this
@@ -118,7 +118,9 @@ class Strategy {
   // facing the attacked goal (also done at construction), and the remembered ball, goals,
   // beacons and players are forgotten.
   void on_kickoff();
-  // The referee dropped the ball back (at the centre spot, or the free point nearest it).
+  // The referee dropped a ball nobody played at the free neutral spot nearest it (the
+  // field's drop_spots()): the ball is believed at the spot nearest its belief (the centre
+  // spot if none).
   void on_ball_reset();
 
   // the decision
@@ -187,7 +189,8 @@ class Strategy {
   ProgramKind program_;
   config::LearningConfig learning_config_;
   StrategyParams params_;
-  double field_length_, field_width_;  // m
+  double field_length_, field_width_;        // m
+  std::vector<Eigen::Vector2d> drop_spots_;  // m, where the referee drops a ball, centre first
   Pose2 X_FieldHome_;
   WorldModeller modeller_;
   std::optional<RuleSet> rules_;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace qs::referee {
 namespace {
 
@@ -57,6 +59,41 @@ TEST(FreeBallSpot, CentreWhenNothingIsFree) {
   for (int i = -5; i <= 5; ++i)
     for (int j = -5; j <= 5; ++j) robots.push_back({0.1 * i, 0.1 * j});
   EXPECT_EQ(free_ball_spot(robots, 0.15, 1.0, 1.0, 0.1), Eigen::Vector2d::Zero());
+}
+
+// the default field's neutral spots: the centre, then (+-0.7, +-0.45)
+const std::vector<Eigen::Vector2d> kSpots = {
+    {0, 0}, {0.7, 0.45}, {0.7, -0.45}, {-0.7, 0.45}, {-0.7, -0.45}};
+
+TEST(DropSpot, TheNeutralSpotNearestTheBall) {
+  const std::vector<Eigen::Vector2d> robots = {{1.0, 0.5}, {-0.3, 0.2}};
+  // a ball in blue's corner stays in blue's half, on its side of the long axis
+  EXPECT_EQ(drop_spot({1.3, -0.8}, kSpots, robots, 0.15, 2.8, 1.8, 0.15),
+            Eigen::Vector2d(0.7, -0.45));
+  EXPECT_EQ(drop_spot({-1.2, 0.85}, kSpots, robots, 0.15, 2.8, 1.8, 0.15),
+            Eigen::Vector2d(-0.7, 0.45));
+  // near the halfway line the centre spot is nearest
+  EXPECT_EQ(drop_spot({0.1, 0.3}, kSpots, robots, 0.15, 2.8, 1.8, 0.15), Eigen::Vector2d::Zero());
+}
+
+TEST(DropSpot, ATakenSpotPassesToTheNextNearest) {
+  // a robot stands on the nearest spot: the next nearest free one
+  const std::vector<Eigen::Vector2d> robots = {{0.72, -0.44}};
+  EXPECT_EQ(drop_spot({1.3, -0.8}, kSpots, robots, 0.15, 2.8, 1.8, 0.15),
+            Eigen::Vector2d(0.7, 0.45));
+  // every spot taken: the free point nearest the centre, clear of every robot
+  std::vector<Eigen::Vector2d> all = kSpots;
+  const auto spot = drop_spot({1.3, -0.8}, kSpots, all, 0.15, 2.8, 1.8, 0.15);
+  for (const auto& r : all) EXPECT_GE((spot - r).norm(), 0.15 - 1e-9);
+  EXPECT_NEAR(spot.norm(), 0.15, 1e-9);
+}
+
+TEST(DropSpot, TheCentreOnlyAndABallLost) {
+  const std::vector<Eigen::Vector2d> centre = {{0, 0}};
+  EXPECT_EQ(drop_spot({1.3, -0.8}, centre, {}, 0.15, 2.8, 1.8, 0.15), Eigen::Vector2d::Zero());
+  // a ball whose position is not finite counts as lying at the centre spot
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(drop_spot({nan, 0.3}, kSpots, {}, 0.15, 2.8, 1.8, 0.15), Eigen::Vector2d::Zero());
 }
 
 }  // namespace

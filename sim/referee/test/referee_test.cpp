@@ -27,7 +27,9 @@ RefereeConfig short_match() {
 // A 3 v 3 match driven tick by tick; the referee's placements are applied to the world
 // the way the bridge would.
 struct Match {
-  explicit Match(const RefereeConfig& config) : referee(config, model::default_field_model()) {
+  explicit Match(const RefereeConfig& config,
+                 const model::FieldModel& field = model::default_field_model())
+      : referee(config, field) {
     for (const Team team : {Team::kRed, Team::kBlue})
       for (int n = 1; n <= 3; ++n) {
         RobotSnapshot r;
@@ -175,7 +177,7 @@ TEST(Referee, GoalCountedOnceWhileTheBallSitsInTheGoal) {
   EXPECT_EQ(m.of_kind(EventKind::kGoal).size(), 1u);
   EXPECT_EQ(m.referee.state().score_blue, 1);
   EXPECT_EQ(m.referee.state().phase, GamePhase::kPlaying);
-  m.step();  // the reset puts the ball back at the centre
+  m.step();  // the reset puts the ball back at the centre (its state was lost)
   EXPECT_EQ(m.referee.state().phase, GamePhase::kKickoff);
   EXPECT_EQ(m.world.ball_position, Eigen::Vector3d(0, 0, 0.04));
   EXPECT_EQ(m.events.back().team, Team::kRed);
@@ -268,7 +270,7 @@ TEST(Referee, GoalOnTheLastTickOfAHalfCounts) {
   EXPECT_EQ(kinds.back(), EventKind::kHalftime);
 }
 
-TEST(Referee, StuckBallDroppedAtTheCentreAfterExactlyTheConfiguredTime) {
+TEST(Referee, StuckBallDroppedAtTheNearestNeutralSpotAfterExactlyTheConfiguredTime) {
   Match m(short_match());
   m.step_until(GamePhase::kPlaying);
   const double play_from = m.world.time;
@@ -283,13 +285,31 @@ TEST(Referee, StuckBallDroppedAtTheCentreAfterExactlyTheConfiguredTime) {
   EXPECT_NEAR(reset.time - touched_at, 5.0, 1e-9);
   EXPECT_EQ(reset.team, Team::kBlue);
   ASSERT_TRUE(m.last.ball);
+  // lying in blue's half on the -y side: the neutral spot there
+  EXPECT_EQ(m.last.ball->position, Eigen::Vector3d(0.7, -0.45, 0.04));
+  EXPECT_NE(reset.detail.find("dropped at (0.70, -0.45)"), std::string::npos) << reset.detail;
+}
+
+TEST(Referee, StuckBallAtTheCentreWithoutNeutralSpots) {
+  model::FieldModel field = model::default_field_model();
+  field.neutral_spots = {0, 0};
+  Match m(short_match(), field);
+  m.step_until(GamePhase::kPlaying);
+  m.world.ball_position = {0.9, -0.7, 0.04};
+  while (m.of_kind(EventKind::kBallReset).empty()) m.step();
+  ASSERT_TRUE(m.last.ball);
   EXPECT_EQ(m.last.ball->position, Eigen::Vector3d(0, 0, 0.04));
 }
 
 TEST(Referee, StuckBallAvoidsARobotOnTheCentreSpot) {
   Match m(short_match());
   m.step_until(GamePhase::kPlaying);
-  m.robot(Team::kRed, 2).trunk_position = {0.0, 0.0, 0.08};
+  // a robot on every neutral spot: the free point nearest the centre
+  m.robot(Team::kRed, 1).trunk_position = {0.0, 0.0, 0.08};
+  m.robot(Team::kRed, 2).trunk_position = {0.7, 0.45, 0.08};
+  m.robot(Team::kRed, 3).trunk_position = {0.7, -0.45, 0.08};
+  m.robot(Team::kBlue, 1).trunk_position = {-0.7, 0.45, 0.08};
+  m.robot(Team::kBlue, 2).trunk_position = {-0.7, -0.45, 0.08};
   while (m.of_kind(EventKind::kBallReset).empty()) m.step();
   ASSERT_TRUE(m.last.ball);
   EXPECT_GE(m.last.ball->position.head<2>().norm(), 0.15 - 1e-9);

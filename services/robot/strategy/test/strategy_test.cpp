@@ -437,6 +437,41 @@ TEST_F(StrategyTest, KickOffForgetsTheBallAndPutsThePosePriorInTheOwnHalf) {
   EXPECT_GT(std::abs(s.pose_estimate().theta), 2.0) << "facing the yellow goal";
 }
 
+TEST_F(StrategyTest, ABallDroppedBackIsBelievedAtTheNeutralSpotNearestItsBelief) {
+  Strategy s(RobotKey{Team::kBlue, 3}, field_, ProgramKind::kFixed, "", learning_);
+  const auto believed = [&] { return s.world().to_field(s.world().ball.p_Body); };
+  // nothing known of the ball: the centre spot
+  s.on_ball_reset();
+  ASSERT_TRUE(s.world().ball.known);
+  EXPECT_LT(believed().norm(), 1e-9);
+  // a ball seen: the spot nearest where it is believed (looked for off the centre spot)
+  Eigen::Vector2d seen = Eigen::Vector2d::Zero(), nearest = Eigen::Vector2d::Zero();
+  double t = 0;
+  for (const double azimuth : {0.6, -0.6})
+    for (const double distance : {0.3, 0.6, 1.0}) {
+      if (nearest.norm() > 0) break;
+      t += 0.01;
+      PerceptFrame f{0, {Percept{PerceptLabel::kBall, 0, azimuth, 0, distance, 100}}};
+      s.update(StrategyInput{t, &f, {}, 0, false, false});
+      seen = believed();
+      for (const auto& spot : field_.drop_spots())
+        if ((spot - seen).norm() < (nearest - seen).norm()) nearest = spot;
+    }
+  ASSERT_GT(nearest.norm(), 0.5) << "blue/3 sees the ball near a spot off the centre";
+  s.on_ball_reset();
+  EXPECT_LT((believed() - nearest).norm(), 1e-9) << seen.transpose();
+  EXPECT_NEAR(s.world().ball.certainty, StrategyParams{}.reset_ball_certainty, 1e-9);
+  // a field without neutral spots: always the centre
+  model::FieldModel centre_only = field_;
+  centre_only.neutral_spots = {0, 0};
+  Strategy c(RobotKey{Team::kBlue, 3}, centre_only, ProgramKind::kFixed, "", learning_);
+  PerceptFrame f{0, {Percept{PerceptLabel::kBall, 0, 0.6, 0, 0.3, 100}}};
+  c.update(StrategyInput{0, &f, {}, 0, false, false});
+  ASSERT_GT(c.world().to_field(c.world().ball.p_Body).norm(), 0.3);
+  c.on_ball_reset();
+  EXPECT_LT(c.world().to_field(c.world().ball.p_Body).norm(), 1e-9);
+}
+
 TEST_F(StrategyTest, DefaultHomeFollowsTheFormation) {
   const Pose2 red1 = default_home(RobotKey{Team::kRed, 1}, field_);
   EXPECT_NEAR(red1.x, -1.25, 1e-12);
