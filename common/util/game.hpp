@@ -65,4 +65,15 @@ const char* role_name(size_t role);
 // The role of a rule-file name; nullopt for another text ("none" is not a role to pick).
 std::optional<Role> parse_role(const std::string& name);
 
+// Where the referee put the ball, as the detail of a BALL_RESET event ends: "dropped at
+// (x, y)", m in the field frame, two decimals. The robots read it back (the referee's
+// announcement on the game partition, as a human referee points at the spot).
+struct BallDrop {
+  double x = 0, y = 0;  // m, field frame
+};
+std::string ball_drop_text(const BallDrop& at);
+// The spot named in an event's detail; nullopt when the detail names none, or names one
+// that is not a finite point within 100 m of the centre (a sample from the network).
+std::optional<BallDrop> parse_ball_drop(const std::string& detail);
+
 }  // namespace qs

@@ -148,7 +148,7 @@ void Referee::apply_ball_sanity(const WorldSnapshot& world, RefereeActions& out)
   const auto last = touch_.last_toucher();
   const Eigen::Vector2d spot = place_ball_free(world, out);
   emit(out, EventKind::kBallReset, last ? last->team : Team::kRed, std::nullopt,
-       format("ball state not finite; dropped at (%.2f, %.2f)", spot.x(), spot.y()));
+       "ball state not finite; " + ball_drop_text({spot.x(), spot.y()}));
 }
 
 void Referee::step_phase(const WorldSnapshot& world, RefereeActions& out) {
@@ -190,8 +190,8 @@ void Referee::step_phase(const WorldSnapshot& world, RefereeActions& out) {
         const Eigen::Vector2d lay = world.ball_position.head<2>();
         const Eigen::Vector2d spot = place_ball_free(world, out, &lay);
         emit(out, EventKind::kBallReset, last ? last->team : Team::kRed, std::nullopt,
-             format("ball untouched for %.1f s; dropped at (%.2f, %.2f)", config_.ball_stuck_s,
-                    spot.x(), spot.y()));
+             format("ball untouched for %.1f s; ", config_.ball_stuck_s) +
+                 ball_drop_text({spot.x(), spot.y()}));
       }
       break;
     case GamePhase::kHalftime:

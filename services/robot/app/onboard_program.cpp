@@ -285,7 +285,11 @@ TickOutput OnboardProgram::act(const qs_msg_BodySensors& sensors, const qs_msg_G
 
 void OnboardProgram::on_event(const qs_msg_RefereeEvent& e) {
   if (e.kind == qs_msg_EVENT_KICKOFF) strategy_.on_kickoff();
-  if (e.kind == qs_msg_EVENT_BALL_RESET) strategy_.on_ball_reset();
+  if (e.kind == qs_msg_EVENT_BALL_RESET) {
+    // the detail is a bounded char array from the network: read at most its size
+    const auto at = parse_ball_drop(std::string(e.detail, strnlen(e.detail, sizeof e.detail)));
+    strategy_.on_ball_reset(at ? std::optional<Eigen::Vector2d>({at->x, at->y}) : std::nullopt);
+  }
   if (e.kind == qs_msg_EVENT_GOAL && e.has_robot && dds::names(e.robot, key_) &&
       e.team == dds::to_msg(key_.team))
     scored_ = true;

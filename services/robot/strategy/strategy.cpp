@@ -149,12 +149,15 @@ void Strategy::on_kickoff() {
   modeller_.forget_objects();
 }
 
-void Strategy::on_ball_reset() {
-  // the referee drops it at the free neutral spot nearest where it lay: the one nearest the
-  // belief, unless a robot stood on it (then the first sight of the ball corrects it)
+void Strategy::on_ball_reset(std::optional<Eigen::Vector2d> announced) {
+  // the referee drops it at the free neutral spot nearest where it lay: without the spot
+  // announced, the one nearest the belief (wrong if a robot stood on it, until the first
+  // sight of the ball corrects it)
   const WorldModel& w = modeller_.model();
   Eigen::Vector2d spot = drop_spots_.front();
-  if (w.ball.known) {
+  if (announced && announced->allFinite()) {
+    spot = *announced;
+  } else if (w.ball.known) {
     const Eigen::Vector2d believed = w.to_field(w.ball.p_Body);
     for (const auto& s : drop_spots_)
       if ((s - believed).squaredNorm() < (spot - believed).squaredNorm()) spot = s;

@@ -118,10 +118,11 @@ class Strategy {
   // facing the attacked goal (also done at construction), and the remembered ball, goals,
   // beacons and players are forgotten.
   void on_kickoff();
-  // The referee dropped a ball nobody played at the free neutral spot nearest it (the
-  // field's drop_spots()): the ball is believed at the spot nearest its belief (the centre
-  // spot if none).
-  void on_ball_reset();
+  // The referee dropped the ball at `spot` (m, field frame; from the event's detail,
+  // parse_ball_drop()). Without it (an event that names none): a ball nobody played goes to
+  // the free neutral spot nearest it (the field's drop_spots()), so the ball is believed at
+  // the spot nearest its belief (the centre spot if none).
+  void on_ball_reset(std::optional<Eigen::Vector2d> spot = std::nullopt);
 
   // the decision
   Role role() const { return role_; }

@@ -288,6 +288,24 @@ TEST(Referee, StuckBallDroppedAtTheNearestNeutralSpotAfterExactlyTheConfiguredTi
   // lying in blue's half on the -y side: the neutral spot there
   EXPECT_EQ(m.last.ball->position, Eigen::Vector3d(0.7, -0.45, 0.04));
   EXPECT_NE(reset.detail.find("dropped at (0.70, -0.45)"), std::string::npos) << reset.detail;
+  // the robots read the spot back from the detail
+  const auto read = parse_ball_drop(reset.detail);
+  ASSERT_TRUE(read) << reset.detail;
+  EXPECT_DOUBLE_EQ(read->x, 0.7);
+  EXPECT_DOUBLE_EQ(read->y, -0.45);
+}
+
+TEST(BallDropText, ReadsBackWhatItWritesAndRefusesAnythingElse) {
+  const auto read = parse_ball_drop("ball untouched for 15.0 s; " + ball_drop_text({-0.7, 0.45}));
+  ASSERT_TRUE(read);
+  EXPECT_DOUBLE_EQ(read->x, -0.7);
+  EXPECT_DOUBLE_EQ(read->y, 0.45);
+  EXPECT_EQ(ball_drop_text({0.004, -1.236}), "dropped at (0.00, -1.24)");
+  for (const char* bad : {"", "ball untouched for 15.0 s", "dropped at (", "dropped at (0.7, ",
+                          "dropped at (0.7, 0.45", "dropped at (0.7; 0.45)", "dropped at (x, 1)",
+                          "dropped at (nan, 0)", "dropped at (0, inf)", "dropped at (1e300, 0)",
+                          "dropped at (150, 0)"})
+    EXPECT_FALSE(parse_ball_drop(bad)) << bad;
 }
 
 TEST(Referee, StuckBallAtTheCentreWithoutNeutralSpots) {

@@ -437,7 +437,7 @@ TEST_F(StrategyTest, KickOffForgetsTheBallAndPutsThePosePriorInTheOwnHalf) {
   EXPECT_GT(std::abs(s.pose_estimate().theta), 2.0) << "facing the yellow goal";
 }
 
-TEST_F(StrategyTest, ABallDroppedBackIsBelievedAtTheNeutralSpotNearestItsBelief) {
+TEST_F(StrategyTest, ABallDroppedBackIsBelievedWhereAnnouncedElseAtTheSpotNearestItsBelief) {
   Strategy s(RobotKey{Team::kBlue, 3}, field_, ProgramKind::kFixed, "", learning_);
   const auto believed = [&] { return s.world().to_field(s.world().ball.p_Body); };
   // nothing known of the ball: the centre spot
@@ -461,6 +461,9 @@ TEST_F(StrategyTest, ABallDroppedBackIsBelievedAtTheNeutralSpotNearestItsBelief)
   s.on_ball_reset();
   EXPECT_LT((believed() - nearest).norm(), 1e-9) << seen.transpose();
   EXPECT_NEAR(s.world().ball.certainty, StrategyParams{}.reset_ball_certainty, 1e-9);
+  // the spot the referee announced wins over the belief
+  s.on_ball_reset(Eigen::Vector2d(-0.7, -0.45));
+  EXPECT_LT((believed() - Eigen::Vector2d(-0.7, -0.45)).norm(), 1e-9);
   // a field without neutral spots: always the centre
   model::FieldModel centre_only = field_;
   centre_only.neutral_spots = {0, 0};
