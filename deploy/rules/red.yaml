@@ -2,7 +2,8 @@
 # initial_weight and learns during play (C per ball touch, B per goal, decay epsilon per
 # 200 ms cycle for the rules that did not fire; C, B, epsilon come from the match file).
 # Selection: the triggered rule with the highest weight; equal weights go to the rule
-# written first, so the order below is the priority before anything is learned.
+# written first, so the order below is the priority before anything is learned
+# (`selection: proportional` draws a triggered rule in proportion to its weight instead).
 # Predicates, intervals (m) and roles: docs/strategy.md.
 initial_weight: 500      # as in the paper
 default_role: search     # when no rule triggers

@@ -188,6 +188,27 @@ class ExperimentJobs(Base):
         self.assertIn("already merged", twice.stderr)
 
 
+class ExperimentSelection(Base):
+    def test_the_selection_key_plays_every_series_with_a_copy_of_the_rules_that_sets_it(self):
+        exp = tiny(self.dir, C="[150]", games=1, extra="selection: proportional\n")
+        r = run(exp)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        series = os.path.join(self.dir, "out", "series", "C150-r1")
+        with open(os.path.join(series, "match.yaml")) as f:
+            match = f.read()
+        rules = os.path.join(series, "rules-red.yaml")
+        self.assertIn(f"rules: {rules}", match)
+        with open(rules) as f:
+            text = f.read()
+        self.assertIn("selection: proportional", text)
+        self.assertIn("closest_free_kicker", text)  # the rules themselves, copied
+        db = os.path.join(self.dir, "out", "results.db")
+        self.assertEqual(rows(db, "SELECT value FROM experiment WHERE key='selection'"), [('"proportional"',)])
+        md = os.path.join(self.dir, "report.md")
+        self.assertEqual(run("--report", db, "--out", md).returncode, 0)
+        self.assertIn("rule selection proportional", open(md).read())
+
+
 class ExperimentBadInput(Base):
     def check_refused(self, text, *needles, args=()):
         path = os.path.join(self.dir, "bad.yaml")
@@ -208,6 +229,7 @@ class ExperimentBadInput(Base):
         self.check_refused("match: nowhere.yaml\n", "key 'match' = 'nowhere.yaml': no such file")
         self.check_refused("C: [1, 2, 3]\nreplicates: 50\ndomain_first: 100\n", "need domains up to 249")
         self.check_refused("a: [\n", "bad.yaml:2: malformed YAML")
+        self.check_refused("selection: best\n", "key 'selection' = 'best': must be highest or proportional")
         self.check_refused("games: 2\n", "--jobs 0: must lie in [1, 64]", args=("--jobs", "0"))
         self.check_refused("games: 2\n", "unrecognized arguments: --bogus", args=("--bogus",))
         self.check_refused("games: 2\n", "is not a series", args=("--series", "C7-r1"))

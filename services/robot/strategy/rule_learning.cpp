@@ -18,6 +18,7 @@ LearningParams LearningParams::from(const config::LearningConfig& match, const R
   p.epsilon = match.epsilon;
   p.initial_weight = rules.initial_weight;
   p.fire = rules.fire;
+  p.selection = rules.selection;
   return p;
 }
 
@@ -38,13 +39,36 @@ int select_rule(std::span<const double> weights, const std::vector<bool>& trigge
   return best;
 }
 
+int draw_rule(std::span<const double> weights, const std::vector<bool>& triggered, double u) {
+  QS_CHECK(weights.size() == triggered.size());
+  double total = 0;
+  int last = -1;
+  for (size_t i = 0; i < weights.size(); ++i)
+    if (triggered[i]) total += weights[i], last = static_cast<int>(i);
+  if (last < 0) return -1;
+  double left = u * total;
+  for (size_t i = 0; i < weights.size(); ++i) {
+    if (!triggered[i]) continue;
+    if (left < weights[i]) return static_cast<int>(i);
+    left -= weights[i];
+  }
+  return last;  // u * total rounded up to the total
+}
+
 RuleLearner::RuleLearner(size_t rule_count, const LearningParams& params)
-    : params_(params), weights_(rule_count, params.initial_weight) {
+    : params_(params), weights_(rule_count, params.initial_weight), rng_(params.seed) {
   params_.validate();
 }
 
 int RuleLearner::cycle(const std::vector<bool>& triggered) {
-  selected_ = select_rule(weights_, triggered);
+  if (params_.selection == SelectionPolicy::kHighest) {
+    selected_ = select_rule(weights_, triggered);
+  } else if (selected_ < 0 || triggered != last_triggered_) {
+    // a new situation: draw afresh; the same one keeps its rule (a draw every cycle would
+    // switch the role, and with it the robot's target, five times a second)
+    selected_ = draw_rule(weights_, triggered, rng_.uniform());
+  }
+  last_triggered_ = triggered;
   const double keep = 1.0 - params_.epsilon;
   for (size_t i = 0; i < weights_.size(); ++i) {
     const bool fired =

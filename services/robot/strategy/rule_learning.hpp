@@ -1,8 +1,11 @@
 // Rule selection and the learning of rule weights (the paper's "bucket brigade").
 //
-// Selection policy: among the rules whose condition holds ("triggered"), the one with the
-// highest weight is selected; equal weights go to the rule earlier in the file. With no
-// rule triggered, none is selected (the caller plays RuleSet::default_role).
+// Selection policy (RuleSet::selection): among the rules whose condition holds
+// ("triggered"), the one with the highest weight is selected; equal weights go to the rule
+// earlier in the file. Or (kProportional) a triggered rule is drawn with probability in
+// proportion to its weight, from a seeded stream, whenever the triggered set differs from
+// the last cycle's; an unchanged set keeps its rule. With no rule triggered, none is
+// selected (the caller plays RuleSet::default_role).
 // Learning, per 200 ms cycle: every rule that did not fire decays, P <- (1 - epsilon) P;
 // "fired" is read as FireReading (default: selected this cycle). A ball touch adds C to
 // the selected rule; a goal adds B to the rule that was selected at the robot's last touch
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include "common/config/match_config.hpp"
+#include "services/robot/strategy/geometry.hpp"
 #include "services/robot/strategy/rule_set.hpp"
 
 namespace qs::strategy {
@@ -33,6 +37,8 @@ struct LearningParams {
   double epsilon = 0.003;  // decay per cycle of the rules that did not fire
   double initial_weight = 500;
   FireReading fire = FireReading::kSelected;
+  SelectionPolicy selection = SelectionPolicy::kHighest;
+  uint64_t seed = 1;  // the draws of SelectionPolicy::kProportional
 
   // C, B, epsilon from the match; the initial weight and the fire reading from the rules.
   static LearningParams from(const config::LearningConfig& match, const RuleSet& rules);
@@ -42,6 +48,9 @@ struct LearningParams {
 
 // The selection policy above; -1 when nothing is triggered. Sizes must agree.
 int select_rule(std::span<const double> weights, const std::vector<bool>& triggered);
+// SelectionPolicy::kProportional: rule i of the triggered ones with probability w_i / sum w,
+// u uniform in [0, 1); -1 when nothing is triggered. Sizes must agree.
+int draw_rule(std::span<const double> weights, const std::vector<bool>& triggered, double u);
 
 class RuleLearner {
  public:
@@ -66,6 +75,8 @@ class RuleLearner {
   std::vector<double> weights_;
   int selected_ = -1;
   int credited_ = -1;
+  Rng rng_;
+  std::vector<bool> last_triggered_;
 };
 
 struct LearnedWeights {

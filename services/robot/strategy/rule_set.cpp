@@ -296,7 +296,13 @@ const config::Schema<RuleSet>& rule_set_schema() {
     role_key(s, "default_role", &RuleSet::default_role, "the role when no rule holds");
     s.choice("fire", &RuleSet::fire,
              {{FireReading::kSelected, "selected"}, {FireReading::kTriggered, "triggered"}},
-             "which rule a touch or goal rewards: the one selected, or every one that held")
+             "which rules count as fired and escape the cycle's decay: the one selected, or "
+             "every one that held")
+        .choice("selection", &RuleSet::selection,
+                {{SelectionPolicy::kHighest, "highest"},
+                 {SelectionPolicy::kProportional, "proportional"}},
+                "how a rule is chosen among those that hold: the highest weight, or a draw "
+                "with probability proportional to weight whenever the set that holds changes")
         .list<Rule>(
             "rules", &RuleSet::rules, rule_schema(), 1, [](size_t) { return Rule{}; },
             "the rules, in order (at most 64)");

@@ -7,6 +7,7 @@
 //   default_role: search     # optional: the role when no rule's condition holds
 //   fire: selected           # optional: selected | triggered, which rules count as fired
 //                            # and so escape the decay (see docs/strategy.md)
+//   selection: highest       # optional: highest | proportional (a weighted draw)
 //   rules:                   # 1..64 rules, in priority order for ties
 //     - name: kick_to_goal   # unique, [a-z0-9_]+, the key of the rule's learned weight
 //       if: {all: [see_ball, {ball_distance: [0, 0.35]}, see_opponent_goal]}
@@ -63,6 +64,12 @@ enum class FireReading {
   kTriggered,  // every rule whose condition held fired
 };
 
+// How the rule is chosen among the triggered ones (docs/strategy.md, "Selection policy").
+enum class SelectionPolicy {
+  kHighest,       // the highest weight; equal weights go to the rule earlier in the file
+  kProportional,  // drawn with probability proportional to weight, when the triggered set changes
+};
+
 struct Rule {
   std::string name;
   Condition condition;
@@ -77,6 +84,7 @@ struct RuleSet {
   double initial_weight = 500;
   Role default_role = Role::kSearch;
   FireReading fire = FireReading::kSelected;
+  SelectionPolicy selection = SelectionPolicy::kHighest;
   std::vector<Rule> rules;
 
   // The index of a rule by name, -1 if none.

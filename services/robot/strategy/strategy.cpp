@@ -132,7 +132,11 @@ Strategy::Strategy(const RobotKey& robot, const model::FieldModel& field, Progra
   role_times_.assign(kRoleCount + (params_.team ? params_.team->role_count() : 0), 0.0);
   if (program_ == ProgramKind::kLearning) {
     rules_ = load_rule_set(rule_file, params_.team.get());
-    learner_.emplace(rules_->rules.size(), LearningParams::from(learning, *rules_));
+    LearningParams lp = LearningParams::from(learning, *rules_);
+    // the proportional selection's draws: one stream per robot and seed, apart from the
+    // localiser's
+    lp.seed = mix_seed(params.seed, robot) ^ 0x5e1ec7ed5e1ec7edULL;
+    learner_.emplace(rules_->rules.size(), lp);
     rule_selections_.assign(rules_->rules.size(), 0);
   }
   on_kickoff();

@@ -7,6 +7,7 @@ every figure is the mean over replicates with a 95 % interval (Student t). Reads
 results file; writes the report and its PNGs. Costs about a second (matplotlib)."""
 
 import datetime
+import json
 import math
 import os
 import sqlite3
@@ -112,6 +113,7 @@ def _what_was_run(d: Data) -> list:
         f"- Experiment `{desc.get('name', '?')}`: match file `{desc.get('match', '?')}`"
         f"{'' if desc.get('duration', 'null') == 'null' else ', ' + desc['duration'] + ' s per game'}"
         f"{_teams(desc)}; B = {desc.get('B')}, epsilon = {desc.get('epsilon')} per 200 ms; "
+        f"{_selection(desc)}"
         f"{desc.get('games')} games per series planned, {len(d.replicates)} replicate(s) per C.",
         f"- Games in this file: {len(d.games)} ({per_c}); seeds {_ranges(seeds)}; "
         f"{sum(played) / max(1, len(played)):.0f} s of play per game on average.",
@@ -132,6 +134,12 @@ def _stretches(intervals):
         else:
             out.append((a, b, 1))
     return out
+
+
+def _selection(desc: dict) -> str:
+    """The rule selection the experiment set, if it set one."""
+    value = json.loads(desc.get("selection", "null"))
+    return "" if value is None else f"rule selection {value} (docs/strategy.md); "
 
 
 def _teams(desc):
@@ -246,6 +254,10 @@ def _same_course(d: Data) -> list:
             same = [x["digest"] is not None and x["digest"] == y["digest"] for x, y in pairs]
             first = next((x["game"] for (x, _), s in zip(pairs, same) if not s), None)
             lines.append(f"| {a:g} | {b:g} | {len(pairs)} | {sum(same)} | {first if first else '-'} |")
+    if json.loads(d.description.get("selection", "null")) != "proportional":
+        lines += ["", "Under the highest-weight selection a different C changes a selection only near a threshold "
+                  "that few comparisons reach; `selection: proportional` in the experiment file makes every draw "
+                  "depend on C (docs/strategy.md, \"Selection policy\")."]
     return lines + [""]
 
 

@@ -161,4 +161,5 @@ def describe_pairs(exp) -> dict:
     """The facts that make two results files the same experiment."""
     return {"name": exp.name, "B": f"{exp.B:g}", "epsilon": f"{exp.epsilon:g}", "games": str(exp.games),
             "match": exp.match, "duration": json.dumps(exp.duration), "red": json.dumps(exp.red),
-            "blue": json.dumps(exp.blue), "first_seed": str(exp.first_seed)}
+            "blue": json.dumps(exp.blue), "first_seed": str(exp.first_seed),
+            "selection": json.dumps(exp.selection)}

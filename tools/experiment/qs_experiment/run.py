@@ -67,6 +67,20 @@ def series_match(exp: Experiment, s: Series, weights_dir: str) -> dict:
         n = getattr(exp, team)
         if n is not None:
             m.setdefault("teams", {}).setdefault(team, {})["numbers"] = list(range(1, n + 1))
+    if exp.selection is not None:
+        # each learning team's rule file, copied beside the series' match with the selection set
+        for team, t in (m.get("teams") or {}).items():
+            if (t or {}).get("program") != "learning" or not t.get("rules"):
+                continue
+            with open(data_path(t["rules"])) as f:
+                rules = yaml.safe_load(f)
+            rules["selection"] = exp.selection
+            path = os.path.join(os.path.dirname(weights_dir), f"rules-{team}.yaml")
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            with open(path, "w") as f:
+                f.write(f"# {t['rules']} with selection: {exp.selection} (experiment {exp.name})\n")
+                yaml.safe_dump(rules, f, sort_keys=False)
+            t["rules"] = os.path.abspath(path)
     return m
 
 

@@ -19,6 +19,9 @@ class ExperimentError(Exception):
     """A bad experiment file or flag: one line, exit code 2."""
 
 
+SELECTIONS = ("highest", "proportional")  # the rule files' selection policies (docs/strategy.md)
+
+
 @dataclass
 class Key:
     name: str
@@ -30,6 +33,8 @@ class Key:
     doc: str = ""
 
     def range_text(self) -> str:
+        if self.kind == "choice":
+            return ", ".join(SELECTIONS)
         if self.kind in ("integer", "number", "numbers", "integer_or_match"):
             return f"[{self.lo:g}, {self.hi:g}]"
         if self.kind == "flag":
@@ -58,6 +63,8 @@ KEYS = [
     Key("domain_first", "integer", "", 100, 0, MAX_DOMAIN,
         doc="DDS domain of the first series; series k plays on domain_first + k"),
     Key("jobs", "integer", "", 2, 1, 64, doc="series played at once (--jobs overrides)"),
+    Key("selection", "choice", "", None, doc="the learning team's rule selection, highest or proportional "
+        "(a draw in proportion to weight); absent: the rule file's"),
     Key("keep_recordings", "flag", "", True, doc="keep each game's SQLite recording (else the game is played unrecorded)"),
     Key("out", "text", "", "", doc="folder of the results, weights and game outputs; \"\": logs/experiments/<name>"),
 ]
@@ -81,6 +88,7 @@ class Experiment:
     domain_first: int = 100
     jobs: int = 2
     keep_recordings: bool = True
+    selection: Optional[str] = None
     out: str = ""
 
     def out_dir(self) -> str:
@@ -127,6 +135,10 @@ def _value(path, node, k: Key):
         return _number(path, node, k.name, k.lo, k.hi, True)
     if k.kind == "number":
         return _number(path, node, k.name, k.lo, k.hi, False)
+    if k.kind == "choice":
+        if not isinstance(node, yaml.ScalarNode) or node.value not in SELECTIONS:
+            _fail(path, node, k.name, "must be " + " or ".join(SELECTIONS))
+        return node.value
     if k.kind == "flag":
         if not isinstance(node, yaml.ScalarNode) or node.value not in ("true", "false"):
             _fail(path, node, k.name, "must be true or false")
@@ -226,5 +238,7 @@ def key_rows():
         if isinstance(v, bool):
             return "true" if v else "false"
         return f'"{v}"' if isinstance(v, str) else f"{v:g}"
-    return [(k.name, k.kind.replace("integer_or_match", "integer"), k.unit, shown(k.default), k.range_text(), k.doc)
+    return [(k.name, k.kind.replace("integer_or_match", "integer").replace("choice", "text"), k.unit,
+             "the rule file's" if k.kind == "choice" and k.default is None else shown(k.default),
+             k.range_text(), k.doc)
             for k in KEYS]

@@ -113,6 +113,81 @@ TEST(RuleSelectionTest, HighestTriggeredWeightWinsTiesGoToTheEarlierRule) {
   EXPECT_EQ(select_rule(equal, {false, true, true, true}), 1);  // before learning: file order
 }
 
+TEST(RuleSelectionTest, AProportionalDrawPicksEachTriggeredRuleInShareOfItsWeight) {
+  const std::vector<double> w = {100, 300, 600, 1000};
+  const std::vector<bool> t = {true, true, true, false};  // 1000 is not triggered
+  // the triggered weights cut [0, 1) at 0.1 and 0.4
+  EXPECT_EQ(draw_rule(w, t, 0.0), 0);
+  EXPECT_EQ(draw_rule(w, t, 0.0999), 0);
+  EXPECT_EQ(draw_rule(w, t, 0.1001), 1);
+  EXPECT_EQ(draw_rule(w, t, 0.3999), 1);
+  EXPECT_EQ(draw_rule(w, t, 0.4001), 2);
+  EXPECT_EQ(draw_rule(w, t, 0.9999999), 2);
+  EXPECT_EQ(draw_rule(w, {false, false, false, false}, 0.5), -1);
+  // over many seeded draws the shares follow the weights
+  Rng rng(7);
+  std::vector<int> count(4, 0);
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) ++count[draw_rule(w, t, rng.uniform())];
+  EXPECT_NEAR(count[0] / double(n), 0.1, 0.005);
+  EXPECT_NEAR(count[1] / double(n), 0.3, 0.005);
+  EXPECT_NEAR(count[2] / double(n), 0.6, 0.005);
+  EXPECT_EQ(count[3], 0);
+}
+
+TEST(RuleLearningTest, AProportionalLearnerDrawsWhenTheSituationChangesAndIsSeeded) {
+  LearningParams p = params();
+  p.selection = SelectionPolicy::kProportional;
+  p.seed = 42;
+  const std::vector<bool> a = {true, true, true, false}, b = {true, false, true, true};
+  auto run = [&](uint64_t seed) {
+    p.seed = seed;
+    RuleLearner learner(4, p);
+    std::vector<int> picks;
+    int changes_within_a_situation = 0;
+    for (int situation = 0; situation < 200; ++situation) {
+      const std::vector<bool>& t = situation % 2 ? b : a;
+      const int first = learner.cycle(t);
+      EXPECT_TRUE(first >= 0 && t[first]);
+      for (int k = 0; k < 4; ++k) changes_within_a_situation += learner.cycle(t) != first;
+      picks.push_back(first);
+    }
+    EXPECT_EQ(changes_within_a_situation, 0);  // the same situation keeps its rule
+    return picks;
+  };
+  const std::vector<int> one = run(42), again = run(42), other = run(43);
+  EXPECT_EQ(one, again);  // one seed, one sequence of draws
+  EXPECT_NE(one, other);
+  // every triggered rule is drawn sometimes: the draws spread over the conflict set
+  std::vector<int> seen(4, 0);
+  for (int r : one) ++seen[r];
+  for (int r = 0; r < 4; ++r) EXPECT_GT(seen[r], 0) << "rule " << r;
+}
+
+TEST(RuleLearningTest, UnderTheProportionalPolicyCChangesTheDraws) {
+  // the same situations and touches at two values of C: the rewarded rule takes a larger
+  // share of the draws at the larger C (under the highest weight C changes no selection)
+  auto share_of_rewarded = [](double C) {
+    LearningParams p = params(C, 0.0);  // no decay: only the touches move the weights
+    p.selection = SelectionPolicy::kProportional;
+    p.seed = 5;
+    RuleLearner learner(2, p);
+    const std::vector<bool> both = {true, true}, none = {false, false};
+    int zero = 0, draws = 0;
+    for (int i = 0; i < 400; ++i) {
+      learner.cycle(none);  // a change of situation between draws
+      const int s = learner.cycle(both);
+      ++draws;
+      zero += s == 0;
+      if (s == 0 && i % 10 == 0) learner.on_touch();  // rule 0 earns the touches
+    }
+    return zero / double(draws);
+  };
+  const double low = share_of_rewarded(30), high = share_of_rewarded(300);
+  EXPECT_GT(low, 0.5);
+  EXPECT_GT(high, low + 0.05) << "C 30: " << low << ", C 300: " << high;
+}
+
 TEST(RuleLearningTest, ParamsComeFromTheMatchAndTheRules) {
   config::LearningConfig match;
   match.C = 90;
@@ -121,12 +196,14 @@ TEST(RuleLearningTest, ParamsComeFromTheMatchAndTheRules) {
   RuleSet rules;
   rules.initial_weight = 400;
   rules.fire = FireReading::kTriggered;
+  rules.selection = SelectionPolicy::kProportional;
   const LearningParams p = LearningParams::from(match, rules);
   EXPECT_EQ(p.C, 90);
   EXPECT_EQ(p.B, 2500);
   EXPECT_EQ(p.epsilon, 0.01);
   EXPECT_EQ(p.initial_weight, 400);
   EXPECT_EQ(p.fire, FireReading::kTriggered);
+  EXPECT_EQ(p.selection, SelectionPolicy::kProportional);
   LearningParams bad = p;
   bad.epsilon = 1.5;
   try {

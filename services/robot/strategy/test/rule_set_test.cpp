@@ -95,11 +95,15 @@ rules:
 
 TEST_F(RuleFileTest, TopLevelSettings) {
   const RuleSet set =
-      load_rule_set(write("initial_weight: 250\ndefault_role: withdraw\nfire: triggered\nrules:\n"
+      load_rule_set(write("initial_weight: 250\ndefault_role: withdraw\nfire: triggered\n"
+                          "selection: proportional\nrules:\n"
                           "  - {name: a, if: see_ball, then: goalie}\n"));
   EXPECT_EQ(set.initial_weight, 250);
   EXPECT_EQ(set.default_role, Role::kWithdraw);
   EXPECT_EQ(set.fire, FireReading::kTriggered);
+  EXPECT_EQ(set.selection, SelectionPolicy::kProportional);
+  EXPECT_EQ(load_rule_set(write("rules: [{name: a, if: see_ball, then: kicker}]\n")).selection,
+            SelectionPolicy::kHighest);
 }
 
 TEST_F(RuleFileTest, ErrorsNameFileLineKeyAndValue) {
@@ -159,8 +163,11 @@ TEST_F(RuleFileTest, ErrorsNameFileLineKeyAndValue) {
                 "search, withdraw, interceptor, goalie)");
   EXPECT_EQ(error("fire: always\nrules: [{name: a, if: see_ball, then: kicker}]\n"),
             f + ":1: key 'fire' = 'always': must be selected or triggered");
-  EXPECT_EQ(error("rulez: []\n"),
-            f + ":1: unknown key 'rulez' (known: initial_weight, default_role, fire, rules)");
+  EXPECT_EQ(error("selection: best\nrules: [{name: a, if: see_ball, then: kicker}]\n"),
+            f + ":1: key 'selection' = 'best': must be highest or proportional");
+  EXPECT_EQ(
+      error("rulez: []\n"),
+      f + ":1: unknown key 'rulez' (known: initial_weight, default_role, fire, selection, rules)");
   EXPECT_NE(
       error("rules: [{name: a, if: [see_ball, then: kicker}]\n").find(f + ":1: malformed YAML"),
       std::string::npos);
