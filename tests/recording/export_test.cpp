@@ -385,12 +385,17 @@ TEST(Export, BadInputIsOneLineAndExitTwo) {
 TEST(MatchReport, ReadsTheRecordedMatchAndReportsEveryRobot) {
   const std::string script =
       test_support::source_dir() + "/services/robot/strategy/tools/match_report.py";
-  const auto r = run({"/usr/bin/python3", script, rectest::recorded_match_path(), "--events"}, 60s,
-                     test_support::ChildOptions::stderr_apart());
+  const auto r =
+      run({"/usr/bin/python3", script, rectest::recorded_match_path(), "--events", "--kicks"}, 60s,
+          test_support::ChildOptions::stderr_apart());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("truth samples"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("goals red "), std::string::npos) << r.out;
   for (const char* robot : {"red/1", "red/2", "blue/1"})
     EXPECT_NE(r.out.find(std::string("  ") + robot), std::string::npos) << robot << "\n" << r.out;
   EXPECT_NE(r.out.find("loc err m p50"), std::string::npos) << r.out;
+  // --kicks: the kicks read from the statuses, judged on the ground truth, totals per team
+  EXPECT_NE(r.out.find("kicks (ground truth)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nred: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nblue: "), std::string::npos) << r.out;
 }

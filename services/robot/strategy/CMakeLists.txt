@@ -43,6 +43,11 @@ add_executable(strategy_bench tools/strategy_bench.cpp test/synthetic_world.cpp)
 target_link_libraries(strategy_bench PRIVATE qs_strategy)
 target_compile_options(strategy_bench PRIVATE ${QS_WARNINGS})
 
+# match_report.py's kick analysis on made-up ground truth (the Debian interpreter)
+find_program(QS_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME MatchReportKicks COMMAND ${QS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/match_report_test.py)
+set_tests_properties(MatchReportKicks PROPERTIES LABELS unit TIMEOUT 60)
+
 # offline replay of a match's localisation traces against its recorded ground truth
 
 # qs_team_api: what a team library compiles against (team_api.hpp; cmake/QuadsoccerTeam.cmake)

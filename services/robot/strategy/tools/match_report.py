@@ -2,7 +2,13 @@
 """Play figures from a match recording (docs/recording.md): per robot the ball touches,
 role shares, time with the ball in view, localisation error; per game the goals.
 
-    services/robot/strategy/tools/match_report.py LOG.db [--trace DIR]
+    services/robot/strategy/tools/match_report.py LOG.db [--trace DIR] [--events] [--kicks]
+
+With --kicks, every kick from the ground truth: where the ball lay, how fast it left, where
+its line met the goal line the kicker attacks, where it stopped, the first other robot it
+came near, and whether a goal followed; then per team how many went at the mouth, how many
+of those a robot stopped, how many went in (the default field's 2.8 m and 0.6 m mouth, or
+--field-length and --goal-width).
 
 Reads schema 4 recordings (compressed blocks, through the `zstd` tool) and older ones.
 Decodes the XCDR1 samples of qs_ground_truth, qs_robot_status, qs_vision_report and
@@ -135,6 +141,108 @@ def referee_event(blob):
     return EVENTS[kind] if kind < len(EVENTS) else str(kind), tick, t, team, robot if has_robot else None, detail
 
 
+GAIT_KICK = 7  # qs_msg_GaitMode (idl/perception.idl)
+STRIKE_SPEED = 0.2  # m/s: a kick that sent the ball off at least this fast struck it
+NEAR_ROBOT = 0.15  # m, ball centre to a robot's trunk centre: the ball came near that robot
+BALL_RADIUS = 0.04  # m
+TELEPORT_SPEED = 3.0  # m/s: faster than any kick; the referee put the ball somewhere else
+
+
+def kick_outcomes(truth, kicks, goal_ticks, half_length=1.4, goal_width=0.6):
+    """One dict per kick. truth: tick -> (t, (x, y, z) ball, {robot: (x, y, yaw, fallen)});
+    kicks: [(tick, robot)] of kick starts; goal_ticks: ticks of goals. The ball's speed comes
+    from the truth's positions over 0.05 s (of ticks: the match clock stands still in a pause);
+    its line is taken at its fastest within 3 s, a jump faster than TELEPORT_SPEED (the
+    referee placing the ball) ends what the kick did."""
+    ticks = sorted(truth)
+    if len(ticks) < 2:
+        return []
+    # the tick's length: the match clock stands still in the pauses, the ticks go on
+    steps = sorted((truth[b][0] - truth[a][0]) / (b - a) for a, b in zip(ticks, ticks[1:])
+                   if truth[b][0] > truth[a][0])
+    dt_tick = steps[len(steps) // 2] if steps else 0.01
+    lag = max(1, round(0.05 / dt_tick))
+    index = {k: i for i, k in enumerate(ticks)}
+    out = []
+    for tick, robot in kicks:
+        i0 = index.get(tick)
+        if i0 is None:
+            continue
+        attack = 1.0 if robot.startswith("red") else -1.0
+        ball0 = truth[tick][1]
+
+        def velocity(i):
+            ta, tb = ticks[max(i - lag, 0)], ticks[i]
+            a, b = truth[ta], truth[tb]
+            dt = (tb - ta) * dt_tick
+            return ((b[1][0] - a[1][0]) / dt, (b[1][1] - a[1][1]) / dt) if dt > 0 else (0.0, 0.0)
+
+        best, best_i = 0.0, i0
+        i = i0
+        while i < len(ticks) and (ticks[i] - tick) * dt_tick <= 3.0:
+            v = math.hypot(*velocity(i))
+            if v > TELEPORT_SPEED:
+                break  # dropped back or reset: what the kick did ends here
+            if v > best:
+                best, best_i = v, i
+            i += 1
+        k = {"t": truth[tick][0], "robot": robot, "ball": ball0[:2], "speed": best,
+             "goal_distance": math.hypot(attack * half_length - ball0[0], ball0[1]),
+             "cross": None, "end": ball0[:2], "met": None, "goal": False}
+        out.append(k)
+        if best < STRIKE_SPEED:
+            continue
+        vx, vy = velocity(best_i)
+        bx, by = truth[ticks[best_i]][1][:2]
+        if vx * attack > 1e-6:
+            k["cross"] = by + (attack * half_length - bx) / vx * vy
+        i = best_i
+        while i + 1 < len(ticks) and (ticks[i] - ticks[best_i]) * dt_tick < 10.0:
+            i += 1
+            ball, robots = truth[ticks[i]][1], truth[ticks[i]][2]
+            if k["met"] is None:
+                for name, (x, y, _, _) in sorted(robots.items()):
+                    if name != robot and math.hypot(x - ball[0], y - ball[1]) < NEAR_ROBOT:
+                        k["met"] = (name, ball[0], ball[1])
+                        break
+            v = math.hypot(*velocity(i))
+            if v > TELEPORT_SPEED:
+                i -= 1
+                break
+            if v < 0.02:
+                break
+        k["end"] = truth[ticks[i]][1][:2]
+        k["goal"] = any(tick < g <= ticks[i] + round(2.0 / dt_tick) for g in goal_ticks)
+        k["on_target"] = k["cross"] is not None and abs(k["cross"]) <= 0.5 * goal_width - BALL_RADIUS
+    return out
+
+
+def kick_report(outcomes):
+    lines = ["kicks (ground truth): t s, robot, ball at, to the goal m, speed m/s, meets the goal line at y, "
+             "stopped at, the first other robot it came within %.2f m of" % NEAR_ROBOT]
+    for k in outcomes:
+        line = "  %6.1f %-7s (%5.2f, %5.2f) %4.2f m  %4.2f m/s" % (k["t"], k["robot"], k["ball"][0], k["ball"][1],
+                                                            k["goal_distance"], k["speed"])
+        if k["speed"] < STRIKE_SPEED:
+            lines.append(line + "  did not strike the ball")
+            continue
+        line += "  y %s  stopped (%5.2f, %5.2f)" % ("%5.2f" % k["cross"] if k["cross"] is not None else "  -  ",
+                                                    k["end"][0], k["end"][1])
+        if k["met"]:
+            line += "  met %s at (%.2f, %.2f)" % k["met"]
+        lines.append(line + ("  GOAL" if k["goal"] else ""))
+    for team in TEAMS:
+        mine = [k for k in outcomes if k["robot"].startswith(team)]
+        struck = [k for k in mine if k["speed"] >= STRIKE_SPEED]
+        on = [k for k in struck if k.get("on_target")]
+        lines.append("%s: %d kicks, %d struck the ball, %d at the mouth (%d of them met a robot first, %d goals), "
+                     "%d wide, %d away from the goal; %d goals after a kick" %
+                     (team, len(mine), len(struck), len(on), sum(1 for k in on if k["met"]),
+                      sum(1 for k in on if k["goal"]), sum(1 for k in struck if k["cross"] is not None and not k.get("on_target")),
+                      sum(1 for k in struck if k["cross"] is None), sum(1 for k in struck if k["goal"])))
+    return lines
+
+
 def varints(buf, pos, n):
     out = []
     for _ in range(n):
@@ -219,6 +327,9 @@ def main():
     ap.add_argument("log")
     ap.add_argument("--trace", help="directory of the robots' decision traces")
     ap.add_argument("--events", action="store_true", help="print the goal and ball-reset events")
+    ap.add_argument("--kicks", action="store_true", help="every kick: where it went and what stopped it")
+    ap.add_argument("--field-length", type=float, default=2.8, help="m, goal line to goal line (--kicks)")
+    ap.add_argument("--goal-width", type=float, default=0.6, help="m, the mouth between the posts (--kicks)")
     a = ap.parse_args()
     db = sqlite3.connect(a.log)
 
@@ -233,6 +344,7 @@ def main():
     goals = {"red": 0, "blue": 0}
     ball_resets = 0
     events = []
+    goal_ticks = []
     seen_seq = set()
     for (blob,) in rows(db, "qs_referee_event"):
         ev = referee_event(blob)
@@ -245,6 +357,7 @@ def main():
             touches[robot] += 1
         elif kind == "goal":
             goals[team] += 1
+            goal_ticks.append(tick)
             events.append("  %6.1f s goal %s (%s) %s" % (t, team, robot, detail))
         elif kind == "ball_reset":
             ball_resets += 1
@@ -253,8 +366,12 @@ def main():
     # statuses: role shares from the last status, localisation error against the truth
     last_status = {}
     loc_err = defaultdict(list)
+    kicks = []
     for (blob,) in rows(db, "qs_robot_status"):
         s = robot_status(blob)
+        before = last_status.get(s["robot"])
+        if s["gait"] == GAIT_KICK and (before is None or before["gait"] != GAIT_KICK):
+            kicks.append((s["tick"], s["robot"]))
         last_status[s["robot"]] = s
         tr = truth.get(s["tick"])
         if tr and s["robot"] in tr[2] and s["sigma"] >= 0:
@@ -295,6 +412,8 @@ def main():
             line += "  roles " + " ".join(shares)
         print(line)
 
+    if a.kicks:
+        print("\n".join(kick_report(kick_outcomes(truth, kicks, goal_ticks, 0.5 * a.field_length, a.goal_width))))
     if a.trace:
         trace_report(a.trace, truth)
 
