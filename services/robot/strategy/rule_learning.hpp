@@ -40,7 +40,8 @@ struct LearningParams {
   SelectionPolicy selection = SelectionPolicy::kHighest;
   uint64_t seed = 1;  // the draws of SelectionPolicy::kProportional
 
-  // C, B, epsilon from the match; the initial weight and the fire reading from the rules.
+  // C, B, epsilon from the match; the initial weight, the fire reading and the selection from
+  // the rules (the seed is the caller's).
   static LearningParams from(const config::LearningConfig& match, const RuleSet& rules);
   // Throws std::invalid_argument naming the field, its value and the broken constraint.
   void validate() const;
