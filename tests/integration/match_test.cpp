@@ -57,8 +57,10 @@ TEST(LockstepMatch, SameSeedSameHashOtherSeedOtherHash) {
 }
 
 TEST(LockstepMatch, KilledRobotIsReportedLostAndTheMatchFinishes) {
+  // 20 s of play: an idle machine runs this 2 v 1 at 16 times real time, and a 6 s match was
+  // then over before the kill, 0.5 s of wall time after the kick-off
   const std::string match = write_match(
-      "kill", 2, 1, 6, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
+      "kill", 2, 1, 20, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
   const SummaryFile summary;
   ChildProcess sim("sim", summary.with({bin("quadsoccer-sim"), "--match", match}));
   ChildProcess red1("red1",
