@@ -86,8 +86,10 @@ TEST(LockstepMatch, KilledRobotIsReportedLostAndTheMatchFinishes) {
 
 // Every process restartable: a crashed robot process started again takes its body back.
 TEST(LockstepMatch, RestartedRobotRejoinsAndPlaysOn) {
+  // 30 s of play: the restarted process must join before the end, and without red/2 an idle
+  // machine plays this 2 v 1 at more than 16 times real time
   const std::string match = write_match(
-      "restart", 2, 1, 12, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
+      "restart", 2, 1, 30, 1, "referee:\n  lost_after_s: 1\ntiming:\n  tick_deadline: 0.2\n");
   const SummaryFile summary;
   ChildProcess sim("sim", summary.with({bin("quadsoccer-sim"), "--match", match}));
   ChildProcess red1("red1",
