@@ -9,6 +9,8 @@
 //   quadsoccer-gait-test --gait forward|backward|turn-left|turn-right|rotate-cw|rotate-ccw
 //       [--speed M/S] [--radius M] [--rate RAD/S] [--seconds S] [--runs N] [--seed S]
 //       [--push N_S] [--no-sway] [--transitions]
+//   quadsoccer-gait-test --gait orbit-cw|orbit-ccw [--pivot M] [--rate RAD/S] ...: a rotation
+//       about a point ahead (default 0.2 m ahead of G, at the fastest rate the legs allow)
 //   quadsoccer-gait-test --standup left|right|front|rear [--runs N]
 //   quadsoccer-gait-test --gait G --ball-under [--speed M/S] [--runs N]: a ball under the
 //       trunk; how long the gait takes to walk it out
@@ -123,19 +125,22 @@ Json commanded(const MotionRequest& target) {
           {"radius_m", turning ? Json(target.turn_radius) : Json(nullptr)},
           {"rotation_rate_dps", rotating ? Json(target.rotation_rate * 180 / M_PI *
                                                 (target.motion == M::kRotateCw ? -1 : 1))
-                                         : Json(nullptr)}};
+                                         : Json(nullptr)},
+          {"pivot_m", rotating ? Json(target.rotation_pivot) : Json(nullptr)}};
 }
 
 // a walking gait: speed, turning radius, rotation rate, falls, detector errors, delays
 int print_walks(const Options& o, const model::RobotModel& robot) {
   const MotionRequest target = request_for(o);
-  std::vector<double> speeds, radii, rates, delays;
+  std::vector<double> speeds, radii, rates, delays, nominal, drifts;
   int falls = 0, false_det = 0, missed_det = 0, runs_with_fall = 0;
   for (int r = 0; r < o.runs; ++r) {
     const RunResult res = run_walk(o, robot, r);
     speeds.push_back(res.speed);
     radii.push_back(res.radius);
     rates.push_back(res.rotation_rate * 180 / M_PI);
+    nominal.push_back(res.nominal_rate * 180 / M_PI);
+    drifts.push_back(res.centre_drift);
     falls += res.falls;
     runs_with_fall += res.falls > 0;
     false_det += res.false_detections;
@@ -150,9 +155,16 @@ int print_walks(const Options& o, const model::RobotModel& robot) {
               {"commanded", commanded(target)},
               {"speed_mps",
                {{"median", median(speeds)}, {"min", smallest(speeds)}, {"max", largest(speeds)}}}};
-  if (!out["commanded"]["radius_m"].is_null())
+  const bool orbit = target.rotation_pivot > 0;
+  if (!out["commanded"]["radius_m"].is_null() || orbit)
     out["turning_radius_m"] = {{"median", median(radii)}, {"runs", radii}};
   out["rotation_rate_dps"] = {{"median", median(rates)}};
+  if (orbit) {
+    // the rate the gait ran at after the stroke and servo limits, and how well the point it
+    // turned about stayed put (a ball there would stay in front)
+    out["gait_rotation_rate_dps"] = median(nominal);
+    out["centre_drift_m_per_rad"] = {{"median", median(drifts)}, {"max", largest(drifts)}};
+  }
   out["falls"] = falls;
   out["runs_with_a_fall"] = runs_with_fall;
   out["fall_detector"] = {{"false_detections", false_det}, {"missed", missed_det}};
@@ -196,11 +208,14 @@ int print_ball_under(const Options& o, const model::RobotModel& robot) {
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{"quadsoccer gait test: one robot in ODE on a motion request; figures as JSON"};
-  app.add_option("--gait", o.gait,
-                 "forward|backward|turn-left|turn-right|rotate-cw|rotate-ccw|kick");
+  app.add_option(
+      "--gait", o.gait,
+      "forward|backward|turn-left|turn-right|rotate-cw|rotate-ccw|orbit-cw|orbit-ccw|kick");
   app.add_option("--speed", o.speed, "m/s (default: the gait's default speed)");
   app.add_option("--radius", o.radius, "m, turning radius (turns)");
-  app.add_option("--rate", o.rate, "rad/s, rotation rate (rotations)");
+  app.add_option("--rate", o.rate, "rad/s, rotation rate (rotations; orbits: default the fastest)");
+  app.add_option("--pivot", o.pivot, "m, orbits: the centre's distance ahead of G (default 0.2)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--seconds", o.seconds, "simulated seconds per run")
       ->check(CLI::Range(4.0, 3600.0));
   app.add_option("--runs", o.runs, "runs, each with its own seed")->check(CLI::Range(1, 1000));

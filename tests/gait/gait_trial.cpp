@@ -76,10 +76,19 @@ MotionRequest request_for(const Options& o) {
     r.motion = MotionRequest::Motion::kRotateCw;
   else if (o.gait == "rotate-ccw")
     r.motion = MotionRequest::Motion::kRotateCcw;
+  else if (o.gait == "orbit-cw")
+    r.motion = MotionRequest::Motion::kRotateCw;
+  else if (o.gait == "orbit-ccw")
+    r.motion = MotionRequest::Motion::kRotateCcw;
   else
     throw std::invalid_argument(
         "unknown gait '" + o.gait +
-        "' (forward, backward, turn-left, turn-right, rotate-cw, rotate-ccw)");
+        "' (forward, backward, turn-left, turn-right, rotate-cw, rotate-ccw, orbit-cw, orbit-ccw)");
+  if (o.gait.rfind("orbit", 0) == 0) {
+    r.rotation_pivot = o.pivot.value_or(0.2);
+    // as fast as the legs allow round that pivot, unless a rate is given
+    if (!o.rate) r.rotation_rate = g.max_rotation_rate;
+  }
   return r;
 }
 
@@ -108,7 +117,13 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
   RunResult res;
   std::vector<Eigen::Vector2d> path;
   double yaw_acc = 0, yaw_prev = 0;
-  Eigen::Vector2d start_pos = Eigen::Vector2d::Zero();
+  Eigen::Vector2d start_pos = Eigen::Vector2d::Zero(), start_centre = Eigen::Vector2d::Zero();
+  // the point an orbit turns about, in the field: G's x plus the pivot ahead of the trunk
+  const auto orbit_centre = [&](const physics::TrunkState& ts, double yaw) {
+    const double ahead = loco.geometry().com.x() + target.rotation_pivot;
+    return Eigen::Vector2d(ts.X_FieldTrunk.position.head<2>() +
+                           ahead * Eigen::Vector2d(std::cos(yaw), std::sin(yaw)));
+  };
   double heading0 = 0;
   bool was_fallen = false, detector_fallen = false;
   int detector_falls_seen = 0, physics_falls_unreported = 0;
@@ -164,6 +179,7 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
 
     if (std::abs(t - kWarmup) < kTick / 2) {
       start_pos = ts.X_FieldTrunk.position.head<2>();
+      start_centre = orbit_centre(ts, yaw);
       heading0 = yaw;
       yaw_acc = 0;
     }
@@ -189,8 +205,14 @@ RunResult run_walk(const Options& o, const model::RobotModel& robot, int run) {
     res.speed = arc / span;
   }
   res.rotation_rate = yaw_acc / span;
+  res.nominal_rate = loco.info().yaw_rate;
+  const physics::TrunkState end = world.trunk_state(0);
+  if (target.rotation_pivot > 0 && std::abs(yaw_acc) > 1e-6)
+    res.centre_drift =
+        (orbit_centre(end, yaw_of(end.X_FieldTrunk.orientation)) - start_centre).norm() /
+        std::abs(yaw_acc);
   if (target.motion == MotionRequest::Motion::kTurnLeft ||
-      target.motion == MotionRequest::Motion::kTurnRight)
+      target.motion == MotionRequest::Motion::kTurnRight || target.rotation_pivot > 0)
     res.radius = fit_circle(path);
   return res;
 }

@@ -18,6 +18,7 @@ namespace qs::gait_trial {
 struct Options {
   std::string gait = "forward";  // forward|backward|turn-left|turn-right|rotate-cw|rotate-ccw
   std::optional<double> speed, radius, rate;
+  std::optional<double> pivot;  // m, orbits: the centre ahead of G (default 0.2)
   double seconds = 60;
   int runs = 1;
   uint64_t seed = 1;
@@ -44,6 +45,8 @@ struct RunResult {
   double distance = 0;        // m, along the initial heading after the warm-up (straight gaits)
   double radius = 0;          // m, fitted circle (turns)
   double rotation_rate = 0;   // rad/s, mean yaw rate (signed, ccw positive)
+  double nominal_rate = 0;    // rad/s, the gait's own yaw rate at the end (after the limits)
+  double centre_drift = 0;    // m, orbits: how far the point the orbit turns about moved, per rad
   int falls = 0;              // the trunk tipped over (physics truth)
   int false_detections = 0;   // the fall detector fired while the trunk was upright
   int missed_detections = 0;  // physics falls the detector never reported

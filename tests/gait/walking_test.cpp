@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "common/model/robot_model.hpp"
@@ -38,6 +39,24 @@ TEST(WalkingInOde, TurnsOnTheCommandedRadius) {
   EXPECT_NEAR(r.radius, 0.3, 0.06);
   EXPECT_GT(r.rotation_rate, 0.0);
   EXPECT_EQ(r.falls, 0);
+}
+
+// The orbit: a rotation about a point 0.2 m ahead of G, as a robot goes round a ball in
+// front. The trunk keeps to the circle about that point, the point stays put (a ball there
+// would stay in front), and the robot stays up.
+TEST(WalkingInOde, OrbitsAboutAPointAheadThatStaysPut) {
+  for (const char* gait : {"orbit-ccw", "orbit-cw"}) {
+    Options o;
+    o.gait = gait;
+    o.pivot = 0.2;
+    o.seconds = 20;
+    const RunResult r = run_walk(o, robot(), 0);
+    EXPECT_NEAR(r.radius, 0.22, 0.03) << gait;
+    EXPECT_LT(r.centre_drift, 0.01) << gait;
+    EXPECT_GT(std::abs(r.rotation_rate), 0.15) << gait;
+    EXPECT_EQ(r.rotation_rate > 0, std::string(gait) == "orbit-ccw") << gait;
+    EXPECT_EQ(r.falls, 0) << gait;
+  }
 }
 
 TEST(WalkingInOde, TransitionsNeverWaitMoreThanOneCycle) {

@@ -110,6 +110,7 @@ locomotion::MotionRequest to_request(const strategy::StrategyOutput& o) {
       r.motion = o.motion.rotation == strategy::MotionIntent::Rotation::kCcw ? M::kRotateCcw
                                                                              : M::kRotateCw;
       r.rotation_rate = o.motion.rotation_rate;
+      r.rotation_pivot = o.motion.rotation_pivot;
       break;
   }
   return r;
@@ -123,8 +124,9 @@ bool differs(const locomotion::MotionRequest& a, const locomotion::MotionRequest
   };
   return a.motion != b.motion || a.kick_leg != b.kick_leg || a.quick_stand != b.quick_stand ||
          rel(a.speed, b.speed) || rel(a.turn_radius, b.turn_radius) ||
-         rel(a.rotation_rate, b.rotation_rate) || std::abs(a.head_pan - b.head_pan) > 0.02 ||
-         std::abs(a.head_tilt - b.head_tilt) > 0.02;
+         rel(a.rotation_rate, b.rotation_rate) ||
+         std::abs(a.rotation_pivot - b.rotation_pivot) > 0.01 ||
+         std::abs(a.head_pan - b.head_pan) > 0.02 || std::abs(a.head_tilt - b.head_tilt) > 0.02;
 }
 
 }  // namespace

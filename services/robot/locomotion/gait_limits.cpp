@@ -13,6 +13,13 @@ double max_turn_speed(const GaitGeometry& geometry, const GaitParameters& params
   return params.max_speed() * radius / outer;
 }
 
+double max_orbit_rate(const GaitGeometry& geometry, const GaitParameters& params, double pivot) {
+  const Eigen::Vector2d centre = geometry.com + Eigen::Vector2d(pivot, 0.0);
+  double outer = 0.0;
+  for (const Eigen::Vector2d& n : geometry.neutral) outer = std::max(outer, (n - centre).norm());
+  return std::min(params.max_rotation_rate, params.max_speed() / outer);
+}
+
 double peak_joint_speed_ratio(const GaitPattern& pattern, const LegKinematics& kinematics,
                               int samples) {
   const auto& limits = kinematics.model().leg_limits;
@@ -47,8 +54,11 @@ long radius_index(double radius, const GaitParameters& params) {
 }  // namespace
 
 double JointSpeedLimits::limit(GaitKind kind, double turn_radius, const GaitGeometry& geometry,
-                               const GaitParameters& params, const LegKinematics& kinematics) {
-  const long index = turning(kind) ? radius_index(turn_radius, params) : 0;
+                               const GaitParameters& params, const LegKinematics& kinematics,
+                               double pivot) {
+  const long index = turning(kind)    ? radius_index(turn_radius, params)
+                     : rotating(kind) ? std::lround(pivot / kPivotStep)
+                                      : 0;
   const auto key = std::make_pair(static_cast<int>(kind), index);
   if (const auto it = found_.find(key); it != found_.end()) return it->second;
   ++searches_;
@@ -56,7 +66,8 @@ double JointSpeedLimits::limit(GaitKind kind, double turn_radius, const GaitGeom
   s.kind = kind;
   double cap = 0.0;
   if (rotating(kind)) {
-    cap = params.max_rotation_rate;
+    s.pivot = kPivotStep * static_cast<double>(index);
+    cap = max_orbit_rate(geometry, params, s.pivot);
   } else if (turning(kind)) {
     s.turn_radius = params.min_turn_radius * std::pow(kTurnRadiusStep, static_cast<double>(index));
     cap = std::min(params.max_speed(), max_turn_speed(geometry, params, s.turn_radius));
@@ -114,8 +125,11 @@ GaitSpec normalise_spec(const GaitSpec& spec, const GaitGeometry& geometry,
       break;
     case GaitKind::kRotateCcw:
     case GaitKind::kRotateCw:
-      s.rotation_rate =
-          std::clamp(finite_or(spec.rotation_rate, 0.0), 0.0, params.max_rotation_rate);
+      s.pivot =
+          kPivotStep *
+          std::round(std::clamp(finite_or(spec.pivot, 0.0), 0.0, params.max_pivot) / kPivotStep);
+      s.rotation_rate = std::clamp(finite_or(spec.rotation_rate, 0.0), 0.0,
+                                   max_orbit_rate(geometry, params, s.pivot));
       break;
     case GaitKind::kStand:
       break;
@@ -124,7 +138,7 @@ GaitSpec normalise_spec(const GaitSpec& spec, const GaitGeometry& geometry,
 
   JointSpeedLimits once;
   const double m = (limits != nullptr ? *limits : once)
-                       .limit(s.kind, s.turn_radius, geometry, params, *kinematics);
+                       .limit(s.kind, s.turn_radius, geometry, params, *kinematics, s.pivot);
   double& value = rotating(s.kind) ? s.rotation_rate : s.speed;
   value = std::min(value, m);
   return s;

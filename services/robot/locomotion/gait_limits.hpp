@@ -28,6 +28,15 @@ namespace qs::locomotion {
 // max_stride: the outermost stand foothold's arc sets it.
 double max_turn_speed(const GaitGeometry& geometry, const GaitParameters& params, double radius);
 
+// Fastest yaw rate (rad/s) of a rotation about a centre `pivot` (m) ahead of G with no
+// stance arc longer than max_stride, at most max_rotation_rate: the farthest stand
+// foothold's arc sets it (in place, about G, the default model reaches max_rotation_rate).
+double max_orbit_rate(const GaitGeometry& geometry, const GaitParameters& params, double pivot);
+
+// Orbits' pivots are taken on a grid of this step (m): normalise_spec rounds to it, and a
+// rotation's joint-speed limit is found once per grid point.
+inline constexpr double kPivotStep = 0.01;
+
 // Highest joint speed (rad/s) of the steady cycle, relative to each joint's max_speed
 // (1 = at the limit), from `samples` inverse-kinematics solutions per cycle.
 double peak_joint_speed_ratio(const GaitPattern& pattern, const LegKinematics& kinematics,
@@ -43,10 +52,11 @@ class JointSpeedLimits {
  public:
   // Fastest speed (straight gaits and turns, m/s) or rate (rotations, rad/s) of `kind` at
   // which no joint of the steady cycle needs more than joint_speed_fraction x its max_speed,
-  // at most the parameters' cap (max_speed(), max_turn_speed(), max_rotation_rate); a
-  // turn's at its grid radius at or below `turn_radius` (>= min_turn_radius).
+  // at most the parameters' cap (max_speed(), max_turn_speed(), max_orbit_rate()); a
+  // turn's at its grid radius at or below `turn_radius` (>= min_turn_radius), a rotation's
+  // at its pivot (a multiple of kPivotStep).
   double limit(GaitKind kind, double turn_radius, const GaitGeometry& geometry,
-               const GaitParameters& params, const LegKinematics& kinematics);
+               const GaitParameters& params, const LegKinematics& kinematics, double pivot = 0.0);
   // How many limits were searched for (each a bisection), for tests and benchmarks.
   int searches() const { return searches_; }
 
@@ -56,7 +66,8 @@ class JointSpeedLimits {
 };
 
 // The request made feasible: speed clamped to [0, max_speed()] (turns also to
-// max_turn_speed), radius to at least min_turn_radius, rate to [0, max_rotation_rate];
+// max_turn_speed), radius to at least min_turn_radius, a rotation's pivot to
+// [0, max_pivot] on the kPivotStep grid and its rate to [0, max_orbit_rate];
 // fields the gait does not use are zero; NaN counts as zero (a NaN radius as straight).
 // With kinematics the speed or rate is then lowered to at most the joints' limit
 // (JointSpeedLimits::limit; `limits`, when given, keeps what was found for the next call).

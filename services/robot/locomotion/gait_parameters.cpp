@@ -42,6 +42,7 @@ void GaitParameters::validate() const {
   require(min_turn_radius >= 0.1, o, "min_turn_radius", min_turn_radius, "must be at least 0.1 m");
   require(max_rotation_rate > 0.0 && max_rotation_rate <= 1.5, o, "max_rotation_rate",
           max_rotation_rate, "must lie in (0, 1.5] rad/s");
+  require(max_pivot >= 0.0 && max_pivot <= 1.0, o, "max_pivot", max_pivot, "must lie in [0, 1] m");
   require(joint_speed_fraction > 0.0 && joint_speed_fraction <= 2.0, o, "joint_speed_fraction",
           joint_speed_fraction, "must lie in (0, 2]");
   require(gravity > 0.0, o, "gravity", gravity, "must be positive");

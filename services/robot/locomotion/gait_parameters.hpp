@@ -29,6 +29,7 @@ struct GaitParameters {
   bool sway = true;                   // false: the plain crawl (for comparisons)
   double min_turn_radius = 0.15;      // m, turning radius floor (about the body length)
   double max_rotation_rate = 0.8;     // rad/s, rotation in place
+  double max_pivot = 0.4;             // m, farthest centre ahead of G an orbit may turn about
   double joint_speed_fraction = 1.0;  // requests are slowed until no joint of the steady cycle
                                       // needs more than this fraction of its max_speed
   // a stop for a kick (GaitGenerator::request's quick_stand) whose halt leaves every paw

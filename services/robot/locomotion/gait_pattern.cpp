@@ -95,7 +95,7 @@ GaitPattern::GaitPattern(const GaitGeometry& geometry, const GaitParameters& par
       period_(params.cycle_period),
       lift_height_(params.lift_height),
       lift_quarter_(phase_order(spec.kind)) {
-  QS_CHECK(spec.speed >= 0.0 && spec.rotation_rate >= 0.0);
+  QS_CHECK(spec.speed >= 0.0 && spec.rotation_rate >= 0.0 && spec.pivot >= 0.0);
   switch (spec.kind) {
     case GaitKind::kForward:
       twist_ = {spec.speed, 0.0};
@@ -122,6 +122,8 @@ GaitPattern::GaitPattern(const GaitGeometry& geometry, const GaitParameters& par
   }
   centre_ = geometry_.com;
   if (twist_.omega != 0.0) centre_.y() += twist_.v / twist_.omega;
+  if (spec.kind == GaitKind::kRotateCcw || spec.kind == GaitKind::kRotateCw)
+    centre_.x() += spec.pivot;
   make_footholds(params);
   tan_rho_ = class1_tan_rho();
 
@@ -218,7 +220,7 @@ void GaitPattern::make_footholds(const GaitParameters& params) {
     }
     case GaitKind::kRotateCcw:
     case GaitKind::kRotateCw:
-      // arcs about G centred on the stand footholds
+      // arcs about the centre (G, or the pivot ahead) centred on the stand footholds
       for (int leg = 0; leg < model::kLegs; ++leg)
         touchdown_[leg] = body_motion(0.5 * support) * geometry_.neutral[leg];
       break;

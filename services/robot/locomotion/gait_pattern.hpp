@@ -16,7 +16,10 @@
 //    has at T/4 (right turns) or 3T/4 (left turns), so that the two gaits share all four
 //    footholds at that instant and G's tangential speed is the same;
 //  - rotation in place: arcs about G centred on the stand footholds; lift-offs propagate
-//    around the body in the direction of rotation.
+//    around the body in the direction of rotation;
+//  - orbits (a rotation with a pivot): arcs about a point on the body axis `pivot` ahead of
+//    G, centred on the stand footholds, in the rotation's lift-off order. The body yaws and
+//    G moves sideways round that point, so a ball there stays in front (docs/gait.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -45,6 +48,8 @@ struct GaitSpec {
   double speed = 0.0;          // m/s, >= 0, speed of G along its path (straight and turns)
   double turn_radius = 0.0;    // m, > 0, G to the turning centre (turns)
   double rotation_rate = 0.0;  // rad/s, >= 0 (rotations)
+  double pivot = 0.0;          // m, >= 0 (rotations): the centre lies this far ahead of G on
+                               //    the body axis; 0 rotates in place, > 0 orbits a point ahead
   bool operator==(const GaitSpec&) const = default;
   // true when the body moves (false: the stand, or stepping in place)
   bool moving() const { return speed > 0.0 || rotation_rate > 0.0; }

@@ -49,9 +49,9 @@ GaitSpec Locomotion::gait_spec(const MotionRequest& r) const {
     case M::kTurnRight:
       return {GaitKind::kTurnRight, std::abs(r.speed), r.turn_radius, 0.0};
     case M::kRotateCcw:
-      return {GaitKind::kRotateCcw, 0.0, 0.0, std::abs(r.rotation_rate)};
+      return {GaitKind::kRotateCcw, 0.0, 0.0, std::abs(r.rotation_rate), r.rotation_pivot};
     case M::kRotateCw:
-      return {GaitKind::kRotateCw, 0.0, 0.0, std::abs(r.rotation_rate)};
+      return {GaitKind::kRotateCw, 0.0, 0.0, std::abs(r.rotation_rate), r.rotation_pivot};
   }
   return {};
 }
@@ -198,6 +198,7 @@ MotionInfo Locomotion::info() const {
   m.turn_radius = p.kind() == GaitKind::kTurnLeft    ? p.spec().turn_radius
                   : p.kind() == GaitKind::kTurnRight ? -p.spec().turn_radius
                                                      : 0.0;
+  m.rotation_pivot = p.spec().pivot;
   m.sway_amplitude = std::abs(gait_.sway_amplitude());
   m.transition_pending = gait_.pending();
   m.pending_gait = gait_.requested().kind;

@@ -50,8 +50,8 @@ struct MotionRequest {
     kWalk,       // straight: speed > 0 forward, < 0 backward, 0 steps in place
     kTurnLeft,   // forward on a circle of turn_radius with its centre on the left
     kTurnRight,  // ... centre on the right
-    kRotateCcw,  // rotate in place to the left at rotation_rate
-    kRotateCw,   // rotate in place to the right at rotation_rate
+    kRotateCcw,  // rotate to the left at rotation_rate (about G, or rotation_pivot ahead)
+    kRotateCw,   // rotate to the right at rotation_rate
     kKick,       // stop, then kick once with kick_leg (again only after another request).
                  // The kick is latched: requests that follow before it starts do not cancel
                  // it; a kick request meanwhile only updates the ball's position
@@ -62,6 +62,11 @@ struct MotionRequest {
   double speed = 0.0;          // m/s, speed of G: kWalk signed; turns use |speed|
   double turn_radius = 0.5;    // m, > 0, distance from G to the turning centre (turns)
   double rotation_rate = 0.5;  // rad/s, > 0, yaw rate magnitude (rotations)
+  // m, >= 0, rotations: about a point this far ahead of G on the body axis, so that G walks
+  // sideways round it (an orbit round a ball in front); 0 rotates in place. Within
+  // GaitParameters::max_pivot, on a 1 cm grid; the farther the pivot, the lower the rate
+  // the legs can give (gait_limits.hpp)
+  double rotation_pivot = 0.0;
   KickLeg kick_leg = KickLeg::kFrontRight;
   // kStand: a stop for a kick; a halted creep stands at once on the footholds where its paws
   // are (GaitParameters::quick_stand_within) instead of stepping in place first. A pending
@@ -92,6 +97,7 @@ struct MotionInfo {
   double speed = 0.0;                // m/s, forward speed of G in the current gait (signed)
   double yaw_rate = 0.0;             // rad/s, current gait's nominal yaw rate
   double turn_radius = 0.0;          // m, signed: > 0 centre on the left; 0 when not turning
+  double rotation_pivot = 0.0;       // m, rotations: the centre's distance ahead of G (orbits)
   double sway_amplitude = 0.0;       // m, current lateral sway amplitude of the body
   // transitions: a changed request waits for the next shared-foothold instant
   bool transition_pending = false;

@@ -70,7 +70,7 @@ struct MotionIntent {
     kStop,    // stand still
     kWalk,    // straight; speed signed, > 0 forward
     kTurn,    // forward on a circle; turn_radius signed, > 0 with the centre on the left
-    kRotate,  // in place about the centre of gravity, see rotation
+    kRotate,  // about the centre of gravity, or rotation_pivot ahead of it (an orbit)
   };
   enum class Rotation { kCcw, kCw };  // kCcw turns to the left
 
@@ -79,6 +79,7 @@ struct MotionIntent {
   double turn_radius = 0;              // m: kTurn only, signed, |r| >= the gait's minimum radius
   Rotation rotation = Rotation::kCcw;  // kRotate only
   double rotation_rate = 0;            // rad/s, > 0: kRotate only
+  double rotation_pivot = 0;           // m, >= 0, kRotate only: the centre this far ahead
   // kStop only: a stop for a kick. A creeping robot then stands at once on the footholds
   // where its paws are (GaitParameters::quick_stand_within) instead of stepping in place
   bool for_kick = false;

@@ -47,6 +47,9 @@ inline std::vector<NamedGait> all_gaits(const GaitParameters& p, const GaitGeome
       {"rotate-ccw-max", {GaitKind::kRotateCcw, 0, 0, p.max_rotation_rate}},
       {"rotate-cw", {GaitKind::kRotateCw, 0, 0, 0.5}},
       {"rotate-cw-max", {GaitKind::kRotateCw, 0, 0, p.max_rotation_rate}},
+      {"orbit-ccw-0.15", {GaitKind::kRotateCcw, 0, 0, p.max_rotation_rate, 0.15}},
+      {"orbit-cw-0.2", {GaitKind::kRotateCw, 0, 0, p.max_rotation_rate, 0.2}},
+      {"orbit-ccw-max", {GaitKind::kRotateCcw, 0, 0, p.max_rotation_rate, p.max_pivot}},
   };
   for (NamedGait& g : gaits) g.spec = normalise_spec(g.spec, geo, p, &kin);
   return gaits;

@@ -67,6 +67,16 @@ TEST(GaitGenerator, TransitionWaitsForTheNextSharedFootholdInstant) {
        {GaitKind::kTurnRight, v, 0.3, 0},
        {GaitKind::kRotateCw, 0, 0, 0.4},
        {0.25}},
+      {"forward->orbit", fwd, {GaitKind::kRotateCcw, 0, 0, 0.25, 0.2}, {0.25, 0.75}},
+      {"orbit->forward", {GaitKind::kRotateCw, 0, 0, 0.25, 0.2}, fwd, {0.25, 0.75}},
+      {"rotate->orbit",
+       {GaitKind::kRotateCcw, 0, 0, 0.5},
+       {GaitKind::kRotateCcw, 0, 0, 0.25, 0.2},
+       {0.0, 0.25, 0.5, 0.75}},
+      {"orbit->wider orbit",
+       {GaitKind::kRotateCw, 0, 0, 0.25, 0.15},
+       {GaitKind::kRotateCw, 0, 0, 0.2, 0.3},
+       {0.0, 0.25, 0.5, 0.75}},
   };
   for (const Case& c : cases) {
     for (double request_phase : {0.03, 0.2, 0.37, 0.5, 0.61, 0.88}) {
@@ -113,21 +123,23 @@ TEST(GaitGenerator, TurnToOppositeTurnPassesThroughForward) {
 
 TEST(GaitGenerator, RotationReversesAtOnceAndSmoothly) {
   const GaitWorld w;
-  for (double request_phase : {0.1, 0.25, 0.4, 0.9}) {
-    GaitGenerator g(w.geo, w.params);
-    g.request({GaitKind::kRotateCcw, 0, 0, 0.5});
-    testing::run(g, 2.0 + request_phase, kDt, [] {});
-    const auto before = g.paws();
-    g.request({GaitKind::kRotateCw, 0, 0, 0.5});
-    EXPECT_FALSE(g.pending());
-    EXPECT_EQ(g.last_transition_delay(), 0.0);
-    for (int leg = 0; leg < 4; ++leg) EXPECT_LT((g.paws()[leg] - before[leg]).norm(), 1e-12);
-    EXPECT_LT(run_tracking_jumps(g, 2.0), 0.01);
-    // after a cycle the clockwise steady state
-    const GaitPattern p(w.geo, w.params, g.requested());
-    for (int leg = 0; leg < 4; ++leg)
-      EXPECT_LT((g.paws()[leg] - p.paw(leg, g.phase())).norm(), 1e-9);
-  }
+  for (double request_phase : {0.1, 0.25, 0.4, 0.9})
+    for (double pivot : {0.0, 0.2}) {  // in place, and an orbit round a ball ahead
+      GaitGenerator g(w.geo, w.params);
+      const double rate = pivot > 0 ? 0.25 : 0.5;
+      g.request({GaitKind::kRotateCcw, 0, 0, rate, pivot});
+      testing::run(g, 2.0 + request_phase, kDt, [] {});
+      const auto before = g.paws();
+      g.request({GaitKind::kRotateCw, 0, 0, rate, pivot});
+      EXPECT_FALSE(g.pending());
+      EXPECT_EQ(g.last_transition_delay(), 0.0);
+      for (int leg = 0; leg < 4; ++leg) EXPECT_LT((g.paws()[leg] - before[leg]).norm(), 1e-12);
+      EXPECT_LT(run_tracking_jumps(g, 2.0), 0.01);
+      // after a cycle the clockwise steady state
+      const GaitPattern p(w.geo, w.params, g.requested());
+      for (int leg = 0; leg < 4; ++leg)
+        EXPECT_LT((g.paws()[leg] - p.paw(leg, g.phase())).norm(), 1e-9);
+    }
 }
 
 TEST(GaitGenerator, StopsOntoTheStandFootholds) {
@@ -296,6 +308,30 @@ TEST(GaitGenerator, EachJointLimitIsSearchedOnce) {
   EXPECT_EQ(limits.searches(), 3);
 }
 
+TEST(GaitGenerator, AnOrbitsPivotIsClampedToItsGridAndAFartherPivotTurnsSlower) {
+  const GaitWorld w;
+  const auto norm = [&](double pivot) {
+    return normalise_spec({GaitKind::kRotateCcw, 0, 0, 9.0, pivot}, w.geo, w.params, &w.kin);
+  };
+  EXPECT_DOUBLE_EQ(norm(0.55).pivot, w.params.max_pivot);
+  EXPECT_NEAR(norm(0.123).pivot, 0.12, 1e-12);
+  EXPECT_EQ(norm(-0.1).pivot, 0.0);
+  EXPECT_EQ(norm(std::nan("")).pivot, 0.0);
+  double last = w.params.max_rotation_rate + 1;
+  for (double pivot : {0.0, 0.1, 0.2, 0.3, 0.4}) {
+    const GaitSpec s = norm(pivot);
+    EXPECT_GT(s.rotation_rate, 0.0) << pivot;
+    EXPECT_LE(s.rotation_rate, last) << pivot;
+    last = s.rotation_rate;
+    // no stance arc longer than max_stride, no joint beyond its speed limit
+    const GaitPattern p = w.pattern(s);
+    for (int leg = 0; leg < 4; ++leg)
+      EXPECT_LE((p.liftoff(leg) - p.touchdown(leg)).norm(), w.params.max_stride + 1e-9) << pivot;
+    EXPECT_LE(peak_joint_speed_ratio(p, w.kin), w.params.joint_speed_fraction + 1e-3) << pivot;
+  }
+  EXPECT_LT(norm(0.4).rotation_rate, norm(0.0).rotation_rate);
+}
+
 TEST(GaitGenerator, OdometryIntegratesTheNominalMotion) {
   const GaitWorld w;
   const double v = 0.06, r = 0.4;
@@ -318,6 +354,17 @@ TEST(GaitGenerator, OdometryIntegratesTheNominalMotion) {
     // G travelled along the circle: it is still r from the centre
     const Eigen::Vector2d centre = w.geo.com + Eigen::Vector2d(0, r);
     EXPECT_NEAR((d * w.geo.com - centre).norm(), r, 1e-9);
+  }
+  {
+    // an orbit: the point it turns about is where it was
+    GaitGenerator g(w.geo, w.params);
+    const double rate = 0.2, pivot = 0.25;
+    g.request({GaitKind::kRotateCw, 0, 0, rate, pivot});
+    testing::run(g, 5.0, kDt, [] {});
+    const Eigen::Isometry2d d = g.take_odometry();
+    const Eigen::Vector2d centre = w.geo.com + Eigen::Vector2d(pivot, 0);
+    EXPECT_NEAR(std::atan2(d.linear()(1, 0), d.linear()(0, 0)), -rate * 5.0, 1e-9);
+    EXPECT_LT((d * centre - centre).norm(), 1e-9);
   }
 }
 

@@ -218,5 +218,35 @@ TEST(GaitPattern, StanceFeetFollowArcsAboutTheTurningCentre) {
   }
 }
 
+TEST(GaitPattern, AnOrbitTurnsAboutThePointAheadAndG_WalksSidewaysRoundIt) {
+  const GaitWorld w;
+  const double pivot = 0.2, rate = 0.25;
+  const Eigen::Vector2d centre = w.geo.com + Eigen::Vector2d(pivot, 0.0);
+  for (GaitKind kind : {GaitKind::kRotateCcw, GaitKind::kRotateCw}) {
+    const GaitPattern p = w.pattern({kind, 0, 0, rate, pivot});
+    const double sign = kind == GaitKind::kRotateCcw ? 1.0 : -1.0;
+    EXPECT_DOUBLE_EQ(p.twist().omega, sign * rate);
+    EXPECT_EQ(p.sway_amplitude(), 0.0);
+    // the point ahead stays where it is; G moves sideways (to the right for ccw) at rate x pivot
+    const Eigen::Isometry2d d = p.body_motion(0.1);
+    EXPECT_LT((d * centre - centre).norm(), 1e-12);
+    const Eigen::Vector2d g = d * w.geo.com - w.geo.com;
+    EXPECT_NEAR(g.y(), -sign * pivot * std::sin(0.1 * rate), 1e-12);
+    // the stance paws keep their distance to it
+    for (int leg = 0; leg < 4; ++leg) {
+      const double radius = (p.touchdown(leg) - centre).norm();
+      for (int i = 0; i < 100; ++i) {
+        if (p.in_swing(leg, i / 100.0)) continue;
+        EXPECT_NEAR((p.paw(leg, i / 100.0, false).head<2>() - centre).norm(), radius, 1e-12);
+      }
+    }
+  }
+  // no pivot: the rotation in place about G, as before
+  EXPECT_LT(
+      (w.pattern({GaitKind::kRotateCcw, 0, 0, rate, 0}).body_motion(1.0) * w.geo.com - w.geo.com)
+          .norm(),
+      1e-12);
+}
+
 }  // namespace
 }  // namespace qs::locomotion

@@ -111,6 +111,10 @@ int do_main(int argc, char** argv) {
       {"turn right, r = 0.15 m", {GaitKind::kTurnRight, v, r_min, 0}},
       {"rotate ccw, 0.5 rad/s", {GaitKind::kRotateCcw, 0, 0, 0.5}},
       {"rotate cw, 0.5 rad/s", {GaitKind::kRotateCw, 0, 0, 0.5}},
+      {"orbit ccw, pivot 0.15 m, fastest", {GaitKind::kRotateCcw, 0, 0, 1.0, 0.15}},
+      {"orbit ccw, pivot 0.2 m, fastest", {GaitKind::kRotateCcw, 0, 0, 1.0, 0.2}},
+      {"orbit ccw, pivot 0.3 m, fastest", {GaitKind::kRotateCcw, 0, 0, 1.0, 0.3}},
+      {"orbit cw, pivot 0.2 m, fastest", {GaitKind::kRotateCw, 0, 0, 1.0, 0.2}},
   };
   std::vector<Row> rows;
   double worst_ik = 0.0;
