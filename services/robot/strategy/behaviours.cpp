@@ -1,5 +1,6 @@
 #include "services/robot/strategy/behaviours.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -68,6 +69,12 @@ void BehaviourParams::validate() const {
           "must lie in [0, pi)");
   require(orbit_step > 0 && orbit_step < std::numbers::pi, "orbit_step", orbit_step,
           "must lie in (0, pi)");
+  require(orbit_face > 0 && orbit_face < std::numbers::pi / 2, "orbit_face", orbit_face,
+          "must lie in (0, pi/2)");
+  require(orbit_min > orbit_g_x && orbit_min < orbit_max, "orbit_min", orbit_min,
+          "must lie in (orbit_g_x, orbit_max)");
+  require(orbit_g_x >= 0, "orbit_g_x", orbit_g_x, "must be >= 0");
+  require(orbit_rate > 0, "orbit_rate", orbit_rate, "must be > 0");
   require(shot_margin >= 0, "shot_margin", shot_margin, "must be >= 0");
   require(shot_corridor > 0, "shot_corridor", shot_corridor, "must be > 0");
   require(aim_hold >= 0, "aim_hold", aim_hold, "must be >= 0");
@@ -372,6 +379,8 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
       out.motion.speed = ball.norm() < params_.slow_within
                              ? (aligned ? params_.kick_approach_speed : params_.approach_speed)
                              : params_.walk_speed;
+  } else if (const auto orbit = orbit_round(world, ball, to_go)) {
+    out.motion = *orbit;
   } else {
     // round the ball: the next waypoint on a circle about it, a step further toward behind
     const double next = around + std::clamp(to_go, -params_.orbit_step, params_.orbit_step);
@@ -383,6 +392,29 @@ StrategyOutput Behaviours::approach_and_kick(const WorldModel& world,
     if (out.motion.kind != MotionIntent::Kind::kRotate) out.motion.speed = params_.walk_speed;
   }
   return out;
+}
+
+std::optional<MotionIntent> Behaviours::orbit_round(const WorldModel& world,
+                                                    const Eigen::Vector2d& p_BodyBall,
+                                                    double to_go) const {
+  const double d = p_BodyBall.norm();
+  if (!params_.orbit_gait || d < params_.orbit_min || d > params_.orbit_max) return std::nullopt;
+  // the arc the body centre sweeps round the ball, from here to behind it: free of opponents
+  const Eigen::Vector2d r = -p_BodyBall;  // the body centre from the ball
+  const std::vector<Eigen::Vector2d> opponents = opponent_points(world);
+  const int steps = static_cast<int>(std::ceil(std::abs(to_go) / 0.2));
+  for (int i = 1; i <= steps; ++i) {
+    const double a = to_go * i / steps;  // turned this far round the ball from here
+    const Eigen::Vector2d p = p_BodyBall + Eigen::Rotation2Dd(a) * r;
+    for (const Eigen::Vector2d& o : opponents)
+      if ((o - p).norm() < params_.detour_clearance) return std::nullopt;
+  }
+  // face the ball first (in place), then turn about it
+  const double b = bearing_of(p_BodyBall);
+  if (std::abs(b) > params_.orbit_face) return rotate(b, params_.rotation_rate);
+  MotionIntent m = rotate(to_go, params_.orbit_rate);
+  m.rotation_pivot = d - params_.orbit_g_x;
+  return m;
 }
 
 std::optional<StrategyOutput> Behaviours::free_trapped_ball(const WorldModel& world) const {

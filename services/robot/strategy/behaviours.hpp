@@ -91,6 +91,18 @@ struct BehaviourParams {
   double orbit_step = 0.8;     // rad, how far round the ball each waypoint leads
   double orbit_keep = 1.2;     // rad: this near straight in front of the ball, keep going
                                // round the way taken before
+  // the orbit gait (a rotation about a point ahead, docs/gait.md): with the ball between
+  // orbit_min and orbit_max from the body centre, the robot faces it (rotating in place
+  // until its bearing is within orbit_face) and turns about the ball itself, the ball
+  // staying in front, instead of walking waypoints round it; not while an opponent stands
+  // within detour_clearance of the arc the body would sweep. G lies about orbit_g_x ahead
+  // of the body centre
+  bool orbit_gait = true;
+  double orbit_face = 0.3;  // rad
+  double orbit_min = 0.15;  // m
+  double orbit_max = 0.32;  // m
+  double orbit_g_x = 0.02;  // m
+  double orbit_rate = 0.8;  // rad/s asked for; the legs give less round a far pivot
   // attacking: shots go at the first open point of the mouth (centre, then outward), the
   // mouth less a ball and a margin either side; a line an opponent stands within
   // shot_corridor of is blocked; with every line blocked the ball is dribbled (walked on,
@@ -212,6 +224,11 @@ class Behaviours {
   // if it lies under the front half, forward otherwise), looking down. Every role yields
   // to this (Strategy).
   std::optional<StrategyOutput> free_trapped_ball(const WorldModel& world) const;
+  // The way round a ball in front by the orbit gait (BehaviourParams::orbit_*): a rotation
+  // about the ball, `to_go` (rad, + counter-clockwise) from behind it; nullopt where the
+  // orbit does not apply (the ball not in front in the band, an opponent on the arc)
+  std::optional<MotionIntent> orbit_round(const WorldModel& world,
+                                          const Eigen::Vector2d& p_BodyBall, double to_go) const;
   HeadRequest look_at(const Eigen::Vector2d& p_Body) const;
   HeadRequest sweep(double phase) const;  // phase in cycles: 0 ahead, 0.25 full left
   // the search's sweep: far (scan_tilt) and near (near_tilt) in alternate cycles

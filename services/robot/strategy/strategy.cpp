@@ -354,7 +354,8 @@ std::string Strategy::trace_line() const {
       m.kind == MotionIntent::Kind::kRotate
           ? (m.rotation == MotionIntent::Rotation::kCcw ? m.rotation_rate : -m.rotation_rate)
           : m.speed,
-      m.turn_radius, fixed_case_ ? static_cast<int>(*fixed_case_) : -1, last_output_.head.pan,
+      m.kind == MotionIntent::Kind::kRotate ? m.rotation_pivot : m.turn_radius,
+      fixed_case_ ? static_cast<int>(*fixed_case_) : -1, last_output_.head.pan,
       last_output_.head.tilt);
   return std::string(buf) + " | " + situation_.text();
 }

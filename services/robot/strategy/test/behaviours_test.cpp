@@ -224,6 +224,42 @@ TEST_F(BehavioursTest, InFrontOfTheBallTheWayRoundDoesNotFlipWithNoise) {
   }
 }
 
+TEST_F(BehavioursTest, ABallInFrontIsGoneRoundByTheOrbitAboutTheBall) {
+  // the robot 0.22 m from the ball on its goal side, facing it: it orbits the ball itself,
+  // the pivot at the ball (less G's offset), the way round the shorter one
+  const Eigen::Vector2d ball(0.5, 0.0);
+  const BehaviourParams p;
+  const Pose2 front{0.72, 0.03, std::numbers::pi};
+  StrategyOutput out = b_.go_to_ball(red_world(front, ball));
+  ASSERT_EQ(out.motion.kind, Kind::kRotate);
+  const WorldModel w = red_world(front, ball);
+  EXPECT_NEAR(out.motion.rotation_pivot, w.ball.p_Body.norm() - p.orbit_g_x, 1e-9);
+  // a little to the left of the line to the goal (seen from the goal): the shorter way
+  // round is on that side, counter-clockwise about the ball, the body turning left
+  EXPECT_EQ(out.motion.rotation, MotionIntent::Rotation::kCcw);
+  // an opponent on the way round: waypoints and detours, not the orbit
+  WorldModel blocked = red_world(front, ball);
+  blocked.opponents.push_back(opponent_at(blocked, {0.5, 0.22}));
+  Behaviours fresh(Team::kRed, field_, home_, {});
+  out = fresh.go_to_ball(blocked);
+  EXPECT_FALSE(out.motion.kind == Kind::kRotate && out.motion.rotation_pivot > 0);
+  // the ball 0.6 rad off the body axis: the robot first faces it, rotating in place toward it
+  // (to the left: the ball lies on its left)
+  out = fresh.go_to_ball(red_world({0.72, 0.03, std::numbers::pi - 0.6}, ball));
+  ASSERT_EQ(out.motion.kind, Kind::kRotate);
+  EXPECT_EQ(out.motion.rotation_pivot, 0.0);
+  EXPECT_EQ(out.motion.rotation, MotionIntent::Rotation::kCcw);
+  // too far for the orbit: no orbit
+  out = fresh.go_to_ball(red_world({0.9, 0.03, std::numbers::pi}, ball));
+  EXPECT_FALSE(out.motion.kind == Kind::kRotate && out.motion.rotation_pivot > 0);
+  // switched off: the waypoints as before
+  BehaviourParams off;
+  off.orbit_gait = false;
+  Behaviours b(Team::kRed, field_, home_, off);
+  out = b.go_to_ball(red_world(front, ball));
+  EXPECT_FALSE(out.motion.kind == Kind::kRotate && out.motion.rotation_pivot > 0);
+}
+
 TEST_F(BehavioursTest, DefenderClearsInOurHalfAndHoldsItsSpotOtherwise) {
   // ball at (-0.6, 0), robot between it and our goal, facing away from the goal, the ball in
   // front of its left paw: clear

@@ -63,7 +63,7 @@ PerceptFrame SyntheticCamera::see(const Pose2& X_FieldBody, double head_pan, dou
 
 Odometry KinematicRobot::step(const StrategyOutput& out, double dt) {
   pan += std::clamp(out.head.pan - pan, -head_rate * dt, head_rate * dt);
-  double v = 0, w = 0;
+  double v = 0, w = 0, ahead = 0;
   switch (out.motion.kind) {
     case MotionIntent::Kind::kStop:
       break;
@@ -77,9 +77,16 @@ Odometry KinematicRobot::step(const StrategyOutput& out, double dt) {
     case MotionIntent::Kind::kRotate:
       w = out.motion.rotation == MotionIntent::Rotation::kCcw ? out.motion.rotation_rate
                                                               : -out.motion.rotation_rate;
+      if (out.motion.rotation_pivot > 0) {
+        // an orbit about a point ahead (G about 2 cm ahead of the body centre); the legs
+        // carry G sideways at about 5 cm/s (docs/walking.md)
+        ahead = out.motion.rotation_pivot + 0.02;
+        w = std::clamp(w, -0.05 / out.motion.rotation_pivot, 0.05 / out.motion.rotation_pivot);
+      }
       break;
   }
-  const Odometry o{v * dt, 0, w * dt};
+  // a rotation by w dt about the point `ahead` on the body axis moves the body centre too
+  const Odometry o{v * dt + ahead * (1 - std::cos(w * dt)), -ahead * std::sin(w * dt), w * dt};
   pose = moved(pose, o);
   return o;
 }
