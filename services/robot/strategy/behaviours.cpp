@@ -74,6 +74,7 @@ void BehaviourParams::validate() const {
   require(orbit_min > orbit_g_x && orbit_min < orbit_max, "orbit_min", orbit_min,
           "must lie in (orbit_g_x, orbit_max)");
   require(orbit_g_x >= 0, "orbit_g_x", orbit_g_x, "must be >= 0");
+  require(orbit_clearance >= 0, "orbit_clearance", orbit_clearance, "must be >= 0");
   require(orbit_rate > 0, "orbit_rate", orbit_rate, "must be > 0");
   require(shot_margin >= 0, "shot_margin", shot_margin, "must be >= 0");
   require(shot_corridor > 0, "shot_corridor", shot_corridor, "must be > 0");
@@ -407,7 +408,7 @@ std::optional<MotionIntent> Behaviours::orbit_round(const WorldModel& world,
     const double a = to_go * i / steps;  // turned this far round the ball from here
     const Eigen::Vector2d p = p_BodyBall + Eigen::Rotation2Dd(a) * r;
     for (const Eigen::Vector2d& o : opponents)
-      if ((o - p).norm() < params_.detour_clearance) return std::nullopt;
+      if ((o - p).norm() < params_.orbit_clearance) return std::nullopt;
   }
   // face the ball first (in place), then turn about it
   const double b = bearing_of(p_BodyBall);

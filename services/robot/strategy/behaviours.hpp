@@ -95,14 +95,15 @@ struct BehaviourParams {
   // orbit_min and orbit_max from the body centre, the robot faces it (rotating in place
   // until its bearing is within orbit_face) and turns about the ball itself, the ball
   // staying in front, instead of walking waypoints round it; not while an opponent stands
-  // within detour_clearance of the arc the body would sweep. G lies about orbit_g_x ahead
+  // within orbit_clearance of the arc the body would sweep. G lies about orbit_g_x ahead
   // of the body centre
   bool orbit_gait = true;
-  double orbit_face = 0.3;  // rad
-  double orbit_min = 0.15;  // m
-  double orbit_max = 0.32;  // m
-  double orbit_g_x = 0.02;  // m
-  double orbit_rate = 0.8;  // rad/s asked for; the legs give less round a far pivot
+  double orbit_face = 0.3;        // rad
+  double orbit_min = 0.15;        // m
+  double orbit_max = 0.32;        // m
+  double orbit_g_x = 0.02;        // m
+  double orbit_clearance = 0.25;  // m
+  double orbit_rate = 0.8;        // rad/s asked for; the legs give less round a far pivot
   // attacking: shots go at the first open point of the mouth (centre, then outward), the
   // mouth less a ball and a margin either side; a line an opponent stands within
   // shot_corridor of is blocked; with every line blocked the ball is dribbled (walked on,
