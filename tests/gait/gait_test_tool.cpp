@@ -263,6 +263,11 @@ int main(int argc, char** argv) {
               << (o.standup.empty() ? "--gait kick" : "--standup") << "\n";
     return 2;
   }
+  if (o.pivot && (o.gait.rfind("orbit", 0) != 0 || !o.standup.empty())) {
+    std::cerr << "quadsoccer-gait-test: --pivot goes with --gait orbit-cw or orbit-ccw, not with "
+              << (o.standup.empty() ? "--gait " + o.gait : "--standup") << "\n";
+    return 2;
+  }
   try {
     const model::RobotModel robot = model::load_robot_model(o.robot_file);
     if (!o.standup.empty()) return print_standups(o, robot);

@@ -91,6 +91,15 @@ TEST(BadInput, SimSummaryInAMissingFolder) {
   EXPECT_EQ(r.code, 2);
 }
 
+TEST(BadInput, GaitTestPivotOnlyWithAnOrbitAndWithinRange) {
+  expect_one_line_error(run({bin("quadsoccer-gait-test"), "--gait", "forward", "--pivot", "0.2"}),
+                        "--pivot goes with --gait orbit-cw or orbit-ccw, not with --gait forward");
+  expect_one_line_error(run({bin("quadsoccer-gait-test"), "--gait", "orbit-ccw", "--pivot", "2"}),
+                        "--pivot");
+  expect_one_line_error(run({bin("quadsoccer-gait-test"), "--gait", "orbit-left"}),
+                        "unknown gait 'orbit-left'");
+}
+
 // Every installed program's command line (the list cmake --install installs, paths from
 // the build): a flag it does not know is one line on stderr that names the program, exit 2
 // (never CLI11's own codes 105-115 or a second "Run with --help" line); --help exits 0 and
